@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.25)
+project(srpctl VERSION 0.1.0 DESCRIPTION "Observer-based orbit-correction control under solar radiation pressure" LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SRPCTL_BUILD_TESTS "Build the tests" ON)
+option(SRPCTL_SANITIZE "Build host targets with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SRPCTL_REQUIRE_FP_CONTRACT_OFF "Refuse to configure without -ffp-contract=off (bit-exactness across targets)" ON)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(SrpctlTargets)
+
+# Host and every target must round a*b+c the same way; a toolchain that forgets the flag would
+# silently break the bit-exact SIL/PIL/HIL comparison, so refuse it here.
+if(SRPCTL_REQUIRE_FP_CONTRACT_OFF AND NOT CMAKE_CXX_FLAGS MATCHES "-ffp-contract=off")
+  message(FATAL_ERROR "CMAKE_CXX_FLAGS lacks -ffp-contract=off; use a toolchain file from toolchains/")
+endif()
+
+# srpctl_platform_kind: "baremetal" (Arm M-profile, semihosting) or "posix" (Linux).
+if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
+  set(SRPCTL_PLATFORM_KIND baremetal)
+else()
+  set(SRPCTL_PLATFORM_KIND posix)
+endif()
+
+# Host tools (gaingen, hostsim) run natively only.
+if(NOT CMAKE_CROSSCOMPILING)
+  set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+endif()
+
+add_subdirectory(firmware)
+
+if(SRPCTL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,70 @@
+# Per-target build settings. Nothing here is global: each target opts in by calling one function.
+
+# Warnings every srpctl target is held to.
+function(srpctl_warnings target)
+  target_compile_options(${target} PRIVATE
+    -Wall -Wextra -Wconversion -Wshadow -Wpedantic -Wcast-align -Wnon-virtual-dtor -Werror)
+endfunction()
+
+# Host code (gaingen, hostsim, host tests): warnings, and the sanitizers when SRPCTL_SANITIZE is on.
+function(srpctl_host_target target)
+  srpctl_warnings(${target})
+  if(SRPCTL_SANITIZE)
+    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+  endif()
+endfunction()
+
+# Symbols whose presence in a firmware image means heap or exception support was pulled in:
+# the C allocator, operator new/delete (32- and 64-bit size_t manglings, aligned and nothrow forms)
+# and the C++ exception runtime.
+set(SRPCTL_FORBIDDEN_FIRMWARE_SYMBOLS
+  malloc calloc realloc free aligned_alloc posix_memalign memalign _sbrk sbrk
+  _Znwj _Znwm _Znaj _Znam _ZnwjSt11align_val_t _ZnwmSt11align_val_t _ZnajSt11align_val_t _ZnamSt11align_val_t
+  _ZnwjRKSt9nothrow_t _ZnwmRKSt9nothrow_t _ZnajRKSt9nothrow_t _ZnamRKSt9nothrow_t
+  _ZdlPv _ZdaPv _ZdlPvj _ZdlPvm _ZdaPvj _ZdaPvm
+  __cxa_allocate_exception __cxa_throw __cxa_rethrow __cxa_begin_catch __cxa_end_catch __gxx_personality_v0)
+
+# Compile options of code that runs on a flight processor.
+function(srpctl_firmware_options target)
+  srpctl_warnings(${target})
+  target_compile_options(${target} PRIVATE
+    -fno-exceptions -fno-rtti -fno-threadsafe-statics -ffunction-sections -fdata-sections)
+endfunction()
+
+# Makes the link of `target` fail if any object in it references a forbidden symbol: each reference
+# to SYM is redirected to __wrap_SYM, which nothing defines, so the linker reports
+# "undefined reference to `__wrap_SYM'" and names the object that asked for it.
+function(srpctl_forbid_heap target)
+  foreach(sym IN LISTS SRPCTL_FORBIDDEN_FIRMWARE_SYMBOLS)
+    target_link_options(${target} PRIVATE "LINKER:--wrap=${sym}")
+  endforeach()
+endfunction()
+
+# A program that runs on the target: bare-metal image (startup, semihosting, MPS2 memory map, heap
+# forbidden) or Linux program (stdout), both with the firmware compile options.
+function(srpctl_target_program target)
+  srpctl_firmware_options(${target})
+  target_link_libraries(${target} PRIVATE srpctl::platform)
+  if(SRPCTL_PLATFORM_KIND STREQUAL "baremetal")
+    target_link_options(${target} PRIVATE
+      -nostartfiles "-T${PROJECT_SOURCE_DIR}/firmware/platform/baremetal/mps2.ld"
+      "LINKER:--gc-sections" "LINKER:-Map=$<TARGET_FILE:${target}>.map")
+    set_target_properties(${target} PROPERTIES SUFFIX ".elf"
+      LINK_DEPENDS "${PROJECT_SOURCE_DIR}/firmware/platform/baremetal/mps2.ld")
+    srpctl_forbid_heap(${target})
+  else()
+    target_link_options(${target} PRIVATE "LINKER:--gc-sections")
+  endif()
+endfunction()
+
+# The closure of firmware code alone, linked without any C runtime start-up so that on every target
+# (Linux too, whose libc start-up uses malloc itself) only what the firmware references is pulled
+# from libc/libgcc. Heap or exception support in that closure is a link error.
+function(srpctl_heap_free_link_check target)
+  srpctl_firmware_options(${target})
+  target_link_libraries(${target} PRIVATE srpctl::firmware)
+  target_link_options(${target} PRIVATE -nostdlib -nostartfiles -static "LINKER:-e,srpctl_link_check_entry" "LINKER:--gc-sections")
+  target_link_libraries(${target} PRIVATE c m gcc)
+  srpctl_forbid_heap(${target})
+endfunction()

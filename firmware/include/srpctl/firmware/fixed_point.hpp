@@ -1,0 +1,252 @@
+// Q-format fixed point for the control step: int32 storage, exact wide accumulation, one rounding.
+//
+// A value v in format Q<F> (0 <= F <= 31) is stored as the int32 raw = v * 2^F.
+//   range       [-2^(31-F), 2^(31-F) - 2^-F]
+//   resolution  2^-F (one LSB)
+//
+// Rounding: every operation that drops bits rounds to nearest, ties away from zero (as std::lround):
+//   round(x) = sign(x) * floor(|x| + 1/2).
+// Saturation: every result outside the int32 range is clamped to INT32_MIN or INT32_MAX; nothing wraps.
+// No operation here can execute a signed integer overflow for any input: products of two int32 are
+// exact in int64 (|a*b| <= 2^62), sums are formed in int64 from int32 operands or in the 128-bit
+// two's-complement accumulator below with unsigned (defined, modular) arithmetic only.
+//
+// The error bound every operation promises against exact real arithmetic on the stored values is
+// therefore 0.5 LSB of the result format, unless the result saturates.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <type_traits>
+
+namespace srpctl::fw {
+
+template <int F>
+class Q;
+
+namespace detail {
+
+// 128-bit two's-complement integer, hi:lo. All arithmetic is unsigned and therefore defined. It holds
+// any sum of up to 2^65 products of two int32 values exactly, far beyond any fixed-size control step.
+struct Wide {
+  std::uint64_t hi = 0;
+  std::uint64_t lo = 0;
+
+  static constexpr std::uint64_t sign_fill(std::int64_t v) {
+    return v < 0 ? ~std::uint64_t{0} : std::uint64_t{0};
+  }
+
+  // *this += p.
+  constexpr void add(std::int64_t p) {
+    const std::uint64_t p_lo = static_cast<std::uint64_t>(p);
+    const std::uint64_t sum = lo + p_lo;
+    const std::uint64_t carry = sum < lo ? 1u : 0u;
+    lo = sum;
+    hi = hi + sign_fill(p) + carry;
+  }
+
+  // *this += v * 2^shift, for 0 <= shift <= 63. Exact.
+  constexpr void add_shifted(std::int32_t v, int shift) {
+    const std::uint64_t v_lo = static_cast<std::uint64_t>(static_cast<std::int64_t>(v));
+    const std::uint64_t v_hi = sign_fill(v);
+    Wide term;
+    if (shift == 0) {
+      term.lo = v_lo;
+      term.hi = v_hi;
+    } else {
+      const unsigned s = static_cast<unsigned>(shift);
+      term.lo = v_lo << s;
+      term.hi = (v_hi << s) | (v_lo >> (64u - s));
+    }
+    const std::uint64_t sum = lo + term.lo;
+    const std::uint64_t carry = sum < lo ? 1u : 0u;
+    lo = sum;
+    hi = hi + term.hi + carry;
+  }
+
+  constexpr bool negative() const { return (hi >> 63) != 0; }
+
+  // round(*this / 2^shift) (ties away from zero), saturated to int32. 0 <= shift <= 63.
+  constexpr std::int32_t round_shift_saturate(int shift) const {
+    const bool neg = negative();
+    // Magnitude as an unsigned 128-bit number. |value| <= 2^127, which fits.
+    std::uint64_t m_hi = hi;
+    std::uint64_t m_lo = lo;
+    if (neg) {
+      m_hi = ~m_hi;
+      m_lo = ~m_lo;
+      m_lo = m_lo + 1u;
+      if (m_lo == 0u) m_hi = m_hi + 1u;
+    }
+    if (shift > 0) {
+      const unsigned s = static_cast<unsigned>(shift);
+      const std::uint64_t half = std::uint64_t{1} << (s - 1u);
+      const std::uint64_t sum = m_lo + half;
+      if (sum < m_lo) m_hi = m_hi + 1u;
+      m_lo = sum;
+      m_lo = (m_lo >> s) | (m_hi << (64u - s));
+      m_hi = m_hi >> s;
+    }
+    constexpr std::uint64_t kMaxPositive = 0x7FFFFFFFu;
+    constexpr std::uint64_t kMaxNegative = 0x80000000u;
+    if (!neg) {
+      if (m_hi != 0u || m_lo > kMaxPositive) return std::numeric_limits<std::int32_t>::max();
+      return static_cast<std::int32_t>(m_lo);
+    }
+    if (m_hi != 0u || m_lo >= kMaxNegative) return std::numeric_limits<std::int32_t>::min();
+    return static_cast<std::int32_t>(-static_cast<std::int64_t>(m_lo));
+  }
+};
+
+constexpr std::int32_t saturate_int64(std::int64_t v) {
+  if (v > std::numeric_limits<std::int32_t>::max()) return std::numeric_limits<std::int32_t>::max();
+  if (v < std::numeric_limits<std::int32_t>::min()) return std::numeric_limits<std::int32_t>::min();
+  return static_cast<std::int32_t>(v);
+}
+
+// 2^e as a double, exactly, for 0 <= e <= 62; no <cmath> needed.
+constexpr double pow2(int e) {
+  double r = 1.0;
+  for (int i = 0; i < e; ++i) r *= 2.0;
+  return r;
+}
+
+}  // namespace detail
+
+/// Signed fixed point with F fractional bits in int32 storage. A literal type: usable in constexpr
+/// gain tables. Copy is a register move; there is no hidden state.
+template <int F>
+class Q {
+  static_assert(F >= 0 && F <= 31, "Q<F>: F must be in [0, 31] for int32 storage");
+
+ public:
+  static constexpr int kFracBits = F;
+  using Raw = std::int32_t;
+
+  constexpr Q() = default;
+
+  static constexpr Q from_raw(Raw raw) {
+    Q q;
+    q.raw_ = raw;
+    return q;
+  }
+  static constexpr Q max() { return from_raw(std::numeric_limits<Raw>::max()); }
+  static constexpr Q min() { return from_raw(std::numeric_limits<Raw>::min()); }
+  static constexpr Q lsb() { return from_raw(1); }
+
+  /// Largest and smallest representable real values.
+  static constexpr double max_value() { return static_cast<double>(std::numeric_limits<Raw>::max()) / detail::pow2(F); }
+  static constexpr double min_value() { return static_cast<double>(std::numeric_limits<Raw>::min()) / detail::pow2(F); }
+
+  constexpr Raw raw() const { return raw_; }
+
+  /// Exact: every int32 / 2^F is a double.
+  constexpr double to_double() const { return static_cast<double>(raw_) / detail::pow2(F); }
+
+  /// round(v * 2^F), ties away from zero, saturated to the range; NaN maps to zero.
+  /// Callers that must know about NaN or saturation check the input first (see `fits`).
+  static constexpr Q from_double(double v) {
+    if (v != v) return Q{};
+    const double scaled = v * detail::pow2(F);  // exact: scaling by a power of two
+    if (scaled >= 2147483647.5) return max();
+    if (scaled < -2147483648.5) return min();
+    // |scaled| < 2^31 + 1/2, so the truncation fits int64 and scaled - t is exact.
+    const auto t = static_cast<std::int64_t>(scaled);
+    const double frac = scaled - static_cast<double>(t);
+    std::int64_t r = t;
+    if (frac >= 0.5) r = t + 1;
+    if (frac <= -0.5) r = t - 1;
+    return from_raw(detail::saturate_int64(r));
+  }
+
+  /// True if v is finite and rounds into the range without saturation.
+  static constexpr bool fits(double v) {
+    if (v != v) return false;
+    const double scaled = v * detail::pow2(F);
+    return scaled < 2147483647.5 && scaled >= -2147483648.5;
+  }
+
+  friend constexpr bool operator==(Q a, Q b) { return a.raw_ == b.raw_; }
+  friend constexpr bool operator!=(Q a, Q b) { return a.raw_ != b.raw_; }
+  friend constexpr bool operator<(Q a, Q b) { return a.raw_ < b.raw_; }
+  friend constexpr bool operator<=(Q a, Q b) { return a.raw_ <= b.raw_; }
+  friend constexpr bool operator>(Q a, Q b) { return a.raw_ > b.raw_; }
+  friend constexpr bool operator>=(Q a, Q b) { return a.raw_ >= b.raw_; }
+
+  /// Saturating sum and difference in the same format. Exact unless saturated.
+  friend constexpr Q operator+(Q a, Q b) {
+    return from_raw(detail::saturate_int64(std::int64_t{a.raw_} + std::int64_t{b.raw_}));
+  }
+  friend constexpr Q operator-(Q a, Q b) {
+    return from_raw(detail::saturate_int64(std::int64_t{a.raw_} - std::int64_t{b.raw_}));
+  }
+  /// Saturating negation: -min() is max() (one LSB short of the true value).
+  friend constexpr Q operator-(Q a) { return from_raw(detail::saturate_int64(-std::int64_t{a.raw_})); }
+
+ private:
+  Raw raw_ = 0;
+};
+
+template <typename T>
+struct is_q : std::false_type {};
+template <int F>
+struct is_q<Q<F>> : std::true_type {};
+template <typename T>
+inline constexpr bool is_q_v = is_q<T>::value;
+
+/// Exact accumulator of products of a Q<FA> by a Q<FB>, kept at FA+FB fractional bits.
+/// `result<Q<FOut>>()` rounds the exact sum once (0.5 LSB) and saturates. FOut <= FA + FB.
+template <int FA, int FB>
+class QAccumulator {
+ public:
+  static constexpr int kFracBits = FA + FB;
+
+  /// += a * b. Exact.
+  constexpr void mac(Q<FA> a, Q<FB> b) { acc_.add(std::int64_t{a.raw()} * std::int64_t{b.raw()}); }
+  /// -= a * b. Exact (the negated product of two int32 fits int64).
+  constexpr void msc(Q<FA> a, Q<FB> b) { acc_.add(-(std::int64_t{a.raw()} * std::int64_t{b.raw()})); }
+
+  /// += v for a value in format Q<FV>, FV <= FA + FB. Exact.
+  template <int FV>
+  constexpr void add(Q<FV> v) {
+    static_assert(FV <= FA + FB, "QAccumulator::add: the addend has more fractional bits than the accumulator");
+    acc_.add_shifted(v.raw(), FA + FB - FV);
+  }
+
+  template <typename Out>
+  constexpr Out result() const {
+    static_assert(is_q_v<Out>, "QAccumulator::result: Out must be a Q format");
+    static_assert(Out::kFracBits <= FA + FB, "QAccumulator::result: output needs more fractional bits than the products carry");
+    return Out::from_raw(acc_.round_shift_saturate(FA + FB - Out::kFracBits));
+  }
+
+ private:
+  detail::Wide acc_{};
+};
+
+/// Product a*b rounded once into Q<FOut> (0.5 LSB), saturated.
+template <typename Out, int FA, int FB>
+constexpr Out mul(Q<FA> a, Q<FB> b) {
+  QAccumulator<FA, FB> acc;
+  acc.mac(a, b);
+  return acc.template result<Out>();
+}
+
+/// Change of format, rounded (0.5 LSB of the target) when bits are dropped, saturated when the range shrinks.
+template <typename Out, int F>
+constexpr Out convert(Q<F> v) {
+  static_assert(is_q_v<Out>, "convert: Out must be a Q format");
+  constexpr int kOut = Out::kFracBits;
+  if constexpr (kOut <= F) {
+    QAccumulator<F, 0> acc;
+    acc.add(v);
+    return acc.template result<Out>();
+  } else {
+    QAccumulator<kOut, 0> acc;
+    acc.add(v);  // v * 2^(kOut - F), exact
+    return Out::from_raw(acc.template result<Q<kOut>>().raw());
+  }
+}
+
+}  // namespace srpctl::fw

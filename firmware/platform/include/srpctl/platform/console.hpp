@@ -1,0 +1,22 @@
+// The one output channel of a target program: text to the host (semihosting on bare metal,
+// stdout on Linux). Dependency-free; no stdio, so no heap behind it.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+namespace srpctl::platform {
+
+/// Writes `length` bytes of `text` to the host console. Best effort: a target without a console drops it.
+void console_write(const char* text, std::size_t length) noexcept;
+
+/// Writes a NUL-terminated string.
+void console_print(const char* text) noexcept;
+
+/// Writes v as 16 lower-case hex digits.
+void console_print_hex64(std::uint64_t v) noexcept;
+
+/// Writes v in decimal.
+void console_print_u64(std::uint64_t v) noexcept;
+
+}  // namespace srpctl::platform

@@ -1,0 +1,185 @@
+// Q-format fixed point (firmware/include/srpctl/firmware/fixed_point.hpp) against independent
+// references: std::llround (ties away from zero) for conversions, native __int128 for exact products
+// and sums, x87 long double (64-bit significand: exact for one int32*int32) for the 0.5 LSB bound.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <random>
+
+#include "srpctl/firmware/fixed_point.hpp"
+#include "srpctl/firmware/linalg.hpp"
+
+namespace {
+
+using srpctl::fw::Q;
+__extension__ using i128 = __int128;  // GCC extension, host-only reference
+
+constexpr std::int32_t kMin = std::numeric_limits<std::int32_t>::min();
+constexpr std::int32_t kMax = std::numeric_limits<std::int32_t>::max();
+
+std::int32_t clamp_i128(i128 v) {
+  if (v > kMax) return kMax;
+  if (v < kMin) return kMin;
+  return static_cast<std::int32_t>(v);
+}
+
+// round(v / 2^s), ties away from zero, by native 128-bit arithmetic: the reference for the firmware's
+// hand-built 128-bit accumulator.
+i128 round_shift_ref(i128 v, int s) {
+  if (s == 0) return v;
+  const i128 half = i128{1} << (s - 1);
+  return v >= 0 ? (v + half) >> s : -((-v + half) >> s);
+}
+
+std::int32_t random_raw(std::mt19937_64& rng) {
+  // A mix of uniform raws and raws near the ends and near zero, where saturation and ties live.
+  const std::uint64_t pick = rng() % 4u;
+  const auto r = static_cast<std::int32_t>(static_cast<std::uint32_t>(rng()));
+  if (pick == 0) return kMin + static_cast<std::int32_t>(rng() % 4u);
+  if (pick == 1) return kMax - static_cast<std::int32_t>(rng() % 4u);
+  if (pick == 2) return static_cast<std::int32_t>(rng() % 9u) - 4;
+  return r;
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("from_double rounds to nearest, ties away from zero, as llround", "[fixed]",
+                   Q<31>, Q<24>, Q<20>, Q<15>, Q<0>) {
+  constexpr int F = TestType::kFracBits;
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int i = 0; i < 20000; ++i) {
+    const double v = unit(rng) * std::ldexp(1.0, 31 - F) * 0.999;
+    const long long expected = std::llround(std::ldexp(v, F));
+    REQUIRE(TestType::from_double(v).raw() == expected);
+  }
+  for (std::int64_t k = -1000; k <= 1000; ++k) {  // exact ties k + 1/2 LSB
+    const double tie = std::ldexp(static_cast<double>(k) + 0.5, -F);
+    const std::int64_t away = k >= 0 ? k + 1 : k;
+    REQUIRE(TestType::from_double(tie).raw() == away);
+  }
+}
+
+TEMPLATE_TEST_CASE("from_double saturates at both ends and maps NaN to zero", "[fixed]", Q<31>, Q<20>, Q<0>) {
+  constexpr int F = TestType::kFracBits;
+  const double top = std::ldexp(static_cast<double>(kMax), -F);
+  const double bottom = std::ldexp(static_cast<double>(kMin), -F);
+  CHECK(TestType::from_double(top).raw() == kMax);
+  CHECK(TestType::from_double(top + std::ldexp(0.49, -F)).raw() == kMax);
+  CHECK(TestType::from_double(top + std::ldexp(1.0, -F)).raw() == kMax);
+  CHECK(TestType::from_double(1e300).raw() == kMax);
+  CHECK(TestType::from_double(std::numeric_limits<double>::infinity()).raw() == kMax);
+  CHECK(TestType::from_double(bottom).raw() == kMin);
+  CHECK(TestType::from_double(bottom - std::ldexp(1.0, -F)).raw() == kMin);
+  CHECK(TestType::from_double(-1e300).raw() == kMin);
+  CHECK(TestType::from_double(-std::numeric_limits<double>::infinity()).raw() == kMin);
+  CHECK(TestType::from_double(std::numeric_limits<double>::quiet_NaN()).raw() == 0);
+  CHECK_FALSE(TestType::fits(std::numeric_limits<double>::quiet_NaN()));
+  CHECK_FALSE(TestType::fits(top + std::ldexp(1.0, -F)));
+  CHECK(TestType::fits(top));
+  CHECK(TestType::fits(bottom));
+  CHECK(TestType::max_value() == top);
+  CHECK(TestType::min_value() == bottom);
+}
+
+TEMPLATE_TEST_CASE("to_double is exact and round-trips every raw value", "[fixed]", Q<31>, Q<20>, Q<0>) {
+  std::mt19937_64 rng(2);
+  for (int i = 0; i < 20000; ++i) {
+    const auto q = TestType::from_raw(random_raw(rng));
+    REQUIRE(q.to_double() == std::ldexp(static_cast<double>(q.raw()), -TestType::kFracBits));
+    REQUIRE(TestType::from_double(q.to_double()) == q);
+  }
+  CHECK(TestType::from_double(-0.0).raw() == 0);
+  CHECK(TestType{}.raw() == 0);
+}
+
+TEMPLATE_TEST_CASE("sum, difference and negation saturate instead of wrapping", "[fixed]", Q<31>, Q<15>) {
+  std::mt19937_64 rng(3);
+  for (int i = 0; i < 20000; ++i) {
+    const auto a = TestType::from_raw(random_raw(rng));
+    const auto b = TestType::from_raw(random_raw(rng));
+    REQUIRE((a + b).raw() == clamp_i128(i128{a.raw()} + b.raw()));
+    REQUIRE((a - b).raw() == clamp_i128(i128{a.raw()} - b.raw()));
+    REQUIRE((-a).raw() == clamp_i128(-i128{a.raw()}));
+  }
+  CHECK((-TestType::min()) == TestType::max());
+  CHECK((TestType::min() - TestType::max()) == TestType::min());
+  CHECK((TestType::max() + TestType::max()) == TestType::max());
+}
+
+TEMPLATE_TEST_CASE("products round once to 0.5 LSB of the output and saturate", "[fixed]",
+                   (std::pair<Q<31>, Q<31>>), (std::pair<Q<20>, Q<31>>), (std::pair<Q<15>, Q<27>>),
+                   (std::pair<Q<0>, Q<31>>), (std::pair<Q<31>, Q<0>>)) {
+  using A = typename TestType::first_type;
+  using B = typename TestType::second_type;
+  constexpr int kOut = A::kFracBits <= B::kFracBits ? A::kFracBits : B::kFracBits;
+  using Out = Q<kOut>;
+  constexpr int shift = A::kFracBits + B::kFracBits - kOut;
+  std::mt19937_64 rng(4);
+  for (int i = 0; i < 50000; ++i) {
+    const auto a = A::from_raw(random_raw(rng));
+    const auto b = B::from_raw(random_raw(rng));
+    const Out p = srpctl::fw::mul<Out>(a, b);
+    const i128 exact = i128{a.raw()} * b.raw();
+    REQUIRE(p.raw() == clamp_i128(round_shift_ref(exact, shift)));
+    // The promised bound, against the real product (exact in long double: 62 significant bits).
+    const long double real = static_cast<long double>(a.to_double()) * static_cast<long double>(b.to_double());
+    if (real < static_cast<long double>(Out::max_value()) && real > static_cast<long double>(Out::min_value())) {
+      REQUIRE(std::fabs(static_cast<long double>(p.to_double()) - real) <= std::ldexp(0.5L, -kOut));
+    }
+  }
+}
+
+TEST_CASE("product ties round away from zero", "[fixed]") {
+  const auto half = Q<31>::from_raw(1 << 30);  // 0.5
+  for (std::int32_t k = -50; k <= 50; ++k) {
+    const auto odd = Q<31>::from_raw(2 * k + 1);  // (2k+1) LSB; times 0.5 is a tie
+    const std::int32_t away = 2 * k + 1 > 0 ? k + 1 : k;
+    REQUIRE(srpctl::fw::mul<Q<31>>(half, odd).raw() == away);
+  }
+}
+
+TEST_CASE("the most negative value: min*min saturates, min*(-LSB) is exact", "[fixed]") {
+  CHECK(srpctl::fw::mul<Q<31>>(Q<31>::min(), Q<31>::min()) == Q<31>::max());
+  CHECK(srpctl::fw::mul<Q<0>>(Q<0>::min(), Q<0>::from_raw(-1)) == Q<0>::max());
+  CHECK(srpctl::fw::mul<Q<0>>(Q<0>::min(), Q<0>::from_raw(1)) == Q<0>::min());
+  CHECK(srpctl::fw::mul<Q<31>>(Q<31>::min(), Q<31>::max()).raw() == -(kMax));  // -(2^31-1) LSB exactly
+  CHECK(srpctl::fw::mul<Q<31>>(Q<31>::min(), Q<31>{}).raw() == 0);
+}
+
+TEMPLATE_TEST_CASE("dot products are exact sums rounded once, for any partial sum", "[fixed]", Q<31>, Q<24>, Q<12>) {
+  constexpr int F = TestType::kFracBits;
+  std::mt19937_64 rng(5);
+  for (int i = 0; i < 20000; ++i) {
+    srpctl::fw::Vec<TestType, 9> a{};
+    srpctl::fw::Vec<TestType, 9> b{};
+    i128 exact = 0;
+    for (std::size_t k = 0; k < 9; ++k) {
+      a[k] = TestType::from_raw(random_raw(rng));
+      b[k] = TestType::from_raw(random_raw(rng));
+      exact += i128{a[k].raw()} * b[k].raw();
+    }
+    REQUIRE(srpctl::fw::dot<TestType>(a, b).raw() == clamp_i128(round_shift_ref(exact, F)));
+  }
+  // Nine products of min*min: every partial sum beyond the second exceeds int64.
+  srpctl::fw::Vec<TestType, 9> mins{};
+  mins.fill(TestType::min());
+  CHECK(srpctl::fw::dot<TestType>(mins, mins) == TestType::max());
+  srpctl::fw::Vec<TestType, 9> neg = mins;
+  for (std::size_t k = 0; k < 9; ++k) neg[k] = k % 2 == 0 ? TestType::min() : TestType::max();
+  i128 exact = 0;
+  for (std::size_t k = 0; k < 9; ++k) exact += i128{mins[k].raw()} * neg[k].raw();
+  CHECK(srpctl::fw::dot<TestType>(mins, neg).raw() == clamp_i128(round_shift_ref(exact, F)));
+}
+
+TEST_CASE("format conversion rounds when narrowing and saturates when widening", "[fixed]") {
+  std::mt19937_64 rng(6);
+  for (int i = 0; i < 20000; ++i) {
+    const auto v = Q<20>::from_raw(random_raw(rng));
+    REQUIRE(srpctl::fw::convert<Q<12>>(v).raw() == clamp_i128(round_shift_ref(v.raw(), 8)));
+    REQUIRE(srpctl::fw::convert<Q<28>>(v).raw() == clamp_i128(i128{v.raw()} * 256));
+    REQUIRE(srpctl::fw::convert<Q<20>>(v) == v);
+  }
+}

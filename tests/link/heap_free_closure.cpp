@@ -1,0 +1,45 @@
+// Every firmware operation, instantiated for every arithmetic, with inputs the compiler cannot see
+// through. Linked without C runtime start-up and with heap and exception symbols forbidden
+// (cmake/SrpctlTargets.cmake, srpctl_heap_free_link_check): if any of it pulls in malloc,
+// operator new or the exception runtime, this link fails. The program is linked, never run.
+#include <cstddef>
+#include <cstdint>
+
+#include "srpctl/firmware/linalg.hpp"
+
+namespace {
+
+using srpctl::fw::Mat;
+using srpctl::fw::Q;
+using srpctl::fw::Vec;
+
+template <typename TM, typename TX, typename TY>
+std::uint32_t exercise(const volatile std::uint8_t* seed) {
+  Mat<TM, 6, 6> m{};
+  Vec<TX, 6> x{};
+  Vec<TY, 6> y{};
+  for (std::size_t i = 0; i < 6; ++i) {
+    x[i] = srpctl::fw::from_double<TX>(static_cast<double>(seed[i]));
+    y[i] = srpctl::fw::from_double<TY>(static_cast<double>(seed[i + 6]));
+    for (std::size_t j = 0; j < 6; ++j) m[i][j] = srpctl::fw::from_double<TM>(static_cast<double>(seed[i * 6 + j]));
+  }
+  Vec<TY, 6> r = srpctl::fw::mul_add<TY>(y, m, x);
+  r = srpctl::fw::mul_sub<TY>(r, m, x);
+  r = srpctl::fw::add(r, srpctl::fw::mul<TY>(m, x));
+  r = srpctl::fw::sub(r, y);
+  std::uint32_t mask = srpctl::fw::saturate(r, y, y);
+  mask ^= srpctl::fw::to_double(srpctl::fw::dot<TY>(m[0], x)) > 0.0 ? 1u : 0u;
+  return mask;
+}
+
+volatile std::uint8_t g_seed[64];
+volatile std::uint32_t g_sink;
+
+}  // namespace
+
+extern "C" [[noreturn]] void srpctl_link_check_entry() {
+  g_sink = exercise<float, float, float>(g_seed) + exercise<double, double, double>(g_seed) +
+           exercise<Q<31>, Q<31>, Q<31>>(g_seed) + exercise<Q<28>, Q<20>, Q<20>>(g_seed);
+  for (;;) {
+  }
+}

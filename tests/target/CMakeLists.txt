@@ -1,0 +1,27 @@
+# The arithmetic digest: the same cases on every target; make test compares the digests across presets.
+add_executable(arithmetic_digest arithmetic_digest.cpp)
+target_link_libraries(arithmetic_digest PRIVATE srpctl::firmware)
+srpctl_target_program(arithmetic_digest)
+
+set(SRPCTL_DIGEST_DIR "${CMAKE_BINARY_DIR}/digests")
+set(capture "${CMAKE_CURRENT_SOURCE_DIR}/capture_digest.cmake")
+string(REPLACE ";" "|" emulator "${CMAKE_CROSSCOMPILING_EMULATOR}")
+
+add_test(NAME target.arithmetic_digest
+  COMMAND "${CMAKE_COMMAND}" "-DEMULATOR=${emulator}" "-DPROGRAM=$<TARGET_FILE:arithmetic_digest>"
+          "-DOUTPUT=${SRPCTL_DIGEST_DIR}/arithmetic.txt" -P "${capture}")
+
+# Proof that -ffp-contract=off is what makes the digests agree: the same cases compiled with
+# contraction allowed must give a different digest on every target that has a fused multiply-add
+# (all four cross targets; plain x86-64 has none, so the host is not asked).
+if(CMAKE_CROSSCOMPILING)
+  add_executable(arithmetic_digest_fp_contract_fast arithmetic_digest.cpp)
+  target_link_libraries(arithmetic_digest_fp_contract_fast PRIVATE srpctl::firmware)
+  srpctl_target_program(arithmetic_digest_fp_contract_fast)
+  target_compile_options(arithmetic_digest_fp_contract_fast PRIVATE -ffp-contract=fast)
+  add_test(NAME target.fp_contract_changes_digest
+    COMMAND "${CMAKE_COMMAND}" "-DEMULATOR=${emulator}" "-DPROGRAM=$<TARGET_FILE:arithmetic_digest_fp_contract_fast>"
+            "-DOUTPUT=${SRPCTL_DIGEST_DIR}/arithmetic_fp_contract_fast.txt"
+            "-DMUST_DIFFER_FROM=${SRPCTL_DIGEST_DIR}/arithmetic.txt" -P "${capture}")
+  set_tests_properties(target.fp_contract_changes_digest PROPERTIES DEPENDS target.arithmetic_digest)
+endif()

@@ -1,0 +1,138 @@
+// The arithmetic core on a target: exact self-checks, then a digest of every output bit of the same
+// generated cases. The digests of host, Cortex-M4F, Cortex-M7, AArch64 and RISC-V must be identical
+// (tests/target/compare-digests.sh); the self-checks fail the run on any target where a known exact
+// result comes out wrong.
+#include <cstddef>
+#include <cstdint>
+
+#include "runner.hpp"
+#include "srpctl/firmware/linalg.hpp"
+
+namespace {
+
+using srpctl::fw::Mat;
+using srpctl::fw::Q;
+using srpctl::fw::Vec;
+using srpctl::target_test::Digest;
+using srpctl::target_test::Runner;
+using srpctl::target_test::SplitMix64;
+
+constexpr std::size_t kN = 6;   // the 6-state loop: 4 states + 2 disturbance states
+constexpr int kCases = 200;
+
+// Powers of two are exact in every format: spreading magnitudes by them keeps the inputs themselves
+// identical on every target, so only the arithmetic under test can differ.
+double pow2(int e) {
+  double r = 1.0;
+  for (; e > 0; --e) r *= 2.0;
+  for (; e < 0; ++e) r *= 0.5;
+  return r;
+}
+
+template <typename T>
+T draw(SplitMix64& rng, double scale) {
+  return srpctl::fw::from_double<T>(rng.symmetric_unit() * scale);
+}
+
+template <typename T>
+void fold(Digest& d, T v) {
+  if constexpr (srpctl::fw::is_q_v<T>) {
+    d.add(v.raw());
+  } else {
+    d.add(v);
+  }
+}
+
+template <typename T, std::size_t N>
+void fold(Digest& d, const Vec<T, N>& v) {
+  for (const T& x : v) fold(d, x);
+}
+
+// y = M x, y0 + M x, y0 - M x, dot, element-wise sums and saturation, for one scalar type.
+template <typename TM, typename TX, typename TY>
+void matrix_cases(Runner& run, SplitMix64& rng, double m_scale, double x_scale, double y_scale) {
+  for (int k = 0; k < kCases; ++k) {
+    Mat<TM, kN, kN> m{};
+    Vec<TX, kN> x{};
+    Vec<TY, kN> y0{};
+    for (auto& row : m)
+      for (auto& e : row) e = draw<TM>(rng, m_scale);
+    for (auto& e : x) e = draw<TX>(rng, x_scale);
+    for (auto& e : y0) e = draw<TY>(rng, y_scale);
+    fold(run.digest(), srpctl::fw::mul<TY>(m, x));
+    fold(run.digest(), srpctl::fw::mul_add<TY>(y0, m, x));
+    fold(run.digest(), srpctl::fw::mul_sub<TY>(y0, m, x));
+    fold(run.digest(), srpctl::fw::dot<TY>(m[0], x));
+    Vec<TY, kN> s = srpctl::fw::add(y0, srpctl::fw::mul<TY>(m, x));
+    fold(run.digest(), srpctl::fw::sub(s, y0));
+    Vec<TY, kN> lo{};
+    Vec<TY, kN> hi{};
+    for (std::size_t i = 0; i < kN; ++i) {
+      lo[i] = srpctl::fw::from_double<TY>(-0.25 * y_scale);
+      hi[i] = srpctl::fw::from_double<TY>(0.25 * y_scale);
+    }
+    const auto mask = srpctl::fw::saturate(s, lo, hi);
+    fold(run.digest(), s);
+    run.digest().add(static_cast<std::uint32_t>(mask));
+  }
+}
+
+void conversion_cases(Runner& run, SplitMix64& rng) {
+  for (int k = 0; k < kCases; ++k) {
+    const double v = rng.symmetric_unit() * pow2(static_cast<int>(rng.next() % 80u) - 40);
+    run.digest().add(static_cast<float>(v));
+    run.digest().add(Q<31>::from_double(v).raw());
+    run.digest().add(Q<20>::from_double(v).raw());
+    run.digest().add(Q<15>::from_double(v).raw());
+    run.digest().add(Q<0>::from_double(v * 1e9).raw());
+    run.digest().add(Q<20>::from_double(v).to_double());
+    run.digest().add(srpctl::fw::convert<Q<12>>(Q<20>::from_double(v)).raw());
+    run.digest().add(srpctl::fw::convert<Q<28>>(Q<20>::from_double(v)).raw());
+    run.digest().add(srpctl::fw::mul<Q<31>>(Q<31>::from_double(v), Q<31>::from_double(-v)).raw());
+  }
+}
+
+// Results that are exact by construction: a wrong value here is a wrong arithmetic, not a rounding.
+void exact_checks(Runner& run) {
+  run.check(Q<31>::from_double(0.5).raw() == (1 << 30), "Q31 0.5 is 2^30");
+  run.check(Q<0>::from_double(2.5).raw() == 3, "tie 2.5 rounds away from zero to 3");
+  run.check(Q<0>::from_double(-2.5).raw() == -3, "tie -2.5 rounds away from zero to -3");
+  run.check(Q<31>::from_double(1.0) == Q<31>::max(), "Q31 1.0 saturates to max");
+  run.check(Q<31>::from_double(-1.0) == Q<31>::min(), "Q31 -1.0 is min exactly");
+  run.check((-Q<31>::min()) == Q<31>::max(), "negating min saturates to max");
+  run.check((Q<31>::max() + Q<31>::lsb()) == Q<31>::max(), "sum saturates at max");
+  run.check((Q<31>::min() - Q<31>::lsb()) == Q<31>::min(), "difference saturates at min");
+  run.check(srpctl::fw::mul<Q<31>>(Q<31>::min(), Q<31>::min()) == Q<31>::max(), "min*min saturates to max");
+  run.check(srpctl::fw::mul<Q<31>>(Q<31>::from_raw(1 << 30), Q<31>::from_raw(3)).raw() == 2,
+            "0.5 * 3 LSB = 1.5 LSB rounds to 2");
+  run.check(srpctl::fw::mul<Q<31>>(Q<31>::from_raw(1 << 30), Q<31>::from_raw(-3)).raw() == -2,
+            "0.5 * -3 LSB = -1.5 LSB rounds to -2");
+  const Vec<Q<31>, 4> big{Q<31>::min(), Q<31>::min(), Q<31>::min(), Q<31>::min()};
+  const Vec<Q<31>, 4> alt{Q<31>::min(), Q<31>::min(), Q<31>::max(), Q<31>::max()};
+  run.check(srpctl::fw::dot<Q<31>>(big, big) == Q<31>::max(), "4 * (min*min) saturates, no wrap");
+  // min*min + min*min passes 2^63 (an int64 overflow); adding 2 * min*max brings the exact sum back to
+  // 2^32 in units of 2^-62, which is 2 LSB of Q31.
+  run.check(srpctl::fw::dot<Q<31>>(big, alt).raw() == 2, "partial sums beyond int64 stay exact");
+  volatile float tiny = 1.0e-40f;  // a float denormal: must survive, not flush to zero
+  volatile float one = 1.0f;
+  run.check(tiny * one == tiny && tiny != 0.0f, "float denormal survives a multiply");
+  Vec<float, 2> denormals{1.0e-40f, -3.0e-41f};
+  Vec<float, 2> ones{1.0f, 1.0f};
+  run.check(srpctl::fw::dot<float>(denormals, ones) == 1.0e-40f - 3.0e-41f, "denormal dot product is exact");
+}
+
+}  // namespace
+
+int main() {
+  Runner run("arithmetic");
+  exact_checks(run);
+  SplitMix64 rng(0x5A5A2026ull);
+  conversion_cases(run, rng);
+  matrix_cases<float, float, float>(run, rng, 1.0, 1.0e3, 1.0e3);
+  matrix_cases<float, float, float>(run, rng, 1.0e-3, 1.0e-30, 1.0e-36);  // products in the denormal range
+  matrix_cases<double, double, double>(run, rng, 1.0, 1.0e3, 1.0e3);
+  matrix_cases<Q<31>, Q<31>, Q<31>>(run, rng, 1.0, 1.0, 1.0);
+  matrix_cases<Q<28>, Q<20>, Q<20>>(run, rng, 8.0, 1000.0, 1000.0);
+  matrix_cases<Q<15>, Q<24>, Q<10>>(run, rng, 1.0e4, 100.0, 1.0e6);
+  return run.finish();
+}

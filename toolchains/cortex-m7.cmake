@@ -1,0 +1,9 @@
+# Arm Cortex-M7 (ARMv7E-M, double-precision FPv5), bare metal, newlib. Runs on QEMU mps2-an500.
+set(CMAKE_SYSTEM_NAME Generic)
+set(CMAKE_SYSTEM_PROCESSOR cortex-m7)
+set(CMAKE_C_COMPILER arm-none-eabi-gcc)
+set(CMAKE_CXX_COMPILER arm-none-eabi-g++)
+set(CMAKE_TRY_COMPILE_TARGET_TYPE STATIC_LIBRARY)
+set(SRPCTL_CPU_FLAGS "-mcpu=cortex-m7 -mthumb -mfpu=fpv5-d16 -mfloat-abi=hard")
+set(CMAKE_CXX_FLAGS_INIT "${SRPCTL_CPU_FLAGS} -ffp-contract=off")
+set(CMAKE_C_FLAGS_INIT "${SRPCTL_CPU_FLAGS} -ffp-contract=off")

@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages srpctl builds and tests with, and only those that are missing.
+# Idempotent: a second run finds nothing to do and touches nothing. Nothing is downloaded except
+# through apt-get from the machine's configured Debian mirrors.
+#
+#   toolchains/install-debian-packages.sh            build + test packages
+#   toolchains/install-debian-packages.sh reference  also Octave + octave-control (tests/reference/)
+set -euo pipefail
+
+packages=(
+  # host build
+  cmake make g++ ninja-build pkgconf
+  # host libraries (design.md section 1, Dependencies)
+  libeigen3-dev catch2 libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libboost-dev libbenchmark-dev
+  # sanitizers and fuzzing runtime
+  clang libclang-rt-14-dev
+  # cross compilers and their C/C++ libraries
+  gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib
+  g++-aarch64-linux-gnu g++-riscv64-linux-gnu
+  # emulators
+  qemu-system-arm qemu-user
+  # figures, reference scripts, instruction counts
+  python3 python3-numpy python3-scipy python3-matplotlib valgrind
+)
+if [[ "${1:-}" == "reference" ]]; then
+  packages+=(octave octave-control)
+fi
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed'; then
+    missing+=("$p")
+  fi
+done
+
+if ((${#missing[@]} == 0)); then
+  echo "install-debian-packages: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+echo "install-debian-packages: installing ${#missing[@]} missing: ${missing[*]}"
+sudo=""
+if [[ $(id -u) -ne 0 ]]; then sudo="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -qq
+$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,12 @@
+# RISC-V 64 Linux, RV64GC (Debian's cross GCC and sysroot). Runs under qemu-riscv64 -L /usr/riscv64-linux-gnu.
+set(CMAKE_SYSTEM_NAME Linux)
+set(CMAKE_SYSTEM_PROCESSOR riscv64)
+set(CMAKE_C_COMPILER riscv64-linux-gnu-gcc)
+set(CMAKE_CXX_COMPILER riscv64-linux-gnu-g++)
+# Debian's cross GCC already knows its target tree; --sysroot would break its multiarch paths.
+set(CMAKE_FIND_ROOT_PATH /usr/riscv64-linux-gnu)
+set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)
+set(CMAKE_FIND_ROOT_PATH_MODE_LIBRARY ONLY)
+set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE ONLY)
+set(CMAKE_CXX_FLAGS_INIT "-march=rv64gc -mabi=lp64d -ffp-contract=off")
+set(CMAKE_C_FLAGS_INIT "-march=rv64gc -mabi=lp64d -ffp-contract=off")
