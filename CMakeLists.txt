@@ -32,6 +32,11 @@ if(NOT CMAKE_CROSSCOMPILING)
 endif()
 
 add_subdirectory(firmware)
+if(NOT CMAKE_CROSSCOMPILING)
+  add_subdirectory(gaingen)
+  add_subdirectory(hostsim)
+  add_subdirectory(bench)
+endif()
 
 if(SRPCTL_BUILD_TESTS)
   enable_testing()
