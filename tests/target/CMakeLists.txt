@@ -25,3 +25,19 @@ if(CMAKE_CROSSCOMPILING)
             "-DMUST_DIFFER_FROM=${SRPCTL_DIGEST_DIR}/arithmetic.txt" -P "${capture}")
   set_tests_properties(target.fp_contract_changes_digest PROPERTIES DEPENDS target.arithmetic_digest)
 endif()
+
+# The bare-metal start-up ends every run with a status: abort() gives 134, a processor fault 135.
+if(SRPCTL_PLATFORM_KIND STREQUAL "baremetal")
+  foreach(ending IN ITEMS abort:134 fault:135)
+    string(REPLACE ":" ";" ending "${ending}")
+    list(GET ending 0 how)
+    list(GET ending 1 status)
+    string(TOUPPER "${how}" how_upper)
+    add_executable(run_ends_by_${how} run_ends_with_failure.cpp)
+    target_compile_definitions(run_ends_by_${how} PRIVATE SRPCTL_END_BY_${how_upper})
+    srpctl_target_program(run_ends_by_${how})
+    add_test(NAME target.${how}_ends_run_with_status_${status}
+      COMMAND "${CMAKE_COMMAND}" "-DEMULATOR=${emulator}" "-DPROGRAM=$<TARGET_FILE:run_ends_by_${how}>"
+              "-DEXPECTED=${status}" -P "${CMAKE_CURRENT_SOURCE_DIR}/expect_status.cmake")
+  endforeach()
+endif()

@@ -1,0 +1,45 @@
+# The two commands: `make demo` (the main job) and `make test` (every test, host and target).
+# Both install what is missing first (Debian packages only, via apt-get), so they work on a fresh
+# Debian 12 machine.
+SHELL := /bin/bash
+.SHELLFLAGS := -euo pipefail -c
+
+TEST_PRESETS := host host-debug host-sanitize cortex-m4f cortex-m7 aarch64-linux riscv64-linux
+DIGEST_PRESETS := host cortex-m4f cortex-m7 aarch64-linux riscv64-linux
+DEMO_OUT := out/demo
+
+.PHONY: all setup test demo bench format clean
+
+all: test
+
+setup:
+	toolchains/install-debian-packages.sh
+
+test: setup
+	for preset in $(TEST_PRESETS); do \
+	  echo "=== $$preset"; \
+	  cmake --workflow --preset $$preset; \
+	done
+	echo "=== cross-target arithmetic digests"
+	tests/target/compare-digests.sh build $(DIGEST_PRESETS)
+
+demo: setup
+	cmake --workflow --preset host
+	cmake --workflow --preset cortex-m4f
+	mkdir -p $(DEMO_OUT)
+	tests/target/compare-digests.sh build host cortex-m4f > $(DEMO_OUT)/arithmetic-agreement.txt.tmp
+	mv $(DEMO_OUT)/arithmetic-agreement.txt.tmp $(DEMO_OUT)/arithmetic-agreement.txt
+	cat $(DEMO_OUT)/arithmetic-agreement.txt
+	echo "demo: built the host and Cortex-M4F presets, ran the firmware arithmetic core on the host and on an"
+	echo "      emulated Cortex-M4F (QEMU mps2-an386) and compared every output bit: $(DEMO_OUT)/arithmetic-agreement.txt"
+
+bench: setup
+	cmake --preset host
+	cmake --build --preset host
+	for b in build/host/bin/*_bench; do if [[ -x "$$b" ]]; then "$$b"; fi; done
+
+format:
+	git ls-files '*.cpp' '*.hpp' | xargs clang-format -i
+
+clean:
+	rm -rf build out
