@@ -6,13 +6,19 @@ function(srpctl_warnings target)
     -Wall -Wextra -Wconversion -Wshadow -Wpedantic -Wcast-align -Wnon-virtual-dtor -Werror)
 endfunction()
 
-# Host code (gaingen, hostsim, host tests): warnings, and the sanitizers when SRPCTL_SANITIZE is on.
-function(srpctl_host_target target)
-  srpctl_warnings(${target})
-  if(SRPCTL_SANITIZE)
+# AddressSanitizer and UndefinedBehaviorSanitizer on a host target when SRPCTL_SANITIZE is on;
+# any finding aborts the test that hit it.
+function(srpctl_sanitize target)
+  if(SRPCTL_SANITIZE AND NOT CMAKE_CROSSCOMPILING)
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
   endif()
+endfunction()
+
+# Host code (gaingen, hostsim, host tests): warnings and sanitizers.
+function(srpctl_host_target target)
+  srpctl_warnings(${target})
+  srpctl_sanitize(${target})
 endfunction()
 
 # Symbols whose presence in a firmware image means heap or exception support was pulled in:
@@ -55,6 +61,7 @@ function(srpctl_target_program target)
     srpctl_forbid_heap(${target})
   else()
     target_link_options(${target} PRIVATE "LINKER:--gc-sections")
+    srpctl_sanitize(${target})  # the firmware's host runs are checked for undefined behaviour too
   endif()
 endfunction()
 
