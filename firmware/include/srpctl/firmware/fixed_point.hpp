@@ -27,8 +27,8 @@ class Q;
 
 namespace detail {
 
-// 128-bit two's-complement integer, hi:lo. All arithmetic is unsigned and therefore defined. It holds
-// any sum of up to 2^65 products of two int32 values exactly, far beyond any fixed-size control step.
+// 128-bit two's-complement integer, hi:lo. All arithmetic is unsigned and therefore defined (and
+// modular); it is exact while the true sum stays below 2^127 in magnitude, see QAccumulator.
 struct Wide {
   std::uint64_t hi = 0;
   std::uint64_t lo = 0;
@@ -37,32 +37,21 @@ struct Wide {
     return v < 0 ? ~std::uint64_t{0} : std::uint64_t{0};
   }
 
-  // *this += p.
-  constexpr void add(std::int64_t p) {
-    const std::uint64_t p_lo = static_cast<std::uint64_t>(p);
-    const std::uint64_t sum = lo + p_lo;
-    const std::uint64_t carry = sum < lo ? 1u : 0u;
-    lo = sum;
-    hi = hi + sign_fill(p) + carry;
-  }
-
-  // *this += v * 2^shift, for 0 <= shift <= 63. Exact.
-  constexpr void add_shifted(std::int32_t v, int shift) {
-    const std::uint64_t v_lo = static_cast<std::uint64_t>(static_cast<std::int64_t>(v));
+  // *this += v * 2^shift, for 0 <= shift <= 63. Exact (|v| * 2^63 < 2^127).
+  constexpr void add_shifted(std::int64_t v, int shift) {
+    const std::uint64_t v_lo = static_cast<std::uint64_t>(v);
     const std::uint64_t v_hi = sign_fill(v);
-    Wide term;
-    if (shift == 0) {
-      term.lo = v_lo;
-      term.hi = v_hi;
-    } else {
+    std::uint64_t t_lo = v_lo;
+    std::uint64_t t_hi = v_hi;
+    if (shift != 0) {
       const unsigned s = static_cast<unsigned>(shift);
-      term.lo = v_lo << s;
-      term.hi = (v_hi << s) | (v_lo >> (64u - s));
+      t_lo = v_lo << s;
+      t_hi = (v_hi << s) | (v_lo >> (64u - s));
     }
-    const std::uint64_t sum = lo + term.lo;
+    const std::uint64_t sum = lo + t_lo;
     const std::uint64_t carry = sum < lo ? 1u : 0u;
     lo = sum;
-    hi = hi + term.hi + carry;
+    hi = hi + t_hi + carry;
   }
 
   constexpr bool negative() const { return (hi >> 63) != 0; }
@@ -195,30 +184,45 @@ struct is_q<Q<F>> : std::true_type {};
 template <typename T>
 inline constexpr bool is_q_v = is_q<T>::value;
 
-/// Exact accumulator of products of a Q<FA> by a Q<FB>, kept at FA+FB fractional bits.
-/// `result<Q<FOut>>()` rounds the exact sum once (0.5 LSB) and saturates. FOut <= FA + FB.
-template <int FA, int FB>
+/// Exact accumulator of a sum of Q-format products and values, kept at F fractional bits
+/// (0 <= F <= 62). Every term is added exactly: a product Q<FA> * Q<FB> (FA + FB <= F) and a value
+/// Q<FV> (FV <= F) are shifted left into the accumulator's scale, which never loses a bit.
+/// `result<Q<FOut>>()` (FOut <= F) rounds the exact sum once (0.5 LSB) and saturates.
+/// Capacity: a product term is at most 2^(62 + F - FA - FB) in units of 2^-F and the sum is exact below
+/// 2^127, so n terms are always exact when n < 2^(65 - s), s the largest shift F - FA - FB among them
+/// (s = 0 for a plain dot product: 2^65 terms; a control step mixes formats a few bits apart).
+template <int F>
 class QAccumulator {
+  static_assert(F >= 0 && F <= 62, "QAccumulator<F>: F must be in [0, 62]");
+
  public:
-  static constexpr int kFracBits = FA + FB;
+  static constexpr int kFracBits = F;
 
   /// += a * b. Exact.
-  constexpr void mac(Q<FA> a, Q<FB> b) { acc_.add(std::int64_t{a.raw()} * std::int64_t{b.raw()}); }
+  template <int FA, int FB>
+  constexpr void mac(Q<FA> a, Q<FB> b) {
+    static_assert(FA + FB <= F, "QAccumulator::mac: the product has more fractional bits than the accumulator");
+    acc_.add_shifted(std::int64_t{a.raw()} * std::int64_t{b.raw()}, F - FA - FB);
+  }
   /// -= a * b. Exact (the negated product of two int32 fits int64).
-  constexpr void msc(Q<FA> a, Q<FB> b) { acc_.add(-(std::int64_t{a.raw()} * std::int64_t{b.raw()})); }
+  template <int FA, int FB>
+  constexpr void msc(Q<FA> a, Q<FB> b) {
+    static_assert(FA + FB <= F, "QAccumulator::msc: the product has more fractional bits than the accumulator");
+    acc_.add_shifted(-(std::int64_t{a.raw()} * std::int64_t{b.raw()}), F - FA - FB);
+  }
 
-  /// += v for a value in format Q<FV>, FV <= FA + FB. Exact.
+  /// += v. Exact.
   template <int FV>
   constexpr void add(Q<FV> v) {
-    static_assert(FV <= FA + FB, "QAccumulator::add: the addend has more fractional bits than the accumulator");
-    acc_.add_shifted(v.raw(), FA + FB - FV);
+    static_assert(FV <= F, "QAccumulator::add: the addend has more fractional bits than the accumulator");
+    acc_.add_shifted(v.raw(), F - FV);
   }
 
   template <typename Out>
   constexpr Out result() const {
     static_assert(is_q_v<Out>, "QAccumulator::result: Out must be a Q format");
-    static_assert(Out::kFracBits <= FA + FB, "QAccumulator::result: output needs more fractional bits than the products carry");
-    return Out::from_raw(acc_.round_shift_saturate(FA + FB - Out::kFracBits));
+    static_assert(Out::kFracBits <= F, "QAccumulator::result: output needs more fractional bits than the sum carries");
+    return Out::from_raw(acc_.round_shift_saturate(F - Out::kFracBits));
   }
 
  private:
@@ -228,7 +232,7 @@ class QAccumulator {
 /// Product a*b rounded once into Q<FOut> (0.5 LSB), saturated.
 template <typename Out, int FA, int FB>
 constexpr Out mul(Q<FA> a, Q<FB> b) {
-  QAccumulator<FA, FB> acc;
+  QAccumulator<FA + FB> acc;
   acc.mac(a, b);
   return acc.template result<Out>();
 }
@@ -239,11 +243,11 @@ constexpr Out convert(Q<F> v) {
   static_assert(is_q_v<Out>, "convert: Out must be a Q format");
   constexpr int kOut = Out::kFracBits;
   if constexpr (kOut <= F) {
-    QAccumulator<F, 0> acc;
+    QAccumulator<F> acc;
     acc.add(v);
     return acc.template result<Out>();
   } else {
-    QAccumulator<kOut, 0> acc;
+    QAccumulator<kOut> acc;
     acc.add(v);  // v * 2^(kOut - F), exact
     return Out::from_raw(acc.template result<Q<kOut>>().raw());
   }

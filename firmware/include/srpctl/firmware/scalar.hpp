@@ -23,14 +23,38 @@ inline constexpr bool is_ieee_v = std::is_same_v<T, float> || std::is_same_v<T, 
 template <typename T>
 inline constexpr bool is_scalar_v = is_ieee_v<T> || is_q_v<T>;
 
-/// Sum of products a_i * b_i delivered as Out.
-///   IEEE: A, B and Out are the same type.
-///   Q:    A = Q<FA>, B = Q<FB>, Out = Q<FOut> with FOut <= FA + FB.
-template <typename Out, typename A, typename B, typename Enable = void>
-class Accumulator;
+/// Tag naming the operand types of one kind of product term in a sum.
+template <typename A, typename B>
+struct Product {};
 
-template <typename T>
-class Accumulator<T, T, T, std::enable_if_t<is_ieee_v<T>>> {
+/// Sum of products (and values) delivered as Out, rounded once.
+///   IEEE: every operand and Out are the same type; terms are summed in the order they are added.
+///   Q:    products Q<FA> * Q<FB> of the declared kinds, summed exactly at F = max(FA + FB) and rounded
+///         once into Out = Q<FOut>, FOut <= F.
+namespace detail {
+
+template <typename P>
+struct ProductFracBits;
+template <int FA, int FB>
+struct ProductFracBits<Product<Q<FA>, Q<FB>>> {
+  static constexpr int value = FA + FB;
+};
+
+template <int... Fs>
+constexpr int max_of() {
+  int m = 0;
+  ((m = Fs > m ? Fs : m), ...);
+  return m;
+}
+
+template <typename Out, bool kIsQ, typename... Products>
+class SumOfProductsImpl;
+
+template <typename T, typename... Products>
+class SumOfProductsImpl<T, false, Products...> {
+  static_assert((std::is_same_v<Products, Product<T, T>> && ...),
+                "SumOfProducts: IEEE sums take products of the output type only");
+
  public:
   constexpr void mac(T a, T b) {
     const T p = a * b;
@@ -47,18 +71,39 @@ class Accumulator<T, T, T, std::enable_if_t<is_ieee_v<T>>> {
   T sum_ = T{0};
 };
 
-template <int FOut, int FA, int FB>
-class Accumulator<Q<FOut>, Q<FA>, Q<FB>, void> {
+template <int FOut, typename... Products>
+class SumOfProductsImpl<Q<FOut>, true, Products...> {
+  static constexpr int kF = max_of<FOut, ProductFracBits<Products>::value...>();
+
  public:
-  constexpr void mac(Q<FA> a, Q<FB> b) { acc_.mac(a, b); }
-  constexpr void msc(Q<FA> a, Q<FB> b) { acc_.msc(a, b); }
+  template <int FA, int FB>
+  constexpr void mac(Q<FA> a, Q<FB> b) {
+    acc_.mac(a, b);
+  }
+  template <int FA, int FB>
+  constexpr void msc(Q<FA> a, Q<FB> b) {
+    acc_.msc(a, b);
+  }
   template <int FV>
-  constexpr void add(Q<FV> v) { acc_.add(v); }
+  constexpr void add(Q<FV> v) {
+    acc_.add(v);
+  }
   constexpr Q<FOut> result() const { return acc_.template result<Q<FOut>>(); }
 
  private:
-  QAccumulator<FA, FB> acc_{};
+  QAccumulator<kF> acc_{};
 };
+
+}  // namespace detail
+
+/// The accumulator of a sum with one kind of product term: Accumulator<Out, A, B>.
+template <typename Out, typename A, typename B>
+using Accumulator = detail::SumOfProductsImpl<Out, is_q_v<Out>, Product<A, B>>;
+
+/// The accumulator of a sum with several kinds of product terms, e.g.
+/// Accumulation<State, Product<CoefA, State>, Product<CoefB, Command>>.
+template <typename Out, typename... Products>
+using Accumulation = detail::SumOfProductsImpl<Out, is_q_v<Out>, Products...>;
 
 /// a * b as Out (one rounding).
 template <typename Out, typename A, typename B>
