@@ -1,16 +1,17 @@
 find_package(Catch2 2 REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 include(Catch)
 
 add_library(srpctl_catch_main OBJECT catch_main.cpp)
 target_link_libraries(srpctl_catch_main PUBLIC Catch2::Catch2)
 srpctl_host_target(srpctl_catch_main)
 
-# Firmware arithmetic on the host, against exact integer and extended-precision references.
-add_executable(firmware_arithmetic_tests fixed_point_test.cpp linalg_test.cpp)
-target_link_libraries(firmware_arithmetic_tests PRIVATE srpctl_catch_main srpctl::firmware Catch2::Catch2)
-srpctl_host_target(firmware_arithmetic_tests)
-catch_discover_tests(firmware_arithmetic_tests TEST_PREFIX "firmware.")
-
+# Firmware on the host: arithmetic against exact integer and extended-precision references, the
+# control step against an Eigen double-precision implementation of the same equations.
+add_executable(firmware_tests fixed_point_test.cpp linalg_test.cpp controller_test.cpp controller_fault_test.cpp)
+target_link_libraries(firmware_tests PRIVATE srpctl_catch_main srpctl::firmware Catch2::Catch2 Eigen3::Eigen)
+srpctl_host_target(firmware_tests)
+catch_discover_tests(firmware_tests TEST_PREFIX "firmware.")
 # Host tests of gaingen and hostsim parts, one folder each.
 foreach(part mission control placement astro)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt")

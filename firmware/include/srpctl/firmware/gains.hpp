@@ -1,0 +1,77 @@
+// The tables of one observer/controller design, as data: a plain aggregate that gaingen emits as one
+// constexpr instance per arithmetic (and hostsim builds at run time from a design.json), read by the
+// step through one code path.
+//
+// The model the tables describe (z: the observer state, N = NX plant states + ND disturbance states,
+// NU commands, NY measurements):
+//   z_{k+1} = Phi z_k + Gamma u_k,   y_k = C z_k,   Phi = [[A_d, G_d], [0, I]], Gamma = [B_d; 0]
+// stored in delta form (Middleton & Goodwin, IEEE TAC 31(11), 1986) as Phi - I, because at fast sampling
+// Phi = I + A T + ... and the information is in Phi - I, which shift-form fixed-point coefficients
+// would round away.
+//
+// Fixed point: every signal is normalised by gaingen (z_s = S^-1 z with S the declared ranges), so the
+// Q formats of the signals and of each coefficient matrix are gaingen's choice, given by Formats.
+// `measurement_scale` and `command_unit` convert at the boundary, both as multiplications.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "srpctl/firmware/linalg.hpp"
+
+namespace srpctl::fw {
+
+/// The scalar types of one arithmetic: signals and coefficient matrices. IEEE: all one type.
+template <typename T>
+struct IeeeFormats {
+  using State = T;
+  using Measurement = T;
+  using Command = T;
+  using PhiMinusI = T;
+  using Gamma = T;
+  using C = T;
+  using L = T;
+  using K = T;
+  using Init = T;
+};
+
+/// Gains of a current-form observer with state feedback:
+///   predict   zbar_k = z_{k-1} + (Phi - I) z_{k-1} + Gamma u_{k-1}
+///   correct   z_k    = zbar_k + L (y_k - C zbar_k)
+///   control   u_k    = sat(-K z_k)   (K's disturbance columns cancel the estimated SRP)
+///   start     z_0    = Init y_0 (the first valid measurement)
+template <typename Formats, std::size_t NX, std::size_t ND, std::size_t NU, std::size_t NY>
+struct Gains {
+  static constexpr std::size_t N = NX + ND;
+  using Fmt = Formats;
+  static constexpr std::size_t kPlantStates = NX;
+  static constexpr std::size_t kDisturbanceStates = ND;
+  static constexpr std::size_t kStates = N;
+  static constexpr std::size_t kInputs = NU;
+  static constexpr std::size_t kOutputs = NY;
+
+  Mat<typename Formats::PhiMinusI, N, N> phi_minus_i;
+  Mat<typename Formats::Gamma, N, NU> gamma;
+  Mat<typename Formats::C, NY, N> c;
+  Mat<typename Formats::L, N, NY> l;
+  Mat<typename Formats::K, NU, N> k;
+  Mat<typename Formats::Init, N, NY> init;
+
+  /// Command limits per axis, in stored command units (lo <= hi).
+  Vec<typename Formats::Command, NU> u_min;
+  Vec<typename Formats::Command, NU> u_max;
+  /// Valid measurement range per axis, stored units; outside it a measurement is rejected.
+  Vec<typename Formats::Measurement, NY> y_min;
+  Vec<typename Formats::Measurement, NY> y_max;
+  /// Innovation gate per axis (|y_i - (C zbar)_i| <= gate_i), stored units.
+  Vec<typename Formats::Measurement, NY> innovation_gate;
+  /// After this many consecutive rejected measurements the loop reports itself degraded (>= 1).
+  std::uint32_t degraded_after;
+
+  /// The boundary, both multiplications: y_stored = y_SI * measurement_scale [stored/SI],
+  /// u_SI = u_stored * command_unit [SI/stored]. 1 for IEEE designs; 1/range and range for fixed point.
+  Vec<double, NY> measurement_scale;
+  Vec<double, NU> command_unit;
+};
+
+}  // namespace srpctl::fw
