@@ -11,3 +11,11 @@ add_test(NAME link.heap_use_is_a_link_error
   COMMAND "${CMAKE_COMMAND}" --build "${CMAKE_BINARY_DIR}" --target heap_user)
 set_tests_properties(link.heap_use_is_a_link_error PROPERTIES
   PASS_REGULAR_EXPRESSION "undefined reference to .__wrap__Znw")
+
+# Tables whose dimensions disagree with the controller's must not compile.
+add_executable(dimension_mismatch EXCLUDE_FROM_ALL dimension_mismatch.cpp)
+srpctl_heap_free_link_check(dimension_mismatch)
+add_test(NAME link.dimension_mismatch_is_a_compile_error
+  COMMAND "${CMAKE_COMMAND}" --build "${CMAKE_BINARY_DIR}" --target dimension_mismatch)
+set_tests_properties(link.dimension_mismatch_is_a_compile_error PROPERTIES
+  PASS_REGULAR_EXPRESSION "the gain tables' dimensions or arithmetic differ")

@@ -73,6 +73,12 @@ class ObserverController {
   /// The gains are referenced, not copied: a constexpr table stays in flash.
   explicit constexpr ObserverController(const GainsType& gains) : gains_(&gains) {}
 
+  /// Tables of other dimensions or another arithmetic are a compile error, with this message.
+  template <typename OtherFormats, std::size_t ONX, std::size_t OND, std::size_t ONU, std::size_t ONY>
+  explicit ObserverController(const Gains<OtherFormats, ONX, OND, ONU, ONY>&) : gains_(nullptr) {
+    static_assert(ONX != ONX, "ObserverController: the gain tables' dimensions or arithmetic differ from the controller's");
+  }
+
   /// One step with a measurement in stored units (gains.hpp). `u` receives the command to apply.
   [[nodiscard]] StepStatus step(const Vec<Measurement, NY>& y, bool valid, Vec<Command, NU>& u) {
     return step_checked(y, valid ? Rejection::kNone : Rejection::kFlaggedInvalid, u);
