@@ -75,3 +75,43 @@ function(srpctl_heap_free_link_check target)
   target_link_libraries(${target} PRIVATE c m gcc)
   srpctl_forbid_heap(${target})
 endfunction()
+
+# Generated gain tables: runs gaingen (always the native host build) on MISSION and makes the
+# generated header available to TARGET as <srpctl/gains/NAME.hpp>. Editing the mission file reruns
+# gaingen and rebuilds what includes the header, nothing more.
+#   srpctl_add_gains(TARGET tgt MISSION path/to/mission.toml NAME paper)
+# In host builds gaingen is this build's own target; cross builds take the host build's binary,
+# SRPCTL_GAINGEN (default build/host/bin/gaingen: build the host preset first).
+set(SRPCTL_GAINGEN "${PROJECT_SOURCE_DIR}/build/host/bin/gaingen" CACHE FILEPATH "native gaingen used by cross builds")
+function(srpctl_add_gains)
+  cmake_parse_arguments(ARG "" "TARGET;MISSION;NAME" "" ${ARGN})
+  set(dir "${CMAKE_BINARY_DIR}/generated/${ARG_NAME}")
+  set(header "${dir}/srpctl/gains/${ARG_NAME}.hpp")
+  if(CMAKE_CROSSCOMPILING)
+    if(NOT EXISTS "${SRPCTL_GAINGEN}")
+      message(FATAL_ERROR "srpctl_add_gains: no native gaingen at ${SRPCTL_GAINGEN}; build the host preset first")
+    endif()
+    set(gaingen "${SRPCTL_GAINGEN}")
+    set(gaingen_dep "${SRPCTL_GAINGEN}")
+  else()
+    set(gaingen "$<TARGET_FILE:gaingen>")
+    set(gaingen_dep gaingen)
+  endif()
+  # Relative to the source tree, so the banner (which names the file) is the same in every checkout.
+  file(RELATIVE_PATH mission_rel "${PROJECT_SOURCE_DIR}" "${ARG_MISSION}")
+  if(NOT TARGET srpctl_gains_${ARG_NAME})
+    add_custom_command(OUTPUT "${header}" "${dir}/design.json"
+      COMMAND "${gaingen}" design "${mission_rel}" --out "${dir}/work"
+      COMMAND "${CMAKE_COMMAND}" -E make_directory "${dir}/srpctl/gains"
+      COMMAND "${CMAKE_COMMAND}" -E copy "${dir}/work/gains.hpp" "${header}"
+      COMMAND "${CMAKE_COMMAND}" -E copy "${dir}/work/design.json" "${dir}/design.json"
+      DEPENDS "${ARG_MISSION}" ${gaingen_dep}
+      WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
+      COMMENT "gaingen design ${mission_rel}"
+      VERBATIM)
+    add_custom_target(srpctl_gains_${ARG_NAME} DEPENDS "${header}")
+  endif()
+  add_dependencies(${ARG_TARGET} srpctl_gains_${ARG_NAME})
+  target_include_directories(${ARG_TARGET} PRIVATE "${dir}")
+  target_sources(${ARG_TARGET} PRIVATE "${header}")
+endfunction()

@@ -41,3 +41,19 @@ if(SRPCTL_PLATFORM_KIND STREQUAL "baremetal")
               "-DEXPECTED=${status}" -P "${CMAKE_CURRENT_SOURCE_DIR}/expect_status.cmake")
   endforeach()
 endif()
+
+# The step from each shipped mission's generated tables, every emitted arithmetic, through faults.
+foreach(mission IN ITEMS paper leo-cubesat explicit-example)
+  string(REPLACE "-" "_" name "${mission}")
+  string(TOUPPER "${name}" upper)
+  add_executable(loop_digest_${name} loop_digest.cpp)
+  target_link_libraries(loop_digest_${name} PRIVATE srpctl::firmware)
+  srpctl_target_program(loop_digest_${name})
+  srpctl_add_gains(TARGET loop_digest_${name} MISSION "${PROJECT_SOURCE_DIR}/missions/${mission}.toml" NAME ${name})
+  target_compile_definitions(loop_digest_${name} PRIVATE
+    "SRPCTL_GAINS_HEADER=<srpctl/gains/${name}.hpp>" "SRPCTL_GAINS_NAMESPACE=srpctl::gains::${name}"
+    "SRPCTL_GAINS_FLOAT=SRPCTL_GAINS_${upper}_FLOAT" "SRPCTL_GAINS_Q31=SRPCTL_GAINS_${upper}_Q31")
+  add_test(NAME target.loop_digest.${mission}
+    COMMAND "${CMAKE_COMMAND}" "-DEMULATOR=${emulator}" "-DPROGRAM=$<TARGET_FILE:loop_digest_${name}>"
+            "-DOUTPUT=${SRPCTL_DIGEST_DIR}/loop_${name}.txt" -P "${capture}")
+endforeach()

@@ -1,0 +1,149 @@
+// gaingen: mission file -> verified gains, generated constexpr tables and a design report.
+//   gaingen design MISSION.toml --out DIR   writes DIR/gains.hpp and DIR/design.json
+//   gaingen check MISSION.toml              validates and prints the analysis, writes nothing
+// Exit status (design.md 2.4): 0 success, 2 bad input, 3 infeasible design, 1 anything else. Nothing is
+// written unless everything succeeded; each file is written to a temporary and renamed.
+#include <CLI/CLI.hpp>
+#include <Eigen/Dense>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <sstream>
+
+#include "srpctl/control/errors.hpp"
+#include "srpctl/gaingen/design.hpp"
+#include "srpctl/gaingen/emit.hpp"
+#include "srpctl/gaingen/quantize.hpp"
+#include "srpctl/gaingen/sha256.hpp"
+#include "srpctl/mission/atomic_file.hpp"
+#include "srpctl/mission/input_error.hpp"
+#include "srpctl/mission/mission.hpp"
+#include "srpctl/placement/place.hpp"
+
+namespace {
+
+namespace gg = srpctl::gaingen;
+namespace ms = srpctl::mission;
+
+constexpr int kExitOk = 0;
+constexpr int kExitOther = 1;
+constexpr int kExitBadInput = 2;
+constexpr int kExitInfeasible = 3;
+
+struct Result {
+  ms::Mission mission;
+  gg::Design design;
+  std::optional<gg::QuantizedDesign> quantized;
+  std::string sha256;
+};
+
+Result run_design(const std::string& file) {
+  const std::string bytes = ms::read_mission_file(file);
+  Result r{ms::parse_mission(bytes, file), {}, std::nullopt, gg::sha256_hex(bytes)};
+  r.design = gg::design(r.mission);
+  for (const ms::Arithmetic a : r.mission.firmware.arithmetics) {
+    if (a == ms::Arithmetic::q31) r.quantized = gg::quantize(r.design, r.mission);
+  }
+  return r;
+}
+
+std::string eigen_line(const gg::ComplexList& zs, double sample_time_s) {
+  std::ostringstream out;
+  out.precision(6);
+  for (const auto& z : zs) {
+    const std::complex<double> s = std::log(z) / sample_time_s;
+    out << "\n      z = " << z.real() << (z.imag() < 0 ? " - " : " + ") << std::abs(z.imag()) << "i   s = " << s.real()
+        << (s.imag() < 0 ? " - " : " + ") << std::abs(s.imag()) << "i [1/s]";
+  }
+  return out.str();
+}
+
+void print_summary(const Result& r, std::ostream& out) {
+  const gg::Design& d = r.design;
+  const Eigen::IOFormat fmt(Eigen::StreamPrecision, 0, ", ", "\n      ", "[", "]");
+  out.precision(10);
+  out << "mission " << r.mission.mission.name << " (sha256 " << r.sha256 << ")\n"
+      << "  plant " << ms::to_string(r.mission.plant.model) << ": " << d.plant.A.rows() << " states, "
+      << d.plant.B.cols() << " inputs, " << d.plant.C.rows() << " outputs, sample time " << d.sample_time_s << " s\n"
+      << "  rank: controllability " << d.rank.controllability << "/" << d.rank.states << ", observability "
+      << d.rank.observability << "/" << d.rank.states << ", with disturbance states "
+      << d.rank.augmented_observability << "/" << d.rank.augmented_states << "\n"
+      << "  LQR continuous: residual " << d.lqr_continuous.residual << "\n      K = " << d.lqr_continuous.K.format(fmt)
+      << "\n  LQR discrete: residual " << d.lqr_discrete.residual << "\n      K = " << d.lqr_discrete.K.format(fmt)
+      << "\n  controller (" << d.controller_design << ") closed-loop eigenvalues:"
+      << eigen_line(d.controller_eigenvalues, d.sample_time_s) << "\n  observer ("
+      << ms::to_string(r.mission.observer.design) << (d.observer.disturbance ? ", disturbance states" : "")
+      << ", current form) error eigenvalues:" << eigen_line(d.observer.eigenvalues, d.sample_time_s)
+      << "\n      L = " << d.observer.L.format(fmt) << "\n  disturbance cancellation K_d = "
+      << d.K_disturbance.format(fmt) << " (unmatched part " << d.unmatched_disturbance << ")\n"
+      << "  closed-loop spectral radius " << d.loop_spectral_radius << "\n";
+  if (r.quantized) {
+    const gg::QuantizedDesign& q = *r.quantized;
+    out << "  q31: Q" << gg::kSignalFracBits << " signals; formats phi-I Q" << q.phi_minus_i.frac_bits << ", gamma Q"
+        << q.gamma.frac_bits << ", C Q" << q.c.frac_bits << ", L Q" << q.l.frac_bits << ", K Q" << q.k.frac_bits
+        << ", init Q" << q.init.frac_bits << "\n      quantized loop spectral radius " << q.loop_spectral_radius
+        << " (eigenvalues moved by at most " << q.max_loop_eigenvalue_shift << ")\n      rounding bound: state "
+        << q.rounding_bound_state.transpose().format(fmt) << " [m, m/s], command "
+        << q.rounding_bound_command.transpose().format(fmt) << " [m/s^2]"
+        << (q.rounding_bound_converged ? "" : " (sum not converged: a lower bound)") << "\n";
+  }
+}
+
+int report_failure(const std::string& file, const std::exception& e, int status) {
+  std::cerr << file << ": error: " << (status == kExitInfeasible ? "design infeasible: " : "") << e.what() << "\n";
+  return status;
+}
+
+template <typename Action>
+int guarded(const std::string& file, Action&& action) {
+  try {
+    action();
+    return kExitOk;
+  } catch (const ms::InputError& e) {
+    std::cerr << e.what() << "\n";  // already FILE:LINE:COL: error: KEY: ...
+    return kExitBadInput;
+  } catch (const srpctl::control::InfeasibleError& e) {
+    return report_failure(file, e, kExitInfeasible);
+  } catch (const srpctl::placement::PlacementError& e) {
+    return report_failure(file, e, kExitInfeasible);
+  } catch (const std::exception& e) {
+    return report_failure(file, e, kExitOther);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"gaingen: observer and controller gains from a srpctl mission file"};
+  app.require_subcommand(1);
+  std::string mission_file;
+  std::string out_dir;
+
+  CLI::App* design = app.add_subcommand("design", "design the gains and write DIR/gains.hpp and DIR/design.json");
+  design->add_option("mission", mission_file, "mission file (TOML)")->required();
+  design->add_option("--out", out_dir, "output directory (created if missing)")->required();
+  CLI::App* check = app.add_subcommand("check", "validate the mission and print the analysis; writes nothing");
+  check->add_option("mission", mission_file, "mission file (TOML)")->required();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int status = app.exit(e);
+    return status == 0 ? kExitOk : kExitBadInput;
+  }
+
+  if (*check) {
+    return guarded(mission_file, [&] { print_summary(run_design(mission_file), std::cout); });
+  }
+  return guarded(mission_file, [&] {
+    const Result r = run_design(mission_file);
+    const gg::EmitInput in{r.mission, r.design, r.quantized, mission_file, r.sha256};
+    const std::string header = gg::emit_header(in);
+    const std::string json = gg::emit_json(in);
+    std::filesystem::create_directories(out_dir);
+    ms::write_file_atomically(std::filesystem::path(out_dir) / "gains.hpp", header);
+    ms::write_file_atomically(std::filesystem::path(out_dir) / "design.json", json);
+    print_summary(r, std::cout);
+  });
+}

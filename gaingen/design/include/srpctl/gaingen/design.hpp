@@ -1,0 +1,99 @@
+// The whole gain design of one mission: what `gaingen design` computes, reports and emits.
+//
+//   continuous plant      x' = A x + B u + G d,  y = C x          (mission::build_plant)
+//   zero-order hold       x+ = A_d x + B_d u + G_d d               (control::c2d_zoh), sample time T
+//   LQR, continuous       min ∫ x'Qx + u'Ru dt       -> K_c, P_c   (CARE)
+//   LQR, discrete         min Σ x'Qx + u'Ru on (A_d, B_d) -> K_d, P_d   (DARE; what dlqr returns)
+//   controller            the discrete gain the firmware flies: dlqr, or place(A_d, B_d, exp(s T)),
+//                         or the discrete H∞ state feedback
+//   observer model        z = [x; d], Phi = [[A_d, G_d], [0, I]], Gamma = [B_d; 0], C_z = [C, 0]
+//                         (just A_d, B_d, C without disturbance states)
+//   observer, current form   zbar = Phi z + Gamma u,  z+ = zbar + L (y - C_z zbar);
+//                         error e+ = (I - L C_z) Phi e; L by pole placement on the dual pair
+//                         (Phi', (C_z Phi)') or as the steady-state Kalman filter.
+//   disturbance cancellation  u = -K x_hat - K_dist d_hat with K_dist = B_d^+ G_d: exact (K_dist = I)
+//                         for the matched SRP (G = B); when G is not in the range of B the part
+//                         (I - B_d B_d^+) G_d cannot be cancelled and is reported as `unmatched`.
+//
+// Throws mission::InputError for requests the mission states wrongly (pole counts), and
+// control::InfeasibleError / placement::PlacementError when the design cannot be done.
+#pragma once
+
+#include <Eigen/Dense>
+#include <complex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "srpctl/mission/mission.hpp"
+#include "srpctl/mission/plant.hpp"
+
+namespace srpctl::gaingen {
+
+using ComplexList = std::vector<std::complex<double>>;
+
+struct RankReport {
+  Eigen::Index states = 0;
+  Eigen::Index controllability = 0;
+  Eigen::Index observability = 0;
+  Eigen::Index augmented_states = 0;        // with disturbance states (= states without them)
+  Eigen::Index augmented_observability = 0;
+  ComplexList uncontrollable_modes;
+  ComplexList unobservable_modes;
+  ComplexList augmented_unobservable_modes;
+};
+
+struct LqrReport {
+  Eigen::MatrixXd K, P;
+  ComplexList eigenvalues;  // closed loop A - B K (continuous) or A_d - B_d K (discrete)
+  double residual = 0.0;    // relative Riccati residual
+};
+
+struct HinfReport {
+  double gamma_min = 0.0;
+  double gamma = 0.0;
+  Eigen::MatrixXd K;  // continuous-time state feedback at gamma
+  Eigen::MatrixXd X;
+  ComplexList eigenvalues;
+  double residual = 0.0;
+  int bisection_steps = 0;
+  // The discrete counterpart flown by the firmware: the gain of the same game on (A_d, B_d, G_d).
+  Eigen::MatrixXd K_discrete;
+  ComplexList eigenvalues_discrete;
+};
+
+struct ObserverReport {
+  std::string form = "current";
+  Eigen::MatrixXd A, C, L;  // Phi, C_z and the current-form gain
+  ComplexList eigenvalues;  // of (I - L C_z) Phi
+  std::optional<double> eigenvector_condition;  // pole placement only
+  bool disturbance = false;
+};
+
+struct Design {
+  mission::LinearPlant plant;
+  double sample_time_s = 0.0;
+  Eigen::MatrixXd Ad, Bd, Gd;
+  RankReport rank;
+  LqrReport lqr_continuous, lqr_discrete;
+  std::optional<HinfReport> hinf;
+  std::string controller_design;            // "lqr" | "place" | "hinf"
+  Eigen::MatrixXd K;                        // the discrete gain flown, m x n
+  ComplexList controller_eigenvalues;       // of A_d - B_d K
+  std::optional<double> controller_eigenvector_condition;  // place only
+  ObserverReport observer;
+  Eigen::MatrixXd K_disturbance;            // m x q, the cancellation gain (0 columns without disturbance states)
+  double unmatched_disturbance = 0.0;       // ||(I - B_d B_d^+) G_d||_F / ||G_d||_F
+  Eigen::MatrixXd K_augmented;              // [K, K_disturbance]: u = -K_augmented z
+  Eigen::MatrixXd init;                     // z0 = init y: least squares C^+ on the plant part, 0 elsewhere
+  ComplexList loop_eigenvalues;             // the whole discrete loop: plant + observer (separation)
+  double loop_spectral_radius = 0.0;
+};
+
+/// Designs every gain the mission asks for. Preconditions: a mission that passed mission::parse_mission.
+Design design(const mission::Mission& mission);
+
+/// Spectral radius of a list of discrete eigenvalues.
+double spectral_radius(const ComplexList& eigenvalues);
+
+}  // namespace srpctl::gaingen

@@ -1,0 +1,35 @@
+// What `gaingen design` writes: the generated header and the report. Both are pure functions of the
+// mission bytes and the design, so the same input gives byte-identical output (no timestamps).
+//
+// gains.hpp: one constexpr srpctl::fw::Gains aggregate per requested arithmetic, every literal printed
+// so that it round-trips exactly (hex-float for double and float, raw int32 for Q), a DO-NOT-EDIT
+// banner with generator version and the mission file's SHA-256, and static_asserts on the dimensions
+// and on the closed-loop spectral radius.
+// design.json: the contract keys of design.md 2.3 and the rest of the analysis.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "srpctl/gaingen/design.hpp"
+#include "srpctl/gaingen/quantize.hpp"
+
+namespace srpctl::gaingen {
+
+inline constexpr const char* kGeneratorVersion = "0.1.0";
+
+struct EmitInput {
+  const mission::Mission& mission;
+  const Design& design;
+  const std::optional<QuantizedDesign>& quantized;  // present iff q31 is requested
+  std::string mission_file_name;                     // as given on the command line, for the banner
+  std::string mission_sha256;
+};
+
+std::string emit_header(const EmitInput& in);
+std::string emit_json(const EmitInput& in);
+
+/// The C++ identifier for a mission name: [A-Za-z0-9_], not starting with a digit.
+std::string identifier(const std::string& name);
+
+}  // namespace srpctl::gaingen

@@ -1,0 +1,121 @@
+// design.json (emit.hpp; keys of design.md section 2.3, plus the analysis behind them).
+#include <nlohmann/json.hpp>
+
+#include "srpctl/gaingen/emit.hpp"
+
+namespace srpctl::gaingen {
+
+namespace {
+
+using nlohmann::json;
+
+json rows(const Eigen::MatrixXd& m) {
+  json out = json::array();
+  for (Eigen::Index r = 0; r < m.rows(); ++r) {
+    json row = json::array();
+    for (Eigen::Index c = 0; c < m.cols(); ++c) row.push_back(m(r, c));
+    out.push_back(row);
+  }
+  return out;
+}
+
+json vec(const Eigen::VectorXd& v) {
+  json out = json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) out.push_back(v(i));
+  return out;
+}
+
+json pairs(const ComplexList& zs) {
+  json out = json::array();
+  for (const auto& z : zs) out.push_back(json::array({z.real(), z.imag()}));
+  return out;
+}
+
+// Natural frequency [rad/s] and damping of each discrete eigenvalue, through s = ln(z) / T.
+json damping(const ComplexList& zs, double sample_time_s) {
+  json out = json::array();
+  for (const auto& z : zs) {
+    const std::complex<double> s = std::log(z) / sample_time_s;
+    const double wn = std::abs(s);
+    out.push_back({{"z", {z.real(), z.imag()}}, {"s", {s.real(), s.imag()}}, {"natural_frequency_rad_s", wn},
+                   {"damping", wn > 0.0 ? -s.real() / wn : 1.0}});
+  }
+  return out;
+}
+
+json lqr(const LqrReport& r) {
+  return {{"K", rows(r.K)}, {"P", rows(r.P)}, {"eigenvalues", pairs(r.eigenvalues)}, {"residual", r.residual}};
+}
+
+json quantized_matrix(const QuantizedMatrix& q) {
+  return {{"frac_bits", q.frac_bits}, {"max_abs", q.max_abs}, {"max_error", q.max_error}, {"scaled", rows(q.scaled)}};
+}
+
+}  // namespace
+
+std::string emit_json(const EmitInput& in) {
+  const Design& d = in.design;
+  json j;
+  j["schema"] = 1;
+  j["generator"] = {{"name", "gaingen"}, {"version", kGeneratorVersion}};
+  j["mission"] = {{"name", in.mission.mission.name}, {"file", in.mission_file_name}, {"sha256", in.mission_sha256}};
+  j["plant"] = {{"model", mission::to_string(in.mission.plant.model)},
+                {"A", rows(d.plant.A)}, {"B", rows(d.plant.B)}, {"C", rows(d.plant.C)}, {"G", rows(d.plant.G)}};
+  j["rank"] = {{"controllability", d.rank.controllability},
+               {"observability", d.rank.observability},
+               {"states", d.rank.states},
+               {"augmented_states", d.rank.augmented_states},
+               {"augmented_observability", d.rank.augmented_observability},
+               {"uncontrollable_modes", pairs(d.rank.uncontrollable_modes)},
+               {"unobservable_modes", pairs(d.rank.unobservable_modes)}};
+  j["discrete"] = {{"sample_time", d.sample_time_s}, {"A", rows(d.Ad)}, {"B", rows(d.Bd)}, {"G", rows(d.Gd)}};
+  j["lqr"] = {{"continuous", lqr(d.lqr_continuous)}, {"discrete", lqr(d.lqr_discrete)}};
+  json controller = {{"design", d.controller_design},
+                     {"K", rows(d.K)},
+                     {"eigenvalues", pairs(d.controller_eigenvalues)},
+                     {"poles", damping(d.controller_eigenvalues, d.sample_time_s)},
+                     {"K_disturbance", rows(d.K_disturbance)},
+                     {"unmatched_disturbance", d.unmatched_disturbance},
+                     {"K_augmented", rows(d.K_augmented)}};
+  if (d.controller_eigenvector_condition) controller["eigenvector_condition"] = *d.controller_eigenvector_condition;
+  j["controller"] = controller;
+  json observer = {{"form", d.observer.form},
+                   {"design", mission::to_string(in.mission.observer.design)},
+                   {"disturbance", d.observer.disturbance},
+                   {"A", rows(d.observer.A)},
+                   {"C", rows(d.observer.C)},
+                   {"L", rows(d.observer.L)},
+                   {"eigenvalues", pairs(d.observer.eigenvalues)},
+                   {"poles", damping(d.observer.eigenvalues, d.sample_time_s)},
+                   {"init", rows(d.init)}};
+  if (d.observer.eigenvector_condition) observer["eigenvector_condition"] = *d.observer.eigenvector_condition;
+  j["observer"] = observer;
+  j["loop"] = {{"eigenvalues", pairs(d.loop_eigenvalues)}, {"spectral_radius", d.loop_spectral_radius}};
+  if (d.hinf) {
+    j["hinf"] = {{"gamma_min", d.hinf->gamma_min}, {"gamma", d.hinf->gamma}, {"K", rows(d.hinf->K)},
+                 {"X", rows(d.hinf->X)}, {"eigenvalues", pairs(d.hinf->eigenvalues)}, {"residual", d.hinf->residual}};
+  }
+  if (in.quantized) {
+    const QuantizedDesign& q = *in.quantized;
+    j["quantization"] = {
+        {"signal_frac_bits", kSignalFracBits},
+        {"state_range", vec(q.state_range)},
+        {"measurement_range", vec(q.measurement_range)},
+        {"command_range", vec(q.command_range)},
+        {"phi_minus_i", quantized_matrix(q.phi_minus_i)},
+        {"gamma", quantized_matrix(q.gamma)},
+        {"c", quantized_matrix(q.c)},
+        {"l", quantized_matrix(q.l)},
+        {"k", quantized_matrix(q.k)},
+        {"init", quantized_matrix(q.init)},
+        {"loop_eigenvalues", pairs(q.loop_eigenvalues)},
+        {"loop_spectral_radius", q.loop_spectral_radius},
+        {"max_loop_eigenvalue_shift", q.max_loop_eigenvalue_shift},
+        {"rounding_bound_converged", q.rounding_bound_converged},
+        {"rounding_bound_state", vec(q.rounding_bound_state)},
+        {"rounding_bound_command", vec(q.rounding_bound_command)}};
+  }
+  return j.dump(2) + "\n";
+}
+
+}  // namespace srpctl::gaingen

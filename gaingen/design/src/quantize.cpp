@@ -1,0 +1,154 @@
+// Fixed-point scaling and quantization (quantize.hpp).
+#include "srpctl/gaingen/quantize.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "srpctl/control/errors.hpp"
+
+namespace srpctl::gaingen {
+
+namespace {
+
+constexpr double kRawMax = 2147483647.0;  // 2^31 - 1
+
+// round half away from zero, as the firmware's Q<F>::from_double.
+double round_away(double v) { return v < 0 ? -std::floor(-v + 0.5) : std::floor(v + 0.5); }
+
+QuantizedMatrix quantize_matrix(const std::string& name, const Eigen::MatrixXd& scaled) {
+  QuantizedMatrix q;
+  q.name = name;
+  q.scaled = scaled;
+  q.max_abs = scaled.size() == 0 ? 0.0 : scaled.cwiseAbs().maxCoeff();
+  int f = 31;
+  if (q.max_abs > 0.0) {
+    // The most fractional bits that keep round(max_abs * 2^F) within int32.
+    while (f >= 0 && round_away(std::ldexp(q.max_abs, f)) > kRawMax) --f;
+    if (f < 0) {
+      throw control::InfeasibleError("fixed point: the scaled " + name + " table has an entry of " +
+                                     std::to_string(q.max_abs) +
+                                     ", beyond int32 in any Q format; widen the declared [firmware] ranges");
+    }
+  }
+  q.frac_bits = f;
+  q.raw = scaled.unaryExpr([f](double v) { return round_away(std::ldexp(v, f)); });
+  q.max_error = scaled.size() == 0 ? 0.0 : (std::ldexp(1.0, -f) * q.raw - scaled).cwiseAbs().maxCoeff();
+  return q;
+}
+
+Eigen::MatrixXd value(const QuantizedMatrix& q) { return std::ldexp(1.0, -q.frac_bits) * q.raw; }
+
+// Largest distance of each eigenvalue of `b` to the nearest eigenvalue of `a`.
+double max_shift(const ComplexList& a, const ComplexList& b) {
+  double worst = 0.0;
+  for (const auto& z : b) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const auto& w : a) nearest = std::min(nearest, std::abs(z - w));
+    worst = std::max(worst, nearest);
+  }
+  return worst;
+}
+
+}  // namespace
+
+QuantizedDesign quantize(const Design& d, const mission::Mission& m) {
+  const mission::FirmwareSection& fw = m.firmware;
+  const Eigen::Index n = d.plant.A.rows();
+  const Eigen::Index nu = d.plant.B.cols();
+  const Eigen::Index p = d.plant.C.rows();
+  const Eigen::Index nz = d.observer.A.rows();
+  const Eigen::Index q = nz - n;
+
+  QuantizedDesign out;
+  out.state_range = Eigen::VectorXd(nz);
+  out.state_range.head(n) = *fw.state_error_range;
+  if (q > 0) out.state_range.tail(q) = *fw.disturbance_range;
+  out.measurement_range = *fw.output_error_range;
+  out.command_range = *fw.command_range;
+
+  const Eigen::MatrixXd s = out.state_range.asDiagonal();
+  const Eigen::MatrixXd s_inv = out.state_range.cwiseInverse().asDiagonal();
+  const Eigen::MatrixXd sy = out.measurement_range.asDiagonal();
+  const Eigen::MatrixXd sy_inv = out.measurement_range.cwiseInverse().asDiagonal();
+  const Eigen::MatrixXd su = out.command_range.asDiagonal();
+  const Eigen::MatrixXd su_inv = out.command_range.cwiseInverse().asDiagonal();
+
+  Eigen::MatrixXd gamma = Eigen::MatrixXd::Zero(nz, nu);
+  gamma.topRows(n) = d.Bd;
+  out.phi_minus_i = quantize_matrix("phi_minus_i", s_inv * (d.observer.A - Eigen::MatrixXd::Identity(nz, nz)) * s);
+  out.gamma = quantize_matrix("gamma", s_inv * gamma * su);
+  out.c = quantize_matrix("c", sy_inv * d.observer.C * s);
+  out.l = quantize_matrix("l", s_inv * d.observer.L * sy);
+  out.k = quantize_matrix("k", su_inv * d.K_augmented * s);
+  out.init = quantize_matrix("init", s_inv * d.init * sy);
+
+  // The loop in scaled units, state [x_s; z_s]: plant x_s+ = S_x^-1 (A_d S_x x_s + B_d S_u u_s),
+  // u_s = -K z_s, observer z_s+ = (I - L C)(z_s + (Phi - I) z_s + Gamma u_s) + L y_s, y_s = S_y^-1 C S_x x_s.
+  const Eigen::MatrixXd sx = s.topLeftCorner(n, n);
+  const Eigen::MatrixXd sx_inv = s_inv.topLeftCorner(n, n);
+  const Eigen::MatrixXd a_x = sx_inv * d.Ad * sx;
+  const Eigen::MatrixXd b_x = sx_inv * d.Bd * su;
+  const Eigen::MatrixXd c_x = sy_inv * d.plant.C * sx;
+  const Eigen::MatrixXd phi_q = Eigen::MatrixXd::Identity(nz, nz) + value(out.phi_minus_i);
+  const Eigen::MatrixXd gamma_q = value(out.gamma);
+  const Eigen::MatrixXd c_q = value(out.c);
+  const Eigen::MatrixXd l_q = value(out.l);
+  const Eigen::MatrixXd k_q = value(out.k);
+  const Eigen::MatrixXd correct = Eigen::MatrixXd::Identity(nz, nz) - l_q * c_q;
+  Eigen::MatrixXd loop = Eigen::MatrixXd::Zero(n + nz, n + nz);
+  loop.topLeftCorner(n, n) = a_x;
+  loop.topRightCorner(n, nz) = -b_x * k_q;
+  loop.bottomLeftCorner(nz, n) = l_q * c_x;
+  loop.bottomRightCorner(nz, nz) = correct * (phi_q - gamma_q * k_q);
+  const Eigen::VectorXcd ev = loop.eigenvalues();
+  // The q disturbance states are unobservable from the plant in this loop (no disturbance acts on
+  // it here): their modes sit at the observer's disturbance poles and count like the rest.
+  out.loop_eigenvalues = ComplexList(ev.data(), ev.data() + ev.size());
+  out.loop_spectral_radius = spectral_radius(out.loop_eigenvalues);
+  ComplexList exact = d.controller_eigenvalues;
+  exact.insert(exact.end(), d.observer.eigenvalues.begin(), d.observer.eigenvalues.end());
+  out.max_loop_eigenvalue_shift = max_shift(exact, out.loop_eigenvalues);
+  if (out.loop_spectral_radius >= 1.0) {
+    throw control::InfeasibleError("fixed point: the loop with quantized tables is unstable (spectral radius " +
+                                   std::to_string(out.loop_spectral_radius) + "); widen or narrow the ranges");
+  }
+
+  // Rounding injection, element-wise worst case per step in stored units (LSB = 2^-30):
+  // z gets (I - L C) r_zbar + L r_innovation + r_z, u gets r_u.
+  const double half_lsb = std::ldexp(0.5, -kSignalFracBits);
+  Eigen::VectorXd w = Eigen::VectorXd::Zero(n + nz);
+  w.tail(nz) = half_lsb * (correct.cwiseAbs().rowwise().sum() + l_q.cwiseAbs().rowwise().sum() +
+                           Eigen::VectorXd::Ones(nz));
+  // r_u enters the plant through b_x and the observer through Gamma: fold it into the injection.
+  w.head(n) += half_lsb * b_x.cwiseAbs().rowwise().sum();
+  w.tail(nz) += half_lsb * (correct * gamma_q).cwiseAbs().rowwise().sum();
+  Eigen::VectorXd bound = w;
+  Eigen::MatrixXd power = loop;
+  out.rounding_bound_converged = false;
+  for (int t = 1; t < 4000000; ++t) {
+    const Eigen::VectorXd term = power.cwiseAbs() * w;
+    bound += term;
+    if (term.maxCoeff() <= 1e-12 * bound.maxCoeff()) {
+      out.rounding_bound_converged = true;
+      break;
+    }
+    power = loop * power;
+  }
+  out.rounding_bound_state = sx * bound.head(n);
+  out.rounding_bound_command = su * (k_q.cwiseAbs() * bound.tail(nz) + half_lsb * Eigen::VectorXd::Ones(nu));
+
+  out.measurement_scale = out.measurement_range.cwiseInverse();
+  out.command_unit = out.command_range;
+  const Eigen::VectorXd u_max_si =
+      m.actuators.max_acceleration_m_s2 ? *m.actuators.max_acceleration_m_s2 : out.command_range;
+  out.u_max_raw = (u_max_si.cwiseQuotient(out.command_range) * std::ldexp(1.0, kSignalFracBits))
+                      .unaryExpr([](double v) { return std::min(round_away(v), kRawMax); });
+  out.y_max_raw = Eigen::VectorXd::Constant(p, std::ldexp(1.0, kSignalFracBits));  // the declared range itself
+  const double gate_si = fw.innovation_gate_m ? *fw.innovation_gate_m : std::numeric_limits<double>::infinity();
+  out.gate_raw = (gate_si * out.measurement_scale * std::ldexp(1.0, kSignalFracBits))
+                     .unaryExpr([](double v) { return std::min(round_away(v), kRawMax); });
+  return out;
+}
+
+}  // namespace srpctl::gaingen

@@ -1,0 +1,107 @@
+// The observer/controller step from a shipped mission's generated tables, on a target: every
+// arithmetic the mission emits closes the loop around the same double-precision discrete plant (the
+// design's own model, with a constant disturbance), through measurement faults injected at fixed
+// steps. Compiled once per mission: SRPCTL_GAINS_HEADER, SRPCTL_GAINS_NAMESPACE, and SRPCTL_GAINS_FLOAT /
+// SRPCTL_GAINS_Q31 naming the generated header's presence macros. Self-checks count the faults; the digest of every command bit and status must be identical
+// on every target (tests/target/compare-digests.sh).
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+
+#include SRPCTL_GAINS_HEADER
+#include "runner.hpp"
+#include "srpctl/firmware/controller.hpp"
+
+namespace {
+
+namespace gains = SRPCTL_GAINS_NAMESPACE;
+using srpctl::fw::Vec;
+using srpctl::target_test::Runner;
+using srpctl::target_test::SplitMix64;
+
+constexpr std::size_t NX = gains::kPlantStates;
+constexpr std::size_t ND = gains::kDisturbanceStates;
+constexpr std::size_t NU = gains::kInputs;
+constexpr std::size_t NY = gains::kOutputs;
+constexpr std::size_t N = NX + ND;
+constexpr int kSteps = 3000;
+
+enum class Fault { kNone, kNaN, kInfinity, kDropout, kOutlier };
+
+// Fixed fault schedule: one of each kind every 250 steps, plus a burst of dropouts long enough to
+// degrade the loop, then good data again.
+Fault fault_at(int k) {
+  if (k >= 1500 && k < 1520) return Fault::kDropout;
+  switch (k % 250) {
+    case 50: return Fault::kNaN;
+    case 100: return Fault::kInfinity;
+    case 150: return Fault::kDropout;
+    case 200: return Fault::kOutlier;
+    default: return Fault::kNone;
+  }
+}
+
+struct Plant {
+  // z = [x; d] with the design's own model z+ = z + (Phi - I) z + Gamma u, in double.
+  Vec<double, N> z{};
+  void advance(const Vec<double, NU>& u) {
+    const Vec<double, N> dz = srpctl::fw::mul_add<double>(srpctl::fw::mul<double>(gains::kDouble.phi_minus_i, z),
+                                                          gains::kDouble.gamma, u);
+    z = srpctl::fw::add(z, dz);
+  }
+  Vec<double, NY> measure() const { return srpctl::fw::mul<double>(gains::kDouble.c, z); }
+};
+
+template <typename Table>
+void run_loop(Runner& run, const Table& table, const char* arithmetic) {
+  auto controller = srpctl::fw::make_controller(table);
+  Plant plant;
+  // Start 1 output unit off the arc (positions through Init), with a small constant disturbance.
+  Vec<double, NY> ones{};
+  for (auto& v : ones) v = 1.0;
+  plant.z = srpctl::fw::mul<double>(gains::kDouble.init, ones);
+  for (std::size_t i = NX; i < N; ++i) plant.z[i] = 1e-6;
+  SplitMix64 noise(0x51A7E11Eull);
+  std::uint32_t injected_not_finite = 0;
+  std::uint32_t injected_dropouts = 0;
+  bool degraded_seen = false;
+  for (int k = 0; k < kSteps; ++k) {
+    Vec<double, NY> y = plant.measure();
+    for (auto& v : y) v += 1e-3 * noise.symmetric_unit();
+    bool valid = true;
+    switch (fault_at(k)) {
+      case Fault::kNone: break;
+      case Fault::kNaN: y[0] = std::numeric_limits<double>::quiet_NaN(); ++injected_not_finite; break;
+      case Fault::kInfinity: y[NY - 1] = -std::numeric_limits<double>::infinity(); ++injected_not_finite; break;
+      case Fault::kDropout: valid = false; ++injected_dropouts; break;
+      case Fault::kOutlier: y[0] += 1e30; break;
+    }
+    Vec<double, NU> u{};
+    const srpctl::fw::StepStatus status = controller.step_si(y, valid, u);
+    degraded_seen = degraded_seen || status.degraded;
+    for (const double c : u) run.digest().add(c);
+    run.digest().add(static_cast<std::uint32_t>(status.rejection) | (status.saturated << 8) |
+                     (status.degraded ? 1u << 16 : 0u) | (status.measurement_used ? 1u << 17 : 0u));
+    plant.advance(u);
+  }
+  const srpctl::fw::StepCounters& c = controller.counters();
+  run.check(c.steps == static_cast<std::uint32_t>(kSteps), arithmetic);
+  run.check(c.not_finite == injected_not_finite, "every NaN and infinity counted as not finite");
+  run.check(c.flagged_invalid == injected_dropouts, "every dropout counted as flagged invalid");
+  run.check(c.out_of_range + c.innovation_gate >= 12, "every outlier rejected (range or gate)");
+  run.check(degraded_seen && !controller.degraded(), "the dropout burst degrades the loop, good data recovers it");
+}
+
+}  // namespace
+
+int main() {
+  Runner run("loop");
+  run_loop(run, gains::kDouble, "double");
+#if SRPCTL_GAINS_FLOAT
+  run_loop(run, gains::kFloat, "float");
+#endif
+#if SRPCTL_GAINS_Q31
+  run_loop(run, gains::kQ31, "q31");
+#endif
+  return run.finish();
+}
