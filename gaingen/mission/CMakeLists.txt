@@ -1,0 +1,13 @@
+# srpctl::mission — mission files (TOML, validated key by key), the linear plant models, atomic output files.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(tomlplusplus 3 REQUIRED)
+
+add_library(srpctl_mission
+  src/input_error.cpp
+  src/load_mission.cpp
+  src/plant.cpp
+  src/atomic_file.cpp)
+add_library(srpctl::mission ALIAS srpctl_mission)
+target_include_directories(srpctl_mission PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
+target_link_libraries(srpctl_mission PUBLIC Eigen3::Eigen PRIVATE tomlplusplus::tomlplusplus)
+srpctl_host_target(srpctl_mission)

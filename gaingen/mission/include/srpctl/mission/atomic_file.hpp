@@ -1,0 +1,17 @@
+// Output files of the host tools appear whole or not at all (design.md 2.4: "on any failure nothing is
+// written or half-written").
+#pragma once
+
+#include <filesystem>
+#include <string_view>
+
+namespace srpctl::mission {
+
+// Writes `bytes` to `path` atomically: into a new temporary file in the same directory (so that the rename
+// does not cross file systems), fsync, rename over `path`, then fsync the directory so that the rename itself
+// is durable. A reader sees either the old file or the complete new one. On failure throws std::system_error
+// (naming the path and the failed step) and leaves no temporary file behind; `path` is then untouched.
+// The new file gets mode 0666 minus the umask, like a file created by open(2).
+void write_file_atomically(const std::filesystem::path& path, std::string_view bytes);
+
+}  // namespace srpctl::mission
