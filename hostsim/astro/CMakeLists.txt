@@ -1,0 +1,14 @@
+# srpctl::astro — two-body astrodynamics of the truth model: Lambert (Izzo 2015), universal-variable
+# Kepler propagation, Dormand–Prince 5(4) integration of the Encke deviation, SRP models and shadow.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+add_library(srpctl_astro
+  src/kepler.cpp
+  src/lambert.cpp
+  src/dopri5.cpp
+  src/encke.cpp
+  src/srp.cpp)
+add_library(srpctl::astro ALIAS srpctl_astro)
+target_include_directories(srpctl_astro PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
+target_link_libraries(srpctl_astro PUBLIC Eigen3::Eigen)
+srpctl_host_target(srpctl_astro)
