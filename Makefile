@@ -27,11 +27,16 @@ demo: setup
 	cmake --workflow --preset host
 	cmake --workflow --preset cortex-m4f
 	mkdir -p $(DEMO_OUT)
-	tests/target/compare-digests.sh build host cortex-m4f > $(DEMO_OUT)/arithmetic-agreement.txt.tmp
-	mv $(DEMO_OUT)/arithmetic-agreement.txt.tmp $(DEMO_OUT)/arithmetic-agreement.txt
-	cat $(DEMO_OUT)/arithmetic-agreement.txt
-	echo "demo: built the host and Cortex-M4F presets, ran the firmware arithmetic core on the host and on an"
-	echo "      emulated Cortex-M4F (QEMU mps2-an386) and compared every output bit: $(DEMO_OUT)/arithmetic-agreement.txt"
+	build/host/bin/gaingen design missions/paper.toml --out $(DEMO_OUT)/gains > $(DEMO_OUT)/gaingen.txt.tmp
+	mv $(DEMO_OUT)/gaingen.txt.tmp $(DEMO_OUT)/gaingen.txt
+	cat $(DEMO_OUT)/gaingen.txt
+	tests/target/compare-digests.sh build host cortex-m4f > $(DEMO_OUT)/host-vs-cortex-m4f.txt.tmp
+	mv $(DEMO_OUT)/host-vs-cortex-m4f.txt.tmp $(DEMO_OUT)/host-vs-cortex-m4f.txt
+	cat $(DEMO_OUT)/host-vs-cortex-m4f.txt
+	@echo "demo: designed the paper mission's gains ($(DEMO_OUT)/gains/gains.hpp, design.json), ran the firmware"
+	@echo "      step from those tables in double, float and q31 on the host and on an emulated Cortex-M4F"
+	@echo "      (QEMU mps2-an386) through injected measurement faults, and compared every command bit:"
+	@echo "      $(DEMO_OUT)/host-vs-cortex-m4f.txt. The orbit simulation (hostsim) and the HIL link join next."
 
 bench: setup
 	cmake --preset host
