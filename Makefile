@@ -41,7 +41,8 @@ demo: setup
 bench: setup
 	cmake --preset host
 	cmake --build --preset host
-	for b in build/host/bin/*_bench; do if [[ -x "$$b" ]]; then "$$b"; fi; done
+	build/host/bin/bench_riccati
+	build/host/bin/lambert_bench
 
 format:
 	git ls-files '*.cpp' '*.hpp' | xargs clang-format -i

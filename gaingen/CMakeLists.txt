@@ -1,7 +1,8 @@
 # gaingen — from a mission file to verified gains and generated constexpr tables (host only).
-# Parts, each its own library: mission files, control-design numerics, pole placement.
-foreach(part mission control placement design cli)
-  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt")
-    add_subdirectory(${part})
-  endif()
-endforeach()
+# mission: files and plant models; control: ZOH, structure, Riccati; placement: robust pole placement;
+# design: the pipeline, fixed point and emission (srpctl::gaingen); cli: the gaingen executable.
+add_subdirectory(mission)
+add_subdirectory(control)
+add_subdirectory(placement)
+add_subdirectory(design)
+add_subdirectory(cli)

@@ -103,6 +103,8 @@ int guarded(const std::string& file, Action&& action) {
   } catch (const ms::InputError& e) {
     std::cerr << e.what() << "\n";  // already FILE:LINE:COL: error: KEY: ...
     return kExitBadInput;
+  } catch (const srpctl::control::InvalidInputError& e) {
+    return report_failure(file, e, kExitBadInput);
   } catch (const srpctl::control::InfeasibleError& e) {
     return report_failure(file, e, kExitInfeasible);
   } catch (const srpctl::placement::PlacementError& e) {

@@ -14,7 +14,5 @@ srpctl_host_target(firmware_tests)
 catch_discover_tests(firmware_tests TEST_PREFIX "firmware.")
 # Host tests of gaingen and hostsim parts, one folder each.
 foreach(part mission control placement astro gaingen hostsim)
-  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt")
-    add_subdirectory(${part})
-  endif()
+  add_subdirectory(${part})
 endforeach()

@@ -484,6 +484,16 @@ void read_controller_section(const std::filesystem::path& file, const toml::tabl
   }
 }
 
+// The disturbance states' poles when only the plant states' are given: real, at 0.8 times the real part
+// of the slowest given pole, spread by 5 % so that they are distinct (s_i = 0.8 Re(s_slowest) (1 + 0.05 i)).
+// Slower than the state estimate, so that the disturbance estimate does not chase measurement noise,
+// and close enough that it converges within a few observer time constants.
+void derive_disturbance_poles(std::vector<std::complex<double>>& poles, Eigen::Index q) {
+  double slowest = poles.front().real();
+  for (const auto& p : poles) slowest = std::max(slowest, p.real());
+  for (Eigen::Index i = 0; i < q; ++i) poles.emplace_back(0.8 * slowest * (1.0 + 0.05 * static_cast<double>(i)), 0.0);
+}
+
 void read_observer_section(const std::filesystem::path& file, const toml::table& root, Mission& m) {
   const Section s(file, root, "observer", {"design", "poles", "disturbance"});
   if (!s.present()) s.fail_missing_table("at least poles (design = \"place\") or design = \"kalman\"");
@@ -499,8 +509,16 @@ void read_observer_section(const std::filesystem::path& file, const toml::table&
                                               " disturbance states, as disturbance = true"
                                         : "one per plant state, as disturbance = false";
   if (const auto poles = s.poles("poles")) {
-    check_poles(s, "poles", *poles, static_cast<std::size_t>(count), why);
+    // With disturbance states, n poles are accepted too (design.md 2.2's own example): the q disturbance
+    // poles are then derived, see derive_disturbance_poles.
+    const bool plant_only = o.disturbance && poles->value.size() == static_cast<std::size_t>(n);
+    check_poles(s, "poles", *poles, plant_only ? static_cast<std::size_t>(n) : static_cast<std::size_t>(count),
+                o.disturbance ? why + " (or " + std::to_string(n) + ", the plant states' alone)" : why);
     o.poles = poles->value;
+    if (plant_only) {
+      o.disturbance_poles_derived = true;
+      derive_disturbance_poles(o.poles, m.dimensions.disturbances);
+    }
   } else if (o.design == ObserverDesign::place) {
     s.fail_missing("poles", std::to_string(count) + " continuous-time poles (" + why + ") for design = \"place\"");
   }

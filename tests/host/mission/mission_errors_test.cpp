@@ -390,9 +390,20 @@ TEST_CASE("a pole that is neither a number nor a pair re im is rejected", "[miss
 }
 
 TEST_CASE("too few observer poles for the disturbance-augmented observer are rejected", "[mission]") {
-  const std::string text = replace(M, "poles = [-1.0, -1.1, -1.2, -1.3, -1.4, -1.5]", "poles = [-1.0, -1.1, -1.2, -1.3]");
-  const std::string reason = expect_error(text, at(text, "[-1.0, -1.1, -1.2, -1.3]"), "observer.poles");
+  const std::string text = replace(M, "poles = [-1.0, -1.1, -1.2, -1.3, -1.4, -1.5]", "poles = [-1.0, -1.1, -1.2, -1.3, -1.4]");
+  const std::string reason = expect_error(text, at(text, "[-1.0, -1.1, -1.2, -1.3, -1.4]"), "observer.poles");
   CHECK(reason.find("expected 6 (4 plant states + 2 disturbance states") != std::string::npos);
+  CHECK(reason.find("(or 4, the plant states' alone)") != std::string::npos);
+}
+
+TEST_CASE("the plant states' poles alone derive the disturbance poles (design.md 2.2 example)", "[mission]") {
+  const std::string text = replace(M, "poles = [-1.0, -1.1, -1.2, -1.3, -1.4, -1.5]", "poles = [-1.0, -1.1, -1.2, -1.3]");
+  const Mission m = load_text(text);
+  REQUIRE(m.observer.poles.size() == 6);
+  CHECK(m.observer.disturbance_poles_derived);
+  CHECK(m.observer.poles[3] == std::complex<double>(-1.3, 0.0));
+  CHECK(m.observer.poles[4] == std::complex<double>(0.8 * -1.0, 0.0));
+  CHECK(m.observer.poles[5] == std::complex<double>(0.8 * -1.0 * 1.05, 0.0));
 }
 
 TEST_CASE("controller poles of the wrong count are rejected", "[mission]") {

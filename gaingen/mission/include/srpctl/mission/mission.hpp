@@ -70,6 +70,9 @@ struct ObserverSection {
   // plant-state poles (the non-augmented observer uses them), the last q those of the disturbance states.
   std::vector<std::complex<double>> poles;
   bool disturbance = true;  // augment with constant disturbance states entering through G
+  // True when the file gave only the n plant-state poles and the q disturbance poles were derived
+  // (0.8 Re of the slowest given pole, spread by 5 %; docs/mission-format.md).
+  bool disturbance_poles_derived = false;
 };
 
 // Discrete-time noise model for observer.design = kalman (what MATLAB's kalman(sys_d, Qn, Rn) takes):
