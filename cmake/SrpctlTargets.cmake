@@ -101,7 +101,7 @@ function(srpctl_add_gains)
   file(RELATIVE_PATH mission_rel "${PROJECT_SOURCE_DIR}" "${ARG_MISSION}")
   if(NOT TARGET srpctl_gains_${ARG_NAME})
     add_custom_command(OUTPUT "${header}" "${dir}/design.json"
-      COMMAND "${gaingen}" design "${mission_rel}" --out "${dir}/work"
+      COMMAND "${gaingen}" design "${mission_rel}" --out "${dir}/work" --quiet
       COMMAND "${CMAKE_COMMAND}" -E make_directory "${dir}/srpctl/gains"
       COMMAND "${CMAKE_COMMAND}" -E copy "${dir}/work/gains.hpp" "${header}"
       COMMAND "${CMAKE_COMMAND}" -E copy "${dir}/work/design.json" "${dir}/design.json"

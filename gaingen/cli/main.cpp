@@ -1,5 +1,5 @@
 // gaingen: mission file -> verified gains, generated constexpr tables and a design report.
-//   gaingen design MISSION.toml --out DIR   writes DIR/gains.hpp and DIR/design.json
+//   gaingen design MISSION.toml --out DIR [--quiet]   writes DIR/gains.hpp and DIR/design.json
 //   gaingen check MISSION.toml              validates and prints the analysis, writes nothing
 // Exit status (design.md 2.4): 0 success, 2 bad input, 3 infeasible design, 1 anything else. Nothing is
 // written unless everything succeeded; each file is written to a temporary and renamed.
@@ -121,10 +121,12 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::string mission_file;
   std::string out_dir;
+  bool quiet = false;
 
   CLI::App* design = app.add_subcommand("design", "design the gains and write DIR/gains.hpp and DIR/design.json");
   design->add_option("mission", mission_file, "mission file (TOML)")->required();
   design->add_option("--out", out_dir, "output directory (created if missing)")->required();
+  design->add_flag("--quiet", quiet, "print nothing but errors");
   CLI::App* check = app.add_subcommand("check", "validate the mission and print the analysis; writes nothing");
   check->add_option("mission", mission_file, "mission file (TOML)")->required();
 
@@ -146,6 +148,6 @@ int main(int argc, char** argv) {
     std::filesystem::create_directories(out_dir);
     ms::write_file_atomically(std::filesystem::path(out_dir) / "gains.hpp", header);
     ms::write_file_atomically(std::filesystem::path(out_dir) / "design.json", json);
-    print_summary(r, std::cout);
+    if (!quiet) print_summary(r, std::cout);
   });
 }

@@ -1,6 +1,7 @@
 # No heap, no exceptions in the firmware: a link that must succeed, and one that must fail.
 add_executable(heap_free_closure heap_free_closure.cpp)
 srpctl_heap_free_link_check(heap_free_closure)
+srpctl_add_gains(TARGET heap_free_closure MISSION "${PROJECT_SOURCE_DIR}/missions/paper.toml" NAME paper)
 
 add_executable(heap_user EXCLUDE_FROM_ALL heap_user.cpp)
 srpctl_heap_free_link_check(heap_user)

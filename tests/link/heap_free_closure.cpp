@@ -5,6 +5,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include <srpctl/gains/paper.hpp>
+
 #include "srpctl/firmware/controller.hpp"
 #include "srpctl/firmware/linalg.hpp"
 
@@ -33,29 +35,15 @@ std::uint32_t exercise(const volatile std::uint8_t* seed) {
   return mask;
 }
 
-// The observer/controller step of the 6-state loop in one arithmetic. Zero tables: this program is
-// linked, never run, and the link is what is checked.
-template <typename Formats>
-std::uint32_t exercise_step(const volatile std::uint8_t* seed) {
-  static const srpctl::fw::Gains<Formats, 4, 2, 2, 2> tables{};
-  static srpctl::fw::ObserverController<Formats, 4, 2, 2, 2> controller(tables);
+// The observer/controller step of the paper mission's generated tables, in one arithmetic.
+template <typename Table>
+std::uint32_t exercise_step(const Table& table, const volatile std::uint8_t* seed) {
+  auto controller = srpctl::fw::make_controller(table);
   srpctl::fw::Vec<double, 2> u{};
   const auto status = controller.step_si(srpctl::fw::Vec<double, 2>{static_cast<double>(seed[0]), 0.0}, seed[1] != 0, u);
   controller.reset();
   return status.saturated + static_cast<std::uint32_t>(u[0] > 0.0) + controller.counters().steps;
 }
-
-struct Q31Formats {
-  using State = Q<30>;
-  using Measurement = Q<30>;
-  using Command = Q<30>;
-  using PhiMinusI = Q<31>;
-  using Gamma = Q<31>;
-  using C = Q<30>;
-  using L = Q<28>;
-  using K = Q<28>;
-  using Init = Q<30>;
-};
 
 volatile std::uint8_t g_seed[64];
 volatile std::uint32_t g_sink;
@@ -65,8 +53,8 @@ volatile std::uint32_t g_sink;
 extern "C" [[noreturn]] void srpctl_link_check_entry() {
   g_sink = exercise<float, float, float>(g_seed) + exercise<double, double, double>(g_seed) +
            exercise<Q<31>, Q<31>, Q<31>>(g_seed) + exercise<Q<28>, Q<20>, Q<20>>(g_seed) +
-           exercise_step<srpctl::fw::IeeeFormats<float>>(g_seed) + exercise_step<srpctl::fw::IeeeFormats<double>>(g_seed) +
-           exercise_step<Q31Formats>(g_seed);
+           exercise_step(srpctl::gains::paper::kFloat, g_seed) + exercise_step(srpctl::gains::paper::kDouble, g_seed) +
+           exercise_step(srpctl::gains::paper::kQ31, g_seed);
   for (;;) {
   }
 }

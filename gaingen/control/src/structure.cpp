@@ -22,41 +22,47 @@ void check_pair(const MatrixXd& A, const MatrixXd& B, const char* what) {
 
 }  // namespace
 
-ModeAnalysis controllability(const MatrixXd& A, const MatrixXd& B, double relative_tolerance) {
-  check_pair(A, B, "controllability");
+ControllabilityStaircase controllability_staircase(const MatrixXd& A, const MatrixXd& B, double absolute_tolerance) {
   const Index n = A.rows();
-  const double scale =
-      std::max({A.norm(), B.norm(), std::numeric_limits<double>::min()});
-  const double tol_abs = relative_tolerance * scale;
-
-  MatrixXd At = A;            // U^T A U, updated as the staircase grows
-  MatrixXd coupling = B;      // the block to compress next: rows offset..n-1
+  ControllabilityStaircase result;
+  result.T = MatrixXd::Identity(n, n);
+  MatrixXd At = A;            // T' A T, built up block by block
+  MatrixXd coupling = B;      // the block that reaches the states not yet controllable
   Index offset = 0;           // dimension of the controllable part found so far
   while (offset < n && coupling.cols() > 0) {
     Eigen::JacobiSVD<MatrixXd> svd(coupling, Eigen::ComputeFullU);
     const auto& sigma = svd.singularValues();
     Index r = 0;
-    while (r < sigma.size() && sigma(r) > tol_abs) ++r;
+    while (r < sigma.size() && sigma(r) > absolute_tolerance) ++r;
     if (r == 0) break;
     // Rotate the remaining coordinates so that the new controllable directions come first.
     const MatrixXd& U = svd.matrixU();
     const Index rest = n - offset;
     At.bottomRows(rest) = U.transpose() * At.bottomRows(rest);
     At.rightCols(rest) = At.rightCols(rest) * U;
+    result.T.rightCols(rest) = result.T.rightCols(rest) * U;
     const Index previous = offset;
     offset += r;
     coupling = At.block(offset, previous, n - offset, r);
   }
-
-  ModeAnalysis out;
-  out.rank = offset;
-  out.states = n;
+  result.controllable_dimension = static_cast<int>(offset);
   if (offset < n) {
     const Eigen::EigenSolver<MatrixXd> es(At.bottomRightCorner(n - offset, n - offset), false);
-    for (Index i = 0; i < es.eigenvalues().size(); ++i) out.deficient_modes.push_back(es.eigenvalues()(i));
-    std::sort(out.deficient_modes.begin(), out.deficient_modes.end(),
-              [](auto a, auto b) { return a.real() != b.real() ? a.real() > b.real() : a.imag() > b.imag(); });
+    for (Index i = 0; i < es.eigenvalues().size(); ++i) result.uncontrollable_modes.push_back(es.eigenvalues()(i));
   }
+  return result;
+}
+
+ModeAnalysis controllability(const MatrixXd& A, const MatrixXd& B, double relative_tolerance) {
+  check_pair(A, B, "controllability");
+  const double scale = std::max({A.norm(), B.norm(), std::numeric_limits<double>::min()});
+  const ControllabilityStaircase staircase = controllability_staircase(A, B, relative_tolerance * scale);
+  ModeAnalysis out;
+  out.rank = staircase.controllable_dimension;
+  out.states = A.rows();
+  out.deficient_modes = staircase.uncontrollable_modes;
+  std::sort(out.deficient_modes.begin(), out.deficient_modes.end(),
+            [](auto a, auto b) { return a.real() != b.real() ? a.real() > b.real() : a.imag() > b.imag(); });
   return out;
 }
 

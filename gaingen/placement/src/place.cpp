@@ -148,34 +148,9 @@ double condition_number(const MatrixXcd& X) {
 }  // namespace
 
 ControllabilityStaircase controllability_staircase(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B) {
-  const Eigen::Index n = A.rows();
-  MatrixXd AB(n, n + B.cols());
+  MatrixXd AB(A.rows(), A.cols() + B.cols());
   AB << A, B;
-  const double tol = static_cast<double>(n) * kEps * AB.norm();
-  ControllabilityStaircase result;
-  result.T = MatrixXd::Identity(n, n);
-  MatrixXd At = A;      // Tᵀ A T, built up block by block
-  MatrixXd block = B;   // the part of the input (then of At) that reaches the states not yet controllable
-  Eigen::Index k = 0;   // controllable dimension so far
-  while (k < n) {
-    const Eigen::JacobiSVD<MatrixXd> svd(block, Eigen::ComputeFullU);
-    const Eigen::VectorXd& s = svd.singularValues();
-    Eigen::Index rho = 0;
-    while (rho < s.size() && s(rho) > tol) ++rho;
-    if (rho == 0) break;
-    const MatrixXd& U = svd.matrixU();  // Uᵀ block = [Σ Vᵀ; 0]: rho new controllable directions first
-    At.bottomRows(n - k) = U.transpose() * At.bottomRows(n - k);
-    At.rightCols(n - k) = At.rightCols(n - k) * U;
-    result.T.rightCols(n - k) = result.T.rightCols(n - k) * U;
-    block = At.block(k + rho, k, n - k - rho, rho);
-    k += rho;
-  }
-  result.controllable_dimension = static_cast<int>(k);
-  if (k < n) {
-    const Eigen::EigenSolver<MatrixXd> eig(At.bottomRightCorner(n - k, n - k), false);
-    for (Eigen::Index i = 0; i < eig.eigenvalues().size(); ++i) result.uncontrollable_modes.push_back(eig.eigenvalues()(i));
-  }
-  return result;
+  return control::controllability_staircase(A, B, static_cast<double>(A.rows()) * kEps * AB.norm());
 }
 
 PlaceResult place(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const std::vector<std::complex<double>>& poles,

@@ -31,6 +31,18 @@ struct ModeAnalysis {
   bool full_rank() const { return rank == states; }
 };
 
+// Controllability staircase form (Van Dooren 1981): T orthogonal with T' A T = [A_c A_12; 0 A_u],
+// T' B = [B_c; 0], (A_c, B_c) controllable of dimension controllable_dimension; singular values at or
+// below absolute_tolerance count as zero. The one implementation behind controllability() and
+// placement::place().
+struct ControllabilityStaircase {
+  Eigen::MatrixXd T;
+  int controllable_dimension = 0;
+  std::vector<std::complex<double>> uncontrollable_modes;  // eig(A_u)
+};
+ControllabilityStaircase controllability_staircase(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
+                                                   double absolute_tolerance);
+
 ModeAnalysis controllability(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
                              double relative_tolerance = kDefaultRankTolerance);
 ModeAnalysis observability(const Eigen::MatrixXd& A, const Eigen::MatrixXd& C,

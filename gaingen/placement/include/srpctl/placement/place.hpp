@@ -65,6 +65,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "srpctl/control/structure.hpp"
+
 namespace srpctl::placement {
 
 // A pole placement request that cannot be met, or was met less accurately than promised.
@@ -106,14 +108,9 @@ struct PlaceResult {
 PlaceResult place(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
                   const std::vector<std::complex<double>>& poles, const PlaceOptions& options = {});
 
-// Controllability staircase form (Van Dooren 1981): T orthogonal with Tᵀ A T = [A_c A₁₂; 0 A_u],
-// Tᵀ B = [B_c; 0], (A_c, B_c) controllable of dimension controllable_dimension. Rank decisions: singular
-// values ≤ n·ε·‖[A B]‖_F count as zero.
-struct ControllabilityStaircase {
-  Eigen::MatrixXd T;
-  int controllable_dimension = 0;
-  std::vector<std::complex<double>> uncontrollable_modes;  // eig(A_u)
-};
+// The controllability staircase of srpctl::control (Van Dooren 1981), with place()'s rank decision:
+// singular values <= n eps ||[A B]||_F count as zero.
+using control::ControllabilityStaircase;
 ControllabilityStaircase controllability_staircase(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B);
 
 }  // namespace srpctl::placement
