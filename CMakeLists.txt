@@ -38,6 +38,11 @@ if(NOT CMAKE_CROSSCOMPILING)
   add_subdirectory(bench)
 endif()
 
+# The step's footprint and instruction count on the bare-metal targets (make bench).
+if(SRPCTL_PLATFORM_KIND STREQUAL "baremetal")
+  add_subdirectory(bench/firmware)
+endif()
+
 if(SRPCTL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

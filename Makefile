@@ -43,6 +43,10 @@ bench: setup
 	cmake --build --preset host
 	build/host/bin/bench_riccati
 	build/host/bin/lambert_bench
+	cmake --preset cortex-m4f
+	cmake --build --preset cortex-m4f
+	echo "=== firmware step on Cortex-M4F (paper mission, 4 + 2 states, 2 inputs, 2 outputs)"
+	bench/firmware/count-instructions.sh build/cortex-m4f mps2-an386
 
 format:
 	git ls-files '*.cpp' '*.hpp' | xargs clang-format -i
