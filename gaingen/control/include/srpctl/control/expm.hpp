@@ -11,7 +11,7 @@
 // computed exactly (the matrices here are small), where the paper estimates them.
 //
 // Precondition: A square and finite, e^A representable in double (throws InvalidInputError otherwise).
-// Not implemented: the paper's exact treatment of triangular A (its step 13), so for extremely
+// Limitation: the paper's exact treatment of triangular A (its step 13) is not used, so for extremely
 // non-normal A (off-diagonal entries ~1e15 times the spectrum) accuracy degrades; up to 1e12 it holds.
 // Accuracy: backward error ||dA||/||A|| <= 2^-53 in exact arithmetic of the approximant. Measured
 // (tests/host/control/expm_test.cpp, discretize_test.cpp): closed forms to <= 1e-14 normwise relative
