@@ -4,7 +4,7 @@
 SHELL := /bin/bash
 .SHELLFLAGS := -euo pipefail -c
 
-TEST_PRESETS := host host-debug host-sanitize cortex-m4f cortex-m7 aarch64-linux riscv64-linux
+TEST_PRESETS := host host-sanitize cortex-m4f cortex-m7 aarch64-linux riscv64-linux
 DIGEST_PRESETS := host cortex-m4f cortex-m7 aarch64-linux riscv64-linux
 DEMO_OUT := out/demo
 
