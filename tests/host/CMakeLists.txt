@@ -13,6 +13,6 @@ target_link_libraries(firmware_tests PRIVATE srpctl_catch_main srpctl::firmware 
 srpctl_host_target(firmware_tests)
 catch_discover_tests(firmware_tests TEST_PREFIX "firmware.")
 # Host tests of gaingen and hostsim parts, one folder each.
-foreach(part mission control placement astro gaingen hostsim)
+foreach(part mission control placement analysis astro gaingen hostsim)
   add_subdirectory(${part})
 endforeach()

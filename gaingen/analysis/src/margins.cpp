@@ -1,0 +1,236 @@
+#include "srpctl/analysis/margins.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+
+#include "srpctl/control/errors.hpp"
+
+namespace srpctl::analysis {
+namespace {
+
+using Eigen::Index;
+using Eigen::MatrixXcd;
+using Eigen::MatrixXd;
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Root of f between lo and hi, where f changes sign, to 1e-12 relative in w.
+double bisect(const std::function<double(double)>& f, double lo, double hi) {
+  double f_lo = f(lo);
+  for (int i = 0; i < 200 && hi - lo > 1e-12 * hi; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    const double f_mid = f(mid);
+    if ((f_mid < 0.0) == (f_lo < 0.0)) {
+      lo = mid;
+      f_lo = f_mid;
+    } else {
+      hi = mid;
+    }
+  }
+  return 0.5 * (lo + hi);
+}
+
+// Maximum of f on [lo, hi] by golden section (f unimodal there: the grid bracketed the peak).
+double golden_max(const std::function<double(double)>& f, double lo, double hi, double* w_at_max) {
+  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+  double a = lo, b = hi;
+  double c = b - g * (b - a), d = a + g * (b - a);
+  double fc = f(c), fd = f(d);
+  for (int i = 0; i < 200 && b - a > 1e-12 * b; ++i) {
+    if (fc > fd) {
+      b = d;
+      d = c;
+      fd = fc;
+      c = b - g * (b - a);
+      fc = f(c);
+    } else {
+      a = c;
+      c = d;
+      fc = fd;
+      d = a + g * (b - a);
+      fd = f(d);
+    }
+  }
+  *w_at_max = fc > fd ? c : d;
+  return std::max(fc, fd);
+}
+
+double max_singular_value(const MatrixXcd& M) { return Eigen::JacobiSVD<MatrixXcd>(M).singularValues()(0); }
+
+MatrixXcd sensitivity(const StateSpace& loop, double w) {
+  const MatrixXcd L = frequency_response(loop, w);
+  return (MatrixXcd::Identity(L.rows(), L.cols()) + L).inverse();
+}
+
+MatrixXd closed_loop_matrix(const StateSpace& loop) {
+  const Index m = loop.inputs();
+  const MatrixXd I_plus_D = MatrixXd::Identity(m, m) + loop.D;
+  return loop.A - loop.B * I_plus_D.partialPivLu().solve(loop.C);
+}
+
+// Continuous equivalents |s| [rad/s] of the eigenvalues of M (a loop's open- or closed-loop matrix).
+void append_pole_frequencies(const StateSpace& loop, const MatrixXd& M, std::vector<double>* out) {
+  if (M.rows() == 0) return;
+  const Eigen::VectorXcd eig = M.eigenvalues();
+  for (Index i = 0; i < eig.size(); ++i) {
+    if (loop.discrete()) {
+      if (std::abs(eig(i)) == 0.0) continue;
+      out->push_back(std::abs(std::log(eig(i))) / loop.sample_time_s);
+    } else {
+      out->push_back(std::abs(eig(i)));
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<double> FrequencyGrid::points() const {
+  if (!(w_min_rad_s > 0.0) || !(w_max_rad_s > w_min_rad_s) || points_per_decade < 2)
+    throw control::InvalidInputError("analysis: a frequency grid needs 0 < w_min < w_max and >= 2 points per decade");
+  const double decades = std::log10(w_max_rad_s / w_min_rad_s);
+  const int n = std::max(2, static_cast<int>(std::ceil(decades * points_per_decade)) + 1);
+  std::vector<double> w(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) w[static_cast<std::size_t>(i)] = w_min_rad_s * std::pow(10.0, decades * i / (n - 1));
+  w.back() = w_max_rad_s;
+  return w;
+}
+
+FrequencyGrid default_grid(const StateSpace& loop) {
+  validate(loop);
+  std::vector<double> f;
+  append_pole_frequencies(loop, loop.A, &f);
+  append_pole_frequencies(loop, closed_loop_matrix(loop), &f);
+  double fastest = 0.0;
+  for (double x : f) fastest = std::max(fastest, x);
+  double slowest = kInf;
+  for (double x : f)
+    if (x > 1e-12 * fastest) slowest = std::min(slowest, x);
+  if (!(fastest > 0.0)) slowest = fastest = 1.0;
+  FrequencyGrid grid{1e-3 * slowest, 1e3 * fastest, 200};
+  if (loop.discrete()) grid.w_max_rad_s = std::min(grid.w_max_rad_s, kPi / loop.sample_time_s);
+  if (grid.w_min_rad_s >= grid.w_max_rad_s) grid.w_min_rad_s = 1e-3 * grid.w_max_rad_s;
+  return grid;
+}
+
+std::complex<double> channel_loop(const StateSpace& loop, int channel, double w) {
+  const MatrixXcd L = frequency_response(loop, w);
+  const Index m = L.rows();
+  if (L.cols() != m || channel < 0 || channel >= m)
+    throw control::InvalidInputError("analysis: channel_loop needs a square loop and a channel in range");
+  MatrixXcd E = MatrixXcd::Identity(m, m);
+  E(channel, channel) = 0.0;
+  const MatrixXcd closed_others = (MatrixXcd::Identity(m, m) + L * E).partialPivLu().solve(L);
+  return closed_others(channel, channel);
+}
+
+std::vector<ChannelMargins> channel_margins(const StateSpace& loop, const FrequencyGrid& grid) {
+  validate(loop);
+  const std::vector<double> w = grid.points();
+  std::vector<ChannelMargins> out;
+  for (int ch = 0; ch < static_cast<int>(loop.inputs()); ++ch) {
+    ChannelMargins m;
+    m.channel = ch;
+    const auto l = [&](double x) { return channel_loop(loop, ch, x); };
+    const auto imag = [&](double x) { return l(x).imag(); };
+    const auto mag_minus_one = [&](double x) { return std::abs(l(x)) - 1.0; };
+    std::complex<double> prev = l(w[0]);
+    for (std::size_t k = 1; k < w.size(); ++k) {
+      const std::complex<double> cur = l(w[k]);
+      if ((prev.imag() < 0.0) != (cur.imag() < 0.0)) {
+        const double wc = bisect(imag, w[k - 1], w[k]);
+        const std::complex<double> at = l(wc);
+        if (at.real() < 0.0) {
+          const double factor = 1.0 / std::abs(at);
+          if (factor > 1.0 && (!m.gain_margin_upper || factor < *m.gain_margin_upper)) {
+            m.gain_margin_upper = factor;
+            m.phase_crossover_rad_s = wc;
+          }
+          if (factor < 1.0 && (!m.gain_margin_lower || factor > *m.gain_margin_lower)) m.gain_margin_lower = factor;
+        }
+      }
+      if ((std::abs(prev) < 1.0) != (std::abs(cur) < 1.0)) {
+        const double wc = bisect(mag_minus_one, w[k - 1], w[k]);
+        double pm = 180.0 + std::arg(l(wc)) * 180.0 / kPi;
+        if (pm > 180.0) pm -= 360.0;
+        if (!m.phase_margin_deg || std::abs(pm) < std::abs(*m.phase_margin_deg)) {
+          m.phase_margin_deg = pm;
+          m.gain_crossover_rad_s = wc;
+        }
+      }
+      prev = cur;
+    }
+    out.push_back(m);
+  }
+  return out;
+}
+
+DiskMargin disk_from_alpha(double alpha, double sigma) {
+  DiskMargin d;
+  d.sigma = sigma;
+  d.alpha = alpha;
+  d.gain_lower = std::max(0.0, (2.0 - (1.0 - sigma) * alpha) / (2.0 + (1.0 + sigma) * alpha));
+  const double den = 2.0 - (1.0 + sigma) * alpha;
+  d.gain_upper = den > 0.0 ? (2.0 + (1.0 - sigma) * alpha) / den : kInf;
+  double c;
+  if (d.gain_lower <= 0.0)
+    c = -1.0;
+  else if (std::isinf(d.gain_upper))
+    c = d.gain_lower;
+  else
+    c = (1.0 + d.gain_lower * d.gain_upper) / (d.gain_lower + d.gain_upper);
+  d.phase_deg = std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / kPi;
+  return d;
+}
+
+DiskMargin disk_margin(const StateSpace& loop, double sigma, const FrequencyGrid& grid) {
+  validate(loop);
+  if (!closed_loop_stable(loop)) {
+    DiskMargin d = disk_from_alpha(0.0, sigma);
+    return d;
+  }
+  const Index m = loop.inputs();
+  const MatrixXcd shift = MatrixXcd::Identity(m, m) * (0.5 * (sigma - 1.0));
+  const auto peak = [&](double w) { return max_singular_value(sensitivity(loop, w) + shift); };
+  const std::vector<double> w = grid.points();
+  std::size_t best = 0;
+  std::vector<double> v(w.size());
+  for (std::size_t k = 0; k < w.size(); ++k) {
+    v[k] = peak(w[k]);
+    if (v[k] > v[best]) best = k;
+  }
+  double w_peak = w[best];
+  double value = v[best];
+  if (best > 0 && best + 1 < w.size()) value = std::max(value, golden_max(peak, w[best - 1], w[best + 1], &w_peak));
+  DiskMargin d = disk_from_alpha(1.0 / value, sigma);
+  d.peak_frequency_rad_s = w_peak;
+  return d;
+}
+
+SingularValueCurves sensitivity_singular_values(const StateSpace& loop, const FrequencyGrid& grid) {
+  validate(loop);
+  SingularValueCurves out;
+  out.w_rad_s = grid.points();
+  for (double w : out.w_rad_s) {
+    const MatrixXcd S = sensitivity(loop, w);
+    const MatrixXcd T = MatrixXcd::Identity(S.rows(), S.cols()) - S;
+    out.sensitivity.push_back(Eigen::JacobiSVD<MatrixXcd>(S).singularValues());
+    out.complementary_sensitivity.push_back(Eigen::JacobiSVD<MatrixXcd>(T).singularValues());
+  }
+  return out;
+}
+
+bool closed_loop_stable(const StateSpace& loop) {
+  validate(loop);
+  if (loop.states() == 0) return true;
+  const Eigen::VectorXcd eig = closed_loop_matrix(loop).eigenvalues();
+  for (Index i = 0; i < eig.size(); ++i) {
+    if (loop.discrete() ? std::abs(eig(i)) >= 1.0 : eig(i).real() >= 0.0) return false;
+  }
+  return true;
+}
+
+}  // namespace srpctl::analysis
