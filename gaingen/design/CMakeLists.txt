@@ -1,9 +1,10 @@
 # srpctl::gaingen — the design pipeline: mission -> gains, fixed-point tables, emitted header and report.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
-add_library(srpctl_gaingen STATIC src/design.cpp src/quantize.cpp src/emit_header.cpp src/emit_json.cpp src/sha256.cpp)
+add_library(srpctl_gaingen STATIC src/design.cpp src/quantize.cpp src/emit_header.cpp src/emit_json.cpp src/sha256.cpp
+            src/loop_report.cpp)
 add_library(srpctl::gaingen ALIAS srpctl_gaingen)
 target_include_directories(srpctl_gaingen PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
-target_link_libraries(srpctl_gaingen PUBLIC srpctl::mission srpctl::control srpctl::placement Eigen3::Eigen
+target_link_libraries(srpctl_gaingen PUBLIC srpctl::mission srpctl::control srpctl::placement srpctl::analysis Eigen3::Eigen
                       PRIVATE nlohmann_json::nlohmann_json)
 srpctl_host_target(srpctl_gaingen)

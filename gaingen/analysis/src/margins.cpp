@@ -108,9 +108,9 @@ FrequencyGrid default_grid(const StateSpace& loop) {
   for (double x : f) fastest = std::max(fastest, x);
   double slowest = kInf;
   for (double x : f)
-    if (x > 1e-12 * fastest) slowest = std::min(slowest, x);
+    if (x > 1e-7 * fastest) slowest = std::min(slowest, x);  // below: an integrator, up to rounding
   if (!(fastest > 0.0)) slowest = fastest = 1.0;
-  FrequencyGrid grid{1e-3 * slowest, 1e3 * fastest, 200};
+  FrequencyGrid grid{0.1 * slowest, 100.0 * fastest, 200};
   if (loop.discrete()) grid.w_max_rad_s = std::min(grid.w_max_rad_s, kPi / loop.sample_time_s);
   if (grid.w_min_rad_s >= grid.w_max_rad_s) grid.w_min_rad_s = 1e-3 * grid.w_max_rad_s;
   return grid;

@@ -1,6 +1,7 @@
 #include "srpctl/analysis/state_space.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "srpctl/control/errors.hpp"
@@ -42,7 +43,11 @@ Eigen::MatrixXcd frequency_response(const StateSpace& s, double w_rad_s) {
   M.diagonal().array() += point;
   const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(M);
   // A singular (sI - A) means w hits a pole; reciprocal condition below eps is that, numerically.
-  require(lu.rcond() > 1e-14, "the frequency " + std::to_string(w_rad_s) + " rad/s is a pole of the system");
+  if (!(lu.rcond() > 1e-14)) {
+    char w[32];
+    std::snprintf(w, sizeof w, "%.6g", w_rad_s);
+    require(false, std::string("the frequency ") + w + " rad/s is a pole of the system");
+  }
   return s.C.cast<std::complex<double>>() * lu.solve(s.B.cast<std::complex<double>>()) +
          s.D.cast<std::complex<double>>();
 }

@@ -40,8 +40,9 @@ struct FrequencyGrid {
   std::vector<double> points() const;  // logarithmic, both ends included
 };
 
-/// From 1e-3 times the slowest nonzero |s| of the open- and closed-loop poles (1 rad/s when all are 0) to
-/// 1e3 times the fastest, capped at the Nyquist frequency pi/T for a discrete loop.
+/// From 0.1 times the slowest nonzero |s| of the open- and closed-loop poles (1 rad/s when all are 0) to
+/// 100 times the fastest, capped at the Nyquist frequency pi/T for a discrete loop. Poles below 1e-7 times
+/// the fastest are integrators (s = 0, z = 1, up to rounding) and left out: the response there is infinite.
 FrequencyGrid default_grid(const StateSpace& loop);
 
 struct ChannelMargins {
