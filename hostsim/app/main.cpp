@@ -1,11 +1,22 @@
 // hostsim: the double-precision truth model and every way to run the firmware against it.
+//   hostsim run MISSION.toml --out DIR [--method NAME|all] [--arith double|float|q31]
+// flies the methods (srpctl/hostsim/simulate.hpp) and writes DIR/<method>.csv and DIR/metrics.json
+// (design.md 2.4, docs/hostsim.md), a summary table on stdout, progress on stderr when it is a terminal.
+// Exit status: 0; 2 bad input (mission errors as FILE:LINE:COL: error: KEY: ..., unknown method or
+// arithmetic, dimensions or q31 tables not compiled in); 3 the method's design is infeasible (with
+// --method all such a method is listed under "unavailable" instead); 1 anything else. Nothing is written
+// unless every requested output was computed.
 //   hostsim lambert --mu MU --r1 X,Y[,Z] --r2 X,Y[,Z] --tof T [--revs M] [--retrograde]
 // prints {"solutions": [{"revs": N, "branch": "low"|"high"|null, "v1": [...], "v2": [...]}, ...]} for
 // every N = 0..M (N = 0 first, then the low and high branch of each N), in the units of MU (km^3/s^2
 // with km and s, m^3/s^2 with m and s, or canonical units). 2D input (z = 0) gives 2D velocities.
 // Exit status (design.md 2.4): 0; 2 bad input (tof <= 0, |r| = 0, 0 or 180 degree transfer, non-finite
 // or malformed numbers); 3 more revolutions than the time of flight allows; 1 anything else.
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
+#include <cstdio>
+#include <filesystem>
 #include <Eigen/Dense>
 #include <cmath>
 #include <iostream>
@@ -14,6 +25,15 @@
 #include <vector>
 
 #include "srpctl/astro/lambert.hpp"
+#include "srpctl/control/errors.hpp"
+#include "srpctl/gaingen/sha256.hpp"
+#include "srpctl/hostsim/output.hpp"
+#include "srpctl/hostsim/scenario.hpp"
+#include "srpctl/hostsim/simulate.hpp"
+#include "srpctl/mission/atomic_file.hpp"
+#include "srpctl/mission/input_error.hpp"
+#include "srpctl/mission/mission.hpp"
+#include "srpctl/placement/place.hpp"
 
 namespace {
 
@@ -83,6 +103,94 @@ int lambert(double mu, const std::vector<double>& r1_in, const std::vector<doubl
   }
 }
 
+struct RunOptions {
+  std::string mission_file;
+  std::string out_dir;
+  std::string method = "all";
+  std::string arith = "double";
+};
+
+int run(const RunOptions& o) {
+  namespace hs = srpctl::hostsim;
+  namespace ms = srpctl::mission;
+  const auto fail = [&](const std::string& what, int status) {
+    std::cerr << o.mission_file << ": error: " << what << "\n";
+    return status;
+  };
+  std::vector<hs::Method> methods;
+  if (o.method == "all") {
+    methods.assign(std::begin(hs::kAllMethods), std::end(hs::kAllMethods));
+  } else if (const auto m = hs::parse_method(o.method)) {
+    methods.push_back(*m);
+  } else {
+    std::cerr << "hostsim run: error: --method: unknown method \"" << o.method
+              << "\"; expected all, open-loop, lqr, observer, observer-lqr, observer-lqr-dob or hinf\n";
+    return kExitBadInput;
+  }
+  ms::Arithmetic arith = ms::Arithmetic::float64;
+  if (o.arith == "float") {
+    arith = ms::Arithmetic::float32;
+  } else if (o.arith == "q31") {
+    arith = ms::Arithmetic::q31;
+  } else if (o.arith != "double") {
+    std::cerr << "hostsim run: error: --arith: unknown arithmetic \"" << o.arith << "\"; expected double, float or q31\n";
+    return kExitBadInput;
+  }
+  const bool progress_shown = isatty(STDERR_FILENO) == 1;
+  try {
+    const std::string bytes = ms::read_mission_file(o.mission_file);
+    const ms::Mission mission = ms::parse_mission(bytes, o.mission_file);
+    const std::string sha = srpctl::gaingen::sha256_hex(bytes);
+    const hs::Scenario scenario = hs::build_scenario(mission);
+    std::vector<hs::MethodResult> results;
+    std::vector<hs::Unavailable> unavailable;
+    const bool all = o.method == "all";
+    for (const hs::Method m : methods) {
+      hs::Progress progress;
+      if (progress_shown) {
+        progress = [m](double f) { std::fprintf(stderr, "\rhostsim run: %-17s %3d%%", hs::to_string(m), static_cast<int>(100.0 * f)); };
+      }
+      try {
+        results.push_back(hs::run_method(scenario, mission, m, arith, sha, progress));
+      } catch (const srpctl::control::InfeasibleError& e) {
+        if (!all) return fail(std::string("method ") + hs::to_string(m) + ": design infeasible: " + e.what(), kExitInfeasible);
+        unavailable.push_back({m, std::string("design infeasible: ") + e.what()});
+      } catch (const srpctl::placement::PlacementError& e) {
+        if (!all) return fail(std::string("method ") + hs::to_string(m) + ": design infeasible: " + e.what(), kExitInfeasible);
+        unavailable.push_back({m, std::string("design infeasible: ") + e.what()});
+      } catch (const hs::Unsupported& e) {
+        if (!all) return fail(std::string("method ") + hs::to_string(m) + ": " + e.what(), kExitBadInput);
+        unavailable.push_back({m, e.what()});
+      }
+      if (progress_shown) std::fprintf(stderr, "\n");
+    }
+    if (results.empty()) return fail("no method could be run", kExitInfeasible);
+    // Everything is computed before the first byte is written.
+    std::vector<std::pair<std::string, std::string>> files;
+    for (const hs::MethodResult& r : results) files.emplace_back(std::string(hs::to_string(r.method)) + ".csv", hs::trace_csv(scenario, r));
+    files.emplace_back("metrics.json", hs::metrics_json(scenario, results, unavailable));
+    const std::string table = hs::summary_table(scenario, results, unavailable);
+    std::filesystem::create_directories(o.out_dir);
+    for (const auto& [name, text] : files) ms::write_file_atomically(std::filesystem::path(o.out_dir) / name, text);
+    std::cout << "mission " << mission.mission.name << " (" << ms::to_string(mission.plant.model) << " plant, "
+              << scenario.samples << " samples of " << scenario.sample_time_s << " s, arithmetic " << o.arith << ")\n"
+              << table;
+    for (const hs::Unavailable& u : unavailable) std::cerr << "hostsim run: " << hs::to_string(u.method) << " not run: " << u.reason << "\n";
+    return kExitOk;
+  } catch (const ms::InputError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const srpctl::astro::LambertError& e) {
+    return fail(std::string("guidance: no reference arc: ") + e.what(), kExitBadInput);
+  } catch (const hs::Unsupported& e) {
+    return fail(e.what(), kExitBadInput);
+  } catch (const srpctl::control::InfeasibleError& e) {
+    return fail(std::string("design infeasible: ") + e.what(), kExitInfeasible);
+  } catch (const std::exception& e) {
+    return fail(e.what(), kExitOther);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -100,11 +208,18 @@ int main(int argc, char** argv) {
   cmd->add_option("--tof", tof, "time of flight")->required();
   cmd->add_option("--revs", revs, "largest number of full revolutions (default 0)");
   cmd->add_flag("--retrograde", retrograde, "retrograde transfer (angular momentum along -z)");
+  RunOptions run_options;
+  CLI::App* run_cmd = app.add_subcommand("run", "fly the methods against the truth model; writes DIR/<method>.csv and DIR/metrics.json");
+  run_cmd->add_option("mission", run_options.mission_file, "mission file (TOML)")->required();
+  run_cmd->add_option("--out", run_options.out_dir, "output directory (created if missing)")->required();
+  run_cmd->add_option("--method", run_options.method, "open-loop, lqr, observer, observer-lqr, observer-lqr-dob, hinf or all (default)");
+  run_cmd->add_option("--arith", run_options.arith, "firmware arithmetic: double (default), float or q31");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int status = app.exit(e);
     return status == 0 ? kExitOk : kExitBadInput;
   }
+  if (*run_cmd) return run(run_options);
   return lambert(mu, r1, r2, tof, revs, retrograde);
 }

@@ -1,0 +1,37 @@
+// What `hostsim run` writes: one CSV per method, metrics.json, and the summary table on stdout.
+// Numbers are printed in shortest round-trip form (std::to_chars), so the files are exact and the
+// same bytes on every run (no timestamps).
+//
+// CSV columns (physical plants; explicit plants use x1.., y1.. in model units, suffix _u):
+//   t_s, x_m, y_m[, z_m], vx_m_s, vy_m_s[, vz_m_s]          true deviation from the reference arc
+//   xhat_m, ..., vxhat_m_s, ...[, dxhat_m_s2, ...]            firmware estimate (not for open-loop)
+//   cmd_x_m_s2, ...                                          firmware command
+//   ux_m_s2, ...                                             applied (after delay and saturation)
+//   meas_x_m, ...                                            measurement given to the firmware (nan: dropped)
+//   valid, used, rejection, degraded, saturated              sensor/firmware status (fw::Rejection codes)
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "srpctl/hostsim/simulate.hpp"
+
+namespace srpctl::hostsim {
+
+std::string trace_csv(const Scenario& s, const MethodResult& r);
+
+struct Unavailable {
+  Method method;
+  std::string reason;
+};
+
+/// {"<method>": {terminal_error_m, rms_error_m, control_energy, settling_time_s (null: never),
+///   steady_state_error_m, peak_error_m, arithmetic, gains, integrator: {...}, firmware: {...}}, ...,
+///  "unavailable": {"<method>": reason}} (the last only when some method of --method all has no design).
+std::string metrics_json(const Scenario& s, const std::vector<MethodResult>& results,
+                         const std::vector<Unavailable>& unavailable);
+
+std::string summary_table(const Scenario& s, const std::vector<MethodResult>& results,
+                          const std::vector<Unavailable>& unavailable);
+
+}  // namespace srpctl::hostsim

@@ -1,0 +1,74 @@
+// The truth model of one mission run: initial state, reference arc, plant, SRP, sensors and thrusters.
+//
+// State: the deviation from the reference (design.md 2.2's x), carried as a 6-vector `y`:
+//   physical plants  y = [δr; δv] in 3D [m, m/s] (z = 0 for planar missions), δ = true − reference arc;
+//   paper/explicit   y = [x; 0] with x the model's n ≤ 6 states.
+// Truth dynamics between two samples, the command u held constant (zero-order hold, design.md 4):
+//   plant.model = "gravity-gradient": the nonlinear two-body orbit + SRP, integrated in Encke form about
+//       the reference Lambert arc (astro::integrate_encke, Dormand–Prince 5(4) with error control);
+//   plant.model = "paper" or "explicit": the linear model x' = A x + B u + G w the paper simulates
+//       (design.md 6.6), integrated by the same Dormand–Prince 5(4); w = SRP at the true position
+//       ρ(t) + δr for physical SRP models (constant for the paper), the constant vector for explicit plants.
+// Reference arc: the Lambert arc (astro::solve_lambert) from scenario.meco_position to guidance.target_position
+// in guidance.time_of_flight with the requested revolutions/branch; ρ(t) = propagate_kepler(r1, v1, t).
+// Initial deviation: δr = injection_position_error, δv = (meco_velocity − v1) + injection_velocity_error;
+// explicit plants: scenario.initial_state.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "srpctl/astro/dopri5.hpp"
+#include "srpctl/astro/srp.hpp"
+#include "srpctl/astro/state.hpp"
+#include "srpctl/mission/mission.hpp"
+#include "srpctl/mission/plant.hpp"
+
+namespace srpctl::hostsim {
+
+using astro::Vector6d;
+
+enum class TruthModel { linear, encke };
+
+/// A valid mission that hostsim cannot run (dimensions or arithmetic not compiled in); exit status 2.
+class Unsupported : public std::runtime_error {
+ public:
+  explicit Unsupported(const std::string& what) : std::runtime_error(what) {}
+};
+
+struct Scenario {
+  const mission::Mission* mission = nullptr;  // the mission it was built from (outlives the Scenario)
+  TruthModel truth = TruthModel::linear;
+  bool physical = true;      // positions and velocities in m, m/s (not an explicit plant)
+  int dimension = 2;         // physical plants: 2 or 3
+  Eigen::Index n = 0, nu = 0, ny = 0, nq = 0;  // model states, inputs, outputs, disturbances
+  mission::LinearPlant plant;                   // the continuous model (linear truth; C for the sensor)
+  Eigen::Matrix<double, 6, 6> A6;               // plant.A, B, G padded with zeros (linear truth)
+  Eigen::Matrix<double, 6, 3> B6, G6;
+  double mu = 0.0;
+  astro::CartesianState reference_t0;  // the arc at t = 0 (physical plants)
+  astro::SrpModel srp;                 // physical plants
+  Eigen::VectorXd disturbance;         // explicit plants: the constant w (nq entries)
+  Vector6d initial;                    // y(0)
+  double sample_time_s = 0.0;
+  long samples = 0;                    // horizon / sample time, rounded to the nearest integer
+  astro::Dopri5Options integrator;
+};
+
+/// Builds the scenario of a validated mission. Throws astro::LambertError / AstroError (bad geometry),
+/// Unsupported for explicit plants beyond 6 states or 3 inputs/disturbances.
+Scenario build_scenario(const mission::Mission& mission);
+
+/// The model state x (n entries) from y.
+Eigen::VectorXd model_state(const Scenario& s, const Vector6d& y);
+
+/// The reference arc at time t (physical plants).
+astro::CartesianState reference_at(const Scenario& s, double t);
+
+/// y(t1) from y(t0) under the command u (nu entries, held over [t0, t1]). Accumulates integrator stats.
+Vector6d advance(const Scenario& s, double t0, double t1, const Vector6d& y, const Eigen::VectorXd& u,
+                 astro::Dopri5Stats* total = nullptr);
+
+}  // namespace srpctl::hostsim

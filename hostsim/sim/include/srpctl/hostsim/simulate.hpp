@@ -1,0 +1,88 @@
+// `hostsim run`: the methods of the paper's comparison flown against the truth model (scenario.hpp),
+// every controlled one through the real firmware step (srpctl::fw::ObserverController, linked in:
+// software in the loop) at the mission's sample time, in the chosen arithmetic.
+//
+// Methods (design.md 2.4, docs/hostsim.md):
+//   open-loop         no control; the sensor is still sampled (its readings are in the trace)
+//   lqr               A: the firmware step with full-state tables (C = I, L = I, Init = I: the estimate is
+//                     the measured state) measuring the true state exactly: u = -K x
+//   observer          B: the plant-state (Luenberger) observer without disturbance states, K = 0
+//   observer-lqr      C: the same observer with the controller's K
+//   observer-lqr-dob  C with constant disturbance states, cancelled by K_disturbance
+//   hinf              the mission's observer with the H-infinity state feedback (controller.design = hinf)
+// The controller gain of lqr, observer-lqr and observer-lqr-dob is the mission's controller.design
+// ("lqr" or "place"; "lqr" when the mission says "hinf").
+//
+// One sample k (t_k = k T, k = 0 .. N, N = horizon / T):
+//   measure y_k at t_k (sensor: bias, noise, quantization, dropout; lqr: the exact state),
+//   step the firmware -> command c_k, thrusters apply u_k = sat(c_{k-delay}) over [t_k, t_k+1),
+//   integrate the truth to t_k+1 with u_k held. The step at t_N is recorded, its command not applied.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "srpctl/astro/dopri5.hpp"
+#include "srpctl/hostsim/scenario.hpp"
+#include "srpctl/mission/mission.hpp"
+
+namespace srpctl::hostsim {
+
+enum class Method { open_loop, lqr, observer, observer_lqr, observer_lqr_dob, hinf };
+inline constexpr Method kAllMethods[] = {Method::open_loop,    Method::lqr,          Method::observer,
+                                         Method::observer_lqr, Method::observer_lqr_dob, Method::hinf};
+
+const char* to_string(Method method);
+std::optional<Method> parse_method(const std::string& name);
+
+/// Everything recorded at the samples k = 0 .. N (row-major per group).
+struct Trace {
+  Eigen::Index n = 0, nz = 0, nd = 0, nu = 0, ny = 0;  // state, estimate (0 open loop), disturbance estimate, inputs, outputs
+  long rows = 0;
+  std::vector<double> t;        // [s]
+  std::vector<double> x;        // true deviation, n per row
+  std::vector<double> e;        // tracking error C x (position deviation [m]), ny per row
+  std::vector<double> z;        // estimate (plant states then disturbance states), nz per row
+  std::vector<double> command;  // firmware command c_k, nu per row
+  std::vector<double> u;        // applied acceleration over [t_k, t_k+1) (0 in the last row), nu per row
+  std::vector<double> y;        // measurement as given to the firmware, ny per row (NaN if dropped)
+  std::vector<std::uint8_t> valid, used, rejection, degraded;
+  std::vector<std::uint32_t> saturated;  // firmware saturation mask
+};
+
+struct Metrics {
+  double terminal_error_m = 0.0;     // |C x(t_N)|  (paper eq. 23: the arc ends at the target)
+  double rms_error_m = 0.0;          // sqrt(1/T ∫ |C x|² dt)  (eq. 24, trapezoidal rule on the samples)
+  double control_energy = 0.0;       // ∫ uᵀu dt = Σ |u_k|² T  (eq. 25, exact for the held command) [m²/s³]
+  std::optional<double> settling_time_s;  // docs/hostsim.md; empty: never settles
+  double steady_state_error_m = 0.0; // max |C x| over the last 10 % of the horizon
+  double peak_error_m = 0.0;         // max |C x|
+};
+
+/// Computes the metrics of a trace with sample time T.
+Metrics compute_metrics(const Trace& trace, double sample_time_s);
+
+struct MethodResult {
+  Method method = Method::open_loop;
+  mission::Arithmetic arithmetic = mission::Arithmetic::float64;
+  Trace trace;
+  Metrics metrics;
+  astro::Dopri5Stats integrator;
+  std::uint32_t measurements_used = 0, rejected = 0, saturated_steps = 0;
+  std::string gains_source;  // "run time" or "compiled-in <header>"
+};
+
+/// Progress callback: fraction done in [0, 1].
+using Progress = std::function<void(double)>;
+
+/// Designs the method's gains (gaingen::design on a mission copy) and flies it. Throws
+/// control::InfeasibleError / placement::PlacementError when the design does not exist (hinf before
+/// gaingen implements it), Unsupported for dimensions or an arithmetic hostsim has no code for.
+MethodResult run_method(const Scenario& scenario, const mission::Mission& mission, Method method,
+                        mission::Arithmetic arithmetic, const std::string& mission_sha256, const Progress& progress = {});
+
+}  // namespace srpctl::hostsim

@@ -1,0 +1,156 @@
+// CSV, metrics.json and the summary table (output.hpp).
+#include "srpctl/hostsim/output.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+namespace srpctl::hostsim {
+namespace {
+
+void put(std::string& out, double v) {
+  if (std::isnan(v)) {
+    out += "nan";
+    return;
+  }
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, r.ptr);
+}
+
+void put(std::string& out, unsigned v) {
+  char buf[16];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, r.ptr);
+}
+
+std::vector<std::string> state_names(const Scenario& s, const std::string& prefix_pos, const std::string& hat) {
+  std::vector<std::string> names;
+  if (s.physical) {
+    const char* axes[] = {"x", "y", "z"};
+    for (int i = 0; i < s.dimension; ++i) names.push_back(prefix_pos + axes[i] + hat + "_m");
+    for (int i = 0; i < s.dimension; ++i) names.push_back(prefix_pos + "v" + axes[i] + hat + "_m_s");
+  } else {
+    for (Eigen::Index i = 0; i < s.n; ++i) names.push_back(prefix_pos + "x" + std::to_string(i + 1) + hat + "_u");
+  }
+  return names;
+}
+
+std::vector<std::string> axis_names(const Scenario& s, Eigen::Index count, const std::string& prefix, const std::string& unit) {
+  std::vector<std::string> names;
+  const char* axes[] = {"x", "y", "z"};
+  for (Eigen::Index i = 0; i < count; ++i)
+    names.push_back(prefix + (s.physical && i < 3 ? std::string(axes[i]) : std::to_string(i + 1)) + (s.physical ? unit : "_u"));
+  return names;
+}
+
+}  // namespace
+
+std::string trace_csv(const Scenario& s, const MethodResult& r) {
+  const Trace& tr = r.trace;
+  std::vector<std::string> cols{"t_s"};
+  for (const auto& c : state_names(s, "", "")) cols.push_back(c);
+  if (tr.nz > 0) {
+    for (const auto& c : state_names(s, "", "hat")) cols.push_back(c);
+    for (const auto& c : axis_names(s, tr.nd, "dhat_", "_m_s2")) cols.push_back(c);
+  }
+  for (const auto& c : axis_names(s, tr.nu, "cmd_", "_m_s2")) cols.push_back(c);
+  for (const auto& c : axis_names(s, tr.nu, "u", "_m_s2")) cols.push_back(c);
+  if (tr.ny == s.n) {
+    for (const auto& c : state_names(s, "meas_", "")) cols.push_back(c);
+  } else {
+    for (const auto& c : axis_names(s, tr.ny, "meas_", "_m")) cols.push_back(c);
+  }
+  for (const char* c : {"valid", "used", "rejection", "degraded", "saturated"}) cols.emplace_back(c);
+  std::string out;
+  out.reserve(static_cast<std::size_t>(tr.rows) * cols.size() * 12);
+  for (std::size_t i = 0; i < cols.size(); ++i) {
+    if (i != 0) out += ',';
+    out += cols[i];
+  }
+  out += '\n';
+  const auto group = [&](const std::vector<double>& v, Eigen::Index width, long k) {
+    for (Eigen::Index i = 0; i < width; ++i) {
+      out += ',';
+      put(out, v[static_cast<std::size_t>(k * width + i)]);
+    }
+  };
+  for (long k = 0; k < tr.rows; ++k) {
+    const auto ku = static_cast<std::size_t>(k);
+    put(out, tr.t[ku]);
+    group(tr.x, tr.n, k);
+    group(tr.z, tr.nz, k);
+    group(tr.command, tr.nu, k);
+    group(tr.u, tr.nu, k);
+    group(tr.y, tr.ny, k);
+    for (const unsigned v : {unsigned{tr.valid[ku]}, unsigned{tr.used[ku]}, unsigned{tr.rejection[ku]},
+                             unsigned{tr.degraded[ku]}, unsigned{tr.saturated[ku]}}) {
+      out += ',';
+      put(out, v);
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+std::string metrics_json(const Scenario& s, const std::vector<MethodResult>& results,
+                         const std::vector<Unavailable>& unavailable) {
+  nlohmann::ordered_json j;
+  for (const MethodResult& r : results) {
+    const Metrics& m = r.metrics;
+    nlohmann::ordered_json e;
+    e["terminal_error_m"] = m.terminal_error_m;
+    e["rms_error_m"] = m.rms_error_m;
+    e["control_energy"] = m.control_energy;
+    e["settling_time_s"] = m.settling_time_s ? nlohmann::ordered_json(*m.settling_time_s) : nlohmann::ordered_json(nullptr);
+    e["steady_state_error_m"] = m.steady_state_error_m;
+    e["peak_error_m"] = m.peak_error_m;
+    e["arithmetic"] = std::string(mission::to_string(r.arithmetic));
+    e["gains"] = r.gains_source;
+    e["samples"] = r.trace.rows;
+    e["integrator"] = {{"accepted_steps", r.integrator.accepted},
+                       {"rejected_steps", r.integrator.rejected},
+                       {"evaluations", r.integrator.evaluations}};
+    e["firmware"] = {{"measurements_used", r.measurements_used},
+                     {"rejected", r.rejected},
+                     {"saturated_steps", r.saturated_steps}};
+    j[to_string(r.method)] = e;
+  }
+  if (!unavailable.empty()) {
+    nlohmann::ordered_json u;
+    for (const Unavailable& x : unavailable) u[to_string(x.method)] = x.reason;
+    j["unavailable"] = u;
+  }
+  (void)s;
+  return j.dump(2) + "\n";
+}
+
+std::string summary_table(const Scenario& s, const std::vector<MethodResult>& results,
+                          const std::vector<Unavailable>& unavailable) {
+  const char* unit = s.physical ? "m" : "u";
+  std::string out;
+  char line[256];
+  std::snprintf(line, sizeof line, "%-17s %14s %14s %14s %12s %14s\n", "method", "terminal", "rms", "energy", "settling",
+                "steady state");
+  out += line;
+  std::snprintf(line, sizeof line, "%-17s %14s %14s %14s %12s %14s\n", "", unit, unit, s.physical ? "m^2/s^3" : "u^2 s",
+                "s", unit);
+  out += line;
+  for (const MethodResult& r : results) {
+    const Metrics& m = r.metrics;
+    char settle[32];
+    if (m.settling_time_s) {
+      std::snprintf(settle, sizeof settle, "%.1f", *m.settling_time_s);
+    } else {
+      std::snprintf(settle, sizeof settle, "never");
+    }
+    std::snprintf(line, sizeof line, "%-17s %14.6g %14.6g %14.6g %12s %14.6g\n", to_string(r.method), m.terminal_error_m,
+                  m.rms_error_m, m.control_energy, settle, m.steady_state_error_m);
+    out += line;
+  }
+  for (const Unavailable& u : unavailable) out += std::string(to_string(u.method)) + ": not available: " + u.reason + "\n";
+  return out;
+}
+
+}  // namespace srpctl::hostsim

@@ -1,0 +1,173 @@
+// The truth model (scenario.hpp).
+#include "srpctl/hostsim/scenario.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "srpctl/astro/encke.hpp"
+#include "srpctl/astro/kepler.hpp"
+#include "srpctl/astro/lambert.hpp"
+
+namespace srpctl::hostsim {
+namespace {
+
+Eigen::Vector3d to3(const Eigen::VectorXd& v) {
+  Eigen::Vector3d out = Eigen::Vector3d::Zero();
+  out.head(v.size()) = v;
+  return out;
+}
+
+astro::SrpModel srp_model(const mission::Mission& m) {
+  astro::SrpModel out;
+  if (!m.srp) return out;
+  const mission::SrpSection& s = *m.srp;
+  out.sun_unit_N = to3(s.sun_direction);
+  out.shadow = s.shadow == mission::ShadowModel::cylindrical;
+  switch (s.model) {
+    case mission::SrpModel::constant:
+      out.kind = astro::SrpKind::constant;
+      out.constant_N = to3(s.constant_acceleration_m_s2);
+      break;
+    case mission::SrpModel::cannonball:
+      out.kind = astro::SrpKind::cannonball;
+      out.cannonball = {s.cr, s.area_m2, s.mass_kg};
+      break;
+    case mission::SrpModel::flat_plate: {
+      out.kind = astro::SrpKind::flat_plate;
+      out.plate = {s.area_m2, s.mass_kg, s.reflectivity, s.diffuse};
+      // The normal is the Sun direction turned by the incidence about z (docs/mission-format.md).
+      const double c = std::cos(s.incidence_rad), sn = std::sin(s.incidence_rad);
+      const Eigen::Vector3d& u = out.sun_unit_N;
+      out.plate_normal_N = Eigen::Vector3d(c * u.x() - sn * u.y(), sn * u.x() + c * u.y(), u.z()).normalized();
+      break;
+    }
+  }
+  // The flux enters as the pressure at 1 AU scaled by solar_flux / 1361 (the distance stays 1 AU).
+  out.sun_distance_m = astro::kAstronomicalUnit * std::sqrt(astro::kSolarFlux1AU / s.solar_flux_W_m2);
+  return out;
+}
+
+astro::LambertSolution pick(const std::vector<astro::LambertSolution>& all, const mission::GuidanceSection& g) {
+  for (const auto& s : all) {
+    if (s.revs != g.revolutions) continue;
+    if (g.revolutions == 0) return s;
+    const auto want = g.branch == mission::LambertBranch::low ? astro::LambertBranch::low : astro::LambertBranch::high;
+    if (s.branch == want) return s;
+  }
+  throw astro::LambertError("no Lambert solution with " + std::to_string(g.revolutions) + " revolutions");
+}
+
+}  // namespace
+
+Scenario build_scenario(const mission::Mission& m) {
+  Scenario s;
+  s.mission = &m;
+  s.plant = mission::build_plant(m);
+  s.n = s.plant.A.rows();
+  s.nu = s.plant.B.cols();
+  s.ny = s.plant.C.rows();
+  s.nq = s.plant.G.cols();
+  if (s.n > 6 || s.nu > 3 || s.nq > 3)
+    throw Unsupported("plant: " + std::to_string(s.n) + " states, " + std::to_string(s.nu) + " inputs, " +
+                      std::to_string(s.nq) + " disturbances; hostsim simulates at most 6 states and 3 of each");
+  s.physical = m.plant.model != mission::PlantModel::explicit_matrices;
+  s.truth = m.plant.model == mission::PlantModel::gravity_gradient ? TruthModel::encke : TruthModel::linear;
+  s.dimension = s.physical ? m.plant.dimension : 0;
+  s.mu = m.mission.mu_m3_s2;
+  s.sample_time_s = m.controller.sample_time_s;
+  s.samples = std::lround(m.scenario.horizon_s / s.sample_time_s);
+  s.integrator.rtol = m.scenario.relative_tolerance;
+  s.integrator.atol = Vector6d::Constant(m.scenario.absolute_tolerance);
+  s.initial.setZero();
+  s.A6.setZero();
+  s.B6.setZero();
+  s.G6.setZero();
+  s.A6.topLeftCorner(s.n, s.n) = s.plant.A;
+  s.B6.topLeftCorner(s.n, s.nu) = s.plant.B;
+  s.G6.topLeftCorner(s.n, s.nq) = s.plant.G;
+  if (s.physical) {
+    const mission::GuidanceSection& g = *m.guidance;
+    const Eigen::Vector3d r1 = to3(m.scenario.meco_position_m);
+    const Eigen::Vector3d r2 = to3(g.target_position_m);
+    const auto solutions = astro::solve_lambert(s.mu, r1, r2, g.time_of_flight_s, g.revolutions, g.retrograde);
+    const astro::LambertSolution arc = pick(solutions, g);
+    s.reference_t0.r_N = r1;
+    s.reference_t0.v_N = arc.v1;
+    const Eigen::Vector3d dv0 =
+        (m.scenario.meco_velocity_m_s ? Eigen::Vector3d(to3(*m.scenario.meco_velocity_m_s) - arc.v1) : Eigen::Vector3d::Zero()) +
+        to3(m.scenario.injection_velocity_error_m_s);
+    const Eigen::Vector3d dr0 = to3(m.scenario.injection_position_error_m);
+    s.srp = srp_model(m);
+    if (s.truth == TruthModel::encke) {
+      s.initial << dr0, dv0;
+    } else {
+      const int d = s.dimension;
+      s.initial.head(d) = dr0.head(d);
+      s.initial.segment(d, d) = dv0.head(d);
+    }
+  } else {
+    s.initial.head(s.n) = m.scenario.initial_state;
+    s.disturbance = m.srp ? m.srp->constant_acceleration_m_s2 : Eigen::VectorXd::Zero(s.nq);
+  }
+  return s;
+}
+
+Eigen::VectorXd model_state(const Scenario& s, const Vector6d& y) {
+  if (s.truth == TruthModel::linear) return y.head(s.n);
+  Eigen::VectorXd x(s.n);
+  const int d = s.dimension;
+  x.head(d) = y.head(d);
+  x.tail(d) = y.segment(3, d);
+  return x;
+}
+
+astro::CartesianState reference_at(const Scenario& s, double t) { return astro::propagate_kepler(s.mu, s.reference_t0, t); }
+
+Vector6d advance(const Scenario& s, double t0, double t1, const Vector6d& y, const Eigen::VectorXd& u,
+                 astro::Dopri5Stats* total) {
+  astro::Dopri5Options opt = s.integrator;
+  opt.initial_step = t1 - t0;  // one sample; error control shortens it when needed
+  astro::Dopri5Stats stats;
+  Vector6d out;
+  if (s.truth == TruthModel::encke) {
+    const Eigen::Vector3d u3 = to3(u);
+    const astro::PerturbingAcceleration a_p = [&](double, const astro::CartesianState& x_N) {
+      Eigen::Vector3d a = u3 + astro::srp_acceleration(s.srp, x_N.r_N);
+      if (s.dimension == 2) a.z() = 0.0;
+      return a;
+    };
+    astro::CartesianState dev;
+    dev.r_N = y.head<3>();
+    dev.v_N = y.tail<3>();
+    const astro::EnckeResult r = astro::integrate_encke(s.mu, s.reference_t0, 0.0, dev, t0, t1, a_p, opt);
+    stats = r.stats;
+    out << r.deviation_N.r_N, r.deviation_N.v_N;
+  } else {
+    // Fixed-size 6x6 / 6x3 blocks padded with zeros: no allocation in the right-hand side.
+    const bool srp_varies = s.physical && s.srp.kind != astro::SrpKind::none &&
+                            (s.srp.kind != astro::SrpKind::constant || s.srp.shadow);
+    Eigen::Vector3d w = Eigen::Vector3d::Zero();
+    if (!s.physical) w.head(s.nq) = s.disturbance;
+    if (s.physical && !srp_varies && s.srp.kind == astro::SrpKind::constant) w = s.srp.constant_N;
+    const Vector6d forcing = s.B6 * to3(u) + s.G6 * w;
+    const int d = s.dimension;
+    const astro::OdeRhs rhs = [&](double t, const Vector6d& yy) {
+      Vector6d dy = s.A6 * yy + forcing;
+      if (srp_varies) {
+        Eigen::Vector3d r = reference_at(s, t).r_N;
+        r.head(d) += yy.head(d);
+        dy += s.G6 * astro::srp_acceleration(s.srp, r);
+      }
+      return dy;
+    };
+    out = astro::integrate_dopri5(rhs, t0, y, t1, opt, &stats);
+  }
+  if (total != nullptr) {
+    total->accepted += stats.accepted;
+    total->rejected += stats.rejected;
+    total->evaluations += stats.evaluations;
+  }
+  return out;
+}
+
+}  // namespace srpctl::hostsim

@@ -1,0 +1,234 @@
+// The methods, their gain designs and the dispatch onto compiled dimensions (simulate.hpp).
+#include "srpctl/hostsim/simulate.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "fly.hpp"
+#include "q31_tables.hpp"
+#include "srpctl/control/errors.hpp"
+#include "srpctl/gaingen/design.hpp"
+#include "srpctl/hostsim/gains_from_design.hpp"
+
+namespace srpctl::hostsim {
+
+const char* to_string(Method method) {
+  switch (method) {
+    case Method::open_loop: return "open-loop";
+    case Method::lqr: return "lqr";
+    case Method::observer: return "observer";
+    case Method::observer_lqr: return "observer-lqr";
+    case Method::observer_lqr_dob: return "observer-lqr-dob";
+    case Method::hinf: return "hinf";
+  }
+  return "?";
+}
+
+std::optional<Method> parse_method(const std::string& name) {
+  for (const Method m : kAllMethods)
+    if (name == to_string(m)) return m;
+  return std::nullopt;
+}
+
+namespace detail {
+
+void prepare_trace(Trace& tr, const Scenario& s, Eigen::Index nz, Eigen::Index nd, Eigen::Index ny) {
+  tr = Trace{};
+  tr.n = s.n;
+  tr.nz = nz;
+  tr.nd = nd;
+  tr.nu = s.nu;
+  tr.ny = ny;
+  const auto rows = static_cast<std::size_t>(s.samples + 1);
+  tr.t.reserve(rows);
+  tr.x.reserve(rows * static_cast<std::size_t>(s.n));
+  tr.e.reserve(rows * static_cast<std::size_t>(s.ny));
+  tr.z.reserve(rows * static_cast<std::size_t>(nz));
+  tr.command.reserve(rows * static_cast<std::size_t>(s.nu));
+  tr.u.reserve(rows * static_cast<std::size_t>(s.nu));
+  tr.y.reserve(rows * static_cast<std::size_t>(ny));
+}
+
+}  // namespace detail
+
+namespace {
+
+// The gains a method flies: a design on a mission copy, reshaped for the method.
+struct MethodDesign {
+  mission::Mission mission;
+  gaingen::Design design;
+  bool full_state = false;
+};
+
+mission::Mission with_controller(const mission::Mission& m, Method method) {
+  mission::Mission c = m;
+  if (method == Method::hinf) {
+    c.controller.design = mission::ControllerDesign::hinf;
+  } else if (c.controller.design == mission::ControllerDesign::hinf) {
+    c.controller.design = mission::ControllerDesign::lqr;
+  }
+  return c;
+}
+
+// The plant-state observer alone (method C without disturbance states): the first n poles.
+mission::Mission without_disturbance_states(mission::Mission c) {
+  c.observer.disturbance = false;
+  if (c.observer.poles.size() > static_cast<std::size_t>(c.dimensions.states)) c.observer.poles.resize(static_cast<std::size_t>(c.dimensions.states));
+  c.observer.disturbance_poles_derived = false;
+  if (c.kalman) c.kalman->disturbance_noise.resize(0, 0);
+  return c;
+}
+
+MethodDesign design_for(const mission::Mission& m, Method method) {
+  MethodDesign md{with_controller(m, method), {}, false};
+  switch (method) {
+    case Method::open_loop: break;
+    case Method::lqr: {
+      md.mission = without_disturbance_states(md.mission);
+      md.design = gaingen::design(md.mission);
+      // Full-state tables: the estimate is the measured state (current form with C = L = Init = I).
+      gaingen::Design& d = md.design;
+      const Eigen::Index n = d.plant.A.rows();
+      d.observer.A = d.Ad;
+      d.observer.C = Eigen::MatrixXd::Identity(n, n);
+      d.observer.L = Eigen::MatrixXd::Identity(n, n);
+      d.init = Eigen::MatrixXd::Identity(n, n);
+      d.K_augmented = d.K;
+      // Measurement limits for all states: the declared state ranges; no innovation gate (exact state).
+      md.mission.firmware.output_error_range = md.mission.firmware.state_error_range;
+      md.mission.firmware.innovation_gate_m.reset();
+      md.full_state = true;
+      break;
+    }
+    case Method::observer:
+    case Method::observer_lqr:
+      md.mission = without_disturbance_states(md.mission);
+      md.design = gaingen::design(md.mission);
+      if (method == Method::observer) md.design.K_augmented.setZero();
+      break;
+    case Method::observer_lqr_dob:
+      if (!m.observer.disturbance)
+        throw Unsupported("observer-lqr-dob needs disturbance states: the mission has observer.disturbance = false "
+                          "(set it to true, with the disturbance states' poles or [kalman] disturbance_noise)");
+      md.design = gaingen::design(md.mission);
+      break;
+    case Method::hinf:
+      md.design = gaingen::design(md.mission);
+      break;
+  }
+  return md;
+}
+
+template <typename Formats, std::size_t NX, std::size_t ND, std::size_t NU, std::size_t NY>
+void fly_runtime(const Scenario& s, const MethodDesign& md, MethodResult& out, const Progress& progress) {
+  using GainsT = fw::Gains<Formats, NX, ND, NU, NY>;
+  const GainsT gains = gains_from_design<Formats, NX, ND, NU, NY>(md.design, md.mission);
+  using Ctl = fw::ObserverController<Formats, NX, ND, NU, NY>;
+  detail::FirmwareStep<Ctl, NY, NU, NX + ND> step{Ctl(gains), {}};
+  step.estimate_unit.fill(1.0);  // IEEE tables are in SI
+  detail::fly(s, md.full_state, static_cast<Eigen::Index>(NX + ND), static_cast<Eigen::Index>(ND), step, out, progress);
+  out.gains_source = "run time (gaingen::design)";
+}
+
+template <std::size_t NX, std::size_t ND, std::size_t NU, std::size_t NY>
+void fly_ieee(const Scenario& s, const MethodDesign& md, mission::Arithmetic a, MethodResult& out, const Progress& p) {
+  if (a == mission::Arithmetic::float64) {
+    fly_runtime<fw::IeeeFormats<double>, NX, ND, NU, NY>(s, md, out, p);
+  } else {
+    fly_runtime<fw::IeeeFormats<float>, NX, ND, NU, NY>(s, md, out, p);
+  }
+}
+
+// The dimension tuples (NX, ND, NU, NY) compiled in: the shipped missions' physical plants in 2D and 3D
+// and explicit-example's oscillator, each with and without disturbance states and full-state (lqr).
+void dispatch(const Scenario& s, const MethodDesign& md, mission::Arithmetic a, MethodResult& out, const Progress& p) {
+  const Eigen::Index nx = md.design.plant.A.rows();
+  const Eigen::Index nd = md.design.observer.A.rows() - nx;
+  const Eigen::Index nu = md.design.plant.B.cols();
+  const Eigen::Index ny = md.design.observer.C.rows();
+#define SRPCTL_HOSTSIM_DIMS(NX, ND, NU, NY)                     \
+  if (nx == NX && nd == ND && nu == NU && ny == NY) {          \
+    fly_ieee<NX, ND, NU, NY>(s, md, a, out, p);                \
+    return;                                                    \
+  }
+  SRPCTL_HOSTSIM_DIMS(4, 2, 2, 2)
+  SRPCTL_HOSTSIM_DIMS(4, 0, 2, 2)
+  SRPCTL_HOSTSIM_DIMS(4, 0, 2, 4)
+  SRPCTL_HOSTSIM_DIMS(6, 3, 3, 3)
+  SRPCTL_HOSTSIM_DIMS(6, 0, 3, 3)
+  SRPCTL_HOSTSIM_DIMS(6, 0, 3, 6)
+  SRPCTL_HOSTSIM_DIMS(2, 1, 1, 1)
+  SRPCTL_HOSTSIM_DIMS(2, 0, 1, 1)
+  SRPCTL_HOSTSIM_DIMS(2, 0, 1, 2)
+#undef SRPCTL_HOSTSIM_DIMS
+  throw Unsupported("the tables of method " + std::string(to_string(out.method)) + " have " + std::to_string(nx) +
+                    " plant states, " + std::to_string(nd) + " disturbance states, " + std::to_string(nu) + " inputs and " +
+                    std::to_string(ny) + " outputs; hostsim is compiled for the physical plants in 2D (4, 2|0, 2, 2|4) and "
+                    "3D (6, 3|0, 3, 3|6) and the explicit (2, 1|0, 1, 1|2) of missions/explicit-example.toml "
+                    "(add the tuple in hostsim/sim/src/simulate.cpp)");
+}
+
+}  // namespace
+
+MethodResult run_method(const Scenario& s, const mission::Mission& m, Method method, mission::Arithmetic a,
+                        const std::string& mission_sha256, const Progress& progress) {
+  MethodResult out;
+  out.method = method;
+  out.arithmetic = a;
+  if (method == Method::open_loop) {
+    const auto none = [&s](const Eigen::VectorXd&, bool) {
+      detail::StepOutput o;
+      o.command = Eigen::VectorXd::Zero(s.nu);
+      return o;
+    };
+    detail::fly(s, false, 0, 0, none, out, progress);
+    out.gains_source = "none";
+  } else {
+    const MethodDesign md = design_for(m, method);
+    if (a == mission::Arithmetic::q31) {
+      detail::fly_q31(s, md.design, md.full_state, method, mission_sha256, out, progress);
+    } else {
+      dispatch(s, md, a, out, progress);
+    }
+  }
+  out.metrics = compute_metrics(out.trace, s.sample_time_s);
+  return out;
+}
+
+Metrics compute_metrics(const Trace& tr, double T) {
+  Metrics mt;
+  const auto rows = static_cast<std::size_t>(tr.rows);
+  const std::size_t p = rows == 0 ? 0 : tr.e.size() / rows;
+  std::vector<double> err(rows);
+  for (std::size_t k = 0; k < rows; ++k) {
+    double s2 = 0.0;
+    for (std::size_t i = 0; i < p; ++i) s2 += tr.e[k * p + i] * tr.e[k * p + i];
+    err[k] = std::sqrt(s2);
+  }
+  if (rows == 0) return mt;
+  const double horizon = T * static_cast<double>(rows - 1);
+  mt.terminal_error_m = err.back();
+  double integral = 0.0;
+  for (std::size_t k = 1; k < rows; ++k) integral += 0.5 * T * (err[k - 1] * err[k - 1] + err[k] * err[k]);
+  mt.rms_error_m = horizon > 0.0 ? std::sqrt(integral / horizon) : err[0];
+  const auto nu = static_cast<std::size_t>(tr.nu);
+  for (std::size_t k = 0; k + 1 < rows; ++k) {
+    double s2 = 0.0;
+    for (std::size_t j = 0; j < nu; ++j) s2 += tr.u[k * nu + j] * tr.u[k * nu + j];
+    mt.control_energy += s2 * T;
+  }
+  mt.peak_error_m = *std::max_element(err.begin(), err.end());
+  // Steady state: the last 10 % of the samples (at least one).
+  const std::size_t tail_start = rows - std::max<std::size_t>(1, rows / 10);
+  mt.steady_state_error_m = *std::max_element(err.begin() + static_cast<std::ptrdiff_t>(tail_start), err.end());
+  // Settling: from the first sample after which |C x| stays within 2 % of its peak; only if it ends there.
+  const double band = 0.02 * mt.peak_error_m;
+  if (err.back() <= band) {
+    std::size_t k = rows;
+    while (k > 0 && err[k - 1] <= band) --k;
+    mt.settling_time_s = tr.t[k];
+  }
+  return mt;
+}
+
+}  // namespace srpctl::hostsim
