@@ -141,6 +141,7 @@ int run(const RunOptions& o) {
     const std::string bytes = ms::read_mission_file(o.mission_file);
     const ms::Mission mission = ms::parse_mission(bytes, o.mission_file);
     const std::string sha = srpctl::gaingen::sha256_hex(bytes);
+    if (arith == ms::Arithmetic::q31) hs::require_q31_tables(sha);
     const hs::Scenario scenario = hs::build_scenario(mission);
     std::vector<hs::MethodResult> results;
     std::vector<hs::Unavailable> unavailable;

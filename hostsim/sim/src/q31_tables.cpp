@@ -53,18 +53,20 @@ Method own_method(const mission::Mission& m) {
 
 }  // namespace
 
-void fly_q31(const Scenario& s, const gaingen::Design& design, bool full_state, Method method,
-             const std::string& sha, MethodResult& out, const Progress& progress) {
+const char* compiled_q31_tables(const std::string& sha) {
   std::string known;
   for (const Compiled& c : kCompiled) known += std::string(known.empty() ? "" : ", ") + c.name;
-  const char* match = nullptr;
   for (const Compiled& c : kCompiled)
-    if (sha == c.sha256) match = c.name;
-  if (match == nullptr)
-    throw Unsupported("--arith q31: this mission file (sha256 " + sha + ") is not one whose q31 tables are compiled in (" +
+    if (sha == c.sha256) return c.name;
+  throw Unsupported("--arith q31: this mission file (sha256 " + sha + ") is not one whose q31 tables are compiled in (" +
                       known + "); the Q formats are compile-time types, so compile its tables in: add "
                       "srpctl_add_gains(TARGET srpctl_hostsim_sim MISSION <file> NAME <name>) and a kCompiled entry in "
                       "hostsim/sim/src/q31_tables.cpp, or run --arith double|float");
+}
+
+void fly_q31(const Scenario& s, const gaingen::Design& design, bool full_state, Method method,
+             const std::string& sha, MethodResult& out, const Progress& progress) {
+  const char* match = compiled_q31_tables(sha);
   const Method own = own_method(*s.mission);
   if (method != own || full_state)
     throw Unsupported(std::string("--arith q31: the compiled-in tables of ") + match + " are its own design, method " +

@@ -14,6 +14,10 @@
 
 namespace srpctl::hostsim::detail {
 
+/// The name of the compiled-in tables generated from the mission file with this SHA-256; throws
+/// Unsupported (exit 2) saying how to compile a mission in when there are none.
+const char* compiled_q31_tables(const std::string& mission_sha256);
+
 /// Throws Unsupported (exit 2) with what to do when no compiled-in table fits.
 void fly_q31(const Scenario& s, const gaingen::Design& design, bool full_state, Method method,
              const std::string& mission_sha256, MethodResult& out, const Progress& progress);

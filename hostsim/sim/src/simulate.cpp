@@ -104,7 +104,12 @@ MethodDesign design_for(const mission::Mission& m, Method method) {
     case Method::observer_lqr:
       md.mission = without_disturbance_states(md.mission);
       md.design = gaingen::design(md.mission);
-      if (method == Method::observer) md.design.K_augmented.setZero();
+      if (method == Method::observer) {
+        md.design.K_augmented.setZero();
+        // B is an estimation experiment on a trajectory that leaves every declared range (the paper's
+        // passes the 10 km position range after 1.3 s): its measurements are not range-checked.
+        md.mission.firmware.output_error_range.reset();
+      }
       break;
     case Method::observer_lqr_dob:
       if (!m.observer.disturbance)
@@ -194,6 +199,8 @@ MethodResult run_method(const Scenario& s, const mission::Mission& m, Method met
   out.metrics = compute_metrics(out.trace, s.sample_time_s);
   return out;
 }
+
+void require_q31_tables(const std::string& mission_sha256) { (void)detail::compiled_q31_tables(mission_sha256); }
 
 Metrics compute_metrics(const Trace& tr, double T) {
   Metrics mt;

@@ -1,5 +1,22 @@
-# hostsim's command line, end to end.
+# hostsim: the Lambert and run command lines end to end, and the library tests of hostsim/sim.
 foreach(case vallado-7-5 curtis-5-2 retrograde-quarter multi-revolution bad-input infeasible-revolutions)
   add_test(NAME hostsim.lambert_cli.${case}
     COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/lambert_cli_test.py" "$<TARGET_FILE:hostsim>" ${case})
 endforeach()
+
+foreach(case bad-input infeasible outputs deterministic q31)
+  add_test(NAME hostsim.run_cli.${case}
+    COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/run_cli_test.py" "$<TARGET_FILE:hostsim>" "${PROJECT_SOURCE_DIR}"
+            "${CMAKE_CURRENT_BINARY_DIR}/run-${case}" ${case})
+endforeach()
+
+add_executable(hostsim_tests random_test.cpp gains_from_design_test.cpp simulate_test.cpp)
+target_include_directories(hostsim_tests PRIVATE "${PROJECT_SOURCE_DIR}/tests/reference/hostsim")
+target_link_libraries(hostsim_tests PRIVATE srpctl_catch_main srpctl::hostsim_sim Catch2::Catch2)
+target_compile_definitions(hostsim_tests PRIVATE "SRPCTL_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
+foreach(mission IN ITEMS paper leo-cubesat explicit-example)
+  string(REPLACE "-" "_" name "${mission}")
+  srpctl_add_gains(TARGET hostsim_tests MISSION "${PROJECT_SOURCE_DIR}/missions/${mission}.toml" NAME ${name})
+endforeach()
+srpctl_host_target(hostsim_tests)
+catch_discover_tests(hostsim_tests TEST_PREFIX "hostsim.")

@@ -6,7 +6,8 @@
 //   open-loop         no control; the sensor is still sampled (its readings are in the trace)
 //   lqr               A: the firmware step with full-state tables (C = I, L = I, Init = I: the estimate is
 //                     the measured state) measuring the true state exactly: u = -K x
-//   observer          B: the plant-state (Luenberger) observer without disturbance states, K = 0
+//   observer          B: the plant-state (Luenberger) observer without disturbance states, K = 0,
+//                     measurements not range-checked (the uncontrolled trajectory leaves every range)
 //   observer-lqr      C: the same observer with the controller's K
 //   observer-lqr-dob  C with constant disturbance states, cancelled by K_disturbance
 //   hinf              the mission's observer with the H-infinity state feedback (controller.design = hinf)
@@ -84,5 +85,8 @@ using Progress = std::function<void(double)>;
 /// gaingen implements it), Unsupported for dimensions or an arithmetic hostsim has no code for.
 MethodResult run_method(const Scenario& scenario, const mission::Mission& mission, Method method,
                         mission::Arithmetic arithmetic, const std::string& mission_sha256, const Progress& progress = {});
+
+/// Throws Unsupported unless q31 tables generated from this mission file are compiled in.
+void require_q31_tables(const std::string& mission_sha256);
 
 }  // namespace srpctl::hostsim

@@ -1,0 +1,89 @@
+// gains_from_design builds, at run time, the very tables gaingen emits into gains.hpp: for every shipped
+// mission and every emitted arithmetic the two agree bit for bit (build/generated/<name>/ holds the
+// headers srpctl_add_gains generated from missions/*.toml).
+#include <catch2/catch.hpp>
+
+#include <cstring>
+#include <string>
+
+#include "srpctl/gaingen/design.hpp"
+#include "srpctl/gaingen/quantize.hpp"
+#include "srpctl/gains/explicit_example.hpp"
+#include "srpctl/gains/leo_cubesat.hpp"
+#include "srpctl/gains/paper.hpp"
+#include "srpctl/hostsim/gains_from_design.hpp"
+#include "srpctl/mission/mission.hpp"
+
+namespace {
+
+template <typename A>
+bool bits_equal(const A& a, const A& b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;  // std::array of scalars: no padding inside
+}
+
+template <typename GainsT>
+void check_equal(const GainsT& runtime, const GainsT& emitted) {
+  CHECK(bits_equal(runtime.phi_minus_i, emitted.phi_minus_i));
+  CHECK(bits_equal(runtime.gamma, emitted.gamma));
+  CHECK(bits_equal(runtime.c, emitted.c));
+  CHECK(bits_equal(runtime.l, emitted.l));
+  CHECK(bits_equal(runtime.k, emitted.k));
+  CHECK(bits_equal(runtime.init, emitted.init));
+  CHECK(bits_equal(runtime.u_min, emitted.u_min));
+  CHECK(bits_equal(runtime.u_max, emitted.u_max));
+  CHECK(bits_equal(runtime.y_min, emitted.y_min));
+  CHECK(bits_equal(runtime.y_max, emitted.y_max));
+  CHECK(bits_equal(runtime.innovation_gate, emitted.innovation_gate));
+  CHECK(runtime.degraded_after == emitted.degraded_after);
+  CHECK(bits_equal(runtime.measurement_scale, emitted.measurement_scale));
+  CHECK(bits_equal(runtime.command_unit, emitted.command_unit));
+}
+
+template <typename GainsT>
+GainsT build(const srpctl::gaingen::Design& d, const srpctl::mission::Mission& m,
+             const srpctl::gaingen::QuantizedDesign* q = nullptr) {
+  using F = typename GainsT::Fmt;
+  return srpctl::hostsim::gains_from_design<F, GainsT::kPlantStates, GainsT::kDisturbanceStates, GainsT::kInputs,
+                                            GainsT::kOutputs>(d, m, q);
+}
+
+template <typename Double, typename Float, typename Q31>
+void check_mission(const char* file, const Double& k_double, const Float& k_float, const Q31& k_q31) {
+  const auto m = srpctl::mission::load_mission(std::string(SRPCTL_SOURCE_DIR) + "/missions/" + file);
+  const auto d = srpctl::gaingen::design(m);
+  const auto q = srpctl::gaingen::quantize(d, m);
+  check_equal(build<Double>(d, m), k_double);
+  check_equal(build<Float>(d, m), k_float);
+  check_equal(build<Q31>(d, m, &q), k_q31);
+}
+
+}  // namespace
+
+TEST_CASE("run-time tables equal the emitted gains.hpp of missions/paper.toml bit for bit", "[gains]") {
+  namespace g = srpctl::gains::paper;
+  check_mission("paper.toml", g::kDouble, g::kFloat, g::kQ31);
+}
+
+TEST_CASE("run-time tables equal the emitted gains.hpp of missions/leo-cubesat.toml bit for bit", "[gains]") {
+  namespace g = srpctl::gains::leo_cubesat;
+  check_mission("leo-cubesat.toml", g::kDouble, g::kFloat, g::kQ31);
+}
+
+TEST_CASE("run-time tables equal the emitted gains.hpp of missions/explicit-example.toml bit for bit", "[gains]") {
+  namespace g = srpctl::gains::explicit_example;
+  check_mission("explicit-example.toml", g::kDouble, g::kFloat, g::kQ31);
+}
+
+TEST_CASE("gains_from_design refuses tables of other dimensions or Q formats", "[gains]") {
+  const auto m = srpctl::mission::load_mission(std::string(SRPCTL_SOURCE_DIR) + "/missions/paper.toml");
+  const auto d = srpctl::gaingen::design(m);
+  using Wrong = srpctl::fw::Gains<srpctl::fw::IeeeFormats<double>, 4, 0, 2, 2>;  // the design has 2 disturbance states
+  CHECK_THROWS_AS(build<Wrong>(d, m), std::invalid_argument);
+  const auto q = srpctl::gaingen::quantize(d, m);
+  struct OtherFormats : srpctl::gains::paper::Q31Formats {
+    using L = srpctl::fw::Q<srpctl::gains::paper::Q31Formats::L::kFracBits == 0 ? 1 : srpctl::gains::paper::Q31Formats::L::kFracBits - 1>;
+  };
+  using WrongQ = srpctl::fw::Gains<OtherFormats, 4, 2, 2, 2>;
+  CHECK_THROWS_AS(build<WrongQ>(d, m, &q), std::invalid_argument);
+  CHECK_THROWS_AS(build<WrongQ>(d, m, nullptr), std::invalid_argument);
+}

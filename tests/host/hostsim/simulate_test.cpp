@@ -1,0 +1,180 @@
+// hostsim run's loop against identities and independent solutions: the chained Encke truth over 10
+// orbits against Kepler, the paper model's closed loops against their analytic discrete steady states,
+// and the observer-only method's divergence. Horizons are short (200 s of the paper's 4000 s).
+#include <catch2/catch.hpp>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <cstring>
+#include <string>
+
+#include "srpctl/astro/kepler.hpp"
+#include "srpctl/gaingen/design.hpp"
+#include "srpctl/hostsim/scenario.hpp"
+#include "srpctl/hostsim/simulate.hpp"
+#include "srpctl/mission/mission.hpp"
+
+namespace {
+
+namespace hs = srpctl::hostsim;
+namespace ms = srpctl::mission;
+
+std::string shipped(const char* name) { return ms::read_mission_file(std::string(SRPCTL_SOURCE_DIR) + "/missions/" + name); }
+
+std::string replace(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  return text.replace(at, from.size(), to);
+}
+
+// missions/paper.toml over the paper's 200 s run.
+ms::Mission paper_200s() {
+  return ms::parse_mission(replace(shipped("paper.toml"), "horizon = 4000.0", "horizon = 200.0"), "paper-200s.toml");
+}
+
+hs::MethodResult fly(const ms::Mission& m, hs::Method method, ms::Arithmetic a = ms::Arithmetic::float64) {
+  const hs::Scenario s = hs::build_scenario(m);
+  return hs::run_method(s, m, method, a, "");
+}
+
+Eigen::VectorXd last_state(const hs::Trace& tr) {
+  return Eigen::Map<const Eigen::VectorXd>(tr.x.data() + (tr.rows - 1) * tr.n, tr.n);
+}
+
+}  // namespace
+
+TEST_CASE("hostsim open loop over 10 orbits conserves energy and momentum to 1e-10 and lands on Kepler", "[hostsim]") {
+  // 2D gravity-gradient truth (Encke about the Lambert arc), no SRP, 1 m/s injection error: the
+  // sample-to-sample chain of hostsim's loop (10 s samples) over 10 periods of the perturbed orbit.
+  const std::string text = R"(
+[mission]
+name = "ten-orbits"
+[plant]
+model = "gravity-gradient"
+dimension = 2
+[controller]
+sample_time = 10.0
+[observer]
+poles = [-0.2, -0.21, -0.22, -0.23]
+disturbance = false
+[guidance]
+target_position = [0.0, 7000.0e3]
+time_of_flight = 1458.0
+[scenario]
+meco_position = [7000.0e3, 0.0]
+injection_velocity_error = [1.0, -0.5]
+horizon = 58320.0
+relative_tolerance = 1e-13
+absolute_tolerance = 1e-9
+)";
+  const ms::Mission m = ms::parse_mission(text, "ten-orbits.toml");
+  const hs::Scenario s = hs::build_scenario(m);
+  const hs::MethodResult r = hs::run_method(s, m, hs::Method::open_loop, ms::Arithmetic::float64, "");
+  srpctl::astro::CartesianState x0 = s.reference_t0;
+  x0.v_N += Eigen::Vector3d(1.0, -0.5, 0.0);
+  const double mu = s.mu;
+  const double e0 = srpctl::astro::specific_energy(mu, x0);
+  const double h0 = srpctl::astro::specific_angular_momentum(x0).norm();
+  const double period = 2.0 * 3.14159265358979323846 * std::sqrt(std::pow(-mu / (2.0 * e0), 3) / mu);
+  REQUIRE(static_cast<double>(s.samples) * s.sample_time_s >= 10.0 * period);
+  double worst_e = 0.0, worst_h = 0.0;
+  srpctl::astro::CartesianState x;
+  for (long k = 0; k < r.trace.rows; ++k) {
+    const double t = r.trace.t[static_cast<std::size_t>(k)];
+    const srpctl::astro::CartesianState ref = hs::reference_at(s, t);
+    const double* d = r.trace.x.data() + k * r.trace.n;
+    x.r_N = ref.r_N + Eigen::Vector3d(d[0], d[1], 0.0);
+    x.v_N = ref.v_N + Eigen::Vector3d(d[2], d[3], 0.0);
+    worst_e = std::max(worst_e, std::abs((srpctl::astro::specific_energy(mu, x) - e0) / e0));
+    worst_h = std::max(worst_h, std::abs(srpctl::astro::specific_angular_momentum(x).norm() - h0) / h0);
+  }
+  const srpctl::astro::CartesianState kepler = srpctl::astro::propagate_kepler(mu, x0, r.trace.t.back());
+  const double position_error = (x.r_N - kepler.r_N).norm();
+  CHECK(worst_e <= 1e-10);
+  CHECK(worst_h <= 1e-10);
+  // Bound: 10 um after 10 orbits (~16 h), the deviation from the arc having grown to 87 km (measured
+  // 1.6e-6 m at rtol 1e-13).
+  CHECK(position_error <= 1e-5);
+  WARN("10 orbits through hostsim's loop: energy " << worst_e << ", momentum " << worst_h << ", |r - r_kepler| = "
+                                                  << position_error << " m, |delta| = " << Eigen::Vector2d(x.r_N.x() - hs::reference_at(s, r.trace.t.back()).r_N.x(), x.r_N.y() - hs::reference_at(s, r.trace.t.back()).r_N.y()).norm() << " m");
+}
+
+TEST_CASE("paper model, constant SRP: observer-lqr-dob removes the bias (steady-state error below 1 cm)", "[hostsim]") {
+  const ms::Mission m = paper_200s();
+  const hs::MethodResult r = fly(m, hs::Method::observer_lqr_dob);
+  CHECK(r.metrics.steady_state_error_m < 1e-2);
+  // Stronger: the bias is removed to rounding (the 9.6 km/s injection transient is 4.6 km) and the
+  // disturbance estimate equals the SRP acceleration of the mission (paper Section V).
+  CHECK(r.metrics.steady_state_error_m < 1e-9);
+  const Eigen::VectorXd& w = m.srp->constant_acceleration_m_s2;
+  const double* z = r.trace.z.data() + (r.trace.rows - 1) * r.trace.nz;
+  CHECK(std::abs(z[4] - w(0)) <= 1e-12);
+  CHECK(std::abs(z[5] - w(1)) <= 1e-12);
+  REQUIRE(r.metrics.settling_time_s.has_value());
+  CHECK(*r.metrics.settling_time_s < 20.0);
+}
+
+TEST_CASE("paper model, constant SRP: lqr and observer-lqr keep the analytic steady-state bias", "[hostsim]") {
+  // Discrete steady states with the constant w (Ad, Bd, Gd, K, L of the design; firmware current form):
+  //   A:  x = Ad x - Bd K x + Gd w
+  //   C:  x = Ad x - Bd K z + Gd w,  z = (I - L C)(Ad z - Bd K z) + L C x
+  // Neither has an integrator, so both keep a bias of order |w| / |s_c|^2; by the separation principle
+  // C's loop has A's eigenvalues plus the observer's, but its bias adds the observer's steady estimation
+  // error e = x - z (a constant disturbance is not in the observer's model): C's bias = A's + the
+  // response of the regulator to K e. Measured in the 200 s paper run, to 1e-9 relative.
+  const ms::Mission m = paper_200s();
+  const hs::MethodResult ra = fly(m, hs::Method::lqr);
+  const hs::MethodResult rc = fly(m, hs::Method::observer_lqr);
+  ms::Mission mc = m;
+  mc.observer.disturbance = false;
+  mc.observer.poles.resize(4);
+  const srpctl::gaingen::Design d = srpctl::gaingen::design(mc);
+  const Eigen::Vector2d w = m.srp->constant_acceleration_m_s2;
+  const Eigen::MatrixXd I4 = Eigen::MatrixXd::Identity(4, 4);
+  const Eigen::VectorXd xa = (I4 - d.Ad + d.Bd * d.K).partialPivLu().solve(d.Gd * w);
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(8, 8);
+  M.topLeftCorner(4, 4) = I4 - d.Ad;
+  M.topRightCorner(4, 4) = d.Bd * d.K;
+  M.bottomLeftCorner(4, 4) = -d.observer.L * d.plant.C;
+  M.bottomRightCorner(4, 4) = I4 - (I4 - d.observer.L * d.plant.C) * (d.Ad - d.Bd * d.K);
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(8);
+  rhs.head(4) = d.Gd * w;
+  const Eigen::VectorXd xc = M.partialPivLu().solve(rhs).head(4);
+  const Eigen::VectorXd sim_a = last_state(ra.trace), sim_c = last_state(rc.trace);
+  CHECK((sim_a - xa).norm() <= 1e-9 * xa.norm());
+  CHECK((sim_c - xc).norm() <= 1e-9 * xc.norm());
+  // Steady-state error (max |r| over the last 10 %) is the analytic bias, for both.
+  CHECK(ra.metrics.steady_state_error_m == Approx(xa.head(2).norm()).epsilon(1e-9));
+  CHECK(rc.metrics.steady_state_error_m == Approx(xc.head(2).norm()).epsilon(1e-9));
+  // Both are of the same order (w / |s|^2 with |s| ~ 1/s): within a factor 4 of each other, and far
+  // from the disturbance observer's zero.
+  const double ratio = rc.metrics.steady_state_error_m / ra.metrics.steady_state_error_m;
+  CHECK(ratio > 0.25);
+  CHECK(ratio < 4.0);
+  WARN("steady-state bias: lqr " << ra.metrics.steady_state_error_m << " m, observer-lqr "
+                                 << rc.metrics.steady_state_error_m << " m (ratio " << ratio << ")");
+}
+
+TEST_CASE("paper model: the observer alone (no control) diverges as the paper says", "[hostsim]") {
+  const ms::Mission m = paper_200s();
+  const hs::MethodResult r = fly(m, hs::Method::observer);
+  // No control: the 9.6 km/s injection error carries the spacecraft away from the arc, monotonically.
+  CHECK(r.metrics.control_energy == 0.0);
+  CHECK(!r.metrics.settling_time_s.has_value());
+  CHECK(r.metrics.terminal_error_m == r.metrics.peak_error_m);
+  CHECK(r.metrics.terminal_error_m > 1.5e6);
+  // It flies exactly the open loop (the firmware commands zero).
+  const hs::MethodResult open = fly(m, hs::Method::open_loop);
+  CHECK(open.metrics.terminal_error_m == r.metrics.terminal_error_m);
+}
+
+TEST_CASE("the same mission flown twice gives identical traces", "[hostsim]") {
+  const ms::Mission m = ms::parse_mission(replace(shipped("leo-cubesat.toml"), "horizon = 1800.0", "horizon = 120.0"),
+                                          "leo-120s.toml");
+  const hs::MethodResult a = fly(m, hs::Method::observer_lqr_dob, ms::Arithmetic::float32);
+  const hs::MethodResult b = fly(m, hs::Method::observer_lqr_dob, ms::Arithmetic::float32);
+  CHECK(a.trace.x == b.trace.x);
+  CHECK(a.trace.u == b.trace.u);
+  CHECK(std::memcmp(a.trace.y.data(), b.trace.y.data(), a.trace.y.size() * sizeof(double)) == 0);
+  CHECK(a.measurements_used < static_cast<std::uint32_t>(a.trace.rows));  // dropouts happened
+}
