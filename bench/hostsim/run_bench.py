@@ -98,17 +98,19 @@ def main():
           (horizon, params["samples"], T, len(METHODS), params["rtol"], params["atol"]))
     for name, (t, _) in results.items():
         print("  %-8s %8.2f s   %8.1f x hostsim" % (name, t, t / t_host))
-    print("metric agreement with hostsim (max relative difference over the methods):")
+    # Relative to the method's RMS error for the errors (a terminal error at the rounding level, 1e-22 m
+    # after the 4.6 km transient, has no relative digits), relative to itself for the energy.
+    print("metric agreement with hostsim (max difference over the methods; errors relative to the RMS error):")
     for name in [n for n in results if n != "hostsim"]:
-        for key in ["terminal_error_m", "rms_error_m", "control_energy"]:
+        for key in ["terminal_error_m", "rms_error_m", "steady_state_error_m", "control_energy"]:
             worst, where = 0.0, ""
             for method in METHODS:
                 h, o = results["hostsim"][1][method][key], results[name][1][method][key]
-                scale = max(abs(h), abs(o))
+                scale = max(abs(h), abs(o)) if key == "control_energy" else results["hostsim"][1][method]["rms_error_m"]
                 d = abs(h - o) / scale if scale > 0 else 0.0
                 if d > worst:
                     worst, where = d, method
-            print("  %-8s %-18s %.2e %s" % (name, key, worst, where))
+            print("  %-8s %-20s %.2e %s" % (name, key, worst, where))
 
 
 if __name__ == "__main__":

@@ -176,7 +176,6 @@ int run(const RunOptions& o) {
     std::cout << "mission " << mission.mission.name << " (" << ms::to_string(mission.plant.model) << " plant, "
               << scenario.samples << " samples of " << scenario.sample_time_s << " s, arithmetic " << o.arith << ")\n"
               << table;
-    for (const hs::Unavailable& u : unavailable) std::cerr << "hostsim run: " << hs::to_string(u.method) << " not run: " << u.reason << "\n";
     return kExitOk;
   } catch (const ms::InputError& e) {
     std::cerr << e.what() << "\n";

@@ -32,6 +32,7 @@ void fly(const Scenario& s, bool full_state, Eigen::Index nz, Eigen::Index nd, S
   const Eigen::Index ny = full_state ? s.n : s.ny;
   Trace& tr = out.trace;
   prepare_trace(tr, s, nz, nd, ny);
+  tr.full_state = full_state;
   Random rng(m.sensors.seed);
   const double T = s.sample_time_s;
   const double q = m.sensors.quantization_m;

@@ -57,7 +57,7 @@ std::string trace_csv(const Scenario& s, const MethodResult& r) {
   }
   for (const auto& c : axis_names(s, tr.nu, "cmd_", "_m_s2")) cols.push_back(c);
   for (const auto& c : axis_names(s, tr.nu, "u", "_m_s2")) cols.push_back(c);
-  if (tr.ny == s.n) {
+  if (tr.full_state) {
     for (const auto& c : state_names(s, "meas_", "")) cols.push_back(c);
   } else {
     for (const auto& c : axis_names(s, tr.ny, "meas_", "_m")) cols.push_back(c);

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -177,4 +178,81 @@ TEST_CASE("the same mission flown twice gives identical traces", "[hostsim]") {
   CHECK(a.trace.u == b.trace.u);
   CHECK(std::memcmp(a.trace.y.data(), b.trace.y.data(), a.trace.y.size() * sizeof(double)) == 0);
   CHECK(a.measurements_used < static_cast<std::uint32_t>(a.trace.rows));  // dropouts happened
+}
+
+TEST_CASE("sensor: bias, quantization of the reported position and dropouts as the mission states", "[hostsim]") {
+  const ms::Mission m = ms::parse_mission(
+      replace(replace(shipped("paper.toml"), "horizon = 4000.0", "horizon = 200.0"), "position_noise = 0.0 ",
+              "bias = [0.5, -0.25]\nquantization = 0.01\ndropout_probability = 0.2\nposition_noise = 0.0 "),
+      "paper-sensor.toml");
+  const hs::Scenario s = hs::build_scenario(m);
+  const hs::MethodResult r = hs::run_method(s, m, hs::Method::open_loop, ms::Arithmetic::float64, "");
+  long dropped = 0;
+  for (long k = 0; k < r.trace.rows; ++k) {
+    const auto ku = static_cast<std::size_t>(k);
+    if (r.trace.valid[ku] == 0) {
+      ++dropped;
+      CHECK(std::isnan(r.trace.y[2 * ku]));
+      continue;
+    }
+    const Eigen::Vector3d rho = hs::reference_at(s, r.trace.t[ku]).r_N;
+    const double bias[] = {0.5, -0.25};
+    for (std::size_t i = 0; i < 2; ++i) {
+      // The sensor reports the absolute position rounded to 1 cm; the firmware gets it minus the arc.
+      const double reported = 0.01 * std::round((rho(static_cast<Eigen::Index>(i)) + r.trace.x[4 * ku + i] + bias[i]) / 0.01);
+      CHECK(r.trace.y[2 * ku + i] == reported - rho(static_cast<Eigen::Index>(i)));
+    }
+  }
+  const double n = static_cast<double>(r.trace.rows);
+  const double fraction = static_cast<double>(dropped) / n;
+  CHECK(std::abs(fraction - 0.2) <= 5.0 * std::sqrt(0.2 * 0.8 / n));  // 5 sigma of a binomial fraction
+}
+
+TEST_CASE("sensor noise has the stated standard deviation and every method sees the same sequence", "[hostsim]") {
+  const ms::Mission m = ms::parse_mission(
+      replace(replace(shipped("paper.toml"), "horizon = 4000.0", "horizon = 200.0"), "position_noise = 0.0 ",
+              "position_noise = [2.0, 0.5] "),
+      "paper-noise.toml");
+  const hs::Scenario s = hs::build_scenario(m);
+  const hs::MethodResult a = hs::run_method(s, m, hs::Method::open_loop, ms::Arithmetic::float64, "");
+  const hs::MethodResult b = hs::run_method(s, m, hs::Method::observer_lqr_dob, ms::Arithmetic::float64, "");
+  const double sigma[] = {2.0, 0.5};
+  const double n = static_cast<double>(a.trace.rows);
+  for (std::size_t i = 0; i < 2; ++i) {
+    double sum = 0.0, sum2 = 0.0;
+    for (std::size_t k = 0; k < static_cast<std::size_t>(a.trace.rows); ++k) {
+      const double noise_a = a.trace.y[2 * k + i] - a.trace.x[4 * k + i];
+      const double noise_b = b.trace.y[2 * k + i] - b.trace.x[4 * k + i];
+      CHECK(std::abs(noise_a - noise_b) <= 1e-15 * (10.0 + std::abs(a.trace.x[4 * k + i]) + std::abs(b.trace.x[4 * k + i])));
+      sum += noise_a;
+      sum2 += noise_a * noise_a;
+    }
+    const double sd = std::sqrt(sum2 / n - (sum / n) * (sum / n));
+    CHECK(std::abs(sum / n) <= 5.0 * sigma[i] / std::sqrt(n));
+    CHECK(std::abs(sd / sigma[i] - 1.0) <= 5.0 / std::sqrt(2.0 * n));
+  }
+}
+
+TEST_CASE("thrusters apply the command one sample late, saturated per axis and in norm", "[hostsim]") {
+  const ms::Mission m = ms::parse_mission(replace(shipped("leo-cubesat.toml"), "horizon = 1800.0", "horizon = 300.0"),
+                                          "leo-300s.toml");
+  const hs::Scenario s = hs::build_scenario(m);
+  const hs::MethodResult r = hs::run_method(s, m, hs::Method::observer_lqr_dob, ms::Arithmetic::float64, "");
+  const double limit = 1.0e-3;  // max_acceleration and max_norm of the mission
+  int limited = 0;
+  for (std::size_t k = 0; k + 1 < static_cast<std::size_t>(r.trace.rows); ++k) {
+    Eigen::Vector3d expected = Eigen::Vector3d::Zero();
+    if (k >= 1) {
+      for (Eigen::Index j = 0; j < 3; ++j)
+        expected(j) = std::clamp(r.trace.command[3 * (k - 1) + static_cast<std::size_t>(j)], -limit, limit);
+      if (expected.norm() > limit) {
+        expected *= limit / expected.norm();
+        ++limited;
+      }
+    }
+    const Eigen::Vector3d applied(r.trace.u[3 * k], r.trace.u[3 * k + 1], r.trace.u[3 * k + 2]);
+    CHECK((applied - expected).norm() <= 1e-18);
+    CHECK(applied.norm() <= limit * (1.0 + 1e-15));
+  }
+  CHECK(limited > 0);  // the norm limit acts in this run
 }

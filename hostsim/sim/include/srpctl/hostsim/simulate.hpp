@@ -44,6 +44,7 @@ std::optional<Method> parse_method(const std::string& name);
 struct Trace {
   Eigen::Index n = 0, nz = 0, nd = 0, nu = 0, ny = 0;  // state, estimate (0 open loop), disturbance estimate, inputs, outputs
   long rows = 0;
+  bool full_state = false;      // the measurement is the whole state (method lqr)
   std::vector<double> t;        // [s]
   std::vector<double> x;        // true deviation, n per row
   std::vector<double> e;        // tracking error C x (position deviation [m]), ny per row
