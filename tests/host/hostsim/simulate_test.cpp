@@ -256,3 +256,36 @@ TEST_CASE("thrusters apply the command one sample late, saturated per axis and i
   }
   CHECK(limited > 0);  // the norm limit acts in this run
 }
+
+TEST_CASE("metrics: eqs. 23-25, settling and steady state on traces with known values", "[hostsim]") {
+  // e(t) = t on t_k = k h, u = (3, 4) held: terminal = T, rms^2 = (1/T) sum h (t_{k-1}^2 + t_k^2) / 2
+  // = T^2 / 3 + h^2 / 6 (the trapezoidal rule's exact value for t^2), energy = 25 T.
+  const double h = 0.5;
+  const long n = 40;
+  hs::Trace tr;
+  tr.n = 1;
+  tr.ny = 1;
+  tr.nu = 2;
+  tr.rows = n + 1;
+  for (long k = 0; k <= n; ++k) {
+    const double t = static_cast<double>(k) * h;
+    tr.t.push_back(t);
+    tr.x.push_back(t);
+    tr.e.push_back(t);
+    tr.u.push_back(k == n ? 0.0 : 3.0);
+    tr.u.push_back(k == n ? 0.0 : 4.0);
+  }
+  const double T = h * static_cast<double>(n);
+  hs::Metrics m = hs::compute_metrics(tr, h);
+  CHECK(m.terminal_error_m == T);
+  CHECK(m.rms_error_m == Approx(std::sqrt(T * T / 3.0 + h * h / 6.0)).epsilon(1e-15));
+  CHECK(m.control_energy == Approx(25.0 * T).epsilon(1e-15));
+  CHECK(m.steady_state_error_m == T);   // growing: the last 10 % holds the maximum
+  CHECK(!m.settling_time_s.has_value());  // it ends at its peak
+  // e_k = exp(-k / 10): within 2 % of the peak (e_0 = 1) from k = ceil(10 ln 50) = 40 on.
+  for (long k = 0; k <= n; ++k) tr.e[static_cast<std::size_t>(k)] = std::exp(-static_cast<double>(k) / 10.0);
+  m = hs::compute_metrics(tr, h);
+  REQUIRE(m.settling_time_s.has_value());
+  CHECK(*m.settling_time_s == 40 * h);
+  CHECK(m.steady_state_error_m == Approx(std::exp(-(n - 3) / 10.0)).epsilon(1e-15));  // max over the last 4 of 41 samples
+}
