@@ -3,6 +3,7 @@
 // headers srpctl_add_gains generated from missions/*.toml).
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cstring>
 #include <string>
 
@@ -56,6 +57,16 @@ void check_mission(const char* file, const Double& k_double, const Float& k_floa
   check_equal(build<Float>(d, m), k_float);
   check_equal(build<Q31>(d, m, &q), k_q31);
 }
+
+// The member count that guards gains_from_design against a changed fw::Gains counts whole members.
+struct ThreeMembers {
+  int a;
+  std::array<std::array<double, 2>, 3> b;
+  srpctl::fw::Q<30> c;
+};
+static_assert(srpctl::hostsim::detail::aggregate_fields<ThreeMembers>() == 3, "aggregate_fields counts members");
+static_assert(srpctl::hostsim::detail::aggregate_fields<srpctl::fw::Gains<srpctl::fw::IeeeFormats<float>, 2, 1, 1, 1>>() == 14,
+              "fw::Gains has 14 members");
 
 }  // namespace
 

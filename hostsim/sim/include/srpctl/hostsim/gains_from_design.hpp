@@ -21,6 +21,7 @@
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <utility>
 
 #include "srpctl/firmware/gains.hpp"
 #include "srpctl/firmware/scalar.hpp"
@@ -31,6 +32,32 @@
 namespace srpctl::hostsim {
 
 namespace detail {
+
+// The number of members of an aggregate: the most AnyField initializers T{...} accepts (each AnyField
+// converts to any member type, so it initializes one whole member). Used to notice at compile time that
+// fw::Gains gained a member this file does not fill.
+struct AnyField {
+  template <typename T>
+  constexpr operator T() const noexcept {
+    return T{};
+  }
+};
+template <typename T, typename... A>
+constexpr auto can_brace_init(int) -> decltype(T{std::declval<A>()...}, true) {
+  return true;
+}
+template <typename T, typename... A>
+constexpr bool can_brace_init(...) {
+  return false;
+}
+template <typename T, typename... A>
+constexpr std::size_t aggregate_fields() {
+  if constexpr (can_brace_init<T, A..., AnyField>(0)) {
+    return aggregate_fields<T, A..., AnyField>();
+  } else {
+    return sizeof...(A);
+  }
+}
 
 template <typename T>
 T ieee_value(double v) {
@@ -85,6 +112,9 @@ template <typename Formats, std::size_t NX, std::size_t ND, std::size_t NU, std:
 fw::Gains<Formats, NX, ND, NU, NY> gains_from_design(const gaingen::Design& design, const mission::Mission& mission,
                                                      const gaingen::QuantizedDesign* quantized = nullptr) {
   using G = fw::Gains<Formats, NX, ND, NU, NY>;
+  static_assert(detail::aggregate_fields<G>() == 14,
+                "fw::Gains has changed: fill its new members here as gaingen's emit_header does, and compare them in "
+                "tests/host/hostsim/gains_from_design_test.cpp");
   constexpr std::size_t N = NX + ND;
   const Eigen::Index nz = design.observer.A.rows();
   if (design.plant.A.rows() != static_cast<Eigen::Index>(NX) || nz != static_cast<Eigen::Index>(N) ||
