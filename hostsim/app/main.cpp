@@ -181,7 +181,10 @@ int run(const RunOptions& o) {
     std::cerr << e.what() << "\n";
     return kExitBadInput;
   } catch (const srpctl::astro::LambertError& e) {
-    return fail(std::string("guidance: no reference arc: ") + e.what(), kExitBadInput);
+    // The arc depends on several keys together (positions, time of flight, revolutions): no one position.
+    std::cerr << o.mission_file << ":0:0: error: guidance: no reference arc: " << e.what()
+              << "; expected a target, time of flight and revolution count that a Lambert arc can meet\n";
+    return kExitBadInput;
   } catch (const hs::Unsupported& e) {
     return fail(e.what(), kExitBadInput);
   } catch (const srpctl::control::InfeasibleError& e) {

@@ -63,6 +63,9 @@ if CASE == "bad-input":
          r"typo\.toml:\d+:\d+: error: scenario\.horizn: "),
         (["--out", "x", mission("neg.toml", [("sample_time = 0.1 ", "sample_time = -0.1 ")])],
          r"neg\.toml:\d+:\d+: error: controller\.sample_time: "),
+        (["--out", "x", mission("collinear.toml", [("target_position = [-2000.0e3, 8878.0e3]",
+                                                     "target_position = [8585.74e3, 17848.34e3]")])],
+         r"collinear\.toml:0:0: error: guidance: no reference arc: "),
         (["--out", "x", "--arith", "q31", short], r"q31: this mission file \(sha256 [0-9a-f]{64}\) is not one whose q31 tables are compiled in"),
         (["--out", "x", "--arith", "q31", "--method", "lqr", PAPER], r"method lqr has no q31 tables"),
     ]
