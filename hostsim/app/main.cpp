@@ -171,8 +171,22 @@ int run(const RunOptions& o) {
     for (const hs::MethodResult& r : results) files.emplace_back(std::string(hs::to_string(r.method)) + ".csv", hs::trace_csv(scenario, r));
     files.emplace_back("metrics.json", hs::metrics_json(scenario, results, unavailable));
     const std::string table = hs::summary_table(scenario, results, unavailable);
+    // Each file is staged whole (write_file_atomically) under a hidden name, and only when every one is
+    // staged are they renamed into place: a failure while writing (disk full) leaves none of them.
     std::filesystem::create_directories(o.out_dir);
-    for (const auto& [name, text] : files) ms::write_file_atomically(std::filesystem::path(o.out_dir) / name, text);
+    const std::filesystem::path dir(o.out_dir);
+    std::vector<std::filesystem::path> staged;
+    try {
+      for (const auto& [name, text] : files) {
+        staged.push_back(dir / ("." + name + ".hostsim-staged"));
+        ms::write_file_atomically(staged.back(), text);
+      }
+    } catch (...) {
+      std::error_code ignored;
+      for (const auto& path : staged) std::filesystem::remove(path, ignored);
+      throw;
+    }
+    for (std::size_t i = 0; i < files.size(); ++i) std::filesystem::rename(staged[i], dir / files[i].first);
     std::cout << "mission " << mission.mission.name << " (" << ms::to_string(mission.plant.model) << " plant, "
               << scenario.samples << " samples of " << scenario.sample_time_s << " s, arithmetic " << o.arith << ")\n"
               << table;

@@ -112,6 +112,13 @@ elif CASE == "outputs":
     for line in ["method", "observer-lqr-dob"]:
         assert line in r.stdout, r.stdout
     assert r.stderr.count("%") == 0, "progress on a non-terminal stderr"
+    assert not [n for n in os.listdir(out) if n.startswith(".")], "staged files left behind"
+    # An output directory that cannot be made (a regular file is in the way): exit 1, the file untouched.
+    blocker = os.path.join(WORK, "blocker")
+    open(blocker, "w").write("keep")
+    r = run(mission("all.toml"), "--out", os.path.join(blocker, "sub"))
+    expect(r, 1)
+    assert open(blocker).read() == "keep"
 elif CASE == "deterministic":
     path = mission("det.toml")
     a, b = fresh("det-a"), fresh("det-b")
