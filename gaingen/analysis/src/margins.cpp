@@ -137,20 +137,30 @@ std::vector<ChannelMargins> channel_margins(const StateSpace& loop, const Freque
     const auto l = [&](double x) { return channel_loop(loop, ch, x); };
     const auto imag = [&](double x) { return l(x).imag(); };
     const auto mag_minus_one = [&](double x) { return std::abs(l(x)) - 1.0; };
+    const auto phase_crossover = [&](double wc, std::complex<double> at) {
+      if (!(at.real() < 0.0)) return;
+      const double factor = 1.0 / std::abs(at);
+      if (factor > 1.0 && (!m.gain_margin_upper || factor < *m.gain_margin_upper)) {
+        m.gain_margin_upper = factor;
+        m.phase_crossover_rad_s = wc;
+      }
+      if (factor < 1.0 && (!m.gain_margin_lower || factor > *m.gain_margin_lower)) m.gain_margin_lower = factor;
+    };
+    // w = 0 and (discrete) the Nyquist frequency: l is real there, a crossover when negative. The
+    // response is infinite at an integrator: no crossover then.
+    for (double w_end : {0.0, loop.discrete() ? kPi / loop.sample_time_s : -1.0}) {
+      if (w_end < 0.0) continue;
+      try {
+        phase_crossover(w_end, l(w_end));
+      } catch (const control::InvalidInputError&) {
+      }
+    }
     std::complex<double> prev = l(w[0]);
     for (std::size_t k = 1; k < w.size(); ++k) {
       const std::complex<double> cur = l(w[k]);
       if ((prev.imag() < 0.0) != (cur.imag() < 0.0)) {
         const double wc = bisect(imag, w[k - 1], w[k]);
-        const std::complex<double> at = l(wc);
-        if (at.real() < 0.0) {
-          const double factor = 1.0 / std::abs(at);
-          if (factor > 1.0 && (!m.gain_margin_upper || factor < *m.gain_margin_upper)) {
-            m.gain_margin_upper = factor;
-            m.phase_crossover_rad_s = wc;
-          }
-          if (factor < 1.0 && (!m.gain_margin_lower || factor > *m.gain_margin_lower)) m.gain_margin_lower = factor;
-        }
+        phase_crossover(wc, l(wc));
       }
       if ((std::abs(prev) < 1.0) != (std::abs(cur) < 1.0)) {
         const double wc = bisect(mag_minus_one, w[k - 1], w[k]);

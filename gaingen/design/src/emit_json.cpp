@@ -1,44 +1,27 @@
 // design.json (emit.hpp; keys of design.md section 2.3, plus the analysis behind them).
 #include <nlohmann/json.hpp>
 
+#include "json_matrix.hpp"
+#include "loop_report_json.hpp"
+#include "srpctl/analysis/modes.hpp"
 #include "srpctl/gaingen/emit.hpp"
+#include "srpctl/gaingen/loop_report.hpp"
 
 namespace srpctl::gaingen {
 
 namespace {
 
 using nlohmann::json;
+using namespace json_matrix;
 
-json rows(const Eigen::MatrixXd& m) {
-  json out = json::array();
-  for (Eigen::Index r = 0; r < m.rows(); ++r) {
-    json row = json::array();
-    for (Eigen::Index c = 0; c < m.cols(); ++c) row.push_back(m(r, c));
-    out.push_back(row);
-  }
-  return out;
-}
-
-json vec(const Eigen::VectorXd& v) {
-  json out = json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) out.push_back(v(i));
-  return out;
-}
-
-json pairs(const ComplexList& zs) {
-  json out = json::array();
-  for (const auto& z : zs) out.push_back(json::array({z.real(), z.imag()}));
-  return out;
-}
-
-// Natural frequency [rad/s] and damping of each discrete eigenvalue, through s = ln(z) / T.
+// Natural frequency [rad/s] and damping of each discrete eigenvalue, through s = ln(z) / T (modes.hpp).
 json damping(const ComplexList& zs, double sample_time_s) {
   json out = json::array();
-  for (const auto& z : zs) {
-    const std::complex<double> s = std::log(z) / sample_time_s;
-    const double wn = std::abs(s);
-    out.push_back({{"z", {z.real(), z.imag()}}, {"s", {s.real(), s.imag()}}, {"natural_frequency_rad_s", wn},
-                   {"damping", wn > 0.0 ? -s.real() / wn : 1.0}});
+  for (const analysis::Mode& m : analysis::discrete_modes(zs, sample_time_s)) {
+    out.push_back({{"z", pair(m.eigenvalue)},
+                   {"s", pair(m.s)},
+                   {"natural_frequency_rad_s", m.natural_frequency_rad_s},
+                   {"damping", m.damping}});
   }
   return out;
 }
@@ -60,7 +43,10 @@ std::string emit_json(const EmitInput& in) {
   j["generator"] = {{"name", "gaingen"}, {"version", kGeneratorVersion}};
   j["mission"] = {{"name", in.mission.mission.name}, {"file", in.mission_file_name}, {"sha256", in.mission_sha256}};
   j["plant"] = {{"model", mission::to_string(in.mission.plant.model)},
-                {"A", rows(d.plant.A)}, {"B", rows(d.plant.B)}, {"C", rows(d.plant.C)}, {"G", rows(d.plant.G)}};
+                {"A", rows(d.plant.A)},
+                {"B", rows(d.plant.B)},
+                {"C", rows(d.plant.C)},
+                {"G", rows(d.plant.G)}};
   j["rank"] = {{"controllability", d.rank.controllability},
                {"observability", d.rank.observability},
                {"states", d.rank.states},
@@ -92,29 +78,35 @@ std::string emit_json(const EmitInput& in) {
   j["observer"] = observer;
   j["loop"] = {{"eigenvalues", pairs(d.loop_eigenvalues)}, {"spectral_radius", d.loop_spectral_radius}};
   if (d.hinf) {
-    j["hinf"] = {{"gamma_min", d.hinf->gamma_min}, {"gamma", d.hinf->gamma}, {"K", rows(d.hinf->K)},
-                 {"X", rows(d.hinf->X)}, {"eigenvalues", pairs(d.hinf->eigenvalues)}, {"residual", d.hinf->residual}};
+    j["hinf"] = {{"gamma_min", d.hinf->gamma_min},
+                 {"gamma", d.hinf->gamma},
+                 {"K", rows(d.hinf->K)},
+                 {"X", rows(d.hinf->X)},
+                 {"eigenvalues", pairs(d.hinf->eigenvalues)},
+                 {"residual", d.hinf->residual}};
   }
   if (in.quantized) {
     const QuantizedDesign& q = *in.quantized;
-    j["quantization"] = {
-        {"signal_frac_bits", kSignalFracBits},
-        {"state_range", vec(q.state_range)},
-        {"measurement_range", vec(q.measurement_range)},
-        {"command_range", vec(q.command_range)},
-        {"phi_minus_i", quantized_matrix(q.phi_minus_i)},
-        {"gamma", quantized_matrix(q.gamma)},
-        {"c", quantized_matrix(q.c)},
-        {"l", quantized_matrix(q.l)},
-        {"k", quantized_matrix(q.k)},
-        {"init", quantized_matrix(q.init)},
-        {"loop_eigenvalues", pairs(q.loop_eigenvalues)},
-        {"loop_spectral_radius", q.loop_spectral_radius},
-        {"max_loop_eigenvalue_shift", q.max_loop_eigenvalue_shift},
-        {"rounding_bound_converged", q.rounding_bound_converged},
-        {"rounding_bound_state", vec(q.rounding_bound_state)},
-        {"rounding_bound_command", vec(q.rounding_bound_command)}};
+    j["quantization"] = {{"signal_frac_bits", kSignalFracBits},
+                         {"state_range", vec(q.state_range)},
+                         {"measurement_range", vec(q.measurement_range)},
+                         {"command_range", vec(q.command_range)},
+                         {"phi_minus_i", quantized_matrix(q.phi_minus_i)},
+                         {"gamma", quantized_matrix(q.gamma)},
+                         {"c", quantized_matrix(q.c)},
+                         {"l", quantized_matrix(q.l)},
+                         {"k", quantized_matrix(q.k)},
+                         {"init", quantized_matrix(q.init)},
+                         {"loop_eigenvalues", pairs(q.loop_eigenvalues)},
+                         {"loop_spectral_radius", q.loop_spectral_radius},
+                         {"max_loop_eigenvalue_shift", q.max_loop_eigenvalue_shift},
+                         {"rounding_bound_converged", q.rounding_bound_converged},
+                         {"rounding_bound_state", vec(q.rounding_bound_state)},
+                         {"rounding_bound_command", vec(q.rounding_bound_command)}};
   }
+  const std::optional<Design> without_disturbance =
+      d.observer.disturbance ? std::optional<Design>(design(without_disturbance_states(in.mission))) : std::nullopt;
+  j["analysis"] = {{"loops", loop_reports_json(loop_reports(d, without_disturbance))}};
   return j.dump(2) + "\n";
 }
 

@@ -3,7 +3,8 @@
 //
 // Loop-at-a-time margins (classical): channel i broken, every other channel closed,
 //   l_i = e_i' (I + L E_i)^-1 L e_i,   E_i = I - e_i e_i'
-// (for one input, l = L). At each phase crossover (l_i real and negative) the gain can be multiplied by
+// (for one input, l = L). At each phase crossover (l_i real and negative, including w = 0 and the Nyquist
+// frequency of a discrete loop, where l_i is real) the gain can be multiplied by
 // 1/|l_i| before the Nyquist plot passes -1: the upper gain margin is the smallest 1/|l_i| > 1, the lower
 // one the largest 1/|l_i| < 1 (present when the open loop is unstable, as the paper's plant is). The
 // phase margin is the smallest |180 deg + arg l_i| over the gain crossovers |l_i| = 1.

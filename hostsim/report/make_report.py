@@ -1,0 +1,318 @@
+#!/usr/bin/python3
+"""The srpctl report: one self-contained HTML page (no network) from a design and its simulations.
+
+    make_report.py DIR [--design design.json]
+
+Reads DIR/design.json (or DIR/gains/design.json), DIR/metrics.json and DIR/<method>.csv when present
+(what `gaingen design` and `hostsim run` write), draws every figure with matplotlib as PNG and SVG under
+DIR/figures/, and writes DIR/report.html with the design summary, the metrics next to the paper's and every
+figure inlined (SVG). Output is reproducible: no timestamps, fixed SVG ids. Files are written to a
+temporary name and renamed.
+"""
+import argparse
+import base64
+import csv
+import html
+import io
+import json
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+plt.rcParams.update({"svg.hashsalt": "srpctl", "figure.dpi": 100, "font.size": 9, "axes.grid": True,
+                     "grid.alpha": 0.3})
+
+# The paper's Table 2 (Section VI), in its units, for the side-by-side table.
+PAPER_TABLE2 = {
+    "lqr": {"settling_time_s": "220", "steady_state_error": "0.12 km", "control_energy": "5.2 km²/s³"},
+    "observer": {"settling_time_s": "divergent", "steady_state_error": ">10 km (unstable)", "control_energy": "N/A"},
+    "observer-lqr": {"settling_time_s": "140", "steady_state_error": "0.005 km", "control_energy": "6.7 km²/s³"},
+}
+# The paper's Table 1: dominant closed-loop eigenvalues.
+PAPER_TABLE1 = {
+    "lqr": "−1.02, −0.97, −0.15±0.42i",
+    "observer": "+0.08, 0, −0.02",
+    "observer-lqr": "−1.25, −1.10, −0.85, −0.60",
+}
+
+
+class Report:
+    def __init__(self, out_dir):
+        self.out_dir = out_dir
+        self.fig_dir = os.path.join(out_dir, "figures")
+        os.makedirs(self.fig_dir, exist_ok=True)
+        self.figures = []  # (name, caption, svg text)
+
+    def save(self, fig, name, caption):
+        """Writes name.png and name.svg atomically and keeps the SVG for the page."""
+        for ext in ("png", "svg"):
+            path = os.path.join(self.fig_dir, f"{name}.{ext}")
+            buf = io.BytesIO()
+            fig.savefig(buf, format=ext, bbox_inches="tight", metadata={"Date": None} if ext == "svg" else {})
+            write_atomically(path, buf.getvalue())
+        svg = io.StringIO()
+        fig.savefig(svg, format="svg", bbox_inches="tight", metadata={"Date": None})
+        plt.close(fig)
+        text = svg.getvalue()
+        text = text[text.index("<svg"):]  # drop the XML prolog and doctype: inlined in HTML
+        self.figures.append((name, caption, text))
+
+
+def write_atomically(path, data):
+    tmp = path + ".tmp"
+    with open(tmp, "wb") as f:
+        f.write(data if isinstance(data, bytes) else data.encode("utf-8"))
+    os.replace(tmp, path)
+
+
+def loops_of(design):
+    return design.get("analysis", {}).get("loops", [])
+
+
+def pole_map(report, design):
+    loops = loops_of(design)
+    if not loops:
+        return
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    markers = "oxs^dv+"
+    for i, loop in enumerate(loops):
+        s = [m["s"] for m in loop["modes"] if not m["deadbeat"]]
+        ax.scatter([p[0] for p in s], [p[1] for p in s], marker=markers[i % len(markers)], label=loop["method"])
+    ax.axvline(0.0, color="k", lw=0.8)
+    ax.set_xlabel("Re(s) [1/s]")
+    ax.set_ylabel("Im(s) [rad/s]")
+    ax.set_title("Closed-loop poles (discrete loops as s = ln(z)/T)")
+    ax.legend()
+    report.save(fig, "pole_map", "Closed-loop eigenvalues of every loop the design flies (the paper's figure 10).")
+
+
+def disturbance_steps(report, design):
+    loops = [l for l in loops_of(design) if "disturbance_step" in l]
+    if not loops:
+        return
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for loop in loops:
+        step = loop["disturbance_step"]
+        t = step["t_s"]
+        y = step["y_m_per_m_s2"]
+        for i in range(len(y[0])):
+            ax.plot(t, [yk[i][0] for yk in y], label=f"{loop['method']}: y{i + 1}")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("position [m] per 1 m/s² of disturbance")
+    ax.set_title("Response of the measured position to a unit disturbance step on axis 1")
+    ax.legend(fontsize=7)
+    report.save(fig, "disturbance_step", "Closed-loop step responses to a constant disturbance (the paper's figure 11): "
+                "the disturbance states take the steady-state error to zero; state feedback and the 4-state observer keep one.")
+
+
+def nyquist(report, design):
+    for loop in loops_of(design):
+        if loop["method"].endswith("-dob"):
+            continue
+        fig, ax = plt.subplots(figsize=(5, 5))
+        for ch, curve in enumerate(loop["nyquist"]):
+            re = [p[0] for p in curve]
+            im = [p[1] for p in curve]
+            ax.plot(re, im, label=f"channel {ch + 1}, w > 0")
+            ax.plot(re, [-v for v in im], ls="--", lw=0.8, label=f"channel {ch + 1}, w < 0")
+        ax.plot([-1], [0], "r+", ms=12)
+        ax.set_xlim(-3, 1.5)
+        ax.set_ylim(-2.5, 2.5)
+        ax.set_aspect("equal")
+        ax.set_xlabel("Re l(jw)")
+        ax.set_ylabel("Im l(jw)")
+        ax.set_title(f"Nyquist, loop broken at the plant input: {loop['method']}")
+        ax.legend(fontsize=7)
+        report.save(fig, f"nyquist_{loop['method']}", f"Loop-at-a-time Nyquist plot of {loop['method']} "
+                    "(each channel with the other closed), near the critical point −1 (the paper's figures 14 and 15).")
+
+
+def sigma(report, design):
+    loops = loops_of(design)
+    if not loops:
+        return
+    fig, axes = plt.subplots(1, 2, figsize=(9, 3.5), sharex=True)
+    for loop in loops:
+        w = loop["frequency_rad_s"]
+        for ax, key in zip(axes, ("sigma_sensitivity", "sigma_complementary")):
+            ax.loglog(w, [max(v[0], 1e-12) for v in loop[key]], label=loop["method"])
+    axes[0].set_title("max singular value of S = (I + L)^-1")
+    axes[1].set_title("max singular value of T = L (I + L)^-1")
+    for ax in axes:
+        ax.set_xlabel("w [rad/s]")
+        ax.legend(fontsize=7)
+    report.save(fig, "sigma", "Input sensitivity and complementary sensitivity of every loop.")
+
+
+def fmt(x, digits=4):
+    if x is None:
+        return "∞"
+    if isinstance(x, str):
+        return x
+    if x == 0:
+        return "0"
+    return f"{x:.{digits}g}"
+
+
+def margins_table(design):
+    rows = []
+    for loop in loops_of(design):
+        m = loop["margins"]
+        gm = ", ".join(f"[{fmt(c['gain_margin_lower_db'], 3) if c['gain_margin_lower_db'] is not None else '−∞'}, "
+                       f"{fmt(c['gain_margin_upper_db'], 3)}] dB" for c in m["channels"])
+        pm = ", ".join(f"{fmt(c['phase_margin_deg'], 3)}°" for c in m["channels"])
+        d0, d1 = m["disk_balanced"], m["disk_return_difference"]
+        rows.append(f"<tr><td>{html.escape(loop['method'])}</td><td>{loop['domain']}</td><td>{gm}</td><td>{pm}</td>"
+                    f"<td>{fmt(d0['alpha'], 3)}: ±{fmt(d0['phase_deg'], 3)}°, [{fmt(d0['gain_lower_db'], 3)}, "
+                    f"{fmt(d0['gain_upper_db'], 3)}] dB</td>"
+                    f"<td>{fmt(d1['alpha'], 3)}: ±{fmt(d1['phase_deg'], 3)}°</td></tr>")
+    if not rows:
+        return ""
+    return ("<h2>Stability margins, loop broken at the plant input</h2>"
+            "<p>Continuous LQR guarantees −6 dB/+∞ and 60° in every channel at once (return-difference disk α ≥ 1); "
+            "an observer in the loop can erode that (Doyle 1978), so both are shown.</p>"
+            "<table><tr><th>loop</th><th>domain</th><th>gain margin per channel</th><th>phase margin per channel</th>"
+            "<th>balanced disk α: phase, gain</th><th>return-difference disk α: phase</th></tr>"
+            + "".join(rows) + "</table>")
+
+
+def modes_table(design):
+    rows = []
+    for loop in loops_of(design):
+        modes = sorted(loop["modes"], key=lambda m: m["natural_frequency_rad_s"])
+        text = ", ".join(f"{m['s'][0]:.3g}{'+' if m['s'][1] >= 0 else '−'}{abs(m['s'][1]):.3g}i (ζ {m['damping']:.2f})"
+                         for m in modes if m["s"][1] >= 0)
+        base = loop["method"].replace("-continuous", "")
+        paper = PAPER_TABLE1.get(base, "") if loop["method"] in ("lqr-continuous", "observer-lqr") else ""
+        rows.append(f"<tr><td>{html.escape(loop['method'])}</td><td>{text}</td><td>{paper}</td></tr>")
+    if not rows:
+        return ""
+    return ("<h2>Closed-loop eigenvalues (the paper's Table 1)</h2><table><tr><th>loop</th>"
+            "<th>ours: s [1/s] (damping), upper half plane</th><th>paper</th></tr>" + "".join(rows) + "</table>")
+
+
+def metrics_table(metrics):
+    if not metrics:
+        return ""
+    keys = ["terminal_error_m", "rms_error_m", "control_energy", "settling_time_s", "steady_state_error_m"]
+    head = "".join(f"<th>{k}</th>" for k in keys)
+    rows = []
+    for method, m in metrics.items():
+        cells = "".join(f"<td>{fmt(m.get(k))}</td>" for k in keys)
+        p = PAPER_TABLE2.get(method)
+        paper = (f"{p['settling_time_s']} s, {p['steady_state_error']}, {p['control_energy']}" if p else "")
+        rows.append(f"<tr><td>{html.escape(method)}</td>{cells}<td>{paper}</td></tr>")
+    return ("<h2>Metrics (paper eqs. 23–25; the paper's Table 2 beside ours)</h2><table><tr><th>method</th>"
+            + head + "<th>paper: settling, steady-state error, control energy</th></tr>" + "".join(rows) + "</table>")
+
+
+def read_csvs(out_dir, metrics):
+    runs = {}
+    for method in metrics or {}:
+        path = os.path.join(out_dir, f"{method}.csv")
+        if os.path.exists(path):
+            with open(path, newline="") as f:
+                reader = csv.reader(f)
+                header = next(reader)
+                cols = {h: [] for h in header}
+                for row in reader:
+                    for h, v in zip(header, row):
+                        cols[h].append(float(v))
+            runs[method] = cols
+    return runs
+
+
+PAGE = """<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>srpctl report: {title}</title>
+<style>
+body {{ font-family: sans-serif; max-width: 1100px; margin: 2em auto; color: #222; }}
+table {{ border-collapse: collapse; margin: 1em 0; font-size: 0.85em; }}
+td, th {{ border: 1px solid #bbb; padding: 0.25em 0.5em; text-align: left; vertical-align: top; }}
+figure {{ margin: 1.5em 0; }} figure svg {{ max-width: 100%; height: auto; }}
+figcaption {{ font-size: 0.85em; color: #444; }}
+</style></head>
+<body>
+<h1>srpctl report: {title}</h1>
+{summary}
+{tables}
+<h2>Figures</h2>
+{figures}
+<script>
+// Marks the page for the headless-browser test: every figure present and rendered with a size.
+(function () {{
+  var figs = document.querySelectorAll("figure[data-figure]");
+  var bad = [];
+  figs.forEach(function (f) {{
+    var svg = f.querySelector("svg");
+    var box = svg ? svg.getBoundingClientRect() : null;
+    if (!svg || !box || box.width < 10 || box.height < 10) bad.push(f.getAttribute("data-figure"));
+  }});
+  document.body.setAttribute("data-figures", String(figs.length));
+  document.body.setAttribute("data-figures-broken", bad.join(","));
+}})();
+</script>
+</body></html>
+"""
+
+
+def main(argv):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("dir")
+    ap.add_argument("--design")
+    args = ap.parse_args(argv)
+    out_dir = args.dir
+    design_path = args.design or next((p for p in (os.path.join(out_dir, "design.json"),
+                                                    os.path.join(out_dir, "gains", "design.json"))
+                                       if os.path.exists(p)), None)
+    if design_path is None:
+        print(f"{out_dir}: error: no design.json (expected {out_dir}/design.json or {out_dir}/gains/design.json)",
+              file=sys.stderr)
+        return 2
+    with open(design_path) as f:
+        design = json.load(f)
+    metrics = None
+    mpath = os.path.join(out_dir, "metrics.json")
+    if os.path.exists(mpath):
+        with open(mpath) as f:
+            metrics = json.load(f)
+    report = Report(out_dir)
+    pole_map(report, design)
+    disturbance_steps(report, design)
+    nyquist(report, design)
+    sigma(report, design)
+    runs = read_csvs(out_dir, metrics)
+    simulation_figures(report, runs)
+
+    name = design.get("mission", {}).get("name", "?")
+    summary = (f"<p>Mission <b>{html.escape(name)}</b> ({html.escape(str(design.get('mission', {}).get('file', '')))}, "
+               f"SHA-256 {html.escape(str(design.get('mission', {}).get('sha256', ''))[:16])}…), plant "
+               f"{html.escape(str(design.get('plant', {}).get('model', '')))}, sample time "
+               f"{design.get('discrete', {}).get('sample_time', '?')} s, controller "
+               f"{html.escape(str(design.get('controller', {}).get('design', '')))}, observer "
+               f"{html.escape(str(design.get('observer', {}).get('design', '')))}"
+               f"{' with disturbance states' if design.get('observer', {}).get('disturbance') else ''}.</p>")
+    k = design.get("controller", {}).get("K")
+    if k:
+        summary += "<p>Discrete gain flown K = [" + "; ".join(", ".join(f"{v:.6g}" for v in row) for row in k) + "]</p>"
+    tables = modes_table(design) + margins_table(design) + metrics_table(metrics)
+    figures = "\n".join(f'<figure data-figure="{n}">{svg}<figcaption>{html.escape(c)} '
+                        f'(<a href="figures/{n}.png">PNG</a>, <a href="figures/{n}.svg">SVG</a>)</figcaption></figure>'
+                        for n, c, svg in report.figures)
+    page = PAGE.format(title=html.escape(name), summary=summary, tables=tables, figures=figures)
+    write_atomically(os.path.join(out_dir, "report.html"), page)
+    print(f"report: {os.path.join(out_dir, 'report.html')} ({len(report.figures)} figures)")
+    return 0
+
+
+def simulation_figures(report, runs):
+    """Figures from hostsim's CSVs (docs/hostsim.md): filled in when the run outputs exist."""
+    return
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
