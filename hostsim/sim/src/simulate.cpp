@@ -8,6 +8,7 @@
 #include "q31_tables.hpp"
 #include "srpctl/control/errors.hpp"
 #include "srpctl/gaingen/design.hpp"
+#include "srpctl/gaingen/loop_report.hpp"
 #include "srpctl/hostsim/gains_from_design.hpp"
 
 namespace srpctl::hostsim {
@@ -70,21 +71,12 @@ mission::Mission with_controller(const mission::Mission& m, Method method) {
   return c;
 }
 
-// The plant-state observer alone (method C without disturbance states): the first n poles.
-mission::Mission without_disturbance_states(mission::Mission c) {
-  c.observer.disturbance = false;
-  if (c.observer.poles.size() > static_cast<std::size_t>(c.dimensions.states)) c.observer.poles.resize(static_cast<std::size_t>(c.dimensions.states));
-  c.observer.disturbance_poles_derived = false;
-  if (c.kalman) c.kalman->disturbance_noise.resize(0, 0);
-  return c;
-}
-
 MethodDesign design_for(const mission::Mission& m, Method method) {
   MethodDesign md{with_controller(m, method), {}, false};
   switch (method) {
     case Method::open_loop: break;
     case Method::lqr: {
-      md.mission = without_disturbance_states(md.mission);
+      md.mission = gaingen::without_disturbance_states(md.mission);
       md.design = gaingen::design(md.mission);
       // Full-state tables: the estimate is the measured state (current form with C = L = Init = I).
       gaingen::Design& d = md.design;
@@ -102,7 +94,7 @@ MethodDesign design_for(const mission::Mission& m, Method method) {
     }
     case Method::observer:
     case Method::observer_lqr:
-      md.mission = without_disturbance_states(md.mission);
+      md.mission = gaingen::without_disturbance_states(md.mission);
       md.design = gaingen::design(md.mission);
       if (method == Method::observer) {
         md.design.K_augmented.setZero();
