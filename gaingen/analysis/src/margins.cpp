@@ -18,18 +18,23 @@ using Eigen::MatrixXd;
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Root of f between lo and hi, where f changes sign, to 1e-12 relative in w.
-double bisect(const std::function<double(double)>& f, double lo, double hi) {
-  double f_lo = f(lo);
-  for (int i = 0; i < 200 && hi - lo > 1e-12 * hi; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    const double f_mid = f(mid);
-    if ((f_mid < 0.0) == (f_lo < 0.0)) {
-      lo = mid;
-      f_lo = f_mid;
-    } else {
-      hi = mid;
+// Root of f between lo and hi, where f changes sign, to 1e-12 relative in w. A sign change across a pole
+// of the loop (f infinite there; an undamped mode flips the phase) is no root: nullopt.
+std::optional<double> bisect(const std::function<double(double)>& f, double lo, double hi) {
+  try {
+    double f_lo = f(lo);
+    for (int i = 0; i < 200 && hi - lo > 1e-12 * hi; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      const double f_mid = f(mid);
+      if ((f_mid < 0.0) == (f_lo < 0.0)) {
+        lo = mid;
+        f_lo = f_mid;
+      } else {
+        hi = mid;
+      }
     }
+  } catch (const control::InvalidInputError&) {
+    return std::nullopt;  // landed on the pole
   }
   return 0.5 * (lo + hi);
 }
@@ -86,6 +91,22 @@ void append_pole_frequencies(const StateSpace& loop, const MatrixXd& M, std::vec
   }
 }
 
+// The grid's points without those that fall on a pole of the loop (an undamped open-loop mode, as the
+// gravity-gradient plant's along-track oscillation): L is infinite there, and S = 0, T = I are limits.
+std::vector<double> usable_points(const StateSpace& loop, const FrequencyGrid& grid) {
+  std::vector<double> out;
+  for (double w : grid.points()) {
+    try {
+      (void)frequency_response(loop, w);
+      out.push_back(w);
+    } catch (const control::InvalidInputError&) {
+    }
+  }
+  if (out.size() < 2)
+    throw control::InvalidInputError("analysis: fewer than two grid points are not poles of the loop");
+  return out;
+}
+
 }  // namespace
 
 std::vector<double> FrequencyGrid::points() const {
@@ -110,7 +131,9 @@ FrequencyGrid default_grid(const StateSpace& loop) {
   for (double x : f)
     if (x > 1e-7 * fastest) slowest = std::min(slowest, x);  // below: an integrator, up to rounding
   if (!(fastest > 0.0)) slowest = fastest = 1.0;
-  FrequencyGrid grid{0.1 * slowest, 100.0 * fastest, 200};
+  // Half a grid step off the slowest pole, so that no grid point falls a whole number of decades from it.
+  constexpr int kPointsPerDecade = 200;
+  FrequencyGrid grid{0.1 * slowest * std::pow(10.0, 0.5 / kPointsPerDecade), 100.0 * fastest, kPointsPerDecade};
   if (loop.discrete()) grid.w_max_rad_s = std::min(grid.w_max_rad_s, kPi / loop.sample_time_s);
   if (grid.w_min_rad_s >= grid.w_max_rad_s) grid.w_min_rad_s = 1e-3 * grid.w_max_rad_s;
   return grid;
@@ -129,7 +152,7 @@ std::complex<double> channel_loop(const StateSpace& loop, int channel, double w)
 
 std::vector<ChannelMargins> channel_margins(const StateSpace& loop, const FrequencyGrid& grid) {
   validate(loop);
-  const std::vector<double> w = grid.points();
+  const std::vector<double> w = usable_points(loop, grid);
   std::vector<ChannelMargins> out;
   for (int ch = 0; ch < static_cast<int>(loop.inputs()); ++ch) {
     ChannelMargins m;
@@ -159,16 +182,21 @@ std::vector<ChannelMargins> channel_margins(const StateSpace& loop, const Freque
     for (std::size_t k = 1; k < w.size(); ++k) {
       const std::complex<double> cur = l(w[k]);
       if ((prev.imag() < 0.0) != (cur.imag() < 0.0)) {
-        const double wc = bisect(imag, w[k - 1], w[k]);
-        phase_crossover(wc, l(wc));
+        const std::optional<double> wc = bisect(imag, w[k - 1], w[k]);
+        if (wc) {
+          const std::complex<double> at = l(*wc);
+          if (std::abs(at.imag()) <= 1e-6 * std::abs(at)) phase_crossover(*wc, at);  // not a flip at a pole
+        }
       }
       if ((std::abs(prev) < 1.0) != (std::abs(cur) < 1.0)) {
-        const double wc = bisect(mag_minus_one, w[k - 1], w[k]);
-        double pm = 180.0 + std::arg(l(wc)) * 180.0 / kPi;
-        if (pm > 180.0) pm -= 360.0;
-        if (!m.phase_margin_deg || std::abs(pm) < std::abs(*m.phase_margin_deg)) {
-          m.phase_margin_deg = pm;
-          m.gain_crossover_rad_s = wc;
+        const std::optional<double> wc = bisect(mag_minus_one, w[k - 1], w[k]);
+        if (wc && std::abs(std::abs(l(*wc)) - 1.0) <= 1e-6) {
+          double pm = 180.0 + std::arg(l(*wc)) * 180.0 / kPi;
+          if (pm > 180.0) pm -= 360.0;
+          if (!m.phase_margin_deg || std::abs(pm) < std::abs(*m.phase_margin_deg)) {
+            m.phase_margin_deg = pm;
+            m.gain_crossover_rad_s = *wc;
+          }
         }
       }
       prev = cur;
@@ -205,7 +233,7 @@ DiskMargin disk_margin(const StateSpace& loop, double sigma, const FrequencyGrid
   const Index m = loop.inputs();
   const MatrixXcd shift = MatrixXcd::Identity(m, m) * (0.5 * (sigma - 1.0));
   const auto peak = [&](double w) { return max_singular_value(sensitivity(loop, w) + shift); };
-  const std::vector<double> w = grid.points();
+  const std::vector<double> w = usable_points(loop, grid);
   std::size_t best = 0;
   std::vector<double> v(w.size());
   for (std::size_t k = 0; k < w.size(); ++k) {
@@ -223,7 +251,7 @@ DiskMargin disk_margin(const StateSpace& loop, double sigma, const FrequencyGrid
 SingularValueCurves sensitivity_singular_values(const StateSpace& loop, const FrequencyGrid& grid) {
   validate(loop);
   SingularValueCurves out;
-  out.w_rad_s = grid.points();
+  out.w_rad_s = usable_points(loop, grid);
   for (double w : out.w_rad_s) {
     const MatrixXcd S = sensitivity(loop, w);
     const MatrixXcd T = MatrixXcd::Identity(S.rows(), S.cols()) - S;

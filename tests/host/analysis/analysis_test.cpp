@@ -302,6 +302,23 @@ TEST_CASE("bad requests are refused: an empty grid, an unstable decay", "[analys
   CHECK_THROWS_AS(an::decay_time_s({cd(1.0, 0.0)}, 0.1, 100.0), srpctl::control::InvalidInputError);
 }
 
+TEST_CASE("grid points on an undamped open-loop mode are stepped over", "[analysis][errors]") {
+  // An oscillator at 1 rad/s with rate feedback; the grid starts exactly on its pole.
+  MatrixXd A(2, 2), B(2, 1), K(1, 2);
+  A << 0, 1, -1, 0;
+  B << 0, 1;
+  K << 0, 1;
+  const StateSpace loop = an::state_feedback_loop(A, B, K);
+  const an::FrequencyGrid grid{1.0, 100.0, 50};
+  CHECK_THROWS_AS(an::frequency_response(loop, 1.0), srpctl::control::InvalidInputError);
+  const auto sv = an::sensitivity_singular_values(loop, grid);
+  CHECK(sv.w_rad_s.size() + 1 == grid.points().size());
+  // L = s/(s^2 + 1): |L| = 1 at w^2 - w - 1 = 0, the golden ratio, where arg L = 0: PM = 180 deg.
+  const auto m = an::channel_margins(loop, grid);
+  REQUIRE(m[0].gain_crossover_rad_s);
+  CHECK(*m[0].gain_crossover_rad_s == Approx((1.0 + std::sqrt(5.0)) / 2.0).epsilon(1e-10));
+}
+
 TEST_CASE("an unstable closed loop has no disk margin", "[analysis][errors]") {
   // L = -2/(s+1): u_in = u_out closes to s + 1 - 2 = s - 1, unstable.
   const StateSpace loop{MatrixXd::Constant(1, 1, -1.0), MatrixXd::Ones(1, 1), MatrixXd::Constant(1, 1, -2.0),

@@ -22,7 +22,8 @@
 // bisection on the sign change to 1e-12 relative in w, peaks by golden section between the grid
 // neighbours. A crossover or peak narrower than the grid spacing can be missed; the default grid (200
 // points per decade over the loop's dynamics, to the Nyquist frequency for discrete loops) resolves
-// resonances with damping down to about 0.5 %.
+// resonances with damping down to about 0.5 %. Grid points on a pole of L (an undamped open-loop mode)
+// are left out.
 #pragma once
 
 #include <Eigen/Dense>
