@@ -10,6 +10,7 @@
 #include <iostream>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 
 #include "srpctl/control/errors.hpp"
 #include "srpctl/gaingen/design.hpp"
@@ -38,12 +39,27 @@ struct Result {
   std::string sha256;
 };
 
+// An infeasible design of a valid mission, as FILE:LINE:COL: error: KEY: design infeasible: REASON, pointing
+// at the key whose request failed (design.hpp's InfeasibleDesign).
+class LocatedInfeasible : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 Result run_design(const std::string& file) {
   const std::string bytes = ms::read_mission_file(file);
   Result r{ms::parse_mission(bytes, file), {}, std::nullopt, gg::sha256_hex(bytes)};
-  r.design = gg::design(r.mission);
-  for (const ms::Arithmetic a : r.mission.firmware.arithmetics) {
-    if (a == ms::Arithmetic::q31) r.quantized = gg::quantize(r.design, r.mission);
+  try {
+    r.design = gg::design(r.mission);
+    for (const ms::Arithmetic a : r.mission.firmware.arithmetics) {
+      if (a == ms::Arithmetic::q31) {
+        r.quantized = gg::attributed("firmware.arithmetics", [&] { return gg::quantize(r.design, r.mission); });
+      }
+    }
+  } catch (const gg::InfeasibleDesign& e) {
+    const ms::SourcePosition at = ms::locate_key(bytes, e.key());
+    throw LocatedInfeasible(file + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) +
+                            ": error: " + e.key() + ": design infeasible: " + e.what());
   }
   return r;
 }
@@ -78,6 +94,15 @@ void print_summary(const Result& r, std::ostream& out) {
       << "\n      L = " << d.observer.L.format(fmt) << "\n  disturbance cancellation K_d = "
       << d.K_disturbance.format(fmt) << " (unmatched part " << d.unmatched_disturbance << ")\n"
       << "  closed-loop spectral radius " << d.loop_spectral_radius << "\n";
+  if (d.hinf) {
+    const gg::HinfReport& h = *d.hinf;
+    out << "  H-infinity continuous: gamma_min " << h.gamma_min << " (" << h.bisection_steps
+        << " bisection steps), design gamma " << h.gamma << ", residual " << h.residual
+        << "\n      K = " << h.K.format(fmt) << "\n  H-infinity discrete (flown): gamma_min " << h.gamma_min_discrete
+        << ", gamma " << h.gamma_discrete << " (" << h.gamma_discrete_source << "), residual " << h.residual_discrete
+        << ", worst-case margin " << h.worst_case_margin_discrete << "\n      K = " << h.K_discrete.format(fmt) << "\n";
+    if (!h.gamma_discrete_note.empty()) out << "      note: " << h.gamma_discrete_note << "\n";
+  }
   if (r.quantized) {
     const gg::QuantizedDesign& q = *r.quantized;
     out << "  q31: Q" << gg::kSignalFracBits << " signals; formats phi-I Q" << q.phi_minus_i.frac_bits << ", gamma Q"
@@ -103,6 +128,9 @@ int guarded(const std::string& file, Action&& action) {
   } catch (const ms::InputError& e) {
     std::cerr << e.what() << "\n";  // already FILE:LINE:COL: error: KEY: ...
     return kExitBadInput;
+  } catch (const LocatedInfeasible& e) {
+    std::cerr << e.what() << "\n";
+    return kExitInfeasible;
   } catch (const srpctl::control::InvalidInputError& e) {
     return report_failure(file, e, kExitBadInput);
   } catch (const srpctl::control::InfeasibleError& e) {

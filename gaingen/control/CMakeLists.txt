@@ -1,6 +1,6 @@
 # srpctl::control — control-design numerics of gaingen: matrix exponential and zero-order hold,
 # controllability/observability, Lyapunov/Stein equations, CARE/DARE (LQR) and the general
-# Hamiltonian Riccati solver reused by the H-infinity design.
+# Hamiltonian Riccati solver reused by the H-infinity design (hinf.cpp).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_library(srpctl_control
@@ -10,6 +10,7 @@ add_library(srpctl_control
   src/schur.cpp
   src/lyapunov.cpp
   src/riccati.cpp
+  src/hinf.cpp
   src/format.cpp)
 add_library(srpctl::control ALIAS srpctl_control)
 target_include_directories(srpctl_control PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")

@@ -137,12 +137,21 @@ struct DareTerms {
   MatrixXd residual, AtXA, quadratic;
 };
 
-DareTerms dare_terms(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q, const MatrixXd& R, const MatrixXd& X) {
+// W^-1 rhs for W = R + B^T X B: LDL^T when R > 0 (then W > 0), partial-pivoting LU when R is indefinite
+// (the H-infinity game, W = [[R + B^T X B, B^T X G], [G^T X B, G^T X G - gamma^2 I]]), where Eigen's
+// LDLT, having only 1 x 1 pivots, is not backward stable.
+MatrixXd solve_w(const MatrixXd& W, const MatrixXd& rhs, bool definite) {
+  if (definite) return W.ldlt().solve(rhs);
+  return W.partialPivLu().solve(rhs);
+}
+
+DareTerms dare_terms(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q, const MatrixXd& R, const MatrixXd& X,
+                     bool definite = true) {
   const MatrixXd BtXA = B.transpose() * X * A;
   const MatrixXd W = R + B.transpose() * X * B;
   DareTerms t;
   t.AtXA = A.transpose() * X * A;
-  t.quadratic = BtXA.transpose() * W.ldlt().solve(BtXA);
+  t.quadratic = BtXA.transpose() * solve_w(W, BtXA, definite);
   t.residual = t.AtXA - X - t.quadratic + Q;
   return t;
 }
@@ -184,9 +193,9 @@ void check_solution(RiccatiSolution& sol, const MatrixXd& closed_loop, Kind kind
   }
 }
 
-// Solves the cross-term-free DARE (A, B, Q, R); Rinv = R^-1.
+// Solves the cross-term-free DARE (A, B, Q, R); Rinv = R^-1; `definite`: R > 0 (else only invertible).
 RiccatiSolution dare_core(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q, const MatrixXd& R,
-                          const MatrixXd& Rinv, const RiccatiOptions& opt) {
+                          const MatrixXd& Rinv, const RiccatiOptions& opt, bool definite = true) {
   const Index n = A.rows();
   const MatrixXd G = sym(B * Rinv * B.transpose());
   const VectorXd d = opt.balance ? symplectic_balancing(A, G, Q) : VectorXd::Ones(n);
@@ -207,12 +216,12 @@ RiccatiSolution dare_core(const MatrixXd& A, const MatrixXd& B, const MatrixXd& 
   RiccatiSolution sol;
   sol.subspace_asymmetry = sub.asymmetry;
   sol.X = dinv.asDiagonal() * sub.X * dinv.asDiagonal();
-  DareTerms t = dare_terms(A, B, Q, R, sol.X);
+  DareTerms t = dare_terms(A, B, Q, R, sol.X, definite);
   sol.relative_residual = dare_relative(t, Q, sol.X);
   // Hewer's Newton step in correction form.
   for (int k = 0; k < opt.max_newton_steps; ++k) {
     const MatrixXd W = R + B.transpose() * sol.X * B;
-    const MatrixXd Kf = W.ldlt().solve(B.transpose() * sol.X * A);
+    const MatrixXd Kf = solve_w(W, B.transpose() * sol.X * A, definite);
     const MatrixXd Ac = A - B * Kf;
     MatrixXd Xn;
     try {
@@ -220,7 +229,7 @@ RiccatiSolution dare_core(const MatrixXd& A, const MatrixXd& B, const MatrixXd& 
     } catch (const InfeasibleError&) {
       break;  // the current iterate's closed loop is not usable for a Newton step; keep it
     }
-    const DareTerms tn = dare_terms(A, B, Q, R, Xn);
+    const DareTerms tn = dare_terms(A, B, Q, R, Xn, definite);
     const double rn = dare_relative(tn, Q, Xn);
     if (!(rn < sol.relative_residual)) break;
     const bool small_gain = rn > 0.5 * sol.relative_residual;
@@ -318,6 +327,28 @@ RiccatiSolution solve_care_general(const MatrixXd& A, const MatrixXd& M_in, cons
   }
   sol.K = MatrixXd(0, n);
   check_solution(sol, A - M * sol.X, Kind::continuous, opt);
+  return sol;
+}
+
+RiccatiSolution solve_dare_general(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q_in, const MatrixXd& R_in,
+                                   const RiccatiOptions& opt) {
+  const Index n = A.rows();
+  require_square(A, n, "A");
+  if (B.rows() != n || B.cols() == 0 || !B.allFinite()) throw InvalidInputError("B must be n x m with m >= 1, finite");
+  require_square(Q_in, n, "Q");
+  require_square(R_in, B.cols(), "R");
+  const MatrixXd Q = symmetric_input(Q_in, "Q");
+  const MatrixXd R = symmetric_input(R_in, "R");
+  const Eigen::PartialPivLU<MatrixXd> r_lu(R);
+  if (!(r_lu.rcond() > 1e3 * kEps))
+    throw InvalidInputError("R is singular to working precision (rcond " + format_sci(r_lu.rcond()) + ")");
+  const MatrixXd Rinv = sym(r_lu.inverse());
+  RiccatiSolution sol = dare_core(A, B, Q, R, Rinv, opt, false);
+  const Eigen::PartialPivLU<MatrixXd> W(R + B.transpose() * sol.X * B);
+  if (!(W.rcond() > 1e3 * kEps))
+    throw InfeasibleError("DARE: R + B^T X B is singular (rcond " + format_sci(W.rcond()) + ")");
+  sol.K = W.solve(B.transpose() * sol.X * A);
+  check_solution(sol, A - B * sol.K, Kind::discrete, opt);
   return sol;
 }
 

@@ -8,6 +8,7 @@
 
 #include "srpctl/control/discretize.hpp"
 #include "srpctl/control/errors.hpp"
+#include "srpctl/control/hinf.hpp"
 #include "srpctl/control/riccati.hpp"
 #include "srpctl/control/structure.hpp"
 #include "srpctl/placement/place.hpp"
@@ -77,6 +78,46 @@ ObserverReport kalman_observer(const Eigen::MatrixXd& phi, const Eigen::MatrixXd
   return r;
 }
 
+// design.hpp's HinfReport: gamma_min and the design at backoff * gamma_min in continuous time; the
+// discrete game at that gamma if it is attainable there, else at backoff * the discrete gamma_min.
+HinfReport hinf_design(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& G,
+                       const Eigen::MatrixXd& Ad, const Eigen::MatrixXd& Bd, const Eigen::MatrixXd& Gd,
+                       const mission::ControllerSection& c) {
+  HinfReport r;
+  const control::GammaSearch gc = control::hinf_gamma_min_continuous(A, B, G, c.Q, c.R);
+  r.gamma_min = gc.gamma_min;
+  r.gamma = c.gamma_backoff * gc.gamma_min;
+  r.bracket_steps = gc.bracket_steps;
+  r.bisection_steps = gc.bisection_steps;
+  const control::HinfSolution sc = control::hinf_care(A, B, G, c.Q, c.R, r.gamma);
+  r.K = sc.K;
+  r.X = sc.X;
+  r.eigenvalues = to_list(sc.closed_loop_eigenvalues);
+  r.residual = sc.relative_residual;
+
+  const control::GammaSearch gd = control::hinf_gamma_min_discrete(Ad, Bd, Gd, c.Q, c.R);
+  r.gamma_min_discrete = gd.gamma_min;
+  r.bracket_steps_discrete = gd.bracket_steps;
+  r.bisection_steps_discrete = gd.bisection_steps;
+  std::string why;
+  if (control::hinf_dare_feasible(Ad, Bd, Gd, c.Q, c.R, r.gamma, {}, &why)) {
+    r.gamma_discrete = r.gamma;
+    r.gamma_discrete_source = "continuous";
+  } else {
+    r.gamma_discrete = c.gamma_backoff * gd.gamma_min;
+    r.gamma_discrete_source = "discrete-gamma-min";
+    r.gamma_discrete_note = "the continuous design gamma is not attainable in discrete time (" + why +
+                            "); the discrete game uses controller.gamma_backoff * the discrete gamma_min";
+  }
+  const control::HinfSolution sd = control::hinf_dare(Ad, Bd, Gd, c.Q, c.R, r.gamma_discrete);
+  r.K_discrete = sd.K;
+  r.X_discrete = sd.X;
+  r.eigenvalues_discrete = to_list(sd.closed_loop_eigenvalues);
+  r.residual_discrete = sd.relative_residual;
+  r.worst_case_margin_discrete = sd.worst_case_margin;
+  return r;
+}
+
 }  // namespace
 
 double spectral_radius(const ComplexList& eigenvalues) {
@@ -111,10 +152,13 @@ Design design(const mission::Mission& m) {
   d.rank.observability = obsv.rank;
   d.rank.uncontrollable_modes = ctrb.deficient_modes;
   d.rank.unobservable_modes = obsv.deficient_modes;
-  control::require_stabilizable(A, B, control::TimeDomain::continuous);
+  const bool explicit_plant = m.plant.model == mission::PlantModel::explicit_matrices;
+  attributed(explicit_plant ? "plant.B" : "plant.model",
+             [&] { control::require_stabilizable(A, B, control::TimeDomain::continuous); });
   if (!control::is_detectable(A, C, control::TimeDomain::continuous)) {
-    throw control::InfeasibleError("(A, C) is not detectable: unobservable modes " + describe(obsv.deficient_modes) +
-                                   " are not stable; no observer can estimate them");
+    throw InfeasibleDesign(explicit_plant ? "plant.C" : "plant.model",
+                           "(A, C) is not detectable: unobservable modes " + describe(obsv.deficient_modes) +
+                               " are not stable; no observer can estimate them");
   }
 
   // Observer model, with constant disturbance states when asked for.
@@ -131,7 +175,8 @@ Design design(const mission::Mission& m) {
     d.rank.augmented_observability = aug.rank;
     d.rank.augmented_unobservable_modes = aug.deficient_modes;
     if (!aug.full_rank()) {
-      throw control::InfeasibleError(
+      throw InfeasibleDesign(
+          "observer.disturbance",
           "the disturbance-augmented pair (Phi, [C 0]) is not observable (rank " + std::to_string(aug.rank) + " of " +
           std::to_string(nz) + "; modes " + describe(aug.deficient_modes) +
           "): constant disturbances through G cannot all be told apart from the state with these measurements");
@@ -141,8 +186,9 @@ Design design(const mission::Mission& m) {
   }
 
   // LQR, continuous and discrete, always reported (design.json lqr.*).
-  d.lqr_continuous = report(control::lqr(A, B, m.controller.Q, m.controller.R));
-  d.lqr_discrete = report(control::dlqr(d.Ad, d.Bd, m.controller.Q, m.controller.R));
+  d.lqr_continuous = attributed("controller.Q", [&] { return report(control::lqr(A, B, m.controller.Q, m.controller.R)); });
+  d.lqr_discrete =
+      attributed("controller.Q", [&] { return report(control::dlqr(d.Ad, d.Bd, m.controller.Q, m.controller.R)); });
 
   switch (m.controller.design) {
     case mission::ControllerDesign::lqr:
@@ -151,34 +197,37 @@ Design design(const mission::Mission& m) {
       break;
     case mission::ControllerDesign::place: {
       d.controller_design = "place";
-      const placement::PlaceResult pr =
-          placement::place(d.Ad, d.Bd, to_discrete(m.controller.poles, d.sample_time_s));
+      const placement::PlaceResult pr = attributed("controller.poles", [&] {
+        return placement::place(d.Ad, d.Bd, to_discrete(m.controller.poles, d.sample_time_s));
+      });
       d.K = pr.K;
       d.controller_eigenvector_condition = pr.condition_number;
       break;
     }
     case mission::ControllerDesign::hinf:
-      throw control::InfeasibleError(
-          "controller.design = \"hinf\": the discrete-time H-infinity gain for the firmware is not available in this "
-          "version; use \"lqr\" or \"place\"");
+      d.controller_design = "hinf";
+      d.hinf = attributed("controller.gamma_backoff", [&] { return hinf_design(A, B, G, d.Ad, d.Bd, d.Gd, m.controller); });
+      d.K = d.hinf->K_discrete;
+      break;
   }
   d.controller_eigenvalues = eigenvalues_of(d.Ad - d.Bd * d.K);
 
   // Observer.
+  const std::string observer_key = m.observer.design == mission::ObserverDesign::place ? "observer.poles" : "kalman";
   if (m.observer.design == mission::ObserverDesign::place) {
     ComplexList poles = m.observer.poles;
-    d.observer = place_observer(phi, cz, to_discrete(poles, d.sample_time_s));
+    d.observer = attributed(observer_key, [&] { return place_observer(phi, cz, to_discrete(poles, d.sample_time_s)); });
   } else {
     const mission::KalmanSection& k = *m.kalman;
     Eigen::MatrixXd w = Eigen::MatrixXd::Zero(nz, nz);
     w.topLeftCorner(n, n) = d.Gd * k.process_noise * d.Gd.transpose();
     if (with_disturbance) w.bottomRightCorner(q, q) = k.disturbance_noise;
-    d.observer = kalman_observer(phi, cz, w, k.measurement_noise);
+    d.observer = attributed(observer_key, [&] { return kalman_observer(phi, cz, w, k.measurement_noise); });
   }
   d.observer.disturbance = with_disturbance;
   d.observer.eigenvalues = eigenvalues_of((Eigen::MatrixXd::Identity(nz, nz) - d.observer.L * cz) * phi);
   if (spectral_radius(d.observer.eigenvalues) >= 1.0) {
-    throw control::InfeasibleError("the observer error dynamics are not stable (spectral radius " +
+    throw InfeasibleDesign(observer_key, "the observer error dynamics are not stable (spectral radius " +
                                    std::to_string(spectral_radius(d.observer.eigenvalues)) + ")");
   }
 
@@ -203,7 +252,7 @@ Design design(const mission::Mission& m) {
   d.loop_eigenvalues.insert(d.loop_eigenvalues.end(), d.observer.eigenvalues.begin(), d.observer.eigenvalues.end());
   d.loop_spectral_radius = spectral_radius(d.loop_eigenvalues);
   if (d.loop_spectral_radius >= 1.0) {
-    throw control::InfeasibleError("the closed loop is not stable (spectral radius " +
+    throw InfeasibleDesign("controller.design", "the closed loop is not stable (spectral radius " +
                                    std::to_string(d.loop_spectral_radius) + ")");
   }
   return d;

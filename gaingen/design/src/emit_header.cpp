@@ -93,8 +93,13 @@ std::string emit_header(const EmitInput& in) {
         << "// Regenerate with: gaingen design " << in.mission_file_name << " --out <dir>\n"
         << "// Controller " << d.controller_design << ", observer " << mission::to_string(m.observer.design)
         << (d.observer.disturbance ? " with disturbance states" : "") << ", current form, sample time "
-        << d.sample_time_s << " s.\n"
-        << "#pragma once\n\n#include <cstddef>\n#include <limits>\n\n#include \"srpctl/firmware/gains.hpp\"\n\n"
+        << d.sample_time_s << " s.\n";
+  if (d.hinf) {
+    e.out << "// H-infinity: K is the discrete game's gain at gamma = " << hex_double(d.hinf->gamma_discrete)
+          << " (discrete gamma_min " << hex_double(d.hinf->gamma_min_discrete) << ", continuous gamma_min "
+          << hex_double(d.hinf->gamma_min) << ").\n";
+  }
+  e.out << "#pragma once\n\n#include <cstddef>\n#include <limits>\n\n#include \"srpctl/firmware/gains.hpp\"\n\n"
         << "namespace srpctl::gains::" << ns << " {\n\nnamespace fw = srpctl::fw;\n\n"
         << "inline constexpr std::size_t kPlantStates = " << n << ";\n"
         << "inline constexpr std::size_t kDisturbanceStates = " << nd << ";\n"

@@ -92,8 +92,28 @@ std::string emit_json(const EmitInput& in) {
   j["observer"] = observer;
   j["loop"] = {{"eigenvalues", pairs(d.loop_eigenvalues)}, {"spectral_radius", d.loop_spectral_radius}};
   if (d.hinf) {
-    j["hinf"] = {{"gamma_min", d.hinf->gamma_min}, {"gamma", d.hinf->gamma}, {"K", rows(d.hinf->K)},
-                 {"X", rows(d.hinf->X)}, {"eigenvalues", pairs(d.hinf->eigenvalues)}, {"residual", d.hinf->residual}};
+    const HinfReport& h = *d.hinf;
+    json discrete = {{"gamma_min", h.gamma_min_discrete},
+                     {"gamma", h.gamma_discrete},
+                     {"gamma_source", h.gamma_discrete_source},
+                     {"K", rows(h.K_discrete)},
+                     {"X", rows(h.X_discrete)},
+                     {"eigenvalues", pairs(h.eigenvalues_discrete)},
+                     {"residual", h.residual_discrete},
+                     {"worst_case_margin", h.worst_case_margin_discrete},
+                     {"bracket_steps", h.bracket_steps_discrete},
+                     {"bisection_steps", h.bisection_steps_discrete}};
+    if (!h.gamma_discrete_note.empty()) discrete["note"] = h.gamma_discrete_note;
+    j["hinf"] = {{"gamma_min", h.gamma_min},
+                 {"gamma", h.gamma},
+                 {"backoff", in.mission.controller.gamma_backoff},
+                 {"K", rows(h.K)},
+                 {"X", rows(h.X)},
+                 {"eigenvalues", pairs(h.eigenvalues)},
+                 {"residual", h.residual},
+                 {"bracket_steps", h.bracket_steps},
+                 {"bisection_steps", h.bisection_steps},
+                 {"discrete", discrete}};
   }
   if (in.quantized) {
     const QuantizedDesign& q = *in.quantized;

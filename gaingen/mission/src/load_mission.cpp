@@ -930,6 +930,29 @@ Mission parse_mission(std::string_view toml_text, const std::filesystem::path& f
 
 Mission load_mission(const std::filesystem::path& file) { return parse_mission(read_mission_file(file), file); }
 
+SourcePosition locate_key(std::string_view toml_text, std::string_view dotted_key) {
+  toml::table root;
+  try {
+    root = toml::parse(toml_text);
+  } catch (const toml::parse_error&) {
+    return {1, 1};
+  }
+  SourcePosition found{1, 1};
+  const toml::table* table = &root;
+  std::size_t begin = 0;
+  while (table != nullptr && begin <= dotted_key.size()) {
+    const std::size_t dot = dotted_key.find('.', begin);
+    const std::string_view part = dotted_key.substr(begin, dot == std::string_view::npos ? std::string_view::npos : dot - begin);
+    const toml::node* node = table->get(part);
+    if (node == nullptr) break;
+    found = position_of(*node);
+    table = node->as_table();
+    if (dot == std::string_view::npos) break;
+    begin = dot + 1;
+  }
+  return found;
+}
+
 std::string_view to_string(PlantModel model) {
   switch (model) {
     case PlantModel::paper: return "paper";

@@ -1,15 +1,28 @@
 find_package(nlohmann_json 3 REQUIRED)
 
-add_executable(gaingen_tests sha256_test.cpp emitted_tables_test.cpp)
+add_executable(gaingen_tests sha256_test.cpp emitted_tables_test.cpp hinf_design_test.cpp)
 target_link_libraries(gaingen_tests PRIVATE srpctl_catch_main srpctl::gaingen srpctl::firmware Catch2::Catch2
                       nlohmann_json::nlohmann_json)
 srpctl_host_target(gaingen_tests)
 srpctl_add_gains(TARGET gaingen_tests MISSION "${PROJECT_SOURCE_DIR}/missions/paper.toml" NAME paper)
-target_compile_definitions(gaingen_tests PRIVATE "SRPCTL_PAPER_DESIGN_JSON=\"${CMAKE_BINARY_DIR}/generated/paper/design.json\"")
+target_compile_definitions(gaingen_tests PRIVATE "SRPCTL_MISSIONS_DIR=\"${PROJECT_SOURCE_DIR}/missions\""
+                           "SRPCTL_PAPER_DESIGN_JSON=\"${CMAKE_BINARY_DIR}/generated/paper/design.json\"")
 catch_discover_tests(gaingen_tests TEST_PREFIX "gaingen.")
 
-foreach(case reproducible bad-input infeasible missing)
+foreach(case reproducible hinf)
   add_test(NAME gaingen.cli.${case}
     COMMAND "${CMAKE_COMMAND}" "-DGAINGEN=$<TARGET_FILE:gaingen>" "-DMISSION=${PROJECT_SOURCE_DIR}/missions/paper.toml"
             "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-${case}" -DCASE=${case} -P "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.cmake")
+endforeach()
+
+# issue 3's "Bad input (a test for each)", one process run each (cli_errors_test.cmake).
+foreach(case missing-file unreadable-file file-of-100-MB not-toml unknown-key wrong-type zero-sample-time
+             negative-sample-time zero-mass negative-mass zero-area negative-area non-square-A mismatched-dimensions
+             Q-not-positive-semidefinite R-not-positive-definite nan inf-in-matrix minus-inf-in-vector unstable-pole
+             poles-not-in-conjugate-pairs pole-repeated-beyond-rank-B uncontrollable-plant undetectable-plant
+             gamma-not-attainable)
+  add_test(NAME gaingen.cli.error.${case}
+    COMMAND "${CMAKE_COMMAND}" "-DGAINGEN=$<TARGET_FILE:gaingen>" "-DMISSIONS=${PROJECT_SOURCE_DIR}/missions"
+            "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-error-${case}" -DCASE=${case}
+            -P "${CMAKE_CURRENT_SOURCE_DIR}/cli_errors_test.cmake")
 endforeach()

@@ -1,8 +1,7 @@
 # gaingen's command line, end to end (design.md 2.4):
 #   CASE=reproducible  two runs on the same mission give byte-identical gains.hpp and design.json
-#   CASE=bad-input     a mission with an unknown key: exit 2, FILE:LINE:COL: error: KEY message, nothing written
-#   CASE=infeasible    an uncontrollable explicit plant: exit 3 with the reason, nothing written
-#   CASE=missing       a missing file: exit 2
+#   CASE=hinf          controller.design = "hinf": design.json's hinf keys, the flown gain, `gaingen check`
+# Bad input and infeasible designs: cli_errors_test.cmake.
 #   cmake -DGAINGEN=... -DMISSION=... -DWORK=dir -DCASE=... -P cli_test.cmake
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
@@ -37,51 +36,37 @@ if(CASE STREQUAL "reproducible")
   if(tmp)
     message(FATAL_ERROR "temporary files left: ${tmp}")
   endif()
-elseif(CASE STREQUAL "bad-input")
+elseif(CASE STREQUAL "hinf")
+  # controller.design = "hinf": design.json carries hinf.* (design.md 2.3) and the flown gain is the
+  # discrete game's; `gaingen check` prints both designs.
   file(READ "${MISSION}" text)
-  string(REPLACE "[controller]\n" "[controller]\nsampel_time = 0.1\n" text "${text}")
-  file(WRITE "${WORK}/typo.toml" "${text}")
-  run_gaingen(out status design "${WORK}/typo.toml" --out "${WORK}/out")
-  if(NOT status EQUAL 2)
-    message(FATAL_ERROR "exit status ${status}, expected 2: ${out}")
+  string(REPLACE "design = \"lqr\"" "design = \"hinf\"" text "${text}")
+  file(WRITE "${WORK}/hinf.toml" "${text}")
+  run_gaingen(out status design "${WORK}/hinf.toml" --out "${WORK}/out" --quiet)
+  if(NOT status EQUAL 0)
+    message(FATAL_ERROR "gaingen design failed: ${out}")
   endif()
-  if(NOT out MATCHES "typo.toml:[0-9]+:[0-9]+: error: controller.sampel_time: ")
-    message(FATAL_ERROR "message lacks FILE:LINE:COL: error: KEY: ${out}")
+  file(READ "${WORK}/out/design.json" json)
+  string(JSON design GET "${json}" controller design)
+  string(JSON gamma_min GET "${json}" hinf gamma_min)
+  string(JSON gamma GET "${json}" hinf gamma)
+  string(JSON k_rows LENGTH "${json}" hinf K)
+  string(JSON source GET "${json}" hinf discrete gamma_source)
+  string(JSON k_flown GET "${json}" controller K)
+  string(JSON k_discrete GET "${json}" hinf discrete K)
+  if(NOT design STREQUAL "hinf" OR NOT k_rows EQUAL 2 OR NOT source STREQUAL "continuous")
+    message(FATAL_ERROR "design.json: design ${design}, hinf.K rows ${k_rows}, gamma source ${source}")
   endif()
-  require_nothing_written("${WORK}/out")
-elseif(CASE STREQUAL "infeasible")
-  file(WRITE "${WORK}/uncontrollable.toml" [=[
-[mission]
-name = "uncontrollable"
-[plant]
-model = "explicit"
-A = [[0.0, 1.0], [0.0, 0.5]]
-B = [[1.0], [0.0]]
-C = [[1.0, 0.0]]
-[controller]
-sample_time = 0.1
-design = "lqr"
-Q = [1.0, 1.0]
-R = [1.0]
-[observer]
-design = "place"
-poles = [-2.0, -2.1, -2.2]
-disturbance = true
-[scenario]
-horizon = 10.0
-]=])
-  run_gaingen(out status design "${WORK}/uncontrollable.toml" --out "${WORK}/out")
-  if(NOT status EQUAL 3)
-    message(FATAL_ERROR "exit status ${status}, expected 3: ${out}")
+  # gamma_min = sqrt(r) = 1 for this plant (tests/host/control/hinf_test.cpp), gamma = 1.1 gamma_min.
+  if(gamma_min LESS 1.0 OR gamma_min GREATER 1.000002 OR gamma LESS 1.1 OR gamma GREATER 1.1000023)
+    message(FATAL_ERROR "hinf.gamma_min ${gamma_min}, hinf.gamma ${gamma}")
   endif()
-  if(NOT out MATCHES "uncontrollable.toml: error: design infeasible: .*stabiliz")
-    message(FATAL_ERROR "message lacks the reason: ${out}")
+  if(NOT k_flown STREQUAL k_discrete)
+    message(FATAL_ERROR "controller.K is not hinf.discrete.K")
   endif()
-  require_nothing_written("${WORK}/out")
-elseif(CASE STREQUAL "missing")
-  run_gaingen(out status check "${WORK}/no-such-mission.toml")
-  if(NOT status EQUAL 2)
-    message(FATAL_ERROR "exit status ${status}, expected 2: ${out}")
+  run_gaingen(out status check "${WORK}/hinf.toml")
+  if(NOT status EQUAL 0 OR NOT out MATCHES "H-infinity continuous: gamma_min" OR NOT out MATCHES "H-infinity discrete")
+    message(FATAL_ERROR "gaingen check: ${out}")
   endif()
 else()
   message(FATAL_ERROR "unknown CASE ${CASE}")

@@ -70,6 +70,13 @@ struct RiccatiSolution {
 RiccatiSolution solve_care_general(const Eigen::MatrixXd& A, const Eigen::MatrixXd& M, const Eigen::MatrixXd& Q,
                                    const RiccatiOptions& options = {});
 
+// A^T X A - X - A^T X B (R + B^T X B)^-1 B^T X A + Q = 0 with R symmetric and invertible but possibly
+// indefinite (the discrete H-infinity game: B = [B_u, G], R = diag(R_u, -gamma^2 I); hinf.hpp), by the
+// same Cayley-transformed pencil and Newton polish as dare. K = (R + B^T X B)^-1 B^T X A, A - B K Schur
+// stable. No stabilizability pre-check; X >= 0 is checked only if options.require_psd.
+RiccatiSolution solve_dare_general(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
+                                   const Eigen::MatrixXd& R, const RiccatiOptions& options = {});
+
 RiccatiSolution care(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
                      const Eigen::MatrixXd& R, const RiccatiOptions& options = {});
 RiccatiSolution care(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,

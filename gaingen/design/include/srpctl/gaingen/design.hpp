@@ -15,20 +15,50 @@
 //                         for the matched SRP (G = B); when G is not in the range of B the part
 //                         (I - B_d B_d^+) G_d cannot be cancelled and is reported as `unmatched`.
 //
-// Throws mission::InputError for requests the mission states wrongly (pole counts), and
-// control::InfeasibleError / placement::PlacementError when the design cannot be done.
+// Throws mission::InputError for requests the mission states wrongly (pole counts), and InfeasibleDesign
+// (a control::InfeasibleError naming the mission key whose request failed) when the design cannot be done.
 #pragma once
 
 #include <Eigen/Dense>
 #include <complex>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "srpctl/control/errors.hpp"
 #include "srpctl/mission/mission.hpp"
 #include "srpctl/mission/plant.hpp"
+#include "srpctl/placement/place.hpp"
 
 namespace srpctl::gaingen {
+
+// A design step failed for a valid mission. key() is the mission key whose request it concerns
+// (`plant.B`, `controller.poles`, `controller.gamma_backoff`, ...), so that the CLI can point at it
+// (mission::locate_key); what() is the reason.
+class InfeasibleDesign : public control::InfeasibleError {
+ public:
+  InfeasibleDesign(std::string key, const std::string& reason) : control::InfeasibleError(reason), key_(std::move(key)) {}
+  const std::string& key() const noexcept { return key_; }
+
+ private:
+  std::string key_;
+};
+
+// Runs f(); a control::InfeasibleError or placement::PlacementError escaping it becomes an InfeasibleDesign
+// naming `key` (an InfeasibleDesign from a nested step keeps its own key).
+template <typename F>
+decltype(auto) attributed(const std::string& key, F&& f) {
+  try {
+    return f();
+  } catch (const InfeasibleDesign&) {
+    throw;
+  } catch (const control::InfeasibleError& e) {
+    throw InfeasibleDesign(key, e.what());
+  } catch (const placement::PlacementError& e) {
+    throw InfeasibleDesign(key, e.what());
+  }
+}
 
 using ComplexList = std::vector<std::complex<double>>;
 
@@ -49,17 +79,31 @@ struct LqrReport {
   double residual = 0.0;    // relative Riccati residual
 };
 
+// H-infinity state feedback (control/hinf.hpp): z = [Q^1/2 x; R^1/2 u], w through G.
 struct HinfReport {
+  // Continuous time (design.json hinf.*): gamma_min by bisection, the design at gamma = backoff gamma_min.
   double gamma_min = 0.0;
   double gamma = 0.0;
-  Eigen::MatrixXd K;  // continuous-time state feedback at gamma
+  Eigen::MatrixXd K;  // continuous-time state feedback at gamma, R^-1 B^T X
   Eigen::MatrixXd X;
-  ComplexList eigenvalues;
+  ComplexList eigenvalues;  // A - B K
   double residual = 0.0;
+  int bracket_steps = 0;
   int bisection_steps = 0;
-  // The discrete counterpart flown by the firmware: the gain of the same game on (A_d, B_d, G_d).
+  // The discrete counterpart flown by the firmware (hinf.discrete.*): the full-information game on
+  // (A_d, B_d, G_d) with the same Q, R, at the continuous design gamma when that is attainable in
+  // discrete time, else at backoff * discrete gamma_min (gamma_discrete_source says which).
+  double gamma_min_discrete = 0.0;
+  double gamma_discrete = 0.0;
+  std::string gamma_discrete_source;  // "continuous" | "discrete-gamma-min"
+  std::string gamma_discrete_note;    // why the continuous gamma was not used (empty otherwise)
   Eigen::MatrixXd K_discrete;
-  ComplexList eigenvalues_discrete;
+  Eigen::MatrixXd X_discrete;
+  ComplexList eigenvalues_discrete;  // A_d - B_d K_discrete
+  double residual_discrete = 0.0;
+  double worst_case_margin_discrete = 0.0;  // lambda_min(gamma^2 I - G_d^T X G_d) / gamma^2
+  int bracket_steps_discrete = 0;
+  int bisection_steps_discrete = 0;
 };
 
 struct ObserverReport {

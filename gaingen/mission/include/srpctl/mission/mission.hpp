@@ -18,6 +18,8 @@
 
 #include <Eigen/Core>
 
+#include "srpctl/mission/input_error.hpp"
+
 namespace srpctl::mission {
 
 // Files above this size are rejected before they are read (a mission file is a few kilobytes).
@@ -193,6 +195,11 @@ Mission parse_mission(std::string_view toml_text, const std::filesystem::path& f
 
 // read_mission_file + parse_mission.
 Mission load_mission(const std::filesystem::path& file);
+
+// Where `dotted_key` ("controller.gamma_backoff") is in a mission's TOML text: the position of its value,
+// or, when the key is absent (a default was used), of the nearest enclosing table that is present, else
+// 1:1. For messages about a valid mission whose design fails (the CLI's exit-3 errors).
+SourcePosition locate_key(std::string_view toml_text, std::string_view dotted_key);
 
 // The keyword spelling of each enumerator, as in the mission file ("gravity-gradient", "q31", ...).
 std::string_view to_string(PlantModel model);

@@ -1,0 +1,208 @@
+# Every bad input of issue 3 ("Bad input (a test for each)") through `gaingen design MISSION --out DIR`:
+# the documented exit status (2 bad input, 3 infeasible design), a message on stderr that names the file,
+# the line (0:0 for errors about the file as a whole, docs/mission-format.md) and the key, and nothing
+# written to DIR. The mission is a shipped one or a small explicit plant with one edit; the expected line
+# is that of a marker in the edited text, found here independently of gaingen.
+#   cmake -DGAINGEN=... -DMISSIONS=dir -DWORK=dir -DCASE=name -P cli_errors_test.cmake
+file(REMOVE_RECURSE "${WORK}")
+file(MAKE_DIRECTORY "${WORK}")
+
+set(explicit [=[
+[mission]
+name = "cli-errors"
+[plant]
+model = "explicit"
+A = [[0.0, 1.0], [-1.0, -0.2]]
+B = [[0.0], [1.0]]
+C = [[1.0, 0.0]]
+[controller]
+sample_time = 0.05
+design = "lqr"
+Q = [1.0, 0.1]
+R = [0.1]
+poles = [-1.0, -2.0]
+gamma_backoff = 1.5
+[observer]
+design = "place"
+poles = [-3.0, -3.1, -3.2]
+disturbance = true
+[scenario]
+horizon = 10.0
+]=])
+file(READ "${MISSIONS}/paper.toml" paper)
+file(READ "${MISSIONS}/leo-cubesat.toml" leo)
+
+# edit(BASE FROM TO...): replace FROM by TO (pairs) in the base text; each FROM must occur exactly once.
+function(edit base)
+  set(text "${${base}}")
+  set(args ${ARGN})
+  list(LENGTH args n)
+  math(EXPR last "${n} - 1")
+  foreach(i RANGE 0 ${last} 2)
+    math(EXPR j "${i} + 1")
+    list(GET args ${i} from)
+    list(GET args ${j} to)
+    string(FIND "${text}" "${from}" first)
+    string(FIND "${text}" "${from}" again REVERSE)
+    if(first EQUAL -1 OR NOT first EQUAL again)
+      message(FATAL_ERROR "test broken: '${from}' does not occur exactly once in ${base}")
+    endif()
+    string(REPLACE "${from}" "${to}" text "${text}")
+  endforeach()
+  set(TEXT "${text}" PARENT_SCOPE)
+endfunction()
+
+set(MISSION "${WORK}/${CASE}.toml")
+set(MARKER "")  # the reported line is the line of its first occurrence in TEXT
+set(STATUS 2)
+if(CASE STREQUAL "missing-file")
+  set(KEY "<file>")
+elseif(CASE STREQUAL "unreadable-file")
+  # Run as root, a file without read permission is still readable; a directory never is a readable file.
+  file(MAKE_DIRECTORY "${MISSION}")
+  set(KEY "<file>")
+elseif(CASE STREQUAL "file-of-100-MB")
+  execute_process(COMMAND truncate -s 100M "${MISSION}" RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "truncate failed")
+  endif()
+  set(KEY "<file>")
+elseif(CASE STREQUAL "not-toml")
+  set(TEXT "[mission\nname = \"x\"\n")
+  set(KEY "<toml>")
+  set(MARKER "[mission")
+elseif(CASE STREQUAL "unknown-key")
+  edit(paper "[controller]\n" "[controller]\nsampel_time = 0.1\n")
+  set(KEY "controller.sampel_time")
+  set(MARKER "sampel_time")
+elseif(CASE STREQUAL "wrong-type")
+  edit(paper "sample_time = 0.1 " "sample_time = \"fast\" ")
+  set(KEY "controller.sample_time")
+  set(MARKER "sample_time = \"fast\"")
+elseif(CASE STREQUAL "zero-sample-time")
+  edit(paper "sample_time = 0.1 " "sample_time = 0.0 ")
+  set(KEY "controller.sample_time")
+  set(MARKER "sample_time = 0.0")
+elseif(CASE STREQUAL "negative-sample-time")
+  edit(paper "sample_time = 0.1 " "sample_time = -0.1 ")
+  set(KEY "controller.sample_time")
+  set(MARKER "sample_time = -0.1")
+elseif(CASE STREQUAL "zero-mass")
+  edit(leo "mass = 4.0" "mass = 0.0")
+  set(KEY "srp.mass")
+  set(MARKER "mass = 0.0")
+elseif(CASE STREQUAL "negative-mass")
+  edit(leo "mass = 4.0" "mass = -4.0")
+  set(KEY "srp.mass")
+  set(MARKER "mass = -4.0")
+elseif(CASE STREQUAL "zero-area")
+  edit(leo "area = 0.09" "area = 0.0")
+  set(KEY "srp.area")
+  set(MARKER "area = 0.0")
+elseif(CASE STREQUAL "negative-area")
+  edit(leo "area = 0.09" "area = -0.09")
+  set(KEY "srp.area")
+  set(MARKER "area = -0.09")
+elseif(CASE STREQUAL "non-square-A")
+  edit(explicit "A = [[0.0, 1.0], [-1.0, -0.2]]" "A = [[0.0, 1.0, 0.0], [-1.0, -0.2, 0.0]]")
+  set(KEY "plant.A")
+  set(MARKER "A = ")
+elseif(CASE STREQUAL "mismatched-dimensions")
+  edit(explicit "B = [[0.0], [1.0]]" "B = [[0.0], [1.0], [0.0]]")
+  set(KEY "plant.B")
+  set(MARKER "B = ")
+elseif(CASE STREQUAL "Q-not-positive-semidefinite")
+  edit(explicit "Q = [1.0, 0.1]" "Q = [[1.0, 2.0], [2.0, 1.0]]")
+  set(KEY "controller.Q")
+  set(MARKER "Q = ")
+elseif(CASE STREQUAL "R-not-positive-definite")
+  edit(explicit "R = [0.1]" "R = [0.0]")
+  set(KEY "controller.R")
+  set(MARKER "R = ")
+elseif(CASE STREQUAL "nan")
+  edit(explicit "sample_time = 0.05" "sample_time = nan")
+  set(KEY "controller.sample_time")
+  set(MARKER "sample_time")
+elseif(CASE STREQUAL "inf-in-matrix")
+  edit(explicit "[-1.0, -0.2]" "[-1.0, inf]")
+  set(KEY "plant.A")
+  set(MARKER "A = ")
+elseif(CASE STREQUAL "minus-inf-in-vector")
+  edit(explicit "Q = [1.0, 0.1]" "Q = [1.0, -inf]")
+  set(KEY "controller.Q")
+  set(MARKER "Q = ")
+elseif(CASE STREQUAL "unstable-pole")
+  edit(explicit "poles = [-3.0, -3.1, -3.2]" "poles = [-3.0, 0.5, -3.2]")
+  set(KEY "observer.poles")
+  set(MARKER "poles = [-3.0")
+elseif(CASE STREQUAL "poles-not-in-conjugate-pairs")
+  edit(explicit "poles = [-1.0, -2.0]" "poles = [[-1.0, 0.5], -2.0]")
+  set(KEY "controller.poles")
+  set(MARKER "poles = [[")
+elseif(CASE STREQUAL "pole-repeated-beyond-rank-B")
+  # One input: a diagonalizable closed loop has at most rank(B) = 1 eigenvector per eigenvalue.
+  edit(explicit "design = \"lqr\"" "design = \"place\"" "poles = [-1.0, -2.0]" "poles = [-1.0, -1.0]")
+  set(STATUS 3)
+  set(KEY "controller.poles")
+  set(MARKER "poles = [-1.0, -1.0]")
+elseif(CASE STREQUAL "uncontrollable-plant")
+  edit(explicit "A = [[0.0, 1.0], [-1.0, -0.2]]" "A = [[0.0, 1.0], [0.0, 0.5]]" "B = [[0.0], [1.0]]" "B = [[1.0], [0.0]]")
+  set(STATUS 3)
+  set(KEY "plant.B")
+  set(MARKER "B = ")
+elseif(CASE STREQUAL "undetectable-plant")
+  # The unstable mode 0.5 is not seen by C.
+  edit(explicit "A = [[0.0, 1.0], [-1.0, -0.2]]" "A = [[0.5, 0.0], [0.0, -1.0]]" "B = [[0.0], [1.0]]"
+       "B = [[1.0], [1.0]]" "C = [[1.0, 0.0]]" "C = [[0.0, 1.0]]")
+  set(STATUS 3)
+  set(KEY "plant.C")
+  set(MARKER "C = ")
+elseif(CASE STREQUAL "gamma-not-attainable")
+  # A stable plant and Q = 0: u = 0 already gives z = 0, gamma_min is 0 and no design gamma
+  # (gamma_backoff * gamma_min) exists; LQR (X = 0, K = 0) is still well posed.
+  edit(explicit "design = \"lqr\"" "design = \"hinf\"" "Q = [1.0, 0.1]" "Q = [0.0, 0.0]")
+  set(STATUS 3)
+  set(KEY "controller.gamma_backoff")
+  set(MARKER "gamma_backoff")
+else()
+  message(FATAL_ERROR "unknown CASE ${CASE}")
+endif()
+if(DEFINED TEXT)
+  file(WRITE "${MISSION}" "${TEXT}")
+endif()
+
+execute_process(COMMAND "${GAINGEN}" design "${MISSION}" --out "${WORK}/out"
+                RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT status EQUAL STATUS)
+  message(FATAL_ERROR "exit status ${status}, expected ${STATUS}; stderr: ${err}")
+endif()
+if(KEY STREQUAL "<file>")
+  set(line 0)
+elseif(MARKER STREQUAL "")
+  message(FATAL_ERROR "test broken: no marker")
+else()
+  string(FIND "${TEXT}" "${MARKER}" offset)
+  if(offset EQUAL -1)
+    message(FATAL_ERROR "test broken: marker '${MARKER}' not in the text")
+  endif()
+  string(SUBSTRING "${TEXT}" 0 ${offset} before)
+  string(LENGTH "${before}" with_newlines)
+  string(REPLACE "\n" "" before "${before}")
+  string(LENGTH "${before}" without_newlines)
+  math(EXPR line "${with_newlines} - ${without_newlines} + 1")
+endif()
+string(FIND "${err}" "${MISSION}:${line}:" at_file)
+string(FIND "${err}" ": error: ${KEY}: " at_key)
+if(NOT at_file EQUAL 0 OR at_key EQUAL -1)
+  message(FATAL_ERROR "expected '${MISSION}:${line}:COL: error: ${KEY}: ...' on stderr, got: ${err}")
+endif()
+if(STATUS EQUAL 3 AND NOT err MATCHES "design infeasible: ")
+  message(FATAL_ERROR "an infeasible design must say so and why: ${err}")
+endif()
+if(EXISTS "${WORK}/out")
+  file(GLOB left "${WORK}/out/*" "${WORK}/out/.*")
+  if(left)
+    message(FATAL_ERROR "files left behind after a failure: ${left}")
+  endif()
+endif()
+message("${CASE}: ok (${err})")
