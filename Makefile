@@ -43,6 +43,7 @@ bench: setup
 	cmake --build --preset host
 	build/host/bin/bench_riccati
 	build/host/bin/lambert_bench
+	bench/gaingen/compare-octave.sh build/host
 	cmake --preset cortex-m4f
 	cmake --build --preset cortex-m4f
 	echo "=== firmware step on Cortex-M4F (paper mission, 4 + 2 states, 2 inputs, 2 outputs)"

@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Whole-process wall time of `gaingen design` against bench/gaingen/paper_design.m (Octave + octave-control)
+# doing the same design on the paper mission with controller.design = "hinf" (c2d, lqr, dlqr, place of the
+# disturbance observer, H-infinity gamma_min bisection in continuous and discrete time; gaingen also
+# quantizes and writes gains.hpp and design.json). Both run REPS times, interleaved, in one invocation;
+# prints the median wall time of each and their ratio. Also times `gaingen design missions/paper.toml`
+# (the shipped LQR design, no H-infinity) for reference.
+#   bench/gaingen/compare-octave.sh [BUILD_DIR] [REPS]
+set -euo pipefail
+here="$(cd "$(dirname "$0")" && pwd)"
+root="$(cd "$here/../.." && pwd)"
+build="${1:-$root/build/host}"
+reps="${2:-9}"
+gaingen="$build/bin/gaingen"
+[[ -x "$gaingen" ]] || { echo "compare-octave.sh: $gaingen not built" >&2; exit 1; }
+command -v octave-cli > /dev/null || { echo "compare-octave.sh: octave-cli not installed" >&2; exit 1; }
+
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+sed 's/^design = "lqr"/design = "hinf"/' "$root/missions/paper.toml" > "$work/paper-hinf.toml"
+grep -q '^design = "hinf"' "$work/paper-hinf.toml" || { echo "compare-octave.sh: could not set design = hinf" >&2; exit 1; }
+
+now_ns() { date +%s%N; }
+# time_ms CMD...: wall time of one run [ms]; the command's output goes to $work/last.
+time_ms() {
+  local t0 t1
+  t0=$(now_ns)
+  "$@" > "$work/last" 2>&1 || { cat "$work/last" >&2; exit 1; }
+  t1=$(now_ns)
+  echo $(( (t1 - t0) / 1000 ))
+}
+median() { sort -n | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
+
+: > "$work/gaingen_hinf"; : > "$work/gaingen_lqr"; : > "$work/octave"
+for ((i = 0; i < reps; ++i)); do
+  time_ms "$gaingen" design "$work/paper-hinf.toml" --out "$work/out-hinf" --quiet >> "$work/gaingen_hinf"
+  time_ms "$gaingen" design "$root/missions/paper.toml" --out "$work/out-lqr" --quiet >> "$work/gaingen_lqr"
+  time_ms octave-cli --no-gui --norc "$here/paper_design.m" >> "$work/octave"
+done
+g=$(median < "$work/gaingen_hinf")
+l=$(median < "$work/gaingen_lqr")
+o=$(median < "$work/octave")
+echo "=== gaingen vs Octave, paper mission, whole process, median of $reps interleaved runs (wall time)"
+awk -v g="$g" -v l="$l" -v o="$o" 'BEGIN {
+  printf "gaingen design (hinf: c2d, lqr, dlqr, place, H-inf bisection x2, q31, emit)  %9.1f ms\n", g / 1000
+  printf "octave-cli bench/gaingen/paper_design.m (same design, no emission)         %9.1f ms\n", o / 1000
+  printf "ratio octave / gaingen                                                      %9.1f\n", o / g
+  printf "gaingen design missions/paper.toml (lqr, no H-inf)                           %9.1f ms\n", l / 1000
+}'
+grep -o 'gamma_min continuous [0-9.e+-]* discrete [0-9.e+-]*' "$work/last" | sed 's/^/octave: /' || true
