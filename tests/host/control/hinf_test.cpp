@@ -36,9 +36,10 @@ const std::vector<HinfReference> kReferences = {
 // gamma_min: ours is bisected to 1e-6 (HinfOptions), Octave's to 1e-10; both return the feasible end.
 // Measured: at most 6.6e-7 relative apart (paper, leo-cubesat; the others below 6e-7).
 constexpr double kGammaTol = 2e-6;
-// X and K at the same gamma (1.1 gamma_min) against SLICOT, normwise relative. Measured: between 1e-14
-// and 1e-12 (the discrete games and the oscillator), below 1e-14 elsewhere.
-constexpr double kSolutionTol = 1e-12;
+// X and K at the same gamma (1.1 gamma_min) against SLICOT, normwise relative. Measured (host Release):
+// between 1e-14 and 1e-12 for the discrete games and the oscillator, below 1e-14 elsewhere; tested with a
+// factor 10 of margin for the other presets.
+constexpr double kSolutionTol = 1e-11;
 // Relative residual, computed here from the equation (riccati.hpp's normalization). Measured: <= 1e-16.
 constexpr double kResidualTol = 1e-14;
 
@@ -266,4 +267,17 @@ TEST_CASE("H-infinity with a non-positive or NaN gamma is invalid input", "[hinf
   const MatrixXd one = MatrixXd::Identity(1, 1);
   CHECK_THROWS_AS(hinf_care(-one, one, one, one, one, 0.0), InvalidInputError);
   CHECK_THROWS_AS(hinf_dare(0.5 * one, one, one, one, one, std::nan("")), InvalidInputError);
+}
+
+TEST_CASE("solve_dare_general with a singular R is invalid input", "[hinf]") {
+  const MatrixXd one = MatrixXd::Identity(1, 1);
+  MatrixXd B(1, 2);
+  B << 1, 1;
+  CHECK_THROWS_AS(solve_dare_general(0.5 * one, B, one, MatrixXd::Zero(2, 2)), InvalidInputError);
+}
+
+TEST_CASE("solve_dare_general on an unstabilizable pair fails loudly", "[hinf]") {
+  // x+ = 2 x, B = 0 (to working precision): no stabilizing solution exists for any weight.
+  const MatrixXd one = MatrixXd::Identity(1, 1);
+  CHECK_THROWS_AS(solve_dare_general(2.0 * one, 1e-300 * one, one, one), InfeasibleError);
 }
