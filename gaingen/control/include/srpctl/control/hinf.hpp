@@ -1,8 +1,9 @@
 #pragma once
 // H-infinity state feedback (the paper's section IV; design.md 2.3), continuous and discrete time.
 //
-// Continuous plant x' = A x + B u + G w, performance output z = [Q^1/2 x; R^1/2 u], state feedback
-// u = -K x. ||T_zw||_inf < gamma is achievable by state feedback iff the game Riccati equation
+// Continuous plant x' = A x + B u + G w, performance output z = [Q^1/2 x; R^1/2 u] (the paper's eq. 18
+// writes the sum Q^1/2 x + R^1/2 u; stacked as design.md 2.3 says, so that ||z||^2 = x'Qx + u'Ru), state
+// feedback u = -K x. ||T_zw||_inf < gamma is achievable by state feedback iff the game Riccati equation
 //   A^T X + X A + X (gamma^-2 G G^T - B R^-1 B^T) X + Q = 0                        (H-CARE)
 // has a stabilizing solution (A - (B R^-1 B^T - gamma^-2 G G^T) X Hurwitz) with X >= 0, i.e. iff the
 // Hamiltonian [[A, -M], [-Q, -A^T]], M = B R^-1 B^T - gamma^-2 G G^T, has no eigenvalues on the imaginary
