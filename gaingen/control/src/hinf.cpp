@@ -67,13 +67,13 @@ RiccatiOptions riccati_options(const HinfOptions& options) {
   return opt;
 }
 
-// gamma may be +infinity: then the equations are the LQR ones.
-HinfSolution care_at(const Problem& p, double gamma, const HinfOptions& options) {
-  const double inv_g2 = 1.0 / (gamma * gamma);
-  const MatrixXd M = p.B * p.Rinv * p.B.transpose() - inv_g2 * (p.G * p.G.transpose());
+// The part common to both games: the Riccati solve (its InfeasibleError prefixed with gamma), X >= 0,
+// and the fields taken over from the solution; K = gain(X, Riccati K).
+template <typename Solve, typename Gain>
+HinfSolution game_at(double gamma, const HinfOptions& options, Solve&& solve, Gain&& gain) {
   RiccatiSolution s;
   try {
-    s = solve_care_general(p.A, 0.5 * (M + M.transpose()), p.Q, riccati_options(options));
+    s = solve();
   } catch (const InfeasibleError& e) {
     throw InfeasibleError(at(gamma) + e.what());
   }
@@ -81,9 +81,19 @@ HinfSolution care_at(const Problem& p, double gamma, const HinfOptions& options)
   HinfSolution h;
   h.gamma = gamma;
   h.X = s.X;
-  h.K = p.Rinv * p.B.transpose() * s.X;
+  h.K = gain(s);
   h.relative_residual = s.relative_residual;
   h.game_closed_loop_eigenvalues = s.closed_loop_eigenvalues;
+  return h;
+}
+
+// gamma may be +infinity: then the equations are the LQR ones.
+HinfSolution care_at(const Problem& p, double gamma, const HinfOptions& options) {
+  const double inv_g2 = 1.0 / (gamma * gamma);
+  const MatrixXd M = p.B * p.Rinv * p.B.transpose() - inv_g2 * (p.G * p.G.transpose());
+  HinfSolution h = game_at(
+      gamma, options, [&] { return solve_care_general(p.A, 0.5 * (M + M.transpose()), p.Q, riccati_options(options)); },
+      [&](const RiccatiSolution& s) -> MatrixXd { return p.Rinv * p.B.transpose() * s.X; });
   h.closed_loop_eigenvalues = (p.A - p.B * h.K).eigenvalues();
   require_stable(h.closed_loop_eigenvalues, Domain::continuous, gamma);
   return h;
@@ -102,21 +112,11 @@ HinfSolution dare_at(const Problem& p, double gamma, const HinfOptions& options)
     Bt.rightCols(q) = p.G;
     Rt.bottomRightCorner(q, q) = -gamma * gamma * MatrixXd::Identity(q, q);
   }
-  RiccatiSolution s;
-  try {
-    s = solve_dare_general(p.A, Bt, p.Q, Rt, riccati_options(options));
-  } catch (const InfeasibleError& e) {
-    throw InfeasibleError(at(gamma) + e.what());
-  }
-  require_psd(s.X, options.riccati.psd_tolerance, gamma);
-  HinfSolution h;
-  h.gamma = gamma;
-  h.X = s.X;
-  h.K = s.K.topRows(m);
-  h.relative_residual = s.relative_residual;
-  h.game_closed_loop_eigenvalues = s.closed_loop_eigenvalues;
+  HinfSolution h = game_at(
+      gamma, options, [&] { return solve_dare_general(p.A, Bt, p.Q, Rt, riccati_options(options)); },
+      [&](const RiccatiSolution& s) -> MatrixXd { return s.K.topRows(m); });
   if (!lqr) {
-    const MatrixXd W = gamma * gamma * MatrixXd::Identity(q, q) - p.G.transpose() * s.X * p.G;
+    const MatrixXd W = gamma * gamma * MatrixXd::Identity(q, q) - p.G.transpose() * h.X * p.G;
     const Eigen::SelfAdjointEigenSolver<MatrixXd> es(0.5 * (W + W.transpose()), Eigen::EigenvaluesOnly);
     h.worst_case_margin = es.eigenvalues().minCoeff() / (gamma * gamma);
     // Zero to working precision is not positive: the w-block of the game would be singular.
