@@ -30,13 +30,16 @@ demo: setup
 	build/host/bin/gaingen design missions/paper.toml --out $(DEMO_OUT)/gains > $(DEMO_OUT)/gaingen.txt.tmp
 	mv $(DEMO_OUT)/gaingen.txt.tmp $(DEMO_OUT)/gaingen.txt
 	cat $(DEMO_OUT)/gaingen.txt
+	build/host/bin/hostsim run missions/paper.toml --out $(DEMO_OUT)/run --method all
+	build/host/bin/hostsim report $(DEMO_OUT)/run --design $(DEMO_OUT)/gains/design.json
 	tests/target/compare-digests.sh build host cortex-m4f > $(DEMO_OUT)/host-vs-cortex-m4f.txt.tmp
 	mv $(DEMO_OUT)/host-vs-cortex-m4f.txt.tmp $(DEMO_OUT)/host-vs-cortex-m4f.txt
 	cat $(DEMO_OUT)/host-vs-cortex-m4f.txt
-	@echo "demo: designed the paper mission's gains ($(DEMO_OUT)/gains/gains.hpp, design.json), ran the firmware"
-	@echo "      step from those tables in double, float and q31 on the host and on an emulated Cortex-M4F"
-	@echo "      (QEMU mps2-an386) through injected measurement faults, and compared every command bit:"
-	@echo "      $(DEMO_OUT)/host-vs-cortex-m4f.txt. The orbit simulation (hostsim) and the HIL link join next."
+	@echo "demo: designed the paper mission's gains ($(DEMO_OUT)/gains/gains.hpp, design.json), flew every method"
+	@echo "      against the truth model with the firmware step in the loop ($(DEMO_OUT)/run/*.csv, metrics.json),"
+	@echo "      wrote the report ($(DEMO_OUT)/run/report.html), and ran the firmware step from the generated tables"
+	@echo "      in double, float and q31 on the host and on an emulated Cortex-M4F (QEMU mps2-an386) through"
+	@echo "      injected measurement faults, comparing every command bit: $(DEMO_OUT)/host-vs-cortex-m4f.txt."
 
 bench: setup
 	cmake --preset host

@@ -21,6 +21,8 @@ packages=(
   qemu-system-arm qemu-user
   # figures, reference scripts, instruction counts
   python3 python3-numpy python3-scipy python3-matplotlib valgrind
+  # the report's browser test (headless)
+  chromium
 )
 if [[ "${1:-}" == "reference" ]]; then
   packages+=(octave octave-control)

@@ -15,10 +15,12 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
-#include <cstdio>
-#include <filesystem>
 #include <Eigen/Dense>
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -133,7 +135,8 @@ int run(const RunOptions& o) {
   } else if (o.arith == "q31") {
     arith = ms::Arithmetic::q31;
   } else if (o.arith != "double") {
-    std::cerr << "hostsim run: error: --arith: unknown arithmetic \"" << o.arith << "\"; expected double, float or q31\n";
+    std::cerr << "hostsim run: error: --arith: unknown arithmetic \"" << o.arith
+              << "\"; expected double, float or q31\n";
     return kExitBadInput;
   }
   const bool progress_shown = isatty(STDERR_FILENO) == 1;
@@ -149,15 +152,19 @@ int run(const RunOptions& o) {
     for (const hs::Method m : methods) {
       hs::Progress progress;
       if (progress_shown) {
-        progress = [m](double f) { std::fprintf(stderr, "\rhostsim run: %-17s %3d%%", hs::to_string(m), static_cast<int>(100.0 * f)); };
+        progress = [m](double f) {
+          std::fprintf(stderr, "\rhostsim run: %-17s %3d%%", hs::to_string(m), static_cast<int>(100.0 * f));
+        };
       }
       try {
         results.push_back(hs::run_method(scenario, mission, m, arith, sha, progress));
       } catch (const srpctl::control::InfeasibleError& e) {
-        if (!all) return fail(std::string("method ") + hs::to_string(m) + ": design infeasible: " + e.what(), kExitInfeasible);
+        if (!all)
+          return fail(std::string("method ") + hs::to_string(m) + ": design infeasible: " + e.what(), kExitInfeasible);
         unavailable.push_back({m, std::string("design infeasible: ") + e.what()});
       } catch (const srpctl::placement::PlacementError& e) {
-        if (!all) return fail(std::string("method ") + hs::to_string(m) + ": design infeasible: " + e.what(), kExitInfeasible);
+        if (!all)
+          return fail(std::string("method ") + hs::to_string(m) + ": design infeasible: " + e.what(), kExitInfeasible);
         unavailable.push_back({m, std::string("design infeasible: ") + e.what()});
       } catch (const hs::Unsupported& e) {
         if (!all) return fail(std::string("method ") + hs::to_string(m) + ": " + e.what(), kExitBadInput);
@@ -168,7 +175,8 @@ int run(const RunOptions& o) {
     if (results.empty()) return fail("no method could be run", kExitInfeasible);
     // Everything is computed before the first byte is written.
     std::vector<std::pair<std::string, std::string>> files;
-    for (const hs::MethodResult& r : results) files.emplace_back(std::string(hs::to_string(r.method)) + ".csv", hs::trace_csv(scenario, r));
+    for (const hs::MethodResult& r : results)
+      files.emplace_back(std::string(hs::to_string(r.method)) + ".csv", hs::trace_csv(scenario, r));
     files.emplace_back("metrics.json", hs::metrics_json(scenario, results, unavailable));
     const std::string table = hs::summary_table(scenario, results, unavailable);
     // Each file is staged whole (write_file_atomically) under a hidden name, and only when every one is
@@ -208,6 +216,22 @@ int run(const RunOptions& o) {
   }
 }
 
+// `hostsim report DIR`: the figures are matplotlib's, so the page is drawn by Debian's Python
+// (hostsim/report/make_report.py); this process becomes that one and its exit status is the report's.
+int report(const std::string& dir, const std::string& design) {
+  std::vector<std::string> args{SRPCTL_PYTHON, SRPCTL_REPORT_SCRIPT, dir};
+  if (!design.empty()) {
+    args.push_back("--design");
+    args.push_back(design);
+  }
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  ::execv(SRPCTL_PYTHON, argv.data());
+  std::fprintf(stderr, "hostsim report: error: cannot run %s: %s\n", SRPCTL_PYTHON, std::strerror(errno));
+  return kExitOther;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -226,11 +250,20 @@ int main(int argc, char** argv) {
   cmd->add_option("--revs", revs, "largest number of full revolutions (default 0)");
   cmd->add_flag("--retrograde", retrograde, "retrograde transfer (angular momentum along -z)");
   RunOptions run_options;
-  CLI::App* run_cmd = app.add_subcommand("run", "fly the methods against the truth model; writes DIR/<method>.csv and DIR/metrics.json");
+  CLI::App* run_cmd = app.add_subcommand(
+      "run", "fly the methods against the truth model; writes DIR/<method>.csv and DIR/metrics.json");
   run_cmd->add_option("mission", run_options.mission_file, "mission file (TOML)")->required();
   run_cmd->add_option("--out", run_options.out_dir, "output directory (created if missing)")->required();
-  run_cmd->add_option("--method", run_options.method, "open-loop, lqr, observer, observer-lqr, observer-lqr-dob, hinf or all (default)");
+  run_cmd->add_option("--method", run_options.method,
+                      "open-loop, lqr, observer, observer-lqr, observer-lqr-dob, hinf or all (default)");
   run_cmd->add_option("--arith", run_options.arith, "firmware arithmetic: double (default), float or q31");
+  std::string report_dir, report_design;
+  CLI::App* report_cmd =
+      app.add_subcommand("report", "write DIR/report.html and DIR/figures/ from a run's outputs and design.json");
+  report_cmd->add_option("dir", report_dir, "a `hostsim run` output directory (with design.json or gains/design.json)")
+      ->required();
+  report_cmd->add_option("--design", report_design,
+                         "design.json to use (default: DIR/design.json, then DIR/gains/design.json)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -238,5 +271,6 @@ int main(int argc, char** argv) {
     return status == 0 ? kExitOk : kExitBadInput;
   }
   if (*run_cmd) return run(run_options);
+  if (*report_cmd) return report(report_dir, report_design);
   return lambert(mu, r1, r2, tof, revs, retrograde);
 }

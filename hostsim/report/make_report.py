@@ -23,6 +23,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.ticker  # noqa: E402
 
 plt.rcParams.update({"svg.hashsalt": "srpctl", "figure.dpi": 100, "font.size": 9, "axes.grid": True,
                      "grid.alpha": 0.3})
@@ -310,8 +311,86 @@ def main(argv):
 
 
 def simulation_figures(report, runs):
-    """Figures from hostsim's CSVs (docs/hostsim.md): filled in when the run outputs exist."""
-    return
+    """Figures from hostsim's CSVs (docs/hostsim.md): deviation from the guidance path, its norm against
+    time, the estimation error and the commands, per method."""
+    if not runs:
+        return
+    n = max(len(c["t_s"]) for c in runs.values())
+    every = max(1, n // 4000)
+    # Every sample of the first 2000 (the transient), then every `every`-th: about 6000 points per curve.
+    keep = sorted(set(range(min(n, 2000))) | set(range(0, n, every)))
+
+    def thin(v):
+        return [v[k] for k in keep if k < len(v)]
+
+    def position_columns(cols):
+        return [c for c in ("x_m", "y_m", "z_m") if c in cols] or [c for c in cols if c.startswith("x") and c.endswith("_u")][:1]
+
+    fig, ax = plt.subplots(figsize=(6, 5))
+    for method, cols in runs.items():
+        pos = position_columns(cols)
+        if len(pos) >= 2:
+            ax.plot(thin(cols[pos[0]]), thin(cols[pos[1]]), label=method)
+    ax.plot([0], [0], "k+", ms=12, label="guidance path")
+    ax.set_xlabel("deviation x [m]")
+    ax.set_ylabel("deviation y [m]")
+    ax.set_xscale("symlog", linthresh=1e-3)
+    ax.set_yscale("symlog", linthresh=1e-3)
+    ax.xaxis.set_major_locator(matplotlib.ticker.SymmetricalLogLocator(base=100, linthresh=1e-3))
+    ax.yaxis.set_major_locator(matplotlib.ticker.SymmetricalLogLocator(base=100, linthresh=1e-3))
+    ax.set_title("Trajectory relative to the guidance path (orbital plane)")
+    ax.legend(fontsize=7)
+    report.save(fig, "trajectory", "The spacecraft's deviation from the Lambert reference arc in the orbital plane, "
+                "per method (the paper's trajectory figures); symmetric-log axes, linear within 1 mm.")
+
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for method, cols in runs.items():
+        pos = position_columns(cols)
+        err = [math.sqrt(sum(cols[c][k] ** 2 for c in pos)) for k in range(len(cols["t_s"]))]
+        ax.semilogy(thin(cols["t_s"]), [max(e, 1e-12) for e in thin(err)], label=method)
+    ax.set_xscale("symlog", linthresh=10.0)
+    ax.set_xlabel("t [s] (linear below 10 s)")
+    ax.set_ylabel("|position error| [m]")
+    ax.set_title("Position error against time")
+    ax.legend(fontsize=7)
+    report.save(fig, "position_error", "Distance from the guidance path against time, per method "
+                "(the paper's position-error figures).")
+
+    estimated = {m: c for m, c in runs.items() if any(k.endswith("hat_m") for k in c)}
+    if estimated:
+        fig, ax = plt.subplots(figsize=(7, 4))
+        for method, cols in estimated.items():
+            pos = position_columns(cols)
+            hats = [p.replace("_m", "hat_m") for p in pos]
+            if not all(h in cols for h in hats):
+                continue
+            err = [math.sqrt(sum((cols[h][k] - cols[p][k]) ** 2 for p, h in zip(pos, hats)))
+                   for k in range(len(cols["t_s"]))]
+            ax.semilogy(thin(cols["t_s"]), [max(e, 1e-12) for e in thin(err)], label=method)
+        ax.set_xscale("symlog", linthresh=10.0)
+        ax.set_xlabel("t [s] (linear below 10 s)")
+        ax.set_ylabel("|x̂ − x| position [m]")
+        ax.set_title("State estimation error")
+        ax.legend(fontsize=7)
+        report.save(fig, "estimation_error", "Position estimation error of the observer methods "
+                    "(the paper's figure 12).")
+
+    controlled = {m: c for m, c in runs.items() if any(k.startswith("u") and k.endswith("_m_s2") for k in c)}
+    if controlled:
+        fig, ax = plt.subplots(figsize=(7, 4))
+        for method, cols in controlled.items():
+            us = [k for k in cols if k.startswith("u") and k.endswith("_m_s2")]
+            if all(v == 0.0 for k in us for v in cols[k]):
+                continue
+            for k in us:
+                ax.plot(thin(cols["t_s"]), thin(cols[k]), label=f"{method}: {k}")
+        ax.set_xscale("symlog", linthresh=1.0)
+        ax.set_xlabel("t [s] (linear below 1 s)")
+        ax.set_ylabel("applied command [m/s²]")
+        ax.set_title("Control inputs")
+        ax.legend(fontsize=6, ncol=2)
+        report.save(fig, "control_inputs", "Commanded accelerations actually applied, per method "
+                    "(the paper's figure 13).")
 
 
 if __name__ == "__main__":

@@ -20,3 +20,8 @@ foreach(mission IN ITEMS paper leo-cubesat explicit-example)
 endforeach()
 srpctl_host_target(hostsim_tests)
 catch_discover_tests(hostsim_tests TEST_PREFIX "hostsim.")
+
+# The report: every figure renders in headless Chromium (Debian's chromium), nothing is fetched.
+add_test(NAME hostsim.report.renders_in_chromium
+  COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/report_test.py" "$<TARGET_FILE:gaingen>" "$<TARGET_FILE:hostsim>"
+          "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/report")
