@@ -42,10 +42,14 @@ demo: setup
 	@echo "      injected measurement faults, comparing every command bit: $(DEMO_OUT)/host-vs-cortex-m4f.txt."
 
 bench: setup
+	toolchains/install-debian-packages.sh reference  # Octave: the whole-process comparisons
 	cmake --preset host
 	cmake --build --preset host
 	build/host/bin/bench_riccati
 	build/host/bin/lambert_bench
+	/usr/bin/python3 bench/lambert/compare_scipy.py build/host/bin/lambert_bench
+	build/host/bin/integrator_tolerance
+	/usr/bin/python3 bench/hostsim/run_bench.py build/host/bin/hostsim build/host/bin/gaingen --horizon 400
 	bench/gaingen/compare-octave.sh build/host
 	cmake --preset cortex-m4f
 	cmake --build --preset cortex-m4f

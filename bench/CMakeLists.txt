@@ -2,3 +2,4 @@
 find_package(benchmark REQUIRED)
 add_subdirectory(riccati)
 add_subdirectory(lambert)
+add_subdirectory(astro)
