@@ -31,7 +31,8 @@ demo: setup
 	mv $(DEMO_OUT)/gaingen.txt.tmp $(DEMO_OUT)/gaingen.txt
 	cat $(DEMO_OUT)/gaingen.txt
 	build/host/bin/hostsim run missions/paper.toml --out $(DEMO_OUT)/run --method all
-	build/host/bin/hostsim report $(DEMO_OUT)/run --design $(DEMO_OUT)/gains/design.json
+	build/host/bin/hostsim run missions/srp-drift-24h.toml --out $(DEMO_OUT)/srp-drift-24h --method open-loop
+	build/host/bin/hostsim report $(DEMO_OUT)/run --design $(DEMO_OUT)/gains/design.json --drift $(DEMO_OUT)/srp-drift-24h
 	tests/target/compare-digests.sh build host cortex-m4f > $(DEMO_OUT)/host-vs-cortex-m4f.txt.tmp
 	mv $(DEMO_OUT)/host-vs-cortex-m4f.txt.tmp $(DEMO_OUT)/host-vs-cortex-m4f.txt
 	cat $(DEMO_OUT)/host-vs-cortex-m4f.txt

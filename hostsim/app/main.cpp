@@ -24,6 +24,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "srpctl/astro/lambert.hpp"
@@ -218,11 +219,12 @@ int run(const RunOptions& o) {
 
 // `hostsim report DIR`: the figures are matplotlib's, so the page is drawn by Debian's Python
 // (hostsim/report/make_report.py); this process becomes that one and its exit status is the report's.
-int report(const std::string& dir, const std::string& design) {
+int report(const std::string& dir, const std::string& design, const std::string& drift) {
   std::vector<std::string> args{SRPCTL_PYTHON, SRPCTL_REPORT_SCRIPT, dir};
-  if (!design.empty()) {
-    args.push_back("--design");
-    args.push_back(design);
+  for (const auto& [flag, value] : {std::pair{"--design", design}, std::pair{"--drift", drift}}) {
+    if (value.empty()) continue;
+    args.push_back(flag);
+    args.push_back(value);
   }
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
@@ -257,13 +259,15 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--method", run_options.method,
                       "open-loop, lqr, observer, observer-lqr, observer-lqr-dob, hinf or all (default)");
   run_cmd->add_option("--arith", run_options.arith, "firmware arithmetic: double (default), float or q31");
-  std::string report_dir, report_design;
+  std::string report_dir, report_design, report_drift;
   CLI::App* report_cmd =
       app.add_subcommand("report", "write DIR/report.html and DIR/figures/ from a run's outputs and design.json");
   report_cmd->add_option("dir", report_dir, "a `hostsim run` output directory (with design.json or gains/design.json)")
       ->required();
   report_cmd->add_option("--design", report_design,
                          "design.json to use (default: DIR/design.json, then DIR/gains/design.json)");
+  report_cmd->add_option("--drift", report_drift,
+                         "an open-loop run of missions/srp-drift-24h.toml (the paper's figure 1)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -271,6 +275,6 @@ int main(int argc, char** argv) {
     return status == 0 ? kExitOk : kExitBadInput;
   }
   if (*run_cmd) return run(run_options);
-  if (*report_cmd) return report(report_dir, report_design);
+  if (*report_cmd) return report(report_dir, report_design, report_drift);
   return lambert(mu, r1, r2, tof, revs, retrograde);
 }

@@ -1,12 +1,12 @@
 #!/usr/bin/python3
 """The srpctl report: one self-contained HTML page (no network) from a design and its simulations.
 
-    make_report.py DIR [--design design.json]
+    make_report.py DIR [--design design.json] [--drift DRIFT_DIR]
 
 Reads DIR/design.json (or DIR/gains/design.json), DIR/metrics.json and DIR/<method>.csv when present
 (what `gaingen design` and `hostsim run` write), draws every figure with matplotlib as PNG and SVG under
 DIR/figures/, and writes DIR/report.html with the design summary, the metrics next to the paper's and every
-figure inlined (SVG). Output is reproducible: no timestamps, fixed SVG ids. Files are written to a
+figure inlined (SVG). DRIFT_DIR is an open-loop run of missions/srp-drift-24h.toml (the paper's figure 1). Output is reproducible: no timestamps, fixed SVG ids. Files are written to a
 temporary name and renamed.
 """
 import argparse
@@ -265,6 +265,7 @@ def main(argv):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("dir")
     ap.add_argument("--design")
+    ap.add_argument("--drift", help="an open-loop `hostsim run` of missions/srp-drift-24h.toml")
     args = ap.parse_args(argv)
     out_dir = args.dir
     design_path = args.design or next((p for p in (os.path.join(out_dir, "design.json"),
@@ -288,6 +289,12 @@ def main(argv):
     sigma(report, design)
     runs = read_csvs(out_dir, metrics)
     simulation_figures(report, runs)
+    if args.drift:
+        drift = read_csvs(args.drift, {"open-loop": None})
+        if "open-loop" not in drift:
+            print(f"{args.drift}: error: no open-loop.csv (run hostsim run ... --method open-loop)", file=sys.stderr)
+            return 2
+        srp_drift(report, drift["open-loop"])
 
     name = design.get("mission", {}).get("name", "?")
     summary = (f"<p>Mission <b>{html.escape(name)}</b> ({html.escape(str(design.get('mission', {}).get('file', '')))}, "
@@ -308,6 +315,27 @@ def main(argv):
     write_atomically(os.path.join(out_dir, "report.html"), page)
     print(f"report: {os.path.join(out_dir, 'report.html')} ({len(report.figures)} figures)")
     return 0
+
+
+def srp_drift(report, cols):
+    """The paper's figure 1: the uncontrolled deviation from the reference orbit under SRP."""
+    t_h = [t / 3600.0 for t in cols["t_s"]]
+    comps = [c for c in ("x_m", "y_m", "z_m") if c in cols]
+    norm = [math.sqrt(sum(cols[c][k] ** 2 for c in comps)) for k in range(len(t_h))]
+    fig, axes = plt.subplots(1, 2, figsize=(10, 3.8))
+    for c in comps:
+        axes[0].plot(t_h, cols[c], label=c.replace("_m", ""))
+    axes[0].set_xlabel("t [h]")
+    axes[0].set_ylabel("deviation [m] (inertial axes)")
+    axes[0].set_title("SRP drift over 24 h, no control")
+    axes[0].legend()
+    axes[1].plot(t_h, norm)
+    axes[1].set_xlabel("t [h]")
+    axes[1].set_ylabel("|position error| [m]")
+    axes[1].set_title("Position error from the drift")
+    report.save(fig, "srp_drift_24h", "The paper's figure 1: 24 hours of SRP on an uncontrolled 500 kg, 20 m² "
+                "satellite in a 500 km orbit (missions/srp-drift-24h.toml: cannonball, cr = 2, cylindrical shadow), "
+                "the nonlinear orbit integrated as the deviation from the reference orbit.")
 
 
 def simulation_figures(report, runs):

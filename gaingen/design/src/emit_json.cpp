@@ -65,15 +65,18 @@ std::string emit_json(const EmitInput& in) {
                      {"K_augmented", rows(d.K_augmented)}};
   if (d.controller_eigenvector_condition) controller["eigenvector_condition"] = *d.controller_eigenvector_condition;
   j["controller"] = controller;
-  json observer = {{"form", d.observer.form},
-                   {"design", mission::to_string(in.mission.observer.design)},
-                   {"disturbance", d.observer.disturbance},
-                   {"A", rows(d.observer.A)},
-                   {"C", rows(d.observer.C)},
-                   {"L", rows(d.observer.L)},
-                   {"eigenvalues", pairs(d.observer.eigenvalues)},
-                   {"poles", damping(d.observer.eigenvalues, d.sample_time_s)},
-                   {"init", rows(d.init)}};
+  json observer = {
+      {"form", d.observer.form},
+      {"design", mission::to_string(in.mission.observer.design)},
+      {"disturbance", d.observer.disturbance},
+      {"A", rows(d.observer.A)},
+      {"C", rows(d.observer.C)},
+      {"L", rows(d.observer.L)},
+      {"eigenvalues", pairs(d.observer.eigenvalues)},
+      {"poles", damping(d.observer.eigenvalues, d.sample_time_s)},
+      {"init", rows(d.init)},
+      // Time for the slowest error mode to fall to 1 % (modes.hpp).
+      {"error_decay_time_1_percent_s", analysis::decay_time_s(d.observer.eigenvalues, d.sample_time_s, 100.0)}};
   if (d.observer.eigenvector_condition) observer["eigenvector_condition"] = *d.observer.eigenvector_condition;
   j["observer"] = observer;
   j["loop"] = {{"eigenvalues", pairs(d.loop_eigenvalues)}, {"spectral_radius", d.loop_spectral_radius}};
