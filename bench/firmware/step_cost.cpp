@@ -16,9 +16,20 @@ volatile std::int32_t g_y0 = 1000;
 volatile std::int32_t g_y1 = -2000;
 volatile std::uint32_t g_sink;
 
+// The step as one function of its own, so that its code size is a symbol of the image (and -O3
+// cannot spread it over the loop).
+template <typename Controller, typename Y, typename U>
+__attribute__((noinline)) srpctl::fw::StepStatus step_once(Controller& controller, const Y& y, U& u) {
+  return controller.step(y, true, u);
+}
+
 template <typename Table>
-void run(const Table& table) {
-  auto controller = srpctl::fw::make_controller(table);
+void run(const Table& table_in_flash) {
+  // The compiler must not see the table's values (it would fold this mission's zeros and ones into
+  // the code): the step reads them from flash, as a step built for any table does.
+  const Table* table = &table_in_flash;
+  asm volatile("" : "+r"(table));
+  auto controller = srpctl::fw::make_controller(*table);
   using Measurement = typename decltype(controller)::Measurement;
   srpctl::fw::Vec<typename decltype(controller)::Command, paper::kInputs> u{};
   for (int k = 0; k < g_steps; ++k) {
@@ -30,7 +41,7 @@ void run(const Table& table) {
       y[0] = static_cast<Measurement>(g_y0 + k) * Measurement(1e-3);
       y[1] = static_cast<Measurement>(g_y1) * Measurement(1e-3);
     }
-    const srpctl::fw::StepStatus status = controller.step(y, true, u);
+    const srpctl::fw::StepStatus status = step_once(controller, y, u);
     g_sink = g_sink + status.saturated;
   }
 }

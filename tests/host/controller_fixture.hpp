@@ -40,6 +40,7 @@ struct Q31Formats {
   using L = Q<28>;
   using K = Q<28>;
   using Init = Q<30>;
+  using NormWeight = Q<30>;
 };
 
 template <typename T, std::size_t R, std::size_t C>
@@ -55,7 +56,8 @@ void fill(srpctl::fw::Mat<T, R, C>& out, const Eigen::MatrixXd& m) {
 }
 
 template <typename Formats>
-Gains<Formats, NX, ND, NU, NY> make_gains(const LoopDesign& d, double u_limit = 0.02, double gate_m = 500.0) {
+Gains<Formats, NX, ND, NU, NY> make_gains(const LoopDesign& d, double u_limit = 0.02, double gate_m = 500.0,
+                                          double norm_limit_si = 0.0) {
   const bool q = srpctl::fw::is_q_v<typename Formats::State>;
   const Ranges ranges;
   const Eigen::MatrixXd s = q ? Eigen::MatrixXd(ranges.state.asDiagonal()) : Eigen::MatrixXd::Identity(N, N);
@@ -82,6 +84,12 @@ Gains<Formats, NX, ND, NU, NY> make_gains(const LoopDesign& d, double u_limit = 
     g.measurement_scale[i] = 1.0 / unit;
   }
   g.degraded_after = 5;
+  // The norm limit: none unless asked (norm_limit_si > 0). W = diag(S_u / max S_u) for Q, I for IEEE.
+  g.norm_limited = norm_limit_si > 0.0;
+  const double s_ref = su.diagonal().maxCoeff();
+  g.max_norm = srpctl::fw::from_double<typename Formats::Command>(g.norm_limited ? norm_limit_si / s_ref : 0.0);
+  for (std::size_t j = 0; j < NU; ++j)
+    g.norm_weight[j] = srpctl::fw::from_double<typename Formats::NormWeight>(su(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(j)) / s_ref);
   return g;
 }
 

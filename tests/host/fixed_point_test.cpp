@@ -15,6 +15,7 @@ namespace {
 
 using srpctl::fw::Q;
 __extension__ using i128 = __int128;  // GCC extension, host-only reference
+__extension__ using u128 = unsigned __int128;
 
 constexpr std::int32_t kMin = std::numeric_limits<std::int32_t>::min();
 constexpr std::int32_t kMax = std::numeric_limits<std::int32_t>::max();
@@ -182,4 +183,78 @@ TEST_CASE("format conversion rounds when narrowing and saturates when widening",
     REQUIRE(srpctl::fw::convert<Q<28>>(v).raw() == clamp_i128(i128{v.raw()} * 256));
     REQUIRE(srpctl::fw::convert<Q<20>>(v) == v);
   }
+}
+
+// The step's int64 accumulator against the exact 128-bit reference, at the headroom bound of
+// fixed_point.hpp with every signal at its most negative raw value.
+TEST_CASE("int64 headroom sums equal the exact sums up to the bound, most negative operands included", "[fixed]") {
+  using srpctl::fw::QHeadroomAccumulator;
+  // Q30 value + Q31 * Q30 products at F = 61, result Q30 (shift 31): bound sum <= 2^63 - 1 - 2^30.
+  // Value term -2^31 (2^62 in sum units) and one product INT32_MAX * INT32_MIN: |sum| = 2^63 - 2^31.
+  QHeadroomAccumulator<61> fast;
+  srpctl::fw::QAccumulator<61> exact;
+  fast.add(Q<30>::from_raw(kMin));
+  exact.add(Q<30>::from_raw(kMin));
+  fast.mac(Q<31>::from_raw(kMax), Q<30>::from_raw(kMin));
+  exact.mac(Q<31>::from_raw(kMax), Q<30>::from_raw(kMin));
+  CHECK(fast.result<Q<30>>() == exact.result<Q<30>>());
+  CHECK(fast.result<Q<30>>() == Q<30>::min());  // -2^32 + 1 in Q30: saturates
+  // The same magnitude positive, through the subtracted sum: -(INT32_MIN * INT32_MAX) - INT32_MIN.
+  QHeadroomAccumulator<61> fast_neg;
+  fast_neg.add(Q<30>::from_raw(kMax));
+  fast_neg.msc(Q<31>::from_raw(kMin), Q<30>::from_raw(kMax));
+  srpctl::fw::QAccumulator<61> exact_neg;
+  exact_neg.add(Q<30>::from_raw(kMax));
+  exact_neg.msc(Q<31>::from_raw(kMin), Q<30>::from_raw(kMax));
+  CHECK(fast_neg.result<Q<30>>() == exact_neg.result<Q<30>>());
+  // Random operands within the bound (two products, |raw| < 2^30 each): every rounding, ties and
+  // both signs, equal to the exact reference.
+  std::mt19937_64 rng(0x4EAD5EEDull);
+  for (int trial = 0; trial < 20000; ++trial) {
+    const auto a = Q<31>::from_raw(random_raw(rng) / 2);
+    const auto b = Q<31>::from_raw(random_raw(rng) / 2);
+    const auto x = Q<30>::from_raw(random_raw(rng));
+    const auto y = Q<30>::from_raw(random_raw(rng));
+    const auto v = Q<30>::from_raw(random_raw(rng));
+    QHeadroomAccumulator<61> f;
+    srpctl::fw::QAccumulator<61> e;
+    f.add(v);
+    e.add(v);
+    f.mac(a, x);
+    e.mac(a, x);
+    f.msc(b, y);
+    e.msc(b, y);
+    REQUIRE(f.result<Q<30>>() == e.result<Q<30>>());
+    REQUIRE(f.result<Q<29>>() == e.result<Q<29>>());
+  }
+}
+
+TEST_CASE("sqrt_ceil and ratio_q32 are exact at their ends", "[fixed]") {
+  using srpctl::fw::ratio_q32;
+  using srpctl::fw::sqrt_ceil;
+  CHECK(sqrt_ceil(0) == 0);
+  CHECK(sqrt_ceil(1) == 1);
+  CHECK(sqrt_ceil(2) == 2);
+  CHECK(sqrt_ceil(4) == 2);
+  CHECK(sqrt_ceil(5) == 3);
+  CHECK(sqrt_ceil(std::uint64_t{1} << 62) == std::uint64_t{1} << 31);
+  CHECK(sqrt_ceil((std::uint64_t{1} << 62) + 1) == (std::uint64_t{1} << 31) + 1);
+  CHECK(sqrt_ceil(~std::uint64_t{0}) == std::uint64_t{1} << 32);
+  std::mt19937_64 rng(0x5A127ull);
+  for (int trial = 0; trial < 20000; ++trial) {
+    const std::uint64_t n = rng() >> (rng() % 64u);
+    const std::uint64_t r = sqrt_ceil(n);
+    // r = ceil(sqrt(n)): (r - 1)^2 < n <= r^2, in 128 bits.
+    REQUIRE(static_cast<u128>(r) * r >= n);
+    if (r > 0) REQUIRE(static_cast<u128>(r - 1) * (r - 1) < n);
+    const auto d = static_cast<std::uint32_t>(rng() | 1u);
+    const auto num = static_cast<std::uint32_t>(rng() % d);
+    const std::uint32_t q = ratio_q32(num, d);
+    // q = floor(num 2^32 / d): q d <= num 2^32 < (q + 1) d.
+    const u128 scaled = static_cast<u128>(num) << 32;
+    REQUIRE(static_cast<u128>(q) * d <= scaled);
+    REQUIRE((static_cast<u128>(q) + 1) * d > scaled);
+  }
+  CHECK(ratio_q32(0xFFFFFFFEu, 0xFFFFFFFFu) == 0xFFFFFFFEu);
+  CHECK(ratio_q32(0, 1) == 0);
 }

@@ -57,6 +57,12 @@ struct Emitter {
     out << "#define SRPCTL_GAINS_" << upper << "_" << arithmetic << " 1\n";
   }
 
+  // The step's own check of the tables (structure, int64 headroom), at compile time.
+  void tables_check(const char* table) {
+    out << "static_assert(decltype(fw::make_controller(" << table << "))::check_tables(" << table << "), \"" << table
+        << ": the firmware step refuses these tables (structure or int64 headroom)\");\n";
+  }
+
   void dimension_check(const char* table) {
     out << "static_assert(decltype(" << table << ")::kPlantStates == kPlantStates && decltype(" << table
         << ")::kDisturbanceStates == kDisturbanceStates && decltype(" << table << ")::kInputs == kInputs && decltype("
@@ -94,7 +100,7 @@ std::string emit_header(const EmitInput& in) {
         << "// Controller " << d.controller_design << ", observer " << mission::to_string(m.observer.design)
         << (d.observer.disturbance ? " with disturbance states" : "") << ", current form, sample time "
         << d.sample_time_s << " s.\n"
-        << "#pragma once\n\n#include <cstddef>\n#include <limits>\n\n#include \"srpctl/firmware/gains.hpp\"\n\n"
+        << "#pragma once\n\n#include <cstddef>\n#include <limits>\n\n#include \"srpctl/firmware/controller.hpp\"\n\n"
         << "namespace srpctl::gains::" << ns << " {\n\nnamespace fw = srpctl::fw;\n\n"
         << "inline constexpr std::size_t kPlantStates = " << n << ";\n"
         << "inline constexpr std::size_t kDisturbanceStates = " << nd << ";\n"
@@ -130,6 +136,9 @@ std::string emit_header(const EmitInput& in) {
     e.matrix("init", kind, d.init);
     e.vector("u_min", kind, -u_max);
     e.vector("u_max", kind, u_max);
+    e.out << "    /*norm_limited*/ " << (m.actuators.max_norm_m_s2 ? "true" : "false") << ",\n";
+    e.out << "    /*max_norm*/ " << e.literal(kind, m.actuators.max_norm_m_s2 ? *m.actuators.max_norm_m_s2 : 0.0) << ",\n";
+    e.vector("norm_weight", kind, Eigen::VectorXd::Ones(nu));
     e.vector("y_min", kind, -y_max);
     e.vector("y_max", kind, y_max);
     e.vector("innovation_gate", kind, gate);
@@ -138,6 +147,7 @@ std::string emit_header(const EmitInput& in) {
     e.vector("command_unit", Kind::kDouble, Eigen::VectorXd::Ones(nu));
     e.out << "};\n";
     e.dimension_check(name);
+    e.tables_check(name);
     e.presence_macro(ns, is_double ? "DOUBLE" : "FLOAT");
   }
 
@@ -154,7 +164,8 @@ std::string emit_header(const EmitInput& in) {
           << "  using C = fw::Q<" << q.c.frac_bits << ">;\n"
           << "  using L = fw::Q<" << q.l.frac_bits << ">;\n"
           << "  using K = fw::Q<" << q.k.frac_bits << ">;\n"
-          << "  using Init = fw::Q<" << q.init.frac_bits << ">;\n};\n\n"
+          << "  using Init = fw::Q<" << q.init.frac_bits << ">;\n"
+          << "  using NormWeight = fw::Q<" << kSignalFracBits << ">;\n};\n\n"
           << "inline constexpr fw::Gains<Q31Formats, " << dims << "> kQ31{\n";
     e.matrix("phi_minus_i", Kind::kQ, q.phi_minus_i.raw, q.phi_minus_i.frac_bits);
     e.matrix("gamma", Kind::kQ, q.gamma.raw, q.gamma.frac_bits);
@@ -164,6 +175,9 @@ std::string emit_header(const EmitInput& in) {
     e.matrix("init", Kind::kQ, q.init.raw, q.init.frac_bits);
     e.vector("u_min", Kind::kQ, -q.u_max_raw, kSignalFracBits);
     e.vector("u_max", Kind::kQ, q.u_max_raw, kSignalFracBits);
+    e.out << "    /*norm_limited*/ " << (q.norm_limited ? "true" : "false") << ",\n";
+    e.out << "    /*max_norm*/ " << e.literal(Kind::kQ, q.max_norm_raw, kSignalFracBits) << ",\n";
+    e.vector("norm_weight", Kind::kQ, q.norm_weight_raw, kSignalFracBits);
     e.vector("y_min", Kind::kQ, -q.y_max_raw, kSignalFracBits);
     e.vector("y_max", Kind::kQ, q.y_max_raw, kSignalFracBits);
     e.vector("innovation_gate", Kind::kQ, q.gate_raw, kSignalFracBits);
@@ -172,6 +186,7 @@ std::string emit_header(const EmitInput& in) {
     e.vector("command_unit", Kind::kDouble, q.command_unit);
     e.out << "};\n";
     e.dimension_check("kQ31");
+    e.tables_check("kQ31");
     e.presence_macro(ns, "Q31");
     e.out << "// Spectral radius of the loop with the quantized tables.\n"
           << "inline constexpr double kQ31ClosedLoopSpectralRadius = " << hex_double(q.loop_spectral_radius) << ";\n"

@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <vector>
 
 #include "srpctl/control/errors.hpp"
 
@@ -16,12 +18,13 @@ constexpr double kRawMax = 2147483647.0;  // 2^31 - 1
 // round half away from zero, as the firmware's Q<F>::from_double.
 double round_away(double v) { return v < 0 ? -std::floor(-v + 0.5) : std::floor(v + 0.5); }
 
-QuantizedMatrix quantize_matrix(const std::string& name, const Eigen::MatrixXd& scaled) {
+// Quantizes at the most fractional bits that hold the largest entry, at most max_frac_bits.
+QuantizedMatrix quantize_matrix(const std::string& name, const Eigen::MatrixXd& scaled, int max_frac_bits = 31) {
   QuantizedMatrix q;
   q.name = name;
   q.scaled = scaled;
   q.max_abs = scaled.size() == 0 ? 0.0 : scaled.cwiseAbs().maxCoeff();
-  int f = 31;
+  int f = max_frac_bits;
   if (q.max_abs > 0.0) {
     // The most fractional bits that keep round(max_abs * 2^F) within int32.
     while (f >= 0 && round_away(std::ldexp(q.max_abs, f)) > kRawMax) --f;
@@ -35,6 +38,52 @@ QuantizedMatrix quantize_matrix(const std::string& name, const Eigen::MatrixXd& 
   q.raw = scaled.unaryExpr([f](double v) { return round_away(std::ldexp(v, f)); });
   q.max_error = scaled.size() == 0 ? 0.0 : (std::ldexp(1.0, -f) * q.raw - scaled).cwiseAbs().maxCoeff();
   return q;
+}
+
+// One int64 sum of the step (quantize.hpp): the coefficient matrices of its product kinds, the columns
+// of each that the step reads (the structural zeros are not read), whether it has a value term.
+struct SumKind {
+  QuantizedMatrix* m;
+  Eigen::Index cols;
+};
+
+// Row r of the sum fits in int64 for every signal (the bound of quantize.hpp): sum * 2^31 <= L, i.e.
+// sum <= floor(L / 2^31) with L = 2^63 - 1 - 2^(s-1), in uint64; a term beyond that limit (< 2^32) alone
+// fails at once, so no partial sum can wrap.
+bool row_fits(const std::vector<SumKind>& kinds, Eigen::Index r, bool value_term) {
+  int f_acc = kSignalFracBits;
+  for (const SumKind& k : kinds) f_acc = std::max(f_acc, k.m->frac_bits + kSignalFracBits);
+  const int s = f_acc - kSignalFracBits;
+  const std::uint64_t limit = ((~std::uint64_t{0} >> 1) - (s > 0 ? std::uint64_t{1} << (s - 1) : 0u)) >> 31;
+  std::uint64_t sum = 0;
+  auto add = [&](double magnitude, int shift) {
+    if (magnitude == 0.0) return true;
+    if (shift > 32) return false;
+    sum += static_cast<std::uint64_t>(magnitude) << shift;  // magnitude <= 2^31
+    return sum <= limit;
+  };
+  if (value_term && !add(1.0, f_acc - kSignalFracBits)) return false;
+  for (const SumKind& k : kinds)
+    for (Eigen::Index c = 0; c < k.cols; ++c)
+      if (!add(std::fabs(k.m->raw(r, c)), f_acc - k.m->frac_bits - kSignalFracBits)) return false;
+  return true;
+}
+
+// Lowers the format of the sum's finest coefficient matrix until every row fits (quantize.hpp).
+void ensure_headroom(std::vector<SumKind> kinds, bool value_term) {
+  const Eigen::Index rows = kinds.front().m->raw.rows();
+  for (Eigen::Index r = 0; r < rows; ++r) {
+    while (!row_fits(kinds, r, value_term)) {
+      QuantizedMatrix* finest = kinds.front().m;
+      for (const SumKind& k : kinds)
+        if (k.m->frac_bits > finest->frac_bits) finest = k.m;
+      if (finest->frac_bits == 0) {
+        throw control::InfeasibleError("fixed point: the scaled " + finest->name +
+                                       " table overflows the firmware's int64 sums in any Q format; widen the declared [firmware] ranges");
+      }
+      *finest = quantize_matrix(finest->name, finest->scaled, finest->frac_bits - 1);
+    }
+  }
 }
 
 Eigen::MatrixXd value(const QuantizedMatrix& q) { return std::ldexp(1.0, -q.frac_bits) * q.raw; }
@@ -82,6 +131,12 @@ QuantizedDesign quantize(const Design& d, const mission::Mission& m) {
   out.l = quantize_matrix("l", s_inv * d.observer.L * sy);
   out.k = quantize_matrix("k", su_inv * d.K_augmented * s);
   out.init = quantize_matrix("init", s_inv * d.init * sy);
+  // int64 headroom of the step's sums (quantize.hpp), on the rows and columns the step reads.
+  ensure_headroom({{&out.phi_minus_i, nz}, {&out.gamma, nu}}, true);
+  ensure_headroom({{&out.c, n}}, true);
+  ensure_headroom({{&out.l, p}}, true);
+  ensure_headroom({{&out.init, p}}, false);
+  ensure_headroom({{&out.k, nz}}, false);
 
   // The loop in scaled units, state [x_s; z_s]: plant x_s+ = S_x^-1 (A_d S_x x_s + B_d S_u u_s),
   // u_s = -K z_s, observer z_s+ = (I - L C)(z_s + (Phi - I) z_s + Gamma u_s) + L y_s, y_s = S_y^-1 C S_x x_s.
@@ -148,6 +203,15 @@ QuantizedDesign quantize(const Design& d, const mission::Mission& m) {
   const double gate_si = fw.innovation_gate_m ? *fw.innovation_gate_m : std::numeric_limits<double>::infinity();
   out.gate_raw = (gate_si * out.measurement_scale * std::ldexp(1.0, kSignalFracBits))
                      .unaryExpr([](double v) { return std::min(round_away(v), kRawMax); });
+  out.norm_limited = m.actuators.max_norm_m_s2.has_value();
+  const double s_ref = out.command_range.maxCoeff();
+  out.norm_weight_raw = (out.command_range / s_ref * std::ldexp(1.0, kSignalFracBits)).unaryExpr(&round_away);
+  out.max_norm_raw = out.norm_limited
+                         ? std::min(std::floor(*m.actuators.max_norm_m_s2 / s_ref * std::ldexp(1.0, kSignalFracBits)), kRawMax)
+                         : 0.0;
+  if (out.norm_limited && out.max_norm_raw < 1.0) {
+    throw control::InfeasibleError("fixed point: actuators.max_norm is below one LSB of the stored command; narrow the declared command range");
+  }
   return out;
 }
 

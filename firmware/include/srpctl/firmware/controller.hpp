@@ -10,12 +10,21 @@
 //   3. afterwards: predict with the command actually applied last step (after saturation, so
 //      saturation never corrupts the estimate), correct with y_k if it was accepted, else propagate
 //      without correction and count the rejection;
-//   4. command u_k = sat(-K z_k), per-axis limits.
+//   4. command u_k = sat(-K z_k), per-axis limits, then the optional norm limit (limit_norm below).
 // After Gains::degraded_after consecutive rejections the status says degraded; the first accepted
 // measurement clears it.
 //
-// Every sum of products is one Accumulation, rounded once into its result (scalar.hpp), so float,
-// double and Q runs are each bit-identical on every target.
+// Every sum of products is one HeadroomAccumulation, rounded once into its result (scalar.hpp), so
+// float, double and Q runs are each bit-identical on every target. Structure that holds by
+// construction is not computed (gains.hpp): the disturbance rows of the prediction are copies, the
+// innovation reads the plant states only. For Q the sums are int64 (QHeadroomAccumulator), whose
+// no-overflow precondition check_tables proves from the tables' raw values and formats, for every
+// representable signal; tables that fail it (or break the structure) are refused at construction:
+// every step then reports tables_rejected and commands zero.
+//
+// Arithmetic per step, full correction (the lower bound any implementation of these equations pays):
+//   multiply-accumulates  NX (N + NU) + NY NX + N NY + NU N   (6-state paper loop: 32 + 8 + 12 + 12 = 64)
+//   coefficient loads     the same number (one per coefficient read).
 #pragma once
 
 #include <cstddef>
@@ -42,9 +51,13 @@ struct StepStatus {
   Rejection rejection = Rejection::kNone;
   bool degraded = false;          // Gains::degraded_after or more consecutive rejections
   SaturationMask saturated = 0;   // command axes limited this step
+  bool norm_limited = false;      // the command was scaled down to Gains::max_norm this step
+  bool tables_rejected = false;   // the tables fail check_tables: no estimate, command zero
 
   /// Everything as designed: estimate corrected by a good measurement, no limit hit.
-  constexpr bool nominal() const { return initialized && measurement_used && !degraded && saturated == 0; }
+  constexpr bool nominal() const {
+    return initialized && measurement_used && !degraded && saturated == 0 && !norm_limited && !tables_rejected;
+  }
 };
 
 /// Counts since construction (reset() keeps them; it counts itself).
@@ -56,6 +69,7 @@ struct StepCounters {
   std::uint32_t out_of_range = 0;
   std::uint32_t innovation_gate = 0;
   std::uint32_t saturated_steps = 0;
+  std::uint32_t norm_limited_steps = 0;
   std::uint32_t degraded_entries = 0;
   std::uint32_t consecutive_rejections = 0;
   std::uint32_t resets = 0;
@@ -70,12 +84,83 @@ class ObserverController {
   using Command = typename Formats::Command;
   static constexpr std::size_t N = NX + ND;
 
-  /// The gains are referenced, not copied: a constexpr table stays in flash.
-  explicit constexpr ObserverController(const GainsType& gains) : gains_(&gains) {}
+  static_assert(NU <= (is_q_v<Command> ? 3u : 4u),
+                "ObserverController: the norm limit handles NU <= 3 commands in fixed point (NU squares of up to "
+                "2^62 summed in uint64) and NU <= 4 in IEEE (sqrt_1_to_4)");
+
+  /// The gains are referenced, not copied: a constexpr table stays in flash. Tables that fail
+  /// check_tables are refused (every step reports tables_rejected).
+  explicit constexpr ObserverController(const GainsType& gains) : gains_(&gains), tables_ok_(check_tables(gains)) {}
+
+  /// True when the step may run on these tables: the structure it relies on (gains.hpp: zero
+  /// disturbance rows of Phi - I and Gamma, zero disturbance columns of C) holds exactly, and, for Q,
+  /// every int64 sum of the step has headroom (fixed_point.hpp, QHeadroomAccumulator) for every
+  /// representable signal (|raw| <= 2^31). gaingen static_asserts it on every emitted table.
+  static constexpr bool check_tables(const GainsType& g) {
+    for (std::size_t r = NX; r < N; ++r) {
+      for (std::size_t c = 0; c < N; ++c)
+        if (!(g.phi_minus_i[r][c] == typename Formats::PhiMinusI{})) return false;
+      for (std::size_t c = 0; c < NU; ++c)
+        if (!(g.gamma[r][c] == typename Formats::Gamma{})) return false;
+    }
+    for (std::size_t i = 0; i < NY; ++i)
+      for (std::size_t c = NX; c < N; ++c)
+        if (!(g.c[i][c] == typename Formats::C{})) return false;
+    if constexpr (is_q_v<State>) {
+      using P = typename Formats::PhiMinusI;
+      using G = typename Formats::Gamma;
+      using CC = typename Formats::C;
+      using LL = typename Formats::L;
+      using KK = typename Formats::K;
+      using I0 = typename Formats::Init;
+      constexpr int kS = State::kFracBits, kY = Measurement::kFracBits, kU = Command::kFracBits;
+      for (std::size_t r = 0; r < NX; ++r) {  // prediction: z_r + (Phi - I)_r z + Gamma_r u
+        constexpr int kF = max3(kS, P::kFracBits + kS, G::kFracBits + kU);
+        Headroom h(kF - kS);
+        h.add(1, kF - kS);
+        for (std::size_t c = 0; c < N; ++c) h.add(g.phi_minus_i[r][c].raw(), kF - P::kFracBits - kS);
+        for (std::size_t c = 0; c < NU; ++c) h.add(g.gamma[r][c].raw(), kF - G::kFracBits - kU);
+        if (!h.ok()) return false;
+      }
+      for (std::size_t i = 0; i < NY; ++i) {  // innovation: y_i - C_i zbar
+        constexpr int kF = max3(kY, CC::kFracBits + kS, 0);
+        Headroom h(kF - kY);
+        h.add(1, kF - kY);
+        for (std::size_t c = 0; c < NX; ++c) h.add(g.c[i][c].raw(), kF - CC::kFracBits - kS);
+        if (!h.ok()) return false;
+      }
+      for (std::size_t r = 0; r < N; ++r) {  // correction: zbar_r + L_r innovation; start: Init_r y
+        constexpr int kF = max3(kS, LL::kFracBits + kY, 0);
+        Headroom h(kF - kS);
+        h.add(1, kF - kS);
+        for (std::size_t i = 0; i < NY; ++i) h.add(g.l[r][i].raw(), kF - LL::kFracBits - kY);
+        constexpr int kF0 = max3(kS, I0::kFracBits + kY, 0);
+        Headroom h0(kF0 - kS);
+        for (std::size_t i = 0; i < NY; ++i) h0.add(g.init[r][i].raw(), kF0 - I0::kFracBits - kY);
+        if (!h.ok() || !h0.ok()) return false;
+      }
+      for (std::size_t j = 0; j < NU; ++j) {  // command: -K_j z
+        constexpr int kF = max3(kU, KK::kFracBits + kS, 0);
+        Headroom h(kF - kU);
+        for (std::size_t c = 0; c < N; ++c) h.add(g.k[j][c].raw(), kF - KK::kFracBits - kS);
+        if (!h.ok()) return false;
+      }
+      if (g.norm_limited && g.max_norm.raw() <= 0) return false;
+      for (std::size_t i = 0; i < NY; ++i)
+        if (g.innovation_gate[i].raw() < 0) return false;
+      for (std::size_t j = 0; j < NU && g.norm_limited; ++j)
+        if (g.norm_weight[j].raw() < 0) return false;
+    } else {
+      if (g.norm_limited && !(g.max_norm > State{0})) return false;
+      for (std::size_t i = 0; i < NY; ++i)
+        if (!(g.innovation_gate[i] >= Measurement{0})) return false;
+    }
+    return true;
+  }
 
   /// Tables of other dimensions or another arithmetic are a compile error, with this message.
   template <typename OtherFormats, std::size_t ONX, std::size_t OND, std::size_t ONU, std::size_t ONY>
-  explicit ObserverController(const Gains<OtherFormats, ONX, OND, ONU, ONY>&) : gains_(nullptr) {
+  explicit ObserverController(const Gains<OtherFormats, ONX, OND, ONU, ONY>&) : gains_(nullptr), tables_ok_(false) {
     static_assert(ONX != ONX, "ObserverController: the gain tables' dimensions or arithmetic differ from the controller's");
   }
 
@@ -104,6 +189,70 @@ class ObserverController {
     return status;
   }
 
+  /// The norm limit, after the per-axis limits (gains.hpp): when ||W u|| > max_norm, u is scaled by
+  // max_norm / ||W u||. Returns true when it scaled.
+  /// Precondition: g passes check_tables (max_norm > 0).
+  //   IEEE: n2 = sum (w_j u_j)^2 (each product and sum rounded, index order); when n2 > max_norm^2
+  //         (or overflows to infinity), ||W u|| = m sqrt(sum (w_j u_j / m)^2), m = max |w_j u_j| > 0, which
+  //         cannot overflow (the sum is in [1, NU], sqrt_1_to_4), and u_j <- u_j (max_norm / ||W u||): the limited norm is max_norm within a
+  //         few rounding errors (relative 4 u, tested).
+  //   Q:    v_j = w_j u_j rounded to the command format (|v_j| <= 2^31), n2 = sum v_j^2 exactly in uint64
+  //         (NU <= 3: < 3 2^62), compared with max_norm_raw^2 (< 2^62). When larger: r = ceil(sqrt(n2))
+  //         exactly (integers only; r < 2^32, r > max_norm_raw), f = floor(max_norm_raw 2^32 / r)
+  //         (ratio_q32, < 2^32), u_j <- sign(u_j) floor(|u_j| f / 2^32): |u_j| f < 2^63 fits uint64 and the
+  //         result is below |u_j|, so nothing overflows; the direction is kept to 1 LSB per axis; rounding
+  //         toward zero twice and r >= sqrt(n2) keep ||W u|| at most max_norm plus the 0.5 LSB rounding
+  //         of each v_j.
+  //         No square root of a negative number is possible: n2 is unsigned.
+  static bool limit_norm(const GainsType& g, Vec<Command, NU>& u) {
+    if (!g.norm_limited) return false;
+    if constexpr (is_q_v<Command>) {
+      using Weighted = HeadroomAccumulation<Command, Product<typename Formats::NormWeight, Command>>;
+      std::uint64_t n2 = 0;
+      for (std::size_t j = 0; j < NU; ++j) {
+        Weighted acc;
+        acc.mac(g.norm_weight[j], u[j]);
+        const std::int64_t v = acc.result().raw();
+        n2 += static_cast<std::uint64_t>(v * v);
+      }
+      const std::int64_t limit = g.max_norm.raw();  // > 0 (check_tables)
+      if (n2 <= static_cast<std::uint64_t>(limit * limit)) return false;
+      // r = ceil(sqrt(n2)) < 2^32 (n2 < 3 2^62) and limit < r: the factor limit / r in Q32, rounded down.
+      const auto r = static_cast<std::uint32_t>(sqrt_ceil(n2));
+      const std::uint64_t factor = ratio_q32(static_cast<std::uint32_t>(limit), r);
+      for (std::size_t j = 0; j < NU; ++j) {
+        const std::int32_t raw = u[j].raw();
+        const std::uint64_t magnitude = raw < 0 ? std::uint64_t{0} - static_cast<std::uint64_t>(static_cast<std::int64_t>(raw))
+                                                : static_cast<std::uint64_t>(raw);  // <= 2^31
+        const auto scaled = static_cast<std::int32_t>((magnitude * factor) >> 32);  // < |raw|
+        u[j] = Command::from_raw(raw < 0 ? -scaled : scaled);
+      }
+      return true;
+    } else {
+      const Command limit = g.max_norm;
+      Command n2{0};
+      for (std::size_t j = 0; j < NU; ++j) {
+        const Command v = g.norm_weight[j] * u[j];
+        n2 = n2 + v * v;
+      }
+      if (n2 <= limit * limit) return false;
+      Command m{0};
+      for (std::size_t j = 0; j < NU; ++j) {
+        const Command v = g.norm_weight[j] * u[j];
+        const Command a = v < Command{0} ? -v : v;
+        if (a > m) m = a;
+      }
+      Command s2{0};
+      for (std::size_t j = 0; j < NU; ++j) {
+        const Command t = g.norm_weight[j] * u[j] / m;
+        s2 = s2 + t * t;
+      }
+      const Command factor = limit / (m * sqrt_1_to_4(s2));
+      for (std::size_t j = 0; j < NU; ++j) u[j] = u[j] * factor;
+      return true;
+    }
+  }
+
   /// Forgets the estimate and the last command; the next valid measurement initialises again.
   void reset() {
     z_ = Vec<State, N>{};
@@ -128,24 +277,124 @@ class ObserverController {
  private:
   Rejection validate(const Vec<Measurement, NY>& y) const {
     for (std::size_t i = 0; i < NY; ++i) {
+      if (y[i] >= gains_->y_min[i] && y[i] <= gains_->y_max[i]) continue;  // false for NaN
       if constexpr (is_ieee_v<Measurement>) {
         if (!(y[i] - y[i] == Measurement{0})) return Rejection::kNotFinite;
       }
-      if (y[i] < gains_->y_min[i] || y[i] > gains_->y_max[i]) return Rejection::kOutOfRange;
+      return Rejection::kOutOfRange;
     }
     return Rejection::kNone;
   }
 
-  Vec<State, N> predict() const {
-    Vec<State, N> zbar{};
-    for (std::size_t r = 0; r < N; ++r) {
-      Accumulation<State, Product<typename Formats::PhiMinusI, State>, Product<typename Formats::Gamma, Command>> acc;
+  // sqrt(x) for 1 <= x <= 4 (the norm limit's sum of squares scaled by its largest term, NU <= 4):
+  // Newton's iteration x_{k+1} = (x_k + x / x_k) / 2 from (1 + x) / 2 >= sqrt(x), whose relative error
+  // e_{k+1} = e_k^2 / (2 (1 + e_k)) falls from < 0.13 below 2^-53 in five steps. Only IEEE +, / are
+  // used: identical bits on every target, no library call (a libm sqrt may set errno).
+  template <typename T>
+  static constexpr T sqrt_1_to_4(T x) {
+    T r = (T{1} + x) / T{2};
+    for (int k = 0; k < 5; ++k) r = (r + x / r) / T{2};
+    return r;
+  }
+
+  static constexpr int max3(int a, int b, int c) { return a > b ? (a > c ? a : c) : (b > c ? b : c); }
+
+  // The bound of one int64 sum (QHeadroomAccumulator) with every signal at |raw| = 2^31: accumulates
+  // sum_terms |m| 2^k (m a raw coefficient, or 1 for a value term; k its shift into the sum's scale)
+  // and holds it at or below (2^63 - 1 - 2^(s-1)) / 2^31, s the result's shift.
+  class Headroom {
+   public:
+    constexpr explicit Headroom(int result_shift)
+        : limit_(((~std::uint64_t{0} >> 1) - (result_shift > 0 ? std::uint64_t{1} << (result_shift - 1) : 0u)) >> 31) {}
+    constexpr void add(std::int64_t raw, int shift) {
+      if (raw == 0) return;
+      const std::uint64_t m = static_cast<std::uint64_t>(raw < 0 ? -raw : raw);  // <= 2^31
+      if (shift > 32) {  // 2^shift alone exceeds the limit (< 2^32)
+        fits_ = false;
+        return;
+      }
+      sum_ += m << shift;  // <= 2^63, and sum_ <= limit_ + 2^63 < 2^64 before the check below
+      if (sum_ > limit_) fits_ = false;
+    }
+    constexpr bool ok() const { return fits_; }
+
+   private:
+    std::uint64_t limit_;
+    std::uint64_t sum_ = 0;
+    bool fits_ = true;
+  };
+
+  // z <- zbar = z + (Phi - I) z + Gamma u_applied; the disturbance rows are z itself (gains.hpp).
+  void predict() {
+    using Sum = HeadroomAccumulation<State, Product<typename Formats::PhiMinusI, State>,
+                                     Product<typename Formats::Gamma, Command>>;
+    Vec<State, NX> x{};
+    for (std::size_t r = 0; r < NX; ++r) {
+      Sum acc;
       acc.add(z_[r]);
       for (std::size_t c = 0; c < N; ++c) acc.mac(gains_->phi_minus_i[r][c], z_[c]);
       for (std::size_t c = 0; c < NU; ++c) acc.mac(gains_->gamma[r][c], u_applied_[c]);
-      zbar[r] = acc.result();
+      x[r] = acc.result();
     }
-    return zbar;
+    for (std::size_t r = 0; r < NX; ++r) z_[r] = x[r];
+  }
+
+  // y - C zbar (zbar in z_), C = [C_x 0]. False when an innovation is beyond the gate.
+  bool innovation(const Vec<Measurement, NY>& y, Vec<Measurement, NY>& e) const {
+    using Sum = HeadroomAccumulation<Measurement, Product<typename Formats::C, State>>;
+    bool within = true;
+    for (std::size_t i = 0; i < NY; ++i) {
+      Sum acc;
+      acc.add(y[i]);
+      for (std::size_t c = 0; c < NX; ++c) acc.msc(gains_->c[i][c], z_[c]);
+      e[i] = acc.result();
+      if (beyond(e[i], gains_->innovation_gate[i])) within = false;
+    }
+    return within;
+  }
+
+  // |e| > gate (gate >= 0, check_tables): one comparison of |e| for IEEE; for Q two raw comparisons, as
+  // |INT32_MIN| is not an int32.
+  static constexpr bool beyond(Measurement e, Measurement gate) {
+    if constexpr (is_q_v<Measurement>) {
+      return e.raw() > gate.raw() || e.raw() < -gate.raw();
+    } else {
+      return (e < Measurement{0} ? -e : e) > gate;
+    }
+  }
+
+  // z <- z + L e (z_ holds zbar).
+  void correct(const Vec<Measurement, NY>& e) {
+    using Sum = HeadroomAccumulation<State, Product<typename Formats::L, Measurement>>;
+    for (std::size_t r = 0; r < N; ++r) {
+      Sum acc;
+      acc.add(z_[r]);
+      for (std::size_t i = 0; i < NY; ++i) acc.mac(gains_->l[r][i], e[i]);
+      z_[r] = acc.result();
+    }
+  }
+
+  // z = Init y.
+  void initialise(const Vec<Measurement, NY>& y) {
+    using Sum = HeadroomAccumulation<State, Product<typename Formats::Init, Measurement>>;
+    for (std::size_t r = 0; r < N; ++r) {
+      Sum acc;
+      for (std::size_t i = 0; i < NY; ++i) acc.mac(gains_->init[r][i], y[i]);
+      z_[r] = acc.result();
+    }
+  }
+
+  // u = -K z.
+  Vec<Command, NU> feedback() const {
+    using Sum = HeadroomAccumulation<Command, Product<typename Formats::K, State>>;
+    Vec<Command, NU> u{};
+    for (std::size_t j = 0; j < NU; ++j) {
+      Sum acc;
+      acc.add(Command{});
+      for (std::size_t c = 0; c < N; ++c) acc.msc(gains_->k[j][c], z_[c]);
+      u[j] = acc.result();
+    }
+    return u;
   }
 
   void count(Rejection r) {
@@ -160,23 +409,23 @@ class ObserverController {
 
   StepStatus step_checked(const Vec<Measurement, NY>& y, Rejection rejection, Vec<Command, NU>& u) {
     ++counters_.steps;
+    StepStatus status;
+    if (!tables_ok_) {
+      u = Vec<Command, NU>{};
+      status.tables_rejected = true;
+      return status;
+    }
     if (rejection == Rejection::kNone) rejection = validate(y);
     if (!initialized_) {
       if (rejection == Rejection::kNone) {
-        z_ = mul<State>(gains_->init, y);
+        initialise(y);
         initialized_ = true;
       }
     } else {
-      const Vec<State, N> zbar = predict();
-      Vec<Measurement, NY> innovation{};
-      if (rejection == Rejection::kNone) {
-        innovation = mul_sub<Measurement>(y, gains_->c, zbar);
-        for (std::size_t i = 0; i < NY; ++i) {
-          const Measurement gate = gains_->innovation_gate[i];
-          if (innovation[i] > gate || innovation[i] < -gate) rejection = Rejection::kInnovationGate;
-        }
-      }
-      z_ = rejection == Rejection::kNone ? mul_add<State>(zbar, gains_->l, innovation) : zbar;
+      predict();
+      Vec<Measurement, NY> e{};
+      if (rejection == Rejection::kNone && !innovation(y, e)) rejection = Rejection::kInnovationGate;
+      if (rejection == Rejection::kNone) correct(e);
     }
     count(rejection);
     if (rejection == Rejection::kNone) {
@@ -191,10 +440,11 @@ class ObserverController {
     }
 
     // Without an estimate there is nothing to feed back: command zero (within the limits).
-    Vec<Command, NU> command = initialized_ ? mul_sub<Command>(Vec<Command, NU>{}, gains_->k, z_) : Vec<Command, NU>{};
-    StepStatus status;
+    Vec<Command, NU> command = initialized_ ? feedback() : Vec<Command, NU>{};
     status.saturated = saturate(command, gains_->u_min, gains_->u_max);
     if (status.saturated != 0) ++counters_.saturated_steps;
+    status.norm_limited = limit_norm(*gains_, command);
+    if (status.norm_limited) ++counters_.norm_limited_steps;
     u_applied_ = command;
     u = command;
     status.initialized = initialized_;
@@ -210,6 +460,7 @@ class ObserverController {
   StepCounters counters_{};
   bool initialized_ = false;
   bool degraded_ = false;
+  bool tables_ok_;
 };
 
 /// The controller for a table, dimensions and arithmetic taken from the table's type.

@@ -1,4 +1,4 @@
-// Q-format fixed point for the control step: int32 storage, exact wide accumulation, one rounding.
+// Q-format fixed point for the control step: int32 storage, exact accumulation, one rounding.
 //
 // A value v in format Q<F> (0 <= F <= 31) is stored as the int32 raw = v * 2^F.
 //   range       [-2^(31-F), 2^(31-F) - 2^-F]
@@ -102,6 +102,41 @@ constexpr double pow2(int e) {
 }
 
 }  // namespace detail
+
+/// ceil(sqrt(n)) for any uint64 n, exact (bit-by-bit integer square root: 32 iterations, no division,
+/// no floating point). The result is at most 2^32.
+constexpr std::uint64_t sqrt_ceil(std::uint64_t n) {
+  std::uint64_t rem = n;
+  std::uint64_t root = 0;
+  std::uint64_t bit = std::uint64_t{1} << 62;
+  while (bit > rem) bit >>= 2;
+  while (bit != 0) {
+    if (rem >= root + bit) {
+      rem -= root + bit;
+      root = (root >> 1) + bit;
+    } else {
+      root >>= 1;
+    }
+    bit >>= 2;
+  }
+  return rem != 0 ? root + 1 : root;  // root = floor(sqrt(n)), rem = n - root^2
+}
+
+/// floor(n 2^32 / d) for 0 <= n < d: the ratio n/d in unsigned Q32 (< 2^32), exact, by restoring long
+/// division, one quotient bit per iteration (32 iterations, no division instruction or library call).
+constexpr std::uint32_t ratio_q32(std::uint32_t n, std::uint32_t d) {
+  std::uint64_t rem = n;  // < d throughout, so 2 rem < 2^33 fits
+  std::uint32_t q = 0;
+  for (int i = 0; i < 32; ++i) {
+    rem <<= 1;
+    q <<= 1;
+    if (rem >= d) {
+      rem -= d;
+      q |= 1u;
+    }
+  }
+  return q;
+}
 
 /// Signed fixed point with F fractional bits in int32 storage. A literal type: usable in constexpr
 /// gain tables. Copy is a register move; there is no hidden state.
@@ -227,6 +262,70 @@ class QAccumulator {
 
  private:
   detail::Wide acc_{};
+};
+
+/// Fast accumulator of a sum of Q-format products and values at F fractional bits, in int64: what the
+/// control step uses (one SMLAL per product on Cortex-M). It gives the same bits as QAccumulator, the
+/// exact 128-bit one, under a precondition on the operands that the step's tables guarantee
+/// (headroom.hpp checks it; gaingen chooses the coefficient formats so that it holds):
+///
+///   Headroom: let s = F - FOut be the shift of the result. Every partial sum, in units of 2^-F, stays
+///   within |sum| <= 2^63 - 1 - 2^(s-1).
+///
+/// The step meets it for every representable signal: with every signal raw at its most negative value,
+/// |raw| <= 2^31, a sum of one value term v (format FV) and products m_c * x_c (formats FM_c, FX_c) is
+/// bounded by 2^31 * (2^(F - FV) + sum_c |m_c raw| 2^(F - FM_c - FX_c)), which the check holds below
+/// 2^63 - 1 - 2^(s-1). Each term alone is below that bound too, so shifting a term into the scale (a
+/// multiplication by 2^k) never overflows either, and the rounding below adds at most 2^(s-1).
+///
+/// Terms are kept in two sums, pos (added) and neg (subtracted), each bounded by the same bound, so that
+/// a subtraction of a product is one SMLAL as well; the result is round(pos - neg), |pos - neg| within
+/// the bound. Rounding: to nearest, ties away from zero, once (0.5 LSB of Out), then saturation to int32,
+/// exactly as QAccumulator::result. The arithmetic right shift of a negative int64 is
+/// implementation-defined in C++17; GCC, the compiler of every target, defines it as sign-extending.
+template <int F>
+class QHeadroomAccumulator {
+  static_assert(F >= 0 && F <= 62, "QHeadroomAccumulator<F>: F must be in [0, 62]");
+
+ public:
+  static constexpr int kFracBits = F;
+
+  template <int FA, int FB>
+  constexpr void mac(Q<FA> a, Q<FB> b) {
+    static_assert(FA + FB <= F, "QHeadroomAccumulator::mac: the product has more fractional bits than the sum");
+    pos_ += std::int64_t{a.raw()} * std::int64_t{b.raw()} * pow2(F - FA - FB);
+  }
+  template <int FA, int FB>
+  constexpr void msc(Q<FA> a, Q<FB> b) {
+    static_assert(FA + FB <= F, "QHeadroomAccumulator::msc: the product has more fractional bits than the sum");
+    neg_ += std::int64_t{a.raw()} * std::int64_t{b.raw()} * pow2(F - FA - FB);
+  }
+  template <int FV>
+  constexpr void add(Q<FV> v) {
+    static_assert(FV <= F, "QHeadroomAccumulator::add: the addend has more fractional bits than the sum");
+    pos_ += std::int64_t{v.raw()} * pow2(F - FV);
+  }
+
+  template <typename Out>
+  constexpr Out result() const {
+    static_assert(is_q_v<Out>, "QHeadroomAccumulator::result: Out must be a Q format");
+    constexpr int kShift = F - Out::kFracBits;
+    static_assert(kShift >= 0, "QHeadroomAccumulator::result: output needs more fractional bits than the sum carries");
+    const std::int64_t x = pos_ - neg_;
+    if constexpr (kShift == 0) {
+      return Out::from_raw(detail::saturate_int64(x));
+    } else {
+      // round half away: floor((x + 2^(s-1)) / 2^s) for x >= 0, floor((x + 2^(s-1) - 1) / 2^s) for x < 0.
+      const std::int64_t t = x + (pow2(kShift - 1) - (x < 0 ? 1 : 0));
+      return Out::from_raw(detail::saturate_int64(t >> kShift));
+    }
+  }
+
+ private:
+  // 2^e for 0 <= e <= 62: a left shift of a positive int64 that stays in range, defined.
+  static constexpr std::int64_t pow2(int e) { return std::int64_t{1} << e; }
+  std::int64_t pos_ = 0;
+  std::int64_t neg_ = 0;
 };
 
 /// Product a*b rounded once into Q<FOut> (0.5 LSB), saturated.

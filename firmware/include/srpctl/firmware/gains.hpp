@@ -33,12 +33,15 @@ struct IeeeFormats {
   using L = T;
   using K = T;
   using Init = T;
+  using NormWeight = T;
 };
 
 /// Gains of a current-form observer with state feedback:
 ///   predict   zbar_k = z_{k-1} + (Phi - I) z_{k-1} + Gamma u_{k-1}
 ///   correct   z_k    = zbar_k + L (y_k - C zbar_k)
-///   control   u_k    = sat(-K z_k)   (K's disturbance columns cancel the estimated SRP)
+///   control   u_k    = lim(sat(-K z_k))   (K's disturbance columns cancel the estimated SRP)
+///             sat: per axis into [u_min, u_max]; lim: when norm_limited and ||W u|| > max_norm,
+///             u <- u * max_norm / ||W u||, W = diag(norm_weight) (controller.hpp states the rounding)
 ///   start     z_0    = Init y_0 (the first valid measurement)
 template <typename Formats, std::size_t NX, std::size_t ND, std::size_t NU, std::size_t NY>
 struct Gains {
@@ -60,6 +63,13 @@ struct Gains {
   /// Command limits per axis, in stored command units (lo <= hi).
   Vec<typename Formats::Command, NU> u_min;
   Vec<typename Formats::Command, NU> u_max;
+  /// Optional limit on the command's norm, after the per-axis limits; false: no limit (the two fields
+  /// below are then not read). The norm is ||W u|| = sqrt(sum_j (norm_weight_j u_j)^2) in stored units:
+  /// IEEE W = I (commands in SI, max_norm [m/s^2]); q31 W = diag(S_u,j / S_ref), S_ref = max_j S_u,j,
+  /// so that ||W u_stored|| = ||u_SI|| / S_ref and max_norm = limit_SI / S_ref (gaingen, quantize.hpp).
+  bool norm_limited;
+  typename Formats::Command max_norm;
+  Vec<typename Formats::NormWeight, NU> norm_weight;
   /// Valid measurement range per axis, stored units; outside it a measurement is rejected.
   Vec<typename Formats::Measurement, NY> y_min;
   Vec<typename Formats::Measurement, NY> y_max;

@@ -94,6 +94,7 @@ template <typename T, std::size_t N>
   SaturationMask mask = 0;
   for (std::size_t i = 0; i < N; ++i) {
     T x = v[i];
+    if (x >= lo[i] && x <= hi[i]) continue;  // the common case; false for NaN
     bool limited = false;
     if (is_nan(x)) {
       x = T{};

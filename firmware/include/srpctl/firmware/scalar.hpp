@@ -2,11 +2,14 @@
 //
 // Generic step code never writes a*b+c itself; it asks an Accumulator for the sum of products and for
 // its single rounding into the result type. That keeps the rounding of every target identical:
-//   float / double  the sum is formed left to right, each product and each sum rounded (IEEE, nearest
-//                   even); the build uses -ffp-contract=off so no target fuses a*b+c into an FMA.
+//   float / double  the sum is formed left to right from its first term, each product and each sum
+//                   rounded (IEEE, nearest even); the build uses -ffp-contract=off so no target fuses
+//                   a*b+c into an FMA.
 //                   Error bound (Higham, Accuracy and Stability, eq. 3.5):
 //                   |fl(sum a_i b_i) - sum a_i b_i| <= gamma_n * sum |a_i b_i|, gamma_n = n u / (1 - n u).
-//   Q<F>            the sum is exact (fixed_point.hpp) and rounded once: 0.5 LSB of the result, saturating.
+//   Q<F>            the sum is exact (fixed_point.hpp) and rounded once: 0.5 LSB of the result, saturating;
+//                   Accumulation in 128 bits for any operands, HeadroomAccumulation in int64 for operands
+//                   with proven headroom (same bits).
 #pragma once
 
 #include <cstdint>
@@ -47,11 +50,11 @@ constexpr int max_of() {
   return m;
 }
 
-template <typename Out, bool kIsQ, typename... Products>
+template <template <int> class QAcc, typename Out, bool kIsQ, typename... Products>
 class SumOfProductsImpl;
 
-template <typename T, typename... Products>
-class SumOfProductsImpl<T, false, Products...> {
+template <template <int> class QAcc, typename T, typename... Products>
+class SumOfProductsImpl<QAcc, T, false, Products...> {
   static_assert((std::is_same_v<Products, Product<T, T>> && ...),
                 "SumOfProducts: IEEE sums take products of the output type only");
 
@@ -68,11 +71,13 @@ class SumOfProductsImpl<T, false, Products...> {
   constexpr T result() const { return sum_; }
 
  private:
-  T sum_ = T{0};
+  // -0 is the additive identity of IEEE arithmetic (-0 + x = x and -0 - x = -x for every x, signed
+  // zeros included), so the sum equals the one started at its first term; the compiler drops it.
+  T sum_ = -T{0};
 };
 
-template <int FOut, typename... Products>
-class SumOfProductsImpl<Q<FOut>, true, Products...> {
+template <template <int> class QAcc, int FOut, typename... Products>
+class SumOfProductsImpl<QAcc, Q<FOut>, true, Products...> {
   static constexpr int kF = max_of<FOut, ProductFracBits<Products>::value...>();
 
  public:
@@ -91,19 +96,24 @@ class SumOfProductsImpl<Q<FOut>, true, Products...> {
   constexpr Q<FOut> result() const { return acc_.template result<Q<FOut>>(); }
 
  private:
-  QAccumulator<kF> acc_{};
+  QAcc<kF> acc_{};
 };
 
 }  // namespace detail
 
 /// The accumulator of a sum with one kind of product term: Accumulator<Out, A, B>.
 template <typename Out, typename A, typename B>
-using Accumulator = detail::SumOfProductsImpl<Out, is_q_v<Out>, Product<A, B>>;
+using Accumulator = detail::SumOfProductsImpl<QAccumulator, Out, is_q_v<Out>, Product<A, B>>;
 
 /// The accumulator of a sum with several kinds of product terms, e.g.
 /// Accumulation<State, Product<CoefA, State>, Product<CoefB, Command>>.
 template <typename Out, typename... Products>
-using Accumulation = detail::SumOfProductsImpl<Out, is_q_v<Out>, Products...>;
+using Accumulation = detail::SumOfProductsImpl<QAccumulator, Out, is_q_v<Out>, Products...>;
+
+/// The same sums in int64 for Q (QHeadroomAccumulator: one SMLAL per product), for operands that meet
+/// its headroom precondition: the step's sums, whose tables are checked (headroom.hpp). IEEE: Accumulation.
+template <typename Out, typename... Products>
+using HeadroomAccumulation = detail::SumOfProductsImpl<QHeadroomAccumulator, Out, is_q_v<Out>, Products...>;
 
 /// a * b as Out (one rounding).
 template <typename Out, typename A, typename B>

@@ -9,6 +9,20 @@
 // F = floor(log2((2^31 - 1) / max|M|)), rounding to nearest. A matrix that needs F < 0 cannot be met in
 // 32 bits and is refused (InfeasibleError).
 //
+// int64 headroom (the firmware's sums are int64, fixed_point.hpp QHeadroomAccumulator): every sum the
+// step forms, at its scale F_acc = max(F_out, F_M + 30 over its products), must satisfy
+//   2^31 * (2^(F_acc - F_v) [value term, if any] + sum_c |M_rc raw| 2^(F_acc - F_M - 30)) <= 2^63 - 1 - 2^(s-1)
+// with s = F_acc - F_out, for every row r: the bound with every signal at its most negative raw value
+// -2^31 (the largest magnitude any int32 signal takes). The sums: prediction (value z, Phi - I and Gamma
+// in one sum), innovation (value y, C), correction (value zbar, L), start (Init), command (K). When a row
+// fails, the coefficient matrix of that sum with the most fractional bits loses one (its raws halve) and
+// the check repeats; a matrix at F = 0 that still fails is refused (InfeasibleError). The firmware checks
+// the same bound on the emitted raws (ObserverController::check_tables, static_assert in gains.hpp).
+//
+// Norm limit (mission actuators.max_norm, optional): in stored units the command is u_s = S_u^-1 u, so
+// ||u_SI|| = S_ref ||W u_s|| with W = diag(S_u,j / S_ref), S_ref = max_j S_u,j (W <= I, Q30 holds 1).
+// max_norm_s = limit_SI / S_ref in Q30, rounded down (never a looser limit) and capped at 2^31 - 1 raw.
+//
 // Costs, reported in design.json:
 //   - coefficient error: max |round(M 2^F) 2^-F - M| per matrix (<= 2^-(F+1));
 //   - the closed loop (plant + quantized observer/controller, no saturation) with the quantized
@@ -50,6 +64,10 @@ struct QuantizedDesign {
   Eigen::VectorXd measurement_scale, command_unit;
   // Limits in stored units, from the mission (actuators, firmware).
   Eigen::VectorXd u_max_raw, y_max_raw, gate_raw;
+  // Norm limit (Q30 raws): present or not, W's diagonal, the limit in stored units of ||W u||.
+  bool norm_limited = false;
+  double max_norm_raw = 0.0;
+  Eigen::VectorXd norm_weight_raw;
 };
 
 /// Scales and quantizes the design for q31. Preconditions: mission.firmware declares every range.
