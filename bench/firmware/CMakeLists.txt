@@ -15,5 +15,7 @@ foreach(arithmetic IN ITEMS float q31 double)
     srpctl_target_program(${image})
     srpctl_add_gains(TARGET ${image} MISSION "${PROJECT_SOURCE_DIR}/missions/paper.toml" NAME paper)
     target_compile_definitions(${image} PRIVATE SRPCTL_STEPS=${steps} SRPCTL_TABLE=${table})
+    # The step's stack frame, for the RAM figure (count-instructions.sh reads the .su file).
+    target_compile_options(${image} PRIVATE -fstack-usage)
   endforeach()
 endforeach()

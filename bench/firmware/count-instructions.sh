@@ -1,12 +1,16 @@
 #!/usr/bin/env bash
 # Instructions per firmware step on an emulated Arm M-profile core, counted exactly: QEMU runs each
 # image one instruction per translation block (-singlestep) and logs every block it executes
-# (-d exec,nochain); (count with 100 steps - count with 0 steps) / 100 is the cost of one step. Also the
-# flash of the step code and of the tables, from the linked image's symbols.
-#   bench/firmware/count-instructions.sh BUILD_DIR MACHINE     e.g. build/cortex-m4f mps2-an386
+# (-d exec,nochain); (count with 100 steps - count with 0 steps) / 100 is the cost of one step. Also,
+# from the linked image: flash of the step code (step_once and what it did not inline; the one-time
+# check_tables of construction is listed apart) and of the tables; RAM of the controller object
+# (g_controller's symbol) and the step's stack (-fstack-usage, the deepest of the step's frames summed).
+# With a host build dir, also host instructions per step from valgrind --tool=callgrind (same difference).
+#   bench/firmware/count-instructions.sh BUILD_DIR MACHINE [HOST_BUILD_DIR]
 set -euo pipefail
 build=$1
 machine=$2
+host_build=${3:-}
 dir="$build/bench/firmware"
 log=$(mktemp -d)
 trap 'rm -rf "$log"' EXIT
@@ -15,14 +19,17 @@ count() {
     -singlestep -d exec,nochain -D "$log/trace" -kernel "$1" > /dev/null 2>&1
   grep -c '^Trace' "$log/trace"
 }
-printf '%-8s %18s %12s %10s\n' arithmetic "instructions/step" "step code" tables
+# Lower bound (controller.hpp): 64 multiply-accumulates and 64 coefficient loads per step for this loop.
+printf '%-8s %12s %10s %12s %8s %10s %8s   lower bound: 64 MAC + 64 coefficient loads\n' \
+  arithmetic "instr/step" "step code" "(check)" tables "controller" stack
 for arithmetic in float q31 double; do
   zero=$(count "$dir/step_cost_${arithmetic}_0.elf")
   hundred=$(count "$dir/step_cost_${arithmetic}_100.elf")
   per_step=$(( (hundred - zero) / 100 ))
-  read -r code tables < <(arm-none-eabi-nm -C -S "$dir/step_cost_${arithmetic}_100.elf" | /usr/bin/python3 -c '
+  su="$dir/CMakeFiles/step_cost_${arithmetic}_100.dir/step_cost.cpp.su"
+  read -r code check tables ram stack < <(arm-none-eabi-nm -C -S "$dir/step_cost_${arithmetic}_100.elf" | /usr/bin/python3 -c '
 import sys
-code = tables = 0
+code = check = tables = ram = 0
 for line in sys.stdin:
     parts = line.split(None, 3)
     if len(parts) < 4:
@@ -30,8 +37,28 @@ for line in sys.stdin:
     size, name = int(parts[1], 16), parts[3]
     if "gains::paper::k" in name:
         tables += size
-    elif "ObserverController" in name:
+    elif "check_tables" in name:
+        check += size
+    elif "ObserverController" in name and ("step" in name or "limit_norm" in name):
         code += size
-print(code, tables)')
-  printf '%-8s %18d %10d B %8d B\n' "$arithmetic" "$per_step" "$code" "$tables"
+    elif "g_controller" in name:
+        ram += size
+stack = 0
+for line in open(sys.argv[1]):
+    if "step_once" in line or "step_checked" in line or "limit_norm" in line:
+        stack += int(line.split()[-2])
+print(code, check, tables, ram, stack)' "$su")
+  printf '%-8s %12d %8d B %10d B %6d B %8d B %6d B\n' "$arithmetic" "$per_step" "$code" "$check" "$tables" "$ram" "$stack"
 done
+if [[ -n "$host_build" ]]; then
+  echo "host (x86-64), valgrind --tool=callgrind, instructions per step:"
+  for arithmetic in float q31 double; do
+    ir() {
+      valgrind --tool=callgrind --callgrind-out-file="$log/cg" "$1" > /dev/null 2> "$log/err"
+      sed -n 's/^summary: //p' "$log/cg"
+    }
+    zero=$(ir "$host_build/bench/firmware/step_cost_${arithmetic}_0")
+    hundred=$(ir "$host_build/bench/firmware/step_cost_${arithmetic}_100")
+    printf '  %-8s %8d\n' "$arithmetic" $(( (hundred - zero) / 100 ))
+  done
+fi

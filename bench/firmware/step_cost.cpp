@@ -23,15 +23,22 @@ __attribute__((noinline)) srpctl::fw::StepStatus step_once(Controller& controlle
   return controller.step(y, true, u);
 }
 
+// The compiler must not see the table's values (it would fold this mission's zeros and ones into
+// the code): the step reads them from flash, as a step built for any table does.
 template <typename Table>
-void run(const Table& table_in_flash) {
-  // The compiler must not see the table's values (it would fold this mission's zeros and ones into
-  // the code): the step reads them from flash, as a step built for any table does.
-  const Table* table = &table_in_flash;
-  asm volatile("" : "+r"(table));
-  auto controller = srpctl::fw::make_controller(*table);
-  using Measurement = typename decltype(controller)::Measurement;
-  srpctl::fw::Vec<typename decltype(controller)::Command, paper::kInputs> u{};
+const Table& in_flash(const Table& table) {
+  const Table* p = &table;
+  asm volatile("" : "+r"(p));
+  return *p;
+}
+
+// The controller in RAM as a flight program keeps it (a global: its symbol's size is its RAM).
+auto g_controller = srpctl::fw::make_controller(in_flash(paper::SRPCTL_TABLE));
+
+template <typename Controller>
+void run(Controller& controller) {
+  using Measurement = typename Controller::Measurement;
+  srpctl::fw::Vec<typename Controller::Command, paper::kInputs> u{};
   for (int k = 0; k < g_steps; ++k) {
     srpctl::fw::Vec<Measurement, paper::kOutputs> y{};
     if constexpr (srpctl::fw::is_q_v<Measurement>) {
@@ -49,6 +56,6 @@ void run(const Table& table_in_flash) {
 }  // namespace
 
 int main() {
-  run(paper::SRPCTL_TABLE);
+  run(g_controller);
   return 0;
 }

@@ -57,3 +57,32 @@ foreach(mission IN ITEMS paper leo-cubesat explicit-example)
     COMMAND "${CMAKE_COMMAND}" "-DEMULATOR=${emulator}" "-DPROGRAM=$<TARGET_FILE:loop_digest_${name}>"
             "-DOUTPUT=${SRPCTL_DIGEST_DIR}/loop_${name}.txt" -P "${capture}")
 endforeach()
+
+# Replay (docs/trace-format.md): each shipped mission's loop driven by the committed fault trace on
+# every target; the digest of every command bit, status and counter must agree across targets
+# (compare-digests.sh). Bare metal reads the trace through semihosting (QEMU -append PATH).
+set(SRPCTL_FAULT_TRACE "${CMAKE_CURRENT_SOURCE_DIR}/traces/faults.trace")
+foreach(mission IN ITEMS paper leo-cubesat explicit-example)
+  string(REPLACE "-" "_" name "${mission}")
+  string(TOUPPER "${name}" upper)
+  add_executable(replay_${name} "${PROJECT_SOURCE_DIR}/firmware/replay/replay.cpp")
+  target_include_directories(replay_${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(replay_${name} PRIVATE srpctl::firmware)
+  srpctl_target_program(replay_${name})
+  srpctl_add_gains(TARGET replay_${name} MISSION "${PROJECT_SOURCE_DIR}/missions/${mission}.toml" NAME ${name})
+  target_compile_definitions(replay_${name} PRIVATE
+    "SRPCTL_GAINS_HEADER=<srpctl/gains/${name}.hpp>" "SRPCTL_GAINS_NAMESPACE=srpctl::gains::${name}"
+    "SRPCTL_GAINS_FLOAT=SRPCTL_GAINS_${upper}_FLOAT" "SRPCTL_GAINS_Q31=SRPCTL_GAINS_${upper}_Q31"
+    "SRPCTL_REPLAY_BAREMETAL=$<STREQUAL:${SRPCTL_PLATFORM_KIND},baremetal>")
+  if(SRPCTL_PLATFORM_KIND STREQUAL "baremetal")
+    set(trace_args "-append|${SRPCTL_FAULT_TRACE}")
+  else()
+    set(trace_args "${SRPCTL_FAULT_TRACE}")
+  endif()
+  if(NOT mission STREQUAL "paper")
+    continue()  # the committed trace has two measurements per step: the paper mission's outputs
+  endif()
+  add_test(NAME target.replay.${mission}
+    COMMAND "${CMAKE_COMMAND}" "-DEMULATOR=${emulator}" "-DPROGRAM=$<TARGET_FILE:replay_${name}>"
+            "-DARGS=${trace_args}" "-DOUTPUT=${SRPCTL_DIGEST_DIR}/replay_${name}.txt" -P "${capture}")
+endforeach()

@@ -1,9 +1,11 @@
 # Runs a target program (through the emulator, if any), requires exit status 0 and a
 # "<suite> digest <16 hex> ..." line, and writes that line to OUTPUT (atomically: temp file, rename).
 # With MUST_DIFFER_FROM, also requires the digest to differ from the one recorded in that file.
-#   cmake -DEMULATOR="qemu|-M|..." -DPROGRAM=x.elf -DOUTPUT=digest.txt [-DMUST_DIFFER_FROM=f] -P capture_digest.cmake
+# ARGS ("a|b") are passed after the program.
+#   cmake -DEMULATOR="qemu|-M|..." -DPROGRAM=x.elf [-DARGS=...] -DOUTPUT=digest.txt [-DMUST_DIFFER_FROM=f] -P capture_digest.cmake
 string(REPLACE "|" ";" emulator "${EMULATOR}")
-execute_process(COMMAND ${emulator} "${PROGRAM}" RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 300)
+string(REPLACE "|" ";" args "${ARGS}")
+execute_process(COMMAND ${emulator} "${PROGRAM}" ${args} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 300)
 message("${out}${err}")
 if(NOT status EQUAL 0)
   message(FATAL_ERROR "${PROGRAM} exited with status ${status}")

@@ -7,7 +7,10 @@
 namespace srpctl::platform::semihosting {
 
 enum class Op : std::uint32_t {
+  kOpen = 0x01,          // open a host file: {name, mode, name length} -> handle or -1
   kWrite0 = 0x04,        // write a NUL-terminated string to the debug console
+  kRead = 0x06,          // read from a handle: {handle, buffer, length} -> bytes NOT read
+  kGetCmdline = 0x15,    // the command line: {buffer, length} -> 0, length updated
   kExitExtended = 0x20,  // end the run with an exit status (QEMU's own exit status)
 };
 

@@ -1,4 +1,6 @@
 // Linux targets (host, AArch64, RISC-V under qemu-user): stdout through write(2).
+#include <cerrno>
+#include <fcntl.h>
 #include <unistd.h>
 
 #include "srpctl/platform/console.hpp"
@@ -11,6 +13,24 @@ void console_write(const char* text, std::size_t length) noexcept {
     if (n <= 0) return;
     text += n;
     length -= static_cast<std::size_t>(n);
+  }
+}
+
+namespace {
+int g_input = 0;  // stdin unless a file was named
+}  // namespace
+
+bool input_open(int argc, char** argv) noexcept {
+  if (argc < 2) return true;
+  g_input = ::open(argv[1], O_RDONLY);
+  return g_input >= 0;
+}
+
+long input_read(char* buffer, std::size_t capacity) noexcept {
+  for (;;) {
+    const ssize_t n = ::read(g_input, buffer, capacity);
+    if (n >= 0) return static_cast<long>(n);
+    if (errno != EINTR) return -1;
   }
 }
 

@@ -180,6 +180,9 @@ class ObserverController {
       if (pre == Rejection::kNone && !(v - v == 0.0)) pre = Rejection::kNotFinite;  // NaN or infinity
       if constexpr (is_q_v<Measurement>) {
         if (pre == Rejection::kNone && !Measurement::fits(v)) pre = Rejection::kOutOfRange;
+      } else {  // finite in double but not in the arithmetic (float): out of range, as for Q
+        if (pre == Rejection::kNone && !(v <= double(highest<Measurement>()) && v >= -double(highest<Measurement>())))
+          pre = Rejection::kOutOfRange;
       }
       y[i] = pre == Rejection::kNone ? from_double<Measurement>(v) : Measurement{};
     }

@@ -16,6 +16,14 @@ void console_print(const char* text) noexcept;
 /// Writes v as 16 lower-case hex digits.
 void console_print_hex64(std::uint64_t v) noexcept;
 
+/// Opens the program's input: on Linux the file named by argv[1], or stdin without one; on bare metal
+/// the host file named by the semihosting command line (QEMU -append PATH), or the console without one.
+/// False when it cannot be opened.
+bool input_open(int argc, char** argv) noexcept;
+
+/// Reads up to `capacity` bytes of the input into `buffer`: the number read, 0 at its end, -1 on error.
+long input_read(char* buffer, std::size_t capacity) noexcept;
+
 /// Writes v in decimal.
 void console_print_u64(std::uint64_t v) noexcept;
 

@@ -1,0 +1,214 @@
+// Replay: the loop of one shipped mission driven by a recorded measurement sequence (docs/trace-format.md),
+// every emitted arithmetic side by side, the commands, statuses and counters written bit-exact as text.
+// The same source runs on bare metal (trace read through semihosting) and Linux (file or stdin).
+// Compiled once per mission: SRPCTL_GAINS_HEADER, SRPCTL_GAINS_NAMESPACE, SRPCTL_GAINS_FLOAT/_Q31 (the
+// generated header's presence macros). Exit status: 0 replayed, 2 malformed trace (line reported), 1 no input.
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <utility>
+
+#include SRPCTL_GAINS_HEADER
+#include "runner.hpp"
+#include "srpctl/firmware/controller.hpp"
+#include "srpctl/platform/console.hpp"
+
+namespace {
+
+namespace gains = SRPCTL_GAINS_NAMESPACE;
+using srpctl::fw::Vec;
+namespace platform = srpctl::platform;
+
+constexpr std::size_t NU = gains::kInputs;
+constexpr std::size_t NY = gains::kOutputs;
+
+// Buffered line reader over platform::input_read. Lines longer than the buffer are malformed.
+class LineReader {
+ public:
+  // The next line without its newline, or nullptr at the end of the input.
+  const char* next() {
+    for (;;) {
+      for (std::size_t i = start_; i < end_; ++i) {
+        if (buffer_[i] == '\n') {
+          buffer_[i] = '\0';
+          const char* line = buffer_ + start_;
+          start_ = i + 1;
+          return line;
+        }
+      }
+      if (start_ > 0) {  // keep the partial line at the front
+        std::memmove(buffer_, buffer_ + start_, end_ - start_);
+        end_ -= start_;
+        start_ = 0;
+      }
+      if (end_ == sizeof buffer_ - 1) return nullptr;  // overlong line: treated as the end
+      const long n = platform::input_read(buffer_ + end_, sizeof buffer_ - 1 - end_);
+      if (n <= 0) {
+        if (end_ == 0) return nullptr;
+        buffer_[end_] = '\0';  // a last line without newline
+        end_ = 0;
+        return buffer_;
+      }
+      end_ += static_cast<std::size_t>(n);
+    }
+  }
+
+ private:
+  char buffer_[512];
+  std::size_t start_ = 0;
+  std::size_t end_ = 0;
+};
+
+// Parses exactly 16 hex digits (a double's bits) followed by a space or the end.
+bool parse_hex64(const char*& p, std::uint64_t& v) {
+  v = 0;
+  for (int i = 0; i < 16; ++i) {
+    const char c = *p++;
+    int d;
+    if (c >= '0' && c <= '9') d = c - '0';
+    else if (c >= 'a' && c <= 'f') d = c - 'a' + 10;
+    else return false;
+    v = (v << 4) | static_cast<std::uint64_t>(d);
+  }
+  return *p == ' ' || *p == '\0';
+}
+
+void print_hex(std::uint64_t v, int digits) {
+  char out[17];
+  for (int i = digits - 1; i >= 0; --i) {
+    out[i] = "0123456789abcdef"[v & 0xFu];
+    v >>= 4;
+  }
+  platform::console_write(out, static_cast<std::size_t>(digits));
+}
+
+std::uint32_t status_bits(const srpctl::fw::StepStatus& s) {
+  return static_cast<std::uint32_t>(s.rejection) | (s.saturated << 8) | (s.degraded ? 1u << 16 : 0u) |
+         (s.measurement_used ? 1u << 17 : 0u) | (s.initialized ? 1u << 18 : 0u) | (s.norm_limited ? 1u << 19 : 0u) |
+         (s.tables_rejected ? 1u << 20 : 0u);
+}
+
+template <typename Table>
+struct Lane {
+  const char* name;
+  decltype(srpctl::fw::make_controller(std::declval<const Table&>())) controller;
+
+  void step(std::uint32_t k, const Vec<double, NY>& y, bool valid, srpctl::target_test::Digest& digest) {
+    Vec<double, NU> u{};
+    const srpctl::fw::StepStatus status = controller.step_si(y, valid, u);
+    platform::console_print("u ");
+    platform::console_print_u64(k);
+    platform::console_print(" ");
+    platform::console_print(name);
+    platform::console_print(" ");
+    print_hex(status_bits(status), 8);
+    for (const double c : u) {
+      std::uint64_t bits = 0;
+      std::memcpy(&bits, &c, sizeof bits);
+      platform::console_print(" ");
+      print_hex(bits, 16);
+      digest.add(c);
+    }
+    platform::console_print("\n");
+    digest.add(status_bits(status));
+  }
+
+  void counters(srpctl::target_test::Digest& digest) const {
+    const srpctl::fw::StepCounters& c = controller.counters();
+    const std::uint32_t values[] = {c.steps, c.measurements_used, c.flagged_invalid, c.not_finite, c.out_of_range,
+                                    c.innovation_gate, c.saturated_steps, c.norm_limited_steps, c.degraded_entries,
+                                    c.consecutive_rejections, c.resets};
+    platform::console_print("n ");
+    platform::console_print(name);
+    for (const std::uint32_t v : values) {
+      platform::console_print(" ");
+      platform::console_print_u64(v);
+      digest.add(v);
+    }
+    platform::console_print("\n");
+  }
+};
+
+template <typename Table>
+Lane<Table> lane(const char* name, const Table& table) {
+  return Lane<Table>{name, srpctl::fw::make_controller(table)};
+}
+
+int fail(std::uint32_t line, const char* what) {
+  platform::console_print("replay: trace line ");
+  platform::console_print_u64(line);
+  platform::console_print(": error: ");
+  platform::console_print(what);
+  platform::console_print("\n");
+  return 2;
+}
+
+int replay(int argc, char** argv) {
+  if (!platform::input_open(argc, argv)) {
+    platform::console_print("replay: error: cannot open the trace\n");
+    return 1;
+  }
+  srpctl::target_test::Digest digest;
+  auto lane_double = lane("double", gains::kDouble);
+#if SRPCTL_GAINS_FLOAT
+  auto lane_float = lane("float", gains::kFloat);
+#endif
+#if SRPCTL_GAINS_Q31
+  auto lane_q31 = lane("q31", gains::kQ31);
+#endif
+  LineReader reader;
+  std::uint32_t line_number = 0;
+  std::uint32_t k = 0;
+  bool header = false;
+  while (const char* line = reader.next()) {
+    ++line_number;
+    if (line[0] == '#' || line[0] == '\0') continue;
+    if (!header) {
+      if (std::strcmp(line, "srpctl-trace 1") != 0) return fail(line_number, "the first line must be 'srpctl-trace 1'");
+      header = true;
+      continue;
+    }
+    if (line[0] != 'm' || line[1] != ' ' || (line[2] != '0' && line[2] != '1') || line[3] != ' ')
+      return fail(line_number, "expected 'm VALID Y...' with VALID 0 or 1");
+    const bool valid = line[2] == '1';
+    const char* p = line + 4;
+    Vec<double, NY> y{};
+    for (std::size_t i = 0; i < NY; ++i) {
+      std::uint64_t bits = 0;
+      if (i > 0 && *p++ != ' ') return fail(line_number, "measurements are separated by one space");
+      if (!parse_hex64(p, bits)) return fail(line_number, "a measurement is 16 lower-case hex digits (IEEE binary64 bits)");
+      std::memcpy(&y[i], &bits, sizeof bits);
+    }
+    if (*p != '\0') return fail(line_number, "more measurements than the mission's outputs");
+    lane_double.step(k, y, valid, digest);
+#if SRPCTL_GAINS_FLOAT
+    lane_float.step(k, y, valid, digest);
+#endif
+#if SRPCTL_GAINS_Q31
+    lane_q31.step(k, y, valid, digest);
+#endif
+    ++k;
+  }
+  if (!header) return fail(line_number, "empty trace");
+  lane_double.counters(digest);
+#if SRPCTL_GAINS_FLOAT
+  lane_float.counters(digest);
+#endif
+#if SRPCTL_GAINS_Q31
+  lane_q31.counters(digest);
+#endif
+  platform::console_print("replay digest ");
+  platform::console_print_hex64(digest.value());
+  platform::console_print(" values ");
+  platform::console_print_u64(digest.count());
+  platform::console_print("\n");
+  return 0;
+}
+
+}  // namespace
+
+#if SRPCTL_REPLAY_BAREMETAL
+int main() { return replay(0, nullptr); }
+#else
+int main(int argc, char** argv) { return replay(argc, argv); }
+#endif
