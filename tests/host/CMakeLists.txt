@@ -8,8 +8,12 @@ srpctl_host_target(srpctl_catch_main)
 
 # Firmware on the host: arithmetic against exact integer and extended-precision references, the
 # control step against an Eigen double-precision implementation of the same equations.
-add_executable(firmware_tests fixed_point_test.cpp linalg_test.cpp controller_test.cpp controller_fault_test.cpp)
+add_executable(firmware_tests fixed_point_test.cpp linalg_test.cpp controller_test.cpp controller_fault_test.cpp
+  controller_replay_test.cpp)
 target_link_libraries(firmware_tests PRIVATE srpctl_catch_main srpctl::firmware Catch2::Catch2 Eigen3::Eigen)
+# The committed fault trace that every target replays (docs/trace-format.md).
+target_compile_definitions(firmware_tests PRIVATE
+  "SRPCTL_FAULT_TRACE=\"${PROJECT_SOURCE_DIR}/tests/target/traces/faults.trace\"")
 srpctl_host_target(firmware_tests)
 catch_discover_tests(firmware_tests TEST_PREFIX "firmware.")
 # Host tests of gaingen and hostsim parts, one folder each.

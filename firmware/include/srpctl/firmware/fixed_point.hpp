@@ -317,7 +317,17 @@ class QHeadroomAccumulator {
     } else {
       // round half away: floor((x + 2^(s-1)) / 2^s) for x >= 0, floor((x + 2^(s-1) - 1) / 2^s) for x < 0.
       const std::int64_t t = x + (pow2(kShift - 1) - (x < 0 ? 1 : 0));
-      return Out::from_raw(detail::saturate_int64(t >> kShift));
+      if constexpr (kShift < 32) {
+        // On the two 32-bit halves (what a 32-bit core has): t / 2^s fits int32 iff bits 63..31+s of t
+        // are equal, i.e. hi >> (s-1) == hi >> 31; the result is then lo >> s | hi << (32 - s).
+        // (int32 from a uint32 >= 2^31 is modular in GCC, implementation-defined before C++20.)
+        const auto hi = static_cast<std::int32_t>(t >> 32);
+        const auto lo = static_cast<std::uint32_t>(static_cast<std::uint64_t>(t));
+        if ((hi >> (kShift - 1)) != (hi >> 31)) return hi < 0 ? Out::min() : Out::max();
+        return Out::from_raw(static_cast<std::int32_t>((lo >> kShift) | (static_cast<std::uint32_t>(hi) << (32 - kShift))));
+      } else {
+        return Out::from_raw(detail::saturate_int64(t >> kShift));
+      }
     }
   }
 
