@@ -45,8 +45,8 @@ bench: setup
 	build/host/bin/lambert_bench
 	cmake --preset cortex-m4f
 	cmake --build --preset cortex-m4f
-	echo "=== firmware step on Cortex-M4F (paper mission, 4 + 2 states, 2 inputs, 2 outputs)"
-	bench/firmware/count-instructions.sh build/cortex-m4f mps2-an386
+	echo "=== firmware step on Cortex-M4F (exact QEMU count) and the host (callgrind): paper mission, 4 + 2 states, 2 inputs, 2 outputs"
+	bench/firmware/count-instructions.sh build/cortex-m4f mps2-an386 build/host
 
 format:
 	git ls-files '*.cpp' '*.hpp' | xargs clang-format -i

@@ -2,3 +2,5 @@
 find_package(benchmark REQUIRED)
 add_subdirectory(riccati)
 add_subdirectory(lambert)
+# The firmware step on the host, for its callgrind instruction count (bench/firmware/count-instructions.sh).
+add_subdirectory(firmware)

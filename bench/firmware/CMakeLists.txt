@@ -1,5 +1,6 @@
 # Footprint and exact instruction count of the firmware step on the bare-metal targets
-# (count-instructions.sh, run by `make bench`). Images only; nothing here is a test.
+# (count-instructions.sh, run by `make bench`); on the host the same programs for callgrind. Images only;
+# nothing here is a test.
 foreach(arithmetic IN ITEMS float q31 double)
   if(arithmetic STREQUAL "float")
     set(table kFloat)

@@ -57,8 +57,8 @@ if [[ -n "$host_build" ]]; then
       valgrind --tool=callgrind --callgrind-out-file="$log/cg" "$1" > /dev/null 2> "$log/err"
       sed -n 's/^summary: //p' "$log/cg"
     }
-    zero=$(ir "$host_build/bench/firmware/step_cost_${arithmetic}_0")
-    hundred=$(ir "$host_build/bench/firmware/step_cost_${arithmetic}_100")
+    zero=$(ir "$host_build/bin/step_cost_${arithmetic}_0")
+    hundred=$(ir "$host_build/bin/step_cost_${arithmetic}_100")
     printf '  %-8s %8d\n' "$arithmetic" $(( (hundred - zero) / 100 ))
   done
 fi
