@@ -29,6 +29,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 
 #include "srpctl/firmware/gains.hpp"
 #include "srpctl/firmware/linalg.hpp"
@@ -362,7 +363,12 @@ class ObserverController {
     if constexpr (is_q_v<Measurement>) {
       return e.raw() > gate.raw() || e.raw() < -gate.raw();
     } else {
-      return (e < Measurement{0} ? -e : e) > gate;
+      // GCC's |x| (VABS, FABS, fabs.s/d): exact, no library call
+      if constexpr (std::is_same_v<Measurement, float>) {
+        return __builtin_fabsf(e) > gate;
+      } else {
+        return __builtin_fabs(e) > gate;
+      }
     }
   }
 
@@ -392,8 +398,7 @@ class ObserverController {
     using Sum = HeadroomAccumulation<Command, Product<typename Formats::K, State>>;
     Vec<Command, NU> u{};
     for (std::size_t j = 0; j < NU; ++j) {
-      Sum acc;
-      acc.add(Command{});
+      Sum acc;  // IEEE: -0 - K_j0 z_0 - ...: the first term is one negated product
       for (std::size_t c = 0; c < N; ++c) acc.msc(gains_->k[j][c], z_[c]);
       u[j] = acc.result();
     }
