@@ -290,6 +290,11 @@ TEST_CASE("tables that break the structure or the int64 headroom are refused", "
   auto measured_disturbance = g;
   measured_disturbance.c[0][NX] = Q<30>::from_raw(1);
   CHECK_FALSE(Ctl::check_tables(measured_disturbance));
+  using DoubleCtl = ObserverController<Double, NX, ND, NU, NY>;
+  auto nan_weight = make_gains<Double>(design(), 0.02, 500.0, 0.015);
+  REQUIRE(DoubleCtl::check_tables(nan_weight));
+  nan_weight.norm_weight[1] = std::numeric_limits<double>::quiet_NaN();
+  CHECK_FALSE(DoubleCtl::check_tables(nan_weight));
   Ctl fw(broken);
   Vec<double, NU> u{1.0, 1.0};
   const auto status = fw.step_si(Vec<double, NY>{10.0, 10.0}, true, u);

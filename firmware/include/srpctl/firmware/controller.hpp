@@ -152,7 +152,9 @@ class ObserverController {
       for (std::size_t j = 0; j < NU && g.norm_limited; ++j)
         if (g.norm_weight[j].raw() < 0) return false;
     } else {
-      if (g.norm_limited && !(g.max_norm > State{0})) return false;
+      if (g.norm_limited && !(g.max_norm > Command{0} && g.max_norm <= highest<Command>())) return false;
+      for (std::size_t j = 0; j < NU && g.norm_limited; ++j)
+        if (!(g.norm_weight[j] >= Command{0} && g.norm_weight[j] <= highest<Command>())) return false;  // no NaN, no inf
       for (std::size_t i = 0; i < NY; ++i)
         if (!(g.innovation_gate[i] >= Measurement{0})) return false;
     }
