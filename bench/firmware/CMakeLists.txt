@@ -1,5 +1,6 @@
 # Footprint and exact instruction count of the firmware step on the bare-metal targets
-# (count-instructions.sh, run by `make bench`). Images only; nothing here is a test.
+# (count-instructions.sh, run by `make bench`); on the host the same programs for callgrind. Images only;
+# nothing here is a test.
 foreach(arithmetic IN ITEMS float q31 double)
   if(arithmetic STREQUAL "float")
     set(table kFloat)
@@ -15,5 +16,7 @@ foreach(arithmetic IN ITEMS float q31 double)
     srpctl_target_program(${image})
     srpctl_add_gains(TARGET ${image} MISSION "${PROJECT_SOURCE_DIR}/missions/paper.toml" NAME paper)
     target_compile_definitions(${image} PRIVATE SRPCTL_STEPS=${steps} SRPCTL_TABLE=${table})
+    # The step's stack frame, for the RAM figure (count-instructions.sh reads the .su file).
+    target_compile_options(${image} PRIVATE -fstack-usage)
   endforeach()
 endforeach()

@@ -38,6 +38,9 @@ void check_equal(const GainsT& runtime, const GainsT& emitted) {
   CHECK(runtime.degraded_after == emitted.degraded_after);
   CHECK(bits_equal(runtime.measurement_scale, emitted.measurement_scale));
   CHECK(bits_equal(runtime.command_unit, emitted.command_unit));
+  CHECK(runtime.norm_limited == emitted.norm_limited);
+  CHECK(bits_equal(runtime.max_norm, emitted.max_norm));
+  CHECK(bits_equal(runtime.norm_weight, emitted.norm_weight));
 }
 
 template <typename GainsT>
@@ -65,8 +68,8 @@ struct ThreeMembers {
   srpctl::fw::Q<30> c;
 };
 static_assert(srpctl::hostsim::detail::aggregate_fields<ThreeMembers>() == 3, "aggregate_fields counts members");
-static_assert(srpctl::hostsim::detail::aggregate_fields<srpctl::fw::Gains<srpctl::fw::IeeeFormats<float>, 2, 1, 1, 1>>() == 14,
-              "fw::Gains has 14 members");
+static_assert(srpctl::hostsim::detail::aggregate_fields<srpctl::fw::Gains<srpctl::fw::IeeeFormats<float>, 2, 1, 1, 1>>() == 17,
+              "fw::Gains has 17 members");
 
 }  // namespace
 

@@ -112,7 +112,7 @@ template <typename Formats, std::size_t NX, std::size_t ND, std::size_t NU, std:
 fw::Gains<Formats, NX, ND, NU, NY> gains_from_design(const gaingen::Design& design, const mission::Mission& mission,
                                                      const gaingen::QuantizedDesign* quantized = nullptr) {
   using G = fw::Gains<Formats, NX, ND, NU, NY>;
-  static_assert(detail::aggregate_fields<G>() == 14,
+  static_assert(detail::aggregate_fields<G>() == 17,
                 "fw::Gains has changed: fill its new members here as gaingen's emit_header does, and compare them in "
                 "tests/host/hostsim/gains_from_design_test.cpp");
   constexpr std::size_t N = NX + ND;
@@ -145,6 +145,10 @@ fw::Gains<Formats, NX, ND, NU, NY> gains_from_design(const gaingen::Design& desi
     detail::fill_vec(g.innovation_gate, gate);
     detail::fill_vec(g.measurement_scale, Eigen::VectorXd::Ones(NY));
     detail::fill_vec(g.command_unit, Eigen::VectorXd::Ones(NU));
+    // Norm limit in SI (gains.hpp: W = I for IEEE tables).
+    g.norm_limited = mission.actuators.max_norm_m_s2.has_value();
+    g.max_norm = static_cast<T>(mission.actuators.max_norm_m_s2.value_or(0.0));
+    detail::fill_vec(g.norm_weight, Eigen::VectorXd::Ones(NU));
   } else {
     if (quantized == nullptr) throw std::invalid_argument("gains_from_design: fixed-point tables need the quantized design");
     const gaingen::QuantizedDesign& q = *quantized;
@@ -161,6 +165,10 @@ fw::Gains<Formats, NX, ND, NU, NY> gains_from_design(const gaingen::Design& desi
     detail::fill_vec(g.innovation_gate, q.gate_raw);
     detail::fill_vec(g.measurement_scale, q.measurement_scale);
     detail::fill_vec(g.command_unit, q.command_unit);
+    // Norm limit in stored units (quantize.hpp): raw Q30 limit and per-axis weights.
+    g.norm_limited = q.norm_limited;
+    g.max_norm = Command::from_raw(static_cast<std::int32_t>(q.max_norm_raw));
+    detail::fill_vec(g.norm_weight, q.norm_weight_raw);
   }
   return g;
 }
