@@ -371,37 +371,34 @@ def simulation_figures(report, runs):
     report.save(fig, "trajectory", "The spacecraft's deviation from the Lambert reference arc in the orbital plane, "
                 "per method (the paper's trajectory figures); symmetric-log axes, linear within 1 mm.")
 
-    fig, ax = plt.subplots(figsize=(7, 4))
-    for method, cols in runs.items():
-        pos = position_columns(cols)
-        err = [math.sqrt(sum(cols[c][k] ** 2 for c in pos)) for k in range(len(cols["t_s"]))]
-        ax.semilogy(thin(cols["t_s"]), [max(e, 1e-12) for e in thin(err)], label=method)
-    ax.set_xscale("symlog", linthresh=10.0)
-    ax.set_xlabel("t [s] (linear below 10 s)")
-    ax.set_ylabel("|position error| [m]")
-    ax.set_title("Position error against time")
-    ax.legend(fontsize=7)
-    report.save(fig, "position_error", "Distance from the guidance path against time, per method "
-                "(the paper's position-error figures).")
-
-    estimated = {m: c for m, c in runs.items() if any(k.endswith("hat_m") for k in c)}
-    if estimated:
+    def error_figure(curves, ylabel, title, name, caption):
+        """|error| against time on log axes, one curve per method: (method, t, error) triples."""
         fig, ax = plt.subplots(figsize=(7, 4))
-        for method, cols in estimated.items():
-            pos = position_columns(cols)
-            hats = [p.replace("_m", "hat_m") for p in pos]
-            if not all(h in cols for h in hats):
-                continue
-            err = [math.sqrt(sum((cols[h][k] - cols[p][k]) ** 2 for p, h in zip(pos, hats)))
-                   for k in range(len(cols["t_s"]))]
-            ax.semilogy(thin(cols["t_s"]), [max(e, 1e-12) for e in thin(err)], label=method)
+        for method, t, err in curves:
+            ax.semilogy(thin(t), [max(e, 1e-12) for e in thin(err)], label=method)
         ax.set_xscale("symlog", linthresh=10.0)
         ax.set_xlabel("t [s] (linear below 10 s)")
-        ax.set_ylabel("|x̂ − x| position [m]")
-        ax.set_title("State estimation error")
+        ax.set_ylabel(ylabel)
+        ax.set_title(title)
         ax.legend(fontsize=7)
-        report.save(fig, "estimation_error", "Position estimation error of the observer methods "
-                    "(the paper's figure 12).")
+        report.save(fig, name, caption)
+
+    def distance(cols, a, b=None):
+        return [math.sqrt(sum((cols[p][k] - (cols[q][k] if b else 0.0)) ** 2 for p, q in zip(a, b or a)))
+                for k in range(len(cols["t_s"]))]
+
+    error_figure([(m, c["t_s"], distance(c, position_columns(c))) for m, c in runs.items()],
+                 "|position error| [m]", "Position error against time", "position_error",
+                 "Distance from the guidance path against time, per method (the paper's position-error figures).")
+    estimated = []
+    for method, cols in runs.items():
+        pos = position_columns(cols)
+        hats = [p.replace("_m", "hat_m") for p in pos]
+        if all(h in cols for h in hats):
+            estimated.append((method, cols["t_s"], distance(cols, hats, pos)))
+    if estimated:
+        error_figure(estimated, "|x̂ − x| position [m]", "State estimation error", "estimation_error",
+                     "Position estimation error of the observer methods (the paper's figure 12).")
 
     controlled = {m: c for m, c in runs.items() if any(k.startswith("u") and k.endswith("_m_s2") for k in c)}
     if controlled:
