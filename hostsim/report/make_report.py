@@ -387,6 +387,52 @@ def simulation_figures(report, runs):
         return [math.sqrt(sum((cols[p][k] - (cols[q][k] if b else 0.0)) ** 2 for p, q in zip(a, b or a)))
                 for k in range(len(cols["t_s"]))]
 
+    # The orbital plane, absolute: Earth, the guidance path (the Lambert arc) and each method's trajectory.
+    absolute = {m: c for m, c in runs.items() if "ref_x_m" in c and "ref_y_m" in c}
+    if absolute:
+        fig, ax = plt.subplots(figsize=(6, 6))
+        earth = plt.Circle((0, 0), 6378.137, color="#9cc3e6", zorder=0)
+        ax.add_patch(earth)
+        first = next(iter(absolute.values()))
+        ax.plot([v / 1e3 for v in thin(first["ref_x_m"])], [v / 1e3 for v in thin(first["ref_y_m"])], "k--", lw=1.5,
+                label="guidance path (Lambert arc)", zorder=3)
+        for method, cols in absolute.items():
+            ax.plot([(r + d) / 1e3 for r, d in zip(thin(cols["ref_x_m"]), thin(cols["x_m"]))],
+                    [(r + d) / 1e3 for r, d in zip(thin(cols["ref_y_m"]), thin(cols["y_m"]))], label=method, zorder=2)
+        ax.plot([first["ref_x_m"][0] / 1e3], [first["ref_y_m"][0] / 1e3], "go", label="MECO")
+        ax.plot([first["ref_x_m"][-1] / 1e3], [first["ref_y_m"][-1] / 1e3], "r*", ms=10, label="end of the arc")
+        span = max(max(abs(v) for v in first["ref_x_m"]), max(abs(v) for v in first["ref_y_m"])) / 1e3 * 1.3
+        ax.set_xlim(-span, span)
+        ax.set_ylim(-span, span)
+        ax.set_aspect("equal")
+        ax.set_xlabel("x [km] (inertial)")
+        ax.set_ylabel("y [km] (inertial)")
+        ax.set_title("Trajectories against the guidance path")
+        ax.legend(fontsize=7, loc="lower left")
+        report.save(fig, "orbital_plane", "Trajectories of every method against the Lambert guidance path in the orbital "
+                    "plane, Earth to scale (the paper's figures 3, 4, 6 and 8; diverging methods leave the frame).")
+
+    # The four states of method C (the paper's figure 7).
+    for method in ("observer-lqr", "observer-lqr-dob"):
+        cols = runs.get(method)
+        if not cols or "vx_m_s" not in cols:
+            continue
+        fig, axes = plt.subplots(1, 2, figsize=(10, 3.6))
+        for c in ("x_m", "y_m", "z_m"):
+            if c in cols:
+                axes[0].plot(thin(cols["t_s"]), thin(cols[c]), label=c[:-2])
+        for c in ("vx_m_s", "vy_m_s", "vz_m_s"):
+            if c in cols:
+                axes[1].plot(thin(cols["t_s"]), thin(cols[c]), label=c[:-4])
+        for ax, unit in zip(axes, ("deviation [m]", "velocity deviation [m/s]")):
+            ax.set_xscale("symlog", linthresh=10.0)
+            ax.set_xlabel("t [s] (linear below 10 s)")
+            ax.set_ylabel(unit)
+            ax.legend()
+        axes[0].set_title(f"State response, {method}")
+        report.save(fig, f"states_{method}", f"The states of the closed loop {method} against time "
+                    "(the paper's figure 7).")
+
     error_figure([(m, c["t_s"], distance(c, position_columns(c))) for m, c in runs.items()],
                  "|position error| [m]", "Position error against time", "position_error",
                  "Distance from the guidance path against time, per method (the paper's position-error figures).")

@@ -63,6 +63,10 @@ std::string trace_csv(const Scenario& s, const MethodResult& r) {
     for (const auto& c : axis_names(s, tr.ny, "meas_", "_m")) cols.push_back(c);
   }
   for (const char* c : {"valid", "used", "rejection", "degraded", "saturated"}) cols.emplace_back(c);
+  // Physical plants: the reference arc itself (absolute position = reference + deviation).
+  const char* ref_axes[] = {"ref_x_m", "ref_y_m", "ref_z_m"};
+  if (s.physical)
+    for (int i = 0; i < s.dimension; ++i) cols.emplace_back(ref_axes[i]);
   std::string out;
   out.reserve(static_cast<std::size_t>(tr.rows) * cols.size() * 12);
   for (std::size_t i = 0; i < cols.size(); ++i) {
@@ -88,6 +92,13 @@ std::string trace_csv(const Scenario& s, const MethodResult& r) {
                              unsigned{tr.degraded[ku]}, unsigned{tr.saturated[ku]}}) {
       out += ',';
       put(out, v);
+    }
+    if (s.physical) {
+      const astro::CartesianState ref = reference_at(s, tr.t[ku]);
+      for (int i = 0; i < s.dimension; ++i) {
+        out += ',';
+        put(out, ref.r_N(i));
+      }
     }
     out += '\n';
   }

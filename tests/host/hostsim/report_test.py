@@ -45,7 +45,8 @@ def main():
     # Design figures (poles, disturbance step, three Nyquist, sigma), run figures (trajectory, error,
     # estimation error, commands) and the paper's figure 1 (24 h of SRP drift).
     for name in ("pole_map", "disturbance_step", "nyquist_lqr-continuous", "nyquist_observer-lqr", "sigma",
-                 "trajectory", "position_error", "estimation_error", "control_inputs", "srp_drift_24h"):
+                 "trajectory", "position_error", "estimation_error", "control_inputs", "srp_drift_24h", "orbital_plane",
+                 "states_observer-lqr"):
         check(name in figures, f"figure {name} in the page")
         for ext in ("png", "svg"):
             check(os.path.getsize(os.path.join(out, "figures", f"{name}.{ext}")) > 1000, f"{name}.{ext} written")
