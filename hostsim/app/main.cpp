@@ -20,15 +20,19 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <cstdlib>
 #include <filesystem>
+#include <thread>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "srpctl/astro/lambert.hpp"
 #include "srpctl/control/errors.hpp"
 #include "srpctl/gaingen/sha256.hpp"
+#include "srpctl/hostsim/montecarlo.hpp"
 #include "srpctl/hostsim/output.hpp"
 #include "srpctl/hostsim/scenario.hpp"
 #include "srpctl/hostsim/simulate.hpp"
@@ -216,6 +220,141 @@ int run(const RunOptions& o) {
   }
 }
 
+struct MonteCarloOptions {
+  std::string mission_file;
+  std::string out_dir;
+  long runs = 0;
+  std::uint64_t seed = 0;
+  int jobs = 0;  // 0: all cores
+  std::string shard;
+  std::string method;  // empty: the mission's controlled methods
+  std::string arith = "double";
+  std::optional<double> diverged_above_m;
+};
+
+// "K/M" with 0 <= K < M; throws BadInput.
+srpctl::hostsim::Shard parse_shard(const std::string& text, const char* what) {
+  const auto slash = text.find('/');
+  long k = -1, m = -1;
+  std::size_t used_k = 0, used_m = 0;
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("");
+    const std::string a = text.substr(0, slash), b = text.substr(slash + 1);
+    k = std::stol(a, &used_k);
+    m = std::stol(b, &used_m);
+    if (used_k != a.size() || used_m != b.size()) throw std::invalid_argument("");
+  } catch (const std::exception&) {
+    throw BadInput(std::string(what) + ": \"" + text + "\" is not K/M (two integers)");
+  }
+  if (m < 1 || k < 0 || k >= m)
+    throw BadInput(std::string(what) + ": \"" + text + "\": expected 0 <= K < M");
+  return {k, m};
+}
+
+int montecarlo(const MonteCarloOptions& o) {
+  namespace hs = srpctl::hostsim;
+  namespace ms = srpctl::mission;
+  try {
+    if (o.runs <= 0) throw BadInput("--runs: " + std::to_string(o.runs) + ": expected a number of runs >= 1");
+    if (o.jobs < 0) throw BadInput("--jobs: " + std::to_string(o.jobs) + ": expected >= 1 (0 or absent: all cores)");
+    if (o.diverged_above_m && !(*o.diverged_above_m > 0.0))
+      throw BadInput("--diverged-above: expected a terminal error > 0 [m]");
+    hs::Shard shard;
+    if (!o.shard.empty()) {
+      shard = parse_shard(o.shard, "--shard");
+    } else if (const char* id = std::getenv("SLURM_ARRAY_TASK_ID")) {
+      const char* count = std::getenv("SLURM_ARRAY_TASK_COUNT");
+      if (count == nullptr) throw BadInput("SLURM_ARRAY_TASK_ID is set without SLURM_ARRAY_TASK_COUNT");
+      shard = parse_shard(std::string(id) + "/" + count, "SLURM_ARRAY_TASK_ID/SLURM_ARRAY_TASK_COUNT");
+    }
+    ms::Arithmetic arith = ms::Arithmetic::float64;
+    if (o.arith == "float") {
+      arith = ms::Arithmetic::float32;
+    } else if (o.arith == "q31") {
+      arith = ms::Arithmetic::q31;
+    } else if (o.arith != "double") {
+      throw BadInput("--arith: unknown arithmetic \"" + o.arith + "\"; expected double, float or q31");
+    }
+    const std::string bytes = ms::read_mission_file(o.mission_file);
+    const ms::Mission mission = ms::parse_mission(bytes, o.mission_file);
+    hs::CampaignOptions co;
+    co.campaign.mission_sha256 = srpctl::gaingen::sha256_hex(bytes);
+    co.campaign.seed = o.seed;
+    co.campaign.runs = o.runs;
+    co.campaign.arithmetic = arith;
+    co.campaign.diverged_above_m = o.diverged_above_m;
+    if (o.method.empty()) {
+      // The mission's controlled methods: A, C, C with disturbance states if it has them, H-infinity if designed.
+      co.campaign.methods = {hs::Method::lqr, hs::Method::observer_lqr};
+      if (mission.observer.disturbance) co.campaign.methods.push_back(hs::Method::observer_lqr_dob);
+      if (mission.controller.design == ms::ControllerDesign::hinf) co.campaign.methods.push_back(hs::Method::hinf);
+    } else if (o.method == "all") {
+      co.campaign.methods.assign(std::begin(hs::kAllMethods), std::end(hs::kAllMethods));
+    } else if (const auto m = hs::parse_method(o.method)) {
+      co.campaign.methods.push_back(*m);
+    } else {
+      throw BadInput("--method: unknown method \"" + o.method +
+                     "\"; expected all, open-loop, lqr, observer, observer-lqr, observer-lqr-dob or hinf");
+    }
+    if (arith == ms::Arithmetic::q31) hs::require_q31_tables(co.campaign.mission_sha256);
+    (void)hs::build_scenario(mission);  // the nominal scenario must exist (reference arc, dimensions)
+    co.shard = shard;
+    co.jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
+    co.progress = isatty(STDERR_FILENO) == 1;
+    const std::vector<hs::RunRow> rows = hs::run_campaign(mission, co);
+    hs::write_files_atomically(o.out_dir, hs::campaign_files(co.campaign, shard, rows));
+    long bad = 0;
+    for (const auto& r : rows) bad += r.status == hs::RunStatus::failed || r.status == hs::RunStatus::diverged;
+    std::cout << "hostsim montecarlo: " << rows.size() / co.campaign.methods.size() << " runs (shard " << shard.index
+              << "/" << shard.count << ") x " << co.campaign.methods.size() << " methods, " << bad
+              << " failed or diverged rows; " << o.out_dir << "/runs.csv, statistics.json, campaign.json\n";
+    return kExitOk;
+  } catch (const BadInput& e) {
+    std::cerr << "hostsim montecarlo: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const ms::InputError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const srpctl::astro::LambertError& e) {
+    std::cerr << o.mission_file << ":0:0: error: guidance: no reference arc: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const hs::Unsupported& e) {
+    std::cerr << o.mission_file << ": error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const srpctl::control::InfeasibleError& e) {
+    std::cerr << o.mission_file << ": error: design infeasible: " << e.what() << "\n";
+    return kExitInfeasible;
+  } catch (const srpctl::placement::PlacementError& e) {
+    std::cerr << o.mission_file << ": error: design infeasible: " << e.what() << "\n";
+    return kExitInfeasible;
+  } catch (const std::exception& e) {
+    std::cerr << "hostsim montecarlo: error: " << e.what() << "\n";
+    return kExitOther;
+  }
+}
+
+int merge(const std::vector<std::string>& dirs, const std::string& out_dir) {
+  namespace hs = srpctl::hostsim;
+  std::vector<std::pair<std::string, std::string>> files;
+  try {
+    std::vector<std::filesystem::path> paths(dirs.begin(), dirs.end());
+    files = hs::merge_shards(paths);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "hostsim merge: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "hostsim merge: error: " << e.what() << "\n";
+    return kExitOther;
+  }
+  try {
+    hs::write_files_atomically(out_dir, files);
+  } catch (const std::exception& e) {
+    std::cerr << "hostsim merge: error: " << e.what() << "\n";
+    return kExitOther;
+  }
+  return kExitOk;
+}
+
 // `hostsim report DIR`: the figures are matplotlib's, so the page is drawn by Debian's Python
 // (hostsim/report/make_report.py); this process becomes that one and its exit status is the report's.
 int report(const std::string& dir, const std::string& design) {
@@ -264,6 +403,26 @@ int main(int argc, char** argv) {
       ->required();
   report_cmd->add_option("--design", report_design,
                          "design.json to use (default: DIR/design.json, then DIR/gains/design.json)");
+  MonteCarloOptions mc;
+  double diverged_above = 0.0;
+  CLI::App* mc_cmd = app.add_subcommand(
+      "montecarlo", "a campaign of dispersed runs ([montecarlo]); writes DIR/runs.csv, statistics.json, campaign.json");
+  mc_cmd->add_option("mission", mc.mission_file, "mission file (TOML)")->required();
+  mc_cmd->add_option("--runs", mc.runs, "number of runs of the whole campaign")->required();
+  mc_cmd->add_option("--seed", mc.seed, "campaign seed")->required();
+  mc_cmd->add_option("--jobs", mc.jobs, "threads (default: all cores)");
+  mc_cmd->add_option("--shard", mc.shard,
+                     "K/M: only the runs with index % M == K (default: SLURM_ARRAY_TASK_ID/SLURM_ARRAY_TASK_COUNT if set)");
+  mc_cmd->add_option("--method", mc.method, "one method, or all (default: the mission's controlled methods)");
+  mc_cmd->add_option("--arith", mc.arith, "firmware arithmetic: double (default), float or q31");
+  CLI::Option* div_opt =
+      mc_cmd->add_option("--diverged-above", diverged_above, "status diverged when the terminal error exceeds this [m]");
+  mc_cmd->add_option("--out", mc.out_dir, "output directory (created if missing)")->required();
+  std::vector<std::string> merge_dirs;
+  std::string merge_out;
+  CLI::App* merge_cmd = app.add_subcommand("merge", "combine the shards of one campaign into what the unsharded run writes");
+  merge_cmd->add_option("dirs", merge_dirs, "shard output directories")->required();
+  merge_cmd->add_option("--out", merge_out, "output directory")->required();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -272,5 +431,10 @@ int main(int argc, char** argv) {
   }
   if (*run_cmd) return run(run_options);
   if (*report_cmd) return report(report_dir, report_design);
+  if (*mc_cmd) {
+    if (div_opt->count() > 0) mc.diverged_above_m = diverged_above;
+    return montecarlo(mc);
+  }
+  if (*merge_cmd) return merge(merge_dirs, merge_out);
   return lambert(mu, r1, r2, tof, revs, retrograde);
 }

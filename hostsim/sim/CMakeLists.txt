@@ -7,7 +7,8 @@ add_library(srpctl_hostsim_sim STATIC
   src/scenario.cpp
   src/simulate.cpp
   src/q31_tables.cpp
-  src/output.cpp)
+  src/output.cpp
+  src/montecarlo.cpp)
 add_library(srpctl::hostsim_sim ALIAS srpctl_hostsim_sim)
 target_include_directories(srpctl_hostsim_sim PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
 target_link_libraries(srpctl_hostsim_sim PUBLIC srpctl::astro srpctl::gaingen srpctl::firmware Eigen3::Eigen

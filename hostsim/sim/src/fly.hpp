@@ -70,6 +70,7 @@ void fly(const Scenario& s, bool full_state, Eigen::Index nz, Eigen::Index nd, S
     pipeline.pop_front();
     if (m.actuators.max_acceleration_m_s2) u = u.cwiseMax(-*m.actuators.max_acceleration_m_s2).cwiseMin(*m.actuators.max_acceleration_m_s2);
     if (m.actuators.max_norm_m_s2 && u.norm() > *m.actuators.max_norm_m_s2) u *= *m.actuators.max_norm_m_s2 / u.norm();
+    if (!s.thrust_map.isIdentity(0.0)) u = s.thrust_map.topLeftCorner(s.nu, s.nu) * u;
     if (k == N) u.setZero();
     // Record.
     tr.t.push_back(t);

@@ -52,14 +52,14 @@ void prepare_trace(Trace& tr, const Scenario& s, Eigen::Index nz, Eigen::Index n
 
 }  // namespace detail
 
-namespace {
-
 // The gains a method flies: a design on a mission copy, reshaped for the method.
 struct MethodDesign {
   mission::Mission mission;
   gaingen::Design design;
   bool full_state = false;
 };
+
+namespace {
 
 mission::Mission with_controller(const mission::Mission& m, Method method) {
   mission::Mission c = m;
@@ -167,12 +167,19 @@ void dispatch(const Scenario& s, const MethodDesign& md, mission::Arithmetic a, 
 
 }  // namespace
 
-MethodResult run_method(const Scenario& s, const mission::Mission& m, Method method, mission::Arithmetic a,
+PreparedMethod prepare_method(const mission::Mission& m, Method method) {
+  PreparedMethod p;
+  p.method = method;
+  if (method != Method::open_loop) p.design = std::make_shared<const MethodDesign>(design_for(m, method));
+  return p;
+}
+
+MethodResult fly_method(const Scenario& s, const PreparedMethod& prepared, mission::Arithmetic a,
                         const std::string& mission_sha256, const Progress& progress) {
   MethodResult out;
-  out.method = method;
+  out.method = prepared.method;
   out.arithmetic = a;
-  if (method == Method::open_loop) {
+  if (prepared.method == Method::open_loop) {
     const auto none = [&s](const Eigen::VectorXd&, bool) {
       detail::StepOutput o;
       o.command = Eigen::VectorXd::Zero(s.nu);
@@ -181,15 +188,20 @@ MethodResult run_method(const Scenario& s, const mission::Mission& m, Method met
     detail::fly(s, false, 0, 0, none, out, progress);
     out.gains_source = "none";
   } else {
-    const MethodDesign md = design_for(m, method);
+    const MethodDesign& md = *prepared.design;
     if (a == mission::Arithmetic::q31) {
-      detail::fly_q31(s, md.design, md.full_state, method, mission_sha256, out, progress);
+      detail::fly_q31(s, md.design, md.full_state, prepared.method, mission_sha256, out, progress);
     } else {
       dispatch(s, md, a, out, progress);
     }
   }
   out.metrics = compute_metrics(out.trace, s.sample_time_s);
   return out;
+}
+
+MethodResult run_method(const Scenario& s, const mission::Mission& m, Method method, mission::Arithmetic a,
+                        const std::string& mission_sha256, const Progress& progress) {
+  return fly_method(s, prepare_method(m, method), a, mission_sha256, progress);
 }
 
 void require_q31_tables(const std::string& mission_sha256) { (void)detail::compiled_q31_tables(mission_sha256); }

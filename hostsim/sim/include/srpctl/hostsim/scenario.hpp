@@ -55,6 +55,9 @@ struct Scenario {
   double sample_time_s = 0.0;
   long samples = 0;                    // horizon / sample time, rounded to the nearest integer
   astro::Dopri5Options integrator;
+  // Thrusters: the applied acceleration is thrust_map * sat(command) (upper-left nu x nu block);
+  // identity by default, a scaled rotation about z for a Monte Carlo run's thrust dispersions.
+  Eigen::Matrix3d thrust_map = Eigen::Matrix3d::Identity();
 };
 
 /// Builds the scenario of a validated mission. Throws astro::LambertError / AstroError (bad geometry),

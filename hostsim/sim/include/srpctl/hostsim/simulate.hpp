@@ -23,6 +23,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -86,6 +87,17 @@ using Progress = std::function<void(double)>;
 /// gaingen implements it), Unsupported for dimensions or an arithmetic hostsim has no code for.
 MethodResult run_method(const Scenario& scenario, const mission::Mission& mission, Method method,
                         mission::Arithmetic arithmetic, const std::string& mission_sha256, const Progress& progress = {});
+
+/// A method's gains designed once (gaingen::design on the nominal mission), to fly many dispersed
+/// scenarios (Monte Carlo): run_method = fly_method(prepare_method). Throws as run_method.
+struct MethodDesign;
+struct PreparedMethod {
+  Method method = Method::open_loop;
+  std::shared_ptr<const MethodDesign> design;  // empty for open-loop
+};
+PreparedMethod prepare_method(const mission::Mission& mission, Method method);
+MethodResult fly_method(const Scenario& scenario, const PreparedMethod& prepared, mission::Arithmetic arithmetic,
+                        const std::string& mission_sha256, const Progress& progress = {});
 
 /// Throws Unsupported unless q31 tables generated from this mission file are compiled in.
 void require_q31_tables(const std::string& mission_sha256);
