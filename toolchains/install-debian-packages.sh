@@ -23,6 +23,8 @@ packages=(
   python3 python3-numpy python3-scipy python3-matplotlib valgrind
   # the report's browser test (headless)
   chromium
+  # Monte Carlo shards under GNU parallel (docs/montecarlo.md, tests/host/hostsim/montecarlo_cli_test.py)
+  parallel
 )
 if [[ "${1:-}" == "reference" ]]; then
   packages+=(octave octave-control)

@@ -25,3 +25,11 @@ catch_discover_tests(hostsim_tests TEST_PREFIX "hostsim.")
 add_test(NAME hostsim.report.renders_in_chromium
   COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/report_test.py" "$<TARGET_FILE:gaingen>" "$<TARGET_FILE:hostsim>"
           "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/report")
+
+# hostsim montecarlo / merge: split-independence (shards, jobs, GNU parallel, single re-runs), statistics
+# against numpy, failed runs listed, bad input.
+foreach(case sharded jobs rerun parallel statistics failed-listed bad-input)
+  add_test(NAME hostsim.montecarlo_cli.${case}
+    COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/montecarlo_cli_test.py" "$<TARGET_FILE:hostsim>"
+            "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/montecarlo-${case}" ${case})
+endforeach()

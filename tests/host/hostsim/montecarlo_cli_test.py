@@ -1,0 +1,208 @@
+#!/usr/bin/python3
+"""hostsim montecarlo / merge end to end on a 20 s copy of the paper mission with dispersions:
+sharded + merged == unsharded and 1 job == 2 jobs byte for byte, a run re-run alone reproduces its rows,
+the GNU parallel path gives the same bytes, statistics.json agrees with numpy on runs.csv, failed runs are
+counted and listed, bad input exits 2 and writes nothing.
+Usage: montecarlo_cli_test.py HOSTSIM SOURCE_DIR WORKDIR CASE"""
+import csv
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+
+HOSTSIM, SOURCE, WORK, CASE = sys.argv[1:5]
+PAPER = os.path.join(SOURCE, "missions", "paper.toml")
+FILES = ("runs.csv", "statistics.json", "campaign.json")
+RUNS, SEED = 24, 2026
+
+DISPERSIONS = """
+[montecarlo]
+injection_position_sigma = 100.0
+injection_velocity_sigma = 1.0
+srp_area_sigma = 0.1
+srp_mass_sigma = 0.02
+srp_reflectivity_sigma = 0.05
+srp_incidence_sigma = 0.01
+sensor_bias_sigma = 0.5
+thrust_scale_sigma = 0.02
+thrust_misalignment_sigma = 0.005
+"""
+
+
+def fresh(name):
+    path = os.path.join(WORK, name)
+    shutil.rmtree(path, ignore_errors=True)
+    return path
+
+
+def mission(extra=DISPERSIONS, name="paper20.toml"):
+    with open(PAPER) as f:
+        text = f.read()
+    assert "horizon = 4000.0" in text
+    text = text.replace("horizon = 4000.0", "horizon = 20.0") + extra
+    os.makedirs(WORK, exist_ok=True)
+    path = os.path.join(WORK, name)
+    with open(path, "w") as f:
+        f.write(text)
+    return path
+
+
+def mc(*args, env=None):
+    e = dict(os.environ)
+    e.pop("SLURM_ARRAY_TASK_ID", None)
+    e.pop("SLURM_ARRAY_TASK_COUNT", None)
+    e.update(env or {})
+    return subprocess.run([HOSTSIM, *args], capture_output=True, text=True, timeout=120, env=e)
+
+
+def campaign(out, *extra, runs=RUNS, env=None, m=None):
+    r = mc("montecarlo", m or mission(), "--runs", str(runs), "--seed", str(SEED), "--out", out, *extra, env=env)
+    if r.returncode != 0:
+        sys.exit(f"montecarlo {extra} failed ({r.returncode}): {r.stderr}")
+    return out
+
+
+def read(d, f):
+    with open(os.path.join(d, f), "rb") as fh:
+        return fh.read()
+
+
+def same(a, b, what):
+    for f in FILES:
+        if read(a, f) != read(b, f):
+            sys.exit(f"{what}: {f} differs between {a} and {b}")
+
+
+def check_sharded():
+    whole = campaign(fresh("whole"), "--jobs", "1")
+    shards = [campaign(fresh(f"shard{k}"), "--shard", f"{k}/3", "--jobs", "1") for k in range(3)]
+    merged = fresh("merged")
+    r = mc("merge", shards[2], shards[0], shards[1], "--out", merged)
+    if r.returncode != 0:
+        sys.exit(f"merge failed: {r.stderr}")
+    same(whole, merged, "3 shards merged vs unsharded")
+    # The Slurm array variables select the same shard as --shard.
+    slurm = campaign(fresh("slurm1"), "--jobs", "1", env={"SLURM_ARRAY_TASK_ID": "1", "SLURM_ARRAY_TASK_COUNT": "3"})
+    same(shards[1], slurm, "SLURM_ARRAY_TASK_ID=1 of 3 vs --shard 1/3")
+    rows = read(shards[1], "runs.csv").decode().splitlines()[1:]
+    if not rows or any(int(line.split(",")[0]) % 3 != 1 for line in rows):
+        sys.exit("shard 1/3 holds runs with index % 3 != 1")
+
+
+def check_jobs():
+    same(campaign(fresh("jobs1"), "--jobs", "1"), campaign(fresh("jobs2"), "--jobs", "2"), "1 job vs 2 jobs")
+
+
+def check_rerun():
+    whole = read(campaign(fresh("whole-r"), "--jobs", "2"), "runs.csv").decode().splitlines()
+    for k in (0, 13, RUNS - 1):
+        alone = read(campaign(fresh(f"alone{k}"), "--shard", f"{k}/{RUNS}"), "runs.csv").decode().splitlines()
+        want = [line for line in whole[1:] if line.split(",")[0] == str(k)]
+        if alone[0] != whole[0] or alone[1:] != want or len(want) != 3:
+            sys.exit(f"run {k} alone:\n{alone[1:]}\nin the campaign:\n{want}")
+
+
+def check_parallel():
+    if shutil.which("parallel") is None:
+        sys.exit("GNU parallel not installed (toolchains/install-debian-packages.sh installs Debian's parallel)")
+    m = mission()
+    base = fresh("gnu")
+    os.makedirs(base)
+    # The command line of docs/montecarlo.md.
+    cmd = (f"parallel --will-cite --halt now,fail=1 -j 2 '{HOSTSIM}' montecarlo '{m}' --runs {RUNS} --seed {SEED} "
+           f"--jobs 1 --shard {{}}/4 --out '{base}/shard-{{}}' ::: 0 1 2 3")
+    r = subprocess.run(cmd, shell=True, capture_output=True, text=True, timeout=300)
+    if r.returncode != 0:
+        sys.exit(f"parallel failed ({r.returncode}): {r.stderr}")
+    r = mc("merge", *[f"{base}/shard-{k}" for k in range(4)], "--out", f"{base}/merged")
+    if r.returncode != 0:
+        sys.exit(f"merge failed: {r.stderr}")
+    same(campaign(fresh("whole-p"), "--jobs", "2"), f"{base}/merged", "GNU parallel 4 shards merged vs unsharded")
+
+
+def check_statistics():
+    import numpy as np
+    out = campaign(fresh("stats"))
+    stats = json.loads(read(out, "statistics.json"))
+    with open(os.path.join(out, "runs.csv")) as f:
+        rows = list(csv.DictReader(f))
+    metrics = ("terminal_error_m", "rms_error_m", "control_energy", "settling_time_s", "steady_state_error_m",
+               "peak_error_m")
+    for method, s in stats["methods"].items():
+        mine = [r for r in rows if r["method"] == method]
+        if s["runs"] != len(mine) or len(mine) != RUNS:
+            sys.exit(f"{method}: runs {s['runs']} vs {len(mine)} rows")
+        for status in ("ok", "saturated", "diverged", "failed"):
+            if s["status"][status] != sum(r["status"] == status for r in mine):
+                sys.exit(f"{method}: status count {status} wrong")
+        for name in metrics:
+            vals = [(int(r["run"]), float(r[name])) for r in mine if r[name] not in ("", "nan", "inf")]
+            v = np.array([x for _, x in vals])
+            got = s["metrics"][name]
+            runs = np.array([k for k, _ in vals])
+            want = {"mean": v.mean(), "std": v.std(ddof=1), "p50": np.percentile(v, 50), "p90": np.percentile(v, 90),
+                    "p99": np.percentile(v, 99), "three_sigma": 3 * v.std(ddof=1),
+                    "mean_plus_three_sigma": v.mean() + 3 * v.std(ddof=1), "worst": v.max()}
+            if got["count"] != len(v) or got["missing"] != len(mine) - len(v):
+                sys.exit(f"{method} {name}: count {got['count']} vs {len(v)}")
+            for key, w in want.items():
+                # 1e-12 relative: numpy sums pairwise, hostsim left to right.
+                if not math.isclose(got[key], float(w), rel_tol=1e-12, abs_tol=1e-300):
+                    sys.exit(f"{method} {name} {key}: {got[key]!r} vs numpy {float(w)!r}")
+            if got["worst_run"] != int(runs[np.argmax(v)]):
+                sys.exit(f"{method} {name}: worst_run {got['worst_run']} vs {int(runs[np.argmax(v)])}")
+
+
+def check_failed_listed():
+    # A 100 % mass dispersion makes some mass factors negative: those runs fail, counted and listed.
+    m = mission(DISPERSIONS.replace("srp_mass_sigma = 0.02", "srp_mass_sigma = 1.0"), "paper20-mass.toml")
+    out = campaign(fresh("failed"), m=m)
+    with open(os.path.join(out, "runs.csv")) as f:
+        rows = list(csv.DictReader(f))
+    bad = sorted({int(r["run"]) for r in rows if float(r["srp_mass_factor"]) <= 0})
+    if not bad:
+        sys.exit("the test mission drew no negative mass factor: choose another sigma or seed")
+    stats = json.loads(read(out, "statistics.json"))
+    for method, s in stats["methods"].items():
+        listed = [e["run"] for e in s["failed"]]
+        if listed != bad or s["status"]["failed"] != len(bad) or s["metrics"]["rms_error_m"]["missing"] != len(bad):
+            sys.exit(f"{method}: failed runs {listed} (count {s['status']['failed']}), expected {bad}")
+        if not all("mass" in e["reason"] for e in s["failed"]):
+            sys.exit(f"{method}: failure reasons {s['failed']}")
+
+
+def check_bad_input():
+    m = mission()
+    a = campaign(fresh("bad-a"), "--shard", "0/2")
+    b = campaign(fresh("bad-b"), "--shard", "1/2", runs=RUNS + 1)
+    cases = [
+        ("montecarlo", m, "--runs", "0", "--seed", "1"),
+        ("montecarlo", m, "--runs", "-3", "--seed", "1"),
+        ("montecarlo", m, "--runs", "5", "--seed", "1", "--shard", "3/3"),
+        ("montecarlo", m, "--runs", "5", "--seed", "1", "--shard", "1-3"),
+        ("montecarlo", m, "--runs", "5", "--seed", "1", "--shard", "1/0"),
+        ("montecarlo", m, "--runs", "5", "--seed", "1", "--method", "bogus"),
+        ("montecarlo", os.path.join(WORK, "missing.toml"), "--runs", "5", "--seed", "1"),
+        ("merge", a, b),   # different campaigns (runs differ)
+        ("merge", a, a),   # the same shard twice
+        ("merge", a),      # a shard missing
+    ]
+    for args in cases:
+        out = fresh("bad-out")
+        r = mc(*args, "--out", out)
+        if r.returncode != 2 or "error" not in r.stderr or os.path.exists(out):
+            sys.exit(f"{args}: exit {r.returncode}, stderr {r.stderr!r}, output written: {os.path.exists(out)}")
+    r = mc("montecarlo", m, "--runs", "5", "--seed", "1", "--out", fresh("bad-out"),
+           env={"SLURM_ARRAY_TASK_ID": "4", "SLURM_ARRAY_TASK_COUNT": "2"})
+    if r.returncode != 2 or "SLURM" not in r.stderr:
+        sys.exit(f"bad SLURM shard: exit {r.returncode}, {r.stderr!r}")
+    r = mc("merge", a, b, "--out", fresh("bad-out"))
+    if "different campaign" not in r.stderr:
+        sys.exit(f"merge of different campaigns: unclear message {r.stderr!r}")
+
+
+{"sharded": check_sharded, "jobs": check_jobs, "rerun": check_rerun, "parallel": check_parallel,
+ "statistics": check_statistics, "failed-listed": check_failed_listed, "bad-input": check_bad_input}[CASE]()
+print(f"montecarlo_cli_test {CASE}: ok")
