@@ -55,9 +55,9 @@ void fly(const Scenario& s, bool full_state, Eigen::Index nz, Eigen::Index nd, S
       for (Eigen::Index i = 0; i < s.ny; ++i) noise(i) = rng.normal() * m.sensors.position_noise_m(i);
       // What the sensor reports: the absolute position for physical plants (quantized there), C x else.
       Eigen::VectorXd reported = s.plant.C * x + m.sensors.bias_m + noise;
-      Eigen::VectorXd offset = Eigen::VectorXd::Zero(s.ny);
-      if (s.physical) offset = reference_at(s, t).r_N.head(s.ny);
       if (q > 0.0) {
+        Eigen::VectorXd offset = Eigen::VectorXd::Zero(s.ny);
+        if (s.physical) offset = reference_at(s, t).r_N.head(s.ny);
         for (Eigen::Index i = 0; i < s.ny; ++i) reported(i) = q * std::round((reported(i) + offset(i)) / q) - offset(i);
       }
       y = reported;
@@ -74,22 +74,24 @@ void fly(const Scenario& s, bool full_state, Eigen::Index nz, Eigen::Index nd, S
     if (k == N) u.setZero();
     // Record.
     tr.t.push_back(t);
-    tr.x.insert(tr.x.end(), x.data(), x.data() + x.size());
     const Eigen::VectorXd e = s.plant.C * x;
     tr.e.insert(tr.e.end(), e.data(), e.data() + e.size());
-    tr.z.insert(tr.z.end(), so.estimate.data(), so.estimate.data() + so.estimate.size());
-    tr.command.insert(tr.command.end(), so.command.data(), so.command.data() + so.command.size());
     tr.u.insert(tr.u.end(), u.data(), u.data() + u.size());
-    for (Eigen::Index i = 0; i < ny; ++i) tr.y.push_back(valid ? y(i) : std::numeric_limits<double>::quiet_NaN());
-    tr.valid.push_back(valid ? 1 : 0);
-    tr.used.push_back(so.used ? 1 : 0);
-    tr.rejection.push_back(so.rejection);
-    tr.degraded.push_back(so.degraded ? 1 : 0);
-    tr.saturated.push_back(so.saturated);
     ++tr.rows;
     if (so.used) ++out.measurements_used;
     if (so.rejection != 0) ++out.rejected;
     if (so.saturated != 0) ++out.saturated_steps;
+    if (s.record_full_trace) {  // the rest of the trace (scenario.hpp)
+      tr.x.insert(tr.x.end(), x.data(), x.data() + x.size());
+      tr.z.insert(tr.z.end(), so.estimate.data(), so.estimate.data() + so.estimate.size());
+      tr.command.insert(tr.command.end(), so.command.data(), so.command.data() + so.command.size());
+      for (Eigen::Index i = 0; i < ny; ++i) tr.y.push_back(valid ? y(i) : std::numeric_limits<double>::quiet_NaN());
+      tr.valid.push_back(valid ? 1 : 0);
+      tr.used.push_back(so.used ? 1 : 0);
+      tr.rejection.push_back(so.rejection);
+      tr.degraded.push_back(so.degraded ? 1 : 0);
+      tr.saturated.push_back(so.saturated);
+    }
     if (k == N) break;
     y6 = advance(s, t, static_cast<double>(k + 1) * T, y6, u, &out.integrator);
     if (progress && k >= next_report) {

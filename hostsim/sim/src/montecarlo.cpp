@@ -445,6 +445,7 @@ std::vector<RunRow> run_campaign(const mission::Mission& mission, const Campaign
       try {
         dm.emplace(dispersed_mission(mission, d));
         sc.emplace(build_scenario(*dm));
+        sc->record_full_trace = false;  // metrics only
         const double ct = std::cos(d.thrust_misalignment_rad), st = std::sin(d.thrust_misalignment_rad);
         if (d.thrust_scale != 1.0 || d.thrust_misalignment_rad != 0.0) {
           Eigen::Matrix3d map = Eigen::Matrix3d::Identity();

@@ -42,11 +42,12 @@ void prepare_trace(Trace& tr, const Scenario& s, Eigen::Index nz, Eigen::Index n
   tr.ny = ny;
   const auto rows = static_cast<std::size_t>(s.samples + 1);
   tr.t.reserve(rows);
-  tr.x.reserve(rows * static_cast<std::size_t>(s.n));
   tr.e.reserve(rows * static_cast<std::size_t>(s.ny));
+  tr.u.reserve(rows * static_cast<std::size_t>(s.nu));
+  if (!s.record_full_trace) return;
+  tr.x.reserve(rows * static_cast<std::size_t>(s.n));
   tr.z.reserve(rows * static_cast<std::size_t>(nz));
   tr.command.reserve(rows * static_cast<std::size_t>(s.nu));
-  tr.u.reserve(rows * static_cast<std::size_t>(s.nu));
   tr.y.reserve(rows * static_cast<std::size_t>(ny));
 }
 

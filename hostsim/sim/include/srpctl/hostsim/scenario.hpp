@@ -58,6 +58,9 @@ struct Scenario {
   // Thrusters: the applied acceleration is thrust_map * sat(command) (upper-left nu x nu block);
   // identity by default, a scaled rotation about z for a Monte Carlo run's thrust dispersions.
   Eigen::Matrix3d thrust_map = Eigen::Matrix3d::Identity();
+  // false: the trace keeps only t, e and u (what compute_metrics reads), the rest stays empty (Monte Carlo:
+  // a third of a run's time went to recording the full trace, bench/hostsim/montecarlo_bench.py).
+  bool record_full_trace = true;
 };
 
 /// Builds the scenario of a validated mission. Throws astro::LambertError / AstroError (bad geometry),
