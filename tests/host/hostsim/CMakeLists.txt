@@ -10,7 +10,7 @@ foreach(case bad-input infeasible outputs deterministic q31)
             "${CMAKE_CURRENT_BINARY_DIR}/run-${case}" ${case})
 endforeach()
 
-add_executable(hostsim_tests random_test.cpp gains_from_design_test.cpp simulate_test.cpp)
+add_executable(hostsim_tests random_test.cpp gains_from_design_test.cpp simulate_test.cpp montecarlo_test.cpp)
 target_include_directories(hostsim_tests PRIVATE "${PROJECT_SOURCE_DIR}/tests/reference/hostsim")
 target_link_libraries(hostsim_tests PRIVATE srpctl_catch_main srpctl::hostsim_sim Catch2::Catch2)
 target_compile_definitions(hostsim_tests PRIVATE "SRPCTL_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
