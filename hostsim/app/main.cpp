@@ -6,6 +6,11 @@
 // arithmetic, dimensions or q31 tables not compiled in); 3 the method's design is infeasible (with
 // --method all such a method is listed under "unavailable" instead); 1 anything else. Nothing is written
 // unless every requested output was computed.
+//   hostsim montecarlo MISSION.toml --runs N --seed S [--jobs J] [--shard K/M] [--method NAME|all]
+//                      [--arith A] [--diverged-above M] --out DIR
+//   hostsim merge DIR1 DIR2 ... --out DIR
+// a dispersed campaign and the merge of its shards (docs/montecarlo.md); exit 2 for bad input (runs <= 0,
+// bad shard spec, shards of different campaigns), 3 infeasible design, 1 other; nothing written on failure.
 //   hostsim lambert --mu MU --r1 X,Y[,Z] --r2 X,Y[,Z] --tof T [--revs M] [--retrograde]
 // prints {"solutions": [{"revs": N, "branch": "low"|"high"|null, "v1": [...], "v2": [...]}, ...]} for
 // every N = 0..M (N = 0 first, then the low and high branch of each N), in the units of MU (km^3/s^2
@@ -183,22 +188,9 @@ int run(const RunOptions& o) {
       files.emplace_back(std::string(hs::to_string(r.method)) + ".csv", hs::trace_csv(scenario, r));
     files.emplace_back("metrics.json", hs::metrics_json(scenario, results, unavailable));
     const std::string table = hs::summary_table(scenario, results, unavailable);
-    // Each file is staged whole (write_file_atomically) under a hidden name, and only when every one is
-    // staged are they renamed into place: a failure while writing (disk full) leaves none of them.
-    std::filesystem::create_directories(o.out_dir);
-    const std::filesystem::path dir(o.out_dir);
-    std::vector<std::filesystem::path> staged;
-    try {
-      for (const auto& [name, text] : files) {
-        staged.push_back(dir / ("." + name + ".hostsim-staged"));
-        ms::write_file_atomically(staged.back(), text);
-      }
-    } catch (...) {
-      std::error_code ignored;
-      for (const auto& path : staged) std::filesystem::remove(path, ignored);
-      throw;
-    }
-    for (std::size_t i = 0; i < files.size(); ++i) std::filesystem::rename(staged[i], dir / files[i].first);
+    // Each file is staged whole under a hidden name, and only when every one is staged are they renamed
+    // into place: a failure while writing (disk full) leaves none of them.
+    hs::write_files_atomically(o.out_dir, files);
     std::cout << "mission " << mission.mission.name << " (" << ms::to_string(mission.plant.model) << " plant, "
               << scenario.samples << " samples of " << scenario.sample_time_s << " s, arithmetic " << o.arith << ")\n"
               << table;

@@ -15,6 +15,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "srpctl/hostsim/output.hpp"
 #include "srpctl/hostsim/random.hpp"
 #include "srpctl/hostsim/scenario.hpp"
 #include "srpctl/mission/atomic_file.hpp"
@@ -24,15 +25,7 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-void put(std::string& out, double v) {
-  if (std::isnan(v)) {
-    out += "nan";
-    return;
-  }
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  out.append(buf, r.ptr);
-}
+void put(std::string& out, double v) { append_number(out, v); }
 
 template <typename Int>
 void put_int(std::string& out, Int v) {

@@ -7,9 +7,8 @@
 #include <nlohmann/json.hpp>
 
 namespace srpctl::hostsim {
-namespace {
 
-void put(std::string& out, double v) {
+void append_number(std::string& out, double v) {
   if (std::isnan(v)) {
     out += "nan";
     return;
@@ -18,6 +17,10 @@ void put(std::string& out, double v) {
   const auto r = std::to_chars(buf, buf + sizeof buf, v);
   out.append(buf, r.ptr);
 }
+
+namespace {
+
+void put(std::string& out, double v) { append_number(out, v); }
 
 void put(std::string& out, unsigned v) {
   char buf[16];

@@ -93,11 +93,13 @@ std::vector<std::pair<std::string, std::string>> campaign_files(const Campaign& 
                                                                 const std::vector<RunRow>& rows);
 
 /// Reads the shard directories (campaign.json + runs.csv) and returns the files of the whole campaign, the
-/// same bytes an unsharded run writes. Throws mission::InputError-free std::invalid_argument with a
-/// message naming the directory when shards differ in campaign, repeat or miss one, or a file is malformed.
+/// same bytes an unsharded run writes. Throws std::invalid_argument, naming the file, when the shards are of
+/// different campaigns, one is repeated or missing, or a file is malformed.
 std::vector<std::pair<std::string, std::string>> merge_shards(const std::vector<std::filesystem::path>& dirs);
 
-/// Writes the files into dir: all staged under hidden names first, then renamed (nothing on failure).
+/// Writes the files into dir (created if missing): all staged whole under hidden names first
+/// (mission::write_file_atomically), then renamed; a failure while staging leaves none of them.
+/// Also what `hostsim run` writes with.
 void write_files_atomically(const std::filesystem::path& dir, const std::vector<std::pair<std::string, std::string>>& files);
 
 }  // namespace srpctl::hostsim

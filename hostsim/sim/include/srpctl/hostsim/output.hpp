@@ -18,6 +18,9 @@
 
 namespace srpctl::hostsim {
 
+/// Appends v in shortest round-trip form (std::to_chars; "nan" for NaN): the CSVs' number format.
+void append_number(std::string& out, double v);
+
 std::string trace_csv(const Scenario& s, const MethodResult& r);
 
 struct Unavailable {
