@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""hostsim montecarlo / merge end to end on a 20 s copy of the paper mission with dispersions:
+"""hostsim montecarlo / merge end to end on a 20 s copy of the paper mission with dispersions (and, for
+jobs, leo-cubesat as shipped):
 sharded + merged == unsharded and 1 job == 2 jobs byte for byte, a run re-run alone reproduces its rows,
 the GNU parallel path gives the same bytes, statistics.json agrees with numpy on runs.csv, failed runs are
 counted and listed, bad input exits 2 and writes nothing.
@@ -93,6 +94,15 @@ def check_sharded():
 
 def check_jobs():
     same(campaign(fresh("jobs1"), "--jobs", "1"), campaign(fresh("jobs2"), "--jobs", "2"), "1 job vs 2 jobs")
+    # The 3D nonlinear (Encke) truth with noise, dropout, delay and saturation, as shipped.
+    leo = os.path.join(SOURCE, "missions", "leo-cubesat.toml")
+    one = campaign(fresh("leo1"), "--jobs", "1", runs=8, m=leo)
+    same(one, campaign(fresh("leo2"), "--jobs", "2", runs=8, m=leo), "leo-cubesat 1 job vs 2 jobs")
+    shards = [campaign(fresh(f"leo-s{k}"), "--shard", f"{k}/2", runs=8, m=leo) for k in range(2)]
+    r = mc("merge", *shards, "--out", fresh("leo-merged"))
+    if r.returncode != 0:
+        sys.exit(f"leo merge failed: {r.stderr}")
+    same(one, os.path.join(WORK, "leo-merged"), "leo-cubesat 2 shards merged vs unsharded")
 
 
 def check_rerun():
