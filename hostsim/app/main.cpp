@@ -22,6 +22,7 @@
 #include <CLI/CLI.hpp>
 #include <Eigen/Dense>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -216,7 +217,7 @@ struct MonteCarloOptions {
   std::string mission_file;
   std::string out_dir;
   long runs = 0;
-  std::uint64_t seed = 0;
+  std::string seed;  // decimal 0 .. 2^64-1 (parsed here: CLI11 would wrap "-1")
   int jobs = 0;  // 0: all cores
   std::string shard;
   std::string method;  // empty: the mission's controlled methods
@@ -247,7 +248,12 @@ int montecarlo(const MonteCarloOptions& o) {
   namespace hs = srpctl::hostsim;
   namespace ms = srpctl::mission;
   try {
-    if (o.runs <= 0) throw BadInput("--runs: " + std::to_string(o.runs) + ": expected a number of runs >= 1");
+    if (o.runs <= 0 || o.runs > 10000000)
+      throw BadInput("--runs: " + std::to_string(o.runs) + ": expected a number of runs from 1 to 10^7");
+    std::uint64_t seed = 0;
+    const auto parsed = std::from_chars(o.seed.data(), o.seed.data() + o.seed.size(), seed);
+    if (o.seed.empty() || o.seed[0] == '-' || parsed.ec != std::errc() || parsed.ptr != o.seed.data() + o.seed.size())
+      throw BadInput("--seed: \"" + o.seed + "\": expected a decimal integer from 0 to 2^64-1");
     if (o.jobs < 0) throw BadInput("--jobs: " + std::to_string(o.jobs) + ": expected >= 1 (0 or absent: all cores)");
     if (o.diverged_above_m && !(*o.diverged_above_m > 0.0))
       throw BadInput("--diverged-above: expected a terminal error > 0 [m]");
@@ -271,7 +277,7 @@ int montecarlo(const MonteCarloOptions& o) {
     const ms::Mission mission = ms::parse_mission(bytes, o.mission_file);
     hs::CampaignOptions co;
     co.campaign.mission_sha256 = srpctl::gaingen::sha256_hex(bytes);
-    co.campaign.seed = o.seed;
+    co.campaign.seed = seed;
     co.campaign.runs = o.runs;
     co.campaign.arithmetic = arith;
     co.campaign.diverged_above_m = o.diverged_above_m;

@@ -190,6 +190,9 @@ def check_bad_input():
     cases = [
         ("montecarlo", m, "--runs", "0", "--seed", "1"),
         ("montecarlo", m, "--runs", "-3", "--seed", "1"),
+        ("montecarlo", m, "--runs", "20000000", "--seed", "1"),
+        ("montecarlo", m, "--runs", "5", "--seed", "-1"),
+        ("montecarlo", m, "--runs", "5", "--seed", "18446744073709551616"),
         ("montecarlo", m, "--runs", "5", "--seed", "1", "--shard", "3/3"),
         ("montecarlo", m, "--runs", "5", "--seed", "1", "--shard", "1-3"),
         ("montecarlo", m, "--runs", "5", "--seed", "1", "--shard", "1/0"),
