@@ -10,7 +10,7 @@ foreach(case bad-input infeasible outputs deterministic q31)
             "${CMAKE_CURRENT_BINARY_DIR}/run-${case}" ${case})
 endforeach()
 
-add_executable(hostsim_tests random_test.cpp gains_from_design_test.cpp simulate_test.cpp)
+add_executable(hostsim_tests random_test.cpp gains_from_design_test.cpp simulate_test.cpp montecarlo_test.cpp)
 target_include_directories(hostsim_tests PRIVATE "${PROJECT_SOURCE_DIR}/tests/reference/hostsim")
 target_link_libraries(hostsim_tests PRIVATE srpctl_catch_main srpctl::hostsim_sim Catch2::Catch2)
 target_compile_definitions(hostsim_tests PRIVATE "SRPCTL_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
@@ -25,3 +25,11 @@ catch_discover_tests(hostsim_tests TEST_PREFIX "hostsim.")
 add_test(NAME hostsim.report.renders_in_chromium
   COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/report_test.py" "$<TARGET_FILE:gaingen>" "$<TARGET_FILE:hostsim>"
           "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/report")
+
+# hostsim montecarlo / merge: split-independence (shards, jobs, GNU parallel, single re-runs), statistics
+# against numpy, failed runs listed, bad input.
+foreach(case sharded jobs rerun parallel statistics failed-listed bad-input)
+  add_test(NAME hostsim.montecarlo_cli.${case}
+    COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/montecarlo_cli_test.py" "$<TARGET_FILE:hostsim>"
+            "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/montecarlo-${case}" ${case})
+endforeach()
