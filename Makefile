@@ -32,13 +32,16 @@ demo: setup
 	cat $(DEMO_OUT)/gaingen.txt
 	build/host/bin/hostsim run missions/paper.toml --out $(DEMO_OUT)/run --method all
 	build/host/bin/hostsim run missions/srp-drift-24h.toml --out $(DEMO_OUT)/srp-drift-24h --method open-loop
-	build/host/bin/hostsim report $(DEMO_OUT)/run --design $(DEMO_OUT)/gains/design.json --drift $(DEMO_OUT)/srp-drift-24h
+	build/host/bin/hostsim montecarlo missions/paper.toml --runs 200 --seed 2026 --out $(DEMO_OUT)/montecarlo
+	build/host/bin/hostsim report $(DEMO_OUT)/run --design $(DEMO_OUT)/gains/design.json --drift $(DEMO_OUT)/srp-drift-24h \
+	  --montecarlo $(DEMO_OUT)/montecarlo
 	tests/target/compare-digests.sh build host cortex-m4f > $(DEMO_OUT)/host-vs-cortex-m4f.txt.tmp
 	mv $(DEMO_OUT)/host-vs-cortex-m4f.txt.tmp $(DEMO_OUT)/host-vs-cortex-m4f.txt
 	cat $(DEMO_OUT)/host-vs-cortex-m4f.txt
 	@echo "demo: designed the paper mission's gains ($(DEMO_OUT)/gains/gains.hpp, design.json), flew every method"
 	@echo "      against the truth model with the firmware step in the loop ($(DEMO_OUT)/run/*.csv, metrics.json),"
-	@echo "      wrote the report ($(DEMO_OUT)/run/report.html), and ran the firmware step from the generated tables"
+	@echo "      ran a 200-run Monte Carlo campaign ($(DEMO_OUT)/montecarlo), wrote the report"
+	@echo "      ($(DEMO_OUT)/run/report.html), and ran the firmware step from the generated tables"
 	@echo "      in double, float and q31 on the host and on an emulated Cortex-M4F (QEMU mps2-an386) through"
 	@echo "      injected measurement faults, comparing every command bit: $(DEMO_OUT)/host-vs-cortex-m4f.txt."
 

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Runs per second of `hostsim montecarlo` against --jobs for the paper mission (4000 s horizon, 0.1 s
 sample, its three controlled methods per run), whole process, wall clock, best of --repeat.
-The paper mission has no [montecarlo] section; the one below is appended to a copy (the test's dispersions).
+The paper mission's own [montecarlo] dispersions.
 Usage: montecarlo_bench.py HOSTSIM [--runs N] [--jobs 1,2] [--repeat R] [--method M]"""
 import argparse
 import os
@@ -11,18 +11,6 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 PAPER = os.path.join(HERE, "..", "..", "missions", "paper.toml")
-DISPERSIONS = """
-[montecarlo]
-injection_position_sigma = 100.0
-injection_velocity_sigma = 1.0
-srp_area_sigma = 0.1
-srp_mass_sigma = 0.02
-srp_reflectivity_sigma = 0.05
-srp_incidence_sigma = 0.01
-sensor_bias_sigma = 0.5
-thrust_scale_sigma = 0.02
-thrust_misalignment_sigma = 0.005
-"""
 
 ap = argparse.ArgumentParser()
 ap.add_argument("hostsim")
@@ -32,9 +20,7 @@ ap.add_argument("--repeat", type=int, default=3)
 ap.add_argument("--method", default=None)
 a = ap.parse_args()
 with tempfile.TemporaryDirectory() as tmp:
-    mission = os.path.join(tmp, "paper-mc.toml")
-    with open(PAPER) as f, open(mission, "w") as g:
-        g.write(f.read() + DISPERSIONS)
+    mission = PAPER  # its [montecarlo] section: the dispersions of docs/montecarlo.md
     print(f"paper mission, 4000 s / 0.1 s, {a.runs} runs, methods: {a.method or 'lqr, observer-lqr, observer-lqr-dob'}")
     print(f"{'jobs':>4} {'best s':>8} {'runs/s':>8} {'method-runs/s':>14}")
     base = None

@@ -25,14 +25,14 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
-#include <thread>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -219,7 +219,7 @@ struct MonteCarloOptions {
   std::string out_dir;
   long runs = 0;
   std::string seed;  // decimal 0 .. 2^64-1 (parsed here: CLI11 would wrap "-1")
-  int jobs = 0;  // 0: all cores
+  int jobs = 0;      // 0: all cores
   std::string shard;
   std::string method;  // empty: the mission's controlled methods
   std::string arith = "double";
@@ -240,8 +240,7 @@ srpctl::hostsim::Shard parse_shard(const std::string& text, const char* what) {
   } catch (const std::exception&) {
     throw BadInput(std::string(what) + ": \"" + text + "\" is not K/M (two integers)");
   }
-  if (m < 1 || k < 0 || k >= m)
-    throw BadInput(std::string(what) + ": \"" + text + "\": expected 0 <= K < M");
+  if (m < 1 || k < 0 || k >= m) throw BadInput(std::string(what) + ": \"" + text + "\": expected 0 <= K < M");
   return {k, m};
 }
 
@@ -356,9 +355,10 @@ int merge(const std::vector<std::string>& dirs, const std::string& out_dir) {
 
 // `hostsim report DIR`: the figures are matplotlib's, so the page is drawn by Debian's Python
 // (hostsim/report/make_report.py); this process becomes that one and its exit status is the report's.
-int report(const std::string& dir, const std::string& design, const std::string& drift) {
+int report(const std::string& dir, const std::string& design, const std::string& drift, const std::string& campaign) {
   std::vector<std::string> args{SRPCTL_PYTHON, SRPCTL_REPORT_SCRIPT, dir};
-  for (const auto& [flag, value] : {std::pair{"--design", design}, std::pair{"--drift", drift}}) {
+  for (const auto& [flag, value] :
+       {std::pair{"--design", design}, std::pair{"--drift", drift}, std::pair{"--montecarlo", campaign}}) {
     if (value.empty()) continue;
     args.push_back(flag);
     args.push_back(value);
@@ -396,7 +396,7 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--method", run_options.method,
                       "open-loop, lqr, observer, observer-lqr, observer-lqr-dob, hinf or all (default)");
   run_cmd->add_option("--arith", run_options.arith, "firmware arithmetic: double (default), float or q31");
-  std::string report_dir, report_design, report_drift;
+  std::string report_dir, report_design, report_drift, report_campaign;
   CLI::App* report_cmd =
       app.add_subcommand("report", "write DIR/report.html and DIR/figures/ from a run's outputs and design.json");
   report_cmd->add_option("dir", report_dir, "a `hostsim run` output directory (with design.json or gains/design.json)")
@@ -405,6 +405,8 @@ int main(int argc, char** argv) {
                          "design.json to use (default: DIR/design.json, then DIR/gains/design.json)");
   report_cmd->add_option("--drift", report_drift,
                          "an open-loop run of missions/srp-drift-24h.toml (the paper's figure 1)");
+  report_cmd->add_option("--montecarlo", report_campaign,
+                         "a hostsim montecarlo output directory (statistics, dispersions)");
   MonteCarloOptions mc;
   double diverged_above = 0.0;
   CLI::App* mc_cmd = app.add_subcommand(
@@ -413,16 +415,18 @@ int main(int argc, char** argv) {
   mc_cmd->add_option("--runs", mc.runs, "number of runs of the whole campaign")->required();
   mc_cmd->add_option("--seed", mc.seed, "campaign seed")->required();
   mc_cmd->add_option("--jobs", mc.jobs, "threads (default: all cores)");
-  mc_cmd->add_option("--shard", mc.shard,
-                     "K/M: only the runs with index % M == K (default: SLURM_ARRAY_TASK_ID/SLURM_ARRAY_TASK_COUNT if set)");
+  mc_cmd->add_option(
+      "--shard", mc.shard,
+      "K/M: only the runs with index % M == K (default: SLURM_ARRAY_TASK_ID/SLURM_ARRAY_TASK_COUNT if set)");
   mc_cmd->add_option("--method", mc.method, "one method, or all (default: the mission's controlled methods)");
   mc_cmd->add_option("--arith", mc.arith, "firmware arithmetic: double (default), float or q31");
-  CLI::Option* div_opt =
-      mc_cmd->add_option("--diverged-above", diverged_above, "status diverged when the terminal error exceeds this [m]");
+  CLI::Option* div_opt = mc_cmd->add_option("--diverged-above", diverged_above,
+                                            "status diverged when the terminal error exceeds this [m]");
   mc_cmd->add_option("--out", mc.out_dir, "output directory (created if missing)")->required();
   std::vector<std::string> merge_dirs;
   std::string merge_out;
-  CLI::App* merge_cmd = app.add_subcommand("merge", "combine the shards of one campaign into what the unsharded run writes");
+  CLI::App* merge_cmd =
+      app.add_subcommand("merge", "combine the shards of one campaign into what the unsharded run writes");
   merge_cmd->add_option("dirs", merge_dirs, "shard output directories")->required();
   merge_cmd->add_option("--out", merge_out, "output directory")->required();
   try {
@@ -432,7 +436,7 @@ int main(int argc, char** argv) {
     return status == 0 ? kExitOk : kExitBadInput;
   }
   if (*run_cmd) return run(run_options);
-  if (*report_cmd) return report(report_dir, report_design, report_drift);
+  if (*report_cmd) return report(report_dir, report_design, report_drift, report_campaign);
   if (*mc_cmd) {
     if (div_opt->count() > 0) mc.diverged_above_m = diverged_above;
     return montecarlo(mc);

@@ -1,12 +1,13 @@
 #!/usr/bin/python3
 """The srpctl report: one self-contained HTML page (no network) from a design and its simulations.
 
-    make_report.py DIR [--design design.json] [--drift DRIFT_DIR]
+    make_report.py DIR [--design design.json] [--drift DRIFT_DIR] [--montecarlo CAMPAIGN_DIR]
 
 Reads DIR/design.json (or DIR/gains/design.json), DIR/metrics.json and DIR/<method>.csv when present
 (what `gaingen design` and `hostsim run` write), draws every figure with matplotlib as PNG and SVG under
 DIR/figures/, and writes DIR/report.html with the design summary, the metrics next to the paper's and every
-figure inlined (SVG). DRIFT_DIR is an open-loop run of missions/srp-drift-24h.toml (the paper's figure 1). Output is reproducible: no timestamps, fixed SVG ids. Files are written to a
+figure inlined (SVG). DRIFT_DIR is an open-loop run of missions/srp-drift-24h.toml (the paper's figure 1);
+CAMPAIGN_DIR a `hostsim montecarlo` output (runs.csv, statistics.json): its statistics and dispersions. Output is reproducible: no timestamps, fixed SVG ids. Files are written to a
 temporary name and renamed.
 """
 import argparse
@@ -266,6 +267,7 @@ def main(argv):
     ap.add_argument("dir")
     ap.add_argument("--design")
     ap.add_argument("--drift", help="an open-loop `hostsim run` of missions/srp-drift-24h.toml")
+    ap.add_argument("--montecarlo", help="a `hostsim montecarlo` output directory")
     args = ap.parse_args(argv)
     out_dir = args.dir
     design_path = args.design or next((p for p in (os.path.join(out_dir, "design.json"),
@@ -295,6 +297,14 @@ def main(argv):
             print(f"{args.drift}: error: no open-loop.csv (run hostsim run ... --method open-loop)", file=sys.stderr)
             return 2
         srp_drift(report, drift["open-loop"])
+    campaign_table = ""
+    if args.montecarlo:
+        try:
+            campaign_table = montecarlo(report, args.montecarlo)
+        except OSError as e:
+            print(f"{args.montecarlo}: error: {e.strerror}: {e.filename} (a hostsim montecarlo output directory)",
+                  file=sys.stderr)
+            return 2
 
     name = design.get("mission", {}).get("name", "?")
     summary = (f"<p>Mission <b>{html.escape(name)}</b> ({html.escape(str(design.get('mission', {}).get('file', '')))}, "
@@ -307,7 +317,7 @@ def main(argv):
     k = design.get("controller", {}).get("K")
     if k:
         summary += "<p>Discrete gain flown K = [" + "; ".join(", ".join(f"{v:.6g}" for v in row) for row in k) + "]</p>"
-    tables = modes_table(design) + margins_table(design) + metrics_table(metrics)
+    tables = modes_table(design) + margins_table(design) + metrics_table(metrics) + campaign_table
     figures = "\n".join(f'<figure data-figure="{n}">{svg}<figcaption>{html.escape(c)} '
                         f'(<a href="figures/{n}.png">PNG</a>, <a href="figures/{n}.svg">SVG</a>)</figcaption></figure>'
                         for n, c, svg in report.figures)
@@ -315,6 +325,45 @@ def main(argv):
     write_atomically(os.path.join(out_dir, "report.html"), page)
     print(f"report: {os.path.join(out_dir, 'report.html')} ({len(report.figures)} figures)")
     return 0
+
+
+def montecarlo(report, campaign_dir, metric="rms_error_m"):
+    """A campaign (docs/montecarlo.md): per method the histogram of a metric over the runs and the metric
+    against the drawn injection position error; returns the statistics table (HTML)."""
+    with open(os.path.join(campaign_dir, "runs.csv"), newline="") as f:
+        rows = list(csv.DictReader(f))
+    with open(os.path.join(campaign_dir, "statistics.json")) as f:
+        stats = json.load(f)
+    methods = list(dict.fromkeys(r["method"] for r in rows))
+    fig, axes = plt.subplots(2, len(methods), figsize=(4.2 * len(methods), 6.4), squeeze=False)
+    for i, m in enumerate(methods):
+        mine = [r for r in rows if r["method"] == m and r[metric] not in ("", "nan", "inf", "-inf")]
+        v = [float(r[metric]) for r in mine]
+        dr = [math.sqrt(sum(float(r[f"dr_{c}_m"]) ** 2 for c in "xyz")) for r in mine]
+        failed = sum(r["status"] == "failed" for r in rows if r["method"] == m)
+        axes[0][i].hist(v, bins=30, color="tab:blue")
+        axes[0][i].set_title(f"{m} ({len(v)} runs, {failed} failed)")
+        axes[0][i].set_xlabel(f"{metric}")
+        axes[0][i].set_ylabel("runs")
+        axes[1][i].scatter(dr, v, s=6)
+        axes[1][i].set_xlabel("|injection position dispersion| [m]")
+        axes[1][i].set_ylabel(metric)
+    fig.tight_layout()
+    report.save(fig, "montecarlo_dispersion", f"Monte Carlo campaign ({len(rows) // max(1, len(methods))} runs): "
+                f"{metric} per method, histogram and against the drawn injection position error.")
+    keys = ["terminal_error_m", "rms_error_m", "control_energy", "settling_time_s", "steady_state_error_m"]
+    out = ["<h2>Monte Carlo campaign</h2><table><tr><th>method</th><th>runs: ok / saturated / diverged / failed</th>"
+           + "".join(f"<th>{k}: mean ± std, p99, worst (run)</th>" for k in keys) + "</tr>"]
+    for m, st in stats["methods"].items():
+        counts = st["status"]
+        cells = []
+        for k in keys:
+            x = st["metrics"].get(k)
+            cells.append(f"<td>{fmt(x['mean'])} ± {fmt(x['std'])}, {fmt(x['p99'])}, {fmt(x['worst'])} ({x['worst_run']})</td>"
+                         if x and x.get("count") else "<td>–</td>")
+        out.append(f"<tr><td>{html.escape(m)}</td><td>{counts['ok']} / {counts['saturated']} / {counts['diverged']} / "
+                   f"{counts['failed']}</td>{''.join(cells)}</tr>")
+    return "".join(out) + "</table>"
 
 
 def srp_drift(report, cols):

@@ -42,6 +42,7 @@ def mission(extra=DISPERSIONS, name="paper20.toml"):
     with open(PAPER) as f:
         text = f.read()
     assert "horizon = 4000.0" in text
+    text = text.split("\n[montecarlo]")[0]  # the test's own dispersions replace the shipped ones
     text = text.replace("horizon = 4000.0", "horizon = 20.0") + extra
     os.makedirs(WORK, exist_ok=True)
     path = os.path.join(WORK, name)

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """hostsim report end to end: the paper mission (200 s horizon, the paper's short run) designed, flown by
-every method and reported with the 24 h SRP drift of missions/srp-drift-24h.toml; the page is self-contained (no external reference) and, opened in headless
+every method and reported with the 24 h SRP drift of missions/srp-drift-24h.toml and a small campaign; the page is self-contained (no external reference) and, opened in headless
 Chromium, shows every figure with a size and every table. Usage:
     report_test.py GAINGEN HOSTSIM SOURCE_DIR WORKDIR"""
 import os
@@ -31,11 +31,13 @@ def main():
         f.write(text.replace("horizon = 4000.0", "horizon = 200.0"))
     out = os.path.join(WORK, "out")
     drift = os.path.join(WORK, "drift")
+    campaign = os.path.join(WORK, "campaign")
     for cmd in ([GAINGEN, "design", mission, "--out", os.path.join(out, "gains"), "--quiet"],
                 [HOSTSIM, "run", mission, "--out", out, "--method", "all"],
                 [HOSTSIM, "run", os.path.join(SOURCE, "missions", "srp-drift-24h.toml"), "--out", drift,
                  "--method", "open-loop"],
-                [HOSTSIM, "report", out, "--drift", drift]):
+                [HOSTSIM, "montecarlo", mission, "--runs", "8", "--seed", "1", "--out", campaign],
+                [HOSTSIM, "report", out, "--drift", drift, "--montecarlo", campaign]):
         r = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
         check(r.returncode == 0, f"{' '.join(cmd)} exited {r.returncode}: {r.stderr}")
     page_path = os.path.join(out, "report.html")
@@ -46,11 +48,11 @@ def main():
     # estimation error, commands) and the paper's figure 1 (24 h of SRP drift).
     for name in ("pole_map", "disturbance_step", "nyquist_lqr-continuous", "nyquist_observer-lqr", "sigma",
                  "trajectory", "position_error", "estimation_error", "control_inputs", "srp_drift_24h", "orbital_plane",
-                 "states_observer-lqr"):
+                 "states_observer-lqr", "montecarlo_dispersion"):
         check(name in figures, f"figure {name} in the page")
         for ext in ("png", "svg"):
             check(os.path.getsize(os.path.join(out, "figures", f"{name}.{ext}")) > 1000, f"{name}.{ext} written")
-    for heading in ("Closed-loop eigenvalues", "Stability margins", "Metrics"):
+    for heading in ("Closed-loop eigenvalues", "Stability margins", "Metrics", "Monte Carlo campaign"):
         check(heading in page, f"table '{heading}' in the page")
     for method in ("open-loop", "lqr", "observer-lqr", "observer-lqr-dob", "hinf"):
         check(f"<td>{method}</td>" in page, f"method {method} in the metrics table")
