@@ -123,6 +123,14 @@ struct RunOptions {
   std::string arith = "double";
 };
 
+// --arith's keyword: double, float or q31 (nullopt for anything else).
+std::optional<srpctl::mission::Arithmetic> parse_arithmetic(const std::string& keyword) {
+  if (keyword == "double") return srpctl::mission::Arithmetic::float64;
+  if (keyword == "float") return srpctl::mission::Arithmetic::float32;
+  if (keyword == "q31") return srpctl::mission::Arithmetic::q31;
+  return std::nullopt;
+}
+
 int run(const RunOptions& o) {
   namespace hs = srpctl::hostsim;
   namespace ms = srpctl::mission;
@@ -140,16 +148,13 @@ int run(const RunOptions& o) {
               << "\"; expected all, open-loop, lqr, observer, observer-lqr, observer-lqr-dob or hinf\n";
     return kExitBadInput;
   }
-  ms::Arithmetic arith = ms::Arithmetic::float64;
-  if (o.arith == "float") {
-    arith = ms::Arithmetic::float32;
-  } else if (o.arith == "q31") {
-    arith = ms::Arithmetic::q31;
-  } else if (o.arith != "double") {
+  const std::optional<ms::Arithmetic> parsed_arith = parse_arithmetic(o.arith);
+  if (!parsed_arith) {
     std::cerr << "hostsim run: error: --arith: unknown arithmetic \"" << o.arith
               << "\"; expected double, float or q31\n";
     return kExitBadInput;
   }
+  const ms::Arithmetic arith = *parsed_arith;
   const bool progress_shown = isatty(STDERR_FILENO) == 1;
   try {
     const std::string bytes = ms::read_mission_file(o.mission_file);
@@ -265,14 +270,9 @@ int montecarlo(const MonteCarloOptions& o) {
       if (count == nullptr) throw BadInput("SLURM_ARRAY_TASK_ID is set without SLURM_ARRAY_TASK_COUNT");
       shard = parse_shard(std::string(id) + "/" + count, "SLURM_ARRAY_TASK_ID/SLURM_ARRAY_TASK_COUNT");
     }
-    ms::Arithmetic arith = ms::Arithmetic::float64;
-    if (o.arith == "float") {
-      arith = ms::Arithmetic::float32;
-    } else if (o.arith == "q31") {
-      arith = ms::Arithmetic::q31;
-    } else if (o.arith != "double") {
-      throw BadInput("--arith: unknown arithmetic \"" + o.arith + "\"; expected double, float or q31");
-    }
+    const std::optional<ms::Arithmetic> parsed_arith = parse_arithmetic(o.arith);
+    if (!parsed_arith) throw BadInput("--arith: unknown arithmetic \"" + o.arith + "\"; expected double, float or q31");
+    const ms::Arithmetic arith = *parsed_arith;
     const std::string bytes = ms::read_mission_file(o.mission_file);
     const ms::Mission mission = ms::parse_mission(bytes, o.mission_file);
     hs::CampaignOptions co;
