@@ -71,12 +71,6 @@ MatrixXcd sensitivity(const StateSpace& loop, double w) {
   return (MatrixXcd::Identity(L.rows(), L.cols()) + L).inverse();
 }
 
-MatrixXd closed_loop_matrix(const StateSpace& loop) {
-  const Index m = loop.inputs();
-  const MatrixXd I_plus_D = MatrixXd::Identity(m, m) + loop.D;
-  return loop.A - loop.B * I_plus_D.partialPivLu().solve(loop.C);
-}
-
 // Continuous equivalents |s| [rad/s] of the eigenvalues of M (a loop's open- or closed-loop matrix).
 void append_pole_frequencies(const StateSpace& loop, const MatrixXd& M, std::vector<double>* out) {
   if (M.rows() == 0) return;
@@ -259,6 +253,12 @@ SingularValueCurves sensitivity_singular_values(const StateSpace& loop, const Fr
     out.complementary_sensitivity.push_back(Eigen::JacobiSVD<MatrixXcd>(T).singularValues());
   }
   return out;
+}
+
+MatrixXd closed_loop_matrix(const StateSpace& loop) {
+  const Index m = loop.inputs();
+  const MatrixXd I_plus_D = MatrixXd::Identity(m, m) + loop.D;
+  return loop.A - loop.B * I_plus_D.partialPivLu().solve(loop.C);
 }
 
 bool closed_loop_stable(const StateSpace& loop) {

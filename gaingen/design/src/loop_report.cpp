@@ -21,11 +21,6 @@ std::vector<std::complex<double>> eigenvalues(const MatrixXd& M) {
   return {e.data(), e.data() + e.size()};
 }
 
-MatrixXd closed_loop_matrix(const StateSpace& loop) {
-  const Index m = loop.inputs();
-  return loop.A - loop.B * (MatrixXd::Identity(m, m) + loop.D).partialPivLu().solve(loop.C);
-}
-
 // Ten times the slowest closed-loop time constant, in samples.
 int step_samples(const std::vector<analysis::Mode>& modes, double sample_time_s) {
   double slowest = 0.0;
@@ -39,7 +34,7 @@ LoopReport analyse(const std::string& method, const StateSpace& loop) {
   r.method = method;
   r.discrete = loop.discrete();
   r.sample_time_s = loop.sample_time_s;
-  const auto cl = eigenvalues(closed_loop_matrix(loop));
+  const auto cl = eigenvalues(analysis::closed_loop_matrix(loop));
   r.modes = loop.discrete() ? analysis::discrete_modes(cl, loop.sample_time_s) : analysis::continuous_modes(cl);
   const analysis::FrequencyGrid grid = analysis::default_grid(loop);
   r.channels = analysis::channel_margins(loop, grid);

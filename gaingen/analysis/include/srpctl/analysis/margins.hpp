@@ -85,6 +85,10 @@ DiskMargin disk_from_alpha(double alpha, double sigma);
 
 SingularValueCurves sensitivity_singular_values(const StateSpace& loop, const FrequencyGrid& grid);
 
+/// The state matrix of the loop closed with unit negative feedback (u_in = u_out):
+/// A - B (I + D)^-1 C.
+Eigen::MatrixXd closed_loop_matrix(const StateSpace& loop);
+
 /// True when the loop closed with unit negative feedback (u_in = u_out) is stable.
 bool closed_loop_stable(const StateSpace& loop);
 
