@@ -82,12 +82,6 @@ void print_hex(std::uint64_t v, int digits) {
   platform::console_write(out, static_cast<std::size_t>(digits));
 }
 
-std::uint32_t status_bits(const srpctl::fw::StepStatus& s) {
-  return static_cast<std::uint32_t>(s.rejection) | (s.saturated << 8) | (s.degraded ? 1u << 16 : 0u) |
-         (s.measurement_used ? 1u << 17 : 0u) | (s.initialized ? 1u << 18 : 0u) | (s.norm_limited ? 1u << 19 : 0u) |
-         (s.tables_rejected ? 1u << 20 : 0u);
-}
-
 template <typename Table>
 struct Lane {
   const char* name;
@@ -101,7 +95,7 @@ struct Lane {
     platform::console_print(" ");
     platform::console_print(name);
     platform::console_print(" ");
-    print_hex(status_bits(status), 8);
+    print_hex(srpctl::fw::status_word(status), 8);
     for (const double c : u) {
       std::uint64_t bits = 0;
       std::memcpy(&bits, &c, sizeof bits);
@@ -110,7 +104,7 @@ struct Lane {
       digest.add(c);
     }
     platform::console_print("\n");
-    digest.add(status_bits(status));
+    digest.add(srpctl::fw::status_word(status));
   }
 
   void counters(srpctl::target_test::Digest& digest) const {

@@ -61,6 +61,15 @@ struct StepStatus {
   }
 };
 
+/// The status as one word, the encoding of the replay traces (docs/trace-format.md) and the HIL link
+/// (docs/protocol.md): bits 0-7 rejection, 8-15 saturation mask, 16 degraded, 17 measurement used,
+/// 18 initialized, 19 norm limited, 20 tables rejected; the other bits are 0.
+constexpr std::uint32_t status_word(const StepStatus& s) {
+  return static_cast<std::uint32_t>(s.rejection) | (static_cast<std::uint32_t>(s.saturated & 0xFFu) << 8) |
+         (s.degraded ? 1u << 16 : 0u) | (s.measurement_used ? 1u << 17 : 0u) | (s.initialized ? 1u << 18 : 0u) |
+         (s.norm_limited ? 1u << 19 : 0u) | (s.tables_rejected ? 1u << 20 : 0u);
+}
+
 /// Counts since construction (reset() keeps them; it counts itself).
 struct StepCounters {
   std::uint32_t steps = 0;
