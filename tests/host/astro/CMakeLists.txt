@@ -5,4 +5,4 @@ add_executable(astro_tests kepler_test.cpp lambert_test.cpp dopri5_test.cpp enck
 target_include_directories(astro_tests PRIVATE "${PROJECT_SOURCE_DIR}/tests/reference/astro")
 target_link_libraries(astro_tests PRIVATE srpctl_catch_main srpctl::astro Catch2::Catch2 Boost::headers)
 srpctl_host_target(astro_tests)
-catch_discover_tests(astro_tests TEST_PREFIX "astro.")
+srpctl_catch_tests(astro_tests "astro.")

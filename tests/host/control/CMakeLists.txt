@@ -10,4 +10,4 @@ add_executable(control_tests
 target_include_directories(control_tests PRIVATE "${PROJECT_SOURCE_DIR}/tests/reference/control")
 target_link_libraries(control_tests PRIVATE srpctl_catch_main srpctl::control Catch2::Catch2)
 srpctl_host_target(control_tests)
-catch_discover_tests(control_tests TEST_PREFIX "control.")
+srpctl_catch_tests(control_tests "control.")

@@ -7,13 +7,13 @@ srpctl_host_target(gaingen_tests)
 srpctl_add_gains(TARGET gaingen_tests MISSION "${PROJECT_SOURCE_DIR}/missions/paper.toml" NAME paper)
 target_compile_definitions(gaingen_tests PRIVATE "SRPCTL_MISSIONS_DIR=\"${PROJECT_SOURCE_DIR}/missions\""
                            "SRPCTL_PAPER_DESIGN_JSON=\"${CMAKE_BINARY_DIR}/generated/paper/design.json\"")
-catch_discover_tests(gaingen_tests TEST_PREFIX "gaingen.")
+srpctl_catch_tests(gaingen_tests "gaingen.")
 
 add_executable(loop_report_tests loop_report_test.cpp)
 target_link_libraries(loop_report_tests PRIVATE srpctl_catch_main srpctl::gaingen Catch2::Catch2)
 target_compile_definitions(loop_report_tests PRIVATE "SRPCTL_PAPER_MISSION=\"${PROJECT_SOURCE_DIR}/missions/paper.toml\"")
 srpctl_host_target(loop_report_tests)
-catch_discover_tests(loop_report_tests TEST_PREFIX "gaingen.loops.")
+srpctl_catch_tests(loop_report_tests "gaingen.loops.")
 
 foreach(case reproducible hinf)
   add_test(NAME gaingen.cli.${case}

@@ -19,12 +19,16 @@ foreach(mission IN ITEMS paper leo-cubesat explicit-example)
   srpctl_add_gains(TARGET hostsim_tests MISSION "${PROJECT_SOURCE_DIR}/missions/${mission}.toml" NAME ${name})
 endforeach()
 srpctl_host_target(hostsim_tests)
-catch_discover_tests(hostsim_tests TEST_PREFIX "hostsim.")
+srpctl_catch_tests(hostsim_tests "hostsim.")
 
 # The report: every figure renders in headless Chromium (Debian's chromium), nothing is fetched.
-add_test(NAME hostsim.report.renders_in_chromium
-  COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/report_test.py" "$<TARGET_FILE:gaingen>" "$<TARGET_FILE:hostsim>"
-          "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/report")
+# Not in the sanitized build: its C++ part is `hostsim run`, which run_cli covers there; the rest
+# is Python and Chromium.
+if(NOT SRPCTL_SANITIZE)
+  add_test(NAME hostsim.report.renders_in_chromium
+    COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/report_test.py" "$<TARGET_FILE:gaingen>" "$<TARGET_FILE:hostsim>"
+            "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/report")
+endif()
 
 # hostsim montecarlo / merge: split-independence (shards, jobs, GNU parallel, single re-runs), statistics
 # against numpy, failed runs listed, bad input.

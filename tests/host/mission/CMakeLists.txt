@@ -12,4 +12,4 @@ target_link_libraries(mission_tests PRIVATE srpctl_catch_main srpctl::mission Ca
 # the text), so there is no data directory.
 target_compile_definitions(mission_tests PRIVATE SRPCTL_MISSIONS_DIR="${PROJECT_SOURCE_DIR}/missions")
 srpctl_host_target(mission_tests)
-catch_discover_tests(mission_tests TEST_PREFIX "mission.")
+srpctl_catch_tests(mission_tests "mission.")

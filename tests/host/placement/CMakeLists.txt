@@ -5,4 +5,4 @@ target_link_libraries(placement_tests PRIVATE srpctl_catch_main srpctl::placemen
 target_include_directories(placement_tests PRIVATE "${PROJECT_SOURCE_DIR}/tests/reference/placement"
   "${PROJECT_SOURCE_DIR}/gaingen/placement/src")
 srpctl_host_target(placement_tests)
-catch_discover_tests(placement_tests TEST_PREFIX "placement.")
+srpctl_catch_tests(placement_tests "placement.")
