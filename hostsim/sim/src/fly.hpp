@@ -1,10 +1,14 @@
 // The sample loop (simulate.hpp), generic over the controller so that run-time tables and the
 // compiled-in q31 tables fly through the same code. Private to hostsim/sim.
+// No heap in the loop: the vectors have hostsim's largest sizes as a fixed capacity (6 states, 3 inputs,
+// 6 measured outputs, 9 estimate components) and the run's sizes at run time; the truth state is the
+// padded 6-vector of scenario.hpp.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
-#include <deque>
 #include <limits>
+#include <vector>
 
 #include "srpctl/firmware/controller.hpp"
 #include "srpctl/hostsim/random.hpp"
@@ -12,10 +16,16 @@
 
 namespace srpctl::hostsim::detail {
 
+template <int Capacity>
+using BoundedVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, Capacity, 1>;
+using MeasurementVector = BoundedVector<6>;  // ny entries (the full state n for method lqr)
+using CommandVector = BoundedVector<3>;      // nu entries
+using EstimateVector = BoundedVector<9>;     // nz entries
+
 /// What the loop needs from a controller at each sample.
 struct StepOutput {
-  Eigen::VectorXd command;   // nu [SI]
-  Eigen::VectorXd estimate;  // nz [SI]
+  CommandVector command;    // nu [SI]
+  EstimateVector estimate;  // nz [SI]
   bool used = false;
   std::uint8_t rejection = 0;
   bool degraded = false;
@@ -24,7 +34,15 @@ struct StepOutput {
 
 void prepare_trace(Trace& tr, const Scenario& s, Eigen::Index nz, Eigen::Index nd, Eigen::Index ny);
 
-/// The loop. `step(y, valid) -> StepOutput`; `full_state`: y = x exactly (method lqr), else the sensor.
+/// |v| of the first n entries, summed in index order (as a dynamic Eigen vector of n entries does).
+inline double norm_of(const Eigen::Vector3d& v, Eigen::Index n) {
+  double s2 = 0.0;
+  for (Eigen::Index j = 0; j < n; ++j) s2 += v(j) * v(j);
+  return std::sqrt(s2);
+}
+
+/// The loop. `step(y, valid) -> StepOutput`, y a MeasurementVector; `full_state`: y = x exactly (method lqr),
+/// else the sensor. Sets out.trace (when s.record_trace), out.metrics and the counters.
 template <typename StepFn>
 void fly(const Scenario& s, bool full_state, Eigen::Index nz, Eigen::Index nd, StepFn&& step, MethodResult& out,
          const Progress& progress) {
@@ -33,56 +51,74 @@ void fly(const Scenario& s, bool full_state, Eigen::Index nz, Eigen::Index nd, S
   Trace& tr = out.trace;
   prepare_trace(tr, s, nz, nd, ny);
   tr.full_state = full_state;
-  Random rng(m.sensors.seed);
   const double T = s.sample_time_s;
   const double q = m.sensors.quantization_m;
-  std::deque<Eigen::VectorXd> pipeline;  // commands waiting for the thrusters (delay_samples)
-  for (int i = 0; i < m.actuators.delay_samples; ++i) pipeline.push_back(Eigen::VectorXd::Zero(s.nu));
-  Vector6d y6 = s.initial;
   const long N = s.samples;
+  MetricsAccumulator metrics(N + 1, T);
+  Random rng(m.sensors.seed);
+  // The sensor's random numbers change a reading only with noise or dropouts; without both none is drawn
+  // (the paper's sensor: the same readings, 15 % of a Monte Carlo run saved).
+  const bool draws = !full_state && (m.sensors.dropout_probability > 0.0 || (m.sensors.position_noise_m.array() != 0.0).any());
+  const bool mapped = !s.thrust_map.isIdentity(0.0);
+  // The thrusters' delay line: delay_samples commands, zeros first; `oldest` is the next to apply.
+  std::vector<Eigen::Vector3d> pipeline(static_cast<std::size_t>(m.actuators.delay_samples), Eigen::Vector3d::Zero());
+  std::size_t oldest = 0;
+  Vector6d y6 = s.initial;
   long next_report = 0;
   for (long k = 0; k <= N; ++k) {
     const double t = static_cast<double>(k) * T;
-    const Eigen::VectorXd x = model_state(s, y6);
+    const Vector6d x = model_state(s, y6);
+    const Vector6d e = s.C6 * x;  // tracking error C x (ny entries)
     // Measurement.
-    Eigen::VectorXd y(ny);
+    MeasurementVector y = MeasurementVector::Zero(ny);  // (zeroed: GCC cannot see that ny entries are set)
     bool valid = true;
     if (full_state) {
-      y = x;
+      y = x.head(ny);
     } else {
-      const bool dropped = rng.uniform() < m.sensors.dropout_probability;
-      Eigen::VectorXd noise(s.ny);
-      for (Eigen::Index i = 0; i < s.ny; ++i) noise(i) = rng.normal() * m.sensors.position_noise_m(i);
-      // What the sensor reports: the absolute position for physical plants (quantized there), C x else.
-      Eigen::VectorXd reported = s.plant.C * x + m.sensors.bias_m + noise;
-      if (q > 0.0) {
-        Eigen::VectorXd offset = Eigen::VectorXd::Zero(s.ny);
-        if (s.physical) offset = reference_at(s, t).r_N.head(s.ny);
-        for (Eigen::Index i = 0; i < s.ny; ++i) reported(i) = q * std::round((reported(i) + offset(i)) / q) - offset(i);
+      bool dropped = false;
+      Vector6d noise = Vector6d::Zero();
+      if (draws) {
+        dropped = rng.uniform() < m.sensors.dropout_probability;
+        for (Eigen::Index i = 0; i < s.ny; ++i) noise(i) = rng.normal() * m.sensors.position_noise_m(i);
       }
-      y = reported;
+      // What the sensor reports: the absolute position for physical plants (quantized there), C x else.
+      for (Eigen::Index i = 0; i < s.ny; ++i) y(i) = draws ? e(i) + m.sensors.bias_m(i) + noise(i) : e(i) + m.sensors.bias_m(i);
+      if (q > 0.0) {
+        Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+        if (s.physical) offset = reference_at(s, t).r_N;
+        for (Eigen::Index i = 0; i < s.ny; ++i) y(i) = q * std::round((y(i) + offset(i)) / q) - offset(i);
+      }
       valid = !dropped;
     }
     const StepOutput so = step(y, valid);
-    // Thrusters: delay, then per-axis and norm saturation.
-    pipeline.push_back(so.command);
-    Eigen::VectorXd u = pipeline.front();
-    pipeline.pop_front();
-    if (m.actuators.max_acceleration_m_s2) u = u.cwiseMax(-*m.actuators.max_acceleration_m_s2).cwiseMin(*m.actuators.max_acceleration_m_s2);
-    if (m.actuators.max_norm_m_s2 && u.norm() > *m.actuators.max_norm_m_s2) u *= *m.actuators.max_norm_m_s2 / u.norm();
-    if (!s.thrust_map.isIdentity(0.0)) u = s.thrust_map.topLeftCorner(s.nu, s.nu) * u;
+    // Thrusters: delay, then per-axis and norm saturation, then the thrust map.
+    Eigen::Vector3d u = Eigen::Vector3d::Zero();
+    u.head(s.nu) = so.command;
+    if (!pipeline.empty()) {
+      std::swap(u, pipeline[oldest]);
+      oldest = (oldest + 1) % pipeline.size();
+    }
+    if (m.actuators.max_acceleration_m_s2) {
+      const Eigen::VectorXd& limit = *m.actuators.max_acceleration_m_s2;
+      for (Eigen::Index j = 0; j < s.nu; ++j) u(j) = std::min(std::max(u(j), -limit(j)), limit(j));
+    }
+    if (m.actuators.max_norm_m_s2 && norm_of(u, s.nu) > *m.actuators.max_norm_m_s2) u *= *m.actuators.max_norm_m_s2 / norm_of(u, s.nu);
+    if (mapped) {  // a block diagonal map (scenario.hpp): the padding stays zero
+      u = (s.thrust_map * u).eval();
+      u.tail(3 - s.nu).setZero();
+    }
     if (k == N) u.setZero();
     // Record.
-    tr.t.push_back(t);
-    const Eigen::VectorXd e = s.plant.C * x;
-    tr.e.insert(tr.e.end(), e.data(), e.data() + e.size());
-    tr.u.insert(tr.u.end(), u.data(), u.data() + u.size());
-    ++tr.rows;
+    metrics.add(t, e.data(), static_cast<std::size_t>(s.ny), u.data(), static_cast<std::size_t>(s.nu));
     if (so.used) ++out.measurements_used;
     if (so.rejection != 0) ++out.rejected;
     if (so.saturated != 0) ++out.saturated_steps;
-    if (s.record_full_trace) {  // the rest of the trace (scenario.hpp)
-      tr.x.insert(tr.x.end(), x.data(), x.data() + x.size());
+    if (s.record_trace) {  // scenario.hpp
+      tr.t.push_back(t);
+      tr.e.insert(tr.e.end(), e.data(), e.data() + s.ny);
+      tr.u.insert(tr.u.end(), u.data(), u.data() + s.nu);
+      ++tr.rows;
+      tr.x.insert(tr.x.end(), x.data(), x.data() + s.n);
       tr.z.insert(tr.z.end(), so.estimate.data(), so.estimate.data() + so.estimate.size());
       tr.command.insert(tr.command.end(), so.command.data(), so.command.data() + so.command.size());
       for (Eigen::Index i = 0; i < ny; ++i) tr.y.push_back(valid ? y(i) : std::numeric_limits<double>::quiet_NaN());
@@ -93,12 +129,13 @@ void fly(const Scenario& s, bool full_state, Eigen::Index nz, Eigen::Index nd, S
       tr.saturated.push_back(so.saturated);
     }
     if (k == N) break;
-    y6 = advance(s, t, static_cast<double>(k + 1) * T, y6, u, &out.integrator);
+    y6 = advance_sample(s, k, y6, u, &out.integrator);
     if (progress && k >= next_report) {
       progress(static_cast<double>(k) / static_cast<double>(N));
       next_report = k + std::max(1L, N / 100);
     }
   }
+  out.metrics = metrics.result();
   if (progress) progress(1.0);
 }
 
@@ -108,7 +145,7 @@ struct FirmwareStep {
   Controller controller;
   fw::Vec<double, N> estimate_unit;  // SI per stored unit of each estimate component
 
-  StepOutput operator()(const Eigen::VectorXd& y, bool valid) {
+  StepOutput operator()(const MeasurementVector& y, bool valid) {
     fw::Vec<double, NY> y_si{};
     for (std::size_t i = 0; i < NY; ++i) y_si[i] = y(static_cast<Eigen::Index>(i));
     fw::Vec<double, NU> u_si{};

@@ -406,6 +406,19 @@ mission::Mission dispersed_mission(const mission::Mission& nominal, const Disper
   return m;
 }
 
+Scenario dispersed_scenario(const mission::Mission& dispersed, const Dispersion& d) {
+  Scenario sc = build_scenario(dispersed);
+  sc.record_trace = false;  // metrics only
+  if (d.thrust_scale != 1.0 || d.thrust_misalignment_rad != 0.0) {
+    const double ct = std::cos(d.thrust_misalignment_rad), st = std::sin(d.thrust_misalignment_rad);
+    Eigen::Matrix3d map = Eigen::Matrix3d::Identity();
+    // A rotation about z (the orbit normal of planar missions); explicit plants: the scale only.
+    if (sc.physical) map.topLeftCorner<2, 2>() << ct, -st, st, ct;
+    sc.thrust_map = d.thrust_scale * map;
+  }
+  return sc;
+}
+
 const char* to_string(RunStatus status) {
   switch (status) {
     case RunStatus::ok: return "ok";
@@ -437,15 +450,7 @@ std::vector<RunRow> run_campaign(const mission::Mission& mission, const Campaign
       std::string setup_error;
       try {
         dm.emplace(dispersed_mission(mission, d));
-        sc.emplace(build_scenario(*dm));
-        sc->record_full_trace = false;  // metrics only
-        const double ct = std::cos(d.thrust_misalignment_rad), st = std::sin(d.thrust_misalignment_rad);
-        if (d.thrust_scale != 1.0 || d.thrust_misalignment_rad != 0.0) {
-          Eigen::Matrix3d map = Eigen::Matrix3d::Identity();
-          // A rotation about z (the orbit normal of planar missions); explicit plants: the scale only.
-          if (sc->physical) map.topLeftCorner<2, 2>() << ct, -st, st, ct;
-          sc->thrust_map = d.thrust_scale * map;
-        }
+        sc.emplace(dispersed_scenario(*dm, d));
       } catch (const std::exception& e) {
         setup_error = e.what();
       }

@@ -123,7 +123,9 @@ std::string metrics_json(const Scenario& s, const std::vector<MethodResult>& res
     e["arithmetic"] = std::string(mission::to_string(r.arithmetic));
     e["gains"] = r.gains_source;
     e["samples"] = r.trace.rows;
-    e["integrator"] = {{"accepted_steps", r.integrator.accepted},
+    // The exact step integrates nothing (scenario.hpp): its step counts are 0.
+    e["integrator"] = {{"method", s.exact_step ? "exact zero-order hold" : "dormand-prince 5(4)"},
+                       {"accepted_steps", r.integrator.accepted},
                        {"rejected_steps", r.integrator.rejected},
                        {"evaluations", r.integrator.evaluations}};
     e["firmware"] = {{"measurements_used", r.measurements_used},
@@ -136,7 +138,6 @@ std::string metrics_json(const Scenario& s, const std::vector<MethodResult>& res
     for (const Unavailable& x : unavailable) u[to_string(x.method)] = x.reason;
     j["unavailable"] = u;
   }
-  (void)s;
   return j.dump(2) + "\n";
 }
 

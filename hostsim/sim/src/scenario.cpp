@@ -7,6 +7,7 @@
 #include "srpctl/astro/encke.hpp"
 #include "srpctl/astro/kepler.hpp"
 #include "srpctl/astro/lambert.hpp"
+#include "srpctl/control/discretize.hpp"
 
 namespace srpctl::hostsim {
 namespace {
@@ -55,6 +56,19 @@ astro::LambertSolution pick(const std::vector<astro::LambertSolution>& all, cons
     if (s.branch == want) return s;
   }
   throw astro::LambertError("no Lambert solution with " + std::to_string(g.revolutions) + " revolutions");
+}
+
+// The linear truth's SRP depends on the position (integrated, not the exact step).
+bool srp_varies(const Scenario& s) {
+  return s.physical && s.srp.kind != astro::SrpKind::none && (s.srp.kind != astro::SrpKind::constant || s.srp.shadow);
+}
+
+// The linear truth's constant disturbance w (3 entries, the first nq used) when the SRP does not vary.
+Eigen::Vector3d constant_disturbance(const Scenario& s) {
+  Eigen::Vector3d w = Eigen::Vector3d::Zero();
+  if (!s.physical) w.head(s.nq) = s.disturbance;
+  if (s.physical && !srp_varies(s) && s.srp.kind == astro::SrpKind::constant) w = s.srp.constant_N;
+  return w;
 }
 
 }  // namespace
@@ -109,30 +123,31 @@ Scenario build_scenario(const mission::Mission& m) {
     s.initial.head(s.n) = m.scenario.initial_state;
     s.disturbance = m.srp ? m.srp->constant_acceleration_m_s2 : Eigen::VectorXd::Zero(s.nq);
   }
+  s.C6.topLeftCorner(s.ny, s.n) = s.plant.C;
+  if (s.truth == TruthModel::linear && !srp_varies(s)) {
+    // Ψ = ∫_0^T e^{As} ds from the augmented exponential with input matrix I; Φ − I = A Ψ, Γ = Ψ B,
+    // Γ_w w = Ψ G w (scenario.hpp: the increment form keeps Φ − I's small entries exact to rounding).
+    const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(s.n, s.n);
+    const Eigen::MatrixXd Psi = control::c2d_zoh(s.plant.A, I, s.sample_time_s).B;
+    s.exact_step = true;
+    s.PhiMinusI6.topLeftCorner(s.n, s.n) = s.plant.A * Psi;
+    s.Gamma6.topLeftCorner(s.n, s.nu) = Psi * s.plant.B;
+    s.disturbance_step6.head(s.n) = Psi * (s.plant.G * constant_disturbance(s).head(s.nq));
+  }
   return s;
-}
-
-Eigen::VectorXd model_state(const Scenario& s, const Vector6d& y) {
-  if (s.truth == TruthModel::linear) return y.head(s.n);
-  Eigen::VectorXd x(s.n);
-  const int d = s.dimension;
-  x.head(d) = y.head(d);
-  x.tail(d) = y.segment(3, d);
-  return x;
 }
 
 astro::CartesianState reference_at(const Scenario& s, double t) { return astro::propagate_kepler(s.mu, s.reference_t0, t); }
 
-Vector6d advance(const Scenario& s, double t0, double t1, const Vector6d& y, const Eigen::VectorXd& u,
+Vector6d advance(const Scenario& s, double t0, double t1, const Vector6d& y, const Eigen::Vector3d& u,
                  astro::Dopri5Stats* total) {
   astro::Dopri5Options opt = s.integrator;
   opt.initial_step = t1 - t0;  // one sample; error control shortens it when needed
   astro::Dopri5Stats stats;
   Vector6d out;
   if (s.truth == TruthModel::encke) {
-    const Eigen::Vector3d u3 = to3(u);
     const astro::PerturbingAcceleration a_p = [&](double, const astro::CartesianState& x_N) {
-      Eigen::Vector3d a = u3 + astro::srp_acceleration(s.srp, x_N.r_N);
+      Eigen::Vector3d a = u + astro::srp_acceleration(s.srp, x_N.r_N);
       if (s.dimension == 2) a.z() = 0.0;
       return a;
     };
@@ -144,16 +159,12 @@ Vector6d advance(const Scenario& s, double t0, double t1, const Vector6d& y, con
     out << r.deviation_N.r_N, r.deviation_N.v_N;
   } else {
     // Fixed-size 6x6 / 6x3 blocks padded with zeros: no allocation in the right-hand side.
-    const bool srp_varies = s.physical && s.srp.kind != astro::SrpKind::none &&
-                            (s.srp.kind != astro::SrpKind::constant || s.srp.shadow);
-    Eigen::Vector3d w = Eigen::Vector3d::Zero();
-    if (!s.physical) w.head(s.nq) = s.disturbance;
-    if (s.physical && !srp_varies && s.srp.kind == astro::SrpKind::constant) w = s.srp.constant_N;
-    const Vector6d forcing = s.B6 * to3(u) + s.G6 * w;
+    const bool varies = srp_varies(s);
+    const Vector6d forcing = s.B6 * u + s.G6 * constant_disturbance(s);
     const int d = s.dimension;
     const astro::OdeRhs rhs = [&](double t, const Vector6d& yy) {
       Vector6d dy = s.A6 * yy + forcing;
-      if (srp_varies) {
+      if (varies) {
         Eigen::Vector3d r = reference_at(s, t).r_N;
         r.head(d) += yy.head(d);
         dy += s.G6 * astro::srp_acceleration(s.srp, r);
@@ -168,6 +179,12 @@ Vector6d advance(const Scenario& s, double t0, double t1, const Vector6d& y, con
     total->evaluations += stats.evaluations;
   }
   return out;
+}
+
+Vector6d advance_sample(const Scenario& s, long k, const Vector6d& y, const Eigen::Vector3d& u, astro::Dopri5Stats* total) {
+  if (s.exact_step) return y + (s.PhiMinusI6 * y + s.Gamma6 * u + s.disturbance_step6);
+  const double T = s.sample_time_s;
+  return advance(s, static_cast<double>(k) * T, static_cast<double>(k + 1) * T, y, u, total);
 }
 
 }  // namespace srpctl::hostsim

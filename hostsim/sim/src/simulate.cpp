@@ -40,11 +40,11 @@ void prepare_trace(Trace& tr, const Scenario& s, Eigen::Index nz, Eigen::Index n
   tr.nd = nd;
   tr.nu = s.nu;
   tr.ny = ny;
+  if (!s.record_trace) return;
   const auto rows = static_cast<std::size_t>(s.samples + 1);
   tr.t.reserve(rows);
   tr.e.reserve(rows * static_cast<std::size_t>(s.ny));
   tr.u.reserve(rows * static_cast<std::size_t>(s.nu));
-  if (!s.record_full_trace) return;
   tr.x.reserve(rows * static_cast<std::size_t>(s.n));
   tr.z.reserve(rows * static_cast<std::size_t>(nz));
   tr.command.reserve(rows * static_cast<std::size_t>(s.nu));
@@ -181,9 +181,9 @@ MethodResult fly_method(const Scenario& s, const PreparedMethod& prepared, missi
   out.method = prepared.method;
   out.arithmetic = a;
   if (prepared.method == Method::open_loop) {
-    const auto none = [&s](const Eigen::VectorXd&, bool) {
+    const auto none = [&s](const detail::MeasurementVector&, bool) {
       detail::StepOutput o;
-      o.command = Eigen::VectorXd::Zero(s.nu);
+      o.command = detail::CommandVector::Zero(s.nu);
       return o;
     };
     detail::fly(s, false, 0, 0, none, out, progress);
@@ -196,7 +196,6 @@ MethodResult fly_method(const Scenario& s, const PreparedMethod& prepared, missi
       dispatch(s, md, a, out, progress);
     }
   }
-  out.metrics = compute_metrics(out.trace, s.sample_time_s);
   return out;
 }
 
@@ -207,40 +206,81 @@ MethodResult run_method(const Scenario& s, const mission::Mission& m, Method met
 
 void require_q31_tables(const std::string& mission_sha256) { (void)detail::compiled_q31_tables(mission_sha256); }
 
-Metrics compute_metrics(const Trace& tr, double T) {
+MetricsAccumulator::MetricsAccumulator(long rows, double sample_time_s)
+    : rows_(rows), tail_start_(rows - std::max(1L, rows / 10)), T_(sample_time_s) {
+  candidates_.reserve(64);
+}
+
+void MetricsAccumulator::add(double t_s, const double* e, std::size_t p, const double* u, std::size_t nu) {
+  double s2 = 0.0;
+  for (std::size_t i = 0; i < p; ++i) s2 += e[i] * e[i];
+  const double err = std::sqrt(s2);
+  const long k = k_++;
+  if (!candidates_.empty() && candidates_.back().row == k - 1) candidates_.back().t_next_s = t_s;
+  if (last_nan_ && last_nan_->row == k - 1) last_nan_->t_next_s = t_s;
+  if (k == 0) {
+    first_t_s_ = t_s;
+    first_error_ = err;
+    peak_ = err;
+  } else {
+    integral_ += 0.5 * T_ * (previous_error_ * previous_error_ + err * err);
+    if (peak_ < err) peak_ = err;
+  }
+  previous_error_ = err;
+  if (k + 1 < rows_) {
+    double u2 = 0.0;
+    for (std::size_t j = 0; j < nu; ++j) u2 += u[j] * u[j];
+    energy_ += u2 * T_;
+  }
+  if (k == tail_start_) {
+    steady_ = err;
+  } else if (k > tail_start_ && steady_ < err) {
+    steady_ = err;
+  }
+  // Settling candidates: a row at or below 2 % of the peak so far is within the final band (the peak only
+  // grows); a row that a later one equals or exceeds is not the last one outside it.
+  if (std::isnan(peak_)) return;  // a NaN first row: the band is NaN, nothing settles
+  if (std::isnan(err)) {
+    last_nan_ = Candidate{err, k, 0.0};
+    return;
+  }
+  const double band_now = 0.02 * peak_;
+  while (!candidates_.empty() && (candidates_.back().error <= err || candidates_.back().error <= band_now))
+    candidates_.pop_back();
+  if (!(err <= band_now)) candidates_.push_back(Candidate{err, k, 0.0});
+}
+
+Metrics MetricsAccumulator::result() const {
   Metrics mt;
-  const auto rows = static_cast<std::size_t>(tr.rows);
-  const std::size_t p = rows == 0 ? 0 : tr.e.size() / rows;
-  std::vector<double> err(rows);
-  for (std::size_t k = 0; k < rows; ++k) {
-    double s2 = 0.0;
-    for (std::size_t i = 0; i < p; ++i) s2 += tr.e[k * p + i] * tr.e[k * p + i];
-    err[k] = std::sqrt(s2);
-  }
-  if (rows == 0) return mt;
-  const double horizon = T * static_cast<double>(rows - 1);
-  mt.terminal_error_m = err.back();
-  double integral = 0.0;
-  for (std::size_t k = 1; k < rows; ++k) integral += 0.5 * T * (err[k - 1] * err[k - 1] + err[k] * err[k]);
-  mt.rms_error_m = horizon > 0.0 ? std::sqrt(integral / horizon) : err[0];
-  const auto nu = static_cast<std::size_t>(tr.nu);
-  for (std::size_t k = 0; k + 1 < rows; ++k) {
-    double s2 = 0.0;
-    for (std::size_t j = 0; j < nu; ++j) s2 += tr.u[k * nu + j] * tr.u[k * nu + j];
-    mt.control_energy += s2 * T;
-  }
-  mt.peak_error_m = *std::max_element(err.begin(), err.end());
-  // Steady state: the last 10 % of the samples (at least one).
-  const std::size_t tail_start = rows - std::max<std::size_t>(1, rows / 10);
-  mt.steady_state_error_m = *std::max_element(err.begin() + static_cast<std::ptrdiff_t>(tail_start), err.end());
-  // Settling: from the first sample after which |C x| stays within 2 % of its peak; only if it ends there.
-  const double band = 0.02 * mt.peak_error_m;
-  if (err.back() <= band) {
-    std::size_t k = rows;
-    while (k > 0 && err[k - 1] <= band) --k;
-    mt.settling_time_s = tr.t[k];
+  if (rows_ == 0) return mt;
+  const double horizon = T_ * static_cast<double>(rows_ - 1);
+  mt.terminal_error_m = previous_error_;
+  mt.rms_error_m = horizon > 0.0 ? std::sqrt(integral_ / horizon) : first_error_;
+  mt.control_energy = energy_;
+  mt.peak_error_m = peak_;
+  mt.steady_state_error_m = steady_;
+  // Settling: from the row after the last one outside 2 % of the peak; only if the last row is inside.
+  const double band = 0.02 * peak_;
+  if (previous_error_ <= band) {
+    const Candidate* last = last_nan_ ? &*last_nan_ : nullptr;
+    for (auto c = candidates_.rbegin(); c != candidates_.rend(); ++c) {
+      if (!(c->error <= band)) {
+        if (last == nullptr || c->row > last->row) last = &*c;
+        break;
+      }
+    }
+    mt.settling_time_s = last != nullptr ? last->t_next_s : first_t_s_;
   }
   return mt;
+}
+
+Metrics compute_metrics(const Trace& tr, double T) {
+  const auto rows = static_cast<std::size_t>(tr.rows);
+  const std::size_t p = rows == 0 ? 0 : tr.e.size() / rows;
+  const auto nu = static_cast<std::size_t>(tr.nu);
+  MetricsAccumulator acc(tr.rows, T);
+  for (std::size_t k = 0; k < rows; ++k) acc.add(tr.t[k], tr.e.data() + k * p, p, tr.u.data() + k * nu, nu);
+  return acc.result();
 }
 
 }  // namespace srpctl::hostsim

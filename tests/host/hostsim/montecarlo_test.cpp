@@ -4,6 +4,8 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <set>
+#include <string>
+#include <vector>
 
 #include "srpctl/hostsim/montecarlo.hpp"
 #include "srpctl/mission/mission.hpp"
@@ -103,4 +105,41 @@ TEST_CASE("montecarlo a non-positive mass factor fails the run with a reason") {
   hs::Dispersion d;
   d.mass_factor = -0.1;
   CHECK_THROWS_WITH(hs::dispersed_mission(m, d), Catch::Contains("mass"));
+}
+
+TEST_CASE("montecarlo a run's metrics equal hostsim run's on its dispersed scenario with the trace recorded") {
+  // run_campaign accumulates the metrics sample by sample without a trace; flying the same dispersed
+  // scenario with the trace recorded and computing the metrics from it gives the same bits.
+  ms::Mission m = ms::parse_mission(
+      [] {
+        std::string text = ms::read_mission_file(SRPCTL_SOURCE_DIR "/missions/paper.toml");
+        const std::string from = "horizon = 4000.0";
+        return text.replace(text.find(from), from.size(), "horizon = 30.0");
+      }(),
+      "paper-30s.toml");
+  hs::CampaignOptions o;
+  o.campaign.seed = 11;
+  o.campaign.runs = 2;
+  o.campaign.methods = {hs::Method::lqr, hs::Method::observer_lqr_dob};
+  const std::vector<hs::RunRow> rows = hs::run_campaign(m, o);
+  REQUIRE(rows.size() == 4);
+  for (const hs::RunRow& row : rows) {
+    REQUIRE(row.status == hs::RunStatus::ok);
+    const ms::Mission dm = hs::dispersed_mission(m, row.dispersion);
+    hs::Scenario s = hs::dispersed_scenario(dm, row.dispersion);
+    CHECK(s.thrust_map != Eigen::Matrix3d::Identity());  // the thrust dispersion acts
+    s.record_trace = true;
+    const hs::MethodResult r = hs::run_method(s, m, row.method, ms::Arithmetic::float64, "");
+    REQUIRE(r.trace.rows == 301);
+    const hs::Metrics want = hs::compute_metrics(r.trace, s.sample_time_s);
+    REQUIRE(row.metrics.has_value());
+    const hs::Metrics& got = *row.metrics;
+    CHECK(got.terminal_error_m == want.terminal_error_m);
+    CHECK(got.rms_error_m == want.rms_error_m);
+    CHECK(got.control_energy == want.control_energy);
+    CHECK(got.settling_time_s == want.settling_time_s);
+    CHECK(got.steady_state_error_m == want.steady_state_error_m);
+    CHECK(got.peak_error_m == want.peak_error_m);
+    CHECK(r.metrics.rms_error_m == want.rms_error_m);
+  }
 }

@@ -7,13 +7,19 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
+#include <optional>
+#include <utility>
 #include <string>
+#include <vector>
 
 #include "srpctl/astro/kepler.hpp"
 #include "srpctl/gaingen/design.hpp"
+#include "srpctl/hostsim/random.hpp"
 #include "srpctl/hostsim/scenario.hpp"
 #include "srpctl/hostsim/simulate.hpp"
 #include "srpctl/mission/mission.hpp"
+#include "srpctl/mission/plant.hpp"
 
 namespace {
 
@@ -288,4 +294,138 @@ TEST_CASE("metrics: eqs. 23-25, settling and steady state on traces with known v
   REQUIRE(m.settling_time_s.has_value());
   CHECK(*m.settling_time_s == 40 * h);
   CHECK(m.steady_state_error_m == Approx(std::exp(-(n - 3) / 10.0)).epsilon(1e-15));  // max over the last 4 of 41 samples
+}
+
+namespace {
+
+// The largest |x_k - want(t_k)| / max|want(t_k)| over the open loop's trace (the exact step) and over the
+// Dormand-Prince path of the same truth (advance_sample with exact_step off), k = 0 .. N.
+template <typename Want>
+std::pair<double, double> open_loop_errors(const ms::Mission& m, Want want) {
+  const hs::Scenario s = hs::build_scenario(m);
+  REQUIRE(s.exact_step);
+  const hs::MethodResult r = hs::run_method(s, m, hs::Method::open_loop, ms::Arithmetic::float64, "");
+  REQUIRE(r.trace.rows == s.samples + 1);
+  CHECK(r.integrator.evaluations == 0);  // nothing integrated
+  hs::Scenario integrated = s;
+  integrated.exact_step = false;
+  const auto n = static_cast<Eigen::Index>(s.n);
+  double worst_exact = 0.0, worst_dopri = 0.0;
+  hs::Vector6d y = s.initial;
+  for (long k = 0; k < r.trace.rows; ++k) {
+    const Eigen::VectorXd w = want(r.trace.t[static_cast<std::size_t>(k)]);
+    const Eigen::Map<const Eigen::VectorXd> got(r.trace.x.data() + n * k, n);
+    const double scale = w.cwiseAbs().maxCoeff();
+    worst_exact = std::max(worst_exact, (got - w).cwiseAbs().maxCoeff() / scale);
+    worst_dopri = std::max(worst_dopri, (y.head(n) - w).cwiseAbs().maxCoeff() / scale);
+    if (k + 1 < r.trace.rows) y = hs::advance_sample(integrated, k, y, Eigen::Vector3d::Zero());
+  }
+  return {worst_exact, worst_dopri};
+}
+
+}  // namespace
+
+TEST_CASE("linear truth: the exact zero-order-hold step lands on the closed-form solutions of the paper and explicit plants", "[hostsim]") {
+  SECTION("paper saddle over 4000 s") {
+    // The paper's A decouples into x'' = w2 x + a per axis (a = the constant SRP, no command in the open
+    // loop): x(t) = cosh(wt) x0 + sinh(wt)/w v0 + (cosh(wt) - 1)/w2 a, v(t) = w sinh(wt) x0 + cosh(wt) v0 +
+    // sinh(wt)/w a, independent of the matrix exponential. 40 000 chained exact steps: 8.2e-15 of |x|
+    // (rounding; Dormand-Prince at rtol 1e-8: 9.4e-15).
+    const ms::Mission m = ms::load_mission(SRPCTL_SOURCE_DIR "/missions/paper.toml");
+    const ms::LinearPlant p = ms::build_plant(m);
+    const double w2 = p.A(2, 0);
+    REQUIRE(p.A(3, 1) == w2);
+    REQUIRE(p.A.topRightCorner(2, 2) == Eigen::Matrix2d::Identity());
+    REQUIRE(p.A.topLeftCorner(2, 2).isZero(0.0));
+    REQUIRE(p.A.bottomRightCorner(2, 2).isZero(0.0));
+    REQUIRE((p.A(2, 1) == 0.0 && p.A(3, 0) == 0.0));
+    const double w = std::sqrt(w2);
+    const hs::Scenario s = hs::build_scenario(m);
+    const Eigen::Vector2d a = s.srp.constant_N.head<2>();
+    const Eigen::Vector2d r0 = s.initial.head<2>(), v0 = s.initial.segment<2>(2);
+    const auto [exact, dopri] = open_loop_errors(m, [&](double t) {
+      Eigen::VectorXd x(4);
+      const double c = std::cosh(w * t), sh = std::sinh(w * t);
+      x << c * r0 + sh / w * v0 + (c - 1.0) / w2 * a, w * sh * r0 + c * v0 + sh / w * a;
+      return x;
+    });
+    CHECK(exact <= 1e-13);
+    CHECK(dopri <= 1e-10);
+  }
+  SECTION("explicit damped oscillator over 30 s") {
+    // missions/explicit-example.toml: x'' + 0.2 x' + x = w, w = 0.01, x(0) = 1, x'(0) = 0:
+    // x = w + e^{-0.1 t} ((x0 - w) cos(bt) + (v0 + 0.1 (x0 - w)) / b sin(bt)), b = sqrt(0.99).
+    // Exact step: 6.3e-15 of |x| (rounding); Dormand-Prince at the mission's default rtol 1e-8: 4.0e-9.
+    const ms::Mission m = ms::load_mission(SRPCTL_SOURCE_DIR "/missions/explicit-example.toml");
+    const ms::LinearPlant p = ms::build_plant(m);
+    REQUIRE(p.A(1, 0) == -1.0);
+    REQUIRE(p.A(1, 1) == -0.2);
+    const double wd = m.srp->constant_acceleration_m_s2(0), x0 = 1.0, v0 = 0.0, b = std::sqrt(0.99);
+    const auto [exact, dopri] = open_loop_errors(m, [&](double t) {
+      const double c = std::cos(b * t), sn = std::sin(b * t), e = std::exp(-0.1 * t);
+      const double p1 = x0 - wd, p2 = (v0 + 0.1 * p1) / b;
+      Eigen::VectorXd x(2);
+      x << wd + e * (p1 * c + p2 * sn), e * (-0.1 * (p1 * c + p2 * sn) + b * (-p1 * sn + p2 * c));
+      return x;
+    });
+    CHECK(exact <= 1e-14);
+    CHECK(dopri <= 1e-8);
+    CHECK(exact < 1e-3 * dopri);
+  }
+}
+
+TEST_CASE("metrics accumulated row by row equal their definitions with ties, plateaus and NaN rows", "[hostsim]") {
+  // The definitions written out on the stored errors (the rule compute_metrics had before it streamed).
+  const auto settling = [](const std::vector<double>& err, const std::vector<double>& t) -> std::optional<double> {
+    double peak = err[0];
+    for (const double v : err)
+      if (peak < v) peak = v;
+    const double band = 0.02 * peak;
+    if (!(err.back() <= band)) return std::nullopt;
+    std::size_t k = err.size();
+    while (k > 0 && err[k - 1] <= band) --k;
+    return t[k];
+  };
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<std::vector<double>> cases = {
+      {1.0, 0.5, 0.01, 0.01, 0.005},               // settles at the plateau
+      {0.1, 1.0, 0.5, 0.019, 0.021, 0.019, 0.01},  // leaves the band once more
+      {0.5, 0.5, 1.0, 1.0, 0.02, 0.02},            // ties at the peak, ends exactly on the band
+      {1.0, 0.3, nan, 0.2, 0.001, 0.001},          // a NaN row inside the transient
+      {1.0, 0.001, nan, 0.001},                    // a NaN row after settling: not settled before it
+      {nan, 0.1, 0.0},                             // NaN first: the peak is NaN, nothing settles
+      {0.0, 0.0, 0.0},                             // all zero: settled from the start
+      {1.0, 2.0, 4.0, 8.0},                        // growing
+      {3.0},                                       // one row
+  };
+  for (const auto& err : cases) {
+    std::vector<double> t;
+    for (std::size_t k = 0; k < err.size(); ++k) t.push_back(0.25 * static_cast<double>(k) + 1.0);
+    hs::MetricsAccumulator acc(static_cast<long>(err.size()), 0.25);
+    const double u[1] = {0.0};
+    for (std::size_t k = 0; k < err.size(); ++k) acc.add(t[k], &err[k], 1, u, 1);
+    const hs::Metrics m = acc.result();
+    const std::optional<double> want = settling(err, t);
+    INFO("case of " << err.size() << " rows starting " << err[0]);
+    REQUIRE(m.settling_time_s.has_value() == want.has_value());
+    if (want) CHECK(*m.settling_time_s == *want);
+  }
+  // Random rows (noise on a decaying transient, sometimes settling): the same rule on 2000 sequences.
+  std::uint64_t state = 7;
+  const auto next = [&state]() { return static_cast<double>(hs::splitmix64(state) >> 11) * 0x1.0p-53; };
+  for (int c = 0; c < 2000; ++c) {
+    const std::size_t n = 2 + static_cast<std::size_t>(next() * 60.0);
+    const double noise = next() * 0.05, decay = next();
+    std::vector<double> err, t;
+    for (std::size_t k = 0; k < n; ++k) {
+      err.push_back(std::exp(-decay * static_cast<double>(k)) + noise * next());
+      t.push_back(static_cast<double>(k));
+    }
+    hs::MetricsAccumulator acc(static_cast<long>(n), 1.0);
+    const double u[1] = {0.0};
+    for (std::size_t k = 0; k < n; ++k) acc.add(t[k], &err[k], 1, u, 1);
+    const std::optional<double> got = acc.result().settling_time_s, want = settling(err, t);
+    REQUIRE(got.has_value() == want.has_value());
+    if (want) REQUIRE(*got == *want);
+  }
 }

@@ -49,6 +49,11 @@ Dispersion draw_dispersion(const mission::MonteCarloSection& mc, int dimension, 
 /// physical range (mass <= 0, reflectivity outside [0, 1], ...): that run fails with this reason.
 mission::Mission dispersed_mission(const mission::Mission& nominal, const Dispersion& d);
 
+/// The truth scenario of a run: build_scenario(dispersed) with the thrusters' dispersion (thrust_map =
+/// thrust_scale · R_z(misalignment); explicit plants: the scale only) and no trace (record_trace = false:
+/// the metrics only). `dispersed` (dispersed_mission's) must outlive it. Throws what build_scenario throws.
+Scenario dispersed_scenario(const mission::Mission& dispersed, const Dispersion& d);
+
 enum class RunStatus { ok, saturated, diverged, failed };
 const char* to_string(RunStatus status);
 

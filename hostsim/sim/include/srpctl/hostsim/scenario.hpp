@@ -7,8 +7,16 @@
 //   plant.model = "gravity-gradient": the nonlinear two-body orbit + SRP, integrated in Encke form about
 //       the reference Lambert arc (astro::integrate_encke, Dormand–Prince 5(4) with error control);
 //   plant.model = "paper" or "explicit": the linear model x' = A x + B u + G w the paper simulates
-//       (design.md 6.6), integrated by the same Dormand–Prince 5(4); w = SRP at the true position
-//       ρ(t) + δr for physical SRP models (constant for the paper), the constant vector for explicit plants.
+//       (design.md 6.6). With a constant w (the paper's constant SRP, no SRP, explicit plants' vector) the
+//       step over one sample is the exact zero-order-hold transition, in increment form
+//         x_{k+1} = x_k + ((Φ − I) x_k + Γ u_k + Γ_w w),  Φ − I = A Ψ,  Γ = Ψ B,  Γ_w = Ψ G,
+//         Ψ = ∫_0^T e^{As} ds  (the input block of the exponential of the augmented matrix [[A, I], [0, 0]] T:
+//       control::c2d_zoh; C. F. Van Loan, "Computing integrals involving the matrix exponential", IEEE TAC
+//       23(3), 1978), computed once per scenario. Exact up to rounding, and no right-hand sides per sample.
+//       The increment form matters: Φ = I + O(T) rounded to double errs by half an ulp of 1 in the same
+//       direction every sample (40 000 samples: 2e-12 relative on the paper's saddle), Φ − I = A Ψ does not.
+//       With an SRP model that varies along the arc (cannonball, flat plate, shadow), w = SRP at the true
+//       position ρ(t) + δr, integrated by Dormand–Prince 5(4).
 // Reference arc: the Lambert arc (astro::solve_lambert) from scenario.meco_position to guidance.target_position
 // in guidance.time_of_flight with the requested revolutions/branch; ρ(t) = propagate_kepler(r1, v1, t).
 // Initial deviation: δr = injection_position_error, δv = (meco_velocity − v1) + injection_velocity_error;
@@ -55,26 +63,46 @@ struct Scenario {
   double sample_time_s = 0.0;
   long samples = 0;                    // horizon / sample time, rounded to the nearest integer
   astro::Dopri5Options integrator;
+  // The exact step (header comment): Φ − I, Γ and Γ_w w padded to 6 states and 3 inputs with zeros.
+  bool exact_step = false;
+  Eigen::Matrix<double, 6, 6> PhiMinusI6 = Eigen::Matrix<double, 6, 6>::Zero();
+  Eigen::Matrix<double, 6, 3> Gamma6 = Eigen::Matrix<double, 6, 3>::Zero();
+  Vector6d disturbance_step6 = Vector6d::Zero();
+  Eigen::Matrix<double, 6, 6> C6 = Eigen::Matrix<double, 6, 6>::Zero();  // plant.C padded (the sensor, e = C x)
   // Thrusters: the applied acceleration is thrust_map * sat(command) (upper-left nu x nu block);
   // identity by default, a scaled rotation about z for a Monte Carlo run's thrust dispersions.
   Eigen::Matrix3d thrust_map = Eigen::Matrix3d::Identity();
-  // false: the trace keeps only t, e and u (what compute_metrics reads), the rest stays empty (Monte Carlo:
-  // a third of a run's time went to recording the full trace, bench/hostsim/montecarlo_bench.py).
-  bool record_full_trace = true;
+  // false: no trace is recorded (rows 0, every vector empty); the metrics are accumulated sample by sample
+  // (MetricsAccumulator, the same numbers). Monte Carlo: storing per-sample rows was a fifth of a run's time
+  // (bench/hostsim/montecarlo_bench.py).
+  bool record_trace = true;
 };
 
 /// Builds the scenario of a validated mission. Throws astro::LambertError / AstroError (bad geometry),
 /// Unsupported for explicit plants beyond 6 states or 3 inputs/disturbances.
 Scenario build_scenario(const mission::Mission& mission);
 
-/// The model state x (n entries) from y.
-Eigen::VectorXd model_state(const Scenario& s, const Vector6d& y);
+/// The model state x from y: the first n entries, zeros after (inline: once per sample).
+inline Vector6d model_state(const Scenario& s, const Vector6d& y) {
+  if (s.truth == TruthModel::linear) return y;  // y = [x; 0]
+  Vector6d x = Vector6d::Zero();
+  const int d = s.dimension;
+  x.head(d) = y.head(d);
+  x.segment(d, d) = y.segment(3, d);
+  return x;
+}
 
 /// The reference arc at time t (physical plants).
 astro::CartesianState reference_at(const Scenario& s, double t);
 
-/// y(t1) from y(t0) under the command u (nu entries, held over [t0, t1]). Accumulates integrator stats.
-Vector6d advance(const Scenario& s, double t0, double t1, const Vector6d& y, const Eigen::VectorXd& u,
+/// y(t1) from y(t0) under the command u (the first nu entries, zeros after; held over [t0, t1]), integrated
+/// by Dormand–Prince 5(4) (Encke form for the nonlinear truth). Accumulates integrator stats.
+Vector6d advance(const Scenario& s, double t0, double t1, const Vector6d& y, const Eigen::Vector3d& u,
                  astro::Dopri5Stats* total = nullptr);
+
+/// y(t_{k+1}) from y(t_k), t_k = k T, u held: the exact step when s.exact_step, else advance(s, t_k, t_{k+1}).
+/// The one truth step of `hostsim run` and `hostsim montecarlo`.
+Vector6d advance_sample(const Scenario& s, long k, const Vector6d& y, const Eigen::Vector3d& u,
+                        astro::Dopri5Stats* total = nullptr);
 
 }  // namespace srpctl::hostsim

@@ -66,7 +66,37 @@ struct Metrics {
   double peak_error_m = 0.0;         // max |C x|
 };
 
-/// Computes the metrics of a trace with sample time T.
+/// The metrics of rows k = 0 .. rows−1 given one at a time (|e_k| = ‖e_k‖₂, t_k, u_k), without storing them:
+///   terminal |e_{rows−1}|;  rms sqrt(Σ_{k≥1} T/2 (|e_{k−1}|² + |e_k|²) / (T (rows−1))) (|e_0| for one row);
+///   energy Σ_{k<rows−1} |u_k|² T;  peak max_k |e_k|;  steady state max over the last max(1, rows/10) rows;
+///   settling t_j for the first j after which every |e_k| ≤ 0.02 peak, only if the last row is within.
+/// Maxima are std::max_element's (a NaN counts only as the first element; a NaN row never settles).
+/// The settling candidates (rows above 2 % of the peak so far that no later row equals or exceeds) are
+/// kept on a stack: O(1) memory for a decaying or a growing error. compute_metrics is this on a trace.
+class MetricsAccumulator {
+ public:
+  /// Preconditions: rows >= 0 (the number of add calls), T > 0 [s].
+  MetricsAccumulator(long rows, double sample_time_s);
+  /// Row k (in order): its time [s], the tracking error (p entries), the applied command (nu entries).
+  void add(double t_s, const double* e, std::size_t p, const double* u, std::size_t nu);
+  /// After all rows.
+  Metrics result() const;
+
+ private:
+  struct Candidate {
+    double error = 0.0;
+    long row = 0;
+    double t_next_s = 0.0;  // time of the row after it
+  };
+  long rows_ = 0, k_ = 0, tail_start_ = 0;
+  double T_ = 0.0;
+  double first_t_s_ = 0.0, first_error_ = 0.0, previous_error_ = 0.0;
+  double integral_ = 0.0, energy_ = 0.0, peak_ = 0.0, steady_ = 0.0;
+  std::vector<Candidate> candidates_;  // errors strictly decreasing
+  std::optional<Candidate> last_nan_;  // the last NaN row
+};
+
+/// Computes the metrics of a trace with sample time T (MetricsAccumulator over its rows).
 Metrics compute_metrics(const Trace& trace, double sample_time_s);
 
 struct MethodResult {
