@@ -1,10 +1,21 @@
 #!/usr/bin/python3
 """Runs per second of `hostsim montecarlo` against --jobs for the paper mission (4000 s horizon, 0.1 s
-sample, its three controlled methods per run), whole process, wall clock, best of --repeat.
-The paper mission's own [montecarlo] dispersions.
-Usage: montecarlo_bench.py HOSTSIM [--runs N] [--jobs 1,2] [--repeat R] [--method M]"""
+sample: 40 001 samples per run and method; its three controlled methods per run), whole process, best of
+--repeat, with the paper mission's own [montecarlo] dispersions.
+
+Per job count it prints the wall-clock rate and the CPU rate (runs per CPU second, user + system of the
+process): on a shared machine the wall clock measures the other jobs too, the CPU time does not; on an idle
+machine 2 jobs give at most 2x the 1-job CPU rate in wall-clock runs/s. The load average is printed with
+each line. The runs.csv of every job count must be the same bytes (checked).
+
+--perf: afterwards, `perf record` one 1-job campaign and print where the time goes, by function (flat
+profile, self time, the top entries).
+
+Usage: montecarlo_bench.py HOSTSIM [--runs N] [--jobs 1,2] [--repeat R] [--method M] [--perf]"""
 import argparse
 import os
+import resource
+import shutil
 import subprocess
 import tempfile
 import time
@@ -12,32 +23,73 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 PAPER = os.path.join(HERE, "..", "..", "missions", "paper.toml")
 
+
+def campaign(hostsim, runs, jobs, out, method):
+    cmd = [hostsim, "montecarlo", PAPER, "--runs", str(runs), "--seed", "1", "--jobs", str(jobs), "--out", out]
+    if method:
+        cmd += ["--method", method]
+    return cmd
+
+
+def timed(cmd):
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    t0 = time.perf_counter()
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+    wall = time.perf_counter() - t0
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return wall, cpu
+
+
+def profile(hostsim, runs, tmp, method):
+    if shutil.which("perf") is None:
+        print("perf: not installed")
+        return
+    data = os.path.join(tmp, "perf.data")
+    subprocess.run(["perf", "record", "-q", "-F", "2000", "-o", data, "--",
+                    *campaign(hostsim, runs, 1, os.path.join(tmp, "perf-out"), method)],
+                   check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    report = subprocess.run(["perf", "report", "-i", data, "--no-children", "--sort", "symbol", "--stdio"],
+                            check=True, capture_output=True, text=True).stdout
+    print(f"\nwhere the time goes (perf, 1 job, {runs} runs; self time by function):")
+    shown = 0
+    for line in report.splitlines():
+        if not line.strip() or line.startswith("#") or "%" not in line.split()[0]:
+            continue
+        pct, _, symbol = line.strip().split(None, 2)
+        print(f"{pct:>8}  {symbol[:150]}")
+        shown += 1
+        if shown == 15:
+            break
+
+
 ap = argparse.ArgumentParser()
 ap.add_argument("hostsim")
-ap.add_argument("--runs", type=int, default=40)
+ap.add_argument("--runs", type=int, default=200)
 ap.add_argument("--jobs", default="1,2")
 ap.add_argument("--repeat", type=int, default=3)
 ap.add_argument("--method", default=None)
+ap.add_argument("--perf", action="store_true")
 a = ap.parse_args()
+methods = 1 if a.method else 3
 with tempfile.TemporaryDirectory() as tmp:
-    mission = PAPER  # its [montecarlo] section: the dispersions of docs/montecarlo.md
-    print(f"paper mission, 4000 s / 0.1 s, {a.runs} runs, methods: {a.method or 'lqr, observer-lqr, observer-lqr-dob'}")
-    print(f"{'jobs':>4} {'best s':>8} {'runs/s':>8} {'method-runs/s':>14}")
+    print(f"paper mission, 4000 s / 0.1 s, {a.runs} runs, methods: {a.method or 'lqr, observer-lqr, observer-lqr-dob'}, "
+          f"{os.cpu_count()} CPUs")
+    print(f"{'jobs':>4} {'best wall s':>11} {'runs/s':>8} {'method-runs/s':>14} {'CPU s':>7} {'runs/CPU-s':>11} {'load avg':>9}")
     base = None
     for jobs in [int(j) for j in a.jobs.split(",")]:
-        best = float("inf")
+        best_wall, best_cpu = float("inf"), float("inf")
+        out = os.path.join(tmp, f"out{jobs}")
         for _ in range(a.repeat):
-            cmd = [a.hostsim, "montecarlo", mission, "--runs", str(a.runs), "--seed", "1", "--jobs", str(jobs),
-                   "--out", os.path.join(tmp, f"out{jobs}")]
-            if a.method:
-                cmd += ["--method", a.method]
-            t0 = time.perf_counter()
-            subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
-            best = min(best, time.perf_counter() - t0)
-        methods = 1 if a.method else 3
-        print(f"{jobs:>4} {best:8.3f} {a.runs / best:8.2f} {a.runs * methods / best:14.2f}")
-        with open(os.path.join(tmp, f"out{jobs}", "runs.csv"), "rb") as f:
+            wall, cpu = timed(campaign(a.hostsim, a.runs, jobs, out, a.method))
+            best_wall, best_cpu = min(best_wall, wall), min(best_cpu, cpu)
+        load = os.getloadavg()[0]
+        print(f"{jobs:>4} {best_wall:11.3f} {a.runs / best_wall:8.1f} {a.runs * methods / best_wall:14.1f} "
+              f"{best_cpu:7.3f} {a.runs / best_cpu:11.1f} {load:9.2f}")
+        with open(os.path.join(out, "runs.csv"), "rb") as f:
             data = f.read()
         if base is not None and data != base:
             raise SystemExit("runs.csv differs between job counts")
         base = data
+    if a.perf:
+        profile(a.hostsim, a.runs, tmp, a.method)
