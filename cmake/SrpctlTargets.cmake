@@ -115,3 +115,24 @@ function(srpctl_add_gains)
   target_include_directories(${ARG_TARGET} PRIVATE "${dir}")
   target_sources(${ARG_TARGET} PRIVATE "${header}")
 endfunction()
+
+# Golden traces (docs/trace-format.md) are recorded by hostsim at build time, on the host: in host builds
+# this build's own target, cross builds take the host build's binary, SRPCTL_HOSTSIM (default
+# build/host/bin/hostsim: build the host preset first), as they take its gaingen.
+set(SRPCTL_HOSTSIM "${PROJECT_SOURCE_DIR}/build/host/bin/hostsim" CACHE FILEPATH "native hostsim used by cross builds")
+
+# Sets `command_var` to the hostsim to run at build time and `depends_var` to what a custom command
+# running it depends on.
+function(srpctl_native_hostsim command_var depends_var)
+  if(CMAKE_CROSSCOMPILING)
+    if(NOT EXISTS "${SRPCTL_HOSTSIM}")
+      message(FATAL_ERROR "no native hostsim at ${SRPCTL_HOSTSIM}; build the host preset first (its golden traces "
+                          "are recorded on the host)")
+    endif()
+    set(${command_var} "${SRPCTL_HOSTSIM}" PARENT_SCOPE)
+    set(${depends_var} "${SRPCTL_HOSTSIM}" PARENT_SCOPE)
+  else()
+    set(${command_var} "$<TARGET_FILE:hostsim>" PARENT_SCOPE)
+    set(${depends_var} hostsim PARENT_SCOPE)
+  endif()
+endfunction()

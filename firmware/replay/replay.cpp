@@ -1,16 +1,18 @@
-// Replay: the loop of one shipped mission driven by a recorded measurement sequence (docs/trace-format.md),
-// every emitted arithmetic side by side, the commands, statuses and counters written bit-exact as text.
-// The same source runs on bare metal (trace read through semihosting) and Linux (file or stdin).
-// Compiled once per mission: SRPCTL_GAINS_HEADER, SRPCTL_GAINS_NAMESPACE, SRPCTL_GAINS_FLOAT/_Q31 (the
-// generated header's presence macros). Exit status: 0 replayed, 2 malformed trace (line reported), 1 no input.
+// Replay: the loop of one mission driven by a recorded measurement sequence (docs/trace-format.md),
+// every emitted arithmetic side by side, or one of them (`replay_<mission> TRACE ARITH`: a closed-loop golden
+// trace of that arithmetic), the commands, statuses and counters written bit-exact as text.
+// The same source runs on bare metal (trace read through semihosting, -append "TRACE [ARITH]") and Linux
+// (file or stdin). Compiled once per mission: SRPCTL_GAINS_HEADER, SRPCTL_GAINS_NAMESPACE,
+// SRPCTL_GAINS_FLOAT/_Q31 (the generated header's presence macros). Exit status: 0 replayed, 2 malformed
+// trace (line reported) or an arithmetic the image does not have, 1 no input.
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <utility>
 
 #include SRPCTL_GAINS_HEADER
-#include "runner.hpp"
 #include "srpctl/firmware/controller.hpp"
+#include "srpctl/firmware/digest.hpp"
 #include "srpctl/platform/console.hpp"
 
 namespace {
@@ -85,9 +87,11 @@ void print_hex(std::uint64_t v, int digits) {
 template <typename Table>
 struct Lane {
   const char* name;
+  bool selected;  // replayed and printed
   decltype(srpctl::fw::make_controller(std::declval<const Table&>())) controller;
 
-  void step(std::uint32_t k, const Vec<double, NY>& y, bool valid, srpctl::target_test::Digest& digest) {
+  void step(std::uint32_t k, const Vec<double, NY>& y, bool valid, srpctl::fw::Digest& digest) {
+    if (!selected) return;
     Vec<double, NU> u{};
     const srpctl::fw::StepStatus status = controller.step_si(y, valid, u);
     platform::console_print("u ");
@@ -107,7 +111,8 @@ struct Lane {
     digest.add(srpctl::fw::status_word(status));
   }
 
-  void counters(srpctl::target_test::Digest& digest) const {
+  void counters(srpctl::fw::Digest& digest) const {
+    if (!selected) return;
     const srpctl::fw::StepCounters& c = controller.counters();
     const std::uint32_t values[] = {c.steps, c.measurements_used, c.flagged_invalid, c.not_finite, c.out_of_range,
                                     c.innovation_gate, c.saturated_steps, c.norm_limited_steps, c.degraded_entries,
@@ -123,9 +128,10 @@ struct Lane {
   }
 };
 
+// `only`: the one lane to replay (nullptr: every lane).
 template <typename Table>
-Lane<Table> lane(const char* name, const Table& table) {
-  return Lane<Table>{name, srpctl::fw::make_controller(table)};
+Lane<Table> lane(const char* name, const Table& table, const char* only) {
+  return Lane<Table>{name, only == nullptr || std::strcmp(only, name) == 0, srpctl::fw::make_controller(table)};
 }
 
 int fail(std::uint32_t line, const char* what) {
@@ -142,13 +148,37 @@ int replay(int argc, char** argv) {
     platform::console_print("replay: error: cannot open the trace\n");
     return 1;
   }
-  srpctl::target_test::Digest digest;
-  auto lane_double = lane("double", gains::kDouble);
+  const char* only = platform::input_argument();
+  static constexpr const char* kLanes[] = {"double",
 #if SRPCTL_GAINS_FLOAT
-  auto lane_float = lane("float", gains::kFloat);
+                                           "float",
 #endif
 #if SRPCTL_GAINS_Q31
-  auto lane_q31 = lane("q31", gains::kQ31);
+                                           "q31",
+#endif
+  };
+  if (only != nullptr) {
+    bool known = false;
+    for (const char* name : kLanes) known = known || std::strcmp(only, name) == 0;
+    if (!known) {
+      platform::console_print("replay: error: arithmetic \"");
+      platform::console_print(only);
+      platform::console_print("\": expected one this image has:");
+      for (const char* name : kLanes) {
+        platform::console_print(" ");
+        platform::console_print(name);
+      }
+      platform::console_print("\n");
+      return 2;
+    }
+  }
+  srpctl::fw::Digest digest;
+  auto lane_double = lane("double", gains::kDouble, only);
+#if SRPCTL_GAINS_FLOAT
+  auto lane_float = lane("float", gains::kFloat, only);
+#endif
+#if SRPCTL_GAINS_Q31
+  auto lane_q31 = lane("q31", gains::kQ31, only);
 #endif
   LineReader reader;
   std::uint32_t line_number = 0;

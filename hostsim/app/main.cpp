@@ -1,7 +1,10 @@
 // hostsim: the double-precision truth model and every way to run the firmware against it.
-//   hostsim run MISSION.toml --out DIR [--method NAME|all] [--arith double|float|q31]
+//   hostsim run MISSION.toml --out DIR [--method NAME|all] [--arith double|float|q31] [--steps N]
+//               [--sensor-faults SPEC] [--golden]
 // flies the methods (srpctl/hostsim/simulate.hpp) and writes DIR/<method>.csv and DIR/metrics.json
 // (design.md 2.4, docs/hostsim.md), a summary table on stdout, progress on stderr when it is a terminal.
+// --steps flies only the first N samples; --sensor-faults injects faults into the delivered measurement;
+// --golden also writes DIR/<mission>-<method>-<arith>.trace and .expected (docs/trace-format.md).
 // Exit status: 0; 2 bad input (mission errors as FILE:LINE:COL: error: KEY: ..., unknown method or
 // arithmetic, dimensions or q31 tables not compiled in); 3 the method's design is infeasible (with
 // --method all such a method is listed under "unavailable" instead); 1 anything else. Nothing is written
@@ -21,6 +24,7 @@
 
 #include <CLI/CLI.hpp>
 #include <Eigen/Dense>
+#include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -39,6 +43,7 @@
 #include "srpctl/astro/lambert.hpp"
 #include "srpctl/control/errors.hpp"
 #include "srpctl/gaingen/sha256.hpp"
+#include "srpctl/hostsim/golden.hpp"
 #include "srpctl/hostsim/montecarlo.hpp"
 #include "srpctl/hostsim/output.hpp"
 #include "srpctl/hostsim/scenario.hpp"
@@ -121,6 +126,9 @@ struct RunOptions {
   std::string out_dir;
   std::string method = "all";
   std::string arith = "double";
+  std::optional<long> steps;  // --steps
+  std::string sensor_faults;  // --sensor-faults (empty: none)
+  bool golden = false;
 };
 
 // --arith's keyword: double, float or q31 (nullopt for anything else).
@@ -155,13 +163,47 @@ int run(const RunOptions& o) {
     return kExitBadInput;
   }
   const ms::Arithmetic arith = *parsed_arith;
+  const auto bad_option = [](const std::string& what) {
+    std::cerr << "hostsim run: error: " << what << "\n";
+    return kExitBadInput;
+  };
+  std::vector<hs::SensorFault> faults;
+  if (!o.sensor_faults.empty()) {
+    try {
+      faults = hs::parse_sensor_faults(o.sensor_faults);
+    } catch (const std::invalid_argument& e) {
+      return bad_option(std::string("--sensor-faults: ") + e.what());
+    }
+  }
+  if (o.golden && methods.size() == 1 && methods[0] == hs::Method::open_loop)
+    return bad_option("--golden: method open-loop runs no firmware, so it has no golden trace; expected a controlled "
+                      "method or all");
   const bool progress_shown = isatty(STDERR_FILENO) == 1;
   try {
     const std::string bytes = ms::read_mission_file(o.mission_file);
     const ms::Mission mission = ms::parse_mission(bytes, o.mission_file);
     const std::string sha = srpctl::gaingen::sha256_hex(bytes);
     if (arith == ms::Arithmetic::q31) hs::require_q31_tables(sha);
-    const hs::Scenario scenario = hs::build_scenario(mission);
+    hs::Scenario scenario = hs::build_scenario(mission);
+    if (o.steps) {
+      if (*o.steps < 1 || *o.steps > scenario.samples + 1)
+        return bad_option("--steps: " + std::to_string(*o.steps) + ": expected 1 to " +
+                          std::to_string(scenario.samples + 1) + " (the mission's samples)");
+      scenario.samples = *o.steps - 1;
+    }
+    try {
+      hs::check_sensor_faults(faults, scenario);
+    } catch (const std::invalid_argument& e) {
+      return bad_option(std::string("--sensor-faults: ") + e.what());
+    }
+    scenario.sensor_faults = faults;
+    scenario.record_firmware_io = o.golden;
+    if (o.golden) {
+      for (const char c : mission.mission.name)
+        if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.')
+          return bad_option("--golden: mission.name \"" + mission.mission.name +
+                            "\" names the golden files; expected letters, digits, '-', '_' and '.' only");
+    }
     std::vector<hs::MethodResult> results;
     std::vector<hs::Unavailable> unavailable;
     const bool all = o.method == "all";
@@ -193,6 +235,27 @@ int run(const RunOptions& o) {
     std::vector<std::pair<std::string, std::string>> files;
     for (const hs::MethodResult& r : results)
       files.emplace_back(std::string(hs::to_string(r.method)) + ".csv", hs::trace_csv(scenario, r));
+    if (o.golden) {
+      std::string sample_time;
+      hs::append_number(sample_time, scenario.sample_time_s);
+      for (const hs::MethodResult& r : results) {
+        if (r.method == hs::Method::open_loop) continue;  // no firmware
+        const std::string stem =
+            mission.mission.name + "-" + hs::to_string(r.method) + "-" + hs::lane_name(arith);
+        std::string command = "hostsim run " + std::filesystem::path(o.mission_file).filename().string() +
+                              " --method " + hs::to_string(r.method) + " --arith " + hs::lane_name(arith);
+        if (o.steps) command += " --steps " + std::to_string(*o.steps);
+        if (!o.sensor_faults.empty()) command += " --sensor-faults " + o.sensor_faults;
+        const hs::GoldenTrace g = hs::golden_trace(
+            r, {"golden trace: " + command, "mission " + mission.mission.name + ", file sha256 " + sha + ", " +
+                                                std::to_string(scenario.samples + 1) + " steps of " + sample_time +
+                                                " s, tables " + r.gains_source,
+                "replayed by: replay_<mission> TRACE " + std::string(hs::lane_name(arith)) + " (prints " + stem +
+                    ".expected)"});
+        files.emplace_back(stem + ".trace", g.trace);
+        files.emplace_back(stem + ".expected", g.expected);
+      }
+    }
     files.emplace_back("metrics.json", hs::metrics_json(scenario, results, unavailable));
     const std::string table = hs::summary_table(scenario, results, unavailable);
     // Each file is staged whole under a hidden name, and only when every one is staged are they renamed
@@ -396,6 +459,13 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--method", run_options.method,
                       "open-loop, lqr, observer, observer-lqr, observer-lqr-dob, hinf or all (default)");
   run_cmd->add_option("--arith", run_options.arith, "firmware arithmetic: double (default), float or q31");
+  long run_steps = 0;
+  CLI::Option* steps_opt =
+      run_cmd->add_option("--steps", run_steps, "fly only the first N samples (default: the mission's horizon)");
+  run_cmd->add_option("--sensor-faults", run_options.sensor_faults,
+                      "faults in the delivered measurement: K[-K2]:nan|inf|-inf|drop|offset=V|set=V[@AXIS],...");
+  run_cmd->add_flag("--golden", run_options.golden,
+                    "also write DIR/<mission>-<method>-<arith>.trace and .expected (docs/trace-format.md)");
   std::string report_dir, report_design, report_drift, report_campaign;
   CLI::App* report_cmd =
       app.add_subcommand("report", "write DIR/report.html and DIR/figures/ from a run's outputs and design.json");
@@ -435,7 +505,10 @@ int main(int argc, char** argv) {
     const int status = app.exit(e);
     return status == 0 ? kExitOk : kExitBadInput;
   }
-  if (*run_cmd) return run(run_options);
+  if (*run_cmd) {
+    if (steps_opt->count() > 0) run_options.steps = run_steps;
+    return run(run_options);
+  }
   if (*report_cmd) return report(report_dir, report_design, report_drift, report_campaign);
   if (*mc_cmd) {
     if (div_opt->count() > 0) mc.diverged_above_m = diverged_above;

@@ -8,6 +8,7 @@ add_library(srpctl_hostsim_sim STATIC
   src/simulate.cpp
   src/q31_tables.cpp
   src/output.cpp
+  src/golden.cpp
   src/montecarlo.cpp)
 add_library(srpctl::hostsim_sim ALIAS srpctl_hostsim_sim)
 target_include_directories(srpctl_hostsim_sim PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
@@ -16,11 +17,14 @@ target_link_libraries(srpctl_hostsim_sim PUBLIC srpctl::astro srpctl::gaingen sr
 srpctl_host_target(srpctl_hostsim_sim)
 
 # q31 software in the loop flies the shipped missions' generated tables (src/q31_tables.hpp), matched by
-# the mission file's SHA-256; editing a mission reconfigures, so the hashes follow the files.
-foreach(mission IN ITEMS paper leo-cubesat explicit-example)
+# the mission file's SHA-256; editing a mission reconfigures, so the hashes follow the files. The
+# processor-in-the-loop saturation mission is compiled in too: its q31 golden traces come from hostsim.
+foreach(path IN ITEMS missions/paper.toml missions/leo-cubesat.toml missions/explicit-example.toml
+                      tests/target/missions/pil-saturation.toml)
+  get_filename_component(mission "${path}" NAME_WE)
   string(REPLACE "-" "_" name "${mission}")
   string(TOUPPER "${name}" upper)
-  set(file "${PROJECT_SOURCE_DIR}/missions/${mission}.toml")
+  set(file "${PROJECT_SOURCE_DIR}/${path}")
   srpctl_add_gains(TARGET srpctl_hostsim_sim MISSION "${file}" NAME ${name})
   file(SHA256 "${file}" sha)
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${file}")

@@ -6,41 +6,13 @@
 #include <cstdint>
 #include <cstring>
 
+#include "srpctl/firmware/digest.hpp"
 #include "srpctl/platform/console.hpp"
 
 namespace srpctl::target_test {
 
-/// FNV-1a, 64-bit (Fowler, Noll, Vo): order-sensitive, so the digest of two runs is equal only if
-/// every folded value, in order, is equal.
-class Digest {
- public:
-  void add_u64(std::uint64_t v) {
-    for (int i = 0; i < 8; ++i) {
-      state_ ^= (v >> (8 * i)) & 0xFFu;
-      state_ *= 0x100000001B3ull;
-    }
-    ++count_;
-  }
-  void add(float v) {
-    std::uint32_t bits = 0;
-    std::memcpy(&bits, &v, sizeof bits);
-    add_u64(bits);
-  }
-  void add(double v) {
-    std::uint64_t bits = 0;
-    std::memcpy(&bits, &v, sizeof bits);
-    add_u64(bits);
-  }
-  void add(std::int32_t v) { add_u64(static_cast<std::uint32_t>(v)); }
-  void add(std::uint32_t v) { add_u64(v); }
-
-  std::uint64_t value() const { return state_; }
-  std::uint64_t count() const { return count_; }
-
- private:
-  std::uint64_t state_ = 0xCBF29CE484222325ull;
-  std::uint64_t count_ = 0;
-};
+/// FNV-1a over every output bit (srpctl/firmware/digest.hpp).
+using Digest = fw::Digest;
 
 class Runner {
  public:

@@ -21,7 +21,10 @@ void console_write(const char* text, std::size_t length) noexcept {
 namespace {
 std::uint32_t g_input = 0;
 char g_cmdline[256];
+const char* g_argument = nullptr;
 }  // namespace
+
+const char* input_argument() noexcept { return g_argument; }
 
 bool input_open(int, char**) noexcept {
   // The command line is "KERNEL [ARGS]" (QEMU: the -kernel file, then -append's text).
@@ -36,8 +39,16 @@ bool input_open(int, char**) noexcept {
     if (*p != '\0') {
       path = p;
       while (*p != '\0' && *p != ' ') ++p;
-      *p = '\0';
       path_length = static_cast<std::uint32_t>(p - path);
+      if (*p == ' ') {  // "PATH ARG": the argument is the next word
+        *p++ = '\0';
+        while (*p == ' ') ++p;
+        if (*p != '\0') {
+          g_argument = p;
+          while (*p != '\0' && *p != ' ') ++p;
+          *p = '\0';
+        }
+      }
     }
   }
   const std::uint32_t open_block[3] = {reinterpret_cast<std::uint32_t>(path), 0u /* "r" */, path_length};

@@ -18,13 +18,17 @@ void console_write(const char* text, std::size_t length) noexcept {
 
 namespace {
 int g_input = 0;  // stdin unless a file was named
+const char* g_argument = nullptr;
 }  // namespace
 
 bool input_open(int argc, char** argv) noexcept {
   if (argc < 2) return true;
+  if (argc >= 3) g_argument = argv[2];
   g_input = ::open(argv[1], O_RDONLY);
   return g_input >= 0;
 }
+
+const char* input_argument() noexcept { return g_argument; }
 
 long input_read(char* buffer, std::size_t capacity) noexcept {
   for (;;) {

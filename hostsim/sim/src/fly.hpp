@@ -20,9 +20,17 @@ struct StepOutput {
   std::uint8_t rejection = 0;
   bool degraded = false;
   std::uint32_t saturated = 0;
+  std::uint32_t status_word = 0;  // fw::status_word of the step (0 without firmware)
+  fw::StepCounters counters{};    // the firmware's counters after the step
 };
 
 void prepare_trace(Trace& tr, const Scenario& s, Eigen::Index nz, Eigen::Index nd, Eigen::Index ny);
+
+/// Scenario::sensor_faults at step k, applied to the measurement delivered to the firmware.
+void apply_sensor_faults(const Scenario& s, long k, Eigen::VectorXd& y, bool& valid);
+
+/// Scenario::record_firmware_io: the exact measurement, flag, command, status word and counters of a step.
+void record_firmware_io(Trace& tr, const Eigen::VectorXd& y, bool valid, const StepOutput& so);
 
 /// The loop. `step(y, valid) -> StepOutput`; `full_state`: y = x exactly (method lqr), else the sensor.
 template <typename StepFn>
@@ -63,7 +71,9 @@ void fly(const Scenario& s, bool full_state, Eigen::Index nz, Eigen::Index nd, S
       y = reported;
       valid = !dropped;
     }
+    if (!s.sensor_faults.empty()) apply_sensor_faults(s, k, y, valid);
     const StepOutput so = step(y, valid);
+    if (s.record_firmware_io) record_firmware_io(tr, y, valid, so);
     // Thrusters: delay, then per-axis and norm saturation.
     pipeline.push_back(so.command);
     Eigen::VectorXd u = pipeline.front();
@@ -123,6 +133,8 @@ struct FirmwareStep {
     o.rejection = static_cast<std::uint8_t>(st.rejection);
     o.degraded = st.degraded;
     o.saturated = static_cast<std::uint32_t>(st.saturated);
+    o.status_word = fw::status_word(st);
+    o.counters = controller.counters();
     return o;
   }
 };

@@ -6,6 +6,7 @@
 #include "srpctl/gains/explicit_example.hpp"
 #include "srpctl/gains/leo_cubesat.hpp"
 #include "srpctl/gains/paper.hpp"
+#include "srpctl/gains/pil_saturation.hpp"
 #include "srpctl/hostsim/gains_from_design.hpp"
 
 namespace srpctl::hostsim::detail {
@@ -44,7 +45,8 @@ struct Compiled {
 };
 constexpr Compiled kCompiled[] = {{"paper", SRPCTL_SHA256_PAPER},
                                   {"leo_cubesat", SRPCTL_SHA256_LEO_CUBESAT},
-                                  {"explicit_example", SRPCTL_SHA256_EXPLICIT_EXAMPLE}};
+                                  {"explicit_example", SRPCTL_SHA256_EXPLICIT_EXAMPLE},
+                                  {"pil_saturation", SRPCTL_SHA256_PIL_SATURATION}};
 
 Method own_method(const mission::Mission& m) {
   if (m.controller.design == mission::ControllerDesign::hinf) return Method::hinf;
@@ -84,6 +86,10 @@ void fly_q31(const Scenario& s, const gaingen::Design& design, bool full_state, 
   } else if (name == "explicit_example") {
 #ifdef SRPCTL_GAINS_EXPLICIT_EXAMPLE_Q31
     return fly_table(s, design, gains::explicit_example::kQ31, "explicit_example", out, progress);
+#endif
+  } else if (name == "pil_saturation") {  // tests/target/missions/pil-saturation.toml
+#ifdef SRPCTL_GAINS_PIL_SATURATION_Q31
+    return fly_table(s, design, gains::pil_saturation::kQ31, "pil_saturation", out, progress);
 #endif
   }
   throw Unsupported("--arith q31: mission " + name + " emits no q31 tables (firmware.arithmetics lacks \"q31\")");

@@ -1,7 +1,8 @@
 // q31 software in the loop from the compiled-in tables of the shipped missions (docs/hostsim.md).
 // The Q formats of each coefficient matrix are template parameters chosen by gaingen per mission, so
 // q31 tables cannot be instantiated at run time for an arbitrary mission: hostsim links the generated
-// gains.hpp of missions/{paper,leo-cubesat,explicit-example}.toml and flies kQ31 when the mission file's
+// gains.hpp of missions/{paper,leo-cubesat,explicit-example}.toml (and of the processor-in-the-loop test
+// mission tests/target/missions/pil-saturation.toml) and flies kQ31 when the mission file's
 // SHA-256 equals the one it was generated from and the method is the mission's own design (the only
 // one the header carries). Before flying, the compiled table is compared bit for bit with the one
 // gains_from_design builds from this run's design and quantization.

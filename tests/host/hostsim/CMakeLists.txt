@@ -4,7 +4,7 @@ foreach(case vallado-7-5 curtis-5-2 retrograde-quarter multi-revolution bad-inpu
     COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/lambert_cli_test.py" "$<TARGET_FILE:hostsim>" ${case})
 endforeach()
 
-foreach(case bad-input infeasible outputs deterministic q31)
+foreach(case bad-input infeasible outputs deterministic q31 golden)
   add_test(NAME hostsim.run_cli.${case}
     COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/run_cli_test.py" "$<TARGET_FILE:hostsim>" "${PROJECT_SOURCE_DIR}"
             "${CMAKE_CURRENT_BINARY_DIR}/run-${case}" ${case})

@@ -3,6 +3,7 @@
 infeasible method exits 3 and writes nothing, two runs are byte-identical, the outputs have the
 documented shape. Usage: run_cli_test.py HOSTSIM SOURCE_DIR WORKDIR CASE"""
 import json
+import math
 import os
 import re
 import shutil
@@ -68,6 +69,23 @@ if CASE == "bad-input":
          r"collinear\.toml:0:0: error: guidance: no reference arc: "),
         (["--out", "x", "--arith", "q31", short], r"q31: this mission file \(sha256 [0-9a-f]{64}\) is not one whose q31 tables are compiled in"),
         (["--out", "x", "--arith", "q31", "--method", "lqr", PAPER], r"method lqr has no q31 tables"),
+        # --steps, --sensor-faults, --golden (docs/hostsim.md "Golden traces"): 20 s at 0.1 s is 201 samples.
+        (["--out", "x", "--steps", "0", short], r"--steps: 0: expected 1 to 201 "),
+        (["--out", "x", "--steps", "202", short], r"--steps: 202: expected 1 to 201 "),
+        (["--out", "x", "--steps", "-3", short], r"--steps"),
+        (["--out", "x", "--sensor-faults", "12", short], r"--sensor-faults: \"12\": expected STEP\[-LAST\]:KIND"),
+        (["--out", "x", "--sensor-faults", "5:boom", short], r"unknown kind \"boom\"; expected nan, inf, -inf, drop"),
+        (["--out", "x", "--sensor-faults", "5-3:nan", short], r"the last step is before the first"),
+        (["--out", "x", "--sensor-faults", "x:nan", short], r"the steps are K or K-LAST"),
+        (["--out", "x", "--sensor-faults", "5:nan,", short], r"an empty fault"),
+        (["--out", "x", "--sensor-faults", "201:nan", short], r"step 201 is after the last step, 200"),
+        (["--out", "x", "--sensor-faults", "5:nan@2", short], r"@2: the measurement has 2 components"),
+        (["--out", "x", "--sensor-faults", "5:drop@0", short], r"drop clears the measurement's valid flag"),
+        (["--out", "x", "--sensor-faults", "5:set=inf", short], r"expected a finite number \[m\] after '='"),
+        (["--out", "x", "--sensor-faults", "5:offset=", short], r"expected a finite number"),
+        (["--out", "x", "--golden", "--method", "open-loop", short], r"--golden: method open-loop runs no firmware"),
+        (["--out", "x", "--golden", mission("name.toml", [('name = "paper"', 'name = "a/b"')])],
+         r"--golden: mission.name \"a/b\" names the golden files"),
     ]
     for args, pattern in cases:
         out = fresh("bad-out")
@@ -143,5 +161,81 @@ elif CASE == "q31":
     metrics = json.load(open(os.path.join(out, "metrics.json")))
     assert metrics["observer-lqr-dob"]["gains"].startswith("compiled-in"), metrics["observer-lqr-dob"]
     assert "lqr" in metrics["unavailable"]
+elif CASE == "golden":
+    # The golden trace holds exactly what the firmware was given and answered (docs/trace-format.md),
+    # checked against the CSV of the same run, a run without faults, and an independent FNV-1a.
+    import struct
+    path = mission("golden.toml")
+    bits = lambda v: struct.unpack("<Q", struct.pack("<d", v))[0]
+    value = lambda h: struct.unpack("<d", struct.pack("<Q", int(h, 16)))[0]
+    clean, out = fresh("golden-clean"), fresh("golden-out")
+    expect(run(path, "--out", clean, "--method", "observer-lqr-dob", "--arith", "float", "--steps", "60", "--golden"), 0)
+    faults = "10:nan@0,20-22:drop,30:set=1e12@1,35:inf,36:-inf@1,40:offset=5,45:set=-0@0"
+    r = run(path, "--out", out, "--method", "observer-lqr-dob", "--arith", "float", "--steps", "60",
+            "--sensor-faults", faults, "--golden")
+    expect(r, 0)
+    assert sorted(os.listdir(out)) == ["metrics.json", "observer-lqr-dob.csv", "paper-observer-lqr-dob-float.expected",
+                                       "paper-observer-lqr-dob-float.trace"], os.listdir(out)
+    def load(d):
+        trace = open(os.path.join(d, "paper-observer-lqr-dob-float.trace")).read().splitlines()
+        expected = open(os.path.join(d, "paper-observer-lqr-dob-float.expected")).read().splitlines()
+        with open(os.path.join(d, "observer-lqr-dob.csv")) as f:
+            header = f.readline().strip().split(",")
+            csv = [dict(zip(header, row.strip().split(","))) for row in f]
+        return trace, expected, csv
+    trace, expected, csv = load(out)
+    trace0, expected0, csv0 = load(clean)
+    assert trace[0] == "srpctl-trace 1" and trace[1].startswith("# golden trace: hostsim run golden.toml"), trace[:2]
+    m = [line.split() for line in trace if line.startswith("m ")]
+    m0 = [line.split() for line in trace0 if line.startswith("m ")]
+    u = [line.split() for line in expected if line.startswith("u ")]
+    assert len(m) == 60 and len(u) == 60 and len(csv) == 60, (len(m), len(u), len(csv))
+    assert m[:10] == m0[:10], "the run before the first fault differs from the clean run"
+    assert m[10][2] == "7ff8000000000000" and m[10][3] == m0[10][3]
+    assert [row[1] for row in m[19:24]] == ["1", "0", "0", "0", "1"]
+    assert all(not math.isnan(value(h)) for row in m[20:23] for h in row[2:]), "a dropped sample keeps the sensor's value"
+    assert value(m[30][3]) == 1e12 and m[35][2:] == ["7ff0000000000000"] * 2 and m[36][3] == "fff0000000000000"
+    assert m[45][2] == "8000000000000000"
+    for k, row in enumerate(m):  # the CSV's meas columns: the delivered value, nan when flagged invalid
+        for i, axis in enumerate("xy"):
+            v = value(row[2 + i])
+            c = csv[k]["meas_%s_m" % axis]
+            assert (c == "nan") if (row[1] == "0" or math.isnan(v)) else float(c) == v, (k, axis, c, v)
+    # The offset against a clean run is exact only while the two runs agree: check it in a run with that fault alone.
+    only = fresh("golden-offset")
+    expect(run(path, "--out", only, "--method", "observer-lqr-dob", "--arith", "float", "--steps", "60",
+               "--sensor-faults", "40:offset=5", "--golden"), 0)
+    mo = [line.split() for line in load(only)[0] if line.startswith("m ")]
+    assert mo[:40] == m0[:40] and all(value(mo[40][2 + i]) == value(m0[40][2 + i]) + 5.0 for i in range(2))
+    status = [int(row[3], 16) for row in u]
+    expected_rejection = {10: 2, 20: 1, 21: 1, 22: 1, 30: 3, 35: 2, 36: 2}
+    for k, row in enumerate(u):
+        assert row[:3] == ["u", str(k), "float"], row
+        assert status[k] & 0xFF == int(csv[k]["rejection"]) == expected_rejection.get(k, 0), (k, row)
+        assert [bits(float(csv[k]["cmd_%s_m_s2" % a])) for a in "xy"] == [int(h, 16) for h in row[4:]], k
+    n = expected[-2].split()
+    assert n[:2] == ["n", "float"] and n[2] == "60" and n[4:8] == ["3", "3", "1", "0"], n  # steps, invalid, not finite, range, gate
+    fnv = 0xCBF29CE484222325
+    values = 0
+    for row in u:
+        for v in [int(h, 16) for h in row[4:]] + [int(row[3], 16)]:
+            for b in range(8):
+                fnv = ((fnv ^ ((v >> (8 * b)) & 0xFF)) * 0x100000001B3) % 2**64
+            values += 1
+    for v in map(int, n[2:]):
+        for b in range(8):
+            fnv = ((fnv ^ ((v >> (8 * b)) & 0xFF)) * 0x100000001B3) % 2**64
+        values += 1
+    assert expected[-1] == "replay digest %016x values %d" % (fnv, values), expected[-1]
+    # Deterministic, and --method all writes one golden pair per firmware method (not open-loop).
+    again = fresh("golden-again")
+    expect(run(path, "--out", again, "--method", "observer-lqr-dob", "--arith", "float", "--steps", "60",
+               "--sensor-faults", faults, "--golden"), 0)
+    assert files(again) == files(out)
+    every = fresh("golden-all")
+    expect(run(path, "--out", every, "--steps", "20", "--golden"), 0)
+    traces = sorted(n for n in os.listdir(every) if n.endswith(".trace"))
+    assert traces == ["paper-%s-double.trace" % m for m in ["lqr", "observer", "observer-lqr", "observer-lqr-dob"]] or \
+        traces == sorted(["paper-%s-double.trace" % m for m in ["lqr", "observer", "observer-lqr", "observer-lqr-dob", "hinf"]]), traces
 else:
     sys.exit("unknown case " + CASE)

@@ -21,6 +21,10 @@ void console_print_hex64(std::uint64_t v) noexcept;
 /// False when it cannot be opened.
 bool input_open(int argc, char** argv) noexcept;
 
+/// The program's argument after the input's name (Linux: argv[2]; bare metal: the second word of the
+/// semihosting command line, QEMU -append "PATH ARG"), or nullptr without one. Valid after input_open.
+const char* input_argument() noexcept;
+
 /// Reads up to `capacity` bytes of the input into `buffer`: the number read, 0 at its end, -1 on error.
 long input_read(char* buffer, std::size_t capacity) noexcept;
 

@@ -19,6 +19,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "srpctl/astro/dopri5.hpp"
 #include "srpctl/astro/srp.hpp"
@@ -37,6 +38,20 @@ class Unsupported : public std::runtime_error {
  public:
   explicit Unsupported(const std::string& what) : std::runtime_error(what) {}
 };
+
+/// A fault injected into the measurement delivered to the firmware at steps first..last (inclusive), after
+/// the sensor model (`hostsim run --sensor-faults`, docs/hostsim.md): every component, or only `axis`.
+struct SensorFault {
+  enum class Kind { nan, inf, minus_inf, drop, offset, set };
+  long first = 0, last = 0;  // steps k
+  Kind kind = Kind::nan;
+  double value_m = 0.0;      // offset: added [m]; set: the value delivered [m]
+  int axis = -1;             // -1: every component
+};
+
+/// Parses SPEC = FAULT{,FAULT}, FAULT = K[-K2]:KIND[@AXIS], KIND = nan | inf | -inf | drop | offset=V | set=V
+/// (V a finite number [m]). Throws std::invalid_argument saying what is wrong and what is expected.
+std::vector<SensorFault> parse_sensor_faults(const std::string& spec);
 
 struct Scenario {
   const mission::Mission* mission = nullptr;  // the mission it was built from (outlives the Scenario)
@@ -61,6 +76,8 @@ struct Scenario {
   // false: the trace keeps only t, e and u (what compute_metrics reads), the rest stays empty (Monte Carlo:
   // a third of a run's time went to recording the full trace, bench/hostsim/montecarlo_bench.py).
   bool record_full_trace = true;
+  std::vector<SensorFault> sensor_faults;  // applied in order at each step (empty: none)
+  bool record_firmware_io = false;         // Trace::io (golden traces)
 };
 
 /// Builds the scenario of a validated mission. Throws astro::LambertError / AstroError (bad geometry),

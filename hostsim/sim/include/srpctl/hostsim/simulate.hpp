@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "srpctl/astro/dopri5.hpp"
+#include "srpctl/firmware/controller.hpp"
 #include "srpctl/hostsim/scenario.hpp"
 #include "srpctl/mission/mission.hpp"
 
@@ -55,6 +56,15 @@ struct Trace {
   std::vector<double> y;        // measurement as given to the firmware, ny per row (NaN if dropped)
   std::vector<std::uint8_t> valid, used, rejection, degraded;
   std::vector<std::uint32_t> saturated;  // firmware saturation mask
+  // Scenario::record_firmware_io (golden traces, docs/trace-format.md): what the firmware was given and
+  // answered, exactly, one entry per step.
+  struct FirmwareIo {
+    std::vector<double> y;                // ny per row: the delivered bits, also when flagged invalid
+    std::vector<std::uint8_t> valid;      // the flag delivered with it
+    std::vector<double> command;          // nu per row: what step_si returned
+    std::vector<std::uint32_t> status;    // fw::status_word
+    fw::StepCounters counters{};          // after the last step
+  } io;
 };
 
 struct Metrics {

@@ -1,0 +1,208 @@
+// Sensor faults, the firmware's inputs and outputs recorded exactly, and golden traces (golden.hpp).
+#include "srpctl/hostsim/golden.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+
+#include "fly.hpp"
+#include "srpctl/firmware/digest.hpp"
+
+namespace srpctl::hostsim {
+namespace {
+
+// A whole non-negative decimal integer, or nullopt.
+std::optional<long> parse_count(const std::string& text) {
+  long v = 0;
+  const char* end = text.data() + text.size();
+  const auto r = std::from_chars(text.data(), end, v);
+  if (text.empty() || r.ec != std::errc() || r.ptr != end || v < 0) return std::nullopt;
+  return v;
+}
+
+SensorFault parse_fault(const std::string& item) {
+  const auto bad = [&item](const std::string& what) {
+    return std::invalid_argument("\"" + item + "\": " + what);
+  };
+  const auto colon = item.find(':');
+  if (colon == std::string::npos) throw bad("expected STEP[-LAST]:KIND[@AXIS]");
+  SensorFault f;
+  const std::string steps = item.substr(0, colon);
+  const auto dash = steps.find('-');
+  const auto first = parse_count(steps.substr(0, dash));
+  const auto last = dash == std::string::npos ? first : parse_count(steps.substr(dash + 1));
+  if (!first || !last) throw bad("the steps are K or K-LAST, non-negative integers");
+  if (*last < *first) throw bad("the last step is before the first");
+  f.first = *first;
+  f.last = *last;
+  std::string kind = item.substr(colon + 1);
+  if (const auto at = kind.find('@'); at != std::string::npos) {
+    const auto axis = parse_count(kind.substr(at + 1));
+    if (!axis || *axis > 1000) throw bad("@AXIS is a measurement component index 0, 1, ...");
+    f.axis = static_cast<int>(*axis);
+    kind.resize(at);
+  }
+  const auto number = [&](const std::string& text) {
+    double v = 0.0;
+    const char* end = text.data() + text.size();
+    const auto r = std::from_chars(text.data(), end, v);
+    if (text.empty() || r.ec != std::errc() || r.ptr != end || !std::isfinite(v))
+      throw bad("expected a finite number [m] after '=' (nan and inf are kinds of their own)");
+    return v;
+  };
+  if (kind == "nan") {
+    f.kind = SensorFault::Kind::nan;
+  } else if (kind == "inf") {
+    f.kind = SensorFault::Kind::inf;
+  } else if (kind == "-inf") {
+    f.kind = SensorFault::Kind::minus_inf;
+  } else if (kind == "drop") {
+    if (f.axis >= 0) throw bad("drop clears the measurement's valid flag, which is not per axis: no @AXIS");
+    f.kind = SensorFault::Kind::drop;
+  } else if (kind.rfind("offset=", 0) == 0) {
+    f.kind = SensorFault::Kind::offset;
+    f.value_m = number(kind.substr(7));
+  } else if (kind.rfind("set=", 0) == 0) {
+    f.kind = SensorFault::Kind::set;
+    f.value_m = number(kind.substr(4));
+  } else {
+    throw bad("unknown kind \"" + kind + "\"; expected nan, inf, -inf, drop, offset=V or set=V");
+  }
+  return f;
+}
+
+void append_hex(std::string& out, std::uint64_t v, int digits) {
+  char buf[17];
+  for (int i = digits - 1; i >= 0; --i) {
+    buf[i] = "0123456789abcdef"[v & 0xFu];
+    v >>= 4;
+  }
+  out.append(buf, static_cast<std::size_t>(digits));
+}
+
+std::uint64_t bits_of(double v) {
+  std::uint64_t b = 0;
+  std::memcpy(&b, &v, sizeof b);
+  return b;
+}
+
+}  // namespace
+
+std::vector<SensorFault> parse_sensor_faults(const std::string& spec) {
+  std::vector<SensorFault> faults;
+  std::size_t start = 0;
+  for (;;) {
+    const auto comma = spec.find(',', start);
+    const std::string item = spec.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    if (item.empty()) throw std::invalid_argument("\"" + spec + "\": an empty fault; expected FAULT[,FAULT...]");
+    faults.push_back(parse_fault(item));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return faults;
+}
+
+void check_sensor_faults(const std::vector<SensorFault>& faults, const Scenario& s) {
+  for (const SensorFault& f : faults) {
+    if (f.last > s.samples)
+      throw std::invalid_argument("a fault at step " + std::to_string(f.last) + " is after the last step, " +
+                                  std::to_string(s.samples) + "; expected steps 0 to " + std::to_string(s.samples));
+    if (f.axis >= s.ny)
+      throw std::invalid_argument("@" + std::to_string(f.axis) + ": the measurement has " + std::to_string(s.ny) +
+                                  " components; expected an axis from 0 to " + std::to_string(s.ny - 1));
+  }
+}
+
+const char* lane_name(mission::Arithmetic a) {
+  switch (a) {
+    case mission::Arithmetic::float64: return "double";
+    case mission::Arithmetic::float32: return "float";
+    case mission::Arithmetic::q31: return "q31";
+  }
+  return "?";
+}
+
+GoldenTrace golden_trace(const MethodResult& r, const std::vector<std::string>& comments) {
+  const Trace& tr = r.trace;
+  const Trace::FirmwareIo& io = tr.io;
+  const auto rows = io.status.size();
+  if (rows == 0 || rows != static_cast<std::size_t>(tr.rows) || io.valid.size() != rows ||
+      io.y.size() != rows * static_cast<std::size_t>(tr.ny) || io.command.size() != rows * static_cast<std::size_t>(tr.nu))
+    throw std::logic_error("golden_trace: the run has no complete firmware record (Scenario::record_firmware_io)");
+  const std::string lane = lane_name(r.arithmetic);
+  GoldenTrace g;
+  g.trace = "srpctl-trace 1\n";
+  for (const std::string& c : comments) g.trace += "# " + c + "\n";
+  fw::Digest digest;
+  const auto ny = static_cast<std::size_t>(tr.ny), nu = static_cast<std::size_t>(tr.nu);
+  g.trace.reserve(g.trace.size() + rows * (4 + 17 * ny));
+  g.expected.reserve(rows * (20 + lane.size() + 17 * nu));
+  for (std::size_t k = 0; k < rows; ++k) {
+    g.trace += io.valid[k] ? "m 1" : "m 0";
+    for (std::size_t i = 0; i < ny; ++i) {
+      g.trace += ' ';
+      append_hex(g.trace, bits_of(io.y[k * ny + i]), 16);
+    }
+    g.trace += '\n';
+    g.expected += "u " + std::to_string(k) + " " + lane + " ";
+    append_hex(g.expected, io.status[k], 8);
+    for (std::size_t j = 0; j < nu; ++j) {
+      const double c = io.command[k * nu + j];
+      g.expected += ' ';
+      append_hex(g.expected, bits_of(c), 16);
+      digest.add(c);
+    }
+    g.expected += '\n';
+    digest.add(io.status[k]);
+  }
+  const fw::StepCounters& c = io.counters;
+  g.expected += "n " + lane;
+  for (const std::uint32_t v : {c.steps, c.measurements_used, c.flagged_invalid, c.not_finite, c.out_of_range,
+                                c.innovation_gate, c.saturated_steps, c.norm_limited_steps, c.degraded_entries,
+                                c.consecutive_rejections, c.resets}) {
+    g.expected += " " + std::to_string(v);
+    digest.add(v);
+  }
+  g.expected += "\nreplay digest ";
+  append_hex(g.expected, digest.value(), 16);
+  g.expected += " values " + std::to_string(digest.count()) + "\n";
+  return g;
+}
+
+namespace detail {
+
+void apply_sensor_faults(const Scenario& s, long k, Eigen::VectorXd& y, bool& valid) {
+  for (const SensorFault& f : s.sensor_faults) {
+    if (k < f.first || k > f.last) continue;
+    if (f.kind == SensorFault::Kind::drop) {
+      valid = false;
+      continue;
+    }
+    for (Eigen::Index i = 0; i < y.size(); ++i) {
+      if (f.axis >= 0 && i != f.axis) continue;
+      switch (f.kind) {
+        case SensorFault::Kind::nan: y(i) = std::numeric_limits<double>::quiet_NaN(); break;
+        case SensorFault::Kind::inf: y(i) = std::numeric_limits<double>::infinity(); break;
+        case SensorFault::Kind::minus_inf: y(i) = -std::numeric_limits<double>::infinity(); break;
+        case SensorFault::Kind::offset: y(i) += f.value_m; break;
+        case SensorFault::Kind::set: y(i) = f.value_m; break;
+        case SensorFault::Kind::drop: break;
+      }
+    }
+  }
+}
+
+void record_firmware_io(Trace& tr, const Eigen::VectorXd& y, bool valid, const StepOutput& so) {
+  Trace::FirmwareIo& io = tr.io;
+  io.y.insert(io.y.end(), y.data(), y.data() + y.size());
+  io.valid.push_back(valid ? 1 : 0);
+  io.command.insert(io.command.end(), so.command.data(), so.command.data() + so.command.size());
+  io.status.push_back(so.status_word);
+  io.counters = so.counters;
+}
+
+}  // namespace detail
+}  // namespace srpctl::hostsim
