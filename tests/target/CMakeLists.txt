@@ -153,3 +153,14 @@ foreach(mission IN ITEMS paper leo-cubesat explicit-example pil-saturation)
     endforeach()
   endforeach()
 endforeach()
+
+# A lane the image does not have is refused (exit 2), before any step.
+if(SRPCTL_PLATFORM_KIND STREQUAL "baremetal")
+  set(lane_args "-append|${SRPCTL_FAULT_TRACE} half")
+else()
+  set(lane_args "${SRPCTL_FAULT_TRACE}|half")
+endif()
+add_test(NAME target.replay.unknown_arithmetic_exits_2
+  COMMAND "${CMAKE_COMMAND}" "-DEMULATOR=${emulator}" "-DPROGRAM=$<TARGET_FILE:replay_paper>" "-DARGS=${lane_args}"
+          "-DEXPECTED=2" "-DOUTPUT_MATCHES=replay: error: arithmetic \"half\": expected one this image has: double float q31"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/expect_status.cmake")
