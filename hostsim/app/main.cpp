@@ -176,8 +176,9 @@ int run(const RunOptions& o) {
     }
   }
   if (o.golden && methods.size() == 1 && methods[0] == hs::Method::open_loop)
-    return bad_option("--golden: method open-loop runs no firmware, so it has no golden trace; expected a controlled "
-                      "method or all");
+    return bad_option(
+        "--golden: method open-loop runs no firmware, so it has no golden trace; expected a controlled "
+        "method or all");
   const bool progress_shown = isatty(STDERR_FILENO) == 1;
   try {
     const std::string bytes = ms::read_mission_file(o.mission_file);
@@ -240,16 +241,15 @@ int run(const RunOptions& o) {
       hs::append_number(sample_time, scenario.sample_time_s);
       for (const hs::MethodResult& r : results) {
         if (r.method == hs::Method::open_loop) continue;  // no firmware
-        const std::string stem =
-            mission.mission.name + "-" + hs::to_string(r.method) + "-" + hs::lane_name(arith);
+        const std::string stem = mission.mission.name + "-" + hs::to_string(r.method) + "-" + hs::lane_name(arith);
         std::string command = "hostsim run " + std::filesystem::path(o.mission_file).filename().string() +
                               " --method " + hs::to_string(r.method) + " --arith " + hs::lane_name(arith);
         if (o.steps) command += " --steps " + std::to_string(*o.steps);
         if (!o.sensor_faults.empty()) command += " --sensor-faults " + o.sensor_faults;
         const hs::GoldenTrace g = hs::golden_trace(
-            r, {"golden trace: " + command, "mission " + mission.mission.name + ", file sha256 " + sha + ", " +
-                                                std::to_string(scenario.samples + 1) + " steps of " + sample_time +
-                                                " s, tables " + r.gains_source,
+            r, {"golden trace: " + command,
+                "mission " + mission.mission.name + ", file sha256 " + sha + ", " +
+                    std::to_string(scenario.samples + 1) + " steps of " + sample_time + " s, tables " + r.gains_source,
                 "replayed by: replay_<mission> TRACE " + std::string(hs::lane_name(arith)) + " (prints " + stem +
                     ".expected)"});
         files.emplace_back(stem + ".trace", g.trace);

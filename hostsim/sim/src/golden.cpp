@@ -24,9 +24,7 @@ std::optional<long> parse_count(const std::string& text) {
 }
 
 SensorFault parse_fault(const std::string& item) {
-  const auto bad = [&item](const std::string& what) {
-    return std::invalid_argument("\"" + item + "\": " + what);
-  };
+  const auto bad = [&item](const std::string& what) { return std::invalid_argument("\"" + item + "\": " + what); };
   const auto colon = item.find(':');
   if (colon == std::string::npos) throw bad("expected STEP[-LAST]:KIND[@AXIS]");
   SensorFault f;
@@ -118,9 +116,12 @@ void check_sensor_faults(const std::vector<SensorFault>& faults, const Scenario&
 
 const char* lane_name(mission::Arithmetic a) {
   switch (a) {
-    case mission::Arithmetic::float64: return "double";
-    case mission::Arithmetic::float32: return "float";
-    case mission::Arithmetic::q31: return "q31";
+    case mission::Arithmetic::float64:
+      return "double";
+    case mission::Arithmetic::float32:
+      return "float";
+    case mission::Arithmetic::q31:
+      return "q31";
   }
   return "?";
 }
@@ -130,7 +131,8 @@ GoldenTrace golden_trace(const MethodResult& r, const std::vector<std::string>& 
   const Trace::FirmwareIo& io = tr.io;
   const auto rows = io.status.size();
   if (rows == 0 || rows != static_cast<std::size_t>(tr.rows) || io.valid.size() != rows ||
-      io.y.size() != rows * static_cast<std::size_t>(tr.ny) || io.command.size() != rows * static_cast<std::size_t>(tr.nu))
+      io.y.size() != rows * static_cast<std::size_t>(tr.ny) ||
+      io.command.size() != rows * static_cast<std::size_t>(tr.nu))
     throw std::logic_error("golden_trace: the run has no complete firmware record (Scenario::record_firmware_io)");
   const std::string lane = lane_name(r.arithmetic);
   GoldenTrace g;
@@ -160,9 +162,9 @@ GoldenTrace golden_trace(const MethodResult& r, const std::vector<std::string>& 
   }
   const fw::StepCounters& c = io.counters;
   g.expected += "n " + lane;
-  for (const std::uint32_t v : {c.steps, c.measurements_used, c.flagged_invalid, c.not_finite, c.out_of_range,
-                                c.innovation_gate, c.saturated_steps, c.norm_limited_steps, c.degraded_entries,
-                                c.consecutive_rejections, c.resets}) {
+  for (const std::uint32_t v :
+       {c.steps, c.measurements_used, c.flagged_invalid, c.not_finite, c.out_of_range, c.innovation_gate,
+        c.saturated_steps, c.norm_limited_steps, c.degraded_entries, c.consecutive_rejections, c.resets}) {
     g.expected += " " + std::to_string(v);
     digest.add(v);
   }
@@ -184,12 +186,23 @@ void apply_sensor_faults(const Scenario& s, long k, Eigen::VectorXd& y, bool& va
     for (Eigen::Index i = 0; i < y.size(); ++i) {
       if (f.axis >= 0 && i != f.axis) continue;
       switch (f.kind) {
-        case SensorFault::Kind::nan: y(i) = std::numeric_limits<double>::quiet_NaN(); break;
-        case SensorFault::Kind::inf: y(i) = std::numeric_limits<double>::infinity(); break;
-        case SensorFault::Kind::minus_inf: y(i) = -std::numeric_limits<double>::infinity(); break;
-        case SensorFault::Kind::offset: y(i) += f.value_m; break;
-        case SensorFault::Kind::set: y(i) = f.value_m; break;
-        case SensorFault::Kind::drop: break;
+        case SensorFault::Kind::nan:
+          y(i) = std::numeric_limits<double>::quiet_NaN();
+          break;
+        case SensorFault::Kind::inf:
+          y(i) = std::numeric_limits<double>::infinity();
+          break;
+        case SensorFault::Kind::minus_inf:
+          y(i) = -std::numeric_limits<double>::infinity();
+          break;
+        case SensorFault::Kind::offset:
+          y(i) += f.value_m;
+          break;
+        case SensorFault::Kind::set:
+          y(i) = f.value_m;
+          break;
+        case SensorFault::Kind::drop:
+          break;
       }
     }
   }
