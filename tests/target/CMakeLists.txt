@@ -154,6 +154,17 @@ foreach(mission IN ITEMS paper leo-cubesat explicit-example pil-saturation)
   endforeach()
 endforeach()
 
+# The comparison sees a change: the q31 closed-loop trace replayed through the double lane must differ.
+set(stem "${CMAKE_BINARY_DIR}/pil/paper-q31-closed-loop/paper-observer-lqr-dob-q31")
+if(SRPCTL_PLATFORM_KIND STREQUAL "baremetal")
+  set(trace_args -append "${stem}.trace double")
+else()
+  set(trace_args "${stem}.trace" double)
+endif()
+add_test(NAME target.pil.paper.other_lane_differs
+  COMMAND /usr/bin/python3 "${pil_check}" --expected "${stem}.expected" --must-differ --
+          ${CMAKE_CROSSCOMPILING_EMULATOR} "$<TARGET_FILE:replay_paper>" ${trace_args})
+
 # A lane the image does not have is refused (exit 2), before any step.
 if(SRPCTL_PLATFORM_KIND STREQUAL "baremetal")
   set(lane_args "-append|${SRPCTL_FAULT_TRACE} half")

@@ -4,10 +4,11 @@ output to equal, byte for byte, the expected output hostsim recorded for that tr
 On a mismatch it prints the first differing line. --require CONDITION asserts that some step's status word
 in the (then identical) output shows the condition, so that a trace that stopped reaching a path fails:
 rejection=R (R = 1 flagged invalid, 2 not finite, 3 out of range, 4 innovation gate), degraded, saturated,
-norm_limited.
+norm_limited. With --must-differ the replay must run to its end and differ (the proof that the comparison
+sees a change: another lane's replay of the same trace).
 
-  pil_check.py --expected FILE [--require CONDITION]... -- [EMULATOR ARGS...] PROGRAM ARGS...
-Exit status: 0 identical (and every condition met), 1 otherwise.
+  pil_check.py --expected FILE [--require CONDITION]... [--must-differ] -- [EMULATOR ARGS...] PROGRAM ARGS...
+Exit status: 0 identical (and every condition met; with --must-differ: different), 1 otherwise.
 """
 import argparse
 import subprocess
@@ -26,6 +27,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--expected", required=True)
     parser.add_argument("--require", action="append", default=[], choices=sorted(CONDITIONS))
+    parser.add_argument("--must-differ", action="store_true")
     parser.add_argument("command", nargs=argparse.REMAINDER)
     args = parser.parse_args()
     command = args.command[1:] if args.command[:1] == ["--"] else args.command
@@ -45,6 +47,13 @@ def main():
         print(f"pil: the replay exited with status {run.returncode}:", " ".join(command))
         print("\n".join(actual[-10:]))
         return 1
+    if args.must_differ:
+        if actual == expected:
+            print("pil: the replay is identical to", args.expected, "although it must differ")
+            return 1
+        first = next(i for i, (e, a) in enumerate(zip(expected + [""], actual + [""])) if e != a)
+        print(f"pil: differs from line {first + 1} on, as it must ({len(actual)} lines replayed)")
+        return 0
     for i, (e, a) in enumerate(zip(expected, actual)):
         if e != a:
             print(f"pil: line {i + 1} differs ({args.expected}):\n  expected: {e}\n  replayed: {a}")
