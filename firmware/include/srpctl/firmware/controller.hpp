@@ -45,15 +45,26 @@ enum class Rejection : std::uint8_t {
   kInnovationGate,   // |y - C zbar| beyond Gains::innovation_gate: an outlier
 };
 
-/// What one step did.
+/// What one step did. One 32-bit word of bit-fields, so that the step returns it in a register (AAPCS,
+/// AAPCS64, RISC-V and x86-64 return a composite of at most 4 bytes in one), not through memory; the fields
+/// are in status_word's bit order.
 struct StepStatus {
-  bool initialized = false;       // an estimate exists
-  bool measurement_used = false;  // this step's measurement initialised or corrected it
-  Rejection rejection = Rejection::kNone;
-  bool degraded = false;          // Gains::degraded_after or more consecutive rejections
-  SaturationMask saturated = 0;   // command axes limited this step
-  bool norm_limited = false;      // the command was scaled down to Gains::max_norm this step
-  bool tables_rejected = false;   // the tables fail check_tables: no estimate, command zero
+  Rejection rejection : 8;
+  SaturationMask saturated : 8;  // command axes limited this step (NU <= 4: ObserverController asserts it)
+  bool degraded : 1;             // Gains::degraded_after or more consecutive rejections
+  bool measurement_used : 1;     // this step's measurement initialised or corrected it
+  bool initialized : 1;          // an estimate exists
+  bool norm_limited : 1;         // the command was scaled down to Gains::max_norm this step
+  bool tables_rejected : 1;      // the tables fail check_tables: no estimate, command zero
+
+  constexpr StepStatus()
+      : rejection(Rejection::kNone),
+        saturated(0),
+        degraded(false),
+        measurement_used(false),
+        initialized(false),
+        norm_limited(false),
+        tables_rejected(false) {}
 
   /// Everything as designed: estimate corrected by a good measurement, no limit hit.
   constexpr bool nominal() const {
@@ -69,6 +80,23 @@ constexpr std::uint32_t status_word(const StepStatus& s) {
          (s.degraded ? 1u << 16 : 0u) | (s.measurement_used ? 1u << 17 : 0u) | (s.initialized ? 1u << 18 : 0u) |
          (s.norm_limited ? 1u << 19 : 0u) | (s.tables_rejected ? 1u << 20 : 0u);
 }
+
+/// The status of a word in status_word's encoding (bits above 20 must be 0). One register move where
+/// the target's bit-field layout is status_word's bit order, as with GCC's little-endian ABIs, which the
+/// static_assert below proves for the compiling target (a constant evaluation, so it checks the ABI
+/// actually used): the step forms its status as one word with shifts and ors, where field by field
+/// assignment of bit-fields costs two instructions per field.
+constexpr StepStatus status_from_word(std::uint32_t w) { return __builtin_bit_cast(StepStatus, w); }
+
+namespace detail {
+constexpr bool status_layout_is_status_word() {
+  for (unsigned b = 0; b <= 20; ++b)
+    if (status_word(status_from_word(1u << b)) != 1u << b) return false;
+  return status_word(status_from_word(0x1FFFFFu)) == 0x1FFFFFu;
+}
+}  // namespace detail
+static_assert(sizeof(StepStatus) == 4 && detail::status_layout_is_status_word(),
+              "StepStatus: the bit-field layout differs from status_word's encoding on this target");
 
 /// Counts since construction (reset() keeps them; it counts itself).
 struct StepCounters {
@@ -339,31 +367,36 @@ class ObserverController {
     bool fits_ = true;
   };
 
+  // The sums below work on the caller's local copy of the state (step_checked): a local whose address
+  // never escapes lives in registers across all the sums, where the member z_ would be reloaded after
+  // every store the compiler cannot prove does not alias the tables.
+
   // z <- zbar = z + (Phi - I) z + Gamma u_applied; the disturbance rows are z itself (gains.hpp).
-  void predict() {
+  static void predict(const GainsType& g, Vec<State, N>& z, const Vec<Command, NU>& u_applied) {
     using Sum = HeadroomAccumulation<State, Product<typename Formats::PhiMinusI, State>,
                                      Product<typename Formats::Gamma, Command>>;
     Vec<State, NX> x{};
-    for (std::size_t r = 0; r < NX; ++r) {
+    SRPCTL_UNROLL for (std::size_t r = 0; r < NX; ++r) {
       Sum acc;
-      acc.add(z_[r]);
-      for (std::size_t c = 0; c < N; ++c) acc.mac(gains_->phi_minus_i[r][c], z_[c]);
-      for (std::size_t c = 0; c < NU; ++c) acc.mac(gains_->gamma[r][c], u_applied_[c]);
+      acc.add(z[r]);
+      SRPCTL_UNROLL for (std::size_t c = 0; c < N; ++c) acc.mac(g.phi_minus_i[r][c], z[c]);
+      SRPCTL_UNROLL for (std::size_t c = 0; c < NU; ++c) acc.mac(g.gamma[r][c], u_applied[c]);
       x[r] = acc.result();
     }
-    for (std::size_t r = 0; r < NX; ++r) z_[r] = x[r];
+    SRPCTL_UNROLL for (std::size_t r = 0; r < NX; ++r) z[r] = x[r];
   }
 
-  // y - C zbar (zbar in z_), C = [C_x 0]. False when an innovation is beyond the gate.
-  bool innovation(const Vec<Measurement, NY>& y, Vec<Measurement, NY>& e) const {
+  // y - C zbar, C = [C_x 0]. False when an innovation is beyond the gate.
+  static bool innovation(const GainsType& g, const Vec<Measurement, NY>& y, const Vec<State, N>& zbar,
+                         Vec<Measurement, NY>& e) {
     using Sum = HeadroomAccumulation<Measurement, Product<typename Formats::C, State>>;
     bool within = true;
-    for (std::size_t i = 0; i < NY; ++i) {
+    SRPCTL_UNROLL for (std::size_t i = 0; i < NY; ++i) {
       Sum acc;
       acc.add(y[i]);
-      for (std::size_t c = 0; c < NX; ++c) acc.msc(gains_->c[i][c], z_[c]);
+      SRPCTL_UNROLL for (std::size_t c = 0; c < NX; ++c) acc.msc(g.c[i][c], zbar[c]);
       e[i] = acc.result();
-      if (beyond(e[i], gains_->innovation_gate[i])) within = false;
+      if (beyond(e[i], g.innovation_gate[i])) within = false;
     }
     return within;
   }
@@ -383,19 +416,19 @@ class ObserverController {
     }
   }
 
-  // z <- z + L e (z_ holds zbar).
-  void correct(const Vec<Measurement, NY>& e) {
+  // z <- z + L e (z holds zbar).
+  static void correct(const GainsType& g, Vec<State, N>& z, const Vec<Measurement, NY>& e) {
     using Sum = HeadroomAccumulation<State, Product<typename Formats::L, Measurement>>;
-    for (std::size_t r = 0; r < N; ++r) {
+    SRPCTL_UNROLL for (std::size_t r = 0; r < N; ++r) {
       Sum acc;
-      acc.add(z_[r]);
-      for (std::size_t i = 0; i < NY; ++i) acc.mac(gains_->l[r][i], e[i]);
-      z_[r] = acc.result();
+      acc.add(z[r]);
+      SRPCTL_UNROLL for (std::size_t i = 0; i < NY; ++i) acc.mac(g.l[r][i], e[i]);
+      z[r] = acc.result();
     }
   }
 
-  // z = Init y.
-  void initialise(const Vec<Measurement, NY>& y) {
+  // z = Init y. Once per (re)start: out of line and optimised for size (cold), off the step's path.
+  __attribute__((noinline, cold)) void initialise(const Vec<Measurement, NY>& y) {
     using Sum = HeadroomAccumulation<State, Product<typename Formats::Init, Measurement>>;
     for (std::size_t r = 0; r < N; ++r) {
       Sum acc;
@@ -405,72 +438,81 @@ class ObserverController {
   }
 
   // u = -K z.
-  Vec<Command, NU> feedback() const {
+  static Vec<Command, NU> feedback(const GainsType& g, const Vec<State, N>& z) {
     using Sum = HeadroomAccumulation<Command, Product<typename Formats::K, State>>;
     Vec<Command, NU> u{};
-    for (std::size_t j = 0; j < NU; ++j) {
+    SRPCTL_UNROLL for (std::size_t j = 0; j < NU; ++j) {
       Sum acc;  // IEEE: -0 - K_j0 z_0 - ...: the first term is one negated product
-      for (std::size_t c = 0; c < N; ++c) acc.msc(gains_->k[j][c], z_[c]);
+      SRPCTL_UNROLL for (std::size_t c = 0; c < N; ++c) acc.msc(g.k[j][c], z[c]);
       u[j] = acc.result();
     }
     return u;
   }
 
-  void count(Rejection r) {
+  // A rejected measurement (r != kNone): counted by reason, and the degraded state entered after
+  // Gains::degraded_after in a row. Off the nominal path: out of line, optimised for size (cold).
+  __attribute__((noinline, cold)) void count_rejection(Rejection r) {
     switch (r) {
-      case Rejection::kNone: ++counters_.measurements_used; break;
+      case Rejection::kNone: break;
       case Rejection::kFlaggedInvalid: ++counters_.flagged_invalid; break;
       case Rejection::kNotFinite: ++counters_.not_finite; break;
       case Rejection::kOutOfRange: ++counters_.out_of_range; break;
       case Rejection::kInnovationGate: ++counters_.innovation_gate; break;
     }
+    if (counters_.consecutive_rejections < 0xFFFFFFFFu) ++counters_.consecutive_rejections;
+    if (!degraded_ && counters_.consecutive_rejections >= gains_->degraded_after) {
+      degraded_ = true;
+      ++counters_.degraded_entries;
+    }
   }
 
   StepStatus step_checked(const Vec<Measurement, NY>& y, Rejection rejection, Vec<Command, NU>& u) {
     ++counters_.steps;
-    StepStatus status;
-    if (!tables_ok_) {
+    if (__builtin_expect(!tables_ok_, 0)) {
       u = Vec<Command, NU>{};
+      StepStatus status;
       status.tables_rejected = true;
       return status;
     }
     if (rejection == Rejection::kNone) rejection = validate(y);
-    if (!initialized_) {
+    const GainsType& g = *gains_;
+    Vec<State, N> z;  // element by element, so that GCC keeps it in registers (a block copy it does not)
+    SRPCTL_UNROLL for (std::size_t r = 0; r < N; ++r) z[r] = z_[r];
+    if (__builtin_expect(!initialized_, 0)) {
       if (rejection == Rejection::kNone) {
         initialise(y);
         initialized_ = true;
+        SRPCTL_UNROLL for (std::size_t r = 0; r < N; ++r) z[r] = z_[r];
       }
     } else {
-      predict();
+      predict(g, z, u_applied_);
       Vec<Measurement, NY> e{};
-      if (rejection == Rejection::kNone && !innovation(y, e)) rejection = Rejection::kInnovationGate;
-      if (rejection == Rejection::kNone) correct(e);
+      if (rejection == Rejection::kNone && !innovation(g, y, z, e)) rejection = Rejection::kInnovationGate;
+      if (rejection == Rejection::kNone) correct(g, z, e);
     }
-    count(rejection);
     if (rejection == Rejection::kNone) {
+      ++counters_.measurements_used;
       counters_.consecutive_rejections = 0;
       degraded_ = false;
     } else {
-      if (counters_.consecutive_rejections < 0xFFFFFFFFu) ++counters_.consecutive_rejections;
-      if (!degraded_ && counters_.consecutive_rejections >= gains_->degraded_after) {
-        degraded_ = true;
-        ++counters_.degraded_entries;
-      }
+      count_rejection(rejection);
     }
 
     // Without an estimate there is nothing to feed back: command zero (within the limits).
-    Vec<Command, NU> command = initialized_ ? feedback() : Vec<Command, NU>{};
-    status.saturated = saturate(command, gains_->u_min, gains_->u_max);
-    if (status.saturated != 0) ++counters_.saturated_steps;
-    status.norm_limited = limit_norm(*gains_, command);
-    if (status.norm_limited) ++counters_.norm_limited_steps;
-    u_applied_ = command;
-    u = command;
-    status.initialized = initialized_;
-    status.measurement_used = rejection == Rejection::kNone;
-    status.rejection = rejection;
-    status.degraded = degraded_;
-    return status;
+    Vec<Command, NU> command = initialized_ ? feedback(g, z) : Vec<Command, NU>{};
+    SRPCTL_UNROLL for (std::size_t r = 0; r < N; ++r) z_[r] = z[r];
+    const SaturationMask saturated = saturate(command, g.u_min, g.u_max);
+    if (saturated != 0) ++counters_.saturated_steps;
+    const bool norm_limited = limit_norm(g, command);
+    if (norm_limited) ++counters_.norm_limited_steps;
+    SRPCTL_UNROLL for (std::size_t j = 0; j < NU; ++j) {
+      u_applied_[j] = command[j];
+      u[j] = command[j];
+    }
+    // The status as one word (status_from_word): rejection, saturation mask, then the flags.
+    return status_from_word(static_cast<std::uint32_t>(rejection) | ((saturated & 0xFFu) << 8) |
+                            (degraded_ ? 1u << 16 : 0u) | (rejection == Rejection::kNone ? 1u << 17 : 0u) |
+                            (initialized_ ? 1u << 18 : 0u) | (norm_limited ? 1u << 19 : 0u));
   }
 
   const GainsType* gains_;

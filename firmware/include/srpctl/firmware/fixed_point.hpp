@@ -278,10 +278,13 @@ class QAccumulator {
 /// 2^63 - 1 - 2^(s-1). Each term alone is below that bound too, so shifting a term into the scale (a
 /// multiplication by 2^k) never overflows either, and the rounding below adds at most 2^(s-1).
 ///
-/// Terms are kept in two sums, pos (added) and neg (subtracted), each bounded by the same bound, so that
-/// a subtraction of a product is one SMLAL as well; the result is round(pos - neg), |pos - neg| within
-/// the bound. Rounding: to nearest, ties away from zero, once (0.5 LSB of Out), then saturation to int32,
-/// exactly as QAccumulator::result. The arithmetic right shift of a negative int64 is
+/// Terms are kept in three sums, the value terms, pos (products added) and neg (products subtracted),
+/// each a part of the terms and so bounded by the same bound, so that a subtraction of a product is one
+/// SMLAL as well and the products start their own sum (SMULL) instead of adding to a shifted value; the
+/// result is round((values + pos) - neg): values + pos is a part of the terms too, and the difference
+/// is the whole sum, both within the bound. The order of the terms does not matter: every partial sum
+/// is exact. Rounding: to nearest, ties away from zero, once (0.5 LSB of Out), then saturation to int32,
+/// exactly as QAccumulator::result. The arithmetic right shift of a negative int32 or int64 is
 /// implementation-defined in C++17; GCC, the compiler of every target, defines it as sign-extending.
 template <int F>
 class QHeadroomAccumulator {
@@ -303,7 +306,16 @@ class QHeadroomAccumulator {
   template <int FV>
   constexpr void add(Q<FV> v) {
     static_assert(FV <= F, "QHeadroomAccumulator::add: the addend has more fractional bits than the sum");
-    pos_ += std::int64_t{v.raw()} * pow2(F - FV);
+    constexpr int kS = F - FV;
+    if constexpr (kS > 0 && kS < 32) {
+      // v 2^s (|v| <= 2^31, s < 32: always fits int64) assembled from its two 32-bit halves, which a
+      // 32-bit core forms in two instructions (LSL, ASR): hi = floor(v 2^s / 2^32), lo = v 2^s mod 2^32.
+      const auto lo = static_cast<std::uint32_t>(v.raw()) << kS;
+      const auto hi = static_cast<std::uint32_t>(v.raw() >> (32 - kS));
+      values_ += static_cast<std::int64_t>((std::uint64_t{hi} << 32) | lo);
+    } else {
+      values_ += std::int64_t{v.raw()} * pow2(kS);
+    }
   }
 
   template <typename Out>
@@ -311,7 +323,7 @@ class QHeadroomAccumulator {
     static_assert(is_q_v<Out>, "QHeadroomAccumulator::result: Out must be a Q format");
     constexpr int kShift = F - Out::kFracBits;
     static_assert(kShift >= 0, "QHeadroomAccumulator::result: output needs more fractional bits than the sum carries");
-    const std::int64_t x = pos_ - neg_;
+    const std::int64_t x = (values_ + pos_) - neg_;
     if constexpr (kShift == 0) {
       return Out::from_raw(detail::saturate_int64(x));
     } else {
@@ -323,7 +335,8 @@ class QHeadroomAccumulator {
         // (int32 from a uint32 >= 2^31 is modular in GCC, implementation-defined before C++20.)
         const auto hi = static_cast<std::int32_t>(t >> 32);
         const auto lo = static_cast<std::uint32_t>(static_cast<std::uint64_t>(t));
-        if ((hi >> (kShift - 1)) != (hi >> 31)) return hi < 0 ? Out::min() : Out::max();
+        // Saturation is the exception: laid out off the straight path (__builtin_expect, GCC and Clang).
+        if (__builtin_expect((hi >> (kShift - 1)) != (hi >> 31), 0)) return hi < 0 ? Out::min() : Out::max();
         return Out::from_raw(static_cast<std::int32_t>((lo >> kShift) | (static_cast<std::uint32_t>(hi) << (32 - kShift))));
       } else {
         return Out::from_raw(detail::saturate_int64(t >> kShift));
@@ -334,6 +347,7 @@ class QHeadroomAccumulator {
  private:
   // 2^e for 0 <= e <= 62: a left shift of a positive int64 that stays in range, defined.
   static constexpr std::int64_t pow2(int e) { return std::int64_t{1} << e; }
+  std::int64_t values_ = 0;  // the value terms (add), apart: the products can then start the sum (SMULL)
   std::int64_t pos_ = 0;
   std::int64_t neg_ = 0;
 };

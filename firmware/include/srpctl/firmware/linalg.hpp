@@ -14,6 +14,12 @@
 
 #include "srpctl/firmware/scalar.hpp"
 
+// Loops over a vector's elements in the control step are unrolled completely before GCC's scalar
+// replacement of aggregates (its early cunrolli pass), so that the step's local vectors (state, command)
+// live in registers; -O3 unrolls these loops anyway, but only after that pass, and the vectors stay in
+// memory. A pragma only: the arithmetic and its order are unchanged.
+#define SRPCTL_UNROLL _Pragma("GCC unroll 64")
+
 namespace srpctl::fw {
 
 template <typename T, std::size_t N>
@@ -92,7 +98,7 @@ template <typename T, std::size_t N>
 [[nodiscard]] constexpr SaturationMask saturate(Vec<T, N>& v, const Vec<T, N>& lo, const Vec<T, N>& hi) {
   static_assert(N <= 32, "saturate: the mask has 32 bits");
   SaturationMask mask = 0;
-  for (std::size_t i = 0; i < N; ++i) {
+  SRPCTL_UNROLL for (std::size_t i = 0; i < N; ++i) {
     T x = v[i];
     if (x >= lo[i] && x <= hi[i]) continue;  // the common case; false for NaN
     bool limited = false;
