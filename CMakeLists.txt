@@ -37,6 +37,7 @@ if(NOT CMAKE_CROSSCOMPILING)
   add_subdirectory(hostsim)
   add_subdirectory(bench)
 endif()
+add_subdirectory(firmware/hil)  # after gaingen: the peers' tables are generated
 
 # The step's footprint and instruction count on the bare-metal targets (make bench).
 if(SRPCTL_PLATFORM_KIND STREQUAL "baremetal")

@@ -17,6 +17,6 @@ target_compile_definitions(firmware_tests PRIVATE
 srpctl_host_target(firmware_tests)
 catch_discover_tests(firmware_tests TEST_PREFIX "firmware.")
 # Host tests of gaingen and hostsim parts, one folder each.
-foreach(part mission control placement analysis astro gaingen hostsim)
+foreach(part mission control placement analysis astro gaingen hostsim link)
   add_subdirectory(${part})
 endforeach()

@@ -1,0 +1,303 @@
+// The HIL peer (docs/protocol.md): one shipped mission's firmware step behind the link, every emitted
+// arithmetic compiled in, the one to fly chosen by the host's HELLO. Compiled once per mission:
+// SRPCTL_GAINS_HEADER, SRPCTL_GAINS_NAMESPACE, SRPCTL_GAINS_FLOAT/_Q31 (the generated header's presence
+// macros), SRPCTL_MISSION_NAME and SRPCTL_MISSION_SHA256 (hex SHA-256 of the mission file the tables
+// were generated from). The link is platform::link_* (stdin/stdout on Linux, UART0 on the MPS2 boards);
+// nothing else is written to it. Runs until the input ends (Linux; exit status 0) or forever (bare
+// metal: the host ends the emulator).
+//
+// Per message (docs/protocol.md, "The peer"):
+//   HELLO        a new session (fresh controller, expect k = 0) unless it repeats the session's HELLO;
+//                HELLO_ACK, or ERROR when the version or the arithmetic is not served;
+//   MEASUREMENT  seq == last: the cached reply again, no step (a duplicate or the host's retry);
+//                seq < last: dropped (stale, reordered); new: the steps k_expected .. k-1 that never
+//                arrived run without a measurement (valid = false: propagation, as designed), then
+//                step k, COMMAND;
+//   RESET        controller reset(), expect k = 0, RESET_ACK (cached like a COMMAND);
+//   anything else counted and ignored. Bad frames are counted by the decoder and skipped.
+#include <cstddef>
+#include <cstdint>
+#include <utility>
+
+#include SRPCTL_GAINS_HEADER
+#include "srpctl/firmware/controller.hpp"
+#include "srpctl/link/messages.hpp"
+#include "srpctl/platform/link_transport.hpp"
+
+namespace {
+
+namespace gains = SRPCTL_GAINS_NAMESPACE;
+namespace link = srpctl::link;
+namespace platform = srpctl::platform;
+using srpctl::fw::Vec;
+
+constexpr std::size_t NX = gains::kPlantStates;
+constexpr std::size_t ND = gains::kDisturbanceStates;
+constexpr std::size_t NU = gains::kInputs;
+constexpr std::size_t NY = gains::kOutputs;
+static_assert(NY <= link::kMaxOutputs && NU <= link::kMaxInputs && NX + ND <= link::kMaxStates,
+              "hil: the mission's dimensions exceed the protocol's limits (docs/protocol.md)");
+
+constexpr int hex_digit(char c) { return c >= '0' && c <= '9' ? c - '0' : c >= 'a' && c <= 'f' ? c - 'a' + 10 : -1; }
+
+// The mission file's SHA-256 as 32 bytes, from the 64 hex digits CMake computed.
+struct Sha256 {
+  std::uint8_t bytes[32] = {};
+  constexpr explicit Sha256(const char (&hex)[65]) {
+    for (std::size_t i = 0; i < 32; ++i)
+      bytes[i] = static_cast<std::uint8_t>(hex_digit(hex[2 * i]) * 16 + hex_digit(hex[2 * i + 1]));
+  }
+};
+constexpr char kShaHex[65] = SRPCTL_MISSION_SHA256;
+static_assert(hex_digit(kShaHex[0]) >= 0 && kShaHex[64] == '\0', "SRPCTL_MISSION_SHA256: 64 lower-case hex digits");
+constexpr Sha256 kSha{kShaHex};
+
+template <typename Table>
+struct Lane {
+  using Controller = decltype(srpctl::fw::make_controller(std::declval<const Table&>()));
+  const Table* table;
+  Controller controller;
+
+  void restart() { controller = srpctl::fw::make_controller(*table); }
+
+  std::uint32_t step(const Vec<double, NY>& y, bool valid, link::Command& out) {
+    Vec<double, NU> u{};
+    const srpctl::fw::StepStatus status = controller.step_si(y, valid, u);
+    for (std::size_t j = 0; j < NU; ++j) out.u[j] = u[j];
+    const auto& z = controller.estimate();
+    for (std::size_t i = 0; i < NX + ND; ++i) out.z[i] = srpctl::fw::to_double(z[i]);  // stored units
+    const srpctl::fw::StepCounters& c = controller.counters();
+    const std::uint32_t values[link::kStepCounterCount] = {
+        c.steps, c.measurements_used, c.flagged_invalid, c.not_finite, c.out_of_range, c.innovation_gate,
+        c.saturated_steps, c.norm_limited_steps, c.degraded_entries, c.consecutive_rejections, c.resets};
+    for (std::size_t i = 0; i < link::kStepCounterCount; ++i) out.step_counters[i] = values[i];
+    return srpctl::fw::status_word(status);
+  }
+};
+
+template <typename Table>
+Lane<Table> lane(const Table& table) {
+  return Lane<Table>{&table, srpctl::fw::make_controller(table)};
+}
+
+class Peer {
+ public:
+  void run() {
+    platform::link_open();
+    std::uint8_t input[64];
+    for (;;) {
+      const long n = platform::link_read(input, sizeof input);
+      if (n <= 0) return;
+      for (long i = 0; i < n; ++i) {
+        if (decoder_.push(input[i]) == link::FrameDecoder::Event::kFrame) handle(decoder_.payload(), decoder_.size());
+      }
+    }
+  }
+
+ private:
+  static constexpr std::uint8_t kArithMask = 1u << 0
+#if SRPCTL_GAINS_FLOAT
+                                             | 1u << 1
+#endif
+#if SRPCTL_GAINS_Q31
+                                             | 1u << 2
+#endif
+      ;
+
+  void handle(const std::uint8_t* p, std::size_t n) {
+    link::Header h;
+    if (!link::read_header(p, n, h)) {
+      ++counters_.malformed;
+      return;
+    }
+    if (h.version != link::kVersion) {
+      send_error(h.seq, link::ErrorCode::kBadVersion, link::kVersion);
+      return;
+    }
+    switch (h.type) {
+      case link::Type::kHello: hello(h.seq, p, n); break;
+      case link::Type::kMeasurement: measurement(h.seq, p, n); break;
+      case link::Type::kReset: reset(h.seq, n); break;
+      default: ++counters_.unexpected; break;
+    }
+  }
+
+  void hello(std::uint32_t seq, const std::uint8_t* p, std::size_t n) {
+    link::Hello m;
+    if (!link::decode_hello(p, n, m)) {
+      ++counters_.malformed;
+      return;
+    }
+    const auto a = static_cast<std::uint8_t>(m.arith);
+    if ((kArithMask & (1u << a)) == 0) {
+      send_error(seq, link::ErrorCode::kArithmetic, kArithMask);
+      return;
+    }
+    const bool repeat = session_ && seq == hello_seq_ && m.arith == arith_;
+    if (!repeat) {  // a new session
+      session_ = true;
+      hello_seq_ = seq;
+      arith_ = m.arith;
+      sequence_.clear();
+      expected_k_ = 0;
+      restart();
+    }
+    link::HelloAck ack;
+    ack.arith_mask = kArithMask;
+    ack.nx = static_cast<std::uint8_t>(NX);
+    ack.nd = static_cast<std::uint8_t>(ND);
+    ack.nu = static_cast<std::uint8_t>(NU);
+    ack.ny = static_cast<std::uint8_t>(NY);
+    for (std::size_t i = 0; i < 32; ++i) ack.mission_sha256[i] = kSha.bytes[i];
+    const char* name = SRPCTL_MISSION_NAME;
+    while (name[ack.name_length] != '\0' && ack.name_length < link::kMaxName) {
+      ack.name[ack.name_length] = name[ack.name_length];
+      ++ack.name_length;
+    }
+    std::uint8_t payload[link::kMaxPayload];
+    send(payload, link::encode_hello_ack(seq, ack, payload, sizeof payload), false);
+  }
+
+  // Sequence rules shared by MEASUREMENT and RESET. True when the message is new and must be served.
+  bool fresh(std::uint32_t seq) {
+    switch (sequence_.check(seq)) {
+      case link::SequenceFilter::Verdict::kRepeat:
+        ++counters_.duplicates;
+        platform::link_write(cached_, cached_length_);
+        return false;
+      case link::SequenceFilter::Verdict::kStale: ++counters_.stale; return false;
+      case link::SequenceFilter::Verdict::kNew: break;
+    }
+    return true;
+  }
+
+  void measurement(std::uint32_t seq, const std::uint8_t* p, std::size_t n) {
+    link::Measurement m;
+    if (!link::decode_measurement(p, n, m)) {
+      ++counters_.malformed;
+      return;
+    }
+    if (!session_) {
+      send_error(seq, link::ErrorCode::kNotReady, 0);
+      return;
+    }
+    if (m.ny != NY) {
+      send_error(seq, link::ErrorCode::kDimensions, static_cast<std::uint32_t>(NY));
+      return;
+    }
+    if (!fresh(seq)) return;
+    if (m.k < expected_k_) {  // a new sequence number for a sample already stepped: not ours to redo
+      ++counters_.unexpected;
+      return;
+    }
+    link::Command c;
+    Vec<double, NY> y{};
+    while (expected_k_ < m.k) {  // the measurements that never arrived: propagate without correction
+      step(y, false, c);
+      ++counters_.gap_steps;
+      ++expected_k_;
+    }
+    for (std::size_t i = 0; i < NY; ++i) y[i] = m.y[i];
+    c.status = step(y, m.valid, c);
+    c.k = m.k;
+    c.nu = static_cast<std::uint8_t>(NU);
+    c.n = static_cast<std::uint8_t>(NX + ND);
+    expected_k_ = m.k + 1;
+    sequence_.accept(seq);
+    counters_.frame = decoder_.counters();
+    link::pack_peer_counters(counters_, c.peer_counters);
+    std::uint8_t payload[link::kMaxPayload];
+    send(payload, link::encode_command(seq, c, payload, sizeof payload), true);
+  }
+
+  void reset(std::uint32_t seq, std::size_t n) {
+    if (!link::decode_empty(n)) {
+      ++counters_.malformed;
+      return;
+    }
+    if (!session_) {
+      send_error(seq, link::ErrorCode::kNotReady, 0);
+      return;
+    }
+    if (!fresh(seq)) return;
+    switch (arith_) {
+      case link::Arith::kDouble: double_.controller.reset(); break;
+#if SRPCTL_GAINS_FLOAT
+      case link::Arith::kFloat: float_.controller.reset(); break;
+#endif
+#if SRPCTL_GAINS_Q31
+      case link::Arith::kQ31: q31_.controller.reset(); break;
+#endif
+      default: break;
+    }
+    expected_k_ = 0;
+    sequence_.accept(seq);
+    std::uint8_t payload[link::kMaxPayload];
+    send(payload, link::encode_empty(link::Type::kResetAck, seq, payload, sizeof payload), true);
+  }
+
+  std::uint32_t step(const Vec<double, NY>& y, bool valid, link::Command& c) {
+    switch (arith_) {
+#if SRPCTL_GAINS_FLOAT
+      case link::Arith::kFloat: return float_.step(y, valid, c);
+#endif
+#if SRPCTL_GAINS_Q31
+      case link::Arith::kQ31: return q31_.step(y, valid, c);
+#endif
+      default: return double_.step(y, valid, c);
+    }
+  }
+
+  void restart() {
+    double_.restart();
+#if SRPCTL_GAINS_FLOAT
+    float_.restart();
+#endif
+#if SRPCTL_GAINS_Q31
+    q31_.restart();
+#endif
+  }
+
+  void send_error(std::uint32_t seq, link::ErrorCode code, std::uint32_t detail) {
+    std::uint8_t payload[link::kMaxPayload];
+    send(payload, link::encode_error(seq, link::Error{code, detail}, payload, sizeof payload), false);
+  }
+
+  // Frames and writes one message; `cache`: kept as the reply to a repeat of its sequence number.
+  void send(const std::uint8_t* payload, std::size_t n, bool cache) {
+    std::uint8_t frame[link::kMaxFrame];
+    const std::size_t length = link::encode_frame(payload, n, frame, sizeof frame);
+    if (length == 0) return;  // cannot happen: every message of version 1 fits (static limits above)
+    if (cache) {
+      for (std::size_t i = 0; i < length; ++i) cached_[i] = frame[i];
+      cached_length_ = length;
+    }
+    platform::link_write(frame, length);
+  }
+
+  link::FrameDecoder decoder_;
+  link::PeerCounters counters_{};  // .frame is filled from the decoder's when a COMMAND is sent
+  Lane<std::decay_t<decltype(gains::kDouble)>> double_ = lane(gains::kDouble);
+#if SRPCTL_GAINS_FLOAT
+  Lane<std::decay_t<decltype(gains::kFloat)>> float_ = lane(gains::kFloat);
+#endif
+#if SRPCTL_GAINS_Q31
+  Lane<std::decay_t<decltype(gains::kQ31)>> q31_ = lane(gains::kQ31);
+#endif
+  bool session_ = false;
+  std::uint32_t hello_seq_ = 0;
+  link::Arith arith_ = link::Arith::kDouble;
+  link::SequenceFilter sequence_;  // MEASUREMENT and RESET of the session
+  std::uint32_t expected_k_ = 0;
+  std::uint8_t cached_[link::kMaxFrame] = {};
+  std::size_t cached_length_ = 0;
+};
+
+Peer g_peer;  // static storage: the peer's buffers and controllers are not on the (small) bare-metal stack
+
+}  // namespace
+
+int main() {
+  g_peer.run();
+  return 0;
+}
