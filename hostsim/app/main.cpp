@@ -47,6 +47,7 @@
 #include "srpctl/mission/input_error.hpp"
 #include "srpctl/mission/mission.hpp"
 #include "srpctl/placement/place.hpp"
+#include "hil_command.hpp"
 
 namespace {
 
@@ -121,7 +122,13 @@ struct RunOptions {
   std::string out_dir;
   std::string method = "all";
   std::string arith = "double";
+  long steps = -1;  // --steps N: the samples k = 0 .. N only (-1: the whole horizon)
 };
+
+// --steps N limits the horizon to the samples k = 0 .. N (the same for run and hil, so their CSVs compare).
+void limit_steps(srpctl::hostsim::Scenario& s, long steps) {
+  if (steps >= 0 && steps < s.samples) s.samples = steps;
+}
 
 // --arith's keyword: double, float or q31 (nullopt for anything else).
 std::optional<srpctl::mission::Arithmetic> parse_arithmetic(const std::string& keyword) {
@@ -161,7 +168,8 @@ int run(const RunOptions& o) {
     const ms::Mission mission = ms::parse_mission(bytes, o.mission_file);
     const std::string sha = srpctl::gaingen::sha256_hex(bytes);
     if (arith == ms::Arithmetic::q31) hs::require_q31_tables(sha);
-    const hs::Scenario scenario = hs::build_scenario(mission);
+    hs::Scenario scenario = hs::build_scenario(mission);
+    limit_steps(scenario, o.steps);
     std::vector<hs::MethodResult> results;
     std::vector<hs::Unavailable> unavailable;
     const bool all = o.method == "all";
@@ -396,6 +404,30 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--method", run_options.method,
                       "open-loop, lqr, observer, observer-lqr, observer-lqr-dob, hinf or all (default)");
   run_cmd->add_option("--arith", run_options.arith, "firmware arithmetic: double (default), float or q31");
+  run_cmd->add_option("--steps", run_options.steps, "fly only the samples k = 0 .. N (default: the whole horizon)")
+      ->check(CLI::NonNegativeNumber);
+  HilCliOptions hil_options;
+  CLI::App* hil_cmd = app.add_subcommand(
+      "hil", "fly the mission's own design with the firmware in a separate process or emulator over the link, "
+             "compare it with software in the loop; writes DIR/<method>.csv and DIR/metrics.json");
+  hil_cmd->add_option("mission", hil_options.mission_file, "mission file (TOML)")->required();
+  hil_cmd->add_option("--target", hil_options.target, "host (default), aarch64, riscv64, cortex-m4f or cortex-m7");
+  hil_cmd->add_option("--out", hil_options.out_dir, "output directory (created if missing)")->required();
+  hil_cmd->add_option("--method", hil_options.method, "the method (default and only choice: the mission's own design)");
+  hil_cmd->add_option("--arith", hil_options.arith, "firmware arithmetic: double (default), float or q31");
+  hil_cmd->add_option("--image", hil_options.image, "peer image (default: build/<preset>/bin/hil_<mission>[.elf])");
+  hil_cmd->add_option("--timeout-ms", hil_options.timeout_ms, "wait per attempt for a reply [ms] (default 1000)")
+      ->check(CLI::Range(1, 600000));
+  hil_cmd->add_option("--hello-timeout-ms", hil_options.hello_timeout_ms,
+                      "wait per HELLO attempt [ms] (default 10000: an emulator boots first)")
+      ->check(CLI::Range(1, 600000));
+  hil_cmd->add_option("--attempts", hil_options.attempts, "attempts per sample and for HELLO (default 4)")
+      ->check(CLI::Range(1, 100));
+  hil_cmd->add_option("--max-lost", hil_options.max_lost, "lost samples in a row that end the run (default 10)")
+      ->check(CLI::Range(1L, 1000000000L));
+  hil_cmd->add_option("--link-faults", hil_options.faults, "faults to inject on the link (docs/hostsim.md)");
+  hil_cmd->add_option("--steps", hil_options.steps, "fly only the samples k = 0 .. N (default: the whole horizon)")
+      ->check(CLI::NonNegativeNumber);
   std::string report_dir, report_design, report_drift, report_campaign;
   CLI::App* report_cmd =
       app.add_subcommand("report", "write DIR/report.html and DIR/figures/ from a run's outputs and design.json");
@@ -436,6 +468,7 @@ int main(int argc, char** argv) {
     return status == 0 ? kExitOk : kExitBadInput;
   }
   if (*run_cmd) return run(run_options);
+  if (*hil_cmd) return hil_command(hil_options, parse_arithmetic(hil_options.arith));
   if (*report_cmd) return report(report_dir, report_design, report_drift, report_campaign);
   if (*mc_cmd) {
     if (div_opt->count() > 0) mc.diverged_above_m = diverged_above;

@@ -8,10 +8,13 @@ add_library(srpctl_hostsim_sim STATIC
   src/simulate.cpp
   src/q31_tables.cpp
   src/output.cpp
-  src/montecarlo.cpp)
+  src/montecarlo.cpp
+  src/link_faults.cpp
+  src/peer_process.cpp
+  src/hil.cpp)
 add_library(srpctl::hostsim_sim ALIAS srpctl_hostsim_sim)
 target_include_directories(srpctl_hostsim_sim PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
-target_link_libraries(srpctl_hostsim_sim PUBLIC srpctl::astro srpctl::gaingen srpctl::firmware Eigen3::Eigen
+target_link_libraries(srpctl_hostsim_sim PUBLIC srpctl::astro srpctl::gaingen srpctl::firmware srpctl::link Eigen3::Eigen
                       PRIVATE nlohmann_json::nlohmann_json)
 srpctl_host_target(srpctl_hostsim_sim)
 

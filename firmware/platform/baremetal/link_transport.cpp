@@ -28,6 +28,10 @@ void link_open() noexcept {
 long link_read(std::uint8_t* buffer, std::size_t capacity) noexcept {
   if (capacity == 0) return 0;
   while ((reg(0x4) & kRxFull) == 0) {
+    // Poll the register every ~200 cycles, not back to back: under QEMU each register read is an I/O
+    // exit that competes with the thread delivering the bytes (p99 round trip 32 ms against 156-260 ms
+    // when spinning, median unchanged at 8 ms; bench/hil).
+    for (int i = 0; i < 200; ++i) __asm volatile("nop");
   }
   std::size_t n = 0;
   do {

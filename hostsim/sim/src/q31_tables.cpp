@@ -46,12 +46,12 @@ constexpr Compiled kCompiled[] = {{"paper", SRPCTL_SHA256_PAPER},
                                   {"leo_cubesat", SRPCTL_SHA256_LEO_CUBESAT},
                                   {"explicit_example", SRPCTL_SHA256_EXPLICIT_EXAMPLE}};
 
+}  // namespace
+
 Method own_method(const mission::Mission& m) {
   if (m.controller.design == mission::ControllerDesign::hinf) return Method::hinf;
   return m.observer.disturbance ? Method::observer_lqr_dob : Method::observer_lqr;
 }
-
-}  // namespace
 
 const char* compiled_q31_tables(const std::string& sha) {
   std::string known;

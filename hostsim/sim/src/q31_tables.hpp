@@ -18,6 +18,10 @@ namespace srpctl::hostsim::detail {
 /// Unsupported (exit 2) saying how to compile a mission in when there are none.
 const char* compiled_q31_tables(const std::string& mission_sha256);
 
+/// The mission's own design, the one method its generated tables implement: hinf when
+/// controller.design = "hinf", else observer-lqr-dob with disturbance states, observer-lqr without.
+Method own_method(const mission::Mission& mission);
+
 /// Throws Unsupported (exit 2) with what to do when no compiled-in table fits.
 void fly_q31(const Scenario& s, const gaingen::Design& design, bool full_state, Method method,
              const std::string& mission_sha256, MethodResult& out, const Progress& progress);

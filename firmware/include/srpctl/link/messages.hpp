@@ -244,7 +244,7 @@ inline bool decode_hello_ack(const std::uint8_t* p, std::size_t n, HelloAck& m) 
   for (std::uint8_t& b : m.mission_sha256) b = r.u8();
   m.name_length = r.u8();
   if (!r.ok() || m.name_length > kMaxName) return false;
-  for (std::size_t i = 0; i < m.name_length; ++i) m.name[i] = static_cast<char>(r.u8());
+  for (std::size_t i = 0; i < kMaxName; ++i) m.name[i] = i < m.name_length ? static_cast<char>(r.u8()) : '\0';
   return r.done() && m.ny <= kMaxOutputs && m.nu <= kMaxInputs && std::size_t{m.nx} + m.nd <= kMaxStates;
 }
 

@@ -1,0 +1,142 @@
+#!/usr/bin/python3
+"""Round-trip latency and steps per second over the HIL link (docs/protocol.md), per target.
+
+For each target the peer image hil_paper is started as hostsim hil starts it (same emulator command
+lines), HELLO is exchanged, then N MEASUREMENT -> COMMAND round trips are timed one by one (stop and
+wait, as hostsim hil does). The frames are built here with zlib's CRC-32 and a COBS written from the
+paper, independently of srpctl::link. Then the whole `hostsim hil` process on the paper mission is timed
+for the same targets (loop, link, SIL comparison and outputs).
+
+  bench/hil/link_bench.py [--root DIR] [--steps N] [--targets host,aarch64,...]
+"""
+import argparse, os, statistics, struct, subprocess, sys, tempfile, time, zlib
+
+EMULATORS = {
+    "host": ("host", "", []),
+    "aarch64": ("aarch64-linux", "", ["qemu-aarch64", "-L", "/usr/aarch64-linux-gnu"]),
+    "riscv64": ("riscv64-linux", "", ["qemu-riscv64", "-L", "/usr/riscv64-linux-gnu"]),
+    "cortex-m4f": ("cortex-m4f", ".elf", ["qemu-system-arm", "-M", "mps2-an386", "-display", "none", "-monitor", "none",
+                                           "-semihosting-config", "enable=on,target=native", "-chardev",
+                                           "stdio,id=link,mux=off,signal=off", "-serial", "chardev:link", "-kernel"]),
+    "cortex-m7": ("cortex-m7", ".elf", ["qemu-system-arm", "-M", "mps2-an500", "-display", "none", "-monitor", "none",
+                                         "-semihosting-config", "enable=on,target=native", "-chardev",
+                                         "stdio,id=link,mux=off,signal=off", "-serial", "chardev:link", "-kernel"]),
+}
+
+
+def cobs(block):
+    out, run = bytearray(), bytearray()
+    for i, b in enumerate(block):
+        if b == 0:
+            out += bytes([len(run) + 1]) + run
+            run = bytearray()
+        else:
+            run.append(b)
+            if len(run) == 254 and i + 1 < len(block):
+                out += b"\xff" + run
+                run = bytearray()
+    return bytes(out + bytes([len(run) + 1]) + run)
+
+
+def uncobs(enc):
+    out, i = bytearray(), 0
+    while i < len(enc):
+        c = enc[i]
+        out += enc[i + 1:i + c]
+        i += c
+        if c != 0xFF and i < len(enc):
+            out.append(0)
+    return bytes(out)
+
+
+def frame(payload):
+    return b"\0" + cobs(payload + struct.pack("<I", zlib.crc32(payload))) + b"\0"
+
+
+class Peer:
+    def __init__(self, argv):
+        self.p = subprocess.Popen(argv, stdin=subprocess.PIPE, stdout=subprocess.PIPE, bufsize=0)
+        self.buf = b""
+
+    def send(self, payload):
+        self.p.stdin.write(frame(payload))
+
+    def receive(self):
+        while True:
+            while b"\0" in self.buf:
+                enc, self.buf = self.buf.split(b"\0", 1)
+                if enc:
+                    block = uncobs(enc)
+                    payload, crc = block[:-4], struct.unpack("<I", block[-4:])[0]
+                    if zlib.crc32(payload) != crc:
+                        raise RuntimeError("bad CRC from the peer")
+                    return payload
+            chunk = os.read(self.p.stdout.fileno(), 4096)
+            if not chunk:
+                raise RuntimeError("the peer closed the link")
+            self.buf += chunk
+
+    def close(self):
+        self.p.kill()
+        self.p.wait()
+
+
+def header(t, seq):
+    return struct.pack("<BBI", 1, t, seq)
+
+
+def bench_link(argv, steps):
+    peer = Peer(argv)
+    t0 = time.perf_counter()
+    peer.send(header(1, 1) + bytes([0]))  # HELLO, double
+    ack = peer.receive()
+    boot = time.perf_counter() - t0
+    assert ack[1] == 2, "no HELLO_ACK"
+    lat = []
+    for k in range(steps):
+        y = (100.0 * (1 - k / steps), -50.0 * (1 - k / steps))
+        m = header(3, k + 2) + struct.pack("<IBB", k, 1, 2) + struct.pack("<dd", *y)
+        t = time.perf_counter()
+        peer.send(m)
+        c = peer.receive()
+        lat.append(time.perf_counter() - t)
+        assert c[1] == 4 and struct.unpack("<I", c[6:10])[0] == k
+    peer.close()
+    return boot, lat
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--root", default=os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
+    ap.add_argument("--steps", type=int, default=2000)
+    ap.add_argument("--hostsim-steps", type=int, default=1000)
+    ap.add_argument("--targets", default="host,aarch64,riscv64,cortex-m4f,cortex-m7")
+    a = ap.parse_args()
+    hostsim = os.path.join(a.root, "build/host/bin/hostsim")
+    mission = os.path.join(a.root, "missions/paper.toml")
+    print("HIL link, paper mission (4 + 2 states, 2 inputs, 2 outputs; MEASUREMENT 34 B, COMMAND 164 B payloads), double")
+    print(f"{'target':<11} {'boot+HELLO':>11} {'median RTT':>11} {'p99 RTT':>9} {'steps/s':>8}   hostsim hil --steps {a.hostsim_steps} (whole process)")
+    for t in a.targets.split(","):
+        preset, suffix, emulator = EMULATORS[t]
+        image = os.path.join(a.root, "build", preset, "bin", "hil_paper" + suffix)
+        if not os.path.exists(image):
+            print(f"{t:<11} no image {image}")
+            continue
+        boot, lat = bench_link(emulator + [image], a.steps)
+        lat.sort()
+        med = statistics.median(lat)
+        p99 = lat[int(0.99 * (len(lat) - 1))]
+        whole = ""
+        if os.path.exists(hostsim):
+            with tempfile.TemporaryDirectory() as d:
+                t0 = time.perf_counter()
+                r = subprocess.run([hostsim, "hil", mission, "--target", t, "--image", image, "--steps", str(a.hostsim_steps),
+                                    "--out", d], capture_output=True, text=True)
+                wall = time.perf_counter() - t0
+                agree = r.stdout.strip().splitlines()[-1] if r.stdout.strip() else r.stderr.strip()
+                whole = f"{wall:6.2f} s, {a.hostsim_steps / wall:7.0f} steps/s ({agree})"
+        print(f"{t:<11} {boot * 1e3:8.1f} ms {med * 1e6:8.0f} us {p99 * 1e6:6.0f} us {len(lat) / sum(lat):8.0f}   {whole}")
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,154 @@
+// `hostsim hil MISSION.toml --target T --out DIR ...` (hil_command.hpp, docs/hostsim.md).
+#include "hil_command.hpp"
+
+#include <signal.h>
+
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <utility>
+#include <vector>
+
+#include "srpctl/astro/lambert.hpp"
+#include "srpctl/control/errors.hpp"
+#include "srpctl/gaingen/sha256.hpp"
+#include "srpctl/hostsim/hil.hpp"
+#include "srpctl/hostsim/montecarlo.hpp"
+#include "srpctl/hostsim/output.hpp"
+#include "srpctl/hostsim/scenario.hpp"
+#include "srpctl/mission/input_error.hpp"
+#include "srpctl/placement/place.hpp"
+
+namespace {
+
+namespace hs = srpctl::hostsim;
+namespace ms = srpctl::mission;
+
+struct Target {
+  const char* name;
+  const char* preset;   // build/<preset>/bin holds its images
+  const char* suffix;   // of the image file
+  std::vector<std::string> emulator;  // argv before the image
+};
+
+const std::vector<Target>& targets() {
+  static const std::vector<Target> t = {
+      {"host", "host", "", {}},
+      {"aarch64", "aarch64-linux", "", {"qemu-aarch64", "-L", "/usr/aarch64-linux-gnu"}},
+      {"riscv64", "riscv64-linux", "", {"qemu-riscv64", "-L", "/usr/riscv64-linux-gnu"}},
+      // UART0 is the link (a raw stdio character device: no multiplexer, so no escape character and no
+      // signals); semihosting is enabled for the start-up code; no display, no monitor.
+      {"cortex-m4f", "cortex-m4f", ".elf",
+       {"qemu-system-arm", "-M", "mps2-an386", "-display", "none", "-monitor", "none", "-semihosting-config",
+        "enable=on,target=native", "-chardev", "stdio,id=link,mux=off,signal=off", "-serial", "chardev:link", "-kernel"}},
+      {"cortex-m7", "cortex-m7", ".elf",
+       {"qemu-system-arm", "-M", "mps2-an500", "-display", "none", "-monitor", "none", "-semihosting-config",
+        "enable=on,target=native", "-chardev", "stdio,id=link,mux=off,signal=off", "-serial", "chardev:link", "-kernel"}},
+  };
+  return t;
+}
+
+}  // namespace
+
+int hil_command(const HilCliOptions& o, std::optional<ms::Arithmetic> arith) {
+  constexpr int kOk = 0, kDiffer = 1, kOther = 1, kBadInput = 2, kInfeasible = 3;
+  const auto fail = [&](const std::string& what, int status) {
+    std::cerr << o.mission_file << ": error: " << what << "\n";
+    return status;
+  };
+  const Target* target = nullptr;
+  for (const Target& t : targets())
+    if (o.target == t.name) target = &t;
+  if (target == nullptr) {
+    std::cerr << "hostsim hil: error: --target: unknown target \"" << o.target
+              << "\"; expected host, aarch64, riscv64, cortex-m4f or cortex-m7\n";
+    return kBadInput;
+  }
+  if (!arith) {
+    std::cerr << "hostsim hil: error: --arith: unknown arithmetic \"" << o.arith << "\"; expected double, float or q31\n";
+    return kBadInput;
+  }
+  hs::HilOptions options;
+  try {
+    options.faults = hs::parse_link_faults(o.faults);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "hostsim hil: error: " << e.what() << "\n";
+    return kBadInput;
+  }
+  options.timeout_ms = o.timeout_ms;
+  options.hello_timeout_ms = o.hello_timeout_ms;
+  options.attempts = o.attempts;
+  options.max_lost = o.max_lost;
+  ::signal(SIGPIPE, SIG_IGN);  // a peer that exits turns writes into EPIPE, reported as such
+  try {
+    const std::string bytes = ms::read_mission_file(o.mission_file);
+    const ms::Mission mission = ms::parse_mission(bytes, o.mission_file);
+    const std::string sha = srpctl::gaingen::sha256_hex(bytes);
+    const hs::Method own = hs::hil_method(mission);
+    hs::Method method = own;
+    if (!o.method.empty()) {
+      const auto m = hs::parse_method(o.method);
+      if (!m)
+        return fail("--method: unknown method \"" + o.method +
+                        "\"; expected the mission's own design, " + hs::to_string(own),
+                    kBadInput);
+      method = *m;
+    }
+    if (method != own)
+      return fail(std::string("--method ") + hs::to_string(method) + ": the peer's tables implement the mission's own design, " +
+                      hs::to_string(own) + "; fly other methods with hostsim run",
+                  kBadInput);
+    std::string image = o.image;
+    if (image.empty()) {
+      std::string stem = std::filesystem::path(o.mission_file).stem().string();
+      for (char& c : stem)
+        if (c == '-') c = '_';
+      image = std::string(SRPCTL_SOURCE_DIR) + "/build/" + target->preset + "/bin/hil_" + stem + target->suffix;
+    }
+    if (!std::filesystem::exists(image))
+      return fail("--image: no peer image " + image + " (build it: cmake --build --preset " + target->preset +
+                      " --target hil_<mission>, or give --image)",
+                  kBadInput);
+    options.peer_command = target->emulator;
+    options.peer_command.push_back(image);
+    hs::Scenario scenario = hs::build_scenario(mission);
+    if (o.steps >= 0 && o.steps < scenario.samples) scenario.samples = o.steps;
+    hs::HilRun hil = hs::fly_hil(scenario, mission, method, *arith, sha, options);
+    const hs::MethodResult sil = hs::fly_method(scenario, hs::prepare_method(mission, method), *arith, sha);
+    const std::string difference = hs::first_difference(scenario, hil.result.trace, sil.trace);
+    nlohmann::ordered_json metrics = nlohmann::ordered_json::parse(hs::metrics_json(scenario, {hil.result}, {}));
+    metrics["link"] = nlohmann::ordered_json::parse(hs::link_json(hil.link));
+    metrics["sil"] = difference.empty() ? nlohmann::ordered_json("identical") : nlohmann::ordered_json(difference);
+    std::vector<std::pair<std::string, std::string>> files;
+    files.emplace_back(std::string(hs::to_string(method)) + ".csv", hs::trace_csv(scenario, hil.result));
+    files.emplace_back("metrics.json", metrics.dump(2) + "\n");
+    hs::write_files_atomically(o.out_dir, files);
+    const hs::HostLinkCounters& c = hil.link.host;
+    std::cout << "hostsim hil: " << mission.mission.name << ", " << hs::to_string(method) << ", " << o.arith << ", peer "
+              << o.target << " (" << image << "): " << c.sent << " messages sent, " << c.received << " received, "
+              << c.timeouts << " timeouts, " << c.retries << " retries, " << c.lost_samples << " samples lost, "
+              << c.frame.errors() << " bad frames\n";
+    if (difference.empty()) {
+      std::cout << "identical over " << hil.result.trace.rows << " steps\n";
+      return kOk;
+    }
+    std::cout << "differ: " << difference << "\n";
+    return kDiffer;
+  } catch (const ms::InputError& e) {
+    std::cerr << e.what() << "\n";
+    return kBadInput;
+  } catch (const srpctl::astro::LambertError& e) {
+    return fail(std::string("guidance: no reference arc: ") + e.what(), kBadInput);
+  } catch (const hs::Unsupported& e) {
+    return fail(e.what(), kBadInput);
+  } catch (const srpctl::control::InfeasibleError& e) {
+    return fail(std::string("design infeasible: ") + e.what(), kInfeasible);
+  } catch (const srpctl::placement::PlacementError& e) {
+    return fail(std::string("design infeasible: ") + e.what(), kInfeasible);
+  } catch (const hs::HilLinkError& e) {
+    std::cerr << "hostsim hil: error: link: " << e.what() << "\n";
+    return kOther;
+  } catch (const std::exception& e) {
+    return fail(e.what(), kOther);
+  }
+}

@@ -1,0 +1,386 @@
+// hostsim hil: the loop with the firmware behind the link (hil.hpp, docs/hostsim.md, docs/protocol.md).
+#include "srpctl/hostsim/hil.hpp"
+
+#include <chrono>
+#include <cstring>
+#include <nlohmann/json.hpp>
+
+#include "fly.hpp"
+#include "peer_process.hpp"
+#include "q31_tables.hpp"
+#include "srpctl/gaingen/design.hpp"
+#include "srpctl/gaingen/loop_report.hpp"
+#include "srpctl/gaingen/quantize.hpp"
+#include "srpctl/hostsim/output.hpp"
+
+namespace srpctl::hostsim {
+namespace {
+
+namespace ln = srpctl::link;
+
+std::string hex(const std::uint8_t* bytes, std::size_t n) {
+  static const char* digits = "0123456789abcdef";
+  std::string out;
+  for (std::size_t i = 0; i < n; ++i) {
+    out += digits[bytes[i] >> 4];
+    out += digits[bytes[i] & 0xF];
+  }
+  return out;
+}
+
+const char* arith_name(ln::Arith a) {
+  switch (a) {
+    case ln::Arith::kDouble: return "double";
+    case ln::Arith::kFloat: return "float";
+    case ln::Arith::kQ31: return "q31";
+  }
+  return "?";
+}
+
+std::string arith_list(std::uint8_t mask) {
+  std::string out;
+  for (const ln::Arith a : {ln::Arith::kDouble, ln::Arith::kFloat, ln::Arith::kQ31})
+    if ((mask & (1u << static_cast<unsigned>(a))) != 0) out += std::string(out.empty() ? "" : ", ") + arith_name(a);
+  return out.empty() ? "none" : out;
+}
+
+// The host's end of the link: frames through the fault injector to and from the peer process, replies
+// matched to the request by sequence number and type.
+class LinkClient {
+ public:
+  LinkClient(const HilOptions& o, HostLinkCounters& counters)
+      : options_(o), peer_(o.peer_command), injector_(o.faults), counters_(counters) {}
+
+  void set_sample(long k) { injector_.set_sample(k); }
+  const LinkFaultInjector& injector() const { return injector_; }
+
+  void send(const std::uint8_t* payload, std::size_t n) {
+    std::uint8_t frame[ln::kMaxFrame];
+    const std::size_t length = ln::encode_frame(payload, n, frame, sizeof frame);
+    if (length == 0) throw std::logic_error("hil: a message does not fit a frame");
+    const std::string bytes =
+        injector_.apply(LinkDirection::tx, std::string(reinterpret_cast<const char*>(frame), length));
+    ++counters_.sent;
+    if (!bytes.empty() && !peer_.write(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size())) peer_gone();
+  }
+
+  /// Waits up to timeout_ms for the reply of type `want` to sequence number `seq`; false on timeout.
+  /// An ERROR reply to `seq` is returned too (type kError).
+  bool await(std::uint32_t seq, ln::Type want, std::vector<std::uint8_t>& reply, ln::Type& type, int timeout_ms) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
+    for (;;) {
+      while (!ready_.empty()) {
+        std::vector<std::uint8_t> p = std::move(ready_.front());
+        ready_.erase(ready_.begin());
+        ln::Header h;
+        if (!ln::read_header(p.data(), p.size(), h) || h.version != ln::kVersion) {
+          ++counters_.malformed;
+          continue;
+        }
+        ++counters_.received;
+        const ln::SequenceFilter::Verdict v = answered_.check(h.seq);
+        if (v == ln::SequenceFilter::Verdict::kRepeat) {
+          ++counters_.duplicates;
+          continue;
+        }
+        if (v == ln::SequenceFilter::Verdict::kStale || h.seq < seq) {
+          ++counters_.stale;
+          continue;
+        }
+        if (h.seq != seq || (h.type != want && h.type != ln::Type::kError)) {
+          ++counters_.unexpected;
+          continue;
+        }
+        answered_.accept(seq);
+        reply = std::move(p);
+        type = h.type;
+        return true;
+      }
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+      if (left.count() <= 0) return false;
+      std::uint8_t buffer[512];
+      const long n = peer_.read(buffer, sizeof buffer, static_cast<int>(left.count()));
+      if (n < 0) peer_gone();
+      for (long i = 0; i < n; ++i) take(buffer[i]);
+    }
+  }
+
+ private:
+  // Splits the peer's bytes into frames at the delimiters, passes each through the injector and the
+  // decoder. A run without a delimiter longer than any frame goes to the decoder as it is (oversized).
+  void take(std::uint8_t b) {
+    if (b != 0) {
+      partial_ += static_cast<char>(b);
+      if (partial_.size() > 2 * ln::kMaxFrame) {
+        for (const char c : partial_) decode(static_cast<std::uint8_t>(c));
+        partial_.clear();
+      }
+      return;
+    }
+    if (partial_.empty()) return;  // a leading delimiter
+    const std::string frame = injector_.apply(LinkDirection::rx, std::string(1, '\0') + partial_ + std::string(1, '\0'));
+    partial_.clear();
+    for (const char c : frame) decode(static_cast<std::uint8_t>(c));
+  }
+
+  void decode(std::uint8_t b) {
+    if (decoder_.push(b) == ln::FrameDecoder::Event::kFrame)
+      ready_.emplace_back(decoder_.payload(), decoder_.payload() + decoder_.size());
+    counters_.frame = decoder_.counters();
+  }
+
+  [[noreturn]] void peer_gone() {
+    const std::string how = peer_.exit_description(1000);
+    throw HilLinkError("the peer (" + options_.peer_command.front() + ") " + (how.empty() ? "closed the link" : how));
+  }
+
+  const HilOptions& options_;
+  detail::PeerProcess peer_;
+  LinkFaultInjector injector_;
+  HostLinkCounters& counters_;
+  ln::FrameDecoder decoder_;
+  std::string partial_;
+  std::vector<std::vector<std::uint8_t>> ready_;
+  ln::SequenceFilter answered_;  // the replies accepted
+};
+
+std::uint32_t next_seq(std::uint32_t& seq) { return seq++; }
+
+ln::HelloAck handshake(LinkClient& client, const HilOptions& o, ln::Arith arith, std::uint32_t& seq, HostLinkCounters& c) {
+  const std::uint32_t s = next_seq(seq);
+  std::uint8_t payload[ln::kMaxPayload];
+  const std::size_t n = ln::encode_hello(s, ln::Hello{arith}, payload, sizeof payload);
+  client.set_sample(-1);
+  std::vector<std::uint8_t> reply;
+  ln::Type type{};
+  for (int attempt = 0; attempt < o.attempts; ++attempt) {
+    if (attempt > 0) ++c.retries;
+    client.send(payload, n);
+    if (!client.await(s, ln::Type::kHelloAck, reply, type, o.hello_timeout_ms)) {
+      ++c.timeouts;
+      continue;
+    }
+    if (type == ln::Type::kError) {
+      ln::Error e;
+      if (!ln::decode_error(reply.data(), reply.size(), e)) {
+        ++c.malformed;
+        continue;
+      }
+      if (e.code == ln::ErrorCode::kArithmetic)
+        throw Unsupported(std::string("--arith ") + arith_name(arith) + ": the peer image has no such tables (it has " +
+                          arith_list(static_cast<std::uint8_t>(e.detail)) + ")");
+      throw HilLinkError("the peer refused HELLO: error " + std::to_string(static_cast<int>(e.code)) + " (detail " +
+                         std::to_string(e.detail) + "; docs/protocol.md)");
+    }
+    ln::HelloAck ack;
+    if (!ln::decode_hello_ack(reply.data(), reply.size(), ack)) {
+      ++c.malformed;
+      continue;
+    }
+    return ack;
+  }
+  throw HilLinkError("the peer is silent: no HELLO_ACK to " + std::to_string(o.attempts) + " HELLOs of " +
+                     std::to_string(o.hello_timeout_ms) + " ms each");
+}
+
+}  // namespace
+
+Method hil_method(const mission::Mission& m) { return detail::own_method(m); }
+
+HilRun fly_hil(const Scenario& s, const mission::Mission& m, Method method, mission::Arithmetic a,
+               const std::string& sha, const HilOptions& o) {
+  const Method own = hil_method(m);
+  if (method != own)
+    throw Unsupported(std::string("--method ") + to_string(method) + ": the peer's tables are the mission's own design, method " +
+                      to_string(own) + " (docs/hostsim.md); run other methods with hostsim run");
+  const ln::Arith arith = a == mission::Arithmetic::float64   ? ln::Arith::kDouble
+                          : a == mission::Arithmetic::float32 ? ln::Arith::kFloat
+                                                              : ln::Arith::kQ31;
+  HilRun run;
+  HilLinkReport& report = run.link;
+  HostLinkCounters& c = report.host;
+  LinkClient client(o, c);
+  std::uint32_t seq = 1;
+  const ln::HelloAck ack = handshake(client, o, arith, seq, c);
+  report.peer_mission.assign(ack.name, ack.name_length);
+  report.peer_sha256 = hex(ack.mission_sha256, 32);
+  if (report.peer_sha256 != sha)
+    throw Unsupported("the peer image's tables were generated from mission file sha256 " + report.peer_sha256 + " (" +
+                      report.peer_mission + "), not from this one (sha256 " + sha +
+                      "): rebuild the image or give the mission it was built from");
+  const std::size_t nx = ack.nx, nd = ack.nd, nu = ack.nu, ny = ack.ny, nz = nx + nd;
+  if (static_cast<Eigen::Index>(ny) != s.ny || static_cast<Eigen::Index>(nu) != s.nu)
+    throw Unsupported("the peer's tables have " + std::to_string(ny) + " outputs and " + std::to_string(nu) +
+                      " inputs, the mission " + std::to_string(s.ny) + " and " + std::to_string(s.nu));
+  // SI per stored unit of each estimate component, as software in the loop converts it (fly.hpp).
+  std::vector<double> unit(nz, 1.0);
+  if (a == mission::Arithmetic::q31) {
+    const gaingen::Design d = gaingen::design(own == Method::observer_lqr ? gaingen::without_disturbance_states(m) : m);
+    const gaingen::QuantizedDesign q = gaingen::quantize(d, *s.mission);
+    for (std::size_t i = 0; i < nz; ++i) unit[i] = q.state_range(static_cast<Eigen::Index>(i));
+  }
+  detail::StepOutput last;  // the policy's command for a lost sample: the last one (zero before any)
+  last.command = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(nu));
+  last.estimate = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(nz));
+  long k = 0;
+  long lost_in_row = 0;
+  const auto step = [&](const Eigen::VectorXd& y, bool valid) -> detail::StepOutput {
+    ln::Measurement meas;
+    meas.k = static_cast<std::uint32_t>(k);
+    meas.valid = valid;
+    meas.ny = static_cast<std::uint8_t>(ny);
+    for (std::size_t i = 0; i < ny; ++i) meas.y[i] = y(static_cast<Eigen::Index>(i));
+    const std::uint32_t sq = next_seq(seq);
+    std::uint8_t payload[ln::kMaxPayload];
+    const std::size_t n = ln::encode_measurement(sq, meas, payload, sizeof payload);
+    client.set_sample(k);
+    std::vector<std::uint8_t> reply;
+    ln::Type type{};
+    for (int attempt = 0; attempt < o.attempts; ++attempt) {
+      if (attempt > 0) ++c.retries;
+      client.send(payload, n);
+      if (!client.await(sq, ln::Type::kCommand, reply, type, o.timeout_ms)) {
+        ++c.timeouts;
+        continue;
+      }
+      ln::Command cmd;
+      if (type == ln::Type::kError) {
+        ln::Error e;
+        const bool parsed = ln::decode_error(reply.data(), reply.size(), e);
+        throw HilLinkError("the peer answered sample " + std::to_string(k) + " with error " +
+                           (parsed ? std::to_string(static_cast<int>(e.code)) : std::string("(malformed)")));
+      }
+      if (!ln::decode_command(reply.data(), reply.size(), cmd) || cmd.k != meas.k || cmd.nu != nu || cmd.n != nz) {
+        ++c.malformed;
+        continue;
+      }
+      detail::StepOutput out;
+      out.command.resize(static_cast<Eigen::Index>(nu));
+      for (std::size_t j = 0; j < nu; ++j) out.command(static_cast<Eigen::Index>(j)) = cmd.u[j];
+      out.estimate.resize(static_cast<Eigen::Index>(nz));
+      for (std::size_t i = 0; i < nz; ++i) out.estimate(static_cast<Eigen::Index>(i)) = cmd.z[i] * unit[i];
+      out.used = (cmd.status >> 17) & 1u;
+      out.rejection = static_cast<std::uint8_t>(cmd.status & 0xFFu);
+      out.degraded = (cmd.status >> 16) & 1u;
+      out.saturated = (cmd.status >> 8) & 0xFFu;
+      for (std::size_t i = 0; i < ln::kStepCounterCount; ++i) report.firmware[i] = cmd.step_counters[i];
+      for (std::size_t i = 0; i < ln::kPeerCounterCount; ++i) report.peer[i] = cmd.peer_counters[i];
+      last = out;
+      lost_in_row = 0;
+      ++k;
+      return out;
+    }
+    ++c.lost_samples;
+    if (++lost_in_row >= o.max_lost)
+      throw HilLinkError("the peer is silent: no COMMAND for " + std::to_string(lost_in_row) +
+                         " samples in a row (up to k = " + std::to_string(k) + ", " + std::to_string(o.attempts) +
+                         " attempts of " + std::to_string(o.timeout_ms) + " ms each)");
+    ++k;
+    detail::StepOutput held = last;  // policy: the thrusters hold the last command; nothing was measured
+    held.used = false;
+    held.rejection = 0;
+    held.saturated = 0;
+    return held;
+  };
+  run.result.method = method;
+  run.result.arithmetic = a;
+  detail::fly(s, false, static_cast<Eigen::Index>(nz), static_cast<Eigen::Index>(nd), step, run.result, {});
+  run.result.metrics = compute_metrics(run.result.trace, s.sample_time_s);
+  run.result.gains_source = "hil peer " + o.peer_command.back() + " (" + report.peer_mission + ", " + arith_name(arith) + ")";
+  report.injected = client.injector().injected();
+  report.silenced = client.injector().silenced();
+  return run;
+}
+
+std::string first_difference(const Scenario& s, const Trace& h, const Trace& r) {
+  if (h.rows != r.rows) return "the runs have " + std::to_string(h.rows) + " and " + std::to_string(r.rows) + " samples";
+  const auto same = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+  for (long k = 0; k < h.rows; ++k) {
+    const auto row = static_cast<std::size_t>(k);
+    std::string field;
+    double a = 0, b = 0;
+    const auto group = [&](const char* name, const std::vector<double>& x, const std::vector<double>& y, Eigen::Index width) {
+      if (!field.empty() || width == 0) return;
+      for (std::size_t i = 0; i < static_cast<std::size_t>(width); ++i) {
+        const std::size_t at = row * static_cast<std::size_t>(width) + i;
+        if (at >= x.size() || at >= y.size() || !same(x[at], y[at])) {
+          field = std::string(name) + "[" + std::to_string(i) + "]";
+          a = at < x.size() ? x[at] : 0.0;
+          b = at < y.size() ? y[at] : 0.0;
+          return;
+        }
+      }
+    };
+    const auto flags = [&](const char* name, const auto& x, const auto& y) {
+      if (!field.empty() || row >= x.size() || row >= y.size() || x[row] == y[row]) return;
+      field = name;
+      a = static_cast<double>(x[row]);
+      b = static_cast<double>(y[row]);
+    };
+    group("t", h.t, r.t, 1);
+    group("state", h.x, r.x, h.n);
+    group("estimate", h.z, r.z, h.nz);
+    group("command", h.command, r.command, h.nu);
+    group("applied", h.u, r.u, h.nu);
+    group("measurement", h.y, r.y, h.ny);
+    flags("valid", h.valid, r.valid);
+    flags("used", h.used, r.used);
+    flags("rejection", h.rejection, r.rejection);
+    flags("degraded", h.degraded, r.degraded);
+    flags("saturated", h.saturated, r.saturated);
+    if (!field.empty()) {
+      std::string out = "step " + std::to_string(k) + " (t = ";
+      append_number(out, static_cast<double>(k) * s.sample_time_s);
+      out += " s): " + field + ": hil ";
+      append_number(out, a);
+      out += ", sil ";
+      append_number(out, b);
+      return out;
+    }
+  }
+  return "";
+}
+
+std::string link_json(const HilLinkReport& r) {
+  nlohmann::ordered_json j;
+  const HostLinkCounters& c = r.host;
+  nlohmann::ordered_json host;
+  host["frames"] = c.frame.frames;
+  host["empty"] = c.frame.empty;
+  host["oversized"] = c.frame.oversized;
+  host["truncated"] = c.frame.truncated;
+  host["crc_errors"] = c.frame.crc_errors;
+  host["malformed"] = c.malformed;
+  host["duplicates"] = c.duplicates;
+  host["stale"] = c.stale;
+  host["unexpected"] = c.unexpected;
+  host["sent"] = c.sent;
+  host["received"] = c.received;
+  host["timeouts"] = c.timeouts;
+  host["retries"] = c.retries;
+  host["lost_samples"] = c.lost_samples;
+  j["host"] = host;
+  nlohmann::ordered_json peer;
+  for (std::size_t i = 0; i < ln::kPeerCounterCount; ++i) peer[ln::kPeerCounterNames[i]] = r.peer[i];
+  j["peer"] = peer;
+  static const char* kFirmware[ln::kStepCounterCount] = {
+      "steps",           "measurements_used",  "flagged_invalid",  "not_finite",             "out_of_range", "innovation_gate",
+      "saturated_steps", "norm_limited_steps", "degraded_entries", "consecutive_rejections", "resets"};
+  nlohmann::ordered_json fw;
+  for (std::size_t i = 0; i < ln::kStepCounterCount; ++i) fw[kFirmware[i]] = r.firmware[i];
+  j["firmware"] = fw;
+  nlohmann::ordered_json injected;
+  for (const LinkDirection d : {LinkDirection::tx, LinkDirection::rx}) {
+    nlohmann::ordered_json dir;
+    for (const LinkFault f : kAllLinkFaults)
+      dir[to_string(f)] = r.injected[static_cast<std::size_t>(d)][static_cast<std::size_t>(f)];
+    injected[d == LinkDirection::tx ? "tx" : "rx"] = dir;
+  }
+  injected["silenced"] = r.silenced;
+  j["injected"] = injected;
+  j["peer_mission"] = r.peer_mission;
+  j["peer_sha256"] = r.peer_sha256;
+  return j.dump(2);
+}
+
+}  // namespace srpctl::hostsim

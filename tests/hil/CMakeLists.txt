@@ -1,0 +1,135 @@
+# Hardware in the loop (docs/hostsim.md "hostsim hil", docs/protocol.md): hostsim flies each shipped
+# mission's own design with the peer image of this preset behind the link, in every arithmetic, and
+# must agree with software in the loop ("identical over N steps") and write the same CSV as hostsim run
+# (cmp). Then the link faults, each detected, counted and survived. Cross presets use the host build's
+# hostsim (SRPCTL_HOSTSIM), as srpctl_add_gains uses its gaingen.
+if(CMAKE_CROSSCOMPILING)
+  set(SRPCTL_HOSTSIM "${PROJECT_SOURCE_DIR}/build/host/bin/hostsim" CACHE FILEPATH "native hostsim used by the cross presets' HIL tests")
+  if(NOT EXISTS "${SRPCTL_HOSTSIM}")
+    message(WARNING "no native hostsim at ${SRPCTL_HOSTSIM}: the HIL tests of this preset are not defined (build the host preset first)")
+    return()
+  endif()
+  set(hostsim "${SRPCTL_HOSTSIM}")
+else()
+  set(hostsim "$<TARGET_FILE:hostsim>")
+endif()
+
+# --target of hostsim hil for this preset, and the horizon: the host flies the whole mission; the
+# emulators the first SRPCTL_HIL_STEPS samples (each step is a round trip through an emulated
+# processor: docs/hostsim.md gives the times), run and hil limited alike with --steps.
+if(NOT CMAKE_CROSSCOMPILING)
+  set(target host)
+  set(steps "")
+elseif(SRPCTL_PLATFORM_KIND STREQUAL "baremetal")
+  if(CMAKE_SYSTEM_PROCESSOR MATCHES "m7" OR CMAKE_CXX_FLAGS MATCHES "cortex-m7")
+    set(target cortex-m7)
+  else()
+    set(target cortex-m4f)
+  endif()
+  set(steps 300)
+elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "aarch64")
+  set(target aarch64)
+  set(steps 1000)
+else()
+  set(target riscv64)
+  set(steps 1000)
+endif()
+set(SRPCTL_HIL_STEPS "${steps}" CACHE STRING "samples per HIL test under emulation (empty: the whole horizon)")
+set(steps "${SRPCTL_HIL_STEPS}")
+if(NOT CMAKE_CROSSCOMPILING)
+  set(steps "")
+endif()
+
+set(check "${CMAKE_CURRENT_SOURCE_DIR}/hil_check.cmake")
+set(work "${CMAKE_CURRENT_BINARY_DIR}/out")
+foreach(mission IN ITEMS paper leo-cubesat explicit-example)
+  string(REPLACE "-" "_" name "${mission}")
+  foreach(arith IN ITEMS double float q31)
+    add_test(NAME hil.${target}.${mission}.${arith}
+      COMMAND "${CMAKE_COMMAND}" "-DHOSTSIM=${hostsim}" "-DMISSION=${PROJECT_SOURCE_DIR}/missions/${mission}.toml"
+              -DMETHOD=observer-lqr-dob -DARITH=${arith} -DTARGET=${target} "-DIMAGE=$<TARGET_FILE:hil_${name}>"
+              "-DWORK=${work}/${mission}-${arith}" "-DSTEPS=${steps}" -DCOMPARE_RUN=ON
+              "-DEXPECT_OUTPUT=identical over [0-9]+ steps" -P "${check}")
+  endforeach()
+endforeach()
+
+# Link faults, both directions, each detected (counted in metrics.json "link"), survived (the trajectory
+# stays identical to SIL: every one is recovered by a retry) and not hanging (short timeouts).
+set(paper "${PROJECT_SOURCE_DIR}/missions/paper.toml")
+set(fault_steps 200)
+set(peer_counter "\"peer\": {[^}]*")
+set(host_counter "\"host\": {[^}]*")
+# name@spec@metrics regexes (the spec has '@' too; regexes separated by &&)
+set(faults
+  "corrupt@corrupt@10,rx.corrupt@20@${peer_counter}\"(crc_errors|truncated)\": [1-9]&&${host_counter}\"(crc_errors|truncated)\": [1-9]"
+  "truncate@truncate@10,rx.truncate@20@${peer_counter}\"(truncated|crc_errors)\": [1-9]&&${host_counter}\"(truncated|crc_errors)\": [1-9]"
+  "oversize@oversize@10,rx.oversize@20@${peer_counter}\"oversized\": 1&&${host_counter}\"oversized\": 1"
+  "duplicate@duplicate@10,rx.duplicate@20@${peer_counter}\"duplicates\": 1&&${host_counter}\"duplicates\": 1"
+  "reorder@reorder@10,rx.reorder@20@${peer_counter}\"stale\": 1&&${host_counter}\"stale\": 1"
+  "drop@drop@10,rx.drop@20@${host_counter}\"timeouts\": 2&&${peer_counter}\"duplicates\": 1"
+  "garbage@garbage@10,rx.garbage@20,garbage@30+5@\"tx\": {[^}]*\"garbage\": 6&&${host_counter}\"lost_samples\": 0"
+  "mixed@seed=7,corrupt=0.01,truncate=0.01,oversize=0.005,duplicate=0.01,reorder=0.01,drop=0.01,garbage=0.01@${host_counter}\"lost_samples\": 0&&${host_counter}\"retries\": [1-9]")
+if(CMAKE_CROSSCOMPILING)
+  set(faults "mixed@seed=7,corrupt=0.01,truncate=0.01,duplicate=0.01,reorder=0.01,drop=0.01,garbage=0.01@${host_counter}\"lost_samples\": 0")
+  set(fault_steps ${steps})
+endif()
+if(NOT CMAKE_CROSSCOMPILING)
+  set(timeout 100)
+else()
+  set(timeout 1000)
+endif()
+foreach(entry IN LISTS faults)
+  string(REPLACE "@" ";" parts "${entry}")  # name;spec...;regexes: the spec has '@' too
+  list(GET parts 0 fault)
+  list(LENGTH parts n)
+  math(EXPR last "${n} - 1")
+  list(GET parts ${last} regexes)
+  list(SUBLIST parts 1 ${last} spec_parts)
+  list(REMOVE_AT spec_parts -1)
+  list(JOIN spec_parts "@" spec)
+  add_test(NAME hil.${target}.fault.${fault}
+    COMMAND "${CMAKE_COMMAND}" "-DHOSTSIM=${hostsim}" "-DMISSION=${paper}" -DMETHOD=observer-lqr-dob -DARITH=double
+            -DTARGET=${target} "-DIMAGE=$<TARGET_FILE:hil_paper>" "-DWORK=${work}/fault-${fault}"
+            "-DSTEPS=${fault_steps}" -DCOMPARE_RUN=ON "-DEXTRA=--timeout-ms|${timeout}|--link-faults|${spec}"
+            "-DEXPECT_OUTPUT=identical over [0-9]+ steps" "-DMETRICS_REGEX=${regexes}" -P "${check}")
+endforeach()
+
+if(NOT CMAKE_CROSSCOMPILING)
+  # A silent stretch longer than the retries: samples lost, the thrusters hold the last command, the
+  # peer steps over the lost samples without measurements; HIL then differs from SIL from that sample on.
+  add_test(NAME hil.host.fault.silence_loses_samples
+    COMMAND "${CMAKE_COMMAND}" "-DHOSTSIM=${hostsim}" "-DMISSION=${paper}" -DMETHOD=observer-lqr-dob -DARITH=double
+            -DTARGET=host "-DIMAGE=$<TARGET_FILE:hil_paper>" "-DWORK=${work}/fault-silence" -DSTEPS=${fault_steps}
+            "-DEXTRA=--timeout-ms|20|--attempts|2|--link-faults|silence@50+3" -DEXPECT_STATUS=1
+            "-DEXPECT_OUTPUT=differ: step 50 " "-DMETRICS_REGEX=${host_counter}\"lost_samples\": 3&&${peer_counter}\"gap_steps\": 3"
+            -P "${check}")
+  # Silent for longer than --max-lost: the run ends with the error, nothing written.
+  add_test(NAME hil.host.fault.silent_peer_after_hello_ends_run
+    COMMAND "${CMAKE_COMMAND}" "-DHOSTSIM=${hostsim}" "-DMISSION=${paper}" -DMETHOD=observer-lqr-dob -DARITH=double
+            -DTARGET=host "-DIMAGE=$<TARGET_FILE:hil_paper>" "-DWORK=${work}/silent-after-hello" -DSTEPS=${fault_steps}
+            "-DEXTRA=--timeout-ms|20|--attempts|2|--max-lost|5|--link-faults|silence@20+1000" -DEXPECT_STATUS=1
+            "-DEXPECT_OUTPUT=the peer is silent: no COMMAND for 5 samples in a row" -P "${check}")
+  # A peer that never answers HELLO.
+  add_test(NAME hil.host.fault.silent_peer_never_answers
+    COMMAND "${CMAKE_COMMAND}" "-DHOSTSIM=${hostsim}" "-DMISSION=${paper}" -DMETHOD=observer-lqr-dob -DARITH=double
+            -DTARGET=host "-DIMAGE=${CMAKE_CURRENT_SOURCE_DIR}/silent-peer.sh" "-DWORK=${work}/silent-peer"
+            "-DEXTRA=--hello-timeout-ms|100|--attempts|3" -DEXPECT_STATUS=1
+            "-DEXPECT_OUTPUT=the peer is silent: no HELLO_ACK to 3 HELLOs of 100 ms each" -P "${check}")
+  # A peer that exits.
+  add_test(NAME hil.host.fault.peer_exits
+    COMMAND "${CMAKE_COMMAND}" "-DHOSTSIM=${hostsim}" "-DMISSION=${paper}" -DMETHOD=observer-lqr-dob -DARITH=double
+            -DTARGET=host "-DIMAGE=/bin/false" "-DWORK=${work}/peer-exits" -DEXPECT_STATUS=1
+            "-DEXPECT_OUTPUT=the peer \\(/bin/false\\) exited with status 1" -P "${check}")
+  # Bad input: another method than the tables', an image of another mission file.
+  add_test(NAME hil.host.other_method_is_bad_input
+    COMMAND "${CMAKE_COMMAND}" "-DHOSTSIM=${hostsim}" "-DMISSION=${paper}" -DMETHOD=observer-lqr-dob -DARITH=double
+            -DTARGET=host "-DIMAGE=$<TARGET_FILE:hil_paper>" "-DWORK=${work}/other-method" "-DEXTRA=--method|lqr"
+            -DEXPECT_STATUS=2 "-DEXPECT_OUTPUT=error: --method lqr: the peer's tables implement the mission's own design, observer-lqr-dob"
+            -P "${check}")
+  add_test(NAME hil.host.image_of_another_mission_is_bad_input
+    COMMAND "${CMAKE_COMMAND}" "-DHOSTSIM=${hostsim}" "-DMISSION=${PROJECT_SOURCE_DIR}/missions/leo-cubesat.toml"
+            -DMETHOD=observer-lqr-dob -DARITH=double -DTARGET=host "-DIMAGE=$<TARGET_FILE:hil_paper>"
+            "-DWORK=${work}/other-mission" -DEXPECT_STATUS=2
+            "-DEXPECT_OUTPUT=the peer image's tables were generated from mission file sha256 [0-9a-f]+ \\(paper\\), not from this one"
+            -P "${check}")
+endif()
