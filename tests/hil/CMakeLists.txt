@@ -59,12 +59,13 @@ set(paper "${PROJECT_SOURCE_DIR}/missions/paper.toml")
 set(fault_steps 200)
 set(peer_counter "\"peer\": {[^}]*")
 set(host_counter "\"host\": {[^}]*")
-# name@spec@metrics regexes (the spec has '@' too; regexes separated by &&)
+# name@spec@metrics regexes (the spec has @ too; regexes separated by &&). tx.duplicate: the peer answers
+# the repeat from its cache, so the host sees a duplicate reply too.
 set(faults
   "corrupt@corrupt@10,rx.corrupt@20@${peer_counter}\"(crc_errors|truncated)\": [1-9]&&${host_counter}\"(crc_errors|truncated)\": [1-9]"
   "truncate@truncate@10,rx.truncate@20@${peer_counter}\"(truncated|crc_errors)\": [1-9]&&${host_counter}\"(truncated|crc_errors)\": [1-9]"
   "oversize@oversize@10,rx.oversize@20@${peer_counter}\"oversized\": 1&&${host_counter}\"oversized\": 1"
-  "duplicate@duplicate@10,rx.duplicate@20@${peer_counter}\"duplicates\": 1&&${host_counter}\"duplicates\": 1"
+  "duplicate@duplicate@10,rx.duplicate@20@${peer_counter}\"duplicates\": 1&&${host_counter}\"duplicates\": 2"
   "reorder@reorder@10,rx.reorder@20@${peer_counter}\"stale\": 1&&${host_counter}\"stale\": 1"
   "drop@drop@10,rx.drop@20@${host_counter}\"timeouts\": 2&&${peer_counter}\"duplicates\": 1"
   "garbage@garbage@10,rx.garbage@20,garbage@30+5@\"tx\": {[^}]*\"garbage\": 6&&${host_counter}\"lost_samples\": 0"
