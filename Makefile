@@ -7,8 +7,10 @@ SHELL := /bin/bash
 TEST_PRESETS := host host-sanitize cortex-m4f cortex-m7 aarch64-linux riscv64-linux
 DIGEST_PRESETS := host cortex-m4f cortex-m7 aarch64-linux riscv64-linux
 DEMO_OUT := out/demo
+# HIL on the emulated Cortex-M4F runs at about 125 steps/s (bench/hil): 2000 samples (200 s) take ~20 s.
+DEMO_HIL_STEPS := 2000
 
-.PHONY: all setup test demo bench format clean
+.PHONY: all setup test demo bench fuzz format clean
 
 all: test
 
@@ -35,6 +37,10 @@ demo: setup
 	build/host/bin/hostsim montecarlo missions/paper.toml --runs 200 --seed 2026 --out $(DEMO_OUT)/montecarlo
 	build/host/bin/hostsim report $(DEMO_OUT)/run --design $(DEMO_OUT)/gains/design.json --drift $(DEMO_OUT)/srp-drift-24h \
 	  --montecarlo $(DEMO_OUT)/montecarlo
+	echo "=== HIL: the paper mission with the firmware on an emulated Cortex-M4F (QEMU mps2-an386, UART0 link)"
+	build/host/bin/hostsim hil missions/paper.toml --target cortex-m4f --steps $(DEMO_HIL_STEPS) --out $(DEMO_OUT)/hil-cortex-m4f \
+	  | tee $(DEMO_OUT)/hil-cortex-m4f.txt.tmp
+	mv $(DEMO_OUT)/hil-cortex-m4f.txt.tmp $(DEMO_OUT)/hil-cortex-m4f.txt
 	tests/target/compare-digests.sh build host cortex-m4f > $(DEMO_OUT)/host-vs-cortex-m4f.txt.tmp
 	mv $(DEMO_OUT)/host-vs-cortex-m4f.txt.tmp $(DEMO_OUT)/host-vs-cortex-m4f.txt
 	cat $(DEMO_OUT)/host-vs-cortex-m4f.txt
@@ -43,7 +49,9 @@ demo: setup
 	@echo "      ran a 200-run Monte Carlo campaign ($(DEMO_OUT)/montecarlo), wrote the report"
 	@echo "      ($(DEMO_OUT)/run/report.html), and ran the firmware step from the generated tables"
 	@echo "      in double, float and q31 on the host and on an emulated Cortex-M4F (QEMU mps2-an386) through"
-	@echo "      injected measurement faults, comparing every command bit: $(DEMO_OUT)/host-vs-cortex-m4f.txt."
+	@echo "      injected measurement faults, comparing every command bit: $(DEMO_OUT)/host-vs-cortex-m4f.txt;"
+	@echo "      flew the paper mission in HIL with the firmware on the emulated Cortex-M4F over the framed link"
+	@echo "      and compared it with SIL: $(DEMO_OUT)/hil-cortex-m4f.txt ($(DEMO_OUT)/hil-cortex-m4f/)."
 
 bench: setup
 	toolchains/install-debian-packages.sh reference  # Octave: the whole-process comparisons
@@ -59,6 +67,13 @@ bench: setup
 	cmake --build --preset cortex-m4f
 	echo "=== firmware step on Cortex-M4F (exact QEMU count) and the host (callgrind): paper mission, 4 + 2 states, 2 inputs, 2 outputs"
 	bench/firmware/count-instructions.sh build/cortex-m4f mps2-an386 build/host
+	echo "=== HIL link: round trips per target (bench/hil)"
+	for preset in cortex-m7 aarch64-linux riscv64-linux; do cmake --preset $$preset && cmake --build --preset $$preset --target hil_paper; done
+	/usr/bin/python3 bench/hil/link_bench.py --steps 2000
+
+# A longer libFuzzer run of the HIL link's frame and message decoders (make test runs 20 s).
+fuzz: setup
+	tests/fuzz/run-fuzz.sh 600 build/fuzz
 
 format:
 	git ls-files '*.cpp' '*.hpp' | xargs clang-format -i

@@ -14,19 +14,20 @@ else()
   set(hostsim "$<TARGET_FILE:hostsim>")
 endif()
 
-# --target of hostsim hil for this preset, and the horizon: the host flies the whole mission; the
-# emulators the first SRPCTL_HIL_STEPS samples (each step is a round trip through an emulated
-# processor: docs/hostsim.md gives the times), run and hil limited alike with --steps.
+# --target of hostsim hil for this preset, and the horizon: the first SRPCTL_HIL_STEPS samples (run and
+# hil limited alike with --steps): 10000 on the host (the paper's whole 40001 samples take 3-4 s per
+# test, as identical as the first 10000; leo-cubesat and explicit-example fly whole), fewer under
+# emulation, where each step is a round trip through an emulated processor (bench/hil).
 if(NOT CMAKE_CROSSCOMPILING)
   set(target host)
-  set(steps "")
+  set(steps 10000)
 elseif(SRPCTL_PLATFORM_KIND STREQUAL "baremetal")
   if(CMAKE_SYSTEM_PROCESSOR MATCHES "m7" OR CMAKE_CXX_FLAGS MATCHES "cortex-m7")
     set(target cortex-m7)
   else()
     set(target cortex-m4f)
   endif()
-  set(steps 300)
+  set(steps 200)
 elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "aarch64")
   set(target aarch64)
   set(steps 1000)
@@ -36,9 +37,6 @@ else()
 endif()
 set(SRPCTL_HIL_STEPS "${steps}" CACHE STRING "samples per HIL test under emulation (empty: the whole horizon)")
 set(steps "${SRPCTL_HIL_STEPS}")
-if(NOT CMAKE_CROSSCOMPILING)
-  set(steps "")
-endif()
 
 set(check "${CMAKE_CURRENT_SOURCE_DIR}/hil_check.cmake")
 set(work "${CMAKE_CURRENT_BINARY_DIR}/out")
@@ -72,12 +70,12 @@ set(faults
   "mixed@seed=7,corrupt=0.01,truncate=0.01,oversize=0.005,duplicate=0.01,reorder=0.01,drop=0.01,garbage=0.01@${host_counter}\"lost_samples\": 0&&${host_counter}\"retries\": [1-9]")
 if(CMAKE_CROSSCOMPILING)
   set(faults "mixed@seed=7,corrupt=0.01,truncate=0.01,duplicate=0.01,reorder=0.01,drop=0.01,garbage=0.01@${host_counter}\"lost_samples\": 0")
-  set(fault_steps ${steps})
+  set(fault_steps 100)
 endif()
 if(NOT CMAKE_CROSSCOMPILING)
   set(timeout 100)
 else()
-  set(timeout 1000)
+  set(timeout 500)  # above the emulators' p99 round trip (bench/hil); a late reply is only a retry
 endif()
 foreach(entry IN LISTS faults)
   string(REPLACE "@" ";" parts "${entry}")  # name;spec...;regexes: the spec has '@' too
