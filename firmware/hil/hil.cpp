@@ -68,8 +68,9 @@ struct Lane {
     for (std::size_t i = 0; i < NX + ND; ++i) out.z[i] = srpctl::fw::to_double(z[i]);  // stored units
     const srpctl::fw::StepCounters& c = controller.counters();
     const std::uint32_t values[link::kStepCounterCount] = {
-        c.steps, c.measurements_used, c.flagged_invalid, c.not_finite, c.out_of_range, c.innovation_gate,
-        c.saturated_steps, c.norm_limited_steps, c.degraded_entries, c.consecutive_rejections, c.resets};
+        c.steps,           c.measurements_used, c.flagged_invalid,    c.not_finite,       c.out_of_range,
+        c.innovation_gate, c.saturated_steps,   c.norm_limited_steps, c.degraded_entries, c.consecutive_rejections,
+        c.resets};
     for (std::size_t i = 0; i < link::kStepCounterCount; ++i) out.step_counters[i] = values[i];
     return srpctl::fw::status_word(status);
   }
@@ -115,10 +116,18 @@ class Peer {
       return;
     }
     switch (h.type) {
-      case link::Type::kHello: hello(h.seq, p, n); break;
-      case link::Type::kMeasurement: measurement(h.seq, p, n); break;
-      case link::Type::kReset: reset(h.seq, n); break;
-      default: ++counters_.unexpected; break;
+      case link::Type::kHello:
+        hello(h.seq, p, n);
+        break;
+      case link::Type::kMeasurement:
+        measurement(h.seq, p, n);
+        break;
+      case link::Type::kReset:
+        reset(h.seq, n);
+        break;
+      default:
+        ++counters_.unexpected;
+        break;
     }
   }
 
@@ -165,8 +174,11 @@ class Peer {
         ++counters_.duplicates;
         platform::link_write(cached_, cached_length_);
         return false;
-      case link::SequenceFilter::Verdict::kStale: ++counters_.stale; return false;
-      case link::SequenceFilter::Verdict::kNew: break;
+      case link::SequenceFilter::Verdict::kStale:
+        ++counters_.stale;
+        return false;
+      case link::SequenceFilter::Verdict::kNew:
+        break;
     }
     return true;
   }
@@ -221,14 +233,21 @@ class Peer {
     }
     if (!fresh(seq)) return;
     switch (arith_) {
-      case link::Arith::kDouble: double_.controller.reset(); break;
+      case link::Arith::kDouble:
+        double_.controller.reset();
+        break;
 #if SRPCTL_GAINS_FLOAT
-      case link::Arith::kFloat: float_.controller.reset(); break;
+      case link::Arith::kFloat:
+        float_.controller.reset();
+        break;
 #endif
 #if SRPCTL_GAINS_Q31
-      case link::Arith::kQ31: q31_.controller.reset(); break;
+      case link::Arith::kQ31:
+        q31_.controller.reset();
+        break;
 #endif
-      default: break;
+      default:
+        break;
     }
     expected_k_ = 0;
     sequence_.accept(seq);
@@ -239,12 +258,15 @@ class Peer {
   std::uint32_t step(const Vec<double, NY>& y, bool valid, link::Command& c) {
     switch (arith_) {
 #if SRPCTL_GAINS_FLOAT
-      case link::Arith::kFloat: return float_.step(y, valid, c);
+      case link::Arith::kFloat:
+        return float_.step(y, valid, c);
 #endif
 #if SRPCTL_GAINS_Q31
-      case link::Arith::kQ31: return q31_.step(y, valid, c);
+      case link::Arith::kQ31:
+        return q31_.step(y, valid, c);
 #endif
-      default: return double_.step(y, valid, c);
+      default:
+        return double_.step(y, valid, c);
     }
   }
 

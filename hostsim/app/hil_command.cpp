@@ -26,24 +26,37 @@ namespace ms = srpctl::mission;
 
 struct Target {
   const char* name;
-  const char* preset;   // build/<preset>/bin holds its images
-  const char* suffix;   // of the image file
+  const char* preset;                 // build/<preset>/bin holds its images
+  const char* suffix;                 // of the image file
   std::vector<std::string> emulator;  // argv before the image
 };
+
+// qemu-system-arm on an MPS2 board: UART0 is the link (a raw stdio character device: no multiplexer, so
+// no escape character and no signals); semihosting is enabled for the start-up code; no display, no monitor.
+std::vector<std::string> mps2(const char* machine) {
+  return {"qemu-system-arm",
+          "-M",
+          machine,
+          "-display",
+          "none",
+          "-monitor",
+          "none",
+          "-semihosting-config",
+          "enable=on,target=native",
+          "-chardev",
+          "stdio,id=link,mux=off,signal=off",
+          "-serial",
+          "chardev:link",
+          "-kernel"};
+}
 
 const std::vector<Target>& targets() {
   static const std::vector<Target> t = {
       {"host", "host", "", {}},
       {"aarch64", "aarch64-linux", "", {"qemu-aarch64", "-L", "/usr/aarch64-linux-gnu"}},
       {"riscv64", "riscv64-linux", "", {"qemu-riscv64", "-L", "/usr/riscv64-linux-gnu"}},
-      // UART0 is the link (a raw stdio character device: no multiplexer, so no escape character and no
-      // signals); semihosting is enabled for the start-up code; no display, no monitor.
-      {"cortex-m4f", "cortex-m4f", ".elf",
-       {"qemu-system-arm", "-M", "mps2-an386", "-display", "none", "-monitor", "none", "-semihosting-config",
-        "enable=on,target=native", "-chardev", "stdio,id=link,mux=off,signal=off", "-serial", "chardev:link", "-kernel"}},
-      {"cortex-m7", "cortex-m7", ".elf",
-       {"qemu-system-arm", "-M", "mps2-an500", "-display", "none", "-monitor", "none", "-semihosting-config",
-        "enable=on,target=native", "-chardev", "stdio,id=link,mux=off,signal=off", "-serial", "chardev:link", "-kernel"}},
+      {"cortex-m4f", "cortex-m4f", ".elf", mps2("mps2-an386")},
+      {"cortex-m7", "cortex-m7", ".elf", mps2("mps2-an500")},
   };
   return t;
 }
@@ -65,7 +78,8 @@ int hil_command(const HilCliOptions& o, std::optional<ms::Arithmetic> arith) {
     return kBadInput;
   }
   if (!arith) {
-    std::cerr << "hostsim hil: error: --arith: unknown arithmetic \"" << o.arith << "\"; expected double, float or q31\n";
+    std::cerr << "hostsim hil: error: --arith: unknown arithmetic \"" << o.arith
+              << "\"; expected double, float or q31\n";
     return kBadInput;
   }
   hs::HilOptions options;
@@ -89,14 +103,15 @@ int hil_command(const HilCliOptions& o, std::optional<ms::Arithmetic> arith) {
     if (!o.method.empty()) {
       const auto m = hs::parse_method(o.method);
       if (!m)
-        return fail("--method: unknown method \"" + o.method +
-                        "\"; expected the mission's own design, " + hs::to_string(own),
-                    kBadInput);
+        return fail(
+            "--method: unknown method \"" + o.method + "\"; expected the mission's own design, " + hs::to_string(own),
+            kBadInput);
       method = *m;
     }
     if (method != own)
-      return fail(std::string("--method ") + hs::to_string(method) + ": the peer's tables implement the mission's own design, " +
-                      hs::to_string(own) + "; fly other methods with hostsim run",
+      return fail(std::string("--method ") + hs::to_string(method) +
+                      ": the peer's tables implement the mission's own design, " + hs::to_string(own) +
+                      "; fly other methods with hostsim run",
                   kBadInput);
     std::string image = o.image;
     if (image.empty()) {
@@ -124,10 +139,10 @@ int hil_command(const HilCliOptions& o, std::optional<ms::Arithmetic> arith) {
     files.emplace_back("metrics.json", metrics.dump(2) + "\n");
     hs::write_files_atomically(o.out_dir, files);
     const hs::HostLinkCounters& c = hil.link.host;
-    std::cout << "hostsim hil: " << mission.mission.name << ", " << hs::to_string(method) << ", " << o.arith << ", peer "
-              << o.target << " (" << image << "): " << c.sent << " messages sent, " << c.received << " received, "
-              << c.timeouts << " timeouts, " << c.retries << " retries, " << c.lost_samples << " samples lost, "
-              << c.frame.errors() << " bad frames\n";
+    std::cout << "hostsim hil: " << mission.mission.name << ", " << hs::to_string(method) << ", " << o.arith
+              << ", peer " << o.target << " (" << image << "): " << c.sent << " messages sent, " << c.received
+              << " received, " << c.timeouts << " timeouts, " << c.retries << " retries, " << c.lost_samples
+              << " samples lost, " << c.frame.errors() << " bad frames\n";
     if (difference.empty()) {
       std::cout << "identical over " << hil.result.trace.rows << " steps\n";
       return kOk;

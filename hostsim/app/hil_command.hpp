@@ -12,7 +12,7 @@ struct HilCliOptions {
   std::string out_dir;
   std::string method;  // empty: the mission's own design
   std::string arith = "double";
-  std::string image;   // empty: build/<preset>/bin/hil_<mission stem>[.elf] under the source tree
+  std::string image;  // empty: build/<preset>/bin/hil_<mission stem>[.elf] under the source tree
   int timeout_ms = 1000;
   int hello_timeout_ms = 10000;
   int attempts = 4;

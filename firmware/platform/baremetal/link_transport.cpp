@@ -3,9 +3,9 @@
 // buffer full, bit 1 RX buffer full), CTRL +0x8 (bit 0 TX enable, bit 1 RX enable), BAUDDIV +0x10
 // (>= 16, else QEMU refuses to set the line parameters). One byte of buffer each way: QEMU's serial
 // back end delivers the next byte only once DATA was read, so nothing is lost while the step runs.
-#include <cstdint>
-
 #include "srpctl/platform/link_transport.hpp"
+
+#include <cstdint>
 
 namespace srpctl::platform {
 namespace {
@@ -16,7 +16,9 @@ constexpr std::uint32_t kTxEnable = 1u << 0, kRxEnable = 1u << 1;
 constexpr std::uint32_t kPclkHz = 25000000u;  // the MPS2 boards' peripheral clock
 constexpr std::uint32_t kBaud = 115200u;
 
-volatile std::uint32_t& reg(std::uintptr_t offset) { return *reinterpret_cast<volatile std::uint32_t*>(kUart0 + offset); }
+volatile std::uint32_t& reg(std::uintptr_t offset) {
+  return *reinterpret_cast<volatile std::uint32_t*>(kUart0 + offset);
+}
 
 }  // namespace
 

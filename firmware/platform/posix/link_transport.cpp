@@ -1,9 +1,10 @@
 // Linux targets: the link is stdin/stdout, unbuffered (read(2), write(2)); the console (stdout) is not
 // used by a program that uses the link.
-#include <cerrno>
+#include "srpctl/platform/link_transport.hpp"
+
 #include <unistd.h>
 
-#include "srpctl/platform/link_transport.hpp"
+#include <cerrno>
 
 namespace srpctl::platform {
 

@@ -30,9 +30,12 @@ std::string hex(const std::uint8_t* bytes, std::size_t n) {
 
 const char* arith_name(ln::Arith a) {
   switch (a) {
-    case ln::Arith::kDouble: return "double";
-    case ln::Arith::kFloat: return "float";
-    case ln::Arith::kQ31: return "q31";
+    case ln::Arith::kDouble:
+      return "double";
+    case ln::Arith::kFloat:
+      return "float";
+    case ln::Arith::kQ31:
+      return "q31";
   }
   return "?";
 }
@@ -96,7 +99,8 @@ class LinkClient {
         type = h.type;
         return true;
       }
-      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+      const auto left =
+          std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
       if (left.count() <= 0) return false;
       std::uint8_t buffer[512];
       const long n = peer_.read(buffer, sizeof buffer, static_cast<int>(left.count()));
@@ -118,7 +122,8 @@ class LinkClient {
       return;
     }
     if (partial_.empty()) return;  // a leading delimiter
-    const std::string frame = injector_.apply(LinkDirection::rx, std::string(1, '\0') + partial_ + std::string(1, '\0'));
+    const std::string frame =
+        injector_.apply(LinkDirection::rx, std::string(1, '\0') + partial_ + std::string(1, '\0'));
     partial_.clear();
     for (const char c : frame) decode(static_cast<std::uint8_t>(c));
   }
@@ -146,7 +151,8 @@ class LinkClient {
 
 std::uint32_t next_seq(std::uint32_t& seq) { return seq++; }
 
-ln::HelloAck handshake(LinkClient& client, const HilOptions& o, ln::Arith arith, std::uint32_t& seq, HostLinkCounters& c) {
+ln::HelloAck handshake(LinkClient& client, const HilOptions& o, ln::Arith arith, std::uint32_t& seq,
+                       HostLinkCounters& c) {
   const std::uint32_t s = next_seq(seq);
   std::uint8_t payload[ln::kMaxPayload];
   const std::size_t n = ln::encode_hello(s, ln::Hello{arith}, payload, sizeof payload);
@@ -191,8 +197,9 @@ HilRun fly_hil(const Scenario& s, const mission::Mission& m, Method method, miss
                const std::string& sha, const HilOptions& o) {
   const Method own = hil_method(m);
   if (method != own)
-    throw Unsupported(std::string("--method ") + to_string(method) + ": the peer's tables are the mission's own design, method " +
-                      to_string(own) + " (docs/hostsim.md); run other methods with hostsim run");
+    throw Unsupported(std::string("--method ") + to_string(method) +
+                      ": the peer's tables are the mission's own design, method " + to_string(own) +
+                      " (docs/hostsim.md); run other methods with hostsim run");
   const ln::Arith arith = a == mission::Arithmetic::float64   ? ln::Arith::kDouble
                           : a == mission::Arithmetic::float32 ? ln::Arith::kFloat
                                                               : ln::Arith::kQ31;
@@ -286,20 +293,23 @@ HilRun fly_hil(const Scenario& s, const mission::Mission& m, Method method, miss
   run.result.arithmetic = a;
   detail::fly(s, false, static_cast<Eigen::Index>(nz), static_cast<Eigen::Index>(nd), step, run.result, {});
   run.result.metrics = compute_metrics(run.result.trace, s.sample_time_s);
-  run.result.gains_source = "hil peer " + o.peer_command.back() + " (" + report.peer_mission + ", " + arith_name(arith) + ")";
+  run.result.gains_source =
+      "hil peer " + o.peer_command.back() + " (" + report.peer_mission + ", " + arith_name(arith) + ")";
   report.injected = client.injector().injected();
   report.silenced = client.injector().silenced();
   return run;
 }
 
 std::string first_difference(const Scenario& s, const Trace& h, const Trace& r) {
-  if (h.rows != r.rows) return "the runs have " + std::to_string(h.rows) + " and " + std::to_string(r.rows) + " samples";
+  if (h.rows != r.rows)
+    return "the runs have " + std::to_string(h.rows) + " and " + std::to_string(r.rows) + " samples";
   const auto same = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; };
   for (long k = 0; k < h.rows; ++k) {
     const auto row = static_cast<std::size_t>(k);
     std::string field;
     double a = 0, b = 0;
-    const auto group = [&](const char* name, const std::vector<double>& x, const std::vector<double>& y, Eigen::Index width) {
+    const auto group = [&](const char* name, const std::vector<double>& x, const std::vector<double>& y,
+                           Eigen::Index width) {
       if (!field.empty() || width == 0) return;
       for (std::size_t i = 0; i < static_cast<std::size_t>(width); ++i) {
         const std::size_t at = row * static_cast<std::size_t>(width) + i;
@@ -364,8 +374,9 @@ std::string link_json(const HilLinkReport& r) {
   for (std::size_t i = 0; i < ln::kPeerCounterCount; ++i) peer[ln::kPeerCounterNames[i]] = r.peer[i];
   j["peer"] = peer;
   static const char* kFirmware[ln::kStepCounterCount] = {
-      "steps",           "measurements_used",  "flagged_invalid",  "not_finite",             "out_of_range", "innovation_gate",
-      "saturated_steps", "norm_limited_steps", "degraded_entries", "consecutive_rejections", "resets"};
+      "steps",           "measurements_used", "flagged_invalid",    "not_finite",       "out_of_range",
+      "innovation_gate", "saturated_steps",   "norm_limited_steps", "degraded_entries", "consecutive_rejections",
+      "resets"};
   nlohmann::ordered_json fw;
   for (std::size_t i = 0; i < ln::kStepCounterCount; ++i) fw[kFirmware[i]] = r.firmware[i];
   j["firmware"] = fw;

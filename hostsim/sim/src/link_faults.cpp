@@ -9,13 +9,20 @@ namespace srpctl::hostsim {
 
 const char* to_string(LinkFault f) {
   switch (f) {
-    case LinkFault::corrupt: return "corrupt";
-    case LinkFault::truncate: return "truncate";
-    case LinkFault::oversize: return "oversize";
-    case LinkFault::duplicate: return "duplicate";
-    case LinkFault::reorder: return "reorder";
-    case LinkFault::drop: return "drop";
-    case LinkFault::garbage: return "garbage";
+    case LinkFault::corrupt:
+      return "corrupt";
+    case LinkFault::truncate:
+      return "truncate";
+    case LinkFault::oversize:
+      return "oversize";
+    case LinkFault::duplicate:
+      return "duplicate";
+    case LinkFault::reorder:
+      return "reorder";
+    case LinkFault::drop:
+      return "drop";
+    case LinkFault::garbage:
+      return "garbage";
   }
   return "?";
 }
@@ -66,7 +73,8 @@ LinkFaultSpec parse_link_faults(const std::string& text) {
     if (item.rfind("seed=", 0) == 0) {
       const std::string v = item.substr(5);
       const auto r = std::from_chars(v.data(), v.data() + v.size(), spec.seed);
-      if (v.empty() || r.ec != std::errc() || r.ptr != v.data() + v.size()) bad(item, "expected seed=N, N from 0 to 2^64-1");
+      if (v.empty() || r.ec != std::errc() || r.ptr != v.data() + v.size())
+        bad(item, "expected seed=N, N from 0 to 2^64-1");
       continue;
     }
     if (item.rfind("silence@", 0) == 0) {
@@ -90,7 +98,8 @@ LinkFaultSpec parse_link_faults(const std::string& text) {
     for (const LinkFault& f : kAllLinkFaults)
       if (name == to_string(f)) kind = &f;
     if (kind == nullptr)
-      bad(item, "unknown fault \"" + name + "\"; expected corrupt, truncate, oversize, duplicate, reorder, drop or garbage");
+      bad(item,
+          "unknown fault \"" + name + "\"; expected corrupt, truncate, oversize, duplicate, reorder, drop or garbage");
     const auto index = static_cast<std::size_t>(*kind);
     if (rest[op] == '=') {
       const std::string v = rest.substr(op + 1);

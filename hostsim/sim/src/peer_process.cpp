@@ -29,7 +29,7 @@ PeerProcess::PeerProcess(const std::vector<std::string>& argv) {
   }
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, in[0], 0);   // dup2 clears FD_CLOEXEC on the copy
+  posix_spawn_file_actions_adddup2(&actions, in[0], 0);  // dup2 clears FD_CLOEXEC on the copy
   posix_spawn_file_actions_adddup2(&actions, out[1], 1);
   std::vector<std::string> args = argv;
   std::vector<char*> cargs;
@@ -73,7 +73,8 @@ bool PeerProcess::write(const std::uint8_t* data, std::size_t length) {
 long PeerProcess::read(std::uint8_t* buffer, std::size_t capacity, int timeout_ms) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
   for (;;) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     pollfd p{from_peer_, POLLIN, 0};
     const int r = ::poll(&p, 1, left.count() > 0 ? static_cast<int>(left.count()) : 0);
     if (r < 0 && errno == EINTR) continue;

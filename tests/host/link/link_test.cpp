@@ -101,8 +101,10 @@ TEST_CASE("cobs decodes what it encodes for every length up to 600 and every zer
     for (int pattern = 0; pattern < 4; ++pattern) {
       Bytes in(n);
       for (std::size_t i = 0; i < n; ++i)
-        in[i] = pattern == 0 ? 0 : pattern == 1 ? static_cast<std::uint8_t>(1 + i % 255)
-                                : static_cast<std::uint8_t>((i * 37 + static_cast<std::size_t>(pattern)) % 7 == 0 ? 0 : i);
+        in[i] = pattern == 0 ? 0
+                : pattern == 1
+                    ? static_cast<std::uint8_t>(1 + i % 255)
+                    : static_cast<std::uint8_t>((i * 37 + static_cast<std::size_t>(pattern)) % 7 == 0 ? 0 : i);
       const Bytes e = cobs(in);
       REQUIRE(e.size() <= ln::cobs_max_encoded(n));
       for (const std::uint8_t b : e) REQUIRE(b != 0);
@@ -259,8 +261,8 @@ TEST_CASE("messages have the byte layout of docs/protocol.md") {
   m.y[1] = -0.0;  // 0x8000000000000000
   Bytes p(ln::kMaxPayload);
   p.resize(ln::encode_measurement(0x01020304u, m, p.data(), p.size()));
-  const Bytes expected{0x01, 0x03, 0x04, 0x03, 0x02, 0x01, 0x0D, 0x0C, 0x0B, 0x0A, 0x01, 0x02,
-                       0, 0, 0, 0, 0, 0, 0xF8, 0x3F, 0, 0, 0, 0, 0, 0, 0, 0x80};
+  const Bytes expected{0x01, 0x03, 0x04, 0x03, 0x02, 0x01, 0x0D, 0x0C, 0x0B, 0x0A, 0x01, 0x02, 0, 0,
+                       0,    0,    0,    0,    0xF8, 0x3F, 0,    0,    0,    0,    0,    0,    0, 0x80};
   CHECK(p == expected);
   ln::Measurement back;
   REQUIRE(ln::decode_measurement(p.data(), p.size(), back));

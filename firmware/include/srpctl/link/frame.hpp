@@ -27,7 +27,8 @@ inline constexpr std::size_t kMaxFrame = kMaxEncoded + 2;
 
 /// Writes the frame of `payload[0..n)` into `out`: returns its length (delimiters included), 0 when
 /// n > kMaxPayload or `capacity` < kMaxFrame.
-constexpr std::size_t encode_frame(const std::uint8_t* payload, std::size_t n, std::uint8_t* out, std::size_t capacity) {
+constexpr std::size_t encode_frame(const std::uint8_t* payload, std::size_t n, std::uint8_t* out,
+                                   std::size_t capacity) {
   if (n > kMaxPayload || capacity < kMaxFrame) return 0;
   std::uint8_t block[kMaxPayload + kCrcBytes] = {};
   for (std::size_t i = 0; i < n; ++i) block[i] = payload[i];
@@ -41,11 +42,11 @@ constexpr std::size_t encode_frame(const std::uint8_t* payload, std::size_t n, s
 
 /// What the decoder saw, one counter per kind (docs/protocol.md).
 struct FrameCounters {
-  std::uint32_t frames = 0;     // delivered: COBS and CRC good
-  std::uint32_t empty = 0;      // two delimiters in a row (every frame's leading delimiter after a frame)
-  std::uint32_t oversized = 0;  // more than kMaxEncoded bytes before a delimiter: discarded up to it
-  std::uint32_t truncated = 0;  // COBS announces bytes that are missing, or shorter than a CRC
-  std::uint32_t crc_errors = 0; // decoded, but the CRC differs: a corrupted byte
+  std::uint32_t frames = 0;      // delivered: COBS and CRC good
+  std::uint32_t empty = 0;       // two delimiters in a row (every frame's leading delimiter after a frame)
+  std::uint32_t oversized = 0;   // more than kMaxEncoded bytes before a delimiter: discarded up to it
+  std::uint32_t truncated = 0;   // COBS announces bytes that are missing, or shorter than a CRC
+  std::uint32_t crc_errors = 0;  // decoded, but the CRC differs: a corrupted byte
   std::uint32_t errors() const { return oversized + truncated + crc_errors; }
 };
 

@@ -28,10 +28,10 @@ enum class Type : std::uint8_t {
 enum class Arith : std::uint8_t { kDouble = 0, kFloat = 1, kQ31 = 2 };
 
 enum class ErrorCode : std::uint8_t {
-  kBadVersion = 1,     // the peer speaks another version (detail: its version)
-  kArithmetic = 2,     // the requested arithmetic is not compiled in (detail: the mask available)
-  kNotReady = 3,       // a MEASUREMENT or RESET before HELLO
-  kDimensions = 4,     // a MEASUREMENT with another NY (detail: the peer's NY)
+  kBadVersion = 1,  // the peer speaks another version (detail: its version)
+  kArithmetic = 2,  // the requested arithmetic is not compiled in (detail: the mask available)
+  kNotReady = 3,    // a MEASUREMENT or RESET before HELLO
+  kDimensions = 4,  // a MEASUREMENT with another NY (detail: the peer's NY)
 };
 
 /// Dimension limits of version 1 (the payload must fit kMaxPayload).
@@ -84,8 +84,8 @@ struct Command {
   std::uint32_t k = 0;
   std::uint32_t status = 0;  // fw::status_word
   std::uint8_t nu = 0, n = 0;
-  double u[kMaxInputs] = {};   // command [SI]
-  double z[kMaxStates] = {};   // estimate in stored units (SI for double/float; the signal format for q31)
+  double u[kMaxInputs] = {};  // command [SI]
+  double z[kMaxStates] = {};  // estimate in stored units (SI for double/float; the signal format for q31)
   std::uint32_t step_counters[kStepCounterCount] = {};
   std::uint32_t peer_counters[kPeerCounterCount] = {};
 };
@@ -334,6 +334,7 @@ inline void pack_peer_counters(const PeerCounters& c, std::uint32_t (&out)[kPeer
 
 /// Names of the peer counters in wire order (metrics.json).
 inline constexpr const char* kPeerCounterNames[kPeerCounterCount] = {
-    "frames", "empty", "oversized", "truncated", "crc_errors", "malformed", "duplicates", "stale", "gap_steps", "unexpected"};
+    "frames",    "empty",      "oversized", "truncated", "crc_errors",
+    "malformed", "duplicates", "stale",     "gap_steps", "unexpected"};
 
 }  // namespace srpctl::link

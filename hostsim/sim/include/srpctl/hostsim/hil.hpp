@@ -39,15 +39,15 @@ struct HilOptions {
 
 /// What the host's end of the link counted.
 struct HostLinkCounters {
-  link::FrameCounters frame;       // its decoder
-  std::uint32_t malformed = 0;     // good frames that are no message of version 1
-  std::uint32_t stale = 0;         // replies to an older sequence number (reordered, late): dropped
-  std::uint32_t duplicates = 0;    // a second reply to the sequence number already answered: dropped
-  std::uint32_t unexpected = 0;    // replies of the wrong type or k
+  link::FrameCounters frame;             // its decoder
+  std::uint32_t malformed = 0;           // good frames that are no message of version 1
+  std::uint32_t stale = 0;               // replies to an older sequence number (reordered, late): dropped
+  std::uint32_t duplicates = 0;          // a second reply to the sequence number already answered: dropped
+  std::uint32_t unexpected = 0;          // replies of the wrong type or k
   std::uint32_t sent = 0, received = 0;  // messages
-  std::uint32_t timeouts = 0;      // attempts without a reply
-  std::uint32_t retries = 0;       // measurements sent again
-  std::uint32_t lost_samples = 0;  // samples without a command (policy: hold the last one)
+  std::uint32_t timeouts = 0;            // attempts without a reply
+  std::uint32_t retries = 0;             // measurements sent again
+  std::uint32_t lost_samples = 0;        // samples without a command (policy: hold the last one)
 };
 
 struct HilLinkReport {

@@ -11,7 +11,8 @@
 //   silence@K[+C]        the peer is silent for samples K .. K+C-1: every frame both ways is lost
 // KIND: corrupt (one bit of one byte flipped), truncate (cut short), oversize (replaced by more than a
 // frame's largest encoding), duplicate (sent twice), reorder (held back, delivered right after the first frame of
-// a later sample in its direction: after a newer frame), drop (lost), garbage (random bytes, zeros included, put before it).
+// a later sample in its direction: after a newer frame), drop (lost), garbage (random bytes, zeros included, put before
+// it).
 #pragma once
 
 #include <array>
