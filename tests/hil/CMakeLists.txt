@@ -135,3 +135,15 @@ if(NOT CMAKE_CROSSCOMPILING)
             "-DEXPECT_OUTPUT=the peer image's tables were generated from mission file sha256 [0-9a-f]+ \\(paper\\), not from this one"
             -P "${check}")
 endif()
+
+if(NOT CMAKE_CROSSCOMPILING)
+  # The peer's message rules, driven directly with independently built frames (tests/hil/peer_protocol_test.py).
+  file(SHA256 "${paper}" paper_sha)
+  add_test(NAME hil.host.peer_message_rules
+    COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/peer_protocol_test.py" "$<TARGET_FILE:hil_paper>" "${paper_sha}")
+  # A bad --link-faults is bad input.
+  add_test(NAME hil.host.bad_link_fault_spec_is_bad_input
+    COMMAND "${CMAKE_COMMAND}" "-DHOSTSIM=${hostsim}" "-DMISSION=${paper}" -DMETHOD=observer-lqr-dob -DARITH=double
+            -DTARGET=host "-DIMAGE=$<TARGET_FILE:hil_paper>" "-DWORK=${work}/bad-spec" "-DEXTRA=--link-faults|flip@3"
+            -DEXPECT_STATUS=2 "-DEXPECT_OUTPUT=--link-faults: \"flip@3\": unknown fault \"flip\"" -P "${check}")
+endif()

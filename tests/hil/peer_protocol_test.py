@@ -1,0 +1,140 @@
+#!/usr/bin/python3
+"""The peer's message rules (docs/protocol.md "Sequence numbers"), driven directly over its stdin/stdout
+with frames built here (zlib's CRC-32, COBS from Cheshire & Baker), independently of srpctl::link:
+ERROR before HELLO, ERROR for another version and for a wrong NY, HELLO_ACK (sha256, dimensions), a
+repeated MEASUREMENT answered with the same bytes without a second step, a stale one dropped, a gap in k
+stepped without measurements, RESET, a repeated HELLO that does not reset.
+
+  peer_protocol_test.py PEER SHA256
+"""
+import os, select, struct, subprocess, sys, zlib
+
+
+def cobs(block):
+    out, run = bytearray(), bytearray()
+    for i, b in enumerate(block):
+        if b == 0:
+            out += bytes([len(run) + 1]) + run
+            run = bytearray()
+        else:
+            run.append(b)
+            if len(run) == 254 and i + 1 < len(block):
+                out += b"\xff" + run
+                run = bytearray()
+    return bytes(out + bytes([len(run) + 1]) + run)
+
+
+def uncobs(enc):
+    out, i = bytearray(), 0
+    while i < len(enc):
+        c = enc[i]
+        out += enc[i + 1:i + c]
+        i += c
+        if c != 0xFF and i < len(enc):
+            out.append(0)
+    return bytes(out)
+
+
+class Peer:
+    def __init__(self, argv):
+        self.p = subprocess.Popen(argv, stdin=subprocess.PIPE, stdout=subprocess.PIPE, bufsize=0)
+        self.buf = b""
+        self.raw = []
+
+    def send(self, t, seq, body=b"", version=1):
+        payload = struct.pack("<BBI", version, t, seq) + body
+        self.p.stdin.write(b"\0" + cobs(payload + struct.pack("<I", zlib.crc32(payload))) + b"\0")
+
+    def receive(self, timeout=5.0):
+        """The next payload, or None when nothing arrives within the timeout."""
+        while True:
+            while b"\0" in self.buf:
+                enc, self.buf = self.buf.split(b"\0", 1)
+                if enc:
+                    block = uncobs(enc)
+                    assert zlib.crc32(block[:-4]) == struct.unpack("<I", block[-4:])[0], "bad CRC from the peer"
+                    self.raw.append(enc)
+                    return block[:-4]
+            r, _, _ = select.select([self.p.stdout], [], [], timeout)
+            if not r:
+                return None
+            chunk = os.read(self.p.stdout.fileno(), 4096)
+            assert chunk, "the peer closed the link"
+            self.buf += chunk
+
+
+def measurement(k, valid, y):
+    return struct.pack("<IBB", k, 1 if valid else 0, len(y)) + b"".join(struct.pack("<d", v) for v in y)
+
+
+def command(p):
+    assert p[1] == 4, f"expected COMMAND, got type {p[1]}"
+    k, status, nu, n = struct.unpack("<IIBB", p[6:16])
+    counters = struct.unpack("<21I", p[16 + 8 * (nu + n):])
+    return k, status, counters[:11], counters[11:]
+
+
+def main():
+    peer_path, sha = sys.argv[1], sys.argv[2]
+    p = Peer([peer_path])
+    failures = []
+
+    def check(cond, what):
+        print(("ok   " if cond else "FAIL ") + what)
+        if not cond:
+            failures.append(what)
+
+    p.send(3, 1, measurement(0, True, [1.0, 2.0]))
+    r = p.receive()
+    check(r is not None and r[1] == 7 and r[6] == 3, "MEASUREMENT before HELLO: ERROR 3 (not ready)")
+    p.send(1, 1, bytes([0]), version=2)
+    r = p.receive()
+    check(r is not None and r[1] == 7 and r[6] == 1 and struct.unpack("<I", r[7:11])[0] == 1,
+          "HELLO of version 2: ERROR 1 with the peer's version 1")
+    p.send(1, 2, bytes([0]))
+    r = p.receive()
+    check(r is not None and r[1] == 2 and struct.unpack("<I", r[2:6])[0] == 2, "HELLO: HELLO_ACK with its sequence number")
+    check(r[11:43].hex() == sha and r[7:11] == bytes([4, 2, 2, 2]) and r[44:] == b"paper",
+          "HELLO_ACK: the mission file's sha256, NX ND NU NY = 4 2 2 2, name paper")
+    p.send(3, 3, measurement(0, True, [1.0, 2.0, 3.0]))
+    r = p.receive()
+    check(r is not None and r[1] == 7 and r[6] == 4, "MEASUREMENT with NY = 3: ERROR 4 (dimensions)")
+    p.send(3, 4, measurement(0, True, [100.0, -50.0]))
+    first = p.receive()
+    k, status, fw, link = command(first)
+    check(k == 0 and fw[0] == 1 and (status >> 17) & 1 == 1, "MEASUREMENT k = 0: COMMAND k = 0, one step, measurement used")
+    p.send(3, 4, measurement(0, True, [100.0, -50.0]))
+    again = p.receive()
+    check(again == first and p.raw[-1] == p.raw[-2], "repeated sequence number: the same COMMAND bytes again")
+    p.send(3, 5, measurement(1, True, [99.0, -49.0]))
+    k, status, fw, link = command(p.receive())
+    check(k == 1 and fw[0] == 2 and link[6] == 1, "next sample: second step; the repeat was counted as a duplicate, not stepped")
+    p.send(3, 3, measurement(1, True, [99.0, -49.0]))
+    check(p.receive(timeout=0.3) is None, "older sequence number: dropped, no reply")
+    p.send(3, 6, measurement(4, True, [98.0, -48.0]))
+    k, status, fw, link = command(p.receive())
+    check(k == 4 and fw[0] == 5 and link[8] == 2 and fw[2] == 2 and link[7] == 1,
+          "k jumps 1 -> 4: samples 2 and 3 stepped flagged invalid (gap_steps 2), then 4; the stale one counted")
+    p.send(5, 7)
+    r = p.receive()
+    check(r is not None and r[1] == 6 and struct.unpack("<I", r[2:6])[0] == 7, "RESET: RESET_ACK")
+    p.send(3, 8, measurement(0, True, [100.0, -50.0]))
+    k, status, fw, link = command(p.receive())
+    check(k == 0 and fw[10] == 1 and (status >> 17) & 1 == 1, "after RESET: k = 0 again, resets counted, re-initialised")
+    p.send(1, 2, bytes([0]))
+    r = p.receive()
+    p.send(3, 9, measurement(1, True, [99.0, -49.0]))
+    k, status, fw, link = command(p.receive())
+    check(r[1] == 2 and k == 1 and fw[0] == 7, "the session's HELLO repeated: HELLO_ACK again, no new session (steps go on)")
+    p.send(1, 10, bytes([2]))
+    p.receive()
+    p.send(3, 11, measurement(0, True, [100.0, -50.0]))
+    k, status, fw, link = command(p.receive())
+    check(k == 0 and fw[0] == 1, "a new HELLO (q31): a fresh controller, k = 0")
+    p.p.stdin.close()
+    check(p.p.wait(timeout=5) == 0, "end of input: the peer exits with status 0")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
