@@ -102,14 +102,14 @@ if(NOT CMAKE_CROSSCOMPILING)
   add_test(NAME hil.host.fault.silence_loses_samples
     COMMAND "${CMAKE_COMMAND}" "-DHOSTSIM=${hostsim}" "-DMISSION=${paper}" -DMETHOD=observer-lqr-dob -DARITH=double
             -DTARGET=host "-DIMAGE=$<TARGET_FILE:hil_paper>" "-DWORK=${work}/fault-silence" -DSTEPS=${fault_steps}
-            "-DEXTRA=--timeout-ms|20|--attempts|2|--link-faults|silence@50+3" -DEXPECT_STATUS=1
+            "-DEXTRA=--timeout-ms|100|--attempts|2|--link-faults|silence@50+3" -DEXPECT_STATUS=1
             "-DEXPECT_OUTPUT=differ: step 50 " "-DMETRICS_REGEX=${host_counter}\"lost_samples\": 3&&${peer_counter}\"gap_steps\": 3"
             -P "${check}")
   # Silent for longer than --max-lost: the run ends with the error, nothing written.
   add_test(NAME hil.host.fault.silent_peer_after_hello_ends_run
     COMMAND "${CMAKE_COMMAND}" "-DHOSTSIM=${hostsim}" "-DMISSION=${paper}" -DMETHOD=observer-lqr-dob -DARITH=double
             -DTARGET=host "-DIMAGE=$<TARGET_FILE:hil_paper>" "-DWORK=${work}/silent-after-hello" -DSTEPS=${fault_steps}
-            "-DEXTRA=--timeout-ms|20|--attempts|2|--max-lost|5|--link-faults|silence@20+1000" -DEXPECT_STATUS=1
+            "-DEXTRA=--timeout-ms|100|--attempts|2|--max-lost|5|--link-faults|silence@20+1000" -DEXPECT_STATUS=1
             "-DEXPECT_OUTPUT=the peer is silent: no COMMAND for 5 samples in a row" -P "${check}")
   # A peer that never answers HELLO.
   add_test(NAME hil.host.fault.silent_peer_never_answers
