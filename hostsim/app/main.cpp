@@ -52,6 +52,7 @@
 #include "srpctl/mission/input_error.hpp"
 #include "srpctl/mission/mission.hpp"
 #include "srpctl/placement/place.hpp"
+#include "hil_command.hpp"
 
 namespace {
 
@@ -126,7 +127,7 @@ struct RunOptions {
   std::string out_dir;
   std::string method = "all";
   std::string arith = "double";
-  std::optional<long> steps;  // --steps
+  long steps = srpctl::hostsim::kWholeHorizon;  // --steps N
   std::string sensor_faults;  // --sensor-faults (empty: none)
   bool golden = false;
 };
@@ -186,11 +187,10 @@ int run(const RunOptions& o) {
     const std::string sha = srpctl::gaingen::sha256_hex(bytes);
     if (arith == ms::Arithmetic::q31) hs::require_q31_tables(sha);
     hs::Scenario scenario = hs::build_scenario(mission);
-    if (o.steps) {
-      if (*o.steps < 1 || *o.steps > scenario.samples + 1)
-        return bad_option("--steps: " + std::to_string(*o.steps) + ": expected 1 to " +
-                          std::to_string(scenario.samples + 1) + " (the mission's samples)");
-      scenario.samples = *o.steps - 1;
+    try {
+      hs::limit_samples(scenario, o.steps);
+    } catch (const std::invalid_argument& e) {
+      return bad_option(std::string("--steps: ") + e.what());
     }
     try {
       hs::check_sensor_faults(faults, scenario);
@@ -244,7 +244,7 @@ int run(const RunOptions& o) {
         const std::string stem = mission.mission.name + "-" + hs::to_string(r.method) + "-" + hs::lane_name(arith);
         std::string command = "hostsim run " + std::filesystem::path(o.mission_file).filename().string() +
                               " --method " + hs::to_string(r.method) + " --arith " + hs::lane_name(arith);
-        if (o.steps) command += " --steps " + std::to_string(*o.steps);
+        if (o.steps != hs::kWholeHorizon) command += " --steps " + std::to_string(o.steps);
         if (!o.sensor_faults.empty()) command += " --sensor-faults " + o.sensor_faults;
         const hs::GoldenTrace g = hs::golden_trace(
             r, {"golden trace: " + command,
@@ -459,13 +459,32 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--method", run_options.method,
                       "open-loop, lqr, observer, observer-lqr, observer-lqr-dob, hinf or all (default)");
   run_cmd->add_option("--arith", run_options.arith, "firmware arithmetic: double (default), float or q31");
-  long run_steps = 0;
-  CLI::Option* steps_opt =
-      run_cmd->add_option("--steps", run_steps, "fly only the first N samples (default: the mission's horizon)");
+  run_cmd->add_option("--steps", run_options.steps, "fly only the first N samples (default: the mission's horizon)");
   run_cmd->add_option("--sensor-faults", run_options.sensor_faults,
                       "faults in the delivered measurement: K[-K2]:nan|inf|-inf|drop|offset=V|set=V[@AXIS],...");
   run_cmd->add_flag("--golden", run_options.golden,
                     "also write DIR/<mission>-<method>-<arith>.trace and .expected (docs/trace-format.md)");
+  HilCliOptions hil_options;
+  CLI::App* hil_cmd = app.add_subcommand(
+      "hil", "fly the mission's own design with the firmware in a separate process or emulator over the link, "
+             "compare it with software in the loop; writes DIR/<method>.csv and DIR/metrics.json");
+  hil_cmd->add_option("mission", hil_options.mission_file, "mission file (TOML)")->required();
+  hil_cmd->add_option("--target", hil_options.target, "host (default), aarch64, riscv64, cortex-m4f or cortex-m7");
+  hil_cmd->add_option("--out", hil_options.out_dir, "output directory (created if missing)")->required();
+  hil_cmd->add_option("--method", hil_options.method, "the method (default and only choice: the mission's own design)");
+  hil_cmd->add_option("--arith", hil_options.arith, "firmware arithmetic: double (default), float or q31");
+  hil_cmd->add_option("--image", hil_options.image, "peer image (default: build/<preset>/bin/hil_<mission>[.elf])");
+  hil_cmd->add_option("--timeout-ms", hil_options.timeout_ms, "wait per attempt for a reply [ms] (default 1000)")
+      ->check(CLI::Range(1, 600000));
+  hil_cmd->add_option("--hello-timeout-ms", hil_options.hello_timeout_ms,
+                      "wait per HELLO attempt [ms] (default 10000: an emulator boots first)")
+      ->check(CLI::Range(1, 600000));
+  hil_cmd->add_option("--attempts", hil_options.attempts, "attempts per sample and for HELLO (default 4)")
+      ->check(CLI::Range(1, 100));
+  hil_cmd->add_option("--max-lost", hil_options.max_lost, "lost samples in a row that end the run (default 10)")
+      ->check(CLI::Range(1L, 1000000000L));
+  hil_cmd->add_option("--link-faults", hil_options.faults, "faults to inject on the link (docs/hostsim.md)");
+  hil_cmd->add_option("--steps", hil_options.steps, "fly only the first N samples (default: the mission's horizon)");
   std::string report_dir, report_design, report_drift, report_campaign;
   CLI::App* report_cmd =
       app.add_subcommand("report", "write DIR/report.html and DIR/figures/ from a run's outputs and design.json");
@@ -505,10 +524,8 @@ int main(int argc, char** argv) {
     const int status = app.exit(e);
     return status == 0 ? kExitOk : kExitBadInput;
   }
-  if (*run_cmd) {
-    if (steps_opt->count() > 0) run_options.steps = run_steps;
-    return run(run_options);
-  }
+  if (*run_cmd) return run(run_options);
+  if (*hil_cmd) return hil_command(hil_options, parse_arithmetic(hil_options.arith));
   if (*report_cmd) return report(report_dir, report_design, report_drift, report_campaign);
   if (*mc_cmd) {
     if (div_opt->count() > 0) mc.diverged_above_m = diverged_above;

@@ -29,6 +29,6 @@ target_compile_definitions(firmware_tests PRIVATE
 srpctl_host_target(firmware_tests)
 srpctl_catch_tests(firmware_tests "firmware.")
 # Host tests of gaingen and hostsim parts, one folder each.
-foreach(part mission control placement analysis astro gaingen hostsim)
+foreach(part mission control placement analysis astro gaingen hostsim link)
   add_subdirectory(${part})
 endforeach()

@@ -1,6 +1,7 @@
 // The truth model (scenario.hpp).
 #include "srpctl/hostsim/scenario.hpp"
 
+#include <stdexcept>
 #include <cmath>
 #include <string>
 
@@ -72,6 +73,14 @@ Eigen::Vector3d constant_disturbance(const Scenario& s) {
 }
 
 }  // namespace
+
+void limit_samples(Scenario& s, long n) {
+  if (n == kWholeHorizon) return;
+  if (n < 1 || n > s.samples + 1)
+    throw std::invalid_argument(std::to_string(n) + ": expected 1 to " + std::to_string(s.samples + 1) +
+                                " (the mission's samples)");
+  s.samples = n - 1;
+}
 
 Scenario build_scenario(const mission::Mission& m) {
   Scenario s;

@@ -23,6 +23,7 @@
 // explicit plants: scenario.initial_state.
 #pragma once
 
+#include <limits>
 #include <Eigen/Core>
 #include <optional>
 #include <stdexcept>
@@ -98,6 +99,12 @@ struct Scenario {
 /// Builds the scenario of a validated mission. Throws astro::LambertError / AstroError (bad geometry),
 /// Unsupported for explicit plants beyond 6 states or 3 inputs/disturbances.
 Scenario build_scenario(const mission::Mission& mission);
+
+/// `--steps N` of hostsim run and hil: fly only the first N samples (k = 0 .. N-1, the horizon (N-1) T).
+/// Throws std::invalid_argument (the message says what is expected) unless 1 <= N <= samples + 1.
+/// kWholeHorizon (no --steps given) leaves the scenario as it is.
+inline constexpr long kWholeHorizon = std::numeric_limits<long>::min();
+void limit_samples(Scenario& scenario, long n);
 
 /// The model state x from y: the first n entries, zeros after (inline: once per sample).
 inline Vector6d model_state(const Scenario& s, const Vector6d& y) {
