@@ -36,11 +36,15 @@ set(check "${CMAKE_CURRENT_SOURCE_DIR}/hil_check.cmake")
 set(work "${CMAKE_CURRENT_BINARY_DIR}/out")
 foreach(mission IN ITEMS paper leo-cubesat explicit-example)
   string(REPLACE "-" "_" name "${mission}")
+  set(mission_steps "${steps}")
+  if(NOT CMAKE_CROSSCOMPILING AND NOT mission STREQUAL "paper")
+    set(mission_steps "")  # 1801 and 601 samples: the whole horizon (--steps beyond it is bad input)
+  endif()
   foreach(arith IN ITEMS double float q31)
     add_test(NAME hil.${target}.${mission}.${arith}
       COMMAND "${CMAKE_COMMAND}" "-DHOSTSIM=${hostsim}" "-DMISSION=${PROJECT_SOURCE_DIR}/missions/${mission}.toml"
               -DMETHOD=observer-lqr-dob -DARITH=${arith} -DTARGET=${target} "-DIMAGE=$<TARGET_FILE:hil_${name}>"
-              "-DWORK=${work}/${mission}-${arith}" "-DSTEPS=${steps}" -DCOMPARE_RUN=ON
+              "-DWORK=${work}/${mission}-${arith}" "-DSTEPS=${mission_steps}" -DCOMPARE_RUN=ON
               "-DEXPECT_OUTPUT=identical over [0-9]+ steps" -P "${check}")
   endforeach()
 endforeach()
