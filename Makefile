@@ -62,6 +62,7 @@ bench: setup
 	/usr/bin/python3 bench/lambert/compare_scipy.py build/host/bin/lambert_bench
 	build/host/bin/integrator_tolerance
 	/usr/bin/python3 bench/hostsim/run_bench.py build/host/bin/hostsim build/host/bin/gaingen --horizon 400
+	/usr/bin/python3 bench/hostsim/montecarlo_bench.py build/host/bin/hostsim --runs 400 --repeat 3
 	bench/gaingen/compare-octave.sh build/host
 	cmake --preset cortex-m4f
 	cmake --build --preset cortex-m4f
