@@ -3,9 +3,11 @@
 
 #include <signal.h>
 
+#include <CLI/CLI.hpp>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -63,20 +65,56 @@ const std::vector<Target>& targets() {
 
 }  // namespace
 
+void add_link_options(CLI::App& cmd, HilLinkCli& link, const std::string& target_option) {
+  cmd.add_option(target_option, link.target,
+                 "peer: host" + std::string(target_option == "--target" ? " (default)" : "") +
+                     ", aarch64, riscv64, cortex-m4f or cortex-m7");
+  cmd.add_option("--image", link.image, "peer image (default: build/<preset>/bin/hil_<mission>[.elf])");
+  cmd.add_option("--timeout-ms", link.timeout_ms, "wait per attempt for a reply [ms] (default 1000)")
+      ->check(CLI::Range(1, 600000));
+  cmd.add_option("--hello-timeout-ms", link.hello_timeout_ms, "wait per HELLO attempt [ms] (default 10000: an emulator boots first)")
+      ->check(CLI::Range(1, 600000));
+  cmd.add_option("--attempts", link.attempts, "attempts per sample and for HELLO (default 4)")->check(CLI::Range(1, 100));
+  cmd.add_option("--max-lost", link.max_lost, "lost samples in a row that end the run (default 10)")
+      ->check(CLI::Range(1L, 1000000000L));
+  cmd.add_option("--link-faults", link.faults, "faults to inject on the link (docs/hostsim.md)");
+}
+
+hs::HilOptions hil_options(const HilLinkCli& link, const std::string& target_option, const std::string& mission_file) {
+  const std::string name = link.target.empty() ? "host" : link.target;
+  const Target* target = nullptr;
+  for (const Target& t : targets())
+    if (name == t.name) target = &t;
+  if (target == nullptr)
+    throw std::invalid_argument(target_option + ": unknown target \"" + link.target +
+                                "\"; expected host, aarch64, riscv64, cortex-m4f or cortex-m7");
+  hs::HilOptions options;
+  options.faults = hs::parse_link_faults(link.faults);
+  options.timeout_ms = link.timeout_ms;
+  options.hello_timeout_ms = link.hello_timeout_ms;
+  options.attempts = link.attempts;
+  options.max_lost = link.max_lost;
+  std::string image = link.image;
+  if (image.empty()) {
+    std::string stem = std::filesystem::path(mission_file).stem().string();
+    for (char& c : stem)
+      if (c == '-') c = '_';
+    image = std::string(SRPCTL_SOURCE_DIR) + "/build/" + target->preset + "/bin/hil_" + stem + target->suffix;
+  }
+  if (!std::filesystem::exists(image))
+    throw std::invalid_argument("--image: no peer image " + image + " (build it: cmake --build --preset " +
+                                target->preset + " --target hil_<mission>, or give --image)");
+  options.peer_command = target->emulator;
+  options.peer_command.push_back(image);
+  return options;
+}
+
 int hil_command(const HilCliOptions& o, std::optional<ms::Arithmetic> arith) {
   constexpr int kOk = 0, kDiffer = 1, kOther = 1, kBadInput = 2, kInfeasible = 3;
   const auto fail = [&](const std::string& what, int status) {
     std::cerr << o.mission_file << ": error: " << what << "\n";
     return status;
   };
-  const Target* target = nullptr;
-  for (const Target& t : targets())
-    if (o.target == t.name) target = &t;
-  if (target == nullptr) {
-    std::cerr << "hostsim hil: error: --target: unknown target \"" << o.target
-              << "\"; expected host, aarch64, riscv64, cortex-m4f or cortex-m7\n";
-    return kBadInput;
-  }
   if (!arith) {
     std::cerr << "hostsim hil: error: --arith: unknown arithmetic \"" << o.arith
               << "\"; expected double, float or q31\n";
@@ -84,15 +122,11 @@ int hil_command(const HilCliOptions& o, std::optional<ms::Arithmetic> arith) {
   }
   hs::HilOptions options;
   try {
-    options.faults = hs::parse_link_faults(o.faults);
+    options = hil_options(o.link, "--target", o.mission_file);
   } catch (const std::invalid_argument& e) {
     std::cerr << "hostsim hil: error: " << e.what() << "\n";
     return kBadInput;
   }
-  options.timeout_ms = o.timeout_ms;
-  options.hello_timeout_ms = o.hello_timeout_ms;
-  options.attempts = o.attempts;
-  options.max_lost = o.max_lost;
   ::signal(SIGPIPE, SIG_IGN);  // a peer that exits turns writes into EPIPE, reported as such
   try {
     const std::string bytes = ms::read_mission_file(o.mission_file);
@@ -113,19 +147,6 @@ int hil_command(const HilCliOptions& o, std::optional<ms::Arithmetic> arith) {
                       ": the peer's tables implement the mission's own design, " + hs::to_string(own) +
                       "; fly other methods with hostsim run",
                   kBadInput);
-    std::string image = o.image;
-    if (image.empty()) {
-      std::string stem = std::filesystem::path(o.mission_file).stem().string();
-      for (char& c : stem)
-        if (c == '-') c = '_';
-      image = std::string(SRPCTL_SOURCE_DIR) + "/build/" + target->preset + "/bin/hil_" + stem + target->suffix;
-    }
-    if (!std::filesystem::exists(image))
-      return fail("--image: no peer image " + image + " (build it: cmake --build --preset " + target->preset +
-                      " --target hil_<mission>, or give --image)",
-                  kBadInput);
-    options.peer_command = target->emulator;
-    options.peer_command.push_back(image);
     hs::Scenario scenario = hs::build_scenario(mission);
     try {
       hs::limit_samples(scenario, o.steps);
@@ -144,7 +165,7 @@ int hil_command(const HilCliOptions& o, std::optional<ms::Arithmetic> arith) {
     hs::write_files_atomically(o.out_dir, files);
     const hs::HostLinkCounters& c = hil.link.host;
     std::cout << "hostsim hil: " << mission.mission.name << ", " << hs::to_string(method) << ", " << o.arith
-              << ", peer " << o.target << " (" << image << "): " << c.sent << " messages sent, " << c.received
+              << ", peer " << (o.link.target.empty() ? "host" : o.link.target) << " (" << options.peer_command.back() << "): " << c.sent << " messages sent, " << c.received
               << " received, " << c.timeouts << " timeouts, " << c.retries << " retries, " << c.lost_samples
               << " samples lost, " << c.frame.errors() << " bad frames\n";
     if (difference.empty()) {

@@ -4,21 +4,40 @@
 #include <optional>
 #include <string>
 
+#include "srpctl/hostsim/hil.hpp"
 #include "srpctl/hostsim/scenario.hpp"
 #include "srpctl/mission/mission.hpp"
 
-struct HilCliOptions {
-  std::string mission_file;
-  std::string target = "host";
-  std::string out_dir;
-  std::string method;  // empty: the mission's own design
-  std::string arith = "double";
+namespace CLI {
+class App;
+}
+
+/// The peer and the link: --target, --image, --timeout-ms, --hello-timeout-ms, --attempts, --max-lost,
+/// --link-faults (hostsim hil, and hostsim montecarlo --hil).
+struct HilLinkCli {
+  std::string target;  // empty: not given (hostsim hil: host; hostsim montecarlo: no link, SIL)
   std::string image;  // empty: build/<preset>/bin/hil_<mission stem>[.elf] under the source tree
   int timeout_ms = 1000;
   int hello_timeout_ms = 10000;
   int attempts = 4;
   long max_lost = 10;
   std::string faults;
+};
+
+/// Adds the link's options to a subcommand; `target_option` names the target's ("--target" or "--hil").
+void add_link_options(CLI::App& command, HilLinkCli& link, const std::string& target_option);
+
+/// The HilOptions of the link's options for a mission file: the peer's argv (emulator and image), the
+/// fault spec parsed. Throws std::invalid_argument (bad input, the message names the option).
+srpctl::hostsim::HilOptions hil_options(const HilLinkCli& link, const std::string& target_option,
+                                        const std::string& mission_file);
+
+struct HilCliOptions {
+  std::string mission_file;
+  std::string out_dir;
+  std::string method;  // empty: the mission's own design
+  std::string arith = "double";
+  HilLinkCli link;
   long steps = srpctl::hostsim::kWholeHorizon;  // --steps N
 };
 

@@ -20,6 +20,8 @@
 // with km and s, m^3/s^2 with m and s, or canonical units). 2D input (z = 0) gives 2D velocities.
 // Exit status (design.md 2.4): 0; 2 bad input (tof <= 0, |r| = 0, 0 or 180 degree transfer, non-finite
 // or malformed numbers); 3 more revolutions than the time of flight allows; 1 anything else.
+#include <signal.h>
+
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -292,6 +294,7 @@ struct MonteCarloOptions {
   std::string method;  // empty: the mission's controlled methods
   std::string arith = "double";
   std::optional<double> diverged_above_m;
+  HilLinkCli link;  // --hil TARGET and the link's options; target empty: the firmware linked in (SIL)
 };
 
 // "K/M" with 0 <= K < M; throws BadInput.
@@ -358,17 +361,43 @@ int montecarlo(const MonteCarloOptions& o) {
                      "\"; expected all, open-loop, lqr, observer, observer-lqr, observer-lqr-dob or hinf");
     }
     if (arith == ms::Arithmetic::q31) hs::require_q31_tables(co.campaign.mission_sha256);
-    (void)hs::build_scenario(mission);  // the nominal scenario must exist (reference arc, dimensions)
+    hs::Scenario nominal = hs::build_scenario(mission);  // it must exist (reference arc, dimensions)
+    if (!o.link.target.empty()) {
+      // Over the HIL link: the mission's own design only, each run with a peer of its own (docs/montecarlo.md).
+      try {
+        co.hil = hil_options(o.link, "--hil", o.mission_file);
+      } catch (const std::invalid_argument& e) {
+        throw BadInput(e.what());
+      }
+      const hs::Method own = hs::hil_method(mission);
+      if (!o.method.empty() && co.campaign.methods != std::vector<hs::Method>{own})
+        throw BadInput("--method " + o.method + ": over the link (--hil) a campaign flies the peer's tables, the "
+                       "mission's own design " + hs::to_string(own));
+      co.campaign.methods = {own};
+      ::signal(SIGPIPE, SIG_IGN);  // a peer that exits turns writes into EPIPE, reported as such
+      co.campaign.firmware = "hil " + o.link.target + (o.link.faults.empty() ? "" : " link-faults " + o.link.faults);
+      // The peer, its tables and the arithmetic checked once before the campaign: one sample of the nominal run
+      // (Unsupported for another mission file's image or a missing arithmetic: bad input).
+      hs::limit_samples(nominal, 1);
+      (void)hs::fly_hil(nominal, mission, own, arith, co.campaign.mission_sha256, *co.hil);
+    } else {
+      const HilLinkCli defaults;
+      if (!o.link.image.empty() || !o.link.faults.empty() || o.link.timeout_ms != defaults.timeout_ms ||
+          o.link.hello_timeout_ms != defaults.hello_timeout_ms || o.link.attempts != defaults.attempts ||
+          o.link.max_lost != defaults.max_lost)
+        throw BadInput("--image, --link-faults, --timeout-ms, --hello-timeout-ms, --attempts and --max-lost need --hil TARGET");
+    }
     co.shard = shard;
     co.jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
     co.progress = isatty(STDERR_FILENO) == 1;
     const std::vector<hs::RunRow> rows = hs::run_campaign(mission, co);
     hs::write_files_atomically(o.out_dir, hs::campaign_files(co.campaign, shard, rows));
     long bad = 0;
-    for (const auto& r : rows) bad += r.status == hs::RunStatus::failed || r.status == hs::RunStatus::diverged;
+    for (const auto& r : rows)
+      bad += r.status == hs::RunStatus::failed || r.status == hs::RunStatus::diverged || r.status == hs::RunStatus::link_lost;
     std::cout << "hostsim montecarlo: " << rows.size() / co.campaign.methods.size() << " runs (shard " << shard.index
               << "/" << shard.count << ") x " << co.campaign.methods.size() << " methods, " << bad
-              << " failed or diverged rows; " << o.out_dir << "/runs.csv, statistics.json, campaign.json\n";
+              << " failed, diverged or link-lost rows; " << o.out_dir << "/runs.csv, statistics.json, campaign.json\n";
     return kExitOk;
   } catch (const BadInput& e) {
     std::cerr << "hostsim montecarlo: error: " << e.what() << "\n";
@@ -469,21 +498,10 @@ int main(int argc, char** argv) {
       "hil", "fly the mission's own design with the firmware in a separate process or emulator over the link, "
              "compare it with software in the loop; writes DIR/<method>.csv and DIR/metrics.json");
   hil_cmd->add_option("mission", hil_options.mission_file, "mission file (TOML)")->required();
-  hil_cmd->add_option("--target", hil_options.target, "host (default), aarch64, riscv64, cortex-m4f or cortex-m7");
   hil_cmd->add_option("--out", hil_options.out_dir, "output directory (created if missing)")->required();
   hil_cmd->add_option("--method", hil_options.method, "the method (default and only choice: the mission's own design)");
   hil_cmd->add_option("--arith", hil_options.arith, "firmware arithmetic: double (default), float or q31");
-  hil_cmd->add_option("--image", hil_options.image, "peer image (default: build/<preset>/bin/hil_<mission>[.elf])");
-  hil_cmd->add_option("--timeout-ms", hil_options.timeout_ms, "wait per attempt for a reply [ms] (default 1000)")
-      ->check(CLI::Range(1, 600000));
-  hil_cmd->add_option("--hello-timeout-ms", hil_options.hello_timeout_ms,
-                      "wait per HELLO attempt [ms] (default 10000: an emulator boots first)")
-      ->check(CLI::Range(1, 600000));
-  hil_cmd->add_option("--attempts", hil_options.attempts, "attempts per sample and for HELLO (default 4)")
-      ->check(CLI::Range(1, 100));
-  hil_cmd->add_option("--max-lost", hil_options.max_lost, "lost samples in a row that end the run (default 10)")
-      ->check(CLI::Range(1L, 1000000000L));
-  hil_cmd->add_option("--link-faults", hil_options.faults, "faults to inject on the link (docs/hostsim.md)");
+  add_link_options(*hil_cmd, hil_options.link, "--target");
   hil_cmd->add_option("--steps", hil_options.steps, "fly only the first N samples (default: the mission's horizon)");
   std::string report_dir, report_design, report_drift, report_campaign;
   CLI::App* report_cmd =
@@ -512,6 +530,7 @@ int main(int argc, char** argv) {
   CLI::Option* div_opt = mc_cmd->add_option("--diverged-above", diverged_above,
                                             "status diverged when the terminal error exceeds this [m]");
   mc_cmd->add_option("--out", mc.out_dir, "output directory (created if missing)")->required();
+  add_link_options(*mc_cmd, mc.link, "--hil");
   std::vector<std::string> merge_dirs;
   std::string merge_out;
   CLI::App* merge_cmd =

@@ -223,7 +223,7 @@ HilRun fly_hil(const Scenario& s, const mission::Mission& m, Method method, miss
   std::vector<double> unit(nz, 1.0);
   if (a == mission::Arithmetic::q31) {
     const gaingen::Design d = gaingen::design(own == Method::observer_lqr ? gaingen::without_disturbance_states(m) : m);
-    const gaingen::QuantizedDesign q = gaingen::quantize(d, *s.mission);
+    const gaingen::QuantizedDesign q = gaingen::quantize(d, m);
     for (std::size_t i = 0; i < nz; ++i) unit[i] = q.state_range(static_cast<Eigen::Index>(i));
   }
   detail::StepOutput last;  // the policy's command for a lost sample: the last one (zero before any)
@@ -231,7 +231,7 @@ HilRun fly_hil(const Scenario& s, const mission::Mission& m, Method method, miss
   last.estimate = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(nz));
   long k = 0;
   long lost_in_row = 0;
-  const auto step = [&](const Eigen::VectorXd& y, bool valid) -> detail::StepOutput {
+  const auto step = [&](const detail::MeasurementVector& y, bool valid) -> detail::StepOutput {
     ln::Measurement meas;
     meas.k = static_cast<std::uint32_t>(k);
     meas.valid = valid;
@@ -270,6 +270,7 @@ HilRun fly_hil(const Scenario& s, const mission::Mission& m, Method method, miss
       out.rejection = static_cast<std::uint8_t>(cmd.status & 0xFFu);
       out.degraded = (cmd.status >> 16) & 1u;
       out.saturated = (cmd.status >> 8) & 0xFFu;
+      out.status_word = cmd.status;
       for (std::size_t i = 0; i < ln::kStepCounterCount; ++i) report.firmware[i] = cmd.step_counters[i];
       for (std::size_t i = 0; i < ln::kPeerCounterCount; ++i) report.peer[i] = cmd.peer_counters[i];
       last = out;
@@ -292,7 +293,6 @@ HilRun fly_hil(const Scenario& s, const mission::Mission& m, Method method, miss
   run.result.method = method;
   run.result.arithmetic = a;
   detail::fly(s, false, static_cast<Eigen::Index>(nz), static_cast<Eigen::Index>(nd), step, run.result, {});
-  run.result.metrics = compute_metrics(run.result.trace, s.sample_time_s);
   run.result.gains_source =
       "hil peer " + o.peer_command.back() + " (" + report.peer_mission + ", " + arith_name(arith) + ")";
   report.injected = client.injector().injected();

@@ -113,6 +113,7 @@ Json campaign_json(const Campaign& c) {
   for (const Method m : c.methods) j["methods"].push_back(to_string(m));
   j["arithmetic"] = std::string(mission::to_string(c.arithmetic));
   j["diverged_above_m"] = c.diverged_above_m ? Json(*c.diverged_above_m) : Json(nullptr);
+  j["firmware"] = c.firmware;
   return j;
 }
 
@@ -123,8 +124,8 @@ std::string statistics_json(const Campaign& c, const std::vector<RunRow>& rows) 
   Json methods;
   for (const Method m : c.methods) {
     Json jm;
-    std::map<std::string, long> counts{{"ok", 0}, {"saturated", 0}, {"diverged", 0}, {"failed", 0}};
-    Json failed = Json::array(), diverged = Json::array(), saturated = Json::array();
+    std::map<std::string, long> counts{{"ok", 0}, {"saturated", 0}, {"diverged", 0}, {"link_lost", 0}, {"failed", 0}};
+    Json failed = Json::array(), diverged = Json::array(), saturated = Json::array(), link_lost = Json::array();
     std::vector<const RunRow*> mine;
     for (const RunRow& r : rows) {
       if (r.method != m) continue;
@@ -133,12 +134,14 @@ std::string statistics_json(const Campaign& c, const std::vector<RunRow>& rows) 
       if (r.status == RunStatus::failed) failed.push_back(Json{{"run", r.run}, {"reason", r.reason}});
       if (r.status == RunStatus::diverged) diverged.push_back(Json{{"run", r.run}, {"reason", r.reason}});
       if (r.status == RunStatus::saturated) saturated.push_back(r.run);
+      if (r.status == RunStatus::link_lost) link_lost.push_back(Json{{"run", r.run}, {"reason", r.reason}});
     }
     jm["runs"] = mine.size();
     Json jc;
-    for (const auto* s : {"ok", "saturated", "diverged", "failed"}) jc[s] = counts[s];
+    for (const auto* s : {"ok", "saturated", "diverged", "link_lost", "failed"}) jc[s] = counts[s];
     jm["status"] = jc;
     jm["failed"] = failed;
+    jm["link_lost"] = link_lost;
     jm["diverged"] = diverged;
     jm["saturated"] = saturated;
     Json jmetrics;
@@ -259,7 +262,7 @@ Int parse_int(const std::string& s, const std::string& where) {
 }
 
 std::optional<RunStatus> parse_status(const std::string& s) {
-  for (const RunStatus st : {RunStatus::ok, RunStatus::saturated, RunStatus::diverged, RunStatus::failed})
+  for (const RunStatus st : {RunStatus::ok, RunStatus::saturated, RunStatus::diverged, RunStatus::link_lost, RunStatus::failed})
     if (s == to_string(st)) return st;
   return std::nullopt;
 }
@@ -301,7 +304,7 @@ std::vector<RunRow> parse_runs_csv(const std::string& text, const std::filesyste
     x.thrust_scale = d[14];
     x.thrust_misalignment_rad = d[15];
     x.sensor_seed = parse_int<std::uint64_t>(f[20], where);
-    if (r.status != RunStatus::failed) {
+    if (r.status != RunStatus::failed && r.status != RunStatus::link_lost) {  // those rows have no metrics
       Metrics mt;
       mt.terminal_error_m = parse_double(f[21], where);
       mt.rms_error_m = parse_double(f[22], where);
@@ -424,6 +427,7 @@ const char* to_string(RunStatus status) {
     case RunStatus::ok: return "ok";
     case RunStatus::saturated: return "saturated";
     case RunStatus::diverged: return "diverged";
+    case RunStatus::link_lost: return "link_lost";
     case RunStatus::failed: return "failed";
   }
   return "?";
@@ -465,10 +469,14 @@ std::vector<RunRow> run_campaign(const mission::Mission& mission, const Campaign
           continue;
         }
         try {
-          const MethodResult res = fly_method(*sc, prepared[k], c.arithmetic, c.mission_sha256);
+          const MethodResult res = o.hil ? fly_hil(*sc, mission, c.methods[k], c.arithmetic, c.mission_sha256, *o.hil).result
+                                         : fly_method(*sc, prepared[k], c.arithmetic, c.mission_sha256);
           r.metrics = res.metrics;
           r.saturated_steps = res.saturated_steps;
           r.status = classify(res, c, r.reason);
+        } catch (const HilLinkError& e) {
+          r.status = RunStatus::link_lost;
+          r.reason = e.what();
         } catch (const std::exception& e) {
           r.status = RunStatus::failed;
           r.reason = e.what();
@@ -541,13 +549,14 @@ std::vector<std::pair<std::string, std::string>> merge_shards(const std::vector<
                        : a == "q31" ? mission::Arithmetic::q31
                                     : mission::Arithmetic::float64;
         if (!j.at("diverged_above_m").is_null()) c.diverged_above_m = j.at("diverged_above_m").get<double>();
+        c.firmware = j.at("firmware").get<std::string>();
       } catch (const nlohmann::json::exception& e) {
         throw std::invalid_argument(cf.string() + ": malformed campaign: " + e.what());
       }
       seen.assign(static_cast<std::size_t>(count > 0 ? count : 0), false);
     } else if (j != *first) {
       throw std::invalid_argument(cf.string() + ": a different campaign from " + (first_dir / "campaign.json").string() +
-                                  " (mission sha256, seed, runs, methods, arithmetic or --diverged-above differ): " +
+                                  " (mission sha256, seed, runs, methods, arithmetic, --diverged-above or firmware differ): " +
                                   j.dump() + " vs " + first->dump());
     }
     if (count < 1 || k < 0 || k >= count || static_cast<std::size_t>(count) != seen.size())

@@ -32,8 +32,8 @@ endif()
 
 # hostsim montecarlo / merge: split-independence (shards, jobs, GNU parallel, single re-runs), statistics
 # against numpy, failed runs listed, bad input.
-foreach(case sharded jobs rerun parallel statistics failed-listed bad-input)
+foreach(case sharded jobs rerun parallel statistics failed-listed bad-input hil link-lost)
   add_test(NAME hostsim.montecarlo_cli.${case}
     COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/montecarlo_cli_test.py" "$<TARGET_FILE:hostsim>"
-            "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/montecarlo-${case}" ${case})
+            "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/montecarlo-${case}" ${case} "$<TARGET_FILE:hil_paper>")
 endforeach()

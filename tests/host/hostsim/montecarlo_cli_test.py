@@ -3,8 +3,10 @@
 jobs, leo-cubesat as shipped):
 sharded + merged == unsharded and 1 job == 2 jobs byte for byte, a run re-run alone reproduces its rows,
 the GNU parallel path gives the same bytes, statistics.json agrees with numpy on runs.csv, failed runs are
-counted and listed, bad input exits 2 and writes nothing.
-Usage: montecarlo_cli_test.py HOSTSIM SOURCE_DIR WORKDIR CASE"""
+counted and listed, bad input exits 2 and writes nothing; over the HIL link (--hil host, the shipped paper
+mission: the peer image's tables are generated from that file) the rows are those of software in the loop,
+byte for byte, and a link that fails for good makes every run link_lost, counted and listed.
+Usage: montecarlo_cli_test.py HOSTSIM SOURCE_DIR WORKDIR CASE [HIL_PAPER_IMAGE]"""
 import csv
 import json
 import math
@@ -14,6 +16,7 @@ import subprocess
 import sys
 
 HOSTSIM, SOURCE, WORK, CASE = sys.argv[1:5]
+HIL_IMAGE = sys.argv[5] if len(sys.argv) > 5 else None
 PAPER = os.path.join(SOURCE, "missions", "paper.toml")
 FILES = ("runs.csv", "statistics.json", "campaign.json")
 RUNS, SEED = 24, 2026
@@ -217,6 +220,54 @@ def check_bad_input():
         sys.exit(f"merge of different campaigns: unclear message {r.stderr!r}")
 
 
+def check_hil():
+    # Three runs of the shipped paper mission (its own [montecarlo] dispersions, 4000 s) with the firmware
+    # in a peer process per run, 2 jobs: runs.csv is the in-process campaign's, byte for byte.
+    sil = campaign(fresh("hil-sil"), "--method", "observer-lqr-dob", runs=3, m=PAPER)
+    hil = campaign(fresh("hil-hil"), "--hil", "host", "--image", HIL_IMAGE, "--jobs", "2", runs=3, m=PAPER)
+    if read(sil, "runs.csv") != read(hil, "runs.csv"):
+        sys.exit("--hil host: runs.csv differs from the in-process campaign")
+    c = json.loads(read(hil, "campaign.json"))
+    if c["firmware"] != "hil host" or c["methods"] != ["observer-lqr-dob"]:
+        sys.exit(f"--hil host: campaign.json {c}")
+    if json.loads(read(sil, "campaign.json"))["firmware"] != "sil":
+        sys.exit("the in-process campaign does not say firmware sil")
+    # Another method than the peer's tables, link options without --hil, an unknown target: bad input.
+    for args in (("--hil", "host", "--image", HIL_IMAGE, "--method", "lqr"), ("--link-faults", "drop@3"),
+                 ("--hil", "pdp11")):
+        out = fresh("hil-bad")
+        r = mc("montecarlo", PAPER, "--runs", "2", "--seed", "1", "--out", out, *args)
+        if r.returncode != 2 or "error" not in r.stderr or os.path.exists(out):
+            sys.exit(f"{args}: exit {r.returncode}, stderr {r.stderr!r}, output written: {os.path.exists(out)}")
+
+
+def check_link_lost():
+    # The peer falls silent at sample 100 of every run: each run is link_lost, counted and listed with the
+    # reason, without metrics; the campaign itself completes (exit 0).
+    out = campaign(fresh("link-lost"), "--hil", "host", "--image", HIL_IMAGE, "--link-faults", "silence@100+100000",
+                   "--timeout-ms", "20", "--attempts", "1", "--max-lost", "3", runs=3, m=PAPER)
+    with open(os.path.join(out, "runs.csv")) as f:
+        rows = list(csv.DictReader(f))
+    if [r["status"] for r in rows] != ["link_lost"] * 3 or any(r["rms_error_m"] for r in rows):
+        sys.exit(f"link lost: rows {[(r['status'], r['rms_error_m']) for r in rows]}")
+    s = json.loads(read(out, "statistics.json"))["methods"]["observer-lqr-dob"]
+    if s["status"]["link_lost"] != 3 or [e["run"] for e in s["link_lost"]] != [0, 1, 2]:
+        sys.exit(f"link lost: statistics {s['status']} {s['link_lost']}")
+    if not all("silent" in e["reason"] for e in s["link_lost"]) or s["metrics"]["rms_error_m"]["missing"] != 3:
+        sys.exit(f"link lost: reasons {s['link_lost']}, metrics {s['metrics']['rms_error_m']}")
+    # Shards of a link-lost campaign merge back to the same bytes.
+    a = campaign(fresh("link-lost-0"), "--hil", "host", "--image", HIL_IMAGE, "--link-faults", "silence@100+100000",
+                 "--timeout-ms", "20", "--attempts", "1", "--max-lost", "3", "--shard", "0/2", runs=3, m=PAPER)
+    b = campaign(fresh("link-lost-1"), "--hil", "host", "--image", HIL_IMAGE, "--link-faults", "silence@100+100000",
+                 "--timeout-ms", "20", "--attempts", "1", "--max-lost", "3", "--shard", "1/2", runs=3, m=PAPER)
+    merged = fresh("link-lost-merged")
+    r = mc("merge", a, b, "--out", merged)
+    if r.returncode != 0:
+        sys.exit(f"merge of link-lost shards: {r.stderr}")
+    same(out, merged, "link lost, merged shards")
+
+
 {"sharded": check_sharded, "jobs": check_jobs, "rerun": check_rerun, "parallel": check_parallel,
- "statistics": check_statistics, "failed-listed": check_failed_listed, "bad-input": check_bad_input}[CASE]()
+ "statistics": check_statistics, "failed-listed": check_failed_listed, "bad-input": check_bad_input,
+ "hil": check_hil, "link-lost": check_link_lost}[CASE]()
 print(f"montecarlo_cli_test {CASE}: ok")

@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "srpctl/hostsim/hil.hpp"
 #include "srpctl/hostsim/simulate.hpp"
 #include "srpctl/mission/mission.hpp"
 
@@ -54,7 +55,8 @@ mission::Mission dispersed_mission(const mission::Mission& nominal, const Disper
 /// the metrics only). `dispersed` (dispersed_mission's) must outlive it. Throws what build_scenario throws.
 Scenario dispersed_scenario(const mission::Mission& dispersed, const Dispersion& d);
 
-enum class RunStatus { ok, saturated, diverged, failed };
+// link_lost: a run flown over the HIL link (CampaignOptions::hil) whose link failed for good (HilLinkError).
+enum class RunStatus { ok, saturated, diverged, link_lost, failed };
 const char* to_string(RunStatus status);
 
 struct RunRow {
@@ -75,6 +77,7 @@ struct Campaign {
   std::vector<Method> methods;
   mission::Arithmetic arithmetic = mission::Arithmetic::float64;
   std::optional<double> diverged_above_m;  // terminal error above it: diverged
+  std::string firmware = "sil";            // "sil" (linked in) or "hil TARGET[ link-faults SPEC]" (over the link)
 };
 
 struct Shard {
@@ -86,6 +89,9 @@ struct CampaignOptions {
   Shard shard;
   int jobs = 1;
   bool progress = false;  // on stderr
+  // Set: every run flies the mission's own design (hil_method, the only method then) with the firmware in
+  // a peer process of its own over the link (hil.hpp); campaign.firmware says which.
+  std::optional<HilOptions> hil;
 };
 
 /// Flies the shard's runs on `jobs` threads; rows ordered by (run, method order). Throws what
