@@ -136,6 +136,11 @@ if(NOT CMAKE_CROSSCOMPILING)
   file(SHA256 "${paper}" paper_sha)
   add_test(NAME hil.host.peer_message_rules
     COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/peer_protocol_test.py" "$<TARGET_FILE:hil_paper>" "${paper_sha}")
+  # hostsim killed while it waits: the peer dies with it (PR_SET_PDEATHSIG), even one that ignores its
+  # input as an emulator does; no QEMU is left behind.
+  add_test(NAME hil.host.peer_dies_with_hostsim
+    COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/peer_dies_with_hostsim.py" "${hostsim}" "${paper}"
+            "${CMAKE_CURRENT_SOURCE_DIR}/silent-peer.sh" "${work}/killed")
   # A bad --link-faults is bad input.
   add_test(NAME hil.host.bad_link_fault_spec_is_bad_input
     COMMAND "${CMAKE_COMMAND}" "-DHOSTSIM=${hostsim}" "-DMISSION=${paper}" -DMETHOD=observer-lqr-dob -DARITH=double

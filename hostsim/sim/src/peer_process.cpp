@@ -4,19 +4,40 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
-#include <spawn.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 #include <thread>
 
-extern char** environ;
-
 namespace srpctl::hostsim::detail {
+
+namespace {
+
+// The path execvp would run: `name` itself if it has a '/', else the first executable PATH entry; empty
+// when there is none.
+std::string find_program(const std::string& name) {
+  if (name.find('/') != std::string::npos) return ::access(name.c_str(), X_OK) == 0 ? name : std::string();
+  const char* path = std::getenv("PATH");
+  std::string dirs = path != nullptr ? path : "/usr/bin:/bin";
+  std::size_t start = 0;
+  while (start <= dirs.size()) {
+    const std::size_t end = std::min(dirs.find(':', start), dirs.size());
+    const std::string dir = end > start ? dirs.substr(start, end - start) : ".";
+    const std::string candidate = dir + "/" + name;
+    if (::access(candidate.c_str(), X_OK) == 0) return candidate;
+    start = end + 1;
+  }
+  return {};
+}
+
+}  // namespace
 
 PeerProcess::PeerProcess(const std::vector<std::string>& argv) {
   if (argv.empty()) throw std::runtime_error("no peer program");
@@ -27,16 +48,24 @@ PeerProcess::PeerProcess(const std::vector<std::string>& argv) {
     ::close(in[1]);
     throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
   }
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, in[0], 0);  // dup2 clears FD_CLOEXEC on the copy
-  posix_spawn_file_actions_adddup2(&actions, out[1], 1);
+  // fork + exec rather than posix_spawn: the child asks to be killed when hostsim dies (PR_SET_PDEATHSIG),
+  // so an emulator never outlives a hostsim that was itself killed. Between fork and exec the child makes
+  // async-signal-safe calls only (the argv and the program's path are prepared before the fork).
   std::vector<std::string> args = argv;
   std::vector<char*> cargs;
   for (std::string& a : args) cargs.push_back(a.data());
   cargs.push_back(nullptr);
-  const int rc = ::posix_spawnp(&pid_, cargs[0], &actions, nullptr, cargs.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
+  const std::string program = find_program(argv[0]);
+  const pid_t parent = ::getpid();
+  int rc = 0;
+  pid_ = program.empty() ? -1 : ::fork();
+  if (pid_ == 0) {
+    if (::prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || ::getppid() != parent) ::_exit(127);  // parent already gone
+    if (::dup2(in[0], 0) < 0 || ::dup2(out[1], 1) < 0) ::_exit(127);  // dup2 clears FD_CLOEXEC on the copy
+    ::execv(program.c_str(), cargs.data());
+    ::_exit(127);  // exec failed: the host sees the peer exit with 127
+  }
+  if (pid_ < 0) rc = program.empty() ? ENOENT : errno;
   ::close(in[0]);
   ::close(out[1]);
   to_peer_ = in[1];
