@@ -9,7 +9,10 @@ for the same targets (loop, link, SIL comparison and outputs).
 
   bench/hil/link_bench.py [--root DIR] [--steps N] [--targets host,aarch64,...]
 """
-import argparse, os, statistics, struct, subprocess, sys, tempfile, time, zlib
+import argparse, os, statistics, struct, subprocess, sys, tempfile, time
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tests", "reference", "link"))
+from link_frames import Peer, header  # noqa: E402  (the framing, independent of srpctl::link)
 
 EMULATORS = {
     "host": ("host", "", []),
@@ -22,67 +25,6 @@ EMULATORS = {
                                          "-semihosting-config", "enable=on,target=native", "-chardev",
                                          "stdio,id=link,mux=off,signal=off", "-serial", "chardev:link", "-kernel"]),
 }
-
-
-def cobs(block):
-    out, run = bytearray(), bytearray()
-    for i, b in enumerate(block):
-        if b == 0:
-            out += bytes([len(run) + 1]) + run
-            run = bytearray()
-        else:
-            run.append(b)
-            if len(run) == 254 and i + 1 < len(block):
-                out += b"\xff" + run
-                run = bytearray()
-    return bytes(out + bytes([len(run) + 1]) + run)
-
-
-def uncobs(enc):
-    out, i = bytearray(), 0
-    while i < len(enc):
-        c = enc[i]
-        out += enc[i + 1:i + c]
-        i += c
-        if c != 0xFF and i < len(enc):
-            out.append(0)
-    return bytes(out)
-
-
-def frame(payload):
-    return b"\0" + cobs(payload + struct.pack("<I", zlib.crc32(payload))) + b"\0"
-
-
-class Peer:
-    def __init__(self, argv):
-        self.p = subprocess.Popen(argv, stdin=subprocess.PIPE, stdout=subprocess.PIPE, bufsize=0)
-        self.buf = b""
-
-    def send(self, payload):
-        self.p.stdin.write(frame(payload))
-
-    def receive(self):
-        while True:
-            while b"\0" in self.buf:
-                enc, self.buf = self.buf.split(b"\0", 1)
-                if enc:
-                    block = uncobs(enc)
-                    payload, crc = block[:-4], struct.unpack("<I", block[-4:])[0]
-                    if zlib.crc32(payload) != crc:
-                        raise RuntimeError("bad CRC from the peer")
-                    return payload
-            chunk = os.read(self.p.stdout.fileno(), 4096)
-            if not chunk:
-                raise RuntimeError("the peer closed the link")
-            self.buf += chunk
-
-    def close(self):
-        self.p.kill()
-        self.p.wait()
-
-
-def header(t, seq):
-    return struct.pack("<BBI", 1, t, seq)
 
 
 def bench_link(argv, steps):

@@ -2,29 +2,10 @@
 """Writes the fuzzer's seed corpus (tests/fuzz/corpus/): one valid frame of each message type of
 docs/protocol.md and a stream of all of them with trailing noise, built with zlib's CRC-32 and a COBS
 written from Cheshire & Baker (independently of srpctl::link), so the fuzzer starts past the CRC check."""
-import os, struct, zlib
+import os, struct, sys
 
-
-def cobs(block):
-    out, run = bytearray(), bytearray()
-    for i, b in enumerate(block):
-        if b == 0:
-            out += bytes([len(run) + 1]) + run
-            run = bytearray()
-        else:
-            run.append(b)
-            if len(run) == 254 and i + 1 < len(block):
-                out += b"\xff" + run
-                run = bytearray()
-    return bytes(out + bytes([len(run) + 1]) + run)
-
-
-def frame(payload):
-    return b"\0" + cobs(payload + struct.pack("<I", zlib.crc32(payload))) + b"\0"
-
-
-def header(t, seq):
-    return struct.pack("<BBI", 1, t, seq)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "reference", "link"))
+from link_frames import frame, header  # noqa: E402  (the framing, independent of srpctl::link)
 
 
 messages = {

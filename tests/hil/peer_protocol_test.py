@@ -7,60 +7,18 @@ stepped without measurements, RESET, a repeated HELLO that does not reset.
 
   peer_protocol_test.py PEER SHA256
 """
-import os, select, struct, subprocess, sys, zlib
+import os, struct, sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "reference", "link"))
+import link_frames  # noqa: E402  (the framing, independent of srpctl::link)
 
 
-def cobs(block):
-    out, run = bytearray(), bytearray()
-    for i, b in enumerate(block):
-        if b == 0:
-            out += bytes([len(run) + 1]) + run
-            run = bytearray()
-        else:
-            run.append(b)
-            if len(run) == 254 and i + 1 < len(block):
-                out += b"\xff" + run
-                run = bytearray()
-    return bytes(out + bytes([len(run) + 1]) + run)
-
-
-def uncobs(enc):
-    out, i = bytearray(), 0
-    while i < len(enc):
-        c = enc[i]
-        out += enc[i + 1:i + c]
-        i += c
-        if c != 0xFF and i < len(enc):
-            out.append(0)
-    return bytes(out)
-
-
-class Peer:
-    def __init__(self, argv):
-        self.p = subprocess.Popen(argv, stdin=subprocess.PIPE, stdout=subprocess.PIPE, bufsize=0)
-        self.buf = b""
-        self.raw = []
-
+class Peer(link_frames.Peer):
     def send(self, t, seq, body=b"", version=1):
-        payload = struct.pack("<BBI", version, t, seq) + body
-        self.p.stdin.write(b"\0" + cobs(payload + struct.pack("<I", zlib.crc32(payload))) + b"\0")
+        super().send(link_frames.header(t, seq, version) + body)
 
     def receive(self, timeout=5.0):
-        """The next payload, or None when nothing arrives within the timeout."""
-        while True:
-            while b"\0" in self.buf:
-                enc, self.buf = self.buf.split(b"\0", 1)
-                if enc:
-                    block = uncobs(enc)
-                    assert zlib.crc32(block[:-4]) == struct.unpack("<I", block[-4:])[0], "bad CRC from the peer"
-                    self.raw.append(enc)
-                    return block[:-4]
-            r, _, _ = select.select([self.p.stdout], [], [], timeout)
-            if not r:
-                return None
-            chunk = os.read(self.p.stdout.fileno(), 4096)
-            assert chunk, "the peer closed the link"
-            self.buf += chunk
+        return super().receive(timeout)
 
 
 def measurement(k, valid, y):
