@@ -243,16 +243,16 @@ int run(const RunOptions& o) {
       hs::append_number(sample_time, scenario.sample_time_s);
       for (const hs::MethodResult& r : results) {
         if (r.method == hs::Method::open_loop) continue;  // no firmware
-        const std::string stem = mission.mission.name + "-" + hs::to_string(r.method) + "-" + hs::lane_name(arith);
+        const std::string stem = mission.mission.name + "-" + hs::to_string(r.method) + "-" + std::string(ms::to_string(arith));
         std::string command = "hostsim run " + std::filesystem::path(o.mission_file).filename().string() +
-                              " --method " + hs::to_string(r.method) + " --arith " + hs::lane_name(arith);
+                              " --method " + hs::to_string(r.method) + " --arith " + std::string(ms::to_string(arith));
         if (o.steps != hs::kWholeHorizon) command += " --steps " + std::to_string(o.steps);
         if (!o.sensor_faults.empty()) command += " --sensor-faults " + o.sensor_faults;
         const hs::GoldenTrace g = hs::golden_trace(
             r, {"golden trace: " + command,
                 "mission " + mission.mission.name + ", file sha256 " + sha + ", " +
                     std::to_string(scenario.samples + 1) + " steps of " + sample_time + " s, tables " + r.gains_source,
-                "replayed by: replay_<mission> TRACE " + std::string(hs::lane_name(arith)) + " (prints " + stem +
+                "replayed by: replay_<mission> TRACE " + std::string(ms::to_string(arith)) + " (prints " + stem +
                     ".expected)"});
         files.emplace_back(stem + ".trace", g.trace);
         files.emplace_back(stem + ".expected", g.expected);

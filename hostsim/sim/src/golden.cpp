@@ -114,18 +114,6 @@ void check_sensor_faults(const std::vector<SensorFault>& faults, const Scenario&
   }
 }
 
-const char* lane_name(mission::Arithmetic a) {
-  switch (a) {
-    case mission::Arithmetic::float64:
-      return "double";
-    case mission::Arithmetic::float32:
-      return "float";
-    case mission::Arithmetic::q31:
-      return "q31";
-  }
-  return "?";
-}
-
 GoldenTrace golden_trace(const MethodResult& r, const std::vector<std::string>& comments) {
   const Trace& tr = r.trace;
   const Trace::FirmwareIo& io = tr.io;
@@ -134,7 +122,7 @@ GoldenTrace golden_trace(const MethodResult& r, const std::vector<std::string>& 
       io.y.size() != rows * static_cast<std::size_t>(tr.ny) ||
       io.command.size() != rows * static_cast<std::size_t>(tr.nu))
     throw std::logic_error("golden_trace: the run has no complete firmware record (Scenario::record_firmware_io)");
-  const std::string lane = lane_name(r.arithmetic);
+  const std::string lane(mission::to_string(r.arithmetic));
   GoldenTrace g;
   g.trace = "srpctl-trace 1\n";
   for (const std::string& c : comments) g.trace += "# " + c + "\n";

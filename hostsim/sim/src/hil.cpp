@@ -266,10 +266,11 @@ HilRun fly_hil(const Scenario& s, const mission::Mission& m, Method method, miss
       for (std::size_t j = 0; j < nu; ++j) out.command(static_cast<Eigen::Index>(j)) = cmd.u[j];
       out.estimate.resize(static_cast<Eigen::Index>(nz));
       for (std::size_t i = 0; i < nz; ++i) out.estimate(static_cast<Eigen::Index>(i)) = cmd.z[i] * unit[i];
-      out.used = (cmd.status >> 17) & 1u;
-      out.rejection = static_cast<std::uint8_t>(cmd.status & 0xFFu);
-      out.degraded = (cmd.status >> 16) & 1u;
-      out.saturated = (cmd.status >> 8) & 0xFFu;
+      const fw::StepStatus st = fw::status_from_word(cmd.status);
+      out.used = st.measurement_used;
+      out.rejection = static_cast<std::uint8_t>(st.rejection);
+      out.degraded = st.degraded;
+      out.saturated = static_cast<std::uint32_t>(st.saturated);
       out.status_word = cmd.status;
       for (std::size_t i = 0; i < ln::kStepCounterCount; ++i) report.firmware[i] = cmd.step_counters[i];
       for (std::size_t i = 0; i < ln::kPeerCounterCount; ++i) report.peer[i] = cmd.peer_counters[i];

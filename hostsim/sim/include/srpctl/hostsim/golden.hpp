@@ -10,9 +10,6 @@
 
 namespace srpctl::hostsim {
 
-/// The replay's name of an arithmetic lane: "double", "float" or "q31".
-const char* lane_name(mission::Arithmetic arithmetic);
-
 struct GoldenTrace {
   std::string trace;     // "srpctl-trace 1", the comment lines, one m line per step
   std::string expected;  // one u line per step, the n line, the digest line
