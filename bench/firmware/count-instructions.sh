@@ -7,8 +7,8 @@
 #   "in step"     every executed instruction outside main: the step and everything it calls, library
 #                 code included (the soft-float routines of double, memcpy, out-of-line helpers).
 # From the linked image: "step code", the flash of every function the step executed (from the trace)
-# and of every srpctl::fw function except check_tables (cold paths the run did not take included); the
-# one-time check_tables of construction is listed apart ("check"); "tables", the Gains object; RAM:
+# and of every srpctl::fw function except check_tables and its Headroom helper (cold paths the run did
+# not take included); that one-time check of construction is listed apart ("check"); "tables", the Gains object; RAM:
 # "controller", g_controller's symbol, and "stack", the frames of the step's functions summed
 # (-fstack-usage; an upper bound of the deepest path). "libraries" names the library functions in
 # "step code". Images: the cortex-m4f preset's -O3, and "_os" the same step at -Os.
@@ -74,9 +74,13 @@ in_step = (outside100 - outside0) // 100
 # The step's functions: those the 100-step run executed at least 100 instructions more of than the
 # 0-step run (one or more per step; start-up and exit run in both, their memcpy of .data differs by a
 # few words between the images), and every firmware function but check_tables.
+# The one-time check of construction: check_tables and its Headroom helper.
+def construction_check(name):
+    return "check_tables" in name or "::Headroom::" in name
+
 executed0_by_name = {f[2]: n for f, n in executed0.items()}
 step_funcs = {f for f, n in executed100.items() if n >= executed0_by_name.get(f[2], 0) + 100 and f[2] != "main"}
-step_funcs |= {f for f in funcs if "srpctl::fw::" in f[2] and "check_tables" not in f[2]}
+step_funcs |= {f for f in funcs if "srpctl::fw::" in f[2] and not construction_check(f[2])}
 code = sum(f[1] for f in step_funcs)
 libraries = sorted({f[2] for f in step_funcs if "srpctl::fw::" not in f[2] and "step_once" not in f[2]})
 check = tables = ram = 0
@@ -87,13 +91,13 @@ for line in open(log + "/nm_100"):
     size, name = int(parts[1], 16), parts[3]
     if "gains::paper::k" in name:
         tables += size
-    elif "check_tables" in name:
+    elif construction_check(name):
         check += size
     elif "g_controller" in name:
         ram += size
 stack = 0
 for line in open(su):
-    if "step_once" in line or ("ObserverController" in line and "check_tables" not in line) or "QHeadroomAccumulator" in line:
+    if "step_once" in line or ("ObserverController" in line and not construction_check(line)) or "QHeadroomAccumulator" in line:
         stack += int(line.split()[-2])
 print("%-8s %10d %9d %8d B %8d B %6d B %8d B %6d B  %s" % (
     arithmetic, per_step, in_step, code, check, tables, ram, stack, " ".join(libraries) or "-"))

@@ -1,5 +1,6 @@
 // Q-format fixed point (firmware/include/srpctl/firmware/fixed_point.hpp) against independent
-// references: std::llround (ties away from zero) for conversions, native __int128 for exact products
+// references: std::floor(x + 1/2) in long double (to nearest, ties toward +infinity) for conversions, native
+// __int128 for exact products
 // and sums, x87 long double (64-bit significand: exact for one int32*int32) for the 0.5 LSB bound.
 #include <catch2/catch.hpp>
 
@@ -26,12 +27,12 @@ std::int32_t clamp_i128(i128 v) {
   return static_cast<std::int32_t>(v);
 }
 
-// round(v / 2^s), ties away from zero, by native 128-bit arithmetic: the reference for the firmware's
+// round(v / 2^s) = floor((v + 2^(s-1)) / 2^s), to nearest, ties toward +infinity, by native 128-bit
+// arithmetic (an arithmetic shift is a floor division in GCC): the reference for the firmware's
 // hand-built 128-bit accumulator.
 i128 round_shift_ref(i128 v, int s) {
   if (s == 0) return v;
-  const i128 half = i128{1} << (s - 1);
-  return v >= 0 ? (v + half) >> s : -((-v + half) >> s);
+  return (v + (i128{1} << (s - 1))) >> s;
 }
 
 std::int32_t random_raw(std::mt19937_64& rng) {
@@ -46,20 +47,22 @@ std::int32_t random_raw(std::mt19937_64& rng) {
 
 }  // namespace
 
-TEMPLATE_TEST_CASE("from_double rounds to nearest, ties away from zero, as llround", "[fixed]",
+TEMPLATE_TEST_CASE("from_double rounds to nearest, ties toward plus infinity", "[fixed]",
                    Q<31>, Q<24>, Q<20>, Q<15>, Q<0>) {
   constexpr int F = TestType::kFracBits;
   std::mt19937_64 rng(1);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   for (int i = 0; i < 20000; ++i) {
     const double v = unit(rng) * std::ldexp(1.0, 31 - F) * 0.999;
-    const long long expected = std::llround(std::ldexp(v, F));
+    // x87 long double: v 2^F + 1/2 is exact (64-bit significand), so floor is the true rounding.
+    const auto expected = static_cast<long long>(std::floor(std::ldexp(static_cast<long double>(v), F) + 0.5L));
     REQUIRE(TestType::from_double(v).raw() == expected);
   }
-  for (std::int64_t k = -1000; k <= 1000; ++k) {  // exact ties k + 1/2 LSB
+  for (std::int64_t k = -1000; k <= 1000; ++k) {  // exact ties k + 1/2 LSB: up to k + 1, also below zero
     const double tie = std::ldexp(static_cast<double>(k) + 0.5, -F);
-    const std::int64_t away = k >= 0 ? k + 1 : k;
-    REQUIRE(TestType::from_double(tie).raw() == away);
+    REQUIRE(TestType::from_double(tie).raw() == k + 1);
+    // and just off the tie, to the nearer neighbour on each side
+    REQUIRE(TestType::from_double(std::nextafter(tie, -1e9)).raw() == k);
   }
 }
 
@@ -133,12 +136,11 @@ TEMPLATE_TEST_CASE("products round once to 0.5 LSB of the output and saturate", 
   }
 }
 
-TEST_CASE("product ties round away from zero", "[fixed]") {
+TEST_CASE("product ties round toward plus infinity", "[fixed]") {
   const auto half = Q<31>::from_raw(1 << 30);  // 0.5
   for (std::int32_t k = -50; k <= 50; ++k) {
-    const auto odd = Q<31>::from_raw(2 * k + 1);  // (2k+1) LSB; times 0.5 is a tie
-    const std::int32_t away = 2 * k + 1 > 0 ? k + 1 : k;
-    REQUIRE(srpctl::fw::mul<Q<31>>(half, odd).raw() == away);
+    const auto odd = Q<31>::from_raw(2 * k + 1);  // (2k+1) LSB; times 0.5 is the tie k + 1/2
+    REQUIRE(srpctl::fw::mul<Q<31>>(half, odd).raw() == k + 1);
   }
 }
 
@@ -191,24 +193,24 @@ TEST_CASE("int64 headroom sums equal the exact sums up to the bound, most negati
   using srpctl::fw::QHeadroomAccumulator;
   // Q30 value + Q31 * Q30 products at F = 61, result Q30 (shift 31): bound sum <= 2^63 - 1 - 2^30.
   // Value term -2^31 (2^62 in sum units) and one product INT32_MAX * INT32_MIN: |sum| = 2^63 - 2^31.
-  QHeadroomAccumulator<61> fast;
+  QHeadroomAccumulator<61, 30> fast(Q<30>::from_raw(kMin));
   srpctl::fw::QAccumulator<61> exact;
-  fast.add(Q<30>::from_raw(kMin));
   exact.add(Q<30>::from_raw(kMin));
   fast.mac(Q<31>::from_raw(kMax), Q<30>::from_raw(kMin));
   exact.mac(Q<31>::from_raw(kMax), Q<30>::from_raw(kMin));
   CHECK(fast.result<Q<30>>() == exact.result<Q<30>>());
   CHECK(fast.result<Q<30>>() == Q<30>::min());  // -2^32 + 1 in Q30: saturates
   // The same magnitude positive, through the subtracted sum: -(INT32_MIN * INT32_MAX) - INT32_MIN.
-  QHeadroomAccumulator<61> fast_neg;
-  fast_neg.add(Q<30>::from_raw(kMax));
+  QHeadroomAccumulator<61, 30> fast_neg(Q<30>::from_raw(kMax));
   fast_neg.msc(Q<31>::from_raw(kMin), Q<30>::from_raw(kMax));
   srpctl::fw::QAccumulator<61> exact_neg;
   exact_neg.add(Q<30>::from_raw(kMax));
   exact_neg.msc(Q<31>::from_raw(kMin), Q<30>::from_raw(kMax));
   CHECK(fast_neg.result<Q<30>>() == exact_neg.result<Q<30>>());
+  CHECK(fast_neg.result<Q<30>>() == Q<30>::max());
   // Random operands within the bound (two products, |raw| < 2^30 each): every rounding, ties and
-  // both signs, equal to the exact reference.
+  // both signs, equal to the exact reference; the value term as the start of the sum (the step's
+  // form, rounding constant or-ed in) and added later, for result shifts 31 and 32.
   std::mt19937_64 rng(0x4EAD5EEDull);
   for (int trial = 0; trial < 20000; ++trial) {
     const auto a = Q<31>::from_raw(random_raw(rng) / 2);
@@ -216,17 +218,51 @@ TEST_CASE("int64 headroom sums equal the exact sums up to the bound, most negati
     const auto x = Q<30>::from_raw(random_raw(rng));
     const auto y = Q<30>::from_raw(random_raw(rng));
     const auto v = Q<30>::from_raw(random_raw(rng));
-    QHeadroomAccumulator<61> f;
     srpctl::fw::QAccumulator<61> e;
-    f.add(v);
     e.add(v);
-    f.mac(a, x);
     e.mac(a, x);
-    f.msc(b, y);
     e.msc(b, y);
-    REQUIRE(f.result<Q<30>>() == e.result<Q<30>>());
-    REQUIRE(f.result<Q<29>>() == e.result<Q<29>>());
+    QHeadroomAccumulator<61, 30> started(v);
+    started.mac(a, x);
+    started.msc(b, y);
+    REQUIRE(started.result<Q<30>>() == e.result<Q<30>>());
+    QHeadroomAccumulator<61, 29> added;
+    added.mac(a, x);
+    added.add(v);
+    added.msc(b, y);
+    REQUIRE(added.result<Q<29>>() == e.result<Q<29>>());
   }
+}
+
+TEST_CASE("int64 headroom sums round ties toward plus infinity at every result shift", "[fixed]") {
+  using srpctl::fw::QHeadroomAccumulator;
+  // Sums that are exact ties k + 1/2 (and k/2 + 1/4, no tie) at result shifts 0 (no rounding), 1, 31,
+  // 32 (the high word) and 40.
+  const auto one = Q<0>::from_raw(1);
+  for (std::int32_t k = -40; k <= 40; ++k) {
+    QHeadroomAccumulator<31, 0> s31;
+    s31.mac(Q<0>::from_raw(2 * k + 1), Q<31>::from_raw(1 << 30));  // (2k+1) 2^30 / 2^31 = k + 1/2
+    REQUIRE(s31.result<Q<0>>().raw() == k + 1);
+    QHeadroomAccumulator<1, 0> s1;
+    s1.mac(one, Q<1>::from_raw(2 * k + 1));  // k + 1/2
+    REQUIRE(s1.result<Q<0>>().raw() == k + 1);
+    QHeadroomAccumulator<32, 0> s32;
+    s32.mac(Q<1>::from_raw(2 * k + 1), Q<31>::from_raw(1 << 30));  // (2k+1) 2^30 / 2^32: k/2 + 1/4 ...
+    REQUIRE(s32.result<Q<0>>().raw() == static_cast<std::int32_t>(round_shift_ref((2 * i128{k} + 1) << 30, 32)));
+    QHeadroomAccumulator<32, 0> s32_tie(Q<0>::from_raw(k));
+    s32_tie.mac(Q<1>::from_raw(1), Q<31>::from_raw(kMin));  // k - 1/2 exactly: a tie at the high word
+    REQUIRE(s32_tie.result<Q<0>>().raw() == k);
+    QHeadroomAccumulator<40, 0> s40;
+    s40.mac(Q<9>::from_raw((2 * k + 1) * 256), Q<31>::from_raw(kMin));  // -(2k+1) 2^39 / 2^40 = -k - 1/2
+    REQUIRE(s40.result<Q<0>>().raw() == -k);
+    QHeadroomAccumulator<0, 0> s0(Q<0>::from_raw(k));
+    s0.mac(one, one);
+    REQUIRE(s0.result<Q<0>>().raw() == k + 1);
+  }
+  // Shift 32 and more never saturate: the extremes of the int64 sum land on the int32 ends.
+  QHeadroomAccumulator<62, 30> top;
+  top.mac(Q<31>::from_raw(kMin), Q<31>::from_raw(kMin));  // 2^62: 2^62 / 2^32 = 2^30
+  CHECK(top.result<Q<30>>().raw() == 1 << 30);
 }
 
 TEST_CASE("sqrt_ceil and ratio_q32 are exact at their ends", "[fixed]") {

@@ -95,8 +95,8 @@ void conversion_cases(Runner& run, SplitMix64& rng) {
 // Results that are exact by construction: a wrong value here is a wrong arithmetic, not a rounding.
 void exact_checks(Runner& run) {
   run.check(Q<31>::from_double(0.5).raw() == (1 << 30), "Q31 0.5 is 2^30");
-  run.check(Q<0>::from_double(2.5).raw() == 3, "tie 2.5 rounds away from zero to 3");
-  run.check(Q<0>::from_double(-2.5).raw() == -3, "tie -2.5 rounds away from zero to -3");
+  run.check(Q<0>::from_double(2.5).raw() == 3, "tie 2.5 rounds up to 3");
+  run.check(Q<0>::from_double(-2.5).raw() == -2, "tie -2.5 rounds up to -2");
   run.check(Q<31>::from_double(1.0) == Q<31>::max(), "Q31 1.0 saturates to max");
   run.check(Q<31>::from_double(-1.0) == Q<31>::min(), "Q31 -1.0 is min exactly");
   run.check((-Q<31>::min()) == Q<31>::max(), "negating min saturates to max");
@@ -105,8 +105,8 @@ void exact_checks(Runner& run) {
   run.check(srpctl::fw::mul<Q<31>>(Q<31>::min(), Q<31>::min()) == Q<31>::max(), "min*min saturates to max");
   run.check(srpctl::fw::mul<Q<31>>(Q<31>::from_raw(1 << 30), Q<31>::from_raw(3)).raw() == 2,
             "0.5 * 3 LSB = 1.5 LSB rounds to 2");
-  run.check(srpctl::fw::mul<Q<31>>(Q<31>::from_raw(1 << 30), Q<31>::from_raw(-3)).raw() == -2,
-            "0.5 * -3 LSB = -1.5 LSB rounds to -2");
+  run.check(srpctl::fw::mul<Q<31>>(Q<31>::from_raw(1 << 30), Q<31>::from_raw(-3)).raw() == -1,
+            "0.5 * -3 LSB = -1.5 LSB rounds up to -1");
   const Vec<Q<31>, 4> big{Q<31>::min(), Q<31>::min(), Q<31>::min(), Q<31>::min()};
   const Vec<Q<31>, 4> alt{Q<31>::min(), Q<31>::min(), Q<31>::max(), Q<31>::max()};
   run.check(srpctl::fw::dot<Q<31>>(big, big) == Q<31>::max(), "4 * (min*min) saturates, no wrap");

@@ -15,8 +15,12 @@ namespace {
 
 constexpr double kRawMax = 2147483647.0;  // 2^31 - 1
 
-// round half away from zero, as the firmware's Q<F>::from_double.
-double round_away(double v) { return v < 0 ? -std::floor(-v + 0.5) : std::floor(v + 0.5); }
+// To nearest, ties toward +infinity, as the firmware's Q<F>::from_double (fixed_point.hpp): the floor and
+// the exact fraction v - floor(v) (floor(v + 1/2) would round 0.5 - 2^-54 up).
+double round_nearest(double v) {
+  const double f = std::floor(v);
+  return v - f >= 0.5 ? f + 1.0 : f;
+}
 
 // Quantizes at the most fractional bits that hold the largest entry, at most max_frac_bits.
 QuantizedMatrix quantize_matrix(const std::string& name, const Eigen::MatrixXd& scaled, int max_frac_bits = 31) {
@@ -27,7 +31,7 @@ QuantizedMatrix quantize_matrix(const std::string& name, const Eigen::MatrixXd& 
   int f = max_frac_bits;
   if (q.max_abs > 0.0) {
     // The most fractional bits that keep round(max_abs * 2^F) within int32.
-    while (f >= 0 && round_away(std::ldexp(q.max_abs, f)) > kRawMax) --f;
+    while (f >= 0 && round_nearest(std::ldexp(q.max_abs, f)) > kRawMax) --f;
     if (f < 0) {
       throw control::InfeasibleError("fixed point: the scaled " + name + " table has an entry of " +
                                      std::to_string(q.max_abs) +
@@ -35,7 +39,7 @@ QuantizedMatrix quantize_matrix(const std::string& name, const Eigen::MatrixXd& 
     }
   }
   q.frac_bits = f;
-  q.raw = scaled.unaryExpr([f](double v) { return round_away(std::ldexp(v, f)); });
+  q.raw = scaled.unaryExpr([f](double v) { return round_nearest(std::ldexp(v, f)); });
   q.max_error = scaled.size() == 0 ? 0.0 : (std::ldexp(1.0, -f) * q.raw - scaled).cwiseAbs().maxCoeff();
   return q;
 }
@@ -198,14 +202,14 @@ QuantizedDesign quantize(const Design& d, const mission::Mission& m) {
   const Eigen::VectorXd u_max_si =
       m.actuators.max_acceleration_m_s2 ? *m.actuators.max_acceleration_m_s2 : out.command_range;
   out.u_max_raw = (u_max_si.cwiseQuotient(out.command_range) * std::ldexp(1.0, kSignalFracBits))
-                      .unaryExpr([](double v) { return std::min(round_away(v), kRawMax); });
+                      .unaryExpr([](double v) { return std::min(round_nearest(v), kRawMax); });
   out.y_max_raw = Eigen::VectorXd::Constant(p, std::ldexp(1.0, kSignalFracBits));  // the declared range itself
   const double gate_si = fw.innovation_gate_m ? *fw.innovation_gate_m : std::numeric_limits<double>::infinity();
   out.gate_raw = (gate_si * out.measurement_scale * std::ldexp(1.0, kSignalFracBits))
-                     .unaryExpr([](double v) { return std::min(round_away(v), kRawMax); });
+                     .unaryExpr([](double v) { return std::min(round_nearest(v), kRawMax); });
   out.norm_limited = m.actuators.max_norm_m_s2.has_value();
   const double s_ref = out.command_range.maxCoeff();
-  out.norm_weight_raw = (out.command_range / s_ref * std::ldexp(1.0, kSignalFracBits)).unaryExpr(&round_away);
+  out.norm_weight_raw = (out.command_range / s_ref * std::ldexp(1.0, kSignalFracBits)).unaryExpr(&round_nearest);
   out.max_norm_raw = out.norm_limited
                          ? std::min(std::floor(*m.actuators.max_norm_m_s2 / s_ref * std::ldexp(1.0, kSignalFracBits)), kRawMax)
                          : 0.0;

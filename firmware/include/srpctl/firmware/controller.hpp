@@ -377,8 +377,7 @@ class ObserverController {
                                      Product<typename Formats::Gamma, Command>>;
     Vec<State, NX> x{};
     SRPCTL_UNROLL for (std::size_t r = 0; r < NX; ++r) {
-      Sum acc;
-      acc.add(z[r]);
+      Sum acc(z[r]);
       SRPCTL_UNROLL for (std::size_t c = 0; c < N; ++c) acc.mac(g.phi_minus_i[r][c], z[c]);
       SRPCTL_UNROLL for (std::size_t c = 0; c < NU; ++c) acc.mac(g.gamma[r][c], u_applied[c]);
       x[r] = acc.result();
@@ -392,8 +391,7 @@ class ObserverController {
     using Sum = HeadroomAccumulation<Measurement, Product<typename Formats::C, State>>;
     bool within = true;
     SRPCTL_UNROLL for (std::size_t i = 0; i < NY; ++i) {
-      Sum acc;
-      acc.add(y[i]);
+      Sum acc(y[i]);
       SRPCTL_UNROLL for (std::size_t c = 0; c < NX; ++c) acc.msc(g.c[i][c], zbar[c]);
       e[i] = acc.result();
       if (beyond(e[i], g.innovation_gate[i])) within = false;
@@ -420,8 +418,7 @@ class ObserverController {
   static void correct(const GainsType& g, Vec<State, N>& z, const Vec<Measurement, NY>& e) {
     using Sum = HeadroomAccumulation<State, Product<typename Formats::L, Measurement>>;
     SRPCTL_UNROLL for (std::size_t r = 0; r < N; ++r) {
-      Sum acc;
-      acc.add(z[r]);
+      Sum acc(z[r]);
       SRPCTL_UNROLL for (std::size_t i = 0; i < NY; ++i) acc.mac(g.l[r][i], e[i]);
       z[r] = acc.result();
     }

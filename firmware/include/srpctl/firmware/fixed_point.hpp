@@ -4,8 +4,11 @@
 //   range       [-2^(31-F), 2^(31-F) - 2^-F]
 //   resolution  2^-F (one LSB)
 //
-// Rounding: every operation that drops bits rounds to nearest, ties away from zero (as std::lround):
-//   round(x) = sign(x) * floor(|x| + 1/2).
+// Rounding: every operation that drops bits rounds to nearest, ties toward +infinity:
+//   round(x) = floor(x + 1/2)
+// (MATLAB Fixed-Point Designer's "Nearest", the rounding of Arm's SMMULR and VQRDMULH). It is the one
+// rounding that costs nothing in an int64 sum: the sum starts at the constant 1/2 LSB and the result
+// is an arithmetic shift (QHeadroomAccumulator); ties away from zero would cost a sign test per sum.
 // Saturation: every result outside the int32 range is clamped to INT32_MIN or INT32_MAX; nothing wraps.
 // No operation here can execute a signed integer overflow for any input: products of two int32 are
 // exact in int64 (|a*b| <= 2^62), sums are formed in int64 from int32 operands or in the 128-bit
@@ -56,35 +59,28 @@ struct Wide {
 
   constexpr bool negative() const { return (hi >> 63) != 0; }
 
-  // round(*this / 2^shift) (ties away from zero), saturated to int32. 0 <= shift <= 63.
+  // floor((*this + 2^(shift-1)) / 2^shift): to nearest, ties toward +infinity, saturated to int32.
+  // 0 <= shift <= 63. The biased value stays below 2^127 in magnitude (QAccumulator's capacity).
   constexpr std::int32_t round_shift_saturate(int shift) const {
-    const bool neg = negative();
-    // Magnitude as an unsigned 128-bit number. |value| <= 2^127, which fits.
-    std::uint64_t m_hi = hi;
-    std::uint64_t m_lo = lo;
-    if (neg) {
-      m_hi = ~m_hi;
-      m_lo = ~m_lo;
-      m_lo = m_lo + 1u;
-      if (m_lo == 0u) m_hi = m_hi + 1u;
-    }
+    std::uint64_t h = hi;
+    std::uint64_t l = lo;
     if (shift > 0) {
       const unsigned s = static_cast<unsigned>(shift);
-      const std::uint64_t half = std::uint64_t{1} << (s - 1u);
-      const std::uint64_t sum = m_lo + half;
-      if (sum < m_lo) m_hi = m_hi + 1u;
-      m_lo = sum;
-      m_lo = (m_lo >> s) | (m_hi << (64u - s));
-      m_hi = m_hi >> s;
+      const std::uint64_t sum = l + (std::uint64_t{1} << (s - 1u));
+      if (sum < l) h = h + 1u;
+      l = (sum >> s) | (h << (64u - s));
+      // arithmetic shift of the high word: the sign bit fills the s vacated bits
+      h = (h >> s) | ((h >> 63) != 0 ? ~(~std::uint64_t{0} >> s) : std::uint64_t{0});
     }
+    // The value h:l fits int32 iff h is its sign fill and l lies within the int32 range of it.
     constexpr std::uint64_t kMaxPositive = 0x7FFFFFFFu;
-    constexpr std::uint64_t kMaxNegative = 0x80000000u;
-    if (!neg) {
-      if (m_hi != 0u || m_lo > kMaxPositive) return std::numeric_limits<std::int32_t>::max();
-      return static_cast<std::int32_t>(m_lo);
+    constexpr std::uint64_t kMinNegative = 0xFFFFFFFF80000000u;  // -2^31 in 64 bits
+    if ((h >> 63) == 0) {
+      if (h != 0u || l > kMaxPositive) return std::numeric_limits<std::int32_t>::max();
+      return static_cast<std::int32_t>(l);
     }
-    if (m_hi != 0u || m_lo >= kMaxNegative) return std::numeric_limits<std::int32_t>::min();
-    return static_cast<std::int32_t>(-static_cast<std::int64_t>(m_lo));
+    if (h != ~std::uint64_t{0} || l < kMinNegative) return std::numeric_limits<std::int32_t>::min();
+    return static_cast<std::int32_t>(-static_cast<std::int64_t>(~l + 1u));  // l - 2^64, in [-2^31, -1]
   }
 };
 
@@ -168,19 +164,19 @@ class Q {
   /// Exact: every int32 / 2^F is a double.
   constexpr double to_double() const { return static_cast<double>(raw_) / detail::pow2(F); }
 
-  /// round(v * 2^F), ties away from zero, saturated to the range; NaN maps to zero.
+  /// round(v * 2^F) = floor(v * 2^F + 1/2), ties toward +infinity, saturated to the range; NaN maps to zero.
   /// Callers that must know about NaN or saturation check the input first (see `fits`).
   static constexpr Q from_double(double v) {
     if (v != v) return Q{};
     const double scaled = v * detail::pow2(F);  // exact: scaling by a power of two
     if (scaled >= 2147483647.5) return max();
     if (scaled < -2147483648.5) return min();
-    // |scaled| < 2^31 + 1/2, so the truncation fits int64 and scaled - t is exact.
-    const auto t = static_cast<std::int64_t>(scaled);
-    const double frac = scaled - static_cast<double>(t);
-    std::int64_t r = t;
-    if (frac >= 0.5) r = t + 1;
-    if (frac <= -0.5) r = t - 1;
+    // |scaled| < 2^31 + 1/2, so its floor fits int64 (the truncation, less one below a negative
+    // fraction) and the fraction scaled - floor is exact; scaled + 1/2 would not be (0.5 - 2^-54 + 0.5
+    // rounds to 1).
+    auto r = static_cast<std::int64_t>(scaled);
+    if (static_cast<double>(r) > scaled) r = r - 1;
+    if (scaled - static_cast<double>(r) >= 0.5) r = r + 1;
     return from_raw(detail::saturate_int64(r));
   }
 
@@ -264,10 +260,11 @@ class QAccumulator {
   detail::Wide acc_{};
 };
 
-/// Fast accumulator of a sum of Q-format products and values at F fractional bits, in int64: what the
-/// control step uses (one SMLAL per product on Cortex-M). It gives the same bits as QAccumulator, the
-/// exact 128-bit one, under a precondition on the operands that the step's tables guarantee
-/// (headroom.hpp checks it; gaingen chooses the coefficient formats so that it holds):
+/// Fast accumulator of a sum of Q-format products and values at F fractional bits, in int64, rounded
+/// into Q<FOut> (FOut <= F): what the control step uses (one SMLAL per product on Cortex-M). It gives
+/// the same bits as QAccumulator, the exact 128-bit one, under a precondition on the operands that the
+/// step's tables guarantee (ObserverController::check_tables; gaingen chooses the coefficient formats so
+/// that it holds):
 ///
 ///   Headroom: let s = F - FOut be the shift of the result. Every partial sum, in units of 2^-F, stays
 ///   within |sum| <= 2^63 - 1 - 2^(s-1).
@@ -276,22 +273,30 @@ class QAccumulator {
 /// |raw| <= 2^31, a sum of one value term v (format FV) and products m_c * x_c (formats FM_c, FX_c) is
 /// bounded by 2^31 * (2^(F - FV) + sum_c |m_c raw| 2^(F - FM_c - FX_c)), which the check holds below
 /// 2^63 - 1 - 2^(s-1). Each term alone is below that bound too, so shifting a term into the scale (a
-/// multiplication by 2^k) never overflows either, and the rounding below adds at most 2^(s-1).
+/// multiplication by 2^k) never overflows either.
 ///
-/// Terms are kept in three sums, the value terms, pos (products added) and neg (products subtracted),
-/// each a part of the terms and so bounded by the same bound, so that a subtraction of a product is one
-/// SMLAL as well and the products start their own sum (SMULL) instead of adding to a shifted value; the
-/// result is round((values + pos) - neg): values + pos is a part of the terms too, and the difference
-/// is the whole sum, both within the bound. The order of the terms does not matter: every partial sum
-/// is exact. Rounding: to nearest, ties away from zero, once (0.5 LSB of Out), then saturation to int32,
-/// exactly as QAccumulator::result. The arithmetic right shift of a negative int32 or int64 is
-/// implementation-defined in C++17; GCC, the compiler of every target, defines it as sign-extending.
-template <int F>
+/// Rounding to nearest, ties toward +infinity, costs nothing at the end: the sum starts at the rounding
+/// constant 2^(s-1), and the result is floor(sum / 2^s), an arithmetic shift. Terms are kept in two sums,
+/// pos (the constant, the value terms and the products added) and neg (the products subtracted), so
+/// that a subtraction of a product is one SMLAL as well; the result is floor((pos - neg) / 2^s). pos
+/// less the constant is a part of the terms, so pos stays within 2^63 - 1; neg is a part of the terms;
+/// pos - neg is the whole sum plus the constant, within 2^63 - 1 too. The order of the terms does not
+/// matter: every partial sum is exact. Then saturation to int32, exactly as QAccumulator::result. The
+/// arithmetic right shift of a negative int32 or int64 is implementation-defined in C++17; GCC, the
+/// compiler of every target, defines it as sign-extending.
+template <int F, int FOut>
 class QHeadroomAccumulator {
   static_assert(F >= 0 && F <= 62, "QHeadroomAccumulator<F>: F must be in [0, 62]");
+  static_assert(FOut >= 0 && FOut <= F, "QHeadroomAccumulator: the result needs more fractional bits than the sum carries");
+  static constexpr int kShift = F - FOut;
 
  public:
   static constexpr int kFracBits = F;
+
+  constexpr QHeadroomAccumulator() = default;
+  /// The sum that starts at v (the first term of the sums of the step; the same as add(v) on an empty sum).
+  template <int FV>
+  constexpr explicit QHeadroomAccumulator(Q<FV> v) : pos_(start(v)) {}
 
   template <int FA, int FB>
   constexpr void mac(Q<FA> a, Q<FB> b) {
@@ -306,50 +311,64 @@ class QHeadroomAccumulator {
   template <int FV>
   constexpr void add(Q<FV> v) {
     static_assert(FV <= F, "QHeadroomAccumulator::add: the addend has more fractional bits than the sum");
-    constexpr int kS = F - FV;
-    if constexpr (kS > 0 && kS < 32) {
-      // v 2^s (|v| <= 2^31, s < 32: always fits int64) assembled from its two 32-bit halves, which a
-      // 32-bit core forms in two instructions (LSL, ASR): hi = floor(v 2^s / 2^32), lo = v 2^s mod 2^32.
-      const auto lo = static_cast<std::uint32_t>(v.raw()) << kS;
-      const auto hi = static_cast<std::uint32_t>(v.raw() >> (32 - kS));
-      values_ += static_cast<std::int64_t>((std::uint64_t{hi} << 32) | lo);
-    } else {
-      values_ += std::int64_t{v.raw()} * pow2(kS);
-    }
+    pos_ += shifted<FV>(v);
   }
 
   template <typename Out>
   constexpr Out result() const {
-    static_assert(is_q_v<Out>, "QHeadroomAccumulator::result: Out must be a Q format");
-    constexpr int kShift = F - Out::kFracBits;
-    static_assert(kShift >= 0, "QHeadroomAccumulator::result: output needs more fractional bits than the sum carries");
-    const std::int64_t x = (values_ + pos_) - neg_;
+    static_assert(is_q_v<Out> && Out::kFracBits == FOut, "QHeadroomAccumulator::result: Out must be Q<FOut>");
+    const std::int64_t x = pos_ - neg_;  // the sum plus 2^(s-1)
     if constexpr (kShift == 0) {
       return Out::from_raw(detail::saturate_int64(x));
+    } else if constexpr (kShift < 32) {
+      // On the two 32-bit halves (what a 32-bit core has): x / 2^s fits int32 iff bits 63..31+s of x
+      // are equal, i.e. hi >> (s-1) == hi >> 31; the result is then lo >> s | hi << (32 - s).
+      // (int32 from a uint32 >= 2^31 is modular in GCC, implementation-defined before C++20.)
+      const auto hi = static_cast<std::int32_t>(x >> 32);
+      const auto lo = static_cast<std::uint32_t>(static_cast<std::uint64_t>(x));
+      // Saturation is the exception: laid out off the straight path (__builtin_expect, GCC and Clang).
+      if (__builtin_expect((hi >> (kShift - 1)) != (hi >> 31), 0)) return hi < 0 ? Out::min() : Out::max();
+      return Out::from_raw(static_cast<std::int32_t>((lo >> kShift) | (static_cast<std::uint32_t>(hi) << (32 - kShift))));
     } else {
-      // round half away: floor((x + 2^(s-1)) / 2^s) for x >= 0, floor((x + 2^(s-1) - 1) / 2^s) for x < 0.
-      const std::int64_t t = x + (pow2(kShift - 1) - (x < 0 ? 1 : 0));
-      if constexpr (kShift < 32) {
-        // On the two 32-bit halves (what a 32-bit core has): t / 2^s fits int32 iff bits 63..31+s of t
-        // are equal, i.e. hi >> (s-1) == hi >> 31; the result is then lo >> s | hi << (32 - s).
-        // (int32 from a uint32 >= 2^31 is modular in GCC, implementation-defined before C++20.)
-        const auto hi = static_cast<std::int32_t>(t >> 32);
-        const auto lo = static_cast<std::uint32_t>(static_cast<std::uint64_t>(t));
-        // Saturation is the exception: laid out off the straight path (__builtin_expect, GCC and Clang).
-        if (__builtin_expect((hi >> (kShift - 1)) != (hi >> 31), 0)) return hi < 0 ? Out::min() : Out::max();
-        return Out::from_raw(static_cast<std::int32_t>((lo >> kShift) | (static_cast<std::uint32_t>(hi) << (32 - kShift))));
-      } else {
-        return Out::from_raw(detail::saturate_int64(t >> kShift));
-      }
+      // s >= 32: floor(x / 2^s) = hi >> (s - 32), always within int32.
+      return Out::from_raw(static_cast<std::int32_t>(x >> 32) >> (kShift - 32));
     }
   }
 
  private:
   // 2^e for 0 <= e <= 62: a left shift of a positive int64 that stays in range, defined.
   static constexpr std::int64_t pow2(int e) { return std::int64_t{1} << e; }
-  std::int64_t values_ = 0;  // the value terms (add), apart: the products can then start the sum (SMULL)
-  std::int64_t pos_ = 0;
-  std::int64_t neg_ = 0;
+  static constexpr std::int64_t kHalf = kShift > 0 ? pow2(kShift - 1) : 0;
+
+  // v 2^(F - FV) (|v| <= 2^31 and F - FV <= 62 - 0: exact in int64 by the headroom precondition).
+  template <int FV>
+  static constexpr std::int64_t shifted(Q<FV> v) {
+    constexpr int kS = F - FV;
+    if constexpr (kS > 0 && kS < 32) {
+      // Assembled from its two 32-bit halves, which a 32-bit core forms in two instructions (LSL, ASR):
+      // hi = floor(v 2^s / 2^32), lo = v 2^s mod 2^32.
+      const auto lo = static_cast<std::uint32_t>(v.raw()) << kS;
+      const auto hi = static_cast<std::uint32_t>(v.raw() >> (32 - kS));
+      return static_cast<std::int64_t>((std::uint64_t{hi} << 32) | lo);
+    } else {
+      return std::int64_t{v.raw()} * pow2(kS);
+    }
+  }
+  // The constant and v 2^(F - FV) together: when the value's shift is the result's, the low s bits of
+  // v 2^s are zero and the constant 2^(s-1) is or-ed into them, no carry (one ORR on a 32-bit core).
+  template <int FV>
+  static constexpr std::int64_t start(Q<FV> v) {
+    if constexpr (F - FV == kShift && kShift > 0 && kShift < 32) {
+      const auto lo = (static_cast<std::uint32_t>(v.raw()) << kShift) | static_cast<std::uint32_t>(kHalf);
+      const auto hi = static_cast<std::uint32_t>(v.raw() >> (32 - kShift));
+      return static_cast<std::int64_t>((std::uint64_t{hi} << 32) | lo);
+    } else {
+      return shifted<FV>(v) + kHalf;
+    }
+  }
+
+  std::int64_t pos_ = kHalf;  // the rounding constant, the value terms and the products added
+  std::int64_t neg_ = 0;      // the products subtracted
 };
 
 /// Product a*b rounded once into Q<FOut> (0.5 LSB), saturated.

@@ -50,15 +50,22 @@ constexpr int max_of() {
   return m;
 }
 
-template <template <int> class QAcc, typename Out, bool kIsQ, typename... Products>
+// The exact 128-bit accumulator under the (F, FOut) parameters the int64 one takes.
+template <int F, int FOut>
+using ExactAccumulator = QAccumulator<F>;
+
+template <template <int, int> class QAcc, typename Out, bool kIsQ, typename... Products>
 class SumOfProductsImpl;
 
-template <template <int> class QAcc, typename T, typename... Products>
+template <template <int, int> class QAcc, typename T, typename... Products>
 class SumOfProductsImpl<QAcc, T, false, Products...> {
   static_assert((std::is_same_v<Products, Product<T, T>> && ...),
                 "SumOfProducts: IEEE sums take products of the output type only");
 
  public:
+  constexpr SumOfProductsImpl() = default;
+  /// The sum that starts at v: -0 + v = v for every v, so the same bits as add(v) on an empty sum.
+  constexpr explicit SumOfProductsImpl(T v) : sum_(v) {}
   constexpr void mac(T a, T b) {
     const T p = a * b;
     sum_ = sum_ + p;
@@ -76,11 +83,15 @@ class SumOfProductsImpl<QAcc, T, false, Products...> {
   T sum_ = -T{0};
 };
 
-template <template <int> class QAcc, int FOut, typename... Products>
+template <template <int, int> class QAcc, int FOut, typename... Products>
 class SumOfProductsImpl<QAcc, Q<FOut>, true, Products...> {
   static constexpr int kF = max_of<FOut, ProductFracBits<Products>::value...>();
 
  public:
+  constexpr SumOfProductsImpl() = default;
+  /// The sum that starts at v (the same bits as add(v) on an empty sum).
+  template <int FV>
+  constexpr explicit SumOfProductsImpl(Q<FV> v) : acc_(start(v)) {}
   template <int FA, int FB>
   constexpr void mac(Q<FA> a, Q<FB> b) {
     acc_.mac(a, b);
@@ -96,19 +107,29 @@ class SumOfProductsImpl<QAcc, Q<FOut>, true, Products...> {
   constexpr Q<FOut> result() const { return acc_.template result<Q<FOut>>(); }
 
  private:
-  QAcc<kF> acc_{};
+  template <int FV>
+  static constexpr QAcc<kF, FOut> start(Q<FV> v) {
+    if constexpr (std::is_constructible_v<QAcc<kF, FOut>, Q<FV>>) {
+      return QAcc<kF, FOut>(v);
+    } else {
+      QAcc<kF, FOut> acc{};
+      acc.add(v);
+      return acc;
+    }
+  }
+  QAcc<kF, FOut> acc_{};
 };
 
 }  // namespace detail
 
 /// The accumulator of a sum with one kind of product term: Accumulator<Out, A, B>.
 template <typename Out, typename A, typename B>
-using Accumulator = detail::SumOfProductsImpl<QAccumulator, Out, is_q_v<Out>, Product<A, B>>;
+using Accumulator = detail::SumOfProductsImpl<detail::ExactAccumulator, Out, is_q_v<Out>, Product<A, B>>;
 
 /// The accumulator of a sum with several kinds of product terms, e.g.
 /// Accumulation<State, Product<CoefA, State>, Product<CoefB, Command>>.
 template <typename Out, typename... Products>
-using Accumulation = detail::SumOfProductsImpl<QAccumulator, Out, is_q_v<Out>, Products...>;
+using Accumulation = detail::SumOfProductsImpl<detail::ExactAccumulator, Out, is_q_v<Out>, Products...>;
 
 /// The same sums in int64 for Q (QHeadroomAccumulator: one SMLAL per product), for operands that meet
 /// its headroom precondition: the step's sums, whose tables are checked (headroom.hpp). IEEE: Accumulation.
