@@ -128,7 +128,8 @@ class ObserverController {
 
   /// The gains are referenced, not copied: a constexpr table stays in flash. Tables that fail
   /// check_tables are refused (every step reports tables_rejected).
-  explicit constexpr ObserverController(const GainsType& gains) : gains_(&gains), tables_ok_(check_tables(gains)) {}
+  explicit constexpr ObserverController(const GainsType& gains)
+      : gains_(&gains), mode_(check_tables(gains) ? Mode::kWaiting : Mode::kTablesRejected) {}
 
   /// True when the step may run on these tables: the structure it relies on (gains.hpp: zero
   /// disturbance rows of Phi - I and Gamma, zero disturbance columns of C) holds exactly, and, for Q,
@@ -200,7 +201,7 @@ class ObserverController {
 
   /// Tables of other dimensions or another arithmetic are a compile error, with this message.
   template <typename OtherFormats, std::size_t ONX, std::size_t OND, std::size_t ONU, std::size_t ONY>
-  explicit ObserverController(const Gains<OtherFormats, ONX, OND, ONU, ONY>&) : gains_(nullptr), tables_ok_(false) {
+  explicit ObserverController(const Gains<OtherFormats, ONX, OND, ONU, ONY>&) : gains_(nullptr), mode_(Mode::kTablesRejected) {
     static_assert(ONX != ONX, "ObserverController: the gain tables' dimensions or arithmetic differ from the controller's");
   }
 
@@ -300,7 +301,7 @@ class ObserverController {
   void reset() {
     z_ = Vec<State, N>{};
     u_applied_ = Vec<Command, NU>{};
-    initialized_ = false;
+    if (mode_ == Mode::kRunning) mode_ = Mode::kWaiting;
     degraded_ = false;
     counters_.consecutive_rejections = 0;
     ++counters_.resets;
@@ -314,7 +315,7 @@ class ObserverController {
   }
   const Vec<Command, NU>& applied_command() const { return u_applied_; }
   const StepCounters& counters() const { return counters_; }
-  bool initialized() const { return initialized_; }
+  bool initialized() const { return mode_ == Mode::kRunning; }
   bool degraded() const { return degraded_; }
 
  private:
@@ -465,20 +466,23 @@ class ObserverController {
 
   StepStatus step_checked(const Vec<Measurement, NY>& y, Rejection rejection, Vec<Command, NU>& u) {
     ++counters_.steps;
-    if (__builtin_expect(!tables_ok_, 0)) {
-      u = Vec<Command, NU>{};
-      StepStatus status;
-      status.tables_rejected = true;
-      return status;
-    }
     if (rejection == Rejection::kNone) rejection = validate(y);
     const GainsType& g = *gains_;
     Vec<State, N> z;  // element by element, so that GCC keeps it in registers (a block copy it does not)
     SRPCTL_UNROLL for (std::size_t r = 0; r < N; ++r) z[r] = z_[r];
-    if (__builtin_expect(!initialized_, 0)) {
+    // One test of one byte on the nominal path; the two other modes are the exception.
+    bool running = mode_ == Mode::kRunning;
+    if (__builtin_expect(!running, 0)) {
+      if (mode_ == Mode::kTablesRejected) {
+        u = Vec<Command, NU>{};
+        StepStatus status;
+        status.tables_rejected = true;
+        return status;
+      }
       if (rejection == Rejection::kNone) {
         initialise(y);
-        initialized_ = true;
+        mode_ = Mode::kRunning;
+        running = true;
         SRPCTL_UNROLL for (std::size_t r = 0; r < N; ++r) z[r] = z_[r];
       }
     } else {
@@ -496,7 +500,7 @@ class ObserverController {
     }
 
     // Without an estimate there is nothing to feed back: command zero (within the limits).
-    Vec<Command, NU> command = initialized_ ? feedback(g, z) : Vec<Command, NU>{};
+    Vec<Command, NU> command = running ? feedback(g, z) : Vec<Command, NU>{};
     SRPCTL_UNROLL for (std::size_t r = 0; r < N; ++r) z_[r] = z[r];
     const SaturationMask saturated = saturate(command, g.u_min, g.u_max);
     if (saturated != 0) ++counters_.saturated_steps;
@@ -509,16 +513,18 @@ class ObserverController {
     // The status as one word (status_from_word): rejection, saturation mask, then the flags.
     return status_from_word(static_cast<std::uint32_t>(rejection) | ((saturated & 0xFFu) << 8) |
                             (degraded_ ? 1u << 16 : 0u) | (rejection == Rejection::kNone ? 1u << 17 : 0u) |
-                            (initialized_ ? 1u << 18 : 0u) | (norm_limited ? 1u << 19 : 0u));
+                            (running ? 1u << 18 : 0u) | (norm_limited ? 1u << 19 : 0u));
   }
 
   const GainsType* gains_;
   Vec<State, N> z_{};
   Vec<Command, NU> u_applied_{};
   StepCounters counters_{};
-  bool initialized_ = false;
   bool degraded_ = false;
-  bool tables_ok_;
+  // kTablesRejected: the tables fail check_tables (final); kWaiting: no estimate yet (construction,
+  // reset()); kRunning: an estimate exists.
+  enum class Mode : std::uint8_t { kTablesRejected, kWaiting, kRunning };
+  Mode mode_;
 };
 
 /// The controller for a table, dimensions and arithmetic taken from the table's type.

@@ -84,6 +84,21 @@ struct Wide {
   }
 };
 
+#if defined(__thumb2__)
+inline constexpr bool kHasSmlal = true;
+// sum += a b, exactly modulo 2^64: the SMLAL instruction (ARMv7-M and later Thumb-2 cores) on the two
+// 32-bit halves of sum. Not constexpr (an asm statement); QHeadroomAccumulator calls it at run time only.
+__attribute__((always_inline)) inline void smlal(std::int64_t& sum, std::int32_t a, std::int32_t b) {
+  auto lo = static_cast<std::uint32_t>(static_cast<std::uint64_t>(sum));
+  auto hi = static_cast<std::uint32_t>(static_cast<std::uint64_t>(sum) >> 32);
+  asm("smlal %0, %1, %2, %3" : "+r"(lo), "+r"(hi) : "r"(a), "r"(b));
+  sum = static_cast<std::int64_t>((std::uint64_t{hi} << 32) | lo);  // modular: GCC, every target
+}
+#else
+inline constexpr bool kHasSmlal = false;
+inline void smlal(std::int64_t&, std::int32_t, std::int32_t) {}
+#endif
+
 constexpr std::int32_t saturate_int64(std::int64_t v) {
   if (v > std::numeric_limits<std::int32_t>::max()) return std::numeric_limits<std::int32_t>::max();
   if (v < std::numeric_limits<std::int32_t>::min()) return std::numeric_limits<std::int32_t>::min();
@@ -301,12 +316,12 @@ class QHeadroomAccumulator {
   template <int FA, int FB>
   constexpr void mac(Q<FA> a, Q<FB> b) {
     static_assert(FA + FB <= F, "QHeadroomAccumulator::mac: the product has more fractional bits than the sum");
-    pos_ += std::int64_t{a.raw()} * std::int64_t{b.raw()} * pow2(F - FA - FB);
+    accumulate<F - FA - FB>(pos_, a.raw(), b.raw());
   }
   template <int FA, int FB>
   constexpr void msc(Q<FA> a, Q<FB> b) {
     static_assert(FA + FB <= F, "QHeadroomAccumulator::msc: the product has more fractional bits than the sum");
-    neg_ += std::int64_t{a.raw()} * std::int64_t{b.raw()} * pow2(F - FA - FB);
+    accumulate<F - FA - FB>(neg_, a.raw(), b.raw());
   }
   template <int FV>
   constexpr void add(Q<FV> v) {
@@ -339,6 +354,22 @@ class QHeadroomAccumulator {
   // 2^e for 0 <= e <= 62: a left shift of a positive int64 that stays in range, defined.
   static constexpr std::int64_t pow2(int e) { return std::int64_t{1} << e; }
   static constexpr std::int64_t kHalf = kShift > 0 ? pow2(kShift - 1) : 0;
+
+  // sum += a b 2^k. With k = 0 on a Thumb-2 core, one SMLAL by construction (detail::smlal): GCC forms
+  // it from the int64 product only while it can still see that both factors are sign-extended int32,
+  // which a change of the step's control flow elsewhere can hide (seen: 20 of the 64 products of the
+  // q31 step became UMULL + 2 MLA + ADDS/ADC, 561 instructions instead of 383). Same bits either way:
+  // SMLAL is the exact 64-bit sum, and the headroom precondition keeps it from wrapping.
+  template <int k>
+  __attribute__((always_inline)) static constexpr void accumulate(std::int64_t& sum, std::int32_t a, std::int32_t b) {
+    if constexpr (k == 0 && detail::kHasSmlal) {
+      if (!__builtin_is_constant_evaluated()) {
+        detail::smlal(sum, a, b);
+        return;
+      }
+    }
+    sum += std::int64_t{a} * std::int64_t{b} * pow2(k);
+  }
 
   // v 2^(F - FV) (|v| <= 2^31 and F - FV <= 62 - 0: exact in int64 by the headroom precondition).
   template <int FV>
