@@ -271,7 +271,7 @@ TEST_CASE("fixed point norm limit at the boundaries: no overflow, never longer t
   }
 }
 
-TEST_CASE("tables that break the structure or the int64 headroom are refused", "[controller][fault]") {
+TEST_CASE("tables that break the int64 headroom or the limits are refused", "[controller][fault]") {
   using Ctl = ObserverController<Q31Formats, NX, ND, NU, NY>;
   auto g = make_gains<Q31Formats>(design());
   REQUIRE(Ctl::check_tables(g));
@@ -284,18 +284,12 @@ TEST_CASE("tables that break the structure or the int64 headroom are refused", "
   auto beyond = at_bound;
   beyond.gamma[0][1] = Q<31>::from_raw(-1);
   CHECK_FALSE(Ctl::check_tables(beyond));
-  auto broken = g;
-  broken.phi_minus_i[NX][0] = Q<31>::from_raw(1);  // a disturbance state that is not constant
-  CHECK_FALSE(Ctl::check_tables(broken));
-  auto measured_disturbance = g;
-  measured_disturbance.c[0][NX] = Q<30>::from_raw(1);
-  CHECK_FALSE(Ctl::check_tables(measured_disturbance));
   using DoubleCtl = ObserverController<Double, NX, ND, NU, NY>;
   auto nan_weight = make_gains<Double>(design(), 0.02, 500.0, 0.015);
   REQUIRE(DoubleCtl::check_tables(nan_weight));
   nan_weight.norm_weight[1] = std::numeric_limits<double>::quiet_NaN();
   CHECK_FALSE(DoubleCtl::check_tables(nan_weight));
-  Ctl fw(broken);
+  Ctl fw(beyond);
   Vec<double, NU> u{1.0, 1.0};
   const auto status = fw.step_si(Vec<double, NY>{10.0, 10.0}, true, u);
   CHECK(status.tables_rejected);

@@ -42,14 +42,19 @@ Fault fault_at(int k) {
 }
 
 struct Plant {
-  // z = [x; d] with the design's own model z+ = z + (Phi - I) z + Gamma u, in double.
+  // z = [x; d] with the design's own model z+ = z + (Phi - I) z + Gamma u, y = C z, in double, from the
+  // tables' stored parts (gains.hpp): x+ = x + [A_d - I, G_d] z + B_d u, d constant, y = C_x x.
   Vec<double, N> z{};
   void advance(const Vec<double, NU>& u) {
-    const Vec<double, N> dz = srpctl::fw::mul_add<double>(srpctl::fw::mul<double>(gains::kDouble.phi_minus_i, z),
-                                                          gains::kDouble.gamma, u);
-    z = srpctl::fw::add(z, dz);
+    const Vec<double, NX> dx = srpctl::fw::mul_add<double>(srpctl::fw::mul<double>(gains::kDouble.phi_minus_i, z),
+                                                           gains::kDouble.gamma, u);
+    for (std::size_t i = 0; i < NX; ++i) z[i] = z[i] + dx[i];
   }
-  Vec<double, NY> measure() const { return srpctl::fw::mul<double>(gains::kDouble.c, z); }
+  Vec<double, NY> measure() const {
+    Vec<double, NX> x{};
+    for (std::size_t i = 0; i < NX; ++i) x[i] = z[i];
+    return srpctl::fw::mul<double>(gains::kDouble.c, x);
+  }
 };
 
 template <typename Table>

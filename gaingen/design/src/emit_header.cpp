@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "srpctl/gaingen/emit.hpp"
+#include "srpctl/gaingen/table_layout.hpp"
 
 namespace srpctl::gaingen {
 
@@ -57,10 +58,10 @@ struct Emitter {
     out << "#define SRPCTL_GAINS_" << upper << "_" << arithmetic << " 1\n";
   }
 
-  // The step's own check of the tables (structure, int64 headroom), at compile time.
+  // The step's own check of the tables (int64 headroom, limits), at compile time.
   void tables_check(const char* table) {
     out << "static_assert(decltype(fw::make_controller(" << table << "))::check_tables(" << table << "), \"" << table
-        << ": the firmware step refuses these tables (structure or int64 headroom)\");\n";
+        << ": the firmware step refuses these tables (int64 headroom or limits)\");\n";
   }
 
   void dimension_check(const char* table) {
@@ -116,9 +117,10 @@ std::string emit_header(const EmitInput& in) {
         << "inline constexpr double kClosedLoopSpectralRadius = " << hex_double(d.loop_spectral_radius) << ";\n"
         << "static_assert(kClosedLoopSpectralRadius < 1.0, \"the designed loop must be stable\");\n";
 
-  Eigen::MatrixXd gamma = Eigen::MatrixXd::Zero(nz, nu);
-  gamma.topRows(n) = d.Bd;
-  const Eigen::MatrixXd phi_minus_i = d.observer.A - Eigen::MatrixXd::Identity(nz, nz);
+  // The stored parts of Phi - I, Gamma (= B_d) and C (table_layout.hpp), the dropped ones checked zero.
+  const Eigen::MatrixXd phi_minus_i =
+      phi_minus_i_plant_rows(d.observer.A - Eigen::MatrixXd::Identity(nz, nz), n, "gains.hpp: observer.A - I");
+  const Eigen::MatrixXd c_x = c_plant_columns(d.observer.C, n, "gains.hpp: observer.C");
   const std::uint32_t degraded_after = static_cast<std::uint32_t>(m.firmware.max_consecutive_rejections);
 
   for (const mission::Arithmetic a : m.firmware.arithmetics) {
@@ -134,8 +136,8 @@ std::string emit_header(const EmitInput& in) {
     e.out << "\n// " << type << ": signals in SI units [m, m/s, m/s^2].\n"
           << "inline constexpr fw::Gains<fw::IeeeFormats<" << type << ">, " << dims << "> " << name << "{\n";
     e.matrix("phi_minus_i", kind, phi_minus_i);
-    e.matrix("gamma", kind, gamma);
-    e.matrix("c", kind, d.observer.C);
+    e.matrix("gamma", kind, d.Bd);
+    e.matrix("c", kind, c_x);
     e.matrix("l", kind, d.observer.L);
     e.matrix("k", kind, d.K_augmented);
     e.matrix("init", kind, d.init);
@@ -172,9 +174,10 @@ std::string emit_header(const EmitInput& in) {
           << "  using Init = fw::Q<" << q.init.frac_bits << ">;\n"
           << "  using NormWeight = fw::Q<" << kSignalFracBits << ">;\n};\n\n"
           << "inline constexpr fw::Gains<Q31Formats, " << dims << "> kQ31{\n";
-    e.matrix("phi_minus_i", Kind::kQ, q.phi_minus_i.raw, q.phi_minus_i.frac_bits);
-    e.matrix("gamma", Kind::kQ, q.gamma.raw, q.gamma.frac_bits);
-    e.matrix("c", Kind::kQ, q.c.raw, q.c.frac_bits);
+    e.matrix("phi_minus_i", Kind::kQ, phi_minus_i_plant_rows(q.phi_minus_i.raw, n, "gains.hpp: quantized phi_minus_i"),
+             q.phi_minus_i.frac_bits);
+    e.matrix("gamma", Kind::kQ, gamma_plant_rows(q.gamma.raw, n, "gains.hpp: quantized gamma"), q.gamma.frac_bits);
+    e.matrix("c", Kind::kQ, c_plant_columns(q.c.raw, n, "gains.hpp: quantized c"), q.c.frac_bits);
     e.matrix("l", Kind::kQ, q.l.raw, q.l.frac_bits);
     e.matrix("k", Kind::kQ, q.k.raw, q.k.frac_bits);
     e.matrix("init", Kind::kQ, q.init.raw, q.init.frac_bits);

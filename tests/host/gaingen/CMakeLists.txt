@@ -1,6 +1,6 @@
 find_package(nlohmann_json 3 REQUIRED)
 
-add_executable(gaingen_tests sha256_test.cpp emitted_tables_test.cpp hinf_design_test.cpp)
+add_executable(gaingen_tests sha256_test.cpp emitted_tables_test.cpp hinf_design_test.cpp table_layout_test.cpp)
 target_link_libraries(gaingen_tests PRIVATE srpctl_catch_main srpctl::gaingen srpctl::firmware Catch2::Catch2
                       nlohmann_json::nlohmann_json)
 srpctl_host_target(gaingen_tests)

@@ -44,14 +44,18 @@ Eigen::MatrixXd to_eigen(const Table& t) {
 
 TEST_CASE("the double tables are design.json's numbers exactly", "[gaingen][emit]") {
   const json& d = design();
-  const Eigen::MatrixXd phi = matrix(d["observer"]["A"]);
-  CHECK(to_eigen(paper::kDouble.phi_minus_i) == phi - Eigen::MatrixXd::Identity(phi.rows(), phi.cols()));
+  constexpr Eigen::Index nx = paper::kPlantStates, nd = paper::kDisturbanceStates;
+  const Eigen::MatrixXd phi_minus_i = matrix(d["observer"]["A"]) - Eigen::MatrixXd::Identity(nx + nd, nx + nd);
+  const Eigen::MatrixXd c = matrix(d["observer"]["C"]);
+  // The tables store the plant rows of Phi - I and the plant columns of C; the rest is zero in the design.
+  CHECK(to_eigen(paper::kDouble.phi_minus_i) == phi_minus_i.topRows(nx));
+  CHECK(phi_minus_i.bottomRows(nd).isZero(0.0));
+  CHECK(to_eigen(paper::kDouble.c) == c.leftCols(nx));
+  CHECK(c.rightCols(nd).isZero(0.0));
   CHECK(to_eigen(paper::kDouble.l) == matrix(d["observer"]["L"]));
-  CHECK(to_eigen(paper::kDouble.c) == matrix(d["observer"]["C"]));
   CHECK(to_eigen(paper::kDouble.k) == matrix(d["controller"]["K_augmented"]));
   CHECK(to_eigen(paper::kDouble.init) == matrix(d["observer"]["init"]));
-  const Eigen::MatrixXd bd = matrix(d["discrete"]["B"]);
-  CHECK(to_eigen(paper::kDouble.gamma).topRows(bd.rows()) == bd);
+  CHECK(to_eigen(paper::kDouble.gamma) == matrix(d["discrete"]["B"]));
 }
 
 TEST_CASE("the float tables are the double design rounded to float", "[gaingen][emit]") {
@@ -63,11 +67,17 @@ TEST_CASE("the float tables are the double design rounded to float", "[gaingen][
 
 TEST_CASE("the q31 tables are the scaled design rounded to their formats, within half an LSB", "[gaingen][emit]") {
   const json& q = design()["quantization"];
+  // design.json has the full matrices; a table stores their top-left block (the plant rows of Phi - I
+  // and Gamma, the plant columns of C), the rest being zero.
   const auto check = [&](const auto& table, const char* name) {
-    const Eigen::MatrixXd scaled = matrix(q[name]["scaled"]);
+    const Eigen::MatrixXd full = matrix(q[name]["scaled"]);
     const int f = q[name]["frac_bits"].get<int>();
     const Eigen::MatrixXd stored = to_eigen(table);
     INFO(name << " in Q" << f);
+    const Eigen::MatrixXd scaled = full.topLeftCorner(stored.rows(), stored.cols());
+    Eigen::MatrixXd dropped = full;
+    dropped.topLeftCorner(stored.rows(), stored.cols()).setZero();
+    CHECK(dropped.isZero(0.0));
     CHECK((stored - scaled).cwiseAbs().maxCoeff() <= std::ldexp(0.5, -f));
     CHECK((stored - scaled).cwiseAbs().maxCoeff() == q[name]["max_error"].get<double>());
   };

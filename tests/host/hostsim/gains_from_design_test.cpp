@@ -6,6 +6,7 @@
 #include <array>
 #include <cstring>
 #include <string>
+#include <type_traits>
 
 #include "srpctl/gaingen/design.hpp"
 #include "srpctl/gaingen/quantize.hpp"
@@ -100,4 +101,58 @@ TEST_CASE("gains_from_design refuses tables of other dimensions or Q formats", "
   using WrongQ = srpctl::fw::Gains<OtherFormats, 4, 2, 2, 2>;
   CHECK_THROWS_AS(build<WrongQ>(d, m, &q), std::invalid_argument);
   CHECK_THROWS_AS(build<WrongQ>(d, m, nullptr), std::invalid_argument);
+}
+
+// The tables store only the plant rows of Phi - I and Gamma and the plant columns of C (firmware
+// gains.hpp): a design whose dropped parts are not zero is refused before anything is dropped, one test
+// per matrix and source. gaingen::design builds the structure, so these are the paper's design with one
+// entry changed, as a bug would change it.
+namespace {
+
+using Catch::Matchers::Contains;
+using PaperDouble = std::remove_const_t<decltype(srpctl::gains::paper::kDouble)>;
+using PaperQ31 = std::remove_const_t<decltype(srpctl::gains::paper::kQ31)>;
+
+struct PaperDesign {
+  srpctl::mission::Mission m = srpctl::mission::load_mission(std::string(SRPCTL_SOURCE_DIR) + "/missions/paper.toml");
+  srpctl::gaingen::Design d = srpctl::gaingen::design(m);
+  srpctl::gaingen::QuantizedDesign q = srpctl::gaingen::quantize(d, m);
+  static constexpr Eigen::Index n = srpctl::gains::paper::kPlantStates;
+};
+
+}  // namespace
+
+TEST_CASE("gains_from_design refuses a design whose Phi - I has a nonzero disturbance row", "[gains]") {
+  PaperDesign p;
+  p.d.observer.A(PaperDesign::n, 1) = 0.25;
+  CHECK_THROWS_AS(build<PaperDouble>(p.d, p.m), std::invalid_argument);
+  CHECK_THROWS_WITH(build<PaperDouble>(p.d, p.m), Contains("gains_from_design: observer.A - I: entry (4, 1) is 0.25;") &&
+                                                      Contains("expected Phi - I with zero disturbance rows"));
+}
+
+TEST_CASE("gains_from_design refuses a design whose C has a nonzero disturbance column", "[gains]") {
+  PaperDesign p;
+  p.d.observer.C(0, PaperDesign::n + 1) = -2.0;
+  CHECK_THROWS_WITH(build<PaperDouble>(p.d, p.m), Contains("gains_from_design: observer.C: entry (0, 5) is -2;") &&
+                                                      Contains("expected C with zero disturbance columns"));
+}
+
+TEST_CASE("gains_from_design refuses quantized Phi - I with a nonzero disturbance row", "[gains]") {
+  PaperDesign p;
+  p.q.phi_minus_i.raw(PaperDesign::n + 1, 0) = 1.0;
+  CHECK_THROWS_WITH(build<PaperQ31>(p.d, p.m, &p.q),
+                    Contains("gains_from_design: quantized phi_minus_i: entry (5, 0) is 1;"));
+}
+
+TEST_CASE("gains_from_design refuses quantized Gamma with a nonzero disturbance row", "[gains]") {
+  PaperDesign p;
+  p.q.gamma.raw(PaperDesign::n, 0) = -1.0;
+  CHECK_THROWS_WITH(build<PaperQ31>(p.d, p.m, &p.q), Contains("gains_from_design: quantized gamma: entry (4, 0) is -1;") &&
+                                                         Contains("expected Gamma with zero disturbance rows"));
+}
+
+TEST_CASE("gains_from_design refuses quantized C with a nonzero disturbance column", "[gains]") {
+  PaperDesign p;
+  p.q.c.raw(1, PaperDesign::n) = 1.0;
+  CHECK_THROWS_WITH(build<PaperQ31>(p.d, p.m, &p.q), Contains("gains_from_design: quantized c: entry (1, 4) is 1;"));
 }

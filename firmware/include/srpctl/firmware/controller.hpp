@@ -16,11 +16,11 @@
 //
 // Every sum of products is one HeadroomAccumulation, rounded once into its result (scalar.hpp), so
 // float, double and Q runs are each bit-identical on every target. Structure that holds by
-// construction is not computed (gains.hpp): the disturbance rows of the prediction are copies, the
-// innovation reads the plant states only. For Q the sums are int64 (QHeadroomAccumulator), whose
-// no-overflow precondition check_tables proves from the tables' raw values and formats, for every
-// representable signal; tables that fail it (or break the structure) are refused at construction:
-// every step then reports tables_rejected and commands zero.
+// construction is neither stored nor computed (gains.hpp): the disturbance rows of the prediction are
+// copies, the innovation reads the plant states only. For Q the sums are int64 (QHeadroomAccumulator),
+// whose no-overflow precondition check_tables proves from the tables' raw values and formats, for every
+// representable signal; tables that fail check_tables (this proof or its checks of the limits) are
+// refused at construction: every step then reports tables_rejected and commands zero.
 //
 // Arithmetic per step, full correction (the lower bound any implementation of these equations pays):
 //   multiply-accumulates  NX (N + NU) + NY NX + N NY + NU N   (6-state paper loop: 32 + 8 + 12 + 12 = 64)
@@ -130,20 +130,13 @@ class ObserverController {
   /// check_tables are refused (every step reports tables_rejected).
   explicit constexpr ObserverController(const GainsType& gains) : gains_(&gains), tables_ok_(check_tables(gains)) {}
 
-  /// True when the step may run on these tables: the structure it relies on (gains.hpp: zero
-  /// disturbance rows of Phi - I and Gamma, zero disturbance columns of C) holds exactly, and, for Q,
-  /// every int64 sum of the step has headroom (fixed_point.hpp, QHeadroomAccumulator) for every
-  /// representable signal (|raw| <= 2^31). gaingen static_asserts it on every emitted table.
+  /// True when the step may run on these tables: for Q, every int64 sum of the step has headroom
+  /// (fixed_point.hpp, QHeadroomAccumulator) for every representable signal (|raw| <= 2^31); and the
+  /// limits are usable: the norm limit positive and finite, its weights non-negative and finite, the
+  /// innovation gates non-negative (not NaN). The structure the step relies on (gains.hpp) needs no
+  /// check: the tables store only the plant rows of Phi - I and Gamma and the plant columns of C.
+  /// gaingen static_asserts check_tables on every emitted table.
   static constexpr bool check_tables(const GainsType& g) {
-    for (std::size_t r = NX; r < N; ++r) {
-      for (std::size_t c = 0; c < N; ++c)
-        if (!(g.phi_minus_i[r][c] == typename Formats::PhiMinusI{})) return false;
-      for (std::size_t c = 0; c < NU; ++c)
-        if (!(g.gamma[r][c] == typename Formats::Gamma{})) return false;
-    }
-    for (std::size_t i = 0; i < NY; ++i)
-      for (std::size_t c = NX; c < N; ++c)
-        if (!(g.c[i][c] == typename Formats::C{})) return false;
     if constexpr (is_q_v<State>) {
       using P = typename Formats::PhiMinusI;
       using G = typename Formats::Gamma;

@@ -1,6 +1,6 @@
 // The tables of one observer/controller design, as data: a plain aggregate that gaingen emits as one
-// constexpr instance per arithmetic (and hostsim builds at run time from a design.json), read by the
-// step through one code path.
+// constexpr instance per arithmetic (and hostsim builds at run time from the same gaingen design), read by
+// the step through one code path.
 //
 // The model the tables describe (z: the observer state, N = NX plant states + ND disturbance states,
 // NU commands, NY measurements):
@@ -8,6 +8,14 @@
 // stored in delta form (Middleton & Goodwin, IEEE TAC 31(11), 1986) as Phi - I, because at fast sampling
 // Phi = I + A T + ... and the information is in Phi - I, which shift-form fixed-point coefficients
 // would round away.
+//
+// Only the parts the step reads are stored: the plant rows of Phi - I, [A_d - I, G_d] (NX x N), the
+// plant rows of Gamma, B_d (NX x NU), and the plant columns of C, C_x (NY x NX, C = [C_x 0]). The rest is
+// fixed by the model: the disturbance rows of Phi - I and of Gamma are zero (a constant disturbance that
+// no command moves) and C's disturbance columns are zero (the sensors see the plant states only). Storing
+// them would cost flash (80 B per arithmetic for the 4 + 2 state paper loop) and let a table contradict
+// the model; with this layout the structure holds by construction. gaingen and hostsim check it on the
+// full matrices before they drop those parts (gaingen/table_layout.hpp).
 //
 // Fixed point: every signal is normalised by gaingen (z_s = S^-1 z with S the declared ranges), so the
 // Q formats of the signals and of each coefficient matrix are gaingen's choice, given by Formats.
@@ -37,8 +45,8 @@ struct IeeeFormats {
 };
 
 /// Gains of a current-form observer with state feedback:
-///   predict   zbar_k = z_{k-1} + (Phi - I) z_{k-1} + Gamma u_{k-1}
-///   correct   z_k    = zbar_k + L (y_k - C zbar_k)
+///   predict   zbar_k = z_{k-1} + (Phi - I) z_{k-1} + Gamma u_{k-1}   (plant rows; disturbance rows: zbar = z)
+///   correct   z_k    = zbar_k + L (y_k - C zbar_k)                   (C zbar = C_x times zbar's plant rows)
 ///   control   u_k    = lim(sat(-K z_k))   (K's disturbance columns cancel the estimated SRP)
 ///             sat: per axis into [u_min, u_max]; lim: when norm_limited and ||W u|| > max_norm,
 ///             u <- u * max_norm / ||W u||, W = diag(norm_weight) (controller.hpp states the rounding)
@@ -53,9 +61,9 @@ struct Gains {
   static constexpr std::size_t kInputs = NU;
   static constexpr std::size_t kOutputs = NY;
 
-  Mat<typename Formats::PhiMinusI, N, N> phi_minus_i;
-  Mat<typename Formats::Gamma, N, NU> gamma;
-  Mat<typename Formats::C, NY, N> c;
+  Mat<typename Formats::PhiMinusI, NX, N> phi_minus_i;  // [A_d - I, G_d]: the plant rows of Phi - I
+  Mat<typename Formats::Gamma, NX, NU> gamma;            // B_d: the plant rows of Gamma
+  Mat<typename Formats::C, NY, NX> c;                    // C_x: the plant columns of C
   Mat<typename Formats::L, N, NY> l;
   Mat<typename Formats::K, NU, N> k;
   Mat<typename Formats::Init, N, NY> init;

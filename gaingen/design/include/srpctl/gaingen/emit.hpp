@@ -4,7 +4,9 @@
 // gains.hpp: one constexpr srpctl::fw::Gains aggregate per requested arithmetic, every literal printed
 // so that it round-trips exactly (hex-float for double and float, raw int32 for Q), a DO-NOT-EDIT
 // banner with generator version and the mission file's SHA-256, and static_asserts on the dimensions
-// and on the closed-loop spectral radius.
+// and on the closed-loop spectral radius. Of Phi - I, Gamma and C it emits the parts the tables store
+// (table_layout.hpp); a design whose dropped parts are not zero is an internal error
+// (std::invalid_argument), never silently dropped.
 // design.json: the contract keys of design.md 2.3 and the rest of the analysis.
 #pragma once
 

@@ -5,6 +5,8 @@
 // (|s| < 2: one bit of headroom above the declared range). The tables become
 //   (Phi - I)_s = S^-1 (Phi - I) S,  Gamma_s = S^-1 Gamma S_u,  C_s = S_y^-1 C_z S,
 //   L_s = S^-1 L S_y,  K_s = S_u^-1 K_aug S,  Init_s = S^-1 Init S_y,
+// (full matrices here and in design.json; the firmware tables store the plant rows of (Phi - I)_s and
+// Gamma_s and the plant columns of C_s, table_layout.hpp: the rest is zero and changes no format)
 // each in the Q format with the most fractional bits (at most 31) that holds its largest entry:
 // F = floor(log2((2^31 - 1) / max|M|)), rounding to nearest. A matrix that needs F < 0 cannot be met in
 // 32 bits and is refused (InfeasibleError).

@@ -2,7 +2,8 @@
 // `gaingen design` emits as constexpr gains.hpp (gaingen/design/src/emit_header.cpp), with the same
 // values bit for bit (tests/host/hostsim/gains_from_design_test.cpp compares against the generated
 // headers of the shipped missions). This is the one place that maps a Design onto the tables:
-//   phi_minus_i = observer.A - I,  gamma = [B_d; 0],  c = observer.C,  l = observer.L,
+//   phi_minus_i = the plant rows of observer.A - I,  gamma = B_d,  c = the plant columns of observer.C,
+//   l = observer.L,
 //   k = K_augmented,  init = Design::init,
 //   u_max = actuators.max_acceleration (else the type's largest value), u_min = -u_max,
 //   y_max = firmware.output_error_range (else largest), y_min = -y_max,
@@ -11,6 +12,8 @@
 // IEEE float tables are the double values rounded to nearest (what the emitted "%af" literals are).
 // Q tables (Formats::PhiMinusI = fw::Q<F> ...) take QuantizedDesign's raw integers and boundary scales;
 // each Formats' F must equal the QuantizedDesign's frac_bits (checked: std::invalid_argument).
+// The parts of Phi - I, Gamma and C the tables do not store (gaingen/table_layout.hpp) must be zero in the
+// design and the quantized design (checked: std::invalid_argument naming the matrix and the entry).
 #pragma once
 
 #include <Eigen/Core>
@@ -27,6 +30,7 @@
 #include "srpctl/firmware/scalar.hpp"
 #include "srpctl/gaingen/design.hpp"
 #include "srpctl/gaingen/quantize.hpp"
+#include "srpctl/gaingen/table_layout.hpp"
 #include "srpctl/mission/mission.hpp"
 
 namespace srpctl::hostsim {
@@ -74,16 +78,21 @@ void fill_ieee(fw::Mat<T, R, C>& out, const Eigen::MatrixXd& m, const char* name
       out[r][c] = ieee_value<T>(m(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)));
 }
 
+// `raw`: q's raws, or the part of them the table stores (table_layout.hpp).
 template <typename QT, std::size_t R, std::size_t C>
-void fill_q(fw::Mat<QT, R, C>& out, const gaingen::QuantizedMatrix& q) {
+void fill_q(fw::Mat<QT, R, C>& out, const gaingen::QuantizedMatrix& q, const Eigen::MatrixXd& raw) {
   if (q.frac_bits != QT::kFracBits)
     throw std::invalid_argument("gains_from_design: " + q.name + " is Q" + std::to_string(q.frac_bits) +
                                 " in the design, Q" + std::to_string(QT::kFracBits) + " in the table type");
-  if (q.raw.rows() != static_cast<Eigen::Index>(R) || q.raw.cols() != static_cast<Eigen::Index>(C))
+  if (raw.rows() != static_cast<Eigen::Index>(R) || raw.cols() != static_cast<Eigen::Index>(C))
     throw std::invalid_argument("gains_from_design: " + q.name + " has the wrong shape");
   for (std::size_t r = 0; r < R; ++r)
     for (std::size_t c = 0; c < C; ++c)
-      out[r][c] = QT::from_raw(static_cast<std::int32_t>(q.raw(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c))));
+      out[r][c] = QT::from_raw(static_cast<std::int32_t>(raw(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c))));
+}
+template <typename QT, std::size_t R, std::size_t C>
+void fill_q(fw::Mat<QT, R, C>& out, const gaingen::QuantizedMatrix& q) {
+  fill_q(out, q, q.raw);
 }
 
 template <typename T, std::size_t N>
@@ -107,7 +116,7 @@ inline Eigen::VectorXd limit_or(const std::optional<Eigen::VectorXd>& v, Eigen::
 
 /// The tables of `design` in the arithmetic of `Formats` (IeeeFormats<double|float>, or the q31 Formats of
 /// a generated header together with `quantized`). Throws std::invalid_argument if the dimensions or the
-/// Q formats differ from the design's.
+/// Q formats differ from the design's, or if the design breaks the structure the tables rely on.
 template <typename Formats, std::size_t NX, std::size_t ND, std::size_t NU, std::size_t NY>
 fw::Gains<Formats, NX, ND, NU, NY> gains_from_design(const gaingen::Design& design, const mission::Mission& mission,
                                                      const gaingen::QuantizedDesign* quantized = nullptr) {
@@ -117,6 +126,7 @@ fw::Gains<Formats, NX, ND, NU, NY> gains_from_design(const gaingen::Design& desi
                 "tests/host/hostsim/gains_from_design_test.cpp");
   constexpr std::size_t N = NX + ND;
   const Eigen::Index nz = design.observer.A.rows();
+  constexpr Eigen::Index nx = static_cast<Eigen::Index>(NX);
   if (design.plant.A.rows() != static_cast<Eigen::Index>(NX) || nz != static_cast<Eigen::Index>(N) ||
       design.plant.B.cols() != static_cast<Eigen::Index>(NU) || design.observer.C.rows() != static_cast<Eigen::Index>(NY))
     throw std::invalid_argument("gains_from_design: the design's dimensions differ from the table's");
@@ -126,11 +136,12 @@ fw::Gains<Formats, NX, ND, NU, NY> gains_from_design(const gaingen::Design& desi
   if constexpr (fw::is_ieee_v<Command>) {
     using T = Command;
     const double huge = static_cast<double>(std::numeric_limits<T>::max());
-    Eigen::MatrixXd gamma = Eigen::MatrixXd::Zero(nz, static_cast<Eigen::Index>(NU));
-    gamma.topRows(static_cast<Eigen::Index>(NX)) = design.Bd;
-    detail::fill_ieee(g.phi_minus_i, design.observer.A - Eigen::MatrixXd::Identity(nz, nz), "phi_minus_i");
-    detail::fill_ieee(g.gamma, gamma, "gamma");
-    detail::fill_ieee(g.c, design.observer.C, "c");
+    detail::fill_ieee(g.phi_minus_i,
+                      gaingen::phi_minus_i_plant_rows(design.observer.A - Eigen::MatrixXd::Identity(nz, nz), nx,
+                                                      "gains_from_design: observer.A - I"),
+                      "phi_minus_i");
+    detail::fill_ieee(g.gamma, design.Bd, "gamma");
+    detail::fill_ieee(g.c, gaingen::c_plant_columns(design.observer.C, nx, "gains_from_design: observer.C"), "c");
     detail::fill_ieee(g.l, design.observer.L, "l");
     detail::fill_ieee(g.k, design.K_augmented, "k");
     detail::fill_ieee(g.init, design.init, "init");
@@ -152,9 +163,10 @@ fw::Gains<Formats, NX, ND, NU, NY> gains_from_design(const gaingen::Design& desi
   } else {
     if (quantized == nullptr) throw std::invalid_argument("gains_from_design: fixed-point tables need the quantized design");
     const gaingen::QuantizedDesign& q = *quantized;
-    detail::fill_q(g.phi_minus_i, q.phi_minus_i);
-    detail::fill_q(g.gamma, q.gamma);
-    detail::fill_q(g.c, q.c);
+    detail::fill_q(g.phi_minus_i, q.phi_minus_i,
+                   gaingen::phi_minus_i_plant_rows(q.phi_minus_i.raw, nx, "gains_from_design: quantized phi_minus_i"));
+    detail::fill_q(g.gamma, q.gamma, gaingen::gamma_plant_rows(q.gamma.raw, nx, "gains_from_design: quantized gamma"));
+    detail::fill_q(g.c, q.c, gaingen::c_plant_columns(q.c.raw, nx, "gains_from_design: quantized c"));
     detail::fill_q(g.l, q.l);
     detail::fill_q(g.k, q.k);
     detail::fill_q(g.init, q.init);
