@@ -7,8 +7,9 @@
 #   "in step"     every executed instruction outside main: the step and everything it calls, library
 #                 code included (the soft-float routines of double, memcpy, out-of-line helpers).
 # From the linked image: "step code", the flash of every function the step executed (from the trace)
-# and of every srpctl::fw function except check_tables and its Headroom helper (cold paths the run did
-# not take included); that one-time check of construction is listed apart ("check"); "tables", the Gains object; RAM:
+# and of every srpctl::fw function except check_tables, its Headroom helper and the constructor they
+# may be inlined into (cold paths the run did not take included); that one-time check of construction
+# is listed apart ("check"); "tables", the Gains object; RAM:
 # "controller", g_controller's symbol, and "stack", the frames of the step's functions summed
 # (-fstack-usage; an upper bound of the deepest path). "libraries" names the library functions in
 # "step code". Images: the cortex-m4f preset's -O3, and "_os" the same step at -Os.
@@ -74,24 +75,27 @@ in_step = (outside100 - outside0) // 100
 # The step's functions: those the 100-step run executed at least 100 instructions more of than the
 # 0-step run (one or more per step; start-up and exit run in both, their memcpy of .data differs by a
 # few words between the images), and every firmware function but check_tables.
-# The one-time check of construction: check_tables and its Headroom helper.
+# The one-time check of construction: check_tables, its Headroom helper, and the constructor when
+# check_tables is inlined into it.
 def construction_check(name):
-    return "check_tables" in name or "::Headroom::" in name
+    return "check_tables" in name or "::Headroom::" in name or "::ObserverController(" in name
 
 executed0_by_name = {f[2]: n for f, n in executed0.items()}
 step_funcs = {f for f, n in executed100.items() if n >= executed0_by_name.get(f[2], 0) + 100 and f[2] != "main"}
 step_funcs |= {f for f in funcs if "srpctl::fw::" in f[2] and not construction_check(f[2])}
-code = sum(f[1] for f in step_funcs)
+code = sum(size for _, size in {(f[0], f[1]) for f in step_funcs})  # aliases (C1/C2) once
 libraries = sorted({f[2] for f in step_funcs if "srpctl::fw::" not in f[2] and "step_once" not in f[2]})
 check = tables = ram = 0
+check_addresses = set()
 for line in open(log + "/nm_100"):
     parts = line.split(None, 3)
     if len(parts) < 4:
         continue
-    size, name = int(parts[1], 16), parts[3]
+    address, size, name = int(parts[0], 16), int(parts[1], 16), parts[3]
     if "gains::paper::k" in name:
         tables += size
-    elif construction_check(name):
+    elif construction_check(name) and address not in check_addresses:
+        check_addresses.add(address)
         check += size
     elif "g_controller" in name:
         ram += size

@@ -43,20 +43,33 @@ if(SRPCTL_PLATFORM_KIND STREQUAL "baremetal")
 endif()
 
 # The step from each shipped mission's generated tables, every emitted arithmetic, through faults.
-foreach(mission IN ITEMS paper leo-cubesat explicit-example)
+function(srpctl_loop_digest mission image)
   string(REPLACE "-" "_" name "${mission}")
   string(TOUPPER "${name}" upper)
-  add_executable(loop_digest_${name} loop_digest.cpp)
-  target_link_libraries(loop_digest_${name} PRIVATE srpctl::firmware)
-  srpctl_target_program(loop_digest_${name})
-  srpctl_add_gains(TARGET loop_digest_${name} MISSION "${PROJECT_SOURCE_DIR}/missions/${mission}.toml" NAME ${name})
-  target_compile_definitions(loop_digest_${name} PRIVATE
+  add_executable(${image} loop_digest.cpp)
+  target_link_libraries(${image} PRIVATE srpctl::firmware)
+  srpctl_target_program(${image})
+  srpctl_add_gains(TARGET ${image} MISSION "${PROJECT_SOURCE_DIR}/missions/${mission}.toml" NAME ${name})
+  target_compile_definitions(${image} PRIVATE
     "SRPCTL_GAINS_HEADER=<srpctl/gains/${name}.hpp>" "SRPCTL_GAINS_NAMESPACE=srpctl::gains::${name}"
     "SRPCTL_GAINS_FLOAT=SRPCTL_GAINS_${upper}_FLOAT" "SRPCTL_GAINS_Q31=SRPCTL_GAINS_${upper}_Q31")
+endfunction()
+foreach(mission IN ITEMS paper leo-cubesat explicit-example)
+  string(REPLACE "-" "_" name "${mission}")
+  srpctl_loop_digest(${mission} loop_digest_${name})
   add_test(NAME target.loop_digest.${mission}
     COMMAND "${CMAKE_COMMAND}" "-DEMULATOR=${emulator}" "-DPROGRAM=$<TARGET_FILE:loop_digest_${name}>"
             "-DOUTPUT=${SRPCTL_DIGEST_DIR}/loop_${name}.txt" -P "${capture}")
 endforeach()
+# The paper loop at -Os, the size-optimised build whose footprint bench/firmware reports next to the
+# preset's: the same bits as the preset's build (and, through compare-digests.sh, on every target).
+srpctl_loop_digest(paper loop_digest_paper_os)
+target_compile_options(loop_digest_paper_os PRIVATE -Os)  # after the preset's -O3: the last -O wins
+add_test(NAME target.loop_digest.paper.os
+  COMMAND "${CMAKE_COMMAND}" "-DEMULATOR=${emulator}" "-DPROGRAM=$<TARGET_FILE:loop_digest_paper_os>"
+          "-DOUTPUT=${SRPCTL_DIGEST_DIR}/loop_paper_os.txt" "-DMUST_EQUAL=${SRPCTL_DIGEST_DIR}/loop_paper.txt"
+          -P "${capture}")
+set_tests_properties(target.loop_digest.paper.os PROPERTIES DEPENDS target.loop_digest.paper)
 
 # Replay (docs/trace-format.md): each shipped mission's loop driven by the committed fault trace on
 # every target; the digest of every command bit, status and counter must agree across targets
