@@ -248,7 +248,7 @@ TEST_CASE("int64 headroom sums round ties toward plus infinity at every result s
     REQUIRE(s1.result<Q<0>>().raw() == k + 1);
     QHeadroomAccumulator<32, 0> s32;
     s32.mac(Q<1>::from_raw(2 * k + 1), Q<31>::from_raw(1 << 30));  // (2k+1) 2^30 / 2^32: k/2 + 1/4 ...
-    REQUIRE(s32.result<Q<0>>().raw() == static_cast<std::int32_t>(round_shift_ref((2 * i128{k} + 1) << 30, 32)));
+    REQUIRE(s32.result<Q<0>>().raw() == static_cast<std::int32_t>(round_shift_ref((2 * i128{k} + 1) * (i128{1} << 30), 32)));
     QHeadroomAccumulator<32, 0> s32_tie(Q<0>::from_raw(k));
     s32_tie.mac(Q<1>::from_raw(1), Q<31>::from_raw(kMin));  // k - 1/2 exactly: a tie at the high word
     REQUIRE(s32_tie.result<Q<0>>().raw() == k);
