@@ -85,7 +85,6 @@ struct Wide {
 };
 
 #if defined(__thumb2__)
-inline constexpr bool kHasSmlal = true;
 // sum += a b, exactly modulo 2^64: the SMLAL instruction (ARMv7-M and later Thumb-2 cores) on the two
 // 32-bit halves of sum. Not constexpr (an asm statement); QHeadroomAccumulator calls it at run time only.
 __attribute__((always_inline)) inline void smlal(std::int64_t& sum, std::int32_t a, std::int32_t b) {
@@ -94,9 +93,6 @@ __attribute__((always_inline)) inline void smlal(std::int64_t& sum, std::int32_t
   asm("smlal %0, %1, %2, %3" : "+r"(lo), "+r"(hi) : "r"(a), "r"(b));
   sum = static_cast<std::int64_t>((std::uint64_t{hi} << 32) | lo);  // modular: GCC, every target
 }
-#else
-inline constexpr bool kHasSmlal = false;
-inline void smlal(std::int64_t&, std::int32_t, std::int32_t) {}
 #endif
 
 constexpr std::int32_t saturate_int64(std::int64_t v) {
@@ -362,12 +358,14 @@ class QHeadroomAccumulator {
   // SMLAL is the exact 64-bit sum, and the headroom precondition keeps it from wrapping.
   template <int k>
   __attribute__((always_inline)) static constexpr void accumulate(std::int64_t& sum, std::int32_t a, std::int32_t b) {
-    if constexpr (k == 0 && detail::kHasSmlal) {
+#if defined(__thumb2__)
+    if constexpr (k == 0) {
       if (!__builtin_is_constant_evaluated()) {
         detail::smlal(sum, a, b);
         return;
       }
     }
+#endif
     sum += std::int64_t{a} * std::int64_t{b} * pow2(k);
   }
 
