@@ -387,10 +387,8 @@ class QHeadroomAccumulator {
   // v 2^s are zero and the constant 2^(s-1) is or-ed into them, no carry (one ORR on a 32-bit core).
   template <int FV>
   static constexpr std::int64_t start(Q<FV> v) {
-    if constexpr (F - FV == kShift && kShift > 0 && kShift < 32) {
-      const auto lo = (static_cast<std::uint32_t>(v.raw()) << kShift) | static_cast<std::uint32_t>(kHalf);
-      const auto hi = static_cast<std::uint32_t>(v.raw() >> (32 - kShift));
-      return static_cast<std::int64_t>((std::uint64_t{hi} << 32) | lo);
+    if constexpr (F - FV == kShift) {
+      return shifted<FV>(v) | kHalf;
     } else {
       return shifted<FV>(v) + kHalf;
     }
