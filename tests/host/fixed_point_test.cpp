@@ -234,6 +234,58 @@ TEST_CASE("int64 headroom sums equal the exact sums up to the bound, most negati
   }
 }
 
+// A word-boundary sum (result shift 32): the value term stays out of the int64 sum and is added to the
+// rounded products with one saturating add. Q29 value + Q32 * Q29 products at F = 61, as the step's
+// prediction with Q29 states: the products' bound is 2^63 - 1 - 2^31.
+TEST_CASE("word-boundary sums equal the exact sums at the headroom bound and saturate at both ends", "[fixed]") {
+  using srpctl::fw::QHeadroomAccumulator;
+  static_assert(QHeadroomAccumulator<61, 29>::value_outside<29>() && !QHeadroomAccumulator<61, 29>::value_outside<30>() &&
+                    !QHeadroomAccumulator<61, 30>::value_outside<30>(),
+                "only a value in the result's format of a shift-32 sum stays out");
+  const auto check = [](Q<29> v, auto&& terms) {
+    QHeadroomAccumulator<61, 29> fast(v);
+    srpctl::fw::QAccumulator<61> exact;
+    exact.add(v);
+    terms(fast);
+    terms(exact);
+    REQUIRE(fast.result<Q<29>>() == exact.result<Q<29>>());
+    return fast.result<Q<29>>().raw();
+  };
+  // Products 2^62 + (2^31 - 1)^2 = 2^63 - 2^32 + 1 (within the bound): p = 2^31 - 1, the int32 end.
+  const auto top = [](auto& acc) {
+    acc.mac(Q<32>::from_raw(kMin), Q<29>::from_raw(kMin));
+    acc.mac(Q<32>::from_raw(kMax), Q<29>::from_raw(kMax));
+  };
+  const auto bottom = [](auto& acc) {  // the same through the subtracted sum: p = -2^31 + 1
+    acc.msc(Q<32>::from_raw(kMin), Q<29>::from_raw(kMin));
+    acc.msc(Q<32>::from_raw(kMax), Q<29>::from_raw(kMax));
+  };
+  CHECK(check(Q<29>::from_raw(0), top) == kMax);
+  CHECK(check(Q<29>::from_raw(1), top) == kMax);  // saturates
+  CHECK(check(Q<29>::from_raw(kMin), top) == -1);
+  CHECK(check(Q<29>::from_raw(0), bottom) == kMin + 1);
+  CHECK(check(Q<29>::from_raw(-2), bottom) == kMin);  // saturates
+  CHECK(check(Q<29>::from_raw(kMax), bottom) == 0);
+  // A tie at the word boundary: v - 1/2 LSB rounds to v (toward +infinity), for both signs of v.
+  for (std::int32_t v : {kMin, -7, 0, 7, kMax}) {
+    CHECK(check(Q<29>::from_raw(v), [](auto& acc) { acc.mac(Q<32>::from_raw(kMin), Q<29>::from_raw(1)); }) == v);
+    CHECK(check(Q<29>::from_raw(v), [](auto& acc) { acc.mac(Q<32>::from_raw(1 << 30), Q<29>::from_raw(2)); }) ==
+          (v == kMax ? kMax : v + 1));  // v + 1/2 LSB: up, saturated at the top
+  }
+  std::mt19937_64 rng(0xB0DA12ull);
+  for (int trial = 0; trial < 20000; ++trial) {
+    const auto v = Q<29>::from_raw(random_raw(rng));
+    const auto a = Q<32>::from_raw(random_raw(rng) / 2);  // two products of at most 2^61: within the bound
+    const auto b = Q<32>::from_raw(random_raw(rng) / 2);
+    const auto x = Q<29>::from_raw(random_raw(rng));
+    const auto y = Q<29>::from_raw(random_raw(rng));
+    check(v, [&](auto& acc) {
+      acc.mac(a, x);
+      acc.msc(b, y);
+    });
+  }
+}
+
 TEST_CASE("int64 headroom sums round ties toward plus infinity at every result shift", "[fixed]") {
   using srpctl::fw::QHeadroomAccumulator;
   // Sums that are exact ties k + 1/2 (and k/2 + 1/4, no tie) at result shifts 0 (no rounding), 1, 31,

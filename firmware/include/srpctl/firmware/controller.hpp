@@ -149,7 +149,7 @@ class ObserverController {
       for (std::size_t r = 0; r < NX; ++r) {  // prediction: z_r + (Phi - I)_r z + Gamma_r u
         constexpr int kF = max3(kS, P::kFracBits + kS, G::kFracBits + kU);
         Headroom h(kF - kS);
-        h.add(1, kF - kS);
+        h.add_value(kF - kS);
         for (std::size_t c = 0; c < N; ++c) h.add(g.phi_minus_i[r][c].raw(), kF - P::kFracBits - kS);
         for (std::size_t c = 0; c < NU; ++c) h.add(g.gamma[r][c].raw(), kF - G::kFracBits - kU);
         if (!h.ok()) return false;
@@ -157,14 +157,14 @@ class ObserverController {
       for (std::size_t i = 0; i < NY; ++i) {  // innovation: y_i - C_i zbar
         constexpr int kF = max3(kY, CC::kFracBits + kS, 0);
         Headroom h(kF - kY);
-        h.add(1, kF - kY);
+        h.add_value(kF - kY);
         for (std::size_t c = 0; c < NX; ++c) h.add(g.c[i][c].raw(), kF - CC::kFracBits - kS);
         if (!h.ok()) return false;
       }
       for (std::size_t r = 0; r < N; ++r) {  // correction: zbar_r + L_r innovation; start: Init_r y
         constexpr int kF = max3(kS, LL::kFracBits + kY, 0);
         Headroom h(kF - kS);
-        h.add(1, kF - kS);
+        h.add_value(kF - kS);
         for (std::size_t i = 0; i < NY; ++i) h.add(g.l[r][i].raw(), kF - LL::kFracBits - kY);
         constexpr int kF0 = max3(kS, I0::kFracBits + kY, 0);
         Headroom h0(kF0 - kS);
@@ -342,7 +342,12 @@ class ObserverController {
   class Headroom {
    public:
     constexpr explicit Headroom(int result_shift)
-        : limit_(((~std::uint64_t{0} >> 1) - (result_shift > 0 ? std::uint64_t{1} << (result_shift - 1) : 0u)) >> 31) {}
+        : limit_(((~std::uint64_t{0} >> 1) - (result_shift > 0 ? std::uint64_t{1} << (result_shift - 1) : 0u)) >> 31),
+          result_shift_(result_shift) {}
+    // The sum's value term, shifted into its scale; none in the int64 sum of a word-boundary sum.
+    constexpr void add_value(int shift) {
+      if (!detail::value_outside_sum(result_shift_, shift)) add(1, shift);
+    }
     constexpr void add(std::int64_t raw, int shift) {
       if (raw == 0) return;
       const std::uint64_t m = static_cast<std::uint64_t>(raw < 0 ? -raw : raw);  // <= 2^31
@@ -357,6 +362,7 @@ class ObserverController {
 
    private:
     std::uint64_t limit_;
+    int result_shift_;
     std::uint64_t sum_ = 0;
     bool fits_ = true;
   };

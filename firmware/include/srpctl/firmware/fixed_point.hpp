@@ -1,6 +1,7 @@
 // Q-format fixed point for the control step: int32 storage, exact accumulation, one rounding.
 //
-// A value v in format Q<F> (0 <= F <= 31) is stored as the int32 raw = v * 2^F.
+// A value v in format Q<F> (0 <= F <= 32) is stored as the int32 raw = v * 2^F (Q32: |v| < 1/2, for
+// coefficients whose products land on the 32-bit word boundary, QHeadroomAccumulator).
 //   range       [-2^(31-F), 2^(31-F) - 2^-F]
 //   resolution  2^-F (one LSB)
 //
@@ -95,6 +96,19 @@ __attribute__((always_inline)) inline void smlal(std::int64_t& sum, std::int32_t
 }
 #endif
 
+#if defined(__thumb2__)
+// sat(a + b) to int32: the QADD instruction (ARMv7E-M DSP, ARMv7-A/R, ARMv8 AArch32). Not constexpr.
+__attribute__((always_inline)) inline std::int32_t qadd(std::int32_t a, std::int32_t b) {
+  std::int32_t r;
+  asm("qadd %0, %1, %2" : "=r"(r) : "r"(a), "r"(b));
+  return r;
+}
+#endif
+
+// Whether an int64 sum of result shift s keeps a value term of shift v (into the sum's scale) out of
+// the sum: a word-boundary sum's value term in the result's format (QHeadroomAccumulator).
+constexpr bool value_outside_sum(int result_shift, int value_shift) { return result_shift == 32 && value_shift == 32; }
+
 constexpr std::int32_t saturate_int64(std::int64_t v) {
   if (v > std::numeric_limits<std::int32_t>::max()) return std::numeric_limits<std::int32_t>::max();
   if (v < std::numeric_limits<std::int32_t>::min()) return std::numeric_limits<std::int32_t>::min();
@@ -149,7 +163,7 @@ constexpr std::uint32_t ratio_q32(std::uint32_t n, std::uint32_t d) {
 /// gain tables. Copy is a register move; there is no hidden state.
 template <int F>
 class Q {
-  static_assert(F >= 0 && F <= 31, "Q<F>: F must be in [0, 31] for int32 storage");
+  static_assert(F >= 0 && F <= 32, "Q<F>: F must be in [0, 32] for int32 storage");
 
  public:
   static constexpr int kFracBits = F;
@@ -286,8 +300,16 @@ class QAccumulator {
 /// 2^63 - 1 - 2^(s-1). Each term alone is below that bound too, so shifting a term into the scale (a
 /// multiplication by 2^k) never overflows either.
 ///
-/// Rounding to nearest, ties toward +infinity, costs nothing at the end: the sum starts at the rounding
-/// constant 2^(s-1), and the result is floor(sum / 2^s), an arithmetic shift. Terms are kept in two sums,
+/// Word-boundary sums, s = 32 (gaingen chooses coefficient formats so where the coefficients allow it,
+/// quantize.hpp): a value term v in the result's format stays out of the int64 sum, which then holds
+/// the products only (the headroom bound above without its 2^(F - FV) term), and
+///   result = sat(v + p),  p = floor((sum + 2^31) / 2^32) = hi + (lo >> 31)   (hi, lo: the sum's halves)
+/// the same bits as rounding v 2^32 + sum once, since v 2^32 has no bits below 2^32; p is within int32
+/// by the headroom bound, and v + p is one saturating add (QADD on Arm). No constant, no shift, no
+/// saturation test: on a 32-bit core the whole finish is two instructions.
+///
+/// Rounding to nearest, ties toward +infinity, costs nothing at the end: for s != 32 the sum starts at
+/// the rounding constant 2^(s-1), and the result is floor(sum / 2^s), an arithmetic shift. Terms are kept in two sums,
 /// pos (the constant, the value terms and the products added) and neg (the products subtracted), so
 /// that a subtraction of a product is one SMLAL as well; the result is floor((pos - neg) / 2^s). pos
 /// less the constant is a part of the terms, so pos stays within 2^63 - 1; neg is a part of the terms;
@@ -307,7 +329,15 @@ class QHeadroomAccumulator {
   constexpr QHeadroomAccumulator() = default;
   /// The sum that starts at v (the first term of the sums of the step; the same as add(v) on an empty sum).
   template <int FV>
-  constexpr explicit QHeadroomAccumulator(Q<FV> v) : pos_(start(v)) {}
+  constexpr explicit QHeadroomAccumulator(Q<FV> v)
+      : pos_(value_outside<FV>() ? 0 : start(v)), value_(value_outside<FV>() ? v.raw() : 0) {}
+
+  /// True when a value term of format Q<FV> is kept out of the int64 sum (a word-boundary sum, above):
+  /// the headroom bound then has no term for it (ObserverController::check_tables, gaingen).
+  template <int FV>
+  static constexpr bool value_outside() {
+    return detail::value_outside_sum(kShift, F - FV);
+  }
 
   template <int FA, int FB>
   constexpr void mac(Q<FA> a, Q<FB> b) {
@@ -322,6 +352,7 @@ class QHeadroomAccumulator {
   template <int FV>
   constexpr void add(Q<FV> v) {
     static_assert(FV <= F, "QHeadroomAccumulator::add: the addend has more fractional bits than the sum");
+    static_assert(!value_outside<FV>(), "QHeadroomAccumulator::add: a word-boundary sum takes its value term at construction");
     pos_ += shifted<FV>(v);
   }
 
@@ -340,8 +371,18 @@ class QHeadroomAccumulator {
       // Saturation is the exception: laid out off the straight path (__builtin_expect, GCC and Clang).
       if (__builtin_expect((hi >> (kShift - 1)) != (hi >> 31), 0)) return hi < 0 ? Out::min() : Out::max();
       return Out::from_raw(static_cast<std::int32_t>((lo >> kShift) | (static_cast<std::uint32_t>(hi) << (32 - kShift))));
+    } else if constexpr (kShift == 32) {
+      // floor((x + 2^31) / 2^32) = hi + (1 if lo >= 2^31): within int32 by the headroom bound, so the
+      // uint32 sum is the exact value (modular conversion to int32: GCC, every target).
+      const auto hi = static_cast<std::uint32_t>(static_cast<std::uint64_t>(x) >> 32);
+      const auto lo = static_cast<std::uint32_t>(static_cast<std::uint64_t>(x));
+      const auto p = static_cast<std::int32_t>(hi + (lo >> 31));
+#if defined(__thumb2__)
+      if (!__builtin_is_constant_evaluated()) return Out::from_raw(detail::qadd(value_, p));
+#endif
+      return Out::from_raw(detail::saturate_int64(std::int64_t{value_} + p));
     } else {
-      // s >= 32: floor(x / 2^s) = hi >> (s - 32), always within int32.
+      // s > 32: floor(x / 2^s) = hi >> (s - 32), always within int32.
       return Out::from_raw(static_cast<std::int32_t>(x >> 32) >> (kShift - 32));
     }
   }
@@ -349,17 +390,20 @@ class QHeadroomAccumulator {
  private:
   // 2^e for 0 <= e <= 62: a left shift of a positive int64 that stays in range, defined.
   static constexpr std::int64_t pow2(int e) { return std::int64_t{1} << e; }
-  static constexpr std::int64_t kHalf = kShift > 0 ? pow2(kShift - 1) : 0;
+  // The rounding constant the sum starts at (a word-boundary sum rounds in its finish instead).
+  static constexpr std::int64_t kHalf = kShift > 0 && kShift != 32 ? pow2(kShift - 1) : 0;
 
   // sum += a b 2^k. With k = 0 on a Thumb-2 core, one SMLAL by construction (detail::smlal): GCC forms
   // it from the int64 product only while it can still see that both factors are sign-extended int32,
   // which a change of the step's control flow elsewhere can hide (seen: 20 of the 64 products of the
   // q31 step became UMULL + 2 MLA + ADDS/ADC, 561 instructions instead of 383). Same bits either way:
   // SMLAL is the exact 64-bit sum, and the headroom precondition keeps it from wrapping.
+  // A word-boundary sum is left to GCC, which starts it with SMULL (no constant to load) and forms
+  // SMLAL from the int64 products of its sign-extended factors (checked: bench/firmware counts).
   template <int k>
   __attribute__((always_inline)) static constexpr void accumulate(std::int64_t& sum, std::int32_t a, std::int32_t b) {
 #if defined(__thumb2__)
-    if constexpr (k == 0) {
+    if constexpr (k == 0 && kShift != 32) {
       if (!__builtin_is_constant_evaluated()) {
         detail::smlal(sum, a, b);
         return;
@@ -396,6 +440,7 @@ class QHeadroomAccumulator {
 
   std::int64_t pos_ = kHalf;  // the rounding constant, the value terms and the products added
   std::int64_t neg_ = 0;      // the products subtracted
+  std::int32_t value_ = 0;    // a word-boundary sum's value term (value_outside)
 };
 
 /// Product a*b rounded once into Q<FOut> (0.5 LSB), saturated.
