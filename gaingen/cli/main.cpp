@@ -105,7 +105,8 @@ void print_summary(const Result& r, std::ostream& out) {
   }
   if (r.quantized) {
     const gg::QuantizedDesign& q = *r.quantized;
-    out << "  q31: Q" << gg::kSignalFracBits << " signals; formats phi-I Q" << q.phi_minus_i.frac_bits << ", gamma Q"
+    out << "  q31: estimate Q" << gg::kStateFracBits << ", measurements Q" << gg::kMeasurementFracBits << ", commands Q"
+        << gg::kCommandFracBits << "; formats phi-I Q" << q.phi_minus_i.frac_bits << ", gamma Q"
         << q.gamma.frac_bits << ", C Q" << q.c.frac_bits << ", L Q" << q.l.frac_bits << ", K Q" << q.k.frac_bits
         << ", init Q" << q.init.frac_bits << "\n      quantized loop spectral radius " << q.loop_spectral_radius
         << " (eigenvalues moved by at most " << q.max_loop_eigenvalue_shift << ")\n      rounding bound: state "

@@ -6,5 +6,5 @@ add_library(srpctl_gaingen STATIC src/design.cpp src/quantize.cpp src/emit_heade
 add_library(srpctl::gaingen ALIAS srpctl_gaingen)
 target_include_directories(srpctl_gaingen PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
 target_link_libraries(srpctl_gaingen PUBLIC srpctl::mission srpctl::control srpctl::placement srpctl::analysis Eigen3::Eigen
-                      PRIVATE nlohmann_json::nlohmann_json)
+                      PRIVATE nlohmann_json::nlohmann_json srpctl::firmware)
 srpctl_host_target(srpctl_gaingen)

@@ -160,19 +160,20 @@ std::string emit_header(const EmitInput& in) {
 
   if (in.quantized) {
     const QuantizedDesign& q = *in.quantized;
-    e.out << "\n// q31: signals normalised by the declared [firmware] ranges, stored as Q" << kSignalFracBits
+    e.out << "\n// q31: signals normalised by the declared [firmware] ranges, the estimate stored as Q" << kStateFracBits
+          << ", measurements and commands as Q" << kMeasurementFracBits << " and Q" << kCommandFracBits
           << "; coefficient formats chosen by gaingen (design.json quantization.*).\n"
           << "struct Q31Formats {\n"
-          << "  using State = fw::Q<" << kSignalFracBits << ">;\n"
-          << "  using Measurement = fw::Q<" << kSignalFracBits << ">;\n"
-          << "  using Command = fw::Q<" << kSignalFracBits << ">;\n"
+          << "  using State = fw::Q<" << kStateFracBits << ">;\n"
+          << "  using Measurement = fw::Q<" << kMeasurementFracBits << ">;\n"
+          << "  using Command = fw::Q<" << kCommandFracBits << ">;\n"
           << "  using PhiMinusI = fw::Q<" << q.phi_minus_i.frac_bits << ">;\n"
           << "  using Gamma = fw::Q<" << q.gamma.frac_bits << ">;\n"
           << "  using C = fw::Q<" << q.c.frac_bits << ">;\n"
           << "  using L = fw::Q<" << q.l.frac_bits << ">;\n"
           << "  using K = fw::Q<" << q.k.frac_bits << ">;\n"
           << "  using Init = fw::Q<" << q.init.frac_bits << ">;\n"
-          << "  using NormWeight = fw::Q<" << kSignalFracBits << ">;\n};\n\n"
+          << "  using NormWeight = fw::Q<" << kCommandFracBits << ">;\n};\n\n"
           << "inline constexpr fw::Gains<Q31Formats, " << dims << "> kQ31{\n";
     e.matrix("phi_minus_i", Kind::kQ, phi_minus_i_plant_rows(q.phi_minus_i.raw, n, "gains.hpp: quantized phi_minus_i"),
              q.phi_minus_i.frac_bits);
@@ -181,14 +182,14 @@ std::string emit_header(const EmitInput& in) {
     e.matrix("l", Kind::kQ, q.l.raw, q.l.frac_bits);
     e.matrix("k", Kind::kQ, q.k.raw, q.k.frac_bits);
     e.matrix("init", Kind::kQ, q.init.raw, q.init.frac_bits);
-    e.vector("u_min", Kind::kQ, -q.u_max_raw, kSignalFracBits);
-    e.vector("u_max", Kind::kQ, q.u_max_raw, kSignalFracBits);
+    e.vector("u_min", Kind::kQ, -q.u_max_raw, kCommandFracBits);
+    e.vector("u_max", Kind::kQ, q.u_max_raw, kCommandFracBits);
     e.out << "    /*norm_limited*/ " << (q.norm_limited ? "true" : "false") << ",\n";
-    e.out << "    /*max_norm*/ " << e.literal(Kind::kQ, q.max_norm_raw, kSignalFracBits) << ",\n";
-    e.vector("norm_weight", Kind::kQ, q.norm_weight_raw, kSignalFracBits);
-    e.vector("y_min", Kind::kQ, -q.y_max_raw, kSignalFracBits);
-    e.vector("y_max", Kind::kQ, q.y_max_raw, kSignalFracBits);
-    e.vector("innovation_gate", Kind::kQ, q.gate_raw, kSignalFracBits);
+    e.out << "    /*max_norm*/ " << e.literal(Kind::kQ, q.max_norm_raw, kCommandFracBits) << ",\n";
+    e.vector("norm_weight", Kind::kQ, q.norm_weight_raw, kCommandFracBits);
+    e.vector("y_min", Kind::kQ, -q.y_max_raw, kMeasurementFracBits);
+    e.vector("y_max", Kind::kQ, q.y_max_raw, kMeasurementFracBits);
+    e.vector("innovation_gate", Kind::kQ, q.gate_raw, kMeasurementFracBits);
     e.out << "    /*degraded_after*/ " << degraded_after << "u,\n";
     e.vector("measurement_scale", Kind::kDouble, q.measurement_scale);
     e.vector("command_unit", Kind::kDouble, q.command_unit);

@@ -106,7 +106,9 @@ std::string emit_json(const EmitInput& in) {
   }
   if (in.quantized) {
     const QuantizedDesign& q = *in.quantized;
-    j["quantization"] = {{"signal_frac_bits", kSignalFracBits},
+    j["quantization"] = {{"state_frac_bits", kStateFracBits},
+                         {"measurement_frac_bits", kMeasurementFracBits},
+                         {"command_frac_bits", kCommandFracBits},
                          {"state_range", vec(q.state_range)},
                          {"measurement_range", vec(q.measurement_range)},
                          {"command_range", vec(q.command_range)},

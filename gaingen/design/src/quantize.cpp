@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "srpctl/control/errors.hpp"
+#include "srpctl/firmware/fixed_point.hpp"
 
 namespace srpctl::gaingen {
 
@@ -22,8 +23,15 @@ double round_nearest(double v) {
   return v - f >= 0.5 ? f + 1.0 : f;
 }
 
+// The format at which a coefficient of a sum with result format out_frac_bits, multiplying a signal of
+// signal_frac_bits, puts the sum's binary point on the int64's word boundary (quantize.hpp), capped at
+// Q32, the finest int32 format.
+constexpr int word_boundary_frac_bits(int out_frac_bits, int signal_frac_bits) {
+  return std::min(32, 32 + out_frac_bits - signal_frac_bits);
+}
+
 // Quantizes at the most fractional bits that hold the largest entry, at most max_frac_bits.
-QuantizedMatrix quantize_matrix(const std::string& name, const Eigen::MatrixXd& scaled, int max_frac_bits = 31) {
+QuantizedMatrix quantize_matrix(const std::string& name, const Eigen::MatrixXd& scaled, int max_frac_bits) {
   QuantizedMatrix q;
   q.name = name;
   q.scaled = scaled;
@@ -45,19 +53,21 @@ QuantizedMatrix quantize_matrix(const std::string& name, const Eigen::MatrixXd& 
 }
 
 // One int64 sum of the step (quantize.hpp): the coefficient matrices of its product kinds, the columns
-// of each that the step reads (the structural zeros are not read), whether it has a value term.
+// of each that the step reads (the structural zeros are not read) and the format of the signal they
+// multiply.
 struct SumKind {
   QuantizedMatrix* m;
   Eigen::Index cols;
+  int signal_frac_bits;
 };
 
 // Row r of the sum fits in int64 for every signal (the bound of quantize.hpp): sum * 2^31 <= L, i.e.
 // sum <= floor(L / 2^31) with L = 2^63 - 1 - 2^(s-1), in uint64; a term beyond that limit (< 2^32) alone
-// fails at once, so no partial sum can wrap.
-bool row_fits(const std::vector<SumKind>& kinds, Eigen::Index r, bool value_term) {
-  int f_acc = kSignalFracBits;
-  for (const SumKind& k : kinds) f_acc = std::max(f_acc, k.m->frac_bits + kSignalFracBits);
-  const int s = f_acc - kSignalFracBits;
+// fails at once, so no partial sum can wrap. The value term, if any, is in the result's format.
+bool row_fits(const std::vector<SumKind>& kinds, Eigen::Index r, int out_frac_bits, bool value_term) {
+  int f_acc = out_frac_bits;
+  for (const SumKind& k : kinds) f_acc = std::max(f_acc, k.m->frac_bits + k.signal_frac_bits);
+  const int s = f_acc - out_frac_bits;
   const std::uint64_t limit = ((~std::uint64_t{0} >> 1) - (s > 0 ? std::uint64_t{1} << (s - 1) : 0u)) >> 31;
   std::uint64_t sum = 0;
   auto add = [&](double magnitude, int shift) {
@@ -66,18 +76,18 @@ bool row_fits(const std::vector<SumKind>& kinds, Eigen::Index r, bool value_term
     sum += static_cast<std::uint64_t>(magnitude) << shift;  // magnitude <= 2^31
     return sum <= limit;
   };
-  if (value_term && !add(1.0, f_acc - kSignalFracBits)) return false;
+  if (value_term && !fw::detail::value_outside_sum(s, s) && !add(1.0, s)) return false;
   for (const SumKind& k : kinds)
     for (Eigen::Index c = 0; c < k.cols; ++c)
-      if (!add(std::fabs(k.m->raw(r, c)), f_acc - k.m->frac_bits - kSignalFracBits)) return false;
+      if (!add(std::fabs(k.m->raw(r, c)), f_acc - k.m->frac_bits - k.signal_frac_bits)) return false;
   return true;
 }
 
 // Lowers the format of the sum's finest coefficient matrix until every row fits (quantize.hpp).
-void ensure_headroom(std::vector<SumKind> kinds, bool value_term) {
+void ensure_headroom(std::vector<SumKind> kinds, int out_frac_bits, bool value_term) {
   const Eigen::Index rows = kinds.front().m->raw.rows();
   for (Eigen::Index r = 0; r < rows; ++r) {
-    while (!row_fits(kinds, r, value_term)) {
+    while (!row_fits(kinds, r, out_frac_bits, value_term)) {
       QuantizedMatrix* finest = kinds.front().m;
       for (const SumKind& k : kinds)
         if (k.m->frac_bits > finest->frac_bits) finest = k.m;
@@ -129,18 +139,20 @@ QuantizedDesign quantize(const Design& d, const mission::Mission& m) {
 
   Eigen::MatrixXd gamma = Eigen::MatrixXd::Zero(nz, nu);
   gamma.topRows(n) = d.Bd;
-  out.phi_minus_i = quantize_matrix("phi_minus_i", s_inv * (d.observer.A - Eigen::MatrixXd::Identity(nz, nz)) * s);
-  out.gamma = quantize_matrix("gamma", s_inv * gamma * su);
-  out.c = quantize_matrix("c", sy_inv * d.observer.C * s);
-  out.l = quantize_matrix("l", s_inv * d.observer.L * sy);
-  out.k = quantize_matrix("k", su_inv * d.K_augmented * s);
-  out.init = quantize_matrix("init", s_inv * d.init * sy);
+  constexpr int kZ = kStateFracBits, kY = kMeasurementFracBits, kU = kCommandFracBits;
+  out.phi_minus_i = quantize_matrix("phi_minus_i", s_inv * (d.observer.A - Eigen::MatrixXd::Identity(nz, nz)) * s,
+                                    word_boundary_frac_bits(kZ, kZ));
+  out.gamma = quantize_matrix("gamma", s_inv * gamma * su, word_boundary_frac_bits(kZ, kU));
+  out.c = quantize_matrix("c", sy_inv * d.observer.C * s, word_boundary_frac_bits(kY, kZ));
+  out.l = quantize_matrix("l", s_inv * d.observer.L * sy, word_boundary_frac_bits(kZ, kY));
+  out.k = quantize_matrix("k", su_inv * d.K_augmented * s, word_boundary_frac_bits(kU, kZ));
+  out.init = quantize_matrix("init", s_inv * d.init * sy, word_boundary_frac_bits(kZ, kY));
   // int64 headroom of the step's sums (quantize.hpp), on the rows and columns the step reads.
-  ensure_headroom({{&out.phi_minus_i, nz}, {&out.gamma, nu}}, true);
-  ensure_headroom({{&out.c, n}}, true);
-  ensure_headroom({{&out.l, p}}, true);
-  ensure_headroom({{&out.init, p}}, false);
-  ensure_headroom({{&out.k, nz}}, false);
+  ensure_headroom({{&out.phi_minus_i, nz, kZ}, {&out.gamma, nu, kU}}, kZ, true);
+  ensure_headroom({{&out.c, n, kZ}}, kY, true);
+  ensure_headroom({{&out.l, p, kY}}, kZ, true);
+  ensure_headroom({{&out.init, p, kY}}, kZ, false);
+  ensure_headroom({{&out.k, nz, kZ}}, kU, false);
 
   // The loop in scaled units, state [x_s; z_s]: plant x_s+ = S_x^-1 (A_d S_x x_s + B_d S_u u_s),
   // u_s = -K z_s, observer z_s+ = (I - L C)(z_s + (Phi - I) z_s + Gamma u_s) + L y_s, y_s = S_y^-1 C S_x x_s.
@@ -173,15 +185,18 @@ QuantizedDesign quantize(const Design& d, const mission::Mission& m) {
                                    std::to_string(out.loop_spectral_radius) + "); widen or narrow the ranges");
   }
 
-  // Rounding injection, element-wise worst case per step in stored units (LSB = 2^-30):
-  // z gets (I - L C) r_zbar + L r_innovation + r_z, u gets r_u.
-  const double half_lsb = std::ldexp(0.5, -kSignalFracBits);
+  // Rounding injection, element-wise worst case per step in stored units (half an LSB: 2^-30 for the
+  // estimate, 2^-31 for the innovation and the command): z gets (I - L C) r_zbar + L r_innovation + r_z,
+  // u gets r_u.
+  const double half_lsb_z = std::ldexp(0.5, -kZ);
+  const double half_lsb_y = std::ldexp(0.5, -kY);
+  const double half_lsb_u = std::ldexp(0.5, -kU);
   Eigen::VectorXd w = Eigen::VectorXd::Zero(n + nz);
-  w.tail(nz) = half_lsb * (correct.cwiseAbs().rowwise().sum() + l_q.cwiseAbs().rowwise().sum() +
-                           Eigen::VectorXd::Ones(nz));
+  w.tail(nz) = half_lsb_z * (correct.cwiseAbs().rowwise().sum() + Eigen::VectorXd::Ones(nz)) +
+               half_lsb_y * l_q.cwiseAbs().rowwise().sum();
   // r_u enters the plant through b_x and the observer through Gamma: fold it into the injection.
-  w.head(n) += half_lsb * b_x.cwiseAbs().rowwise().sum();
-  w.tail(nz) += half_lsb * (correct * gamma_q).cwiseAbs().rowwise().sum();
+  w.head(n) += half_lsb_u * b_x.cwiseAbs().rowwise().sum();
+  w.tail(nz) += half_lsb_u * (correct * gamma_q).cwiseAbs().rowwise().sum();
   Eigen::VectorXd bound = w;
   Eigen::MatrixXd power = loop;
   out.rounding_bound_converged = false;
@@ -195,23 +210,23 @@ QuantizedDesign quantize(const Design& d, const mission::Mission& m) {
     power = loop * power;
   }
   out.rounding_bound_state = sx * bound.head(n);
-  out.rounding_bound_command = su * (k_q.cwiseAbs() * bound.tail(nz) + half_lsb * Eigen::VectorXd::Ones(nu));
+  out.rounding_bound_command = su * (k_q.cwiseAbs() * bound.tail(nz) + half_lsb_u * Eigen::VectorXd::Ones(nu));
 
   out.measurement_scale = out.measurement_range.cwiseInverse();
   out.command_unit = out.command_range;
   const Eigen::VectorXd u_max_si =
       m.actuators.max_acceleration_m_s2 ? *m.actuators.max_acceleration_m_s2 : out.command_range;
-  out.u_max_raw = (u_max_si.cwiseQuotient(out.command_range) * std::ldexp(1.0, kSignalFracBits))
+  out.u_max_raw = (u_max_si.cwiseQuotient(out.command_range) * std::ldexp(1.0, kU))
                       .unaryExpr([](double v) { return std::min(round_nearest(v), kRawMax); });
-  out.y_max_raw = Eigen::VectorXd::Constant(p, std::ldexp(1.0, kSignalFracBits));  // the declared range itself
+  out.y_max_raw = Eigen::VectorXd::Constant(p, std::ldexp(1.0, kY));  // the declared range itself
   const double gate_si = fw.innovation_gate_m ? *fw.innovation_gate_m : std::numeric_limits<double>::infinity();
-  out.gate_raw = (gate_si * out.measurement_scale * std::ldexp(1.0, kSignalFracBits))
+  out.gate_raw = (gate_si * out.measurement_scale * std::ldexp(1.0, kY))
                      .unaryExpr([](double v) { return std::min(round_nearest(v), kRawMax); });
   out.norm_limited = m.actuators.max_norm_m_s2.has_value();
   const double s_ref = out.command_range.maxCoeff();
-  out.norm_weight_raw = (out.command_range / s_ref * std::ldexp(1.0, kSignalFracBits)).unaryExpr(&round_nearest);
+  out.norm_weight_raw = (out.command_range / s_ref * std::ldexp(1.0, kU)).unaryExpr(&round_nearest);
   out.max_norm_raw = out.norm_limited
-                         ? std::min(std::floor(*m.actuators.max_norm_m_s2 / s_ref * std::ldexp(1.0, kSignalFracBits)), kRawMax)
+                         ? std::min(std::floor(*m.actuators.max_norm_m_s2 / s_ref * std::ldexp(1.0, kU)), kRawMax)
                          : 0.0;
   if (out.norm_limited && out.max_norm_raw < 1.0) {
     throw control::InfeasibleError("fixed point: actuators.max_norm is below one LSB of the stored command; narrow the declared command range");
