@@ -317,6 +317,30 @@ TEST_CASE("int64 headroom sums round ties toward plus infinity at every result s
   CHECK(top.result<Q<30>>().raw() == 1 << 30);
 }
 
+TEST_CASE("magnitude_exceeds is |raw| > bound for every raw, at the ends of both ranges", "[fixed]") {
+  using srpctl::fw::magnitude_exceeds;
+  const auto reference = [](std::int32_t raw, std::int32_t bound) {
+    return (raw < 0 ? -std::int64_t{raw} : std::int64_t{raw}) > bound;
+  };
+  const std::int32_t bounds[] = {0, 1, 2, 1 << 30, kMax - 1, kMax};
+  for (std::int32_t bound : bounds) {
+    for (std::int64_t d = -2; d <= 2; ++d) {  // around -bound, 0, bound and the int32 ends
+      for (std::int64_t base : {-std::int64_t{bound}, std::int64_t{0}, std::int64_t{bound}, std::int64_t{kMin} + 2,
+                                std::int64_t{kMax} - 2}) {
+        const auto raw = static_cast<std::int32_t>(base + d);
+        INFO("raw " << raw << " bound " << bound);
+        REQUIRE(magnitude_exceeds(raw, bound) == reference(raw, bound));
+      }
+    }
+  }
+  std::mt19937_64 rng(0x6A7Eull);
+  for (int trial = 0; trial < 20000; ++trial) {
+    const std::int32_t raw = random_raw(rng);
+    const auto bound = static_cast<std::int32_t>(static_cast<std::uint32_t>(rng()) >> 1);
+    REQUIRE(magnitude_exceeds(raw, bound) == reference(raw, bound));
+  }
+}
+
 TEST_CASE("sqrt_ceil and ratio_q32 are exact at their ends", "[fixed]") {
   using srpctl::fw::ratio_q32;
   using srpctl::fw::sqrt_ceil;

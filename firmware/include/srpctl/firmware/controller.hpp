@@ -399,11 +399,11 @@ class ObserverController {
     return within;
   }
 
-  // |e| > gate (gate >= 0, check_tables): one comparison of |e| for IEEE; for Q two raw comparisons, as
-  // |INT32_MIN| is not an int32.
+  // |e| > gate (gate >= 0, check_tables): one comparison of |e| for IEEE; for Q one unsigned comparison
+  // of the raws (magnitude_exceeds), as |INT32_MIN| is not an int32.
   static constexpr bool beyond(Measurement e, Measurement gate) {
     if constexpr (is_q_v<Measurement>) {
-      return e.raw() > gate.raw() || e.raw() < -gate.raw();
+      return magnitude_exceeds(e.raw(), gate.raw());
     } else {
       // GCC's |x| (VABS, FABS, fabs.s/d): exact, no library call
       if constexpr (std::is_same_v<Measurement, float>) {

@@ -443,6 +443,15 @@ class QHeadroomAccumulator {
   std::int32_t value_ = 0;    // a word-boundary sum's value term (value_outside)
 };
 
+/// |raw| > bound for a bound in [0, 2^31 - 1] and every int32 raw, INT32_MIN included (whose magnitude
+/// is not an int32): raw lies in [-bound, bound] iff raw + bound, taken modulo 2^32, is at most 2 bound
+/// (< 2^32). A sum below zero wraps to at least 2^32 - (2^31 - bound) > 2 bound. One add and one compare
+/// on a 32-bit core, where the two signed comparisons of the definition cost a negation and a branch more.
+constexpr bool magnitude_exceeds(std::int32_t raw, std::int32_t bound) {
+  const auto b = static_cast<std::uint32_t>(bound);
+  return static_cast<std::uint32_t>(raw) + b > b + b;
+}
+
 /// Product a*b rounded once into Q<FOut> (0.5 LSB), saturated.
 template <typename Out, int FA, int FB>
 constexpr Out mul(Q<FA> a, Q<FB> b) {
