@@ -55,6 +55,17 @@ TEST_CASE("q31 step tracks the double reference within 3e-7 m/s^2", "[controller
   CHECK(t.max_command_error <= 3e-7);
 }
 
+TEST_CASE("q31 step with a Q29 estimate and word-boundary prediction tracks the double reference within 6e-7 m/s^2",
+          "[controller]") {
+  const LoopDesign d = srpctl::test::make_loop_design();
+  const Tracking t = track<srpctl::test::Q31WordFormats>(d, 3000, kInjectionError);
+  INFO("max |u_q31 - u_double| = " << t.max_command_error << " m/s^2, position estimate " << t.max_position_estimate_error << " m");
+  // One bit fewer in the estimate than Q31Formats, the price of the two-instruction finish of the
+  // prediction and correction (gaingen's layout); measured 2.9e-7 m/s^2 (Q31Formats 1.3e-7), position
+  // estimate within 4.8e-4 m.
+  CHECK(t.max_command_error <= 6e-7);
+}
+
 TEST_CASE("with disturbance states the loop removes the SRP bias", "[controller]") {
   const LoopDesign d = srpctl::test::make_loop_design();
   const Tracking t = track<IeeeFormats<double>>(d, 30000, kInjectionError);
