@@ -254,9 +254,8 @@ class ObserverController {
       }
       const std::int64_t limit = g.max_norm.raw();  // > 0 (check_tables)
       if (n2 <= static_cast<std::uint64_t>(limit * limit)) return false;
-      // r = ceil(sqrt(n2)) < 2^32 (n2 < 3 2^62) and limit < r: the factor limit / r in Q32, rounded down.
-      const auto r = static_cast<std::uint32_t>(sqrt_ceil(n2));
-      const std::uint64_t factor = ratio_q32(static_cast<std::uint32_t>(limit), r);
+      // The factor limit / ceil(sqrt(n2)) in Q32, rounded down (< 2^32, fixed_point.hpp).
+      const std::uint64_t factor = norm_ratio_q32(n2, static_cast<std::uint32_t>(limit));
       for (std::size_t j = 0; j < NU; ++j) {
         const std::int32_t raw = u[j].raw();
         const std::uint64_t magnitude = raw < 0 ? std::uint64_t{0} - static_cast<std::uint64_t>(static_cast<std::int64_t>(raw))
@@ -273,22 +272,31 @@ class ObserverController {
         n2 = n2 + v * v;
       }
       if (n2 <= limit * limit) return false;
-      Command m{0};
-      for (std::size_t j = 0; j < NU; ++j) {
-        const Command v = g.norm_weight[j] * u[j];
-        const Command a = v < Command{0} ? -v : v;
-        if (a > m) m = a;
-      }
-      Command s2{0};
-      for (std::size_t j = 0; j < NU; ++j) {
-        const Command t = g.norm_weight[j] * u[j] / m;
-        s2 = s2 + t * t;
-      }
-      const Command factor = limit / (m * sqrt_1_to_4(s2));
+      const Command factor = ieee_norm_factor(g, u);
       for (std::size_t j = 0; j < NU; ++j) u[j] = u[j] * factor;
       return true;
     }
   }
+
+ private:
+  // max_norm / ||W u|| for ||W u||^2 > max_norm^2 (limit_norm): out of line and optimised for size
+  // (cold), off the path of every step within the limit.
+  __attribute__((noinline, cold)) static Command ieee_norm_factor(const GainsType& g, const Vec<Command, NU>& u) {
+    Command m{0};
+    for (std::size_t j = 0; j < NU; ++j) {
+      const Command v = g.norm_weight[j] * u[j];
+      const Command a = v < Command{0} ? -v : v;
+      if (a > m) m = a;
+    }
+    Command s2{0};
+    for (std::size_t j = 0; j < NU; ++j) {
+      const Command t = g.norm_weight[j] * u[j] / m;
+      s2 = s2 + t * t;
+    }
+    return g.max_norm / (m * sqrt_1_to_4(s2));
+  }
+
+ public:
 
   /// Forgets the estimate and the last command; the next valid measurement initialises again.
   void reset() {
@@ -370,9 +378,10 @@ class ObserverController {
   // The sums below work on the caller's local copy of the state (step_checked): a local whose address
   // never escapes lives in registers across all the sums, where the member z_ would be reloaded after
   // every store the compiler cannot prove does not alias the tables.
+  // They are inlined into the step at every optimisation level (at -Os GCC would call them).
 
   // z <- zbar = z + (Phi - I) z + Gamma u_applied; the disturbance rows are z itself (gains.hpp).
-  static void predict(const GainsType& g, Vec<State, N>& z, const Vec<Command, NU>& u_applied) {
+  __attribute__((always_inline)) static void predict(const GainsType& g, Vec<State, N>& z, const Vec<Command, NU>& u_applied) {
     using Sum = HeadroomAccumulation<State, Product<typename Formats::PhiMinusI, State>,
                                      Product<typename Formats::Gamma, Command>>;
     Vec<State, NX> x{};
@@ -386,7 +395,7 @@ class ObserverController {
   }
 
   // y - C zbar, C = [C_x 0]. False when an innovation is beyond the gate.
-  static bool innovation(const GainsType& g, const Vec<Measurement, NY>& y, const Vec<State, N>& zbar,
+  __attribute__((always_inline)) static bool innovation(const GainsType& g, const Vec<Measurement, NY>& y, const Vec<State, N>& zbar,
                          Vec<Measurement, NY>& e) {
     using Sum = HeadroomAccumulation<Measurement, Product<typename Formats::C, State>>;
     bool within = true;
@@ -415,7 +424,7 @@ class ObserverController {
   }
 
   // z <- z + L e (z holds zbar).
-  static void correct(const GainsType& g, Vec<State, N>& z, const Vec<Measurement, NY>& e) {
+  __attribute__((always_inline)) static void correct(const GainsType& g, Vec<State, N>& z, const Vec<Measurement, NY>& e) {
     using Sum = HeadroomAccumulation<State, Product<typename Formats::L, Measurement>>;
     SRPCTL_UNROLL for (std::size_t r = 0; r < N; ++r) {
       Sum acc(z[r]);
@@ -435,7 +444,7 @@ class ObserverController {
   }
 
   // u = -K z.
-  static Vec<Command, NU> feedback(const GainsType& g, const Vec<State, N>& z) {
+  __attribute__((always_inline)) static Vec<Command, NU> feedback(const GainsType& g, const Vec<State, N>& z) {
     using Sum = HeadroomAccumulation<Command, Product<typename Formats::K, State>>;
     Vec<Command, NU> u{};
     SRPCTL_UNROLL for (std::size_t j = 0; j < NU; ++j) {

@@ -159,6 +159,13 @@ constexpr std::uint32_t ratio_q32(std::uint32_t n, std::uint32_t d) {
   return q;
 }
 
+/// floor(limit 2^32 / ceil(sqrt(n2))) for limit^2 < n2 < 2^64: the factor of a norm limit in unsigned
+/// Q32 (< 2^32; the root r < 2^32 exceeds limit). Out of line and optimised for size (cold): it runs
+/// only when a command is limited.
+__attribute__((noinline, cold)) inline std::uint32_t norm_ratio_q32(std::uint64_t n2, std::uint32_t limit) {
+  return ratio_q32(limit, static_cast<std::uint32_t>(sqrt_ceil(n2)));
+}
+
 /// Signed fixed point with F fractional bits in int32 storage. A literal type: usable in constexpr
 /// gain tables. Copy is a register move; there is no hidden state.
 template <int F>
@@ -356,8 +363,10 @@ class QHeadroomAccumulator {
     pos_ += shifted<FV>(v);
   }
 
+  // Inline at every optimisation level (the step's sums too, controller.hpp): at -Os GCC would call
+  // the finish and the sums out of line, 4 calls and their frames per step (q31 531 instructions).
   template <typename Out>
-  constexpr Out result() const {
+  __attribute__((always_inline)) constexpr Out result() const {
     static_assert(is_q_v<Out> && Out::kFracBits == FOut, "QHeadroomAccumulator::result: Out must be Q<FOut>");
     const std::int64_t x = pos_ - neg_;  // the sum plus 2^(s-1)
     if constexpr (kShift == 0) {

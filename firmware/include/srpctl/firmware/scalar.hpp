@@ -104,7 +104,7 @@ class SumOfProductsImpl<QAcc, Q<FOut>, true, Products...> {
   constexpr void add(Q<FV> v) {
     acc_.add(v);
   }
-  constexpr Q<FOut> result() const { return acc_.template result<Q<FOut>>(); }
+  __attribute__((always_inline)) constexpr Q<FOut> result() const { return acc_.template result<Q<FOut>>(); }
 
  private:
   template <int FV>
