@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "runner.hpp"
+#include "srpctl/firmware/fixed_point.hpp"
 #include "srpctl/firmware/linalg.hpp"
 
 namespace {
@@ -77,6 +78,48 @@ void matrix_cases(Runner& run, SplitMix64& rng, double m_scale, double x_scale, 
   }
 }
 
+// The step's int64 sums (QHeadroomAccumulator) in its three shapes, operands drawn over the whole int32
+// range, halved where two full-range products would pass the headroom bound: a word-boundary sum (value
+// out of the int64, one saturating add: QADD on Thumb-2, C++ elsewhere), a 31-bit shift with the value in
+// the sum, and a subtracted-only sum (the command). Saturation is reached at both ends.
+void headroom_cases(Runner& run, SplitMix64& rng) {
+  using srpctl::fw::QHeadroomAccumulator;
+  const auto raw = [&rng](int halvings) { return static_cast<std::int32_t>(static_cast<std::uint32_t>(rng.next() >> 32)) >> halvings; };
+  // Every operand drawn into its own variable, in order: the order of evaluation of a call's arguments
+  // differs between targets.
+  const auto q = [&raw](int halvings, auto format) { return decltype(format)::from_raw(raw(halvings)); };
+  for (int k = 0; k < kCases; ++k) {
+    const auto v29 = q(0, Q<29>{});
+    const auto a0 = q(1, Q<32>{});
+    const auto x0 = q(0, Q<29>{});
+    const auto a1 = q(1, Q<32>{});
+    const auto x1 = q(0, Q<29>{});
+    const auto b0 = q(3, Q<31>{});
+    const auto u0 = q(0, Q<30>{});
+    QHeadroomAccumulator<61, 29> word(v29);
+    word.mac(a0, x0);
+    word.msc(a1, x1);
+    word.mac(b0, u0);
+    fold(run.digest(), word.result<Q<29>>());
+    const auto v30 = q(1, Q<30>{});
+    const auto l0 = q(2, Q<31>{});
+    const auto e0 = q(0, Q<30>{});
+    const auto l1 = q(2, Q<31>{});
+    const auto e1 = q(0, Q<30>{});
+    QHeadroomAccumulator<61, 30> shift31(v30);
+    shift31.mac(l0, e0);
+    shift31.msc(l1, e1);
+    fold(run.digest(), shift31.result<Q<30>>());
+    QHeadroomAccumulator<59, 30> command;
+    for (int c = 0; c < 6; ++c) {
+      const auto kc = q(3, Q<30>{});
+      const auto zc = q(0, Q<29>{});
+      command.msc(kc, zc);
+    }
+    fold(run.digest(), command.result<Q<30>>());
+  }
+}
+
 void conversion_cases(Runner& run, SplitMix64& rng) {
   for (int k = 0; k < kCases; ++k) {
     const double v = rng.symmetric_unit() * pow2(static_cast<int>(rng.next() % 80u) - 40);
@@ -128,6 +171,7 @@ int main() {
   exact_checks(run);
   SplitMix64 rng(0x5A5A2026ull);
   conversion_cases(run, rng);
+  headroom_cases(run, rng);
   matrix_cases<float, float, float>(run, rng, 1.0, 1.0e3, 1.0e3);
   matrix_cases<float, float, float>(run, rng, 1.0e-3, 1.0e-30, 1.0e-36);  // products in the denormal range
   matrix_cases<double, double, double>(run, rng, 1.0, 1.0e3, 1.0e3);
