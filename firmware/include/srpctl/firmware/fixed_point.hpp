@@ -9,7 +9,8 @@
 //   round(x) = floor(x + 1/2)
 // (MATLAB Fixed-Point Designer's "Nearest", the rounding of Arm's SMMULR and VQRDMULH). It is the one
 // rounding that costs nothing in an int64 sum: the sum starts at the constant 1/2 LSB and the result
-// is an arithmetic shift (QHeadroomAccumulator); ties away from zero would cost a sign test per sum.
+// is an arithmetic shift, or, at a result shift of 32, the high word plus the low word's top bit
+// (QHeadroomAccumulator); ties away from zero would cost a sign test per sum.
 // Saturation: every result outside the int32 range is clamped to INT32_MIN or INT32_MAX; nothing wraps.
 // No operation here can execute a signed integer overflow for any input: products of two int32 are
 // exact in int64 (|a*b| <= 2^62), sums are formed in int64 from int32 operands or in the 128-bit
