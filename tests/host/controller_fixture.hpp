@@ -79,12 +79,12 @@ Gains<Formats, NX, ND, NU, NY> make_gains(const LoopDesign& d, double u_limit = 
   const Eigen::MatrixXd sy = q ? Eigen::MatrixXd(ranges.measurement.asDiagonal()) : Eigen::MatrixXd::Identity(NY, NY);
   const Eigen::MatrixXd su = q ? Eigen::MatrixXd(ranges.command.asDiagonal()) : Eigen::MatrixXd::Identity(NU, NU);
   Gains<Formats, NX, ND, NU, NY> g{};
-  // The stored parts (gains.hpp): the plant rows of Phi - I and Gamma, the plant columns of C.
+  // The stored parts (gains.hpp): the plant rows of Phi - I and Gamma, the plant columns of C; C and K negated.
   fill(g.phi_minus_i, (s.inverse() * (d.phi - Eigen::MatrixXd::Identity(N, N)) * s).topRows(NX));
   fill(g.gamma, (s.inverse() * d.gamma * su).topRows(NX));
-  fill(g.c, (sy.inverse() * d.c * s).leftCols(NX));
+  fill(g.minus_c, -(sy.inverse() * d.c * s).leftCols(NX));
   fill(g.l, s.inverse() * d.l * sy);
-  fill(g.k, su.inverse() * d.k * s);
+  fill(g.minus_k, -(su.inverse() * d.k * s));
   fill(g.init, s.inverse() * d.init * sy);
   for (std::size_t j = 0; j < NU; ++j) {
     const double unit = su(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(j));

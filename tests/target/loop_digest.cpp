@@ -53,7 +53,10 @@ struct Plant {
   Vec<double, NY> measure() const {
     Vec<double, NX> x{};
     for (std::size_t i = 0; i < NX; ++i) x[i] = z[i];
-    return srpctl::fw::mul<double>(gains::kDouble.c, x);
+    // C x from the stored -C_x: -0 - (-C_x) x, the bits of -0 + C_x x (mul's sum) exactly.
+    Vec<double, NY> minus_zero{};
+    for (double& v : minus_zero) v = -0.0;
+    return srpctl::fw::mul_sub<double>(minus_zero, gains::kDouble.minus_c, x);
   }
 };
 

@@ -137,9 +137,9 @@ std::string emit_header(const EmitInput& in) {
           << "inline constexpr fw::Gains<fw::IeeeFormats<" << type << ">, " << dims << "> " << name << "{\n";
     e.matrix("phi_minus_i", kind, phi_minus_i);
     e.matrix("gamma", kind, d.Bd);
-    e.matrix("c", kind, c_x);
+    e.matrix("minus_c", kind, -c_x);  // stored negated (gains.hpp); negation is exact
     e.matrix("l", kind, d.observer.L);
-    e.matrix("k", kind, d.K_augmented);
+    e.matrix("minus_k", kind, -d.K_augmented);
     e.matrix("init", kind, d.init);
     e.vector("u_min", kind, -u_max);
     e.vector("u_max", kind, u_max);
@@ -178,9 +178,9 @@ std::string emit_header(const EmitInput& in) {
     e.matrix("phi_minus_i", Kind::kQ, phi_minus_i_plant_rows(q.phi_minus_i.raw, n, "gains.hpp: quantized phi_minus_i"),
              q.phi_minus_i.frac_bits);
     e.matrix("gamma", Kind::kQ, gamma_plant_rows(q.gamma.raw, n, "gains.hpp: quantized gamma"), q.gamma.frac_bits);
-    e.matrix("c", Kind::kQ, c_plant_columns(q.c.raw, n, "gains.hpp: quantized c"), q.c.frac_bits);
+    e.matrix("minus_c", Kind::kQ, -c_plant_columns(q.c.raw, n, "gains.hpp: quantized c"), q.c.frac_bits);
     e.matrix("l", Kind::kQ, q.l.raw, q.l.frac_bits);
-    e.matrix("k", Kind::kQ, q.k.raw, q.k.frac_bits);
+    e.matrix("minus_k", Kind::kQ, -q.k.raw, q.k.frac_bits);
     e.matrix("init", Kind::kQ, q.init.raw, q.init.frac_bits);
     e.vector("u_min", Kind::kQ, -q.u_max_raw, kCommandFracBits);
     e.vector("u_max", Kind::kQ, q.u_max_raw, kCommandFracBits);

@@ -15,7 +15,7 @@ namespace {
 template <typename Formats, std::size_t NX, std::size_t ND, std::size_t NU, std::size_t NY>
 bool same_bits(const fw::Gains<Formats, NX, ND, NU, NY>& a, const fw::Gains<Formats, NX, ND, NU, NY>& b) {
   const auto eq = [](const auto& x, const auto& y) { return x == y; };
-  return eq(a.phi_minus_i, b.phi_minus_i) && eq(a.gamma, b.gamma) && eq(a.c, b.c) && eq(a.l, b.l) && eq(a.k, b.k) &&
+  return eq(a.phi_minus_i, b.phi_minus_i) && eq(a.gamma, b.gamma) && eq(a.minus_c, b.minus_c) && eq(a.l, b.l) && eq(a.minus_k, b.minus_k) &&
          eq(a.init, b.init) && eq(a.u_min, b.u_min) && eq(a.u_max, b.u_max) && eq(a.y_min, b.y_min) &&
          eq(a.y_max, b.y_max) && eq(a.innovation_gate, b.innovation_gate) && a.degraded_after == b.degraded_after &&
          eq(a.measurement_scale, b.measurement_scale) && eq(a.command_unit, b.command_unit);

@@ -50,10 +50,10 @@ TEST_CASE("the double tables are design.json's numbers exactly", "[gaingen][emit
   // The tables store the plant rows of Phi - I and the plant columns of C; the rest is zero in the design.
   CHECK(to_eigen(paper::kDouble.phi_minus_i) == phi_minus_i.topRows(nx));
   CHECK(phi_minus_i.bottomRows(nd).isZero(0.0));
-  CHECK(to_eigen(paper::kDouble.c) == c.leftCols(nx));
+  CHECK(to_eigen(paper::kDouble.minus_c) == -c.leftCols(nx));  // stored negated (gains.hpp)
   CHECK(c.rightCols(nd).isZero(0.0));
   CHECK(to_eigen(paper::kDouble.l) == matrix(d["observer"]["L"]));
-  CHECK(to_eigen(paper::kDouble.k) == matrix(d["controller"]["K_augmented"]));
+  CHECK(to_eigen(paper::kDouble.minus_k) == -matrix(d["controller"]["K_augmented"]));
   CHECK(to_eigen(paper::kDouble.init) == matrix(d["observer"]["init"]));
   CHECK(to_eigen(paper::kDouble.gamma) == matrix(d["discrete"]["B"]));
 }
@@ -62,17 +62,18 @@ TEST_CASE("the float tables are the double design rounded to float", "[gaingen][
   const Eigen::MatrixXd l = matrix(design()["observer"]["L"]);
   const Eigen::MatrixXd k = matrix(design()["controller"]["K_augmented"]);
   CHECK(to_eigen(paper::kFloat.l) == l.cast<float>().cast<double>());
-  CHECK(to_eigen(paper::kFloat.k) == k.cast<float>().cast<double>());
+  CHECK(to_eigen(paper::kFloat.minus_k) == -k.cast<float>().cast<double>());
 }
 
 TEST_CASE("the q31 tables are the scaled design rounded to their formats, within half an LSB", "[gaingen][emit]") {
   const json& q = design()["quantization"];
   // design.json has the full matrices; a table stores their top-left block (the plant rows of Phi - I
   // and Gamma, the plant columns of C), the rest being zero.
-  const auto check = [&](const auto& table, const char* name) {
+  // C and K are stored negated (gains.hpp): sign -1.
+  const auto check = [&](const auto& table, const char* name, double sign = 1.0) {
     const Eigen::MatrixXd full = matrix(q[name]["scaled"]);
     const int f = q[name]["frac_bits"].get<int>();
-    const Eigen::MatrixXd stored = to_eigen(table);
+    const Eigen::MatrixXd stored = sign * to_eigen(table);
     INFO(name << " in Q" << f);
     const Eigen::MatrixXd scaled = full.topLeftCorner(stored.rows(), stored.cols());
     Eigen::MatrixXd dropped = full;
@@ -83,9 +84,9 @@ TEST_CASE("the q31 tables are the scaled design rounded to their formats, within
   };
   check(paper::kQ31.phi_minus_i, "phi_minus_i");
   check(paper::kQ31.gamma, "gamma");
-  check(paper::kQ31.c, "c");
+  check(paper::kQ31.minus_c, "c", -1.0);
   check(paper::kQ31.l, "l");
-  check(paper::kQ31.k, "k");
+  check(paper::kQ31.minus_k, "k", -1.0);
   check(paper::kQ31.init, "init");
 }
 

@@ -27,9 +27,9 @@ template <typename GainsT>
 void check_equal(const GainsT& runtime, const GainsT& emitted) {
   CHECK(bits_equal(runtime.phi_minus_i, emitted.phi_minus_i));
   CHECK(bits_equal(runtime.gamma, emitted.gamma));
-  CHECK(bits_equal(runtime.c, emitted.c));
+  CHECK(bits_equal(runtime.minus_c, emitted.minus_c));
   CHECK(bits_equal(runtime.l, emitted.l));
-  CHECK(bits_equal(runtime.k, emitted.k));
+  CHECK(bits_equal(runtime.minus_k, emitted.minus_k));
   CHECK(bits_equal(runtime.init, emitted.init));
   CHECK(bits_equal(runtime.u_min, emitted.u_min));
   CHECK(bits_equal(runtime.u_max, emitted.u_max));

@@ -158,7 +158,7 @@ class ObserverController {
         constexpr int kF = max3(kY, CC::kFracBits + kS, 0);
         Headroom h(kF - kY);
         h.add_value(kF - kY);
-        for (std::size_t c = 0; c < NX; ++c) h.add(g.c[i][c].raw(), kF - CC::kFracBits - kS);
+        for (std::size_t c = 0; c < NX; ++c) h.add(g.minus_c[i][c].raw(), kF - CC::kFracBits - kS);
         if (!h.ok()) return false;
       }
       for (std::size_t r = 0; r < N; ++r) {  // correction: zbar_r + L_r innovation; start: Init_r y
@@ -174,7 +174,7 @@ class ObserverController {
       for (std::size_t j = 0; j < NU; ++j) {  // command: -K_j z
         constexpr int kF = max3(kU, KK::kFracBits + kS, 0);
         Headroom h(kF - kU);
-        for (std::size_t c = 0; c < N; ++c) h.add(g.k[j][c].raw(), kF - KK::kFracBits - kS);
+        for (std::size_t c = 0; c < N; ++c) h.add(g.minus_k[j][c].raw(), kF - KK::kFracBits - kS);
         if (!h.ok()) return false;
       }
       if (g.norm_limited && g.max_norm.raw() <= 0) return false;
@@ -380,6 +380,16 @@ class ObserverController {
   // every store the compiler cannot prove does not alias the tables.
   // They are inlined into the step at every optimisation level (at -Os GCC would call them).
 
+  // The end of one row of a fixed-point sum of the prediction or the correction: an empty asm statement
+  // that may touch memory, so that the next row's table loads cannot move above it and GCC cannot
+  // interleave the rows (its schedule keeps 4 int64 pairs live at once, 8 registers, and spills the
+  // state; row by row the q31 step is 11 to 19 instructions shorter). It orders memory accesses only:
+  // the state, a local whose address never escapes, stays in registers. IEEE is not affected (its rows
+  // gain nothing).
+  __attribute__((always_inline)) static void end_of_row() {
+    if constexpr (is_q_v<State>) asm volatile("" ::: "memory");
+  }
+
   // z <- zbar = z + (Phi - I) z + Gamma u_applied; the disturbance rows are z itself (gains.hpp).
   __attribute__((always_inline)) static void predict(const GainsType& g, Vec<State, N>& z, const Vec<Command, NU>& u_applied) {
     using Sum = HeadroomAccumulation<State, Product<typename Formats::PhiMinusI, State>,
@@ -390,18 +400,19 @@ class ObserverController {
       SRPCTL_UNROLL for (std::size_t c = 0; c < N; ++c) acc.mac(g.phi_minus_i[r][c], z[c]);
       SRPCTL_UNROLL for (std::size_t c = 0; c < NU; ++c) acc.mac(g.gamma[r][c], u_applied[c]);
       x[r] = acc.result();
+      end_of_row();
     }
     SRPCTL_UNROLL for (std::size_t r = 0; r < NX; ++r) z[r] = x[r];
   }
 
-  // y - C zbar, C = [C_x 0]. False when an innovation is beyond the gate.
+  // y + (-C) zbar, -C = [-C_x 0]. False when an innovation is beyond the gate.
   __attribute__((always_inline)) static bool innovation(const GainsType& g, const Vec<Measurement, NY>& y, const Vec<State, N>& zbar,
                          Vec<Measurement, NY>& e) {
     using Sum = HeadroomAccumulation<Measurement, Product<typename Formats::C, State>>;
     bool within = true;
     SRPCTL_UNROLL for (std::size_t i = 0; i < NY; ++i) {
       Sum acc(y[i]);
-      SRPCTL_UNROLL for (std::size_t c = 0; c < NX; ++c) acc.msc(g.c[i][c], zbar[c]);
+      SRPCTL_UNROLL for (std::size_t c = 0; c < NX; ++c) acc.mac(g.minus_c[i][c], zbar[c]);
       e[i] = acc.result();
       if (beyond(e[i], g.innovation_gate[i])) within = false;
     }
@@ -430,6 +441,7 @@ class ObserverController {
       Sum acc(z[r]);
       SRPCTL_UNROLL for (std::size_t i = 0; i < NY; ++i) acc.mac(g.l[r][i], e[i]);
       z[r] = acc.result();
+      end_of_row();
     }
   }
 
@@ -443,13 +455,13 @@ class ObserverController {
     }
   }
 
-  // u = -K z.
+  // u = (-K) z.
   __attribute__((always_inline)) static Vec<Command, NU> feedback(const GainsType& g, const Vec<State, N>& z) {
     using Sum = HeadroomAccumulation<Command, Product<typename Formats::K, State>>;
     Vec<Command, NU> u{};
     SRPCTL_UNROLL for (std::size_t j = 0; j < NU; ++j) {
-      Sum acc;  // IEEE: -0 - K_j0 z_0 - ...: the first term is one negated product
-      SRPCTL_UNROLL for (std::size_t c = 0; c < N; ++c) acc.msc(g.k[j][c], z[c]);
+      Sum acc;  // IEEE: -0 + (-K_j0) z_0 + ...: the first term is the product
+      SRPCTL_UNROLL for (std::size_t c = 0; c < N; ++c) acc.mac(g.minus_k[j][c], z[c]);
       u[j] = acc.result();
     }
     return u;

@@ -17,6 +17,13 @@
 // the model; with this layout the structure holds by construction. gaingen and hostsim check it on the
 // full matrices before they drop those parts (gaingen/table_layout.hpp).
 //
+// C and K are stored negated, -C_x and -K, so that every sum of the step adds its products:
+// e = y + (-C_x) zbar, u = (-K) z. A 32-bit core multiply-accumulates into 64 bits (SMLAL) but has no
+// 64-bit multiply-subtract, so a subtracted product costs a second int64 sum and a 64-bit subtraction
+// (fixed_point.hpp, QHeadroomAccumulator's neg): 23 instructions of the q31 step on Cortex-M4, through
+// the register pressure of the second pair. The bits are those of y - C zbar and -K z in every
+// arithmetic: negation is exact (gaingen's raws are within +-(2^31 - 1)), IEEE a - b is a + (-b), and
+// an int64 sum is exact.
 // Fixed point: every signal is normalised by gaingen (z_s = S^-1 z with S the declared ranges), so the
 // Q formats of the signals and of each coefficient matrix are gaingen's choice, given by Formats.
 // `measurement_scale` and `command_unit` convert at the boundary, both as multiplications.
@@ -46,8 +53,8 @@ struct IeeeFormats {
 
 /// Gains of a current-form observer with state feedback:
 ///   predict   zbar_k = z_{k-1} + (Phi - I) z_{k-1} + Gamma u_{k-1}   (plant rows; disturbance rows: zbar = z)
-///   correct   z_k    = zbar_k + L (y_k - C zbar_k)                   (C zbar = C_x times zbar's plant rows)
-///   control   u_k    = lim(sat(-K z_k))   (K's disturbance columns cancel the estimated SRP)
+///   correct   z_k    = zbar_k + L (y_k + (-C) zbar_k)                (-C zbar = -C_x times zbar's plant rows)
+///   control   u_k    = lim(sat((-K) z_k))   (K's disturbance columns cancel the estimated SRP)
 ///             sat: per axis into [u_min, u_max]; lim: when norm_limited and ||W u|| > max_norm,
 ///             u <- u * max_norm / ||W u||, W = diag(norm_weight) (controller.hpp states the rounding)
 ///   start     z_0    = Init y_0 (the first valid measurement)
@@ -63,9 +70,9 @@ struct Gains {
 
   Mat<typename Formats::PhiMinusI, NX, N> phi_minus_i;  // [A_d - I, G_d]: the plant rows of Phi - I
   Mat<typename Formats::Gamma, NX, NU> gamma;            // B_d: the plant rows of Gamma
-  Mat<typename Formats::C, NY, NX> c;                    // C_x: the plant columns of C
+  Mat<typename Formats::C, NY, NX> minus_c;              // -C_x: the plant columns of C, negated
   Mat<typename Formats::L, N, NY> l;
-  Mat<typename Formats::K, NU, N> k;
+  Mat<typename Formats::K, NU, N> minus_k;  // -K
   Mat<typename Formats::Init, N, NY> init;
 
   /// Command limits per axis, in stored command units (lo <= hi).

@@ -141,9 +141,9 @@ fw::Gains<Formats, NX, ND, NU, NY> gains_from_design(const gaingen::Design& desi
                                                       "gains_from_design: observer.A - I"),
                       "phi_minus_i");
     detail::fill_ieee(g.gamma, design.Bd, "gamma");
-    detail::fill_ieee(g.c, gaingen::c_plant_columns(design.observer.C, nx, "gains_from_design: observer.C"), "c");
+    detail::fill_ieee(g.minus_c, -gaingen::c_plant_columns(design.observer.C, nx, "gains_from_design: observer.C"), "minus_c");
     detail::fill_ieee(g.l, design.observer.L, "l");
-    detail::fill_ieee(g.k, design.K_augmented, "k");
+    detail::fill_ieee(g.minus_k, -design.K_augmented, "minus_k");
     detail::fill_ieee(g.init, design.init, "init");
     const Eigen::VectorXd u_max = detail::limit_or(mission.actuators.max_acceleration_m_s2, NU, huge);
     const Eigen::VectorXd y_max = detail::limit_or(mission.firmware.output_error_range, NY, huge);
@@ -166,9 +166,9 @@ fw::Gains<Formats, NX, ND, NU, NY> gains_from_design(const gaingen::Design& desi
     detail::fill_q(g.phi_minus_i, q.phi_minus_i,
                    gaingen::phi_minus_i_plant_rows(q.phi_minus_i.raw, nx, "gains_from_design: quantized phi_minus_i"));
     detail::fill_q(g.gamma, q.gamma, gaingen::gamma_plant_rows(q.gamma.raw, nx, "gains_from_design: quantized gamma"));
-    detail::fill_q(g.c, q.c, gaingen::c_plant_columns(q.c.raw, nx, "gains_from_design: quantized c"));
+    detail::fill_q(g.minus_c, q.c, -gaingen::c_plant_columns(q.c.raw, nx, "gains_from_design: quantized c"));
     detail::fill_q(g.l, q.l);
-    detail::fill_q(g.k, q.k);
+    detail::fill_q(g.minus_k, q.k, -q.k.raw);
     detail::fill_q(g.init, q.init);
     detail::fill_vec(g.u_min, q.u_max_raw, -1.0);
     detail::fill_vec(g.u_max, q.u_max_raw);
