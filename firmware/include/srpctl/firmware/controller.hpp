@@ -383,7 +383,8 @@ class ObserverController {
   // The end of one row of a fixed-point sum of the prediction or the correction: an empty asm statement
   // that may touch memory, so that the next row's table loads cannot move above it and GCC cannot
   // interleave the rows (its schedule keeps 4 int64 pairs live at once, 8 registers, and spills the
-  // state; row by row the q31 step is 11 to 19 instructions shorter). It orders memory accesses only:
+  // state; row by row the q31 step is 28 instructions shorter; the innovation's and the command's rows
+  // gain nothing from it, 22 more with it). It orders memory accesses only:
   // the state, a local whose address never escapes, stays in registers. IEEE is not affected (its rows
   // gain nothing).
   __attribute__((always_inline)) static void end_of_row() {

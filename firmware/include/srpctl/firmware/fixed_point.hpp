@@ -379,8 +379,9 @@ class QHeadroomAccumulator {
       const auto hi = static_cast<std::int32_t>(x >> 32);
       const auto lo = static_cast<std::uint32_t>(static_cast<std::uint64_t>(x));
       // Saturation is the exception: laid out off the straight path (__builtin_expect, GCC and Clang).
-      // Its value is INT32_MAX with every bit flipped for a negative sum, one EOR (4 B per sum, where the
-      // conditional form takes 12: the q31 step's flash is at the 2 KiB goal).
+      // Its value is INT32_MAX with every bit flipped for a negative sum, one EOR: 4 B per sum where the
+      // conditional form takes 12 (the q31 step's flash is at the 2 KiB goal: 34 B less), though GCC then
+      // forms the value ahead of the test (10 instructions more of the q31 step at -O3, 284 -> 294).
       if (__builtin_expect((hi >> (kShift - 1)) != (hi >> 31), 0))
         return Out::from_raw(static_cast<std::int32_t>(0x7FFFFFFFu ^ static_cast<std::uint32_t>(hi >> 31)));
       return Out::from_raw(static_cast<std::int32_t>((lo >> kShift) | (static_cast<std::uint32_t>(hi) << (32 - kShift))));

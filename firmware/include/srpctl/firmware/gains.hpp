@@ -20,8 +20,7 @@
 // C and K are stored negated, -C_x and -K, so that every sum of the step adds its products:
 // e = y + (-C_x) zbar, u = (-K) z. A 32-bit core multiply-accumulates into 64 bits (SMLAL) but has no
 // 64-bit multiply-subtract, so a subtracted product costs a second int64 sum and a 64-bit subtraction
-// (fixed_point.hpp, QHeadroomAccumulator's neg): 23 instructions of the q31 step on Cortex-M4, through
-// the register pressure of the second pair. The bits are those of y - C zbar and -K z in every
+// (fixed_point.hpp, QHeadroomAccumulator's neg): 11 instructions of the q31 step on Cortex-M4. The bits are those of y - C zbar and -K z in every
 // arithmetic: negation is exact (gaingen's raws are within +-(2^31 - 1)), IEEE a - b is a + (-b), and
 // an int64 sum is exact.
 // Fixed point: every signal is normalised by gaingen (z_s = S^-1 z with S the declared ranges), so the
