@@ -154,7 +154,7 @@ class ObserverController {
         for (std::size_t c = 0; c < NU; ++c) h.add(g.gamma[r][c].raw(), kF - G::kFracBits - kU);
         if (!h.ok()) return false;
       }
-      for (std::size_t i = 0; i < NY; ++i) {  // innovation: y_i - C_i zbar
+      for (std::size_t i = 0; i < NY; ++i) {  // innovation: y_i + (-C)_i zbar
         constexpr int kF = max3(kY, CC::kFracBits + kS, 0);
         Headroom h(kF - kY);
         h.add_value(kF - kY);
@@ -171,7 +171,7 @@ class ObserverController {
         for (std::size_t i = 0; i < NY; ++i) h0.add(g.init[r][i].raw(), kF0 - I0::kFracBits - kY);
         if (!h.ok() || !h0.ok()) return false;
       }
-      for (std::size_t j = 0; j < NU; ++j) {  // command: -K_j z
+      for (std::size_t j = 0; j < NU; ++j) {  // command: (-K)_j z
         constexpr int kF = max3(kU, KK::kFracBits + kS, 0);
         Headroom h(kF - kU);
         for (std::size_t c = 0; c < N; ++c) h.add(g.minus_k[j][c].raw(), kF - KK::kFracBits - kS);
@@ -278,26 +278,6 @@ class ObserverController {
     }
   }
 
- private:
-  // max_norm / ||W u|| for ||W u||^2 > max_norm^2 (limit_norm): out of line and optimised for size
-  // (cold), off the path of every step within the limit.
-  __attribute__((noinline, cold)) static Command ieee_norm_factor(const GainsType& g, const Vec<Command, NU>& u) {
-    Command m{0};
-    for (std::size_t j = 0; j < NU; ++j) {
-      const Command v = g.norm_weight[j] * u[j];
-      const Command a = v < Command{0} ? -v : v;
-      if (a > m) m = a;
-    }
-    Command s2{0};
-    for (std::size_t j = 0; j < NU; ++j) {
-      const Command t = g.norm_weight[j] * u[j] / m;
-      s2 = s2 + t * t;
-    }
-    return g.max_norm / (m * sqrt_1_to_4(s2));
-  }
-
- public:
-
   /// Forgets the estimate and the last command; the next valid measurement initialises again.
   void reset() {
     z_ = Vec<State, N>{};
@@ -329,6 +309,23 @@ class ObserverController {
       return Rejection::kOutOfRange;
     }
     return Rejection::kNone;
+  }
+
+  // max_norm / ||W u|| for ||W u||^2 > max_norm^2 (limit_norm): out of line and optimised for size
+  // (cold), off the path of every step within the limit.
+  __attribute__((noinline, cold)) static Command ieee_norm_factor(const GainsType& g, const Vec<Command, NU>& u) {
+    Command m{0};
+    for (std::size_t j = 0; j < NU; ++j) {
+      const Command v = g.norm_weight[j] * u[j];
+      const Command a = v < Command{0} ? -v : v;
+      if (a > m) m = a;
+    }
+    Command s2{0};
+    for (std::size_t j = 0; j < NU; ++j) {
+      const Command t = g.norm_weight[j] * u[j] / m;
+      s2 = s2 + t * t;
+    }
+    return g.max_norm / (m * sqrt_1_to_4(s2));
   }
 
   // sqrt(x) for 1 <= x <= 4 (the norm limit's sum of squares scaled by its largest term, NU <= 4):
@@ -383,10 +380,9 @@ class ObserverController {
   // The end of one row of a fixed-point sum of the prediction or the correction: an empty asm statement
   // that may touch memory, so that the next row's table loads cannot move above it and GCC cannot
   // interleave the rows (its schedule keeps 4 int64 pairs live at once, 8 registers, and spills the
-  // state; row by row the q31 step is 28 instructions shorter; the innovation's and the command's rows
-  // gain nothing from it, 22 more with it). It orders memory accesses only:
-  // the state, a local whose address never escapes, stays in registers. IEEE is not affected (its rows
-  // gain nothing).
+  // state; row by row the q31 step is 28 instructions shorter, while the innovation's and the command's
+  // rows take 12 more). It orders memory accesses only: the state, a local whose address never escapes,
+  // stays in registers. Fixed point only: IEEE rows gain nothing from it.
   __attribute__((always_inline)) static void end_of_row() {
     if constexpr (is_q_v<State>) asm volatile("" ::: "memory");
   }
