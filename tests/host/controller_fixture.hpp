@@ -44,18 +44,11 @@ struct Q31Formats {
 };
 
 // gaingen's layout (quantize.hpp): the estimate in Q29, the prediction's coefficients at the word
-// boundary (Phi - I in Q32, Gamma in Q31: result shift 32, the value term out of the int64 sum).
-struct Q31WordFormats {
+// boundary (Phi - I in Q32, Gamma in Q31: result shift 32, the value term out of the int64 sum); the
+// other formats as Q31Formats.
+struct Q31WordFormats : Q31Formats {
   using State = Q<29>;
-  using Measurement = Q<30>;
-  using Command = Q<30>;
   using PhiMinusI = Q<32>;
-  using Gamma = Q<31>;
-  using C = Q<30>;
-  using L = Q<28>;
-  using K = Q<28>;
-  using Init = Q<30>;
-  using NormWeight = Q<30>;
 };
 
 template <typename T, std::size_t R, std::size_t C>

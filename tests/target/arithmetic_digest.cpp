@@ -81,7 +81,8 @@ void matrix_cases(Runner& run, SplitMix64& rng, double m_scale, double x_scale, 
 // The step's int64 sums (QHeadroomAccumulator) in its three shapes, operands drawn over the whole int32
 // range, halved where two full-range products would pass the headroom bound: a word-boundary sum (value
 // out of the int64, one saturating add: QADD on Thumb-2, C++ elsewhere), a 31-bit shift with the value in
-// the sum, and a subtracted-only sum (the command). Saturation is reached at both ends.
+// the sum, and a subtracted-only sum (the command's shape, through the accumulator's second sum).
+// Saturation is reached at both ends.
 void headroom_cases(Runner& run, SplitMix64& rng) {
   using srpctl::fw::QHeadroomAccumulator;
   const auto raw = [&rng](int halvings) { return static_cast<std::int32_t>(static_cast<std::uint32_t>(rng.next() >> 32)) >> halvings; };
