@@ -12,6 +12,9 @@ option(SRPCTL_REQUIRE_FP_CONTRACT_OFF "Refuse to configure without -ffp-contract
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(SrpctlTargets)
+include(SrpctlMission)
+# The mission-generic programs every srpctl_add_mission builds (replay, HIL peer).
+set(SRPCTL_PROGRAMS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/firmware/programs")
 
 # Host and every target must round a*b+c the same way; a toolchain that forgets the flag would
 # silently break the bit-exact SIL/PIL/HIL comparison, so refuse it here.
@@ -35,9 +38,14 @@ add_subdirectory(firmware)
 if(NOT CMAKE_CROSSCOMPILING)
   add_subdirectory(gaingen)
   add_subdirectory(hostsim)
+endif()
+if(SRPCTL_BUILD_TESTS)
+  enable_testing()  # before the missions: their PIL tests
+endif()
+add_subdirectory(missions)  # after gaingen and hostsim: their tables are generated, their PIL traces recorded
+if(NOT CMAKE_CROSSCOMPILING)
   add_subdirectory(bench)
 endif()
-add_subdirectory(firmware/hil)  # after gaingen: the peers' tables are generated
 
 # The step's footprint and instruction count on the bare-metal targets (make bench).
 if(SRPCTL_PLATFORM_KIND STREQUAL "baremetal")
@@ -45,6 +53,5 @@ if(SRPCTL_PLATFORM_KIND STREQUAL "baremetal")
 endif()
 
 if(SRPCTL_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()

@@ -3,7 +3,7 @@
 # Warnings every srpctl target is held to.
 function(srpctl_warnings target)
   target_compile_options(${target} PRIVATE
-    -Wall -Wextra -Wconversion -Wshadow -Wpedantic -Wcast-align -Wnon-virtual-dtor -Werror)
+    -Wall -Wextra -Wconversion -Wshadow -Wpedantic -Wcast-align $<$<COMPILE_LANGUAGE:CXX>:-Wnon-virtual-dtor> -Werror)
 endfunction()
 
 # AddressSanitizer and UndefinedBehaviorSanitizer on a host target when SRPCTL_SANITIZE is on;
@@ -35,7 +35,7 @@ set(SRPCTL_FORBIDDEN_FIRMWARE_SYMBOLS
 function(srpctl_firmware_options target)
   srpctl_warnings(${target})
   target_compile_options(${target} PRIVATE
-    -fno-exceptions -fno-rtti -fno-threadsafe-statics -ffunction-sections -fdata-sections)
+    $<$<COMPILE_LANGUAGE:CXX>:-fno-exceptions -fno-rtti -fno-threadsafe-statics> -ffunction-sections -fdata-sections)
 endfunction()
 
 # Makes the link of `target` fail if any object in it references a forbidden symbol: each reference
@@ -76,63 +76,21 @@ function(srpctl_heap_free_link_check target)
   srpctl_forbid_heap(${target})
 endfunction()
 
-# Generated gain tables: runs gaingen (always the native host build) on MISSION and makes the
-# generated header available to TARGET as <srpctl/gains/NAME.hpp>. Editing the mission file reruns
-# gaingen and rebuilds what includes the header, nothing more.
+# Generated gain tables for one target: the mission's generated header as <srpctl/gains/NAME.hpp>
+# (srpctl_add_mission without its programs, declared on first use).
 #   srpctl_add_gains(TARGET tgt MISSION path/to/mission.toml NAME paper)
-# In host builds gaingen is this build's own target; cross builds take the host build's binary,
-# SRPCTL_GAINGEN (default build/host/bin/gaingen: build the host preset first).
-set(SRPCTL_GAINGEN "${PROJECT_SOURCE_DIR}/build/host/bin/gaingen" CACHE FILEPATH "native gaingen used by cross builds")
 function(srpctl_add_gains)
   cmake_parse_arguments(ARG "" "TARGET;MISSION;NAME" "" ${ARGN})
-  set(dir "${CMAKE_BINARY_DIR}/generated/${ARG_NAME}")
-  set(header "${dir}/srpctl/gains/${ARG_NAME}.hpp")
-  if(CMAKE_CROSSCOMPILING)
-    if(NOT EXISTS "${SRPCTL_GAINGEN}")
-      message(FATAL_ERROR "srpctl_add_gains: no native gaingen at ${SRPCTL_GAINGEN}; build the host preset first")
-    endif()
-    set(gaingen "${SRPCTL_GAINGEN}")
-    set(gaingen_dep "${SRPCTL_GAINGEN}")
-  else()
-    set(gaingen "$<TARGET_FILE:gaingen>")
-    set(gaingen_dep gaingen)
+  if(NOT TARGET srpctl_${ARG_NAME}_gains)
+    srpctl_add_mission(NAME ${ARG_NAME} MISSION "${ARG_MISSION}" NO_PROGRAMS)
   endif()
-  # Relative to the source tree, so the banner (which names the file) is the same in every checkout.
-  file(RELATIVE_PATH mission_rel "${PROJECT_SOURCE_DIR}" "${ARG_MISSION}")
-  if(NOT TARGET srpctl_gains_${ARG_NAME})
-    add_custom_command(OUTPUT "${header}" "${dir}/design.json"
-      COMMAND "${gaingen}" design "${mission_rel}" --out "${dir}/work" --quiet
-      COMMAND "${CMAKE_COMMAND}" -E make_directory "${dir}/srpctl/gains"
-      COMMAND "${CMAKE_COMMAND}" -E copy "${dir}/work/gains.hpp" "${header}"
-      COMMAND "${CMAKE_COMMAND}" -E copy "${dir}/work/design.json" "${dir}/design.json"
-      DEPENDS "${ARG_MISSION}" ${gaingen_dep}
-      WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
-      COMMENT "gaingen design ${mission_rel}"
-      VERBATIM)
-    add_custom_target(srpctl_gains_${ARG_NAME} DEPENDS "${header}")
-  endif()
-  add_dependencies(${ARG_TARGET} srpctl_gains_${ARG_NAME})
-  target_include_directories(${ARG_TARGET} PRIVATE "${dir}")
-  target_sources(${ARG_TARGET} PRIVATE "${header}")
+  target_link_libraries(${ARG_TARGET} PRIVATE srpctl_${ARG_NAME}_gains)
 endfunction()
 
-# Golden traces (docs/trace-format.md) are recorded by hostsim at build time, on the host: in host builds
-# this build's own target, cross builds take the host build's binary, SRPCTL_HOSTSIM (default
-# build/host/bin/hostsim: build the host preset first), as they take its gaingen.
-set(SRPCTL_HOSTSIM "${PROJECT_SOURCE_DIR}/build/host/bin/hostsim" CACHE FILEPATH "native hostsim used by cross builds")
-
 # Sets `command_var` to the hostsim to run at build time and `depends_var` to what a custom command
-# running it depends on.
+# running it depends on (srpctl_host_tool, cmake/SrpctlMission.cmake).
 function(srpctl_native_hostsim command_var depends_var)
-  if(CMAKE_CROSSCOMPILING)
-    if(NOT EXISTS "${SRPCTL_HOSTSIM}")
-      message(FATAL_ERROR "no native hostsim at ${SRPCTL_HOSTSIM}; build the host preset first (its golden traces "
-                          "are recorded on the host)")
-    endif()
-    set(${command_var} "${SRPCTL_HOSTSIM}" PARENT_SCOPE)
-    set(${depends_var} "${SRPCTL_HOSTSIM}" PARENT_SCOPE)
-  else()
-    set(${command_var} "$<TARGET_FILE:hostsim>" PARENT_SCOPE)
-    set(${depends_var} hostsim PARENT_SCOPE)
-  endif()
+  srpctl_host_tool(hostsim command depends)
+  set(${command_var} "${command}" PARENT_SCOPE)
+  set(${depends_var} "${depends}" PARENT_SCOPE)
 endfunction()

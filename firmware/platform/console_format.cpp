@@ -1,4 +1,5 @@
 // Formatting on top of console_write, shared by every platform.
+#include "srpctl/platform/console.h"
 #include "srpctl/platform/console.hpp"
 
 namespace srpctl::platform {
@@ -31,3 +32,5 @@ void console_print_u64(std::uint64_t v) noexcept {
 }
 
 }  // namespace srpctl::platform
+
+extern "C" void srpctl_console_write(const char* text, size_t length) { srpctl::platform::console_write(text, length); }

@@ -1,5 +1,6 @@
 // gaingen: mission file -> verified gains, generated constexpr tables and a design report.
-//   gaingen design MISSION.toml --out DIR [--quiet]   writes DIR/gains.hpp and DIR/design.json
+//   gaingen design MISSION.toml --out DIR [--stem S] [--quiet]   writes DIR/S.hpp, S.h, S.cpp (S = gains) and
+//                                                   DIR/design.json
 //   gaingen check MISSION.toml              validates and prints the analysis, writes nothing
 // Exit status (design.md 2.4): 0 success, 2 bad input, 3 infeasible design, 1 anything else. Nothing is
 // written unless everything succeeded; each file is written to a temporary and renamed.
@@ -150,11 +151,28 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::string mission_file;
   std::string out_dir;
+  std::string stem = "gains";
+  std::string id;
   bool quiet = false;
 
-  CLI::App* design = app.add_subcommand("design", "design the gains and write DIR/gains.hpp and DIR/design.json");
+  CLI::App* design = app.add_subcommand(
+      "design", "design the gains and write DIR/STEM.hpp (tables), DIR/STEM.h and DIR/STEM.cpp (C entry point), DIR/design.json");
   design->add_option("mission", mission_file, "mission file (TOML)")->required();
   design->add_option("--out", out_dir, "output directory (created if missing)")->required();
+  design->add_option("--stem", stem, "file name of the generated sources, without extension (default gains)")
+      ->check([](const std::string& v) {
+        const bool ok = !v.empty() && v.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-") ==
+                                          std::string::npos;
+        return ok ? std::string() : "expected letters, digits, '_' or '-'";
+      });
+  design->add_option("--identifier", id,
+                     "C++ namespace srpctl::gains::ID and C prefix srpctl_ID_ (default: the mission name, other characters "
+                     "than letters, digits and '_' as '_')")
+      ->check([](const std::string& v) {
+        const bool ok = !v.empty() && !(v[0] >= '0' && v[0] <= '9') &&
+                        v.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") == std::string::npos;
+        return ok ? std::string() : "expected a C identifier: letters, digits and '_', not starting with a digit";
+      });
   design->add_flag("--quiet", quiet, "print nothing but errors");
   CLI::App* check = app.add_subcommand("check", "validate the mission and print the analysis; writes nothing");
   check->add_option("mission", mission_file, "mission file (TOML)")->required();
@@ -171,12 +189,20 @@ int main(int argc, char** argv) {
   }
   return guarded(mission_file, [&] {
     const Result r = run_design(mission_file);
-    const gg::EmitInput in{r.mission, r.design, r.quantized, mission_file, r.sha256};
+    gg::EmitInput in{r.mission, r.design, r.quantized, mission_file, r.sha256};
+    in.stem = stem;
+    in.identifier = id;
+    // Everything rendered before anything is written: a failure leaves the directory as it was.
     const std::string header = gg::emit_header(in);
+    const std::string c_header = gg::emit_c_header(in);
+    const std::string c_source = gg::emit_c_source(in);
     const std::string json = gg::emit_json(in);
-    std::filesystem::create_directories(out_dir);
-    ms::write_file_atomically(std::filesystem::path(out_dir) / "gains.hpp", header);
-    ms::write_file_atomically(std::filesystem::path(out_dir) / "design.json", json);
+    const std::filesystem::path dir(out_dir);
+    std::filesystem::create_directories(dir);
+    ms::write_file_atomically(dir / (stem + ".hpp"), header);
+    ms::write_file_atomically(dir / (stem + ".h"), c_header);
+    ms::write_file_atomically(dir / (stem + ".cpp"), c_source);
+    ms::write_file_atomically(dir / "design.json", json);
     if (!quiet) print_summary(r, std::cout);
   });
 }

@@ -131,7 +131,6 @@ int hil_command(const HilCliOptions& o, std::optional<ms::Arithmetic> arith) {
   try {
     const std::string bytes = ms::read_mission_file(o.mission_file);
     const ms::Mission mission = ms::parse_mission(bytes, o.mission_file);
-    const std::string sha = srpctl::gaingen::sha256_hex(bytes);
     const hs::Method own = hs::hil_method(mission);
     hs::Method method = own;
     if (!o.method.empty()) {
@@ -153,8 +152,11 @@ int hil_command(const HilCliOptions& o, std::optional<ms::Arithmetic> arith) {
     } catch (const std::invalid_argument& e) {
       return fail(std::string("--steps: ") + e.what(), kBadInput);
     }
-    hs::HilRun hil = hs::fly_hil(scenario, mission, method, *arith, sha, options);
-    const hs::MethodResult sil = hs::fly_method(scenario, hs::prepare_method(mission, method), *arith, sha);
+    hs::ModuleOptions module;
+    module.note = [](const std::string& text) { std::cerr << "hostsim: " << text << "\n"; };
+    const hs::PreparedMethod prepared = hs::prepare_method(mission, method, module);  // SIL, to compare with
+    hs::HilRun hil = hs::fly_hil(scenario, mission, method, *arith, hs::own_tables_sha256(mission), options);
+    const hs::MethodResult sil = hs::fly_method(scenario, prepared, *arith);
     const std::string difference = hs::first_difference(scenario, hil.result.trace, sil.trace);
     nlohmann::ordered_json metrics = nlohmann::ordered_json::parse(hs::metrics_json(scenario, {hil.result}, {}));
     metrics["link"] = nlohmann::ordered_json::parse(hs::link_json(hil.link));

@@ -4,7 +4,7 @@
 // flies the methods (srpctl/hostsim/simulate.hpp) and writes DIR/<method>.csv and DIR/metrics.json
 // (design.md 2.4, docs/hostsim.md), a summary table on stdout, progress on stderr when it is a terminal.
 // --steps flies only the first N samples; --sensor-faults injects faults into the delivered measurement;
-// --golden also writes DIR/<mission>-<method>-<arith>.trace and .expected (docs/trace-format.md).
+// --golden also writes DIR/<method>-<arith>.trace and .expected (docs/trace-format.md).
 // Exit status: 0; 2 bad input (mission errors as FILE:LINE:COL: error: KEY: ..., unknown method or
 // arithmetic, dimensions or q31 tables not compiled in); 3 the method's design is infeasible (with
 // --method all such a method is listed under "unavailable" instead); 1 anything else. Nothing is written
@@ -132,7 +132,18 @@ struct RunOptions {
   long steps = srpctl::hostsim::kWholeHorizon;  // --steps N
   std::string sensor_faults;  // --sensor-faults (empty: none)
   bool golden = false;
+  std::string firmware;       // --firmware: a module built in the user's project (srpctl_<name>_sil)
+  std::string firmware_name;  // --firmware-name: its srpctl_add_mission NAME
 };
+
+// Compiling the firmware step is worth saying (it takes a second or two, once per design): where, and how long.
+srpctl::hostsim::ModuleOptions module_options(const std::string& firmware, const std::string& firmware_name) {
+  srpctl::hostsim::ModuleOptions m;
+  m.firmware = firmware;
+  m.firmware_identifier = firmware_name;
+  m.note = [](const std::string& text) { std::cerr << "hostsim: " << text << "\n"; };
+  return m;
+}
 
 // --arith's keyword: double, float or q31 (nullopt for anything else).
 std::optional<srpctl::mission::Arithmetic> parse_arithmetic(const std::string& keyword) {
@@ -187,7 +198,10 @@ int run(const RunOptions& o) {
     const std::string bytes = ms::read_mission_file(o.mission_file);
     const ms::Mission mission = ms::parse_mission(bytes, o.mission_file);
     const std::string sha = srpctl::gaingen::sha256_hex(bytes);
-    if (arith == ms::Arithmetic::q31) hs::require_q31_tables(sha);
+    if (arith == ms::Arithmetic::q31 && std::find(mission.firmware.arithmetics.begin(), mission.firmware.arithmetics.end(),
+                                                  ms::Arithmetic::q31) == mission.firmware.arithmetics.end())
+      return bad_option("--arith q31: the mission emits no q31 tables (firmware.arithmetics lacks \"q31\")");
+    const hs::ModuleOptions module = module_options(o.firmware, o.firmware_name);
     hs::Scenario scenario = hs::build_scenario(mission);
     try {
       hs::limit_samples(scenario, o.steps);
@@ -218,7 +232,7 @@ int run(const RunOptions& o) {
         };
       }
       try {
-        results.push_back(hs::run_method(scenario, mission, m, arith, sha, progress));
+        results.push_back(hs::run_method(scenario, mission, m, arith, progress, module));
       } catch (const srpctl::control::InfeasibleError& e) {
         if (!all)
           return fail(std::string("method ") + hs::to_string(m) + ": design infeasible: " + e.what(), kExitInfeasible);
@@ -243,7 +257,8 @@ int run(const RunOptions& o) {
       hs::append_number(sample_time, scenario.sample_time_s);
       for (const hs::MethodResult& r : results) {
         if (r.method == hs::Method::open_loop) continue;  // no firmware
-        const std::string stem = mission.mission.name + "-" + hs::to_string(r.method) + "-" + std::string(ms::to_string(arith));
+        // Named by what the directory does not say: the method and the arithmetic (the files' comments name the mission).
+        const std::string stem = std::string(hs::to_string(r.method)) + "-" + std::string(ms::to_string(arith));
         std::string command = "hostsim run " + std::filesystem::path(o.mission_file).filename().string() +
                               " --method " + hs::to_string(r.method) + " --arith " + std::string(ms::to_string(arith));
         if (o.steps != hs::kWholeHorizon) command += " --steps " + std::to_string(o.steps);
@@ -295,6 +310,7 @@ struct MonteCarloOptions {
   std::string arith = "double";
   std::optional<double> diverged_above_m;
   HilLinkCli link;  // --hil TARGET and the link's options; target empty: the firmware linked in (SIL)
+  std::string firmware, firmware_name;  // as RunOptions
 };
 
 // "K/M" with 0 <= K < M; throws BadInput.
@@ -360,7 +376,10 @@ int montecarlo(const MonteCarloOptions& o) {
       throw BadInput("--method: unknown method \"" + o.method +
                      "\"; expected all, open-loop, lqr, observer, observer-lqr, observer-lqr-dob or hinf");
     }
-    if (arith == ms::Arithmetic::q31) hs::require_q31_tables(co.campaign.mission_sha256);
+    if (arith == ms::Arithmetic::q31 && std::find(mission.firmware.arithmetics.begin(), mission.firmware.arithmetics.end(),
+                                                  ms::Arithmetic::q31) == mission.firmware.arithmetics.end())
+      throw BadInput("--arith q31: the mission emits no q31 tables (firmware.arithmetics lacks \"q31\")");
+    co.module = module_options(o.firmware, o.firmware_name);
     hs::Scenario nominal = hs::build_scenario(mission);  // it must exist (reference arc, dimensions)
     if (!o.link.target.empty()) {
       // Over the HIL link: the mission's own design only, each run with a peer of its own (docs/montecarlo.md).
@@ -379,7 +398,7 @@ int montecarlo(const MonteCarloOptions& o) {
       // The peer, its tables and the arithmetic checked once before the campaign: one sample of the nominal run
       // (Unsupported for another mission file's image or a missing arithmetic: bad input).
       hs::limit_samples(nominal, 1);
-      (void)hs::fly_hil(nominal, mission, own, arith, co.campaign.mission_sha256, *co.hil);
+      (void)hs::fly_hil(nominal, mission, own, arith, hs::own_tables_sha256(mission), *co.hil);
     } else {
       const HilLinkCli defaults;
       if (!o.link.image.empty() || !o.link.faults.empty() || o.link.timeout_ms != defaults.timeout_ms ||
@@ -492,7 +511,12 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--sensor-faults", run_options.sensor_faults,
                       "faults in the delivered measurement: K[-K2]:nan|inf|-inf|drop|offset=V|set=V[@AXIS],...");
   run_cmd->add_flag("--golden", run_options.golden,
-                    "also write DIR/<mission>-<method>-<arith>.trace and .expected (docs/trace-format.md)");
+                    "also write DIR/<method>-<arith>.trace and .expected (docs/trace-format.md)");
+  run_cmd->add_option("--firmware", run_options.firmware,
+                      "fly this build of the mission's firmware (srpctl_add_mission's srpctl_<name>_sil module) instead "
+                      "of compiling its generated tables");
+  run_cmd->add_option("--firmware-name", run_options.firmware_name,
+                      "the NAME the firmware was declared with (default: the mission name as an identifier)");
   HilCliOptions hil_options;
   CLI::App* hil_cmd = app.add_subcommand(
       "hil", "fly the mission's own design with the firmware in a separate process or emulator over the link, "
@@ -531,6 +555,8 @@ int main(int argc, char** argv) {
                                             "status diverged when the terminal error exceeds this [m]");
   mc_cmd->add_option("--out", mc.out_dir, "output directory (created if missing)")->required();
   add_link_options(*mc_cmd, mc.link, "--hil");
+  mc_cmd->add_option("--firmware", mc.firmware, "fly this build of the mission's firmware (as hostsim run --firmware)");
+  mc_cmd->add_option("--firmware-name", mc.firmware_name, "the NAME the firmware was declared with");
   std::vector<std::string> merge_dirs;
   std::string merge_out;
   CLI::App* merge_cmd =

@@ -6,7 +6,7 @@ add_library(srpctl_hostsim_sim STATIC
   src/random.cpp
   src/scenario.cpp
   src/simulate.cpp
-  src/q31_tables.cpp
+  src/firmware_module.cpp
   src/output.cpp
   src/golden.cpp
   src/montecarlo.cpp
@@ -19,17 +19,19 @@ target_link_libraries(srpctl_hostsim_sim PUBLIC srpctl::astro srpctl::gaingen sr
                       PRIVATE nlohmann_json::nlohmann_json)
 srpctl_host_target(srpctl_hostsim_sim)
 
-# q31 software in the loop flies the shipped missions' generated tables (src/q31_tables.hpp), matched by
-# the mission file's SHA-256; editing a mission reconfigures, so the hashes follow the files. The
-# processor-in-the-loop saturation mission is compiled in too: its q31 golden traces come from hostsim.
-foreach(path IN ITEMS missions/paper.toml missions/leo-cubesat.toml missions/explicit-example.toml
-                      tests/target/missions/pil-saturation.toml)
-  get_filename_component(mission "${path}" NAME_WE)
-  string(REPLACE "-" "_" name "${mission}")
-  string(TOUPPER "${name}" upper)
-  set(file "${PROJECT_SOURCE_DIR}/${path}")
-  srpctl_add_gains(TARGET srpctl_hostsim_sim MISSION "${file}" NAME ${name})
-  file(SHA256 "${file}" sha)
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${file}")
-  target_compile_definitions(srpctl_hostsim_sim PRIVATE "SRPCTL_SHA256_${upper}=\"${sha}\"")
+target_link_libraries(srpctl_hostsim_sim PRIVATE ${CMAKE_DL_LIBS})
+# The firmware step is compiled at run time (firmware_module.hpp) by the compiler srpctl is built with,
+# against the firmware headers at <bin>/../include: staged here in the build tree, installed next to bin.
+target_compile_definitions(srpctl_hostsim_sim PRIVATE "SRPCTL_HOST_CXX=\"${CMAKE_CXX_COMPILER}\""
+                           "SRPCTL_HOST_CXX_ID=\"${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}\"")
+set(staged "${CMAKE_BINARY_DIR}/include/srpctl")
+file(GLOB_RECURSE firmware_headers CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/firmware/include/srpctl/*")
+set(staged_headers)
+foreach(header IN LISTS firmware_headers)
+  file(RELATIVE_PATH rel "${PROJECT_SOURCE_DIR}/firmware/include/srpctl" "${header}")
+  add_custom_command(OUTPUT "${staged}/${rel}" COMMAND "${CMAKE_COMMAND}" -E copy "${header}" "${staged}/${rel}"
+                     DEPENDS "${header}" VERBATIM)
+  list(APPEND staged_headers "${staged}/${rel}")
 endforeach()
+add_custom_target(srpctl_stage_firmware_headers DEPENDS ${staged_headers})
+add_dependencies(srpctl_hostsim_sim srpctl_stage_firmware_headers)

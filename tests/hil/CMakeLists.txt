@@ -34,17 +34,22 @@ set(steps "${SRPCTL_HIL_STEPS}")
 
 set(check "${CMAKE_CURRENT_SOURCE_DIR}/hil_check.cmake")
 set(work "${CMAKE_CURRENT_BINARY_DIR}/out")
-foreach(mission IN ITEMS paper leo-cubesat explicit-example)
-  string(REPLACE "-" "_" name "${mission}")
+# Every declared mission (srpctl_add_mission: the shipped ones and the test missions of other dimensions).
+get_property(missions GLOBAL PROPERTY SRPCTL_MISSIONS)
+foreach(name IN LISTS missions)
+  get_property(mission_file GLOBAL PROPERTY SRPCTL_MISSION_FILE_${name})
+  get_property(horizon GLOBAL PROPERTY SRPCTL_MISSION_HIL_STEPS_${name})
   set(mission_steps "${steps}")
-  if(NOT CMAKE_CROSSCOMPILING AND NOT mission STREQUAL "paper")
-    set(mission_steps "")  # 1801 and 601 samples: the whole horizon (--steps beyond it is bad input)
+  if(NOT CMAKE_CROSSCOMPILING AND NOT name STREQUAL "paper")
+    set(mission_steps "")  # the other missions' whole horizons are short (--steps beyond it is bad input)
+  elseif(horizon AND mission_steps AND horizon LESS mission_steps)
+    set(mission_steps "${horizon}")
   endif()
   foreach(arith IN ITEMS double float q31)
-    add_test(NAME hil.${target}.${mission}.${arith}
-      COMMAND "${CMAKE_COMMAND}" "-DHOSTSIM=${hostsim}" "-DMISSION=${PROJECT_SOURCE_DIR}/missions/${mission}.toml"
+    add_test(NAME hil.${target}.${name}.${arith}
+      COMMAND "${CMAKE_COMMAND}" "-DHOSTSIM=${hostsim}" "-DMISSION=${mission_file}"
               -DMETHOD=observer-lqr-dob -DARITH=${arith} -DTARGET=${target} "-DIMAGE=$<TARGET_FILE:hil_${name}>"
-              "-DWORK=${work}/${mission}-${arith}" "-DSTEPS=${mission_steps}" -DCOMPARE_RUN=ON
+              "-DWORK=${work}/${name}-${arith}" "-DSTEPS=${mission_steps}" -DCOMPARE_RUN=ON
               "-DEXPECT_OUTPUT=identical over [0-9]+ steps" -P "${check}")
   endforeach()
 endforeach()

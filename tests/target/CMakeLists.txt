@@ -42,21 +42,28 @@ if(SRPCTL_PLATFORM_KIND STREQUAL "baremetal")
   endforeach()
 endif()
 
+# The processor-in-the-loop test mission: the paper's plant with thrusters too weak for its gains (its file
+# says why), so that saturation and the norm limit act; and a mission of other dimensions (3 states, 1 input,
+# 1 output, explicit), flown through the same declaration as the shipped ones.
+srpctl_add_mission(NAME pil_saturation MISSION missions/pil-saturation.toml HIL_STEPS 301
+  PIL_STEPS 300  # the whole 30 s: saturated for 15 s, settled at 17.7 s
+  PIL_FAULTS "20:nan@1,30:inf@0,31:-inf@1,40-50:drop,60:set=1e6@0,70:offset=30@1,80:set=-0@0,200:nan,220:offset=30@0,240-250:drop"
+  PIL_REQUIRE saturated norm_limited
+  PIL_FAULTS_REQUIRE rejection=1 rejection=2 rejection=3 rejection=4 degraded saturated norm_limited)
+srpctl_add_mission(NAME lag_axis MISSION missions/lag-axis.toml HIL_STEPS 201
+  PIL_STEPS 200
+  PIL_FAULTS "30:nan,40:inf,60-75:drop,100:set=1e3,120:offset=5"
+  PIL_FAULTS_REQUIRE rejection=1 rejection=2 rejection=3 degraded)
+
 # The step from each shipped mission's generated tables, every emitted arithmetic, through faults.
-function(srpctl_loop_digest mission image)
-  string(REPLACE "-" "_" name "${mission}")
-  string(TOUPPER "${name}" upper)
+function(srpctl_loop_digest name image)
   add_executable(${image} loop_digest.cpp)
-  target_link_libraries(${image} PRIVATE srpctl::firmware)
+  target_link_libraries(${image} PRIVATE srpctl_${name}_program)
   srpctl_target_program(${image})
-  srpctl_add_gains(TARGET ${image} MISSION "${PROJECT_SOURCE_DIR}/missions/${mission}.toml" NAME ${name})
-  target_compile_definitions(${image} PRIVATE
-    "SRPCTL_GAINS_HEADER=<srpctl/gains/${name}.hpp>" "SRPCTL_GAINS_NAMESPACE=srpctl::gains::${name}"
-    "SRPCTL_GAINS_FLOAT=SRPCTL_GAINS_${upper}_FLOAT" "SRPCTL_GAINS_Q31=SRPCTL_GAINS_${upper}_Q31")
 endfunction()
-foreach(mission IN ITEMS paper leo-cubesat explicit-example)
-  string(REPLACE "-" "_" name "${mission}")
-  srpctl_loop_digest(${mission} loop_digest_${name})
+foreach(name IN ITEMS paper leo_cubesat explicit_example lag_axis)
+  srpctl_loop_digest(${name} loop_digest_${name})
+  string(REPLACE "_" "-" mission "${name}")
   add_test(NAME target.loop_digest.${mission}
     COMMAND "${CMAKE_COMMAND}" "-DEMULATOR=${emulator}" "-DPROGRAM=$<TARGET_FILE:loop_digest_${name}>"
             "-DOUTPUT=${SRPCTL_DIGEST_DIR}/loop_${name}.txt" -P "${capture}")
@@ -71,104 +78,23 @@ add_test(NAME target.loop_digest.paper.os
           -P "${capture}")
 set_tests_properties(target.loop_digest.paper.os PROPERTIES DEPENDS target.loop_digest.paper)
 
-# Replay (docs/trace-format.md): each shipped mission's loop driven by the committed fault trace on
-# every target; the digest of every command bit, status and counter must agree across targets
-# (compare-digests.sh). Bare metal reads the trace through semihosting (QEMU -append PATH).
+# Replay (docs/trace-format.md): the paper mission's loop driven by the committed fault trace on every
+# target (its two measurements per step are the paper's outputs); the digest of every command bit, status
+# and counter must agree across targets (compare-digests.sh). Bare metal reads the trace through
+# semihosting (QEMU -append PATH).
 set(SRPCTL_FAULT_TRACE "${CMAKE_CURRENT_SOURCE_DIR}/traces/faults.trace")
-# The PIL test mission (pil-saturation) gets a replay image too (its golden traces below).
-foreach(path IN ITEMS missions/paper.toml missions/leo-cubesat.toml missions/explicit-example.toml
-                      tests/target/missions/pil-saturation.toml)
-  get_filename_component(mission "${path}" NAME_WE)
-  string(REPLACE "-" "_" name "${mission}")
-  string(TOUPPER "${name}" upper)
-  add_executable(replay_${name} "${PROJECT_SOURCE_DIR}/firmware/replay/replay.cpp")
-  target_link_libraries(replay_${name} PRIVATE srpctl::firmware)
-  srpctl_target_program(replay_${name})
-  srpctl_add_gains(TARGET replay_${name} MISSION "${PROJECT_SOURCE_DIR}/${path}" NAME ${name})
-  target_compile_definitions(replay_${name} PRIVATE
-    "SRPCTL_GAINS_HEADER=<srpctl/gains/${name}.hpp>" "SRPCTL_GAINS_NAMESPACE=srpctl::gains::${name}"
-    "SRPCTL_GAINS_FLOAT=SRPCTL_GAINS_${upper}_FLOAT" "SRPCTL_GAINS_Q31=SRPCTL_GAINS_${upper}_Q31"
-    "SRPCTL_REPLAY_BAREMETAL=$<STREQUAL:${SRPCTL_PLATFORM_KIND},baremetal>")
-  if(SRPCTL_PLATFORM_KIND STREQUAL "baremetal")
-    set(trace_args "-append|${SRPCTL_FAULT_TRACE}")
-  else()
-    set(trace_args "${SRPCTL_FAULT_TRACE}")
-  endif()
-  if(NOT mission STREQUAL "paper")
-    continue()  # the committed trace has two measurements per step: the paper mission's outputs
-  endif()
-  add_test(NAME target.replay.${mission}
-    COMMAND "${CMAKE_COMMAND}" "-DEMULATOR=${emulator}" "-DPROGRAM=$<TARGET_FILE:replay_${name}>"
-            "-DARGS=${trace_args}" "-DOUTPUT=${SRPCTL_DIGEST_DIR}/replay_${name}.txt" -P "${capture}")
-endforeach()
+if(SRPCTL_PLATFORM_KIND STREQUAL "baremetal")
+  set(trace_args "-append|${SRPCTL_FAULT_TRACE}")
+else()
+  set(trace_args "${SRPCTL_FAULT_TRACE}")
+endif()
+add_test(NAME target.replay.paper
+  COMMAND "${CMAKE_COMMAND}" "-DEMULATOR=${emulator}" "-DPROGRAM=$<TARGET_FILE:replay_paper>"
+          "-DARGS=${trace_args}" "-DOUTPUT=${SRPCTL_DIGEST_DIR}/replay_paper.txt" -P "${capture}")
 
-# Processor in the loop (docs/trace-format.md "Golden traces"): hostsim flies each mission's own design
-# (the only tables its replay image carries) closed loop in one arithmetic, with and without injected sensor
-# faults, and records every measurement it delivered and every command, status and counter the firmware
-# returned (`hostsim run --golden`, at build time, on the host). Each target's replay image replays the trace
-# through that arithmetic's lane and must print the recorded output byte for byte (pil_check.py); the
-# asserted statuses prove that the trace reaches the paths it is meant to (rejections, degradation,
-# saturation, norm limit). Lengths: enough steps for the transient and the steady state, few enough for QEMU.
-#   mission | steps | faults (steps k; @i: component i only)            | statuses asserted
-srpctl_native_hostsim(hostsim hostsim_dep)
-set(pil_paper_path missions/paper.toml)
-set(pil_paper_steps 300)     # 30 s at 0.1 s: settles in 7.7 s
-set(pil_paper_faults "40:nan@0,41:nan@1,50:inf@0,51:-inf@1,60-74:drop,90:set=1e12@0,91:set=-1e300@1,110:offset=300,130:set=4.9e-324@0,131:set=-0@1")
-set(pil_paper_faults_require "rejection=1;rejection=2;rejection=3;degraded")
-set(pil_leo_cubesat_path missions/leo-cubesat.toml)
-set(pil_leo_cubesat_steps 400)   # 400 s at 1 s: the saturated transient and the noise-driven steady state
-set(pil_leo_cubesat_faults "100:nan@2,120:inf@0,121:-inf@1,150-162:drop,200:set=1e12@0,230:offset=70@1,260:set=4.9e-324@2")
-set(pil_leo_cubesat_require "saturated;norm_limited")
-set(pil_leo_cubesat_faults_require "rejection=1;rejection=2;rejection=3;rejection=4;degraded;saturated")
-set(pil_explicit_example_path missions/explicit-example.toml)
-set(pil_explicit_example_steps 300)   # 15 s at 0.05 s
-set(pil_explicit_example_faults "40:nan,60:inf,61:-inf,80-95:drop,120:set=100,140:offset=1.5,160:set=-0")
-set(pil_explicit_example_faults_require "rejection=1;rejection=2;rejection=3;degraded")
-set(pil_pil_saturation_path tests/target/missions/pil-saturation.toml)
-set(pil_pil_saturation_steps 300)     # the whole 30 s: saturated for 15 s, settled at 17.7 s
-set(pil_pil_saturation_faults "20:nan@1,30:inf@0,31:-inf@1,40-50:drop,60:set=1e6@0,70:offset=30@1,80:set=-0@0,200:nan,220:offset=30@0,240-250:drop")
-set(pil_pil_saturation_require "saturated;norm_limited")
-set(pil_pil_saturation_faults_require "rejection=1;rejection=2;rejection=3;rejection=4;degraded;saturated;norm_limited")
-set(pil_check "${CMAKE_CURRENT_SOURCE_DIR}/pil_check.py")
-foreach(mission IN ITEMS paper leo-cubesat explicit-example pil-saturation)
-  string(REPLACE "-" "_" name "${mission}")
-  set(mission_file "${PROJECT_SOURCE_DIR}/${pil_${name}_path}")
-  foreach(arith IN ITEMS double float q31)
-    foreach(variant IN ITEMS closed-loop faults)
-      set(dir "${CMAKE_BINARY_DIR}/pil/${mission}-${arith}-${variant}")
-      set(stem "${dir}/${mission}-observer-lqr-dob-${arith}")
-      set(fault_args)
-      set(require "${pil_${name}_require}")
-      if(variant STREQUAL "faults")
-        set(fault_args --sensor-faults "${pil_${name}_faults}")
-        set(require "${pil_${name}_faults_require}")
-      endif()
-      add_custom_command(OUTPUT "${stem}.trace" "${stem}.expected"
-        COMMAND "${CMAKE_COMMAND}" -E make_directory "${CMAKE_BINARY_DIR}/pil"
-        COMMAND "${hostsim}" run "${mission_file}" --method observer-lqr-dob --arith ${arith}
-                --steps ${pil_${name}_steps} ${fault_args} --golden --out "${dir}" > "${dir}.log"
-        DEPENDS "${mission_file}" ${hostsim_dep}
-        COMMENT "hostsim run --golden: ${mission} ${arith} ${variant}"
-        VERBATIM)
-      add_custom_target(pil_golden_${name}_${arith}_${variant} ALL DEPENDS "${stem}.trace" "${stem}.expected")
-      if(SRPCTL_PLATFORM_KIND STREQUAL "baremetal")
-        set(trace_args -append "${stem}.trace ${arith}")
-      else()
-        set(trace_args "${stem}.trace" ${arith})
-      endif()
-      set(require_args)
-      foreach(condition IN LISTS require)
-        list(APPEND require_args --require ${condition})
-      endforeach()
-      add_test(NAME target.pil.${mission}.${arith}.${variant}
-        COMMAND /usr/bin/python3 "${pil_check}" --expected "${stem}.expected" ${require_args} --
-                ${CMAKE_CROSSCOMPILING_EMULATOR} "$<TARGET_FILE:replay_${name}>" ${trace_args})
-    endforeach()
-  endforeach()
-endforeach()
-
+set(pil_check "${PROJECT_SOURCE_DIR}/cmake/pil_check.py")
 # The comparison sees a change: the q31 closed-loop trace replayed through the double lane must differ.
-set(stem "${CMAKE_BINARY_DIR}/pil/paper-q31-closed-loop/paper-observer-lqr-dob-q31")
+set(stem "${CMAKE_BINARY_DIR}/pil/paper-q31-closed-loop/observer-lqr-dob-q31")
 if(SRPCTL_PLATFORM_KIND STREQUAL "baremetal")
   set(trace_args -append "${stem}.trace double")
 else()

@@ -1,20 +1,21 @@
 // The observer/controller step from a shipped mission's generated tables, on a target: every
 // arithmetic the mission emits closes the loop around the same double-precision discrete plant (the
 // design's own model, with a constant disturbance), through measurement faults injected at fixed
-// steps. Compiled once per mission: SRPCTL_GAINS_HEADER, SRPCTL_GAINS_NAMESPACE, and SRPCTL_GAINS_FLOAT /
-// SRPCTL_GAINS_Q31 naming the generated header's presence macros. Self-checks count the faults; the digest of every command bit and status must be identical
+// steps. Compiled once per mission: "srpctl/mission.hpp" names its generated header as srpctl::mission,
+// whose Lanes are the arithmetics. Self-checks count the faults; the digest of every command bit and status must be identical
 // on every target (tests/target/compare-digests.sh).
 #include <cstddef>
 #include <cstdint>
 #include <limits>
 
-#include SRPCTL_GAINS_HEADER
 #include "runner.hpp"
 #include "srpctl/firmware/controller.hpp"
+#include "srpctl/firmware/lanes.hpp"
+#include "srpctl/mission.hpp"
 
 namespace {
 
-namespace gains = SRPCTL_GAINS_NAMESPACE;
+namespace gains = srpctl::mission;
 using srpctl::fw::Vec;
 using srpctl::target_test::Runner;
 using srpctl::target_test::SplitMix64;
@@ -60,9 +61,8 @@ struct Plant {
   }
 };
 
-template <typename Table>
-void run_loop(Runner& run, const Table& table, const char* arithmetic) {
-  auto controller = srpctl::fw::make_controller(table);
+template <typename Controller>
+void run_loop(Runner& run, Controller& controller, const char* arithmetic) {
   Plant plant;
   // Start 1 output unit off the arc (positions through Init), with a small constant disturbance.
   Vec<double, NY> ones{};
@@ -104,12 +104,9 @@ void run_loop(Runner& run, const Table& table, const char* arithmetic) {
 
 int main() {
   Runner run("loop");
-  run_loop(run, gains::kDouble, "double");
-#if SRPCTL_GAINS_FLOAT
-  run_loop(run, gains::kFloat, "float");
-#endif
-#if SRPCTL_GAINS_Q31
-  run_loop(run, gains::kQ31, "q31");
-#endif
+  gains::Lanes::Controllers controllers = gains::Lanes::make();
+  gains::Lanes::for_each(controllers, [&](srpctl::fw::Arithmetic a, auto& controller) {
+    run_loop(run, controller, srpctl::fw::name(a));
+  });
   return run.finish();
 }

@@ -42,6 +42,7 @@ std::string emit_json(const EmitInput& in) {
   j["schema"] = 1;
   j["generator"] = {{"name", "gaingen"}, {"version", kGeneratorVersion}};
   j["mission"] = {{"name", in.mission.mission.name}, {"file", in.mission_file_name}, {"sha256", in.mission_sha256}};
+  j["tables_sha256"] = tables_sha256(in);  // what the firmware flies (emit.hpp)
   j["plant"] = {{"model", mission::to_string(in.mission.plant.model)},
                 {"A", rows(d.plant.A)},
                 {"B", rows(d.plant.B)},

@@ -7,7 +7,6 @@
 
 #include "fly.hpp"
 #include "peer_process.hpp"
-#include "q31_tables.hpp"
 #include "srpctl/gaingen/design.hpp"
 #include "srpctl/gaingen/loop_report.hpp"
 #include "srpctl/gaingen/quantize.hpp"
@@ -191,10 +190,10 @@ ln::HelloAck handshake(LinkClient& client, const HilOptions& o, ln::Arith arith,
 
 }  // namespace
 
-Method hil_method(const mission::Mission& m) { return detail::own_method(m); }
+Method hil_method(const mission::Mission& m) { return own_method(m); }
 
 HilRun fly_hil(const Scenario& s, const mission::Mission& m, Method method, mission::Arithmetic a,
-               const std::string& sha, const HilOptions& o) {
+               const std::string& tables_sha256, const HilOptions& o) {
   const Method own = hil_method(m);
   if (method != own)
     throw Unsupported(std::string("--method ") + to_string(method) +
@@ -210,12 +209,22 @@ HilRun fly_hil(const Scenario& s, const mission::Mission& m, Method method, miss
   std::uint32_t seq = 1;
   const ln::HelloAck ack = handshake(client, o, arith, seq, c);
   report.peer_mission.assign(ack.name, ack.name_length);
-  report.peer_sha256 = hex(ack.mission_sha256, 32);
-  if (report.peer_sha256 != sha)
-    throw Unsupported("the peer image's tables were generated from mission file sha256 " + report.peer_sha256 + " (" +
-                      report.peer_mission + "), not from this one (sha256 " + sha +
-                      "): rebuild the image or give the mission it was built from");
+  report.peer_tables_sha256 = hex(ack.tables_sha256, 32);
   const std::size_t nx = ack.nx, nd = ack.nd, nu = ack.nu, ny = ack.ny, nz = nx + nd;
+  // Firmware is identified by what it flies: the SHA-256 of its tables (gaingen::tables_sha256), not of the
+  // mission file, so a comment, a seed or a Monte Carlo sigma changes nothing.
+  if (report.peer_tables_sha256 != tables_sha256) {
+    const std::string peer_dims = std::to_string(nx) + "+" + std::to_string(nd) + " states, " + std::to_string(nu) +
+                                  " inputs, " + std::to_string(ny) + " outputs";
+    const std::string dims = std::to_string(s.n) + " plant states, " + std::to_string(s.nu) + " inputs, " + std::to_string(s.ny) + " outputs";
+    throw Unsupported("the peer flies other tables than this mission's design: the peer's are of mission \"" +
+                      report.peer_mission + "\" (" + peer_dims + ", tables sha256 " + report.peer_tables_sha256 +
+                      "), this mission's \"" + m.mission.name + "\" (" + dims + ", tables sha256 " + tables_sha256 + ")" +
+                      (static_cast<Eigen::Index>(ny) != s.ny || static_cast<Eigen::Index>(nu) != s.nu
+                           ? ": the dimensions differ"
+                           : ": the gains, limits or Q formats differ") +
+                      "; rebuild the peer from this mission file (srpctl_add_mission) or give the mission it was built from");
+  }
   if (static_cast<Eigen::Index>(ny) != s.ny || static_cast<Eigen::Index>(nu) != s.nu)
     throw Unsupported("the peer's tables have " + std::to_string(ny) + " outputs and " + std::to_string(nu) +
                       " inputs, the mission " + std::to_string(s.ny) + " and " + std::to_string(s.nu));
@@ -391,7 +400,7 @@ std::string link_json(const HilLinkReport& r) {
   injected["silenced"] = r.silenced;
   j["injected"] = injected;
   j["peer_mission"] = r.peer_mission;
-  j["peer_sha256"] = r.peer_sha256;
+  j["peer_tables_sha256"] = r.peer_tables_sha256;
   return j.dump(2);
 }
 

@@ -436,7 +436,12 @@ const char* to_string(RunStatus status) {
 std::vector<RunRow> run_campaign(const mission::Mission& mission, const CampaignOptions& o) {
   const Campaign& c = o.campaign;
   std::vector<PreparedMethod> prepared;
-  for (const Method m : c.methods) prepared.push_back(prepare_method(mission, m));
+  std::string tables_sha256;  // over the link: what the peer must fly
+  if (o.hil) {
+    tables_sha256 = own_tables_sha256(mission);
+  } else {
+    for (const Method m : c.methods) prepared.push_back(prepare_method(mission, m, o.module));
+  }
   std::vector<long> runs;
   for (long i = o.shard.index; i < c.runs; i += o.shard.count) runs.push_back(i);
   const std::size_t nm = c.methods.size();
@@ -469,8 +474,8 @@ std::vector<RunRow> run_campaign(const mission::Mission& mission, const Campaign
           continue;
         }
         try {
-          const MethodResult res = o.hil ? fly_hil(*sc, mission, c.methods[k], c.arithmetic, c.mission_sha256, *o.hil).result
-                                         : fly_method(*sc, prepared[k], c.arithmetic, c.mission_sha256);
+          const MethodResult res = o.hil ? fly_hil(*sc, mission, c.methods[k], c.arithmetic, tables_sha256, *o.hil).result
+                                         : fly_method(*sc, prepared[k], c.arithmetic);
           r.metrics = res.metrics;
           r.saturated_steps = res.saturated_steps;
           r.status = classify(res, c, r.reason);

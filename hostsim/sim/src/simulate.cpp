@@ -5,11 +5,13 @@
 #include <cmath>
 
 #include "fly.hpp"
-#include "q31_tables.hpp"
 #include "srpctl/control/errors.hpp"
 #include "srpctl/gaingen/design.hpp"
+#include "srpctl/gaingen/emit.hpp"
 #include "srpctl/gaingen/loop_report.hpp"
-#include "srpctl/hostsim/gains_from_design.hpp"
+#include "srpctl/gaingen/quantize.hpp"
+#include "srpctl/gaingen/sha256.hpp"
+#include "srpctl/hostsim/firmware_module.hpp"
 
 namespace srpctl::hostsim {
 
@@ -53,12 +55,20 @@ void prepare_trace(Trace& tr, const Scenario& s, Eigen::Index nz, Eigen::Index n
 
 }  // namespace detail
 
-// The gains a method flies: a design on a mission copy, reshaped for the method.
+// The gains a method flies: a design on a mission copy, reshaped for the method, and the firmware step
+// compiled from its tables.
 struct MethodDesign {
   mission::Mission mission;
   gaingen::Design design;
   bool full_state = false;
+  std::optional<gaingen::QuantizedDesign> quantized;  // the own method of a mission that asks for q31
+  std::shared_ptr<const FirmwareModule> module;
 };
+
+Method own_method(const mission::Mission& m) {
+  if (m.controller.design == mission::ControllerDesign::hinf) return Method::hinf;
+  return m.observer.disturbance ? Method::observer_lqr_dob : Method::observer_lqr;
+}
 
 namespace {
 
@@ -73,7 +83,7 @@ mission::Mission with_controller(const mission::Mission& m, Method method) {
 }
 
 MethodDesign design_for(const mission::Mission& m, Method method) {
-  MethodDesign md{with_controller(m, method), {}, false};
+  MethodDesign md{with_controller(m, method), {}, false, std::nullopt, nullptr};
   switch (method) {
     case Method::open_loop: break;
     case Method::lqr: {
@@ -117,66 +127,98 @@ MethodDesign design_for(const mission::Mission& m, Method method) {
   return md;
 }
 
-template <typename Formats, std::size_t NX, std::size_t ND, std::size_t NU, std::size_t NY>
-void fly_runtime(const Scenario& s, const MethodDesign& md, MethodResult& out, const Progress& progress) {
-  using GainsT = fw::Gains<Formats, NX, ND, NU, NY>;
-  const GainsT gains = gains_from_design<Formats, NX, ND, NU, NY>(md.design, md.mission);
-  using Ctl = fw::ObserverController<Formats, NX, ND, NU, NY>;
-  detail::FirmwareStep<Ctl, NY, NU, NX + ND> step{Ctl(gains), {}};
-  step.estimate_unit.fill(1.0);  // IEEE tables are in SI
-  detail::fly(s, md.full_state, static_cast<Eigen::Index>(NX + ND), static_cast<Eigen::Index>(ND), step, out, progress);
-  out.gains_source = "run time (gaingen::design)";
+bool asks_q31(const mission::Mission& m) {
+  return std::find(m.firmware.arithmetics.begin(), m.firmware.arithmetics.end(), mission::Arithmetic::q31) !=
+         m.firmware.arithmetics.end();
 }
 
-template <std::size_t NX, std::size_t ND, std::size_t NU, std::size_t NY>
-void fly_ieee(const Scenario& s, const MethodDesign& md, mission::Arithmetic a, MethodResult& out, const Progress& p) {
-  if (a == mission::Arithmetic::float64) {
-    fly_runtime<fw::IeeeFormats<double>, NX, ND, NU, NY>(s, md, out, p);
-  } else {
-    fly_runtime<fw::IeeeFormats<float>, NX, ND, NU, NY>(s, md, out, p);
+// The firmware step of a loaded module as the loop's StepFn: SI in, SI out (firmware_module.hpp).
+class ModuleStep {
+ public:
+  ModuleStep(std::shared_ptr<const FirmwareModule> module, mission::Arithmetic a, Eigen::Index ny, Eigen::Index nu,
+             Eigen::Index nz)
+      : module_(std::move(module)), lane_(&module_->lane(a)), storage_(module_->storage_bytes() / sizeof(double) + 1),
+        ny_(ny), nu_(nu), nz_(nz) {
+    (void)lane_->create(storage_.data());  // refused tables report tables_rejected on every step
   }
-}
 
-// The dimension tuples (NX, ND, NU, NY) compiled in: the shipped missions' physical plants in 2D and 3D
-// and explicit-example's oscillator, each with and without disturbance states and full-state (lqr).
-void dispatch(const Scenario& s, const MethodDesign& md, mission::Arithmetic a, MethodResult& out, const Progress& p) {
-  const Eigen::Index nx = md.design.plant.A.rows();
-  const Eigen::Index nd = md.design.observer.A.rows() - nx;
-  const Eigen::Index nu = md.design.plant.B.cols();
-  const Eigen::Index ny = md.design.observer.C.rows();
-#define SRPCTL_HOSTSIM_DIMS(NX, ND, NU, NY)                     \
-  if (nx == NX && nd == ND && nu == NU && ny == NY) {          \
-    fly_ieee<NX, ND, NU, NY>(s, md, a, out, p);                \
-    return;                                                    \
+  detail::StepOutput operator()(const detail::MeasurementVector& y, bool valid) {
+    double y_si[detail::MeasurementVector::MaxRowsAtCompileTime] = {};
+    for (Eigen::Index i = 0; i < ny_; ++i) y_si[i] = y(i);
+    double u_si[detail::CommandVector::MaxRowsAtCompileTime] = {};
+    const std::uint32_t word = lane_->step_si(storage_.data(), y_si, valid ? 1 : 0, u_si);
+    detail::StepOutput o;
+    o.command = Eigen::Map<const detail::CommandVector>(u_si, nu_);
+    double z_si[detail::EstimateVector::MaxRowsAtCompileTime] = {};
+    lane_->estimate_si(storage_.data(), z_si);
+    o.estimate = Eigen::Map<const detail::EstimateVector>(z_si, nz_);
+    const fw::StepStatus st = fw::status_from_word(word);
+    o.used = st.measurement_used;
+    o.rejection = static_cast<std::uint8_t>(st.rejection);
+    o.degraded = st.degraded;
+    o.saturated = static_cast<std::uint32_t>(st.saturated);
+    o.status_word = word;
+    srpctl_step_counters c{};
+    lane_->counters(storage_.data(), &c);
+    o.counters = fw::StepCounters{c.steps,           c.measurements_used, c.flagged_invalid,    c.not_finite,
+                                  c.out_of_range,    c.innovation_gate,   c.saturated_steps,    c.norm_limited_steps,
+                                  c.degraded_entries, c.consecutive_rejections, c.resets};
+    return o;
   }
-  SRPCTL_HOSTSIM_DIMS(4, 2, 2, 2)
-  SRPCTL_HOSTSIM_DIMS(4, 0, 2, 2)
-  SRPCTL_HOSTSIM_DIMS(4, 0, 2, 4)
-  SRPCTL_HOSTSIM_DIMS(6, 3, 3, 3)
-  SRPCTL_HOSTSIM_DIMS(6, 0, 3, 3)
-  SRPCTL_HOSTSIM_DIMS(6, 0, 3, 6)
-  SRPCTL_HOSTSIM_DIMS(2, 1, 1, 1)
-  SRPCTL_HOSTSIM_DIMS(2, 0, 1, 1)
-  SRPCTL_HOSTSIM_DIMS(2, 0, 1, 2)
-#undef SRPCTL_HOSTSIM_DIMS
-  throw Unsupported("the tables of method " + std::string(to_string(out.method)) + " have " + std::to_string(nx) +
-                    " plant states, " + std::to_string(nd) + " disturbance states, " + std::to_string(nu) + " inputs and " +
-                    std::to_string(ny) + " outputs; hostsim is compiled for the physical plants in 2D (4, 2|0, 2, 2|4) and "
-                    "3D (6, 3|0, 3, 3|6) and the explicit (2, 1|0, 1, 1|2) of missions/explicit-example.toml "
-                    "(add the tuple in hostsim/sim/src/simulate.cpp)");
+
+ private:
+  std::shared_ptr<const FirmwareModule> module_;
+  const ModuleLane* lane_;
+  std::vector<double> storage_;  // the controller, constructed in place by the module (double-aligned)
+  Eigen::Index ny_, nu_, nz_;
+};
+
+gaingen::EmitInput emit_input(const MethodDesign& md) {
+  return gaingen::EmitInput{md.mission, md.design, md.quantized, "", "", "", "gains"};
 }
 
 }  // namespace
 
-PreparedMethod prepare_method(const mission::Mission& m, Method method) {
+PreparedMethod prepare_method(const mission::Mission& m, Method method, const ModuleOptions& options) {
   PreparedMethod p;
   p.method = method;
-  if (method != Method::open_loop) p.design = std::make_shared<const MethodDesign>(design_for(m, method));
+  if (method == Method::open_loop) return p;
+  auto md = std::make_shared<MethodDesign>(design_for(m, method));
+  const bool own = method == own_method(m);
+  // The module carries both IEEE arithmetics for every method, and q31 for the mission's own design
+  // when the mission asks for it (the only design gaingen quantizes, with the mission's declared ranges).
+  md->mission.firmware.arithmetics = {mission::Arithmetic::float64, mission::Arithmetic::float32};
+  if (own && asks_q31(m)) {
+    md->mission.firmware.arithmetics.push_back(mission::Arithmetic::q31);
+    md->quantized = gaingen::quantize(md->design, md->mission);
+  }
+  const gaingen::EmitInput in = emit_input(*md);
+  if (!options.firmware.empty()) {
+    if (!own)
+      throw Unsupported("--firmware flies the mission's own design (method " + std::string(to_string(own_method(m))) +
+                        "), not " + to_string(method));
+    const std::string id = options.firmware_identifier.empty() ? gaingen::identifier(m.mission.name) : options.firmware_identifier;
+    md->module = FirmwareModule::load(options.firmware, id, options.firmware.string());
+    // The user's firmware carries the mission's own arithmetics: match on those tables.
+    mission::Mission mine = md->mission;
+    mine.firmware.arithmetics = m.firmware.arithmetics;
+    require_tables(*md->module, gaingen::tables_sha256(gaingen::EmitInput{mine, md->design, md->quantized, "", ""}), in);
+  } else {
+    md->module = compile_module(in, options);
+    require_tables(*md->module, gaingen::tables_sha256(in), in);
+  }
+  p.design = md;
   return p;
 }
 
-MethodResult fly_method(const Scenario& s, const PreparedMethod& prepared, mission::Arithmetic a,
-                        const std::string& mission_sha256, const Progress& progress) {
+std::string own_tables_sha256(const mission::Mission& m) {
+  const MethodDesign md = design_for(m, own_method(m));
+  std::optional<gaingen::QuantizedDesign> q;
+  if (asks_q31(m)) q = gaingen::quantize(md.design, md.mission);
+  return gaingen::tables_sha256(gaingen::EmitInput{md.mission, md.design, q, "", ""});
+}
+
+MethodResult fly_method(const Scenario& s, const PreparedMethod& prepared, mission::Arithmetic a, const Progress& progress) {
   MethodResult out;
   out.method = prepared.method;
   out.arithmetic = a;
@@ -188,23 +230,28 @@ MethodResult fly_method(const Scenario& s, const PreparedMethod& prepared, missi
     };
     detail::fly(s, false, 0, 0, none, out, progress);
     out.gains_source = "none";
-  } else {
-    const MethodDesign& md = *prepared.design;
-    if (a == mission::Arithmetic::q31) {
-      detail::fly_q31(s, md.design, md.full_state, prepared.method, mission_sha256, out, progress);
-    } else {
-      dispatch(s, md, a, out, progress);
-    }
+    return out;
   }
+  const MethodDesign& md = *prepared.design;
+  if (a == mission::Arithmetic::q31 && !md.quantized)
+    throw Unsupported(prepared.method != own_method(md.mission)
+                          ? std::string("--arith q31: method ") + to_string(prepared.method) +
+                                " has no q31 tables: gaingen quantizes the mission's own design only (method " +
+                                to_string(own_method(md.mission)) + "); run it with --arith double|float"
+                          : std::string("--arith q31: the mission emits no q31 tables (firmware.arithmetics lacks \"q31\")"));
+  const Eigen::Index nx = md.design.plant.A.rows();
+  const Eigen::Index nz = md.design.observer.A.rows();
+  const Eigen::Index ny = md.design.observer.C.rows();
+  ModuleStep step(md.module, a, ny, md.design.plant.B.cols(), nz);
+  detail::fly(s, md.full_state, nz, nz - nx, step, out, progress);
+  out.gains_source = "firmware step " + md.module->source() + ", tables sha256 " + md.module->info().tables_sha256;
   return out;
 }
 
 MethodResult run_method(const Scenario& s, const mission::Mission& m, Method method, mission::Arithmetic a,
-                        const std::string& mission_sha256, const Progress& progress) {
-  return fly_method(s, prepare_method(m, method), a, mission_sha256, progress);
+                        const Progress& progress, const ModuleOptions& options) {
+  return fly_method(s, prepare_method(m, method, options), a, progress);
 }
-
-void require_q31_tables(const std::string& mission_sha256) { (void)detail::compiled_q31_tables(mission_sha256); }
 
 MetricsAccumulator::MetricsAccumulator(long rows, double sample_time_s)
     : rows_(rows), tail_start_(rows - std::max(1L, rows / 10)), T_(sample_time_s) {

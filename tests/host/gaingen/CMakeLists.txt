@@ -6,7 +6,7 @@ target_link_libraries(gaingen_tests PRIVATE srpctl_catch_main srpctl::gaingen sr
 srpctl_host_target(gaingen_tests)
 srpctl_add_gains(TARGET gaingen_tests MISSION "${PROJECT_SOURCE_DIR}/missions/paper.toml" NAME paper)
 target_compile_definitions(gaingen_tests PRIVATE "SRPCTL_MISSIONS_DIR=\"${PROJECT_SOURCE_DIR}/missions\""
-                           "SRPCTL_PAPER_DESIGN_JSON=\"${CMAKE_BINARY_DIR}/generated/paper/design.json\"")
+                           "SRPCTL_PAPER_DESIGN_JSON=\"${CMAKE_BINARY_DIR}/srpctl-missions/paper/include/srpctl/gains/design.json\"")
 srpctl_catch_tests(gaingen_tests "gaingen.")
 
 add_executable(loop_report_tests loop_report_test.cpp)

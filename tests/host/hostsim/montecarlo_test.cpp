@@ -129,7 +129,7 @@ TEST_CASE("montecarlo a run's metrics equal hostsim run's on its dispersed scena
     hs::Scenario s = hs::dispersed_scenario(dm, row.dispersion);
     CHECK(s.thrust_map != Eigen::Matrix3d::Identity());  // the thrust dispersion acts
     s.record_trace = true;
-    const hs::MethodResult r = hs::run_method(s, m, row.method, ms::Arithmetic::float64, "");
+    const hs::MethodResult r = hs::run_method(s, m, row.method, ms::Arithmetic::float64);
     REQUIRE(r.trace.rows == 301);
     const hs::Metrics want = hs::compute_metrics(r.trace, s.sample_time_s);
     REQUIRE(row.metrics.has_value());

@@ -174,11 +174,11 @@ elif CASE == "golden":
     r = run(path, "--out", out, "--method", "observer-lqr-dob", "--arith", "float", "--steps", "60",
             "--sensor-faults", faults, "--golden")
     expect(r, 0)
-    assert sorted(os.listdir(out)) == ["metrics.json", "observer-lqr-dob.csv", "paper-observer-lqr-dob-float.expected",
-                                       "paper-observer-lqr-dob-float.trace"], os.listdir(out)
+    assert sorted(os.listdir(out)) == ["metrics.json", "observer-lqr-dob.csv", "observer-lqr-dob-float.expected",
+                                       "observer-lqr-dob-float.trace"], os.listdir(out)
     def load(d):
-        trace = open(os.path.join(d, "paper-observer-lqr-dob-float.trace")).read().splitlines()
-        expected = open(os.path.join(d, "paper-observer-lqr-dob-float.expected")).read().splitlines()
+        trace = open(os.path.join(d, "observer-lqr-dob-float.trace")).read().splitlines()
+        expected = open(os.path.join(d, "observer-lqr-dob-float.expected")).read().splitlines()
         with open(os.path.join(d, "observer-lqr-dob.csv")) as f:
             header = f.readline().strip().split(",")
             csv = [dict(zip(header, row.strip().split(","))) for row in f]

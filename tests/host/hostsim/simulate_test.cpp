@@ -41,7 +41,7 @@ ms::Mission paper_200s() {
 
 hs::MethodResult fly(const ms::Mission& m, hs::Method method, ms::Arithmetic a = ms::Arithmetic::float64) {
   const hs::Scenario s = hs::build_scenario(m);
-  return hs::run_method(s, m, method, a, "");
+  return hs::run_method(s, m, method, a);
 }
 
 Eigen::VectorXd last_state(const hs::Trace& tr) {
@@ -76,7 +76,7 @@ absolute_tolerance = 1e-9
 )";
   const ms::Mission m = ms::parse_mission(text, "ten-orbits.toml");
   const hs::Scenario s = hs::build_scenario(m);
-  const hs::MethodResult r = hs::run_method(s, m, hs::Method::open_loop, ms::Arithmetic::float64, "");
+  const hs::MethodResult r = hs::run_method(s, m, hs::Method::open_loop, ms::Arithmetic::float64);
   srpctl::astro::CartesianState x0 = s.reference_t0;
   x0.v_N += Eigen::Vector3d(1.0, -0.5, 0.0);
   const double mu = s.mu;
@@ -192,7 +192,7 @@ TEST_CASE("sensor: bias, quantization of the reported position and dropouts as t
               "bias = [0.5, -0.25]\nquantization = 0.01\ndropout_probability = 0.2\nposition_noise = 0.0 "),
       "paper-sensor.toml");
   const hs::Scenario s = hs::build_scenario(m);
-  const hs::MethodResult r = hs::run_method(s, m, hs::Method::open_loop, ms::Arithmetic::float64, "");
+  const hs::MethodResult r = hs::run_method(s, m, hs::Method::open_loop, ms::Arithmetic::float64);
   long dropped = 0;
   for (long k = 0; k < r.trace.rows; ++k) {
     const auto ku = static_cast<std::size_t>(k);
@@ -220,8 +220,8 @@ TEST_CASE("sensor noise has the stated standard deviation and every method sees 
               "position_noise = [2.0, 0.5] "),
       "paper-noise.toml");
   const hs::Scenario s = hs::build_scenario(m);
-  const hs::MethodResult a = hs::run_method(s, m, hs::Method::open_loop, ms::Arithmetic::float64, "");
-  const hs::MethodResult b = hs::run_method(s, m, hs::Method::observer_lqr_dob, ms::Arithmetic::float64, "");
+  const hs::MethodResult a = hs::run_method(s, m, hs::Method::open_loop, ms::Arithmetic::float64);
+  const hs::MethodResult b = hs::run_method(s, m, hs::Method::observer_lqr_dob, ms::Arithmetic::float64);
   const double sigma[] = {2.0, 0.5};
   const double n = static_cast<double>(a.trace.rows);
   for (std::size_t i = 0; i < 2; ++i) {
@@ -243,7 +243,7 @@ TEST_CASE("thrusters apply the command one sample late, saturated per axis and i
   const ms::Mission m = ms::parse_mission(replace(shipped("leo-cubesat.toml"), "horizon = 1800.0", "horizon = 300.0"),
                                           "leo-300s.toml");
   const hs::Scenario s = hs::build_scenario(m);
-  const hs::MethodResult r = hs::run_method(s, m, hs::Method::observer_lqr_dob, ms::Arithmetic::float64, "");
+  const hs::MethodResult r = hs::run_method(s, m, hs::Method::observer_lqr_dob, ms::Arithmetic::float64);
   const double limit = 1.0e-3;  // max_acceleration and max_norm of the mission
   int limited = 0;
   for (std::size_t k = 0; k + 1 < static_cast<std::size_t>(r.trace.rows); ++k) {
@@ -304,7 +304,7 @@ template <typename Want>
 std::pair<double, double> open_loop_errors(const ms::Mission& m, Want want) {
   const hs::Scenario s = hs::build_scenario(m);
   REQUIRE(s.exact_step);
-  const hs::MethodResult r = hs::run_method(s, m, hs::Method::open_loop, ms::Arithmetic::float64, "");
+  const hs::MethodResult r = hs::run_method(s, m, hs::Method::open_loop, ms::Arithmetic::float64);
   REQUIRE(r.trace.rows == s.samples + 1);
   CHECK(r.integrator.evaluations == 0);  // nothing integrated
   hs::Scenario integrated = s;

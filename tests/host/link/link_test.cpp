@@ -306,7 +306,7 @@ TEST_CASE("COMMAND, HELLO_ACK and ERROR decode what they encode, NaN bits includ
   a.nd = 2;
   a.nu = 2;
   a.ny = 2;
-  for (int i = 0; i < 32; ++i) a.mission_sha256[i] = static_cast<std::uint8_t>(i * 8);
+  for (int i = 0; i < 32; ++i) a.tables_sha256[i] = static_cast<std::uint8_t>(i * 8);
   a.name_length = 5;
   std::memcpy(a.name, "paper", 5);
   p.assign(ln::kMaxPayload, 0);
@@ -314,7 +314,7 @@ TEST_CASE("COMMAND, HELLO_ACK and ERROR decode what they encode, NaN bits includ
   ln::HelloAck b;
   REQUIRE(ln::decode_hello_ack(p.data(), p.size(), b));
   CHECK(std::string(b.name, b.name_length) == "paper");
-  CHECK(b.mission_sha256[31] == 248);
+  CHECK(b.tables_sha256[31] == 248);
 
   ln::Error e{ln::ErrorCode::kArithmetic, 3};
   p.assign(ln::kMaxPayload, 0);

@@ -54,7 +54,7 @@ struct Hello {
 struct HelloAck {
   std::uint8_t arith_mask = 0;  // bit a: lane a compiled in
   std::uint8_t nx = 0, nd = 0, nu = 0, ny = 0;
-  std::uint8_t mission_sha256[32] = {};
+  std::uint8_t tables_sha256[32] = {};
   std::uint8_t name_length = 0;
   char name[kMaxName] = {};
 };
@@ -228,7 +228,7 @@ inline std::size_t encode_hello_ack(std::uint32_t seq, const HelloAck& m, std::u
   w.u8(m.nd);
   w.u8(m.nu);
   w.u8(m.ny);
-  for (const std::uint8_t b : m.mission_sha256) w.u8(b);
+  for (const std::uint8_t b : m.tables_sha256) w.u8(b);
   w.u8(m.name_length);
   for (std::size_t i = 0; i < m.name_length; ++i) w.u8(static_cast<std::uint8_t>(m.name[i]));
   return w.length();
@@ -241,7 +241,7 @@ inline bool decode_hello_ack(const std::uint8_t* p, std::size_t n, HelloAck& m) 
   m.nd = r.u8();
   m.nu = r.u8();
   m.ny = r.u8();
-  for (std::uint8_t& b : m.mission_sha256) b = r.u8();
+  for (std::uint8_t& b : m.tables_sha256) b = r.u8();
   m.name_length = r.u8();
   if (!r.ok() || m.name_length > kMaxName) return false;
   for (std::size_t i = 0; i < kMaxName; ++i) m.name[i] = i < m.name_length ? static_cast<char>(r.u8()) : '\0';

@@ -26,9 +26,24 @@ struct EmitInput {
   const std::optional<QuantizedDesign>& quantized;  // present iff q31 is requested
   std::string mission_file_name;                     // as given on the command line, for the banner
   std::string mission_sha256;
+  std::string identifier = "";  // the namespace and C prefix; empty: identifier(mission.name)
+  std::string stem = "gains";   // file names: <stem>.hpp, <stem>.h (C entry point), <stem>.cpp
 };
 
 std::string emit_header(const EmitInput& in);
+
+/// SHA-256 (hex) of the tables section of emit_header's output: the emitted fw::Gains aggregates and their
+/// checks, nothing that names the mission or its file. Firmware is identified by it (HIL, hostsim).
+std::string tables_sha256(const EmitInput& in);
+
+/// The C entry point of the mission's firmware (<stem>.h, C99) and its implementation (<stem>.cpp, C++17
+/// over the step of <stem>.hpp): create, step in stored and SI units, reset, counters and estimate per
+/// emitted arithmetic, prefix srpctl_<identifier>_<arithmetic>_ (emit_c_entry.cpp states the API).
+std::string emit_c_header(const EmitInput& in);
+std::string emit_c_source(const EmitInput& in);
+
+/// A C/C++ string literal of `text` (quotes, backslashes and bytes outside printable ASCII escaped).
+std::string c_string(const std::string& text);
 std::string emit_json(const EmitInput& in);
 
 /// The C++ identifier for a mission name: [A-Za-z0-9_], not starting with a digit.

@@ -92,6 +92,7 @@ struct CampaignOptions {
   // Set: every run flies the mission's own design (hil_method, the only method then) with the firmware in
   // a peer process of its own over the link (hil.hpp); campaign.firmware says which.
   std::optional<HilOptions> hil;
+  ModuleOptions module;  // how the firmware step is compiled or loaded (firmware_module.hpp)
 };
 
 /// Flies the shard's runs on `jobs` threads; rows ordered by (run, method order). Throws what

@@ -30,6 +30,7 @@
 
 #include "srpctl/astro/dopri5.hpp"
 #include "srpctl/firmware/controller.hpp"
+#include "srpctl/hostsim/firmware_module.hpp"
 #include "srpctl/hostsim/scenario.hpp"
 #include "srpctl/mission/mission.hpp"
 
@@ -116,30 +117,37 @@ struct MethodResult {
   Metrics metrics;
   astro::Dopri5Stats integrator;
   std::uint32_t measurements_used = 0, rejected = 0, saturated_steps = 0;
-  std::string gains_source;  // "run time" or "compiled-in <header>"
+  std::string gains_source;  // where the firmware step came from, and its tables' SHA-256
 };
 
 /// Progress callback: fraction done in [0, 1].
 using Progress = std::function<void(double)>;
 
-/// Designs the method's gains (gaingen::design on a mission copy) and flies it. Throws
-/// control::InfeasibleError / placement::PlacementError when the design does not exist (hinf before
-/// gaingen implements it), Unsupported for dimensions or an arithmetic hostsim has no code for.
+/// Designs the method's gains (gaingen::design on a mission copy) and flies them with the firmware step
+/// compiled from their generated tables (firmware_module.hpp). Throws control::InfeasibleError /
+/// placement::PlacementError when the design does not exist, Unsupported for what the firmware or hostsim
+/// cannot fly (q31 for another method than the mission's own, dimensions beyond hostsim's), CacheError
+/// when the step cannot be compiled or cached.
 MethodResult run_method(const Scenario& scenario, const mission::Mission& mission, Method method,
-                        mission::Arithmetic arithmetic, const std::string& mission_sha256, const Progress& progress = {});
+                        mission::Arithmetic arithmetic, const Progress& progress = {}, const ModuleOptions& options = {});
 
-/// A method's gains designed once (gaingen::design on the nominal mission), to fly many dispersed
-/// scenarios (Monte Carlo): run_method = fly_method(prepare_method). Throws as run_method.
+/// A method's gains designed and compiled once (on the nominal mission), to fly many dispersed scenarios
+/// (Monte Carlo): run_method = fly_method(prepare_method). Throws as run_method.
 struct MethodDesign;
 struct PreparedMethod {
   Method method = Method::open_loop;
   std::shared_ptr<const MethodDesign> design;  // empty for open-loop
 };
-PreparedMethod prepare_method(const mission::Mission& mission, Method method);
+PreparedMethod prepare_method(const mission::Mission& mission, Method method, const ModuleOptions& options = {});
 MethodResult fly_method(const Scenario& scenario, const PreparedMethod& prepared, mission::Arithmetic arithmetic,
-                        const std::string& mission_sha256, const Progress& progress = {});
+                        const Progress& progress = {});
 
-/// Throws Unsupported unless q31 tables generated from this mission file are compiled in.
-void require_q31_tables(const std::string& mission_sha256);
+/// The mission's own design, the one its generated tables (and so its firmware) implement: hinf when
+/// controller.design = "hinf", else observer-lqr-dob with disturbance states, observer-lqr without.
+Method own_method(const mission::Mission& mission);
+
+/// The SHA-256 of the tables `gaingen design` emits for this mission (gaingen::tables_sha256): what its
+/// firmware flies, matched by HIL. Throws as prepare_method.
+std::string own_tables_sha256(const mission::Mission& mission);
 
 }  // namespace srpctl::hostsim

@@ -2,22 +2,25 @@
 // every emitted arithmetic side by side, or one of them (`replay_<mission> TRACE ARITH`: a closed-loop golden
 // trace of that arithmetic), the commands, statuses and counters written bit-exact as text.
 // The same source runs on bare metal (trace read through semihosting, -append "TRACE [ARITH]") and Linux
-// (file or stdin). Compiled once per mission: SRPCTL_GAINS_HEADER, SRPCTL_GAINS_NAMESPACE,
-// SRPCTL_GAINS_FLOAT/_Q31 (the generated header's presence macros). Exit status: 0 replayed, 2 malformed
+// (file or stdin). Compiled once per mission (srpctl_add_mission): "srpctl/mission.hpp" names the
+// mission's generated header as srpctl::mission, whose Lanes are the arithmetics. Exit status: 0 replayed, 2 malformed
 // trace (line reported) or an arithmetic the image does not have, 1 no input.
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <utility>
 
-#include SRPCTL_GAINS_HEADER
 #include "srpctl/firmware/controller.hpp"
 #include "srpctl/firmware/digest.hpp"
+#include "srpctl/firmware/lanes.hpp"
+#include "srpctl/mission.hpp"
 #include "srpctl/platform/console.hpp"
 
 namespace {
 
-namespace gains = SRPCTL_GAINS_NAMESPACE;
+namespace gains = srpctl::mission;
+using Lanes = gains::Lanes;
+using srpctl::fw::Arithmetic;
 using srpctl::fw::Vec;
 namespace platform = srpctl::platform;
 
@@ -84,54 +87,43 @@ void print_hex(std::uint64_t v, int digits) {
   platform::console_write(out, static_cast<std::size_t>(digits));
 }
 
-template <typename Table>
-struct Lane {
-  const char* name;
-  bool selected;  // replayed and printed
-  decltype(srpctl::fw::make_controller(std::declval<const Table&>())) controller;
-
-  void step(std::uint32_t k, const Vec<double, NY>& y, bool valid, srpctl::fw::Digest& digest) {
-    if (!selected) return;
-    Vec<double, NU> u{};
-    const srpctl::fw::StepStatus status = controller.step_si(y, valid, u);
-    platform::console_print("u ");
-    platform::console_print_u64(k);
+// One step of a lane: its command bits and status printed and digested.
+template <typename Controller>
+void step_lane(Arithmetic a, Controller& controller, std::uint32_t k, const Vec<double, NY>& y, bool valid,
+               srpctl::fw::Digest& digest) {
+  Vec<double, NU> u{};
+  const srpctl::fw::StepStatus status = controller.step_si(y, valid, u);
+  platform::console_print("u ");
+  platform::console_print_u64(k);
+  platform::console_print(" ");
+  platform::console_print(srpctl::fw::name(a));
+  platform::console_print(" ");
+  print_hex(srpctl::fw::status_word(status), 8);
+  for (const double c : u) {
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &c, sizeof bits);
     platform::console_print(" ");
-    platform::console_print(name);
+    print_hex(bits, 16);
+    digest.add(c);
+  }
+  platform::console_print("\n");
+  digest.add(srpctl::fw::status_word(status));
+}
+
+template <typename Controller>
+void print_counters(Arithmetic a, const Controller& controller, srpctl::fw::Digest& digest) {
+  const srpctl::fw::StepCounters& c = controller.counters();
+  const std::uint32_t values[] = {c.steps, c.measurements_used, c.flagged_invalid, c.not_finite, c.out_of_range,
+                                  c.innovation_gate, c.saturated_steps, c.norm_limited_steps, c.degraded_entries,
+                                  c.consecutive_rejections, c.resets};
+  platform::console_print("n ");
+  platform::console_print(srpctl::fw::name(a));
+  for (const std::uint32_t v : values) {
     platform::console_print(" ");
-    print_hex(srpctl::fw::status_word(status), 8);
-    for (const double c : u) {
-      std::uint64_t bits = 0;
-      std::memcpy(&bits, &c, sizeof bits);
-      platform::console_print(" ");
-      print_hex(bits, 16);
-      digest.add(c);
-    }
-    platform::console_print("\n");
-    digest.add(srpctl::fw::status_word(status));
+    platform::console_print_u64(v);
+    digest.add(v);
   }
-
-  void counters(srpctl::fw::Digest& digest) const {
-    if (!selected) return;
-    const srpctl::fw::StepCounters& c = controller.counters();
-    const std::uint32_t values[] = {c.steps, c.measurements_used, c.flagged_invalid, c.not_finite, c.out_of_range,
-                                    c.innovation_gate, c.saturated_steps, c.norm_limited_steps, c.degraded_entries,
-                                    c.consecutive_rejections, c.resets};
-    platform::console_print("n ");
-    platform::console_print(name);
-    for (const std::uint32_t v : values) {
-      platform::console_print(" ");
-      platform::console_print_u64(v);
-      digest.add(v);
-    }
-    platform::console_print("\n");
-  }
-};
-
-// `only`: the one lane to replay (nullptr: every lane).
-template <typename Table>
-Lane<Table> lane(const char* name, const Table& table, const char* only) {
-  return Lane<Table>{name, only == nullptr || std::strcmp(only, name) == 0, srpctl::fw::make_controller(table)};
+  platform::console_print("\n");
 }
 
 int fail(std::uint32_t line, const char* what) {
@@ -149,37 +141,26 @@ int replay(int argc, char** argv) {
     return 1;
   }
   const char* only = platform::input_argument();
-  static constexpr const char* kLanes[] = {"double",
-#if SRPCTL_GAINS_FLOAT
-                                           "float",
-#endif
-#if SRPCTL_GAINS_Q31
-                                           "q31",
-#endif
-  };
-  if (only != nullptr) {
-    bool known = false;
-    for (const char* name : kLanes) known = known || std::strcmp(only, name) == 0;
-    if (!known) {
-      platform::console_print("replay: error: arithmetic \"");
-      platform::console_print(only);
-      platform::console_print("\": expected one this image has:");
-      for (const char* name : kLanes) {
-        platform::console_print(" ");
-        platform::console_print(name);
-      }
-      platform::console_print("\n");
-      return 2;
+  // `only`: the one lane to replay (nullptr: every lane).
+  bool selected[srpctl::fw::kArithmeticCount] = {};
+  bool known = only == nullptr;
+  for (const Arithmetic a : Lanes::kArithmetics) {
+    selected[static_cast<unsigned>(a)] = only == nullptr || std::strcmp(only, srpctl::fw::name(a)) == 0;
+    known = known || selected[static_cast<unsigned>(a)];
+  }
+  if (!known) {
+    platform::console_print("replay: error: arithmetic \"");
+    platform::console_print(only);
+    platform::console_print("\": expected one this image has:");
+    for (const Arithmetic a : Lanes::kArithmetics) {
+      platform::console_print(" ");
+      platform::console_print(srpctl::fw::name(a));
     }
+    platform::console_print("\n");
+    return 2;
   }
   srpctl::fw::Digest digest;
-  auto lane_double = lane("double", gains::kDouble, only);
-#if SRPCTL_GAINS_FLOAT
-  auto lane_float = lane("float", gains::kFloat, only);
-#endif
-#if SRPCTL_GAINS_Q31
-  auto lane_q31 = lane("q31", gains::kQ31, only);
-#endif
+  Lanes::Controllers controllers = Lanes::make();
   LineReader reader;
   std::uint32_t line_number = 0;
   std::uint32_t k = 0;
@@ -204,23 +185,15 @@ int replay(int argc, char** argv) {
       std::memcpy(&y[i], &bits, sizeof bits);
     }
     if (*p != '\0') return fail(line_number, "more measurements than the mission's outputs");
-    lane_double.step(k, y, valid, digest);
-#if SRPCTL_GAINS_FLOAT
-    lane_float.step(k, y, valid, digest);
-#endif
-#if SRPCTL_GAINS_Q31
-    lane_q31.step(k, y, valid, digest);
-#endif
+    Lanes::for_each(controllers, [&](Arithmetic a, auto& controller) {
+      if (selected[static_cast<unsigned>(a)]) step_lane(a, controller, k, y, valid, digest);
+    });
     ++k;
   }
   if (!header) return fail(line_number, "empty trace");
-  lane_double.counters(digest);
-#if SRPCTL_GAINS_FLOAT
-  lane_float.counters(digest);
-#endif
-#if SRPCTL_GAINS_Q31
-  lane_q31.counters(digest);
-#endif
+  Lanes::for_each(controllers, [&](Arithmetic a, auto& controller) {
+    if (selected[static_cast<unsigned>(a)]) print_counters(a, controller, digest);
+  });
   platform::console_print("replay digest ");
   platform::console_print_hex64(digest.value());
   platform::console_print(" values ");

@@ -1,8 +1,8 @@
-// The HIL peer (docs/protocol.md): one shipped mission's firmware step behind the link, every emitted
-// arithmetic compiled in, the one to fly chosen by the host's HELLO. Compiled once per mission:
-// SRPCTL_GAINS_HEADER, SRPCTL_GAINS_NAMESPACE, SRPCTL_GAINS_FLOAT/_Q31 (the generated header's presence
-// macros), SRPCTL_MISSION_NAME and SRPCTL_MISSION_SHA256 (hex SHA-256 of the mission file the tables
-// were generated from). The link is platform::link_* (stdin/stdout on Linux, UART0 on the MPS2 boards);
+// The HIL peer (docs/protocol.md): one mission's firmware step behind the link, every emitted
+// arithmetic compiled in (the generated header's Lanes), the one to fly chosen by the host's HELLO.
+// Compiled once per mission (srpctl_add_mission): "srpctl/mission.hpp" names the mission's generated
+// header as srpctl::mission. HELLO_ACK reports the mission's name and the SHA-256 of its tables
+// (kTablesSha256), which hostsim matches. The link is platform::link_* (stdin/stdout on Linux, UART0 on the MPS2 boards);
 // nothing else is written to it. Runs until the input ends (Linux; exit status 0) or forever (bare
 // metal: the host ends the emulator).
 //
@@ -19,14 +19,15 @@
 #include <cstdint>
 #include <utility>
 
-#include SRPCTL_GAINS_HEADER
 #include "srpctl/firmware/controller.hpp"
+#include "srpctl/firmware/lanes.hpp"
 #include "srpctl/link/messages.hpp"
+#include "srpctl/mission.hpp"
 #include "srpctl/platform/link_transport.hpp"
 
 namespace {
 
-namespace gains = SRPCTL_GAINS_NAMESPACE;
+namespace gains = srpctl::mission;
 namespace link = srpctl::link;
 namespace platform = srpctl::platform;
 using srpctl::fw::Vec;
@@ -40,7 +41,7 @@ static_assert(NY <= link::kMaxOutputs && NU <= link::kMaxInputs && NX + ND <= li
 
 constexpr int hex_digit(char c) { return c >= '0' && c <= '9' ? c - '0' : c >= 'a' && c <= 'f' ? c - 'a' + 10 : -1; }
 
-// The mission file's SHA-256 as 32 bytes, from the 64 hex digits CMake computed.
+// The tables' SHA-256 as 32 bytes, from the generated header's 64 hex digits.
 struct Sha256 {
   std::uint8_t bytes[32] = {};
   constexpr explicit Sha256(const char (&hex)[65]) {
@@ -48,37 +49,25 @@ struct Sha256 {
       bytes[i] = static_cast<std::uint8_t>(hex_digit(hex[2 * i]) * 16 + hex_digit(hex[2 * i + 1]));
   }
 };
-constexpr char kShaHex[65] = SRPCTL_MISSION_SHA256;
-static_assert(hex_digit(kShaHex[0]) >= 0 && kShaHex[64] == '\0', "SRPCTL_MISSION_SHA256: 64 lower-case hex digits");
-constexpr Sha256 kSha{kShaHex};
+static_assert(sizeof gains::kTablesSha256 == 65 && hex_digit(gains::kTablesSha256[0]) >= 0,
+              "kTablesSha256: 64 lower-case hex digits");
+constexpr Sha256 kSha{gains::kTablesSha256};
 
-template <typename Table>
-struct Lane {
-  using Controller = decltype(srpctl::fw::make_controller(std::declval<const Table&>()));
-  const Table* table;
-  Controller controller;
-
-  void restart() { controller = srpctl::fw::make_controller(*table); }
-
-  std::uint32_t step(const Vec<double, NY>& y, bool valid, link::Command& out) {
-    Vec<double, NU> u{};
-    const srpctl::fw::StepStatus status = controller.step_si(y, valid, u);
-    for (std::size_t j = 0; j < NU; ++j) out.u[j] = u[j];
-    const auto& z = controller.estimate();
-    for (std::size_t i = 0; i < NX + ND; ++i) out.z[i] = srpctl::fw::to_double(z[i]);  // stored units
-    const srpctl::fw::StepCounters& c = controller.counters();
-    const std::uint32_t values[link::kStepCounterCount] = {
-        c.steps,           c.measurements_used, c.flagged_invalid,    c.not_finite,       c.out_of_range,
-        c.innovation_gate, c.saturated_steps,   c.norm_limited_steps, c.degraded_entries, c.consecutive_rejections,
-        c.resets};
-    for (std::size_t i = 0; i < link::kStepCounterCount; ++i) out.step_counters[i] = values[i];
-    return srpctl::fw::status_word(status);
-  }
-};
-
-template <typename Table>
-Lane<Table> lane(const Table& table) {
-  return Lane<Table>{&table, srpctl::fw::make_controller(table)};
+// One step of a lane's controller, its command, estimate (stored units) and counters into `out`.
+template <typename Controller>
+std::uint32_t step_lane(Controller& controller, const Vec<double, NY>& y, bool valid, link::Command& out) {
+  Vec<double, NU> u{};
+  const srpctl::fw::StepStatus status = controller.step_si(y, valid, u);
+  for (std::size_t j = 0; j < NU; ++j) out.u[j] = u[j];
+  const auto& z = controller.estimate();
+  for (std::size_t i = 0; i < NX + ND; ++i) out.z[i] = srpctl::fw::to_double(z[i]);  // stored units
+  const srpctl::fw::StepCounters& c = controller.counters();
+  const std::uint32_t values[link::kStepCounterCount] = {
+      c.steps,           c.measurements_used, c.flagged_invalid,    c.not_finite,       c.out_of_range,
+      c.innovation_gate, c.saturated_steps,   c.norm_limited_steps, c.degraded_entries, c.consecutive_rejections,
+      c.resets};
+  for (std::size_t i = 0; i < link::kStepCounterCount; ++i) out.step_counters[i] = values[i];
+  return srpctl::fw::status_word(status);
 }
 
 class Peer {
@@ -96,14 +85,14 @@ class Peer {
   }
 
  private:
-  static constexpr std::uint8_t kArithMask = 1u << 0
-#if SRPCTL_GAINS_FLOAT
-                                             | 1u << 1
-#endif
-#if SRPCTL_GAINS_Q31
-                                             | 1u << 2
-#endif
-      ;
+  using Lanes = gains::Lanes;
+  static constexpr std::uint8_t kArithMask = Lanes::kMask;
+  static_assert(static_cast<unsigned>(link::Arith::kDouble) == static_cast<unsigned>(srpctl::fw::Arithmetic::kDouble) &&
+                    static_cast<unsigned>(link::Arith::kFloat) == static_cast<unsigned>(srpctl::fw::Arithmetic::kFloat) &&
+                    static_cast<unsigned>(link::Arith::kQ31) == static_cast<unsigned>(srpctl::fw::Arithmetic::kQ31),
+                "the link numbers the arithmetics as fw::Arithmetic");
+
+  static srpctl::fw::Arithmetic arithmetic(link::Arith a) { return static_cast<srpctl::fw::Arithmetic>(a); }
 
   void handle(const std::uint8_t* p, std::size_t n) {
     link::Header h;
@@ -157,8 +146,8 @@ class Peer {
     ack.nd = static_cast<std::uint8_t>(ND);
     ack.nu = static_cast<std::uint8_t>(NU);
     ack.ny = static_cast<std::uint8_t>(NY);
-    for (std::size_t i = 0; i < 32; ++i) ack.mission_sha256[i] = kSha.bytes[i];
-    const char* name = SRPCTL_MISSION_NAME;
+    for (std::size_t i = 0; i < 32; ++i) ack.tables_sha256[i] = kSha.bytes[i];
+    const char* name = gains::kMissionName;
     while (name[ack.name_length] != '\0' && ack.name_length < link::kMaxName) {
       ack.name[ack.name_length] = name[ack.name_length];
       ++ack.name_length;
@@ -232,53 +221,22 @@ class Peer {
       return;
     }
     if (!fresh(seq)) return;
-    switch (arith_) {
-      case link::Arith::kDouble:
-        double_.controller.reset();
-        break;
-#if SRPCTL_GAINS_FLOAT
-      case link::Arith::kFloat:
-        float_.controller.reset();
-        break;
-#endif
-#if SRPCTL_GAINS_Q31
-      case link::Arith::kQ31:
-        q31_.controller.reset();
-        break;
-#endif
-      default:
-        break;
-    }
+    (void)Lanes::with(arithmetic(arith_), controllers_, [](auto& controller) { controller.reset(); });
     expected_k_ = 0;
     sequence_.accept(seq);
     std::uint8_t payload[link::kMaxPayload];
     send(payload, link::encode_empty(link::Type::kResetAck, seq, payload, sizeof payload), true);
   }
 
+  // The session's arithmetic is one the peer serves (hello() refuses the others).
   std::uint32_t step(const Vec<double, NY>& y, bool valid, link::Command& c) {
-    switch (arith_) {
-#if SRPCTL_GAINS_FLOAT
-      case link::Arith::kFloat:
-        return float_.step(y, valid, c);
-#endif
-#if SRPCTL_GAINS_Q31
-      case link::Arith::kQ31:
-        return q31_.step(y, valid, c);
-#endif
-      default:
-        return double_.step(y, valid, c);
-    }
+    std::uint32_t status = 0;
+    (void)Lanes::with(arithmetic(arith_), controllers_,
+                      [&](auto& controller) { status = step_lane(controller, y, valid, c); });
+    return status;
   }
 
-  void restart() {
-    double_.restart();
-#if SRPCTL_GAINS_FLOAT
-    float_.restart();
-#endif
-#if SRPCTL_GAINS_Q31
-    q31_.restart();
-#endif
-  }
+  void restart() { controllers_ = Lanes::make(); }
 
   void send_error(std::uint32_t seq, link::ErrorCode code, std::uint32_t detail) {
     std::uint8_t payload[link::kMaxPayload];
@@ -299,13 +257,7 @@ class Peer {
 
   link::FrameDecoder decoder_;
   link::PeerCounters counters_{};  // .frame is filled from the decoder's when a COMMAND is sent
-  Lane<std::decay_t<decltype(gains::kDouble)>> double_ = lane(gains::kDouble);
-#if SRPCTL_GAINS_FLOAT
-  Lane<std::decay_t<decltype(gains::kFloat)>> float_ = lane(gains::kFloat);
-#endif
-#if SRPCTL_GAINS_Q31
-  Lane<std::decay_t<decltype(gains::kQ31)>> q31_ = lane(gains::kQ31);
-#endif
+  Lanes::Controllers controllers_ = Lanes::make();
   bool session_ = false;
   std::uint32_t hello_seq_ = 0;
   link::Arith arith_ = link::Arith::kDouble;

@@ -1,0 +1,118 @@
+// The implementation behind a mission's generated C entry point (gaingen: <stem>.h / <stem>.cpp): each
+// generated extern "C" function is one call of a template here, so the C API's behaviour is written once
+// for every mission and arithmetic. The controller lives in caller-provided storage (the generated
+// struct's byte array), constructed in place: no heap, no static state.
+//
+// Units: `step` takes and returns the stored units of the arithmetic (double, float, or the raw int32 of
+// the Q formats of the generated header); `step_si` the mission's units [m, m/s^2] (the boundary
+// conversion of ObserverController::step_si); `estimate` the stored estimate, `estimate_si` it times the
+// generated header's k<Lane>EstimateUnit.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <new>
+#include <type_traits>
+
+#include "srpctl/firmware/c_api.h"
+#include "srpctl/firmware/controller.hpp"
+
+namespace srpctl::fw::c_entry {
+
+/// The C type of one stored value: the IEEE type itself, or a Q format's raw int32.
+template <typename T>
+using Raw = std::conditional_t<is_q_v<T>, std::int32_t, T>;
+
+template <typename T>
+constexpr Raw<T> to_raw(T v) {
+  if constexpr (is_q_v<T>) {
+    return v.raw();
+  } else {
+    return v;
+  }
+}
+template <typename T>
+constexpr T from_raw(Raw<T> r) {
+  if constexpr (is_q_v<T>) {
+    return T::from_raw(r);
+  } else {
+    return r;
+  }
+}
+
+template <const auto& Table>
+using ControllerOf = decltype(make_controller(Table));
+
+template <typename Controller>
+Controller& object(void* storage) {
+  return *std::launder(static_cast<Controller*>(storage));
+}
+template <typename Controller>
+const Controller& object(const void* storage) {
+  return *std::launder(static_cast<const Controller*>(storage));
+}
+
+/// Constructs the controller of Table in `storage` (Bytes bytes, aligned as double, int64 and pointers).
+/// 0: ready; 1: the tables fail check_tables (every step then reports tables_rejected).
+template <const auto& Table, std::size_t Bytes>
+int create(void* storage) {
+  using C = ControllerOf<Table>;
+  static_assert(sizeof(C) <= Bytes, "c_entry: the generated storage is smaller than the controller");
+  constexpr std::size_t kStorageAlign = alignof(std::int64_t) > alignof(double) ? alignof(std::int64_t) : alignof(double);
+  static_assert(alignof(C) <= kStorageAlign && alignof(C) <= alignof(void*) * 2,
+                "c_entry: the controller needs more alignment than the generated storage has");
+  ::new (storage) C(Table);
+  return C::check_tables(Table) ? 0 : 1;
+}
+
+template <typename Controller>
+std::uint32_t step(void* storage, const Raw<typename Controller::Measurement>* y, int valid,
+                   Raw<typename Controller::Command>* u) {
+  using G = typename Controller::GainsType;
+  Vec<typename Controller::Measurement, G::kOutputs> y_stored{};
+  for (std::size_t i = 0; i < G::kOutputs; ++i) y_stored[i] = from_raw<typename Controller::Measurement>(y[i]);
+  Vec<typename Controller::Command, G::kInputs> u_stored{};
+  const StepStatus s = object<Controller>(storage).step(y_stored, valid != 0, u_stored);
+  for (std::size_t j = 0; j < G::kInputs; ++j) u[j] = to_raw(u_stored[j]);
+  return status_word(s);
+}
+
+template <typename Controller>
+std::uint32_t step_si(void* storage, const double* y, int valid, double* u) {
+  using G = typename Controller::GainsType;
+  Vec<double, G::kOutputs> y_si{};
+  for (std::size_t i = 0; i < G::kOutputs; ++i) y_si[i] = y[i];
+  Vec<double, G::kInputs> u_si{};
+  const StepStatus s = object<Controller>(storage).step_si(y_si, valid != 0, u_si);
+  for (std::size_t j = 0; j < G::kInputs; ++j) u[j] = u_si[j];
+  return status_word(s);
+}
+
+template <typename Controller>
+void reset(void* storage) {
+  object<Controller>(storage).reset();
+}
+
+template <typename Controller>
+void counters(const void* storage, srpctl_step_counters* out) {
+  const StepCounters& c = object<Controller>(storage).counters();
+  *out = srpctl_step_counters{c.steps,           c.measurements_used,  c.flagged_invalid,  c.not_finite,
+                              c.out_of_range,    c.innovation_gate,    c.saturated_steps,  c.norm_limited_steps,
+                              c.degraded_entries, c.consecutive_rejections, c.resets};
+}
+static_assert(sizeof(srpctl_step_counters) == sizeof(StepCounters), "c_api.h: srpctl_step_counters is StepCounters");
+
+template <typename Controller>
+void estimate(const void* storage, Raw<typename Controller::State>* z) {
+  const auto& e = object<Controller>(storage).estimate();
+  for (std::size_t i = 0; i < Controller::N; ++i) z[i] = to_raw(e[i]);
+}
+
+template <typename Controller, std::size_t N>
+void estimate_si(const void* storage, const Vec<double, N>& unit, double* z) {
+  static_assert(N == Controller::N, "c_entry: one estimate unit per estimate component");
+  const auto& e = object<Controller>(storage).estimate();
+  for (std::size_t i = 0; i < N; ++i) z[i] = to_double(e[i]) * unit[i];
+}
+
+}  // namespace srpctl::fw::c_entry

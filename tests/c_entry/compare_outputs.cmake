@@ -1,0 +1,33 @@
+# Runs two target programs (through the emulator, if any); both must exit 0 and print the same, non-empty
+# output, which the first line of the difference shows when they do not.
+#   cmake -DEMULATOR="qemu|-M|..." -DPROGRAM_A=a -DPROGRAM_B=b -P compare_outputs.cmake
+string(REPLACE "|" ";" emulator "${EMULATOR}")
+foreach(p IN ITEMS A B)
+  execute_process(COMMAND ${emulator} "${PROGRAM_${p}}" RESULT_VARIABLE status OUTPUT_VARIABLE out_${p} ERROR_VARIABLE err
+                  TIMEOUT 300)
+  if(NOT status EQUAL 0)
+    message(FATAL_ERROR "${PROGRAM_${p}} exited with status ${status}:\n${out_${p}}${err}")
+  endif()
+  string(APPEND out_${p} "${err}")  # bare metal: semihosting writes the console to stderr
+endforeach()
+if(out_A STREQUAL "")
+  message(FATAL_ERROR "${PROGRAM_A} printed nothing")
+endif()
+if(NOT out_A STREQUAL out_B)
+  string(REPLACE "\n" ";" a "${out_A}")
+  string(REPLACE "\n" ";" b "${out_B}")
+  list(LENGTH a n)
+  foreach(i RANGE ${n})
+    list(GET a ${i} la)
+    list(GET b ${i} lb)
+    if(NOT la STREQUAL lb)
+      message(FATAL_ERROR "outputs differ at line ${i}:\n  ${PROGRAM_A}: ${la}\n  ${PROGRAM_B}: ${lb}")
+    endif()
+  endforeach()
+  message(FATAL_ERROR "outputs differ in length")
+endif()
+string(LENGTH "${out_A}" bytes)
+string(REGEX MATCHALL "\n" lines "${out_A}")
+list(LENGTH lines count)
+string(REGEX MATCH "^[^\n]*" first "${out_A}")
+message("identical: ${count} lines, ${bytes} bytes (${first})")
