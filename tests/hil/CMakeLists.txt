@@ -132,15 +132,35 @@ if(NOT CMAKE_CROSSCOMPILING)
     COMMAND "${CMAKE_COMMAND}" "-DHOSTSIM=${hostsim}" "-DMISSION=${PROJECT_SOURCE_DIR}/missions/leo-cubesat.toml"
             -DMETHOD=observer-lqr-dob -DARITH=double -DTARGET=host "-DIMAGE=$<TARGET_FILE:hil_paper>"
             "-DWORK=${work}/other-mission" -DEXPECT_STATUS=2
-            "-DEXPECT_OUTPUT=the peer image's tables were generated from mission file sha256 [0-9a-f]+ \\(paper\\), not from this one"
+            "-DEXPECT_OUTPUT=the peer flies other tables than this mission's design: the peer's are of mission .paper. \\(4\\+2 states, 2 inputs, 2 outputs, tables sha256 [0-9a-f]+\\), this mission's .leo-cubesat. .*: the dimensions differ"
+            -P "${check}")
+  # Firmware is identified by its tables: the paper mission with another sensor seed, Monte Carlo sigma and a
+  # comment flies with the paper's peer; with another weight (other gains, same dimensions) it is refused.
+  file(READ "${paper}" text)
+  string(REPLACE "seed = 1\n" "seed = 99  # another sensor noise draw\n" same_tables "${text}")
+  file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/paper-other-seed.toml" "# the paper mission, another sensor seed\n${same_tables}")
+  add_test(NAME hil.host.same_tables_other_seed_flies
+    COMMAND "${CMAKE_COMMAND}" "-DHOSTSIM=${hostsim}" "-DMISSION=${CMAKE_CURRENT_BINARY_DIR}/paper-other-seed.toml"
+            -DMETHOD=observer-lqr-dob -DARITH=q31 -DTARGET=host "-DIMAGE=$<TARGET_FILE:hil_paper>"
+            "-DWORK=${work}/other-seed" -DSTEPS=500 "-DEXPECT_OUTPUT=identical over 500 steps" -P "${check}")
+  string(REGEX REPLACE "\nR = \\[[^]]*\\]" "\nR = [2.0, 2.0]" other_gains "${text}")
+  if(other_gains STREQUAL text)
+    message(FATAL_ERROR "tests/hil: the paper mission's R weight was not found to change")
+  endif()
+  file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/paper-other-gains.toml" "${other_gains}")
+  add_test(NAME hil.host.other_gains_are_bad_input
+    COMMAND "${CMAKE_COMMAND}" "-DHOSTSIM=${hostsim}" "-DMISSION=${CMAKE_CURRENT_BINARY_DIR}/paper-other-gains.toml"
+            -DMETHOD=observer-lqr-dob -DARITH=double -DTARGET=host "-DIMAGE=$<TARGET_FILE:hil_paper>"
+            "-DWORK=${work}/other-gains" -DEXPECT_STATUS=2
+            "-DEXPECT_OUTPUT=the peer flies other tables than this mission's design: .*: the gains, limits or Q formats differ"
             -P "${check}")
 endif()
 
 if(NOT CMAKE_CROSSCOMPILING)
   # The peer's message rules, driven directly with independently built frames (tests/hil/peer_protocol_test.py).
-  file(SHA256 "${paper}" paper_sha)
   add_test(NAME hil.host.peer_message_rules
-    COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/peer_protocol_test.py" "$<TARGET_FILE:hil_paper>" "${paper_sha}")
+    COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/peer_protocol_test.py" "$<TARGET_FILE:hil_paper>"
+            "${CMAKE_BINARY_DIR}/srpctl-missions/paper/include/srpctl/gains/paper.hpp")
   # hostsim killed while it waits: the peer dies with it (PR_SET_PDEATHSIG), even one that ignores its
   # input as an emulator does; no QEMU is left behind.
   add_test(NAME hil.host.peer_dies_with_hostsim

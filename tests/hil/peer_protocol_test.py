@@ -1,13 +1,13 @@
 #!/usr/bin/python3
 """The peer's message rules (docs/protocol.md "Sequence numbers"), driven directly over its stdin/stdout
 with frames built here (zlib's CRC-32, COBS from Cheshire & Baker), independently of srpctl::link:
-ERROR before HELLO, ERROR for another version and for a wrong NY, HELLO_ACK (sha256, dimensions), a
+ERROR before HELLO, ERROR for another version and for a wrong NY, HELLO_ACK (the tables' sha256, dimensions), a
 repeated MEASUREMENT answered with the same bytes without a second step, a stale one dropped, a gap in k
 stepped without measurements, RESET, a repeated HELLO that does not reset.
 
   peer_protocol_test.py PEER SHA256
 """
-import os, struct, sys
+import hashlib, os, struct, sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "reference", "link"))
 import link_frames  # noqa: E402  (the framing, independent of srpctl::link)
@@ -33,7 +33,12 @@ def command(p):
 
 
 def main():
-    peer_path, sha = sys.argv[1], sys.argv[2]
+    peer_path, header = sys.argv[1], sys.argv[2]
+    # The tables' SHA-256, recomputed here from the generated header: its tables section runs from the line
+    # after kTablesSha256 to the blank line before the Lanes comment (gaingen/design/src/emit_header.cpp).
+    text = open(header).read()
+    start = text.index("\n", text.index("inline constexpr char kTablesSha256[]")) + 1
+    sha = hashlib.sha256(text[start:text.index("\n// The emitted arithmetics", start)].encode()).hexdigest()
     p = Peer([peer_path])
     failures = []
 
@@ -53,7 +58,7 @@ def main():
     r = p.receive()
     check(r is not None and r[1] == 2 and struct.unpack("<I", r[2:6])[0] == 2, "HELLO: HELLO_ACK with its sequence number")
     check(r[11:43].hex() == sha and r[7:11] == bytes([4, 2, 2, 2]) and r[44:] == b"paper",
-          "HELLO_ACK: the mission file's sha256, NX ND NU NY = 4 2 2 2, name paper")
+          "HELLO_ACK: the tables' sha256, NX ND NU NY = 4 2 2 2, name paper")
     p.send(3, 3, measurement(0, True, [1.0, 2.0, 3.0]))
     r = p.receive()
     check(r is not None and r[1] == 7 and r[6] == 4, "MEASUREMENT with NY = 3: ERROR 4 (dimensions)")

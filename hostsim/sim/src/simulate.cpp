@@ -63,6 +63,7 @@ struct MethodDesign {
   bool full_state = false;
   std::optional<gaingen::QuantizedDesign> quantized;  // the own method of a mission that asks for q31
   std::shared_ptr<const FirmwareModule> module;
+  Method own = Method::open_loop;  // the mission's own design (own_method of the mission, not of this copy)
 };
 
 Method own_method(const mission::Mission& m) {
@@ -83,7 +84,7 @@ mission::Mission with_controller(const mission::Mission& m, Method method) {
 }
 
 MethodDesign design_for(const mission::Mission& m, Method method) {
-  MethodDesign md{with_controller(m, method), {}, false, std::nullopt, nullptr};
+  MethodDesign md{with_controller(m, method), {}, false, std::nullopt, nullptr, own_method(m)};
   switch (method) {
     case Method::open_loop: break;
     case Method::lqr: {
@@ -234,10 +235,10 @@ MethodResult fly_method(const Scenario& s, const PreparedMethod& prepared, missi
   }
   const MethodDesign& md = *prepared.design;
   if (a == mission::Arithmetic::q31 && !md.quantized)
-    throw Unsupported(prepared.method != own_method(md.mission)
+    throw Unsupported(prepared.method != md.own
                           ? std::string("--arith q31: method ") + to_string(prepared.method) +
                                 " has no q31 tables: gaingen quantizes the mission's own design only (method " +
-                                to_string(own_method(md.mission)) + "); run it with --arith double|float"
+                                to_string(md.own) + "); run it with --arith double|float"
                           : std::string("--arith q31: the mission emits no q31 tables (firmware.arithmetics lacks \"q31\")"));
   const Eigen::Index nx = md.design.plant.A.rows();
   const Eigen::Index nz = md.design.observer.A.rows();

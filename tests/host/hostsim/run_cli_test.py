@@ -67,7 +67,8 @@ if CASE == "bad-input":
         (["--out", "x", mission("collinear.toml", [("target_position = [-2000.0e3, 8878.0e3]",
                                                      "target_position = [8585.74e3, 17848.34e3]")])],
          r"collinear\.toml:0:0: error: guidance: no reference arc: "),
-        (["--out", "x", "--arith", "q31", short], r"q31: this mission file \(sha256 [0-9a-f]{64}\) is not one whose q31 tables are compiled in"),
+        (["--out", "x", "--arith", "q31", mission("noq31.toml", [('arithmetics = ["double", "float", "q31"]', 'arithmetics = ["double", "float"]')])],
+         r"--arith q31: the mission emits no q31 tables \(firmware\.arithmetics lacks \"q31\"\)"),
         (["--out", "x", "--arith", "q31", "--method", "lqr", PAPER], r"method lqr has no q31 tables"),
         # --steps, --sensor-faults, --golden (docs/hostsim.md "Golden traces"): 20 s at 0.1 s is 201 samples.
         (["--out", "x", "--steps", "0", short], r"--steps: 0: expected 1 to 201 "),
@@ -159,8 +160,23 @@ elif CASE == "q31":
     r = run(os.path.join(SOURCE, "missions", "explicit-example.toml"), "--out", out, "--arith", "q31", "--method", "all")
     expect(r, 0)
     metrics = json.load(open(os.path.join(out, "metrics.json")))
-    assert metrics["observer-lqr-dob"]["gains"].startswith("compiled-in"), metrics["observer-lqr-dob"]
+    assert metrics["observer-lqr-dob"]["gains"].startswith("firmware step compiled from the generated tables"), metrics["observer-lqr-dob"]
     assert "lqr" in metrics["unavailable"]
+    # A mission no test has seen, as a new user makes one: leo-cubesat renamed, one weight changed, a short
+    # horizon. Every arithmetic flies its own design with the firmware step compiled from its tables.
+    with open(os.path.join(SOURCE, "missions", "leo-cubesat.toml")) as f:
+        text = f.read()
+    for old, new in (('name = "leo-cubesat"', 'name = "my-sat"'), ("R = [1.0e6, 1.0e6, 1.0e6]", "R = [2.0e6, 1.0e6, 1.0e6]")):
+        assert old in text, old
+        text = text.replace(old, new, 1)
+    mine = os.path.join(WORK, "my-sat.toml")
+    with open(mine, "w") as f:
+        f.write(text)
+    for arith in ("double", "float", "q31"):
+        d = fresh("my-sat-" + arith)
+        expect(run(mine, "--out", d, "--arith", arith, "--method", "observer-lqr-dob", "--steps", "120"), 0)
+        m = json.load(open(os.path.join(d, "metrics.json")))["observer-lqr-dob"]
+        assert m["arithmetic"] == arith and m["gains"].startswith("firmware step compiled"), m
 elif CASE == "golden":
     # The golden trace holds exactly what the firmware was given and answered (docs/trace-format.md),
     # checked against the CSV of the same run, a run without faults, and an independent FNV-1a.
@@ -174,8 +190,8 @@ elif CASE == "golden":
     r = run(path, "--out", out, "--method", "observer-lqr-dob", "--arith", "float", "--steps", "60",
             "--sensor-faults", faults, "--golden")
     expect(r, 0)
-    assert sorted(os.listdir(out)) == ["metrics.json", "observer-lqr-dob.csv", "observer-lqr-dob-float.expected",
-                                       "observer-lqr-dob-float.trace"], os.listdir(out)
+    assert sorted(os.listdir(out)) == ["metrics.json", "observer-lqr-dob-float.expected", "observer-lqr-dob-float.trace",
+                                       "observer-lqr-dob.csv"], os.listdir(out)
     def load(d):
         trace = open(os.path.join(d, "observer-lqr-dob-float.trace")).read().splitlines()
         expected = open(os.path.join(d, "observer-lqr-dob-float.expected")).read().splitlines()
@@ -236,6 +252,6 @@ elif CASE == "golden":
     expect(run(path, "--out", every, "--steps", "20", "--golden"), 0)
     traces = sorted(n for n in os.listdir(every) if n.endswith(".trace"))
     assert traces == ["paper-%s-double.trace" % m for m in ["lqr", "observer", "observer-lqr", "observer-lqr-dob"]] or \
-        traces == sorted(["paper-%s-double.trace" % m for m in ["lqr", "observer", "observer-lqr", "observer-lqr-dob", "hinf"]]), traces
+        traces == sorted(["%s-double.trace" % m for m in ["lqr", "observer", "observer-lqr", "observer-lqr-dob", "hinf"]]), traces
 else:
     sys.exit("unknown case " + CASE)
