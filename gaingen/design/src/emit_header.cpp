@@ -8,6 +8,7 @@
 
 #include "srpctl/gaingen/emit.hpp"
 #include "srpctl/gaingen/sha256.hpp"
+#include "srpctl/gaingen/stored_tables.hpp"
 #include "srpctl/gaingen/table_layout.hpp"
 
 namespace srpctl::gaingen {
@@ -95,10 +96,6 @@ struct Emitter {
   }
 };
 
-Eigen::VectorXd limit_or_huge(const std::optional<Eigen::VectorXd>& v, Eigen::Index size, double huge) {
-  return v ? *v : Eigen::VectorXd::Constant(size, huge);
-}
-
 }  // namespace
 
 namespace {
@@ -121,44 +118,32 @@ TablesSection tables_section(const EmitInput& in) {
   const std::string dims = std::to_string(n) + ", " + std::to_string(nd) + ", " + std::to_string(nu) + ", " + std::to_string(ny);
   Emitter e;
   std::vector<std::string> lanes;
-  // The stored parts of Phi - I, Gamma (= B_d) and C (table_layout.hpp), the dropped ones checked zero.
-  const Eigen::MatrixXd phi_minus_i =
-      phi_minus_i_plant_rows(d.observer.A - Eigen::MatrixXd::Identity(nz, nz), n, "gains.hpp: observer.A - I");
-  const Eigen::MatrixXd c_x = c_plant_columns(d.observer.C, n, "gains.hpp: observer.C");
-  const std::uint32_t degraded_after = static_cast<std::uint32_t>(m.firmware.max_consecutive_rejections);
+  // One aggregate initializer per arithmetic, member by member in fw::Gains order (stored_tables.hpp).
+  const auto aggregate = [&e](const StoredTables& t, Kind kind) {
+    for (const StoredField& f : t.fields) {
+      const char* name = f.name.c_str();
+      switch (f.kind) {
+        case StoredField::Kind::kMatrix: e.matrix(name, kind, f.value, f.frac_bits); break;
+        case StoredField::Kind::kVector: e.vector(name, kind, f.value.col(0), f.frac_bits); break;
+        case StoredField::Kind::kBoundary: e.vector(name, Kind::kDouble, f.value.col(0)); break;
+        case StoredField::Kind::kFlag: e.out << "    /*" << name << "*/ " << (f.value(0, 0) != 0.0 ? "true" : "false") << ",\n"; break;
+        case StoredField::Kind::kCount: e.out << "    /*" << name << "*/ " << static_cast<std::uint32_t>(f.value(0, 0)) << "u,\n"; break;
+        case StoredField::Kind::kScalar: e.out << "    /*" << name << "*/ " << e.literal(kind, f.value(0, 0), f.frac_bits) << ",\n"; break;
+      }
+    }
+    e.out << "};\n";
+  };
 
   // In fw::Arithmetic order whatever the mission file's order: the tables section (and its SHA-256) and
   // Lanes depend on which arithmetics are asked for, not on how they are listed.
   for (const mission::Arithmetic a : {mission::Arithmetic::float64, mission::Arithmetic::float32}) {
     if (std::find(m.firmware.arithmetics.begin(), m.firmware.arithmetics.end(), a) == m.firmware.arithmetics.end()) continue;
     const bool is_double = a == mission::Arithmetic::float64;
-    const Kind kind = is_double ? Kind::kDouble : Kind::kFloat;
-    const double huge = is_double ? std::numeric_limits<double>::max() : static_cast<double>(std::numeric_limits<float>::max());
     const char* type = is_double ? "double" : "float";
     const char* name = is_double ? "kDouble" : "kFloat";
-    const Eigen::VectorXd u_max = limit_or_huge(m.actuators.max_acceleration_m_s2, nu, huge);
-    const Eigen::VectorXd y_max = limit_or_huge(m.firmware.output_error_range, ny, huge);
-    const Eigen::VectorXd gate = Eigen::VectorXd::Constant(ny, m.firmware.innovation_gate_m ? *m.firmware.innovation_gate_m : huge);
     e.out << "\n// " << type << ": signals in SI units [m, m/s, m/s^2].\n"
           << "inline constexpr fw::Gains<fw::IeeeFormats<" << type << ">, " << dims << "> " << name << "{\n";
-    e.matrix("phi_minus_i", kind, phi_minus_i);
-    e.matrix("gamma", kind, d.Bd);
-    e.matrix("minus_c", kind, -c_x);  // stored negated (gains.hpp); negation is exact
-    e.matrix("l", kind, d.observer.L);
-    e.matrix("minus_k", kind, -d.K_augmented);
-    e.matrix("init", kind, d.init);
-    e.vector("u_min", kind, -u_max);
-    e.vector("u_max", kind, u_max);
-    e.out << "    /*norm_limited*/ " << (m.actuators.max_norm_m_s2 ? "true" : "false") << ",\n";
-    e.out << "    /*max_norm*/ " << e.literal(kind, m.actuators.max_norm_m_s2 ? *m.actuators.max_norm_m_s2 : 0.0) << ",\n";
-    e.vector("norm_weight", kind, Eigen::VectorXd::Ones(nu));
-    e.vector("y_min", kind, -y_max);
-    e.vector("y_max", kind, y_max);
-    e.vector("innovation_gate", kind, gate);
-    e.out << "    /*degraded_after*/ " << degraded_after << "u,\n";
-    e.vector("measurement_scale", Kind::kDouble, Eigen::VectorXd::Ones(ny));
-    e.vector("command_unit", Kind::kDouble, Eigen::VectorXd::Ones(nu));
-    e.out << "};\n";
+    aggregate(stored_tables(d, m, a), is_double ? Kind::kDouble : Kind::kFloat);
     e.dimension_check(name);
     e.tables_check(name);
     lanes.push_back(name);
@@ -181,25 +166,7 @@ TablesSection tables_section(const EmitInput& in) {
           << "  using Init = fw::Q<" << q.init.frac_bits << ">;\n"
           << "  using NormWeight = fw::Q<" << kCommandFracBits << ">;\n};\n\n"
           << "inline constexpr fw::Gains<Q31Formats, " << dims << "> kQ31{\n";
-    e.matrix("phi_minus_i", Kind::kQ, phi_minus_i_plant_rows(q.phi_minus_i.raw, n, "gains.hpp: quantized phi_minus_i"),
-             q.phi_minus_i.frac_bits);
-    e.matrix("gamma", Kind::kQ, gamma_plant_rows(q.gamma.raw, n, "gains.hpp: quantized gamma"), q.gamma.frac_bits);
-    e.matrix("minus_c", Kind::kQ, -c_plant_columns(q.c.raw, n, "gains.hpp: quantized c"), q.c.frac_bits);
-    e.matrix("l", Kind::kQ, q.l.raw, q.l.frac_bits);
-    e.matrix("minus_k", Kind::kQ, -q.k.raw, q.k.frac_bits);
-    e.matrix("init", Kind::kQ, q.init.raw, q.init.frac_bits);
-    e.vector("u_min", Kind::kQ, -q.u_max_raw, kCommandFracBits);
-    e.vector("u_max", Kind::kQ, q.u_max_raw, kCommandFracBits);
-    e.out << "    /*norm_limited*/ " << (q.norm_limited ? "true" : "false") << ",\n";
-    e.out << "    /*max_norm*/ " << e.literal(Kind::kQ, q.max_norm_raw, kCommandFracBits) << ",\n";
-    e.vector("norm_weight", Kind::kQ, q.norm_weight_raw, kCommandFracBits);
-    e.vector("y_min", Kind::kQ, -q.y_max_raw, kMeasurementFracBits);
-    e.vector("y_max", Kind::kQ, q.y_max_raw, kMeasurementFracBits);
-    e.vector("innovation_gate", Kind::kQ, q.gate_raw, kMeasurementFracBits);
-    e.out << "    /*degraded_after*/ " << degraded_after << "u,\n";
-    e.vector("measurement_scale", Kind::kDouble, q.measurement_scale);
-    e.vector("command_unit", Kind::kDouble, q.command_unit);
-    e.out << "};\n";
+    aggregate(stored_tables(d, m, mission::Arithmetic::q31, &q), Kind::kQ);
     e.dimension_check("kQ31");
     e.tables_check("kQ31");
     lanes.push_back("kQ31");

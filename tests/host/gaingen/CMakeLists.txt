@@ -1,11 +1,11 @@
 find_package(nlohmann_json 3 REQUIRED)
 
-add_executable(gaingen_tests sha256_test.cpp emitted_tables_test.cpp hinf_design_test.cpp table_layout_test.cpp)
+add_executable(gaingen_tests sha256_test.cpp emitted_tables_test.cpp hinf_design_test.cpp table_layout_test.cpp to_gains_test.cpp)
 target_link_libraries(gaingen_tests PRIVATE srpctl_catch_main srpctl::gaingen srpctl::firmware Catch2::Catch2
                       nlohmann_json::nlohmann_json)
 srpctl_host_target(gaingen_tests)
-srpctl_add_gains(TARGET gaingen_tests MISSION "${PROJECT_SOURCE_DIR}/missions/paper.toml" NAME paper)
-target_compile_definitions(gaingen_tests PRIVATE "SRPCTL_MISSIONS_DIR=\"${PROJECT_SOURCE_DIR}/missions\""
+target_link_libraries(gaingen_tests PRIVATE srpctl_paper_gains srpctl_leo_cubesat_gains srpctl_explicit_example_gains)
+target_compile_definitions(gaingen_tests PRIVATE "SRPCTL_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"" "SRPCTL_MISSIONS_DIR=\"${PROJECT_SOURCE_DIR}/missions\""
                            "SRPCTL_PAPER_DESIGN_JSON=\"${CMAKE_BINARY_DIR}/srpctl-missions/paper/include/srpctl/gains/design.json\"")
 srpctl_catch_tests(gaingen_tests "gaingen.")
 

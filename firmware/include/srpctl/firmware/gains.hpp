@@ -98,4 +98,28 @@ struct Gains {
   Vec<double, NU> command_unit;
 };
 
+/// Every member of Gains in declaration order with its name, of one or more tables at once:
+/// f("phi_minus_i", a.phi_minus_i, b.phi_minus_i, ...), and so on. The one list of the members: hosts
+/// fill and compare tables through it (gaingen/to_gains.hpp), which checks that it names every member.
+template <typename F, typename... G>
+constexpr void for_each_field(F&& f, G&... g) {
+  f("phi_minus_i", g.phi_minus_i...);
+  f("gamma", g.gamma...);
+  f("minus_c", g.minus_c...);
+  f("l", g.l...);
+  f("minus_k", g.minus_k...);
+  f("init", g.init...);
+  f("u_min", g.u_min...);
+  f("u_max", g.u_max...);
+  f("norm_limited", g.norm_limited...);
+  f("max_norm", g.max_norm...);
+  f("norm_weight", g.norm_weight...);
+  f("y_min", g.y_min...);
+  f("y_max", g.y_max...);
+  f("innovation_gate", g.innovation_gate...);
+  f("degraded_after", g.degraded_after...);
+  f("measurement_scale", g.measurement_scale...);
+  f("command_unit", g.command_unit...);
+}
+
 }  // namespace srpctl::fw

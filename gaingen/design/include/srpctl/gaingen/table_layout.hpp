@@ -3,8 +3,8 @@
 //   Phi - I = [[A_d - I, G_d], [0, 0]] (N x N),   Gamma = [B_d; 0] (N x m),   C_z = [C 0] (p x N)
 // (design.cpp builds Phi and C_z so), have parts fixed by construction that the step never reads; the
 // tables store the rest: the plant rows of Phi - I and Gamma and the plant columns of C_z. These
-// functions take those parts for the two places that build tables (gaingen's emitted gains.hpp,
-// emit_header.cpp, and hostsim's run-time tables, gains_from_design.hpp), from double (SI) or raw Q
+// functions take those parts for the one place that builds tables (
+// stored_tables.cpp, the one mapping from a design to the stored tables), from double (SI) or raw Q
 // matrices alike. Precondition, checked: the dropped part is exactly zero (either sign), since the step
 // relies on it being so; otherwise std::invalid_argument names `what`, the first nonzero entry and
 // what is expected (never drop nonzero data). A matrix too small for `n` is refused the same way.
