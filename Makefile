@@ -63,6 +63,7 @@ bench: setup
 	build/host/bin/integrator_tolerance
 	/usr/bin/python3 bench/hostsim/run_bench.py build/host/bin/hostsim build/host/bin/gaingen --horizon 400
 	/usr/bin/python3 bench/hostsim/montecarlo_bench.py build/host/bin/hostsim --runs 400 --repeat 3
+	/usr/bin/python3 bench/hostsim/module_bench.py build/host/bin/hostsim build/host/bin/seam_bench build/host/lib/libsrpctl_paper_sil.so
 	bench/gaingen/compare-octave.sh build/host
 	cmake --preset cortex-m4f
 	cmake --build --preset cortex-m4f

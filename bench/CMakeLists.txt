@@ -5,3 +5,4 @@ add_subdirectory(lambert)
 add_subdirectory(astro)
 # The firmware step on the host, for its callgrind instruction count (bench/firmware/count-instructions.sh).
 add_subdirectory(firmware)
+add_subdirectory(hostsim)
