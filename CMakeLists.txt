@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(srpctl VERSION 0.1.0 DESCRIPTION "Observer-based orbit-correction control under solar radiation pressure" LANGUAGES C CXX)
+project(srpctl VERSION 0.2.0 DESCRIPTION "Observer-based orbit-correction control under solar radiation pressure" LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -19,16 +19,16 @@ if(SRPCTL_REQUIRE_FP_CONTRACT_OFF AND NOT CMAKE_CXX_FLAGS MATCHES "-ffp-contract
   message(FATAL_ERROR "CMAKE_CXX_FLAGS lacks -ffp-contract=off; use a toolchain file from toolchains/")
 endif()
 
-# srpctl_platform_kind: "baremetal" (Arm M-profile, semihosting) or "posix" (Linux).
-if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
-  set(SRPCTL_PLATFORM_KIND baremetal)
-else()
-  set(SRPCTL_PLATFORM_KIND posix)
-endif()
+# The installed layout, relative to the prefix (docs/integration.md). The host build tree has the same
+# bin/ and share/srpctl/ (hostsim's run-time data, staged at build time), so its tools run as installed.
+set(SRPCTL_INSTALL_BINDIR bin)
+set(SRPCTL_INSTALL_INCLUDEDIR include)
+set(SRPCTL_INSTALL_DATADIR share/srpctl)
+set(SRPCTL_INSTALL_CMAKEDIR lib/cmake/srpctl)
 
 # Host tools (gaingen, hostsim) run natively only.
 if(NOT CMAKE_CROSSCOMPILING)
-  set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+  set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${SRPCTL_INSTALL_BINDIR}")
 endif()
 
 add_subdirectory(firmware)
@@ -42,6 +42,12 @@ add_subdirectory(firmware/hil)  # after gaingen: the peers' tables are generated
 # The step's footprint and instruction count on the bare-metal targets (make bench).
 if(SRPCTL_PLATFORM_KIND STREQUAL "baremetal")
   add_subdirectory(bench/firmware)
+endif()
+
+# cmake --install of the host build: headers, host tools, platform sources, toolchains and the CMake
+# package. One host install serves every target (the firmware is header-only), so cross builds install nothing.
+if(NOT CMAKE_CROSSCOMPILING)
+  include(SrpctlInstall)
 endif()
 
 if(SRPCTL_BUILD_TESTS)

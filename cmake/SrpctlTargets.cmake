@@ -1,4 +1,15 @@
 # Per-target build settings. Nothing here is global: each target opts in by calling one function.
+# The same file serves srpctl's own build (include(SrpctlTargets)) and, installed under lib/cmake/srpctl,
+# every consumer of an installed srpctl (srpctlConfig.cmake includes it); it names no path of either tree.
+# An installed srpctl sets the global property SRPCTL_PACKAGE before including it.
+get_property(_srpctl_package GLOBAL PROPERTY SRPCTL_PACKAGE)
+
+# The platform of the program being built: "baremetal" (Arm M-profile, semihosting) or "posix" (Linux).
+if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
+  set(SRPCTL_PLATFORM_KIND baremetal)
+else()
+  set(SRPCTL_PLATFORM_KIND posix)
+endif()
 
 # Warnings every srpctl target is held to.
 function(srpctl_warnings target)
@@ -47,17 +58,51 @@ function(srpctl_forbid_heap target)
   endforeach()
 endfunction()
 
+# srpctl::platform, console and start-up of target programs, compiled for the current target from the
+# platform sources in `dir`: firmware/platform in srpctl's own build (firmware/CMakeLists.txt), the
+# installed share/srpctl/platform in a consumer's, on its first srpctl_target_program. Sources, not a
+# library, are installed so that one host install serves every target and every consumer's toolchain.
+function(srpctl_add_platform_library dir)
+  add_library(srpctl_platform STATIC "${dir}/console_format.cpp")
+  add_library(srpctl::platform ALIAS srpctl_platform)
+  target_include_directories(srpctl_platform PUBLIC "${dir}/include")
+  target_compile_features(srpctl_platform PUBLIC cxx_std_17)
+  srpctl_firmware_options(srpctl_platform)
+  # Where srpctl_target_program finds the linker script of the same platform.
+  set_target_properties(srpctl_platform PROPERTIES SRPCTL_PLATFORM_DIR "${dir}")
+  if(SRPCTL_PLATFORM_KIND STREQUAL "baremetal")
+    target_sources(srpctl_platform PRIVATE "${dir}/baremetal/console.cpp" "${dir}/baremetal/link_transport.cpp")
+    # The start-up object defines the vector table, reset handler and abort(); it must be linked
+    # whole, not picked from an archive on demand.
+    add_library(srpctl_platform_startup OBJECT "${dir}/baremetal/startup.cpp")
+    target_include_directories(srpctl_platform_startup PRIVATE "${dir}/include")
+    target_compile_features(srpctl_platform_startup PRIVATE cxx_std_17)
+    srpctl_firmware_options(srpctl_platform_startup)
+    target_link_libraries(srpctl_platform PUBLIC "$<TARGET_OBJECTS:srpctl_platform_startup>")
+  else()
+    target_sources(srpctl_platform PRIVATE "${dir}/posix/console.cpp" "${dir}/posix/link_transport.cpp")
+  endif()
+endfunction()
+
 # A program that runs on the target: bare-metal image (startup, semihosting, MPS2 memory map, heap
 # forbidden) or Linux program (stdout), both with the firmware compile options.
 function(srpctl_target_program target)
+  if(NOT TARGET srpctl::platform)
+    get_property(dir GLOBAL PROPERTY SRPCTL_PACKAGE_PLATFORM_DIR)
+    if(NOT dir)
+      message(FATAL_ERROR "srpctl_target_program: no srpctl::platform and no installed platform sources")
+    endif()
+    srpctl_add_platform_library("${dir}")
+  endif()
+  get_target_property(platform_dir srpctl_platform SRPCTL_PLATFORM_DIR)
   srpctl_firmware_options(${target})
   target_link_libraries(${target} PRIVATE srpctl::platform)
   if(SRPCTL_PLATFORM_KIND STREQUAL "baremetal")
     target_link_options(${target} PRIVATE
-      -nostartfiles "-T${PROJECT_SOURCE_DIR}/firmware/platform/baremetal/mps2.ld"
+      -nostartfiles "-T${platform_dir}/baremetal/mps2.ld"
       "LINKER:--gc-sections" "LINKER:-Map=$<TARGET_FILE:${target}>.map")
     set_target_properties(${target} PROPERTIES SUFFIX ".elf"
-      LINK_DEPENDS "${PROJECT_SOURCE_DIR}/firmware/platform/baremetal/mps2.ld")
+      LINK_DEPENDS "${platform_dir}/baremetal/mps2.ld")
     srpctl_forbid_heap(${target})
   else()
     target_link_options(${target} PRIVATE "LINKER:--gc-sections")
@@ -76,36 +121,60 @@ function(srpctl_heap_free_link_check target)
   srpctl_forbid_heap(${target})
 endfunction()
 
-# Generated gain tables: runs gaingen (always the native host build) on MISSION and makes the
+# The native srpctl tools (gaingen, hostsim) run at build time, also when the build cross-compiles.
+# srpctl's own cross builds take the host build's binaries from these cache variables; the cross presets
+# (CMakePresets.json) set them to build/host/bin/{gaingen,hostsim}: build the host preset first.
+if(CMAKE_CROSSCOMPILING AND NOT _srpctl_package)
+  set(SRPCTL_GAINGEN "" CACHE FILEPATH "native gaingen run by cross builds (the cross presets: build/host/bin/gaingen)")
+  set(SRPCTL_HOSTSIM "" CACHE FILEPATH "native hostsim run by cross builds (the cross presets: build/host/bin/hostsim)")
+endif()
+
+# Sets `command_var` to the native `tool` (gaingen or hostsim) to run at build time and `depends_var` to
+# what a custom command running it depends on: with an installed srpctl its imported srpctl::<tool> (a host
+# binary of the prefix, also for a cross-compiling consumer, as protoc is for protobuf); in srpctl's own host
+# build this build's target; in its cross builds SRPCTL_GAINGEN or SRPCTL_HOSTSIM. $<TARGET_FILE:...>, not
+# the target name, so that no CMAKE_CROSSCOMPILING_EMULATOR is put in front of a host binary.
+function(srpctl_native_tool tool command_var depends_var)
+  get_property(package GLOBAL PROPERTY SRPCTL_PACKAGE)
+  if(package)
+    if(NOT TARGET srpctl::${tool})
+      message(FATAL_ERROR "srpctl: no srpctl::${tool} here; call find_package(srpctl) in this directory or a parent")
+    endif()
+    set(${command_var} "$<TARGET_FILE:srpctl::${tool}>" PARENT_SCOPE)
+    set(${depends_var} "$<TARGET_FILE:srpctl::${tool}>" PARENT_SCOPE)
+  elseif(NOT CMAKE_CROSSCOMPILING)
+    set(${command_var} "$<TARGET_FILE:${tool}>" PARENT_SCOPE)
+    set(${depends_var} ${tool} PARENT_SCOPE)
+  else()
+    string(TOUPPER "SRPCTL_${tool}" var)
+    if(NOT EXISTS "${${var}}")
+      message(FATAL_ERROR "no native ${tool} at ${var}=\"${${var}}\"; build the host preset first (the cross "
+                          "presets set ${var} to its build/host/bin/${tool})")
+    endif()
+    set(${command_var} "${${var}}" PARENT_SCOPE)
+    set(${depends_var} "${${var}}" PARENT_SCOPE)
+  endif()
+endfunction()
+
+# Generated gain tables: runs the native gaingen (srpctl_native_tool) on MISSION and makes the
 # generated header available to TARGET as <srpctl/gains/NAME.hpp>. Editing the mission file reruns
 # gaingen and rebuilds what includes the header, nothing more.
 #   srpctl_add_gains(TARGET tgt MISSION path/to/mission.toml NAME paper)
-# In host builds gaingen is this build's own target; cross builds take the host build's binary,
-# SRPCTL_GAINGEN (default build/host/bin/gaingen: build the host preset first).
-set(SRPCTL_GAINGEN "${PROJECT_SOURCE_DIR}/build/host/bin/gaingen" CACHE FILEPATH "native gaingen used by cross builds")
 function(srpctl_add_gains)
   cmake_parse_arguments(ARG "" "TARGET;MISSION;NAME" "" ${ARGN})
   set(dir "${CMAKE_BINARY_DIR}/generated/${ARG_NAME}")
   set(header "${dir}/srpctl/gains/${ARG_NAME}.hpp")
-  if(CMAKE_CROSSCOMPILING)
-    if(NOT EXISTS "${SRPCTL_GAINGEN}")
-      message(FATAL_ERROR "srpctl_add_gains: no native gaingen at ${SRPCTL_GAINGEN}; build the host preset first")
-    endif()
-    set(gaingen "${SRPCTL_GAINGEN}")
-    set(gaingen_dep "${SRPCTL_GAINGEN}")
-  else()
-    set(gaingen "$<TARGET_FILE:gaingen>")
-    set(gaingen_dep gaingen)
-  endif()
+  srpctl_native_tool(gaingen gaingen gaingen_dep)
+  get_filename_component(mission "${ARG_MISSION}" ABSOLUTE BASE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
   # Relative to the source tree, so the banner (which names the file) is the same in every checkout.
-  file(RELATIVE_PATH mission_rel "${PROJECT_SOURCE_DIR}" "${ARG_MISSION}")
+  file(RELATIVE_PATH mission_rel "${PROJECT_SOURCE_DIR}" "${mission}")
   if(NOT TARGET srpctl_gains_${ARG_NAME})
     add_custom_command(OUTPUT "${header}" "${dir}/design.json"
       COMMAND "${gaingen}" design "${mission_rel}" --out "${dir}/work" --quiet
       COMMAND "${CMAKE_COMMAND}" -E make_directory "${dir}/srpctl/gains"
       COMMAND "${CMAKE_COMMAND}" -E copy "${dir}/work/gains.hpp" "${header}"
       COMMAND "${CMAKE_COMMAND}" -E copy "${dir}/work/design.json" "${dir}/design.json"
-      DEPENDS "${ARG_MISSION}" ${gaingen_dep}
+      DEPENDS "${mission}" ${gaingen_dep}
       WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
       COMMENT "gaingen design ${mission_rel}"
       VERBATIM)
@@ -116,23 +185,10 @@ function(srpctl_add_gains)
   target_sources(${ARG_TARGET} PRIVATE "${header}")
 endfunction()
 
-# Golden traces (docs/trace-format.md) are recorded by hostsim at build time, on the host: in host builds
-# this build's own target, cross builds take the host build's binary, SRPCTL_HOSTSIM (default
-# build/host/bin/hostsim: build the host preset first), as they take its gaingen.
-set(SRPCTL_HOSTSIM "${PROJECT_SOURCE_DIR}/build/host/bin/hostsim" CACHE FILEPATH "native hostsim used by cross builds")
-
-# Sets `command_var` to the hostsim to run at build time and `depends_var` to what a custom command
-# running it depends on.
+# Golden traces (docs/trace-format.md) are recorded by hostsim at build time, on the host: sets
+# `command_var` to the hostsim to run and `depends_var` to what a custom command running it depends on.
 function(srpctl_native_hostsim command_var depends_var)
-  if(CMAKE_CROSSCOMPILING)
-    if(NOT EXISTS "${SRPCTL_HOSTSIM}")
-      message(FATAL_ERROR "no native hostsim at ${SRPCTL_HOSTSIM}; build the host preset first (its golden traces "
-                          "are recorded on the host)")
-    endif()
-    set(${command_var} "${SRPCTL_HOSTSIM}" PARENT_SCOPE)
-    set(${depends_var} "${SRPCTL_HOSTSIM}" PARENT_SCOPE)
-  else()
-    set(${command_var} "$<TARGET_FILE:hostsim>" PARENT_SCOPE)
-    set(${depends_var} hostsim PARENT_SCOPE)
-  endif()
+  srpctl_native_tool(hostsim command depends)
+  set(${command_var} "${command}" PARENT_SCOPE)
+  set(${depends_var} "${depends}" PARENT_SCOPE)
 endfunction()

@@ -2,6 +2,7 @@
 # through CMAKE_CROSSCOMPILING_EMULATOR when cross-compiling.
 if(NOT CMAKE_CROSSCOMPILING)
   add_subdirectory(host)
+  add_subdirectory(install)  # the installed package, built against natively and cross
 endif()
 add_subdirectory(target)
 add_subdirectory(link)

@@ -1,6 +1,7 @@
 // gaingen: mission file -> verified gains, generated constexpr tables and a design report.
 //   gaingen design MISSION.toml --out DIR [--quiet]   writes DIR/gains.hpp and DIR/design.json
 //   gaingen check MISSION.toml              validates and prints the analysis, writes nothing
+//   gaingen --version                       prints "gaingen X.Y.Z" (srpctl/version.hpp)
 // Exit status (design.md 2.4): 0 success, 2 bad input, 3 infeasible design, 1 anything else. Nothing is
 // written unless everything succeeded; each file is written to a temporary and renamed.
 #include <CLI/CLI.hpp>
@@ -21,6 +22,7 @@
 #include "srpctl/mission/input_error.hpp"
 #include "srpctl/mission/mission.hpp"
 #include "srpctl/placement/place.hpp"
+#include "srpctl/version.hpp"
 
 namespace {
 
@@ -147,6 +149,7 @@ int guarded(const std::string& file, Action&& action) {
 
 int main(int argc, char** argv) {
   CLI::App app{"gaingen: observer and controller gains from a srpctl mission file"};
+  app.set_version_flag("--version", std::string("gaingen ") + SRPCTL_VERSION_STRING);
   app.require_subcommand(1);
   std::string mission_file;
   std::string out_dir;

@@ -5,6 +5,7 @@ add_library(srpctl_gaingen STATIC src/design.cpp src/quantize.cpp src/emit_heade
             src/loop_report.cpp src/loop_report_json.cpp src/table_layout.cpp)
 add_library(srpctl::gaingen ALIAS srpctl_gaingen)
 target_include_directories(srpctl_gaingen PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
+# srpctl::firmware is public: emit.hpp includes its srpctl/version.hpp.
 target_link_libraries(srpctl_gaingen PUBLIC srpctl::mission srpctl::control srpctl::placement srpctl::analysis Eigen3::Eigen
-                      PRIVATE nlohmann_json::nlohmann_json srpctl::firmware)
+                      srpctl::firmware PRIVATE nlohmann_json::nlohmann_json)
 srpctl_host_target(srpctl_gaingen)

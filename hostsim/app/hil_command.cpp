@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "runtime_paths.hpp"
 #include "srpctl/astro/lambert.hpp"
 #include "srpctl/control/errors.hpp"
 #include "srpctl/gaingen/sha256.hpp"
@@ -99,7 +100,9 @@ hs::HilOptions hil_options(const HilLinkCli& link, const std::string& target_opt
     std::string stem = std::filesystem::path(mission_file).stem().string();
     for (char& c : stem)
       if (c == '-') c = '_';
-    image = std::string(SRPCTL_SOURCE_DIR) + "/build/" + target->preset + "/bin/hil_" + stem + target->suffix;
+    // The preset build directories are siblings of the one this hostsim was built in (build/<preset>).
+    image = (executable_dir().parent_path().parent_path() / target->preset / "bin" / ("hil_" + stem + target->suffix))
+                .string();
   }
   if (!std::filesystem::exists(image))
     throw std::invalid_argument("--image: no peer image " + image + " (build it: cmake --build --preset " +

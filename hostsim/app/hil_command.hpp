@@ -16,7 +16,7 @@ class App;
 /// --link-faults (hostsim hil, and hostsim montecarlo --hil).
 struct HilLinkCli {
   std::string target;  // empty: not given (hostsim hil: host; hostsim montecarlo: no link, SIL)
-  std::string image;  // empty: build/<preset>/bin/hil_<mission stem>[.elf] under the source tree
+  std::string image;  // empty: build/<preset>/bin/hil_<mission stem>[.elf] beside hostsim's own build/<preset>
   int timeout_ms = 1000;
   int hello_timeout_ms = 10000;
   int attempts = 4;

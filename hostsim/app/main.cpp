@@ -20,6 +20,7 @@
 // with km and s, m^3/s^2 with m and s, or canonical units). 2D input (z = 0) gives 2D velocities.
 // Exit status (design.md 2.4): 0; 2 bad input (tof <= 0, |r| = 0, 0 or 180 degree transfer, non-finite
 // or malformed numbers); 3 more revolutions than the time of flight allows; 1 anything else.
+//   hostsim --version   prints "hostsim X.Y.Z" (srpctl/version.hpp)
 #include <signal.h>
 
 #include <unistd.h>
@@ -54,7 +55,9 @@
 #include "srpctl/mission/input_error.hpp"
 #include "srpctl/mission/mission.hpp"
 #include "srpctl/placement/place.hpp"
+#include "srpctl/version.hpp"
 #include "hil_command.hpp"
+#include "runtime_paths.hpp"
 
 namespace {
 
@@ -446,9 +449,21 @@ int merge(const std::vector<std::string>& dirs, const std::string& out_dir) {
 }
 
 // `hostsim report DIR`: the figures are matplotlib's, so the page is drawn by Debian's Python
-// (hostsim/report/make_report.py); this process becomes that one and its exit status is the report's.
+// (hostsim/report/make_report.py, installed as share/srpctl/report/make_report.py); this process becomes
+// that one and its exit status is the report's.
 int report(const std::string& dir, const std::string& design, const std::string& drift, const std::string& campaign) {
-  std::vector<std::string> args{SRPCTL_PYTHON, SRPCTL_REPORT_SCRIPT, dir};
+  std::filesystem::path script;
+  try {
+    script = data_dir() / "report" / "make_report.py";
+  } catch (const std::filesystem::filesystem_error& e) {
+    std::fprintf(stderr, "hostsim report: error: cannot locate the report script: %s\n", e.what());
+    return kExitOther;
+  }
+  if (!std::filesystem::is_regular_file(script)) {
+    std::fprintf(stderr, "hostsim report: error: no report script at %s\n", script.c_str());
+    return kExitOther;
+  }
+  std::vector<std::string> args{SRPCTL_PYTHON, script.string(), dir};
   for (const auto& [flag, value] :
        {std::pair{"--design", design}, std::pair{"--drift", drift}, std::pair{"--montecarlo", campaign}}) {
     if (value.empty()) continue;
@@ -467,6 +482,7 @@ int report(const std::string& dir, const std::string& design, const std::string&
 
 int main(int argc, char** argv) {
   CLI::App app{"hostsim: the truth model (orbit, SRP, Lambert guidance) and the firmware in the loop"};
+  app.set_version_flag("--version", std::string("hostsim ") + SRPCTL_VERSION_STRING);
   app.require_subcommand(1);
   double mu = 0.0;
   double tof = 0.0;

@@ -15,10 +15,11 @@ target_compile_definitions(loop_report_tests PRIVATE "SRPCTL_PAPER_MISSION=\"${P
 srpctl_host_target(loop_report_tests)
 srpctl_catch_tests(loop_report_tests "gaingen.loops.")
 
-foreach(case reproducible hinf)
+foreach(case reproducible hinf version)
   add_test(NAME gaingen.cli.${case}
     COMMAND "${CMAKE_COMMAND}" "-DGAINGEN=$<TARGET_FILE:gaingen>" "-DMISSION=${PROJECT_SOURCE_DIR}/missions/paper.toml"
-            "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-${case}" -DCASE=${case} -P "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.cmake")
+            "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-${case}" "-DVERSION=${PROJECT_VERSION}" -DCASE=${case}
+            -P "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.cmake")
 endforeach()
 
 # issue 3's "Bad input (a test for each)", one process run each (cli_errors_test.cmake).

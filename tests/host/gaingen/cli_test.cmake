@@ -1,8 +1,9 @@
 # gaingen's command line, end to end (design.md 2.4):
 #   CASE=reproducible  two runs on the same mission give byte-identical gains.hpp and design.json
 #   CASE=hinf          controller.design = "hinf": design.json's hinf keys, the flown gain, `gaingen check`
+#   CASE=version       `gaingen --version` prints "gaingen VERSION" (the project's) and exits 0, no subcommand needed
 # Bad input and infeasible designs: cli_errors_test.cmake.
-#   cmake -DGAINGEN=... -DMISSION=... -DWORK=dir -DCASE=... -P cli_test.cmake
+#   cmake -DGAINGEN=... -DMISSION=... -DWORK=dir -DVERSION=x.y.z -DCASE=... -P cli_test.cmake
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
 function(run_gaingen out_var status_var)
@@ -35,6 +36,11 @@ if(CASE STREQUAL "reproducible")
   file(GLOB tmp "${WORK}/a/*.tmp*" "${WORK}/a/.*")
   if(tmp)
     message(FATAL_ERROR "temporary files left: ${tmp}")
+  endif()
+elseif(CASE STREQUAL "version")
+  execute_process(COMMAND "${GAINGEN}" --version RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT status EQUAL 0 OR NOT out STREQUAL "gaingen ${VERSION}\n" OR NOT err STREQUAL "")
+    message(FATAL_ERROR "gaingen --version: exit ${status}, stdout \"${out}\", stderr \"${err}\"")
   endif()
 elseif(CASE STREQUAL "hinf")
   # controller.design = "hinf": design.json carries hinf.* (design.md 2.3) and the flown gain is the

@@ -4,6 +4,9 @@ foreach(case vallado-7-5 curtis-5-2 retrograde-quarter multi-revolution bad-inpu
     COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/lambert_cli_test.py" "$<TARGET_FILE:hostsim>" ${case})
 endforeach()
 
+add_test(NAME hostsim.version_cli
+  COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/version_cli_test.py" "$<TARGET_FILE:hostsim>" "${PROJECT_VERSION}")
+
 foreach(case bad-input infeasible outputs deterministic q31 golden)
   add_test(NAME hostsim.run_cli.${case}
     COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/run_cli_test.py" "$<TARGET_FILE:hostsim>" "${PROJECT_SOURCE_DIR}"

@@ -15,10 +15,11 @@
 
 #include "srpctl/gaingen/design.hpp"
 #include "srpctl/gaingen/quantize.hpp"
+#include "srpctl/version.hpp"
 
 namespace srpctl::gaingen {
 
-inline constexpr const char* kGeneratorVersion = "0.1.0";
+inline constexpr const char* kGeneratorVersion = SRPCTL_VERSION_STRING;
 
 struct EmitInput {
   const mission::Mission& mission;

@@ -1,0 +1,39 @@
+# cmake --install of the host build (docs/integration.md): a relocatable prefix,
+#   include/srpctl/{firmware,link,version.hpp}      the header-only firmware and link protocol
+#   bin/{gaingen,hostsim}                            the host tools
+#   share/srpctl/report/make_report.py               hostsim's run-time data (found from its executable)
+#   share/srpctl/platform/                           platform sources, compiled by each consumer for its target
+#   share/srpctl/toolchains/                         the toolchain files
+#   lib/cmake/srpctl/                                the package: srpctlConfig.cmake, its version, exported
+#                                                    targets and SrpctlTargets.cmake's functions
+# Every installed path is relative to the prefix; no file names the source or build tree.
+include(CMakePackageConfigHelpers)
+
+set(SRPCTL_INSTALL_PLATFORMDIR "${SRPCTL_INSTALL_DATADIR}/platform")
+set(SRPCTL_INSTALL_TOOLCHAINSDIR "${SRPCTL_INSTALL_DATADIR}/toolchains")
+
+install(TARGETS srpctl_firmware srpctl_link EXPORT srpctl-targets)
+install(TARGETS gaingen hostsim EXPORT srpctl-targets RUNTIME DESTINATION "${SRPCTL_INSTALL_BINDIR}")
+install(EXPORT srpctl-targets NAMESPACE srpctl:: DESTINATION "${SRPCTL_INSTALL_CMAKEDIR}" FILE srpctl-targets.cmake)
+
+install(DIRECTORY "${PROJECT_SOURCE_DIR}/firmware/include/srpctl/" DESTINATION "${SRPCTL_INSTALL_INCLUDEDIR}/srpctl"
+        PATTERN "*.in" EXCLUDE)
+install(FILES "${CMAKE_BINARY_DIR}/include/srpctl/version.hpp" DESTINATION "${SRPCTL_INSTALL_INCLUDEDIR}/srpctl")
+
+install(FILES "${PROJECT_SOURCE_DIR}/hostsim/report/make_report.py" DESTINATION "${SRPCTL_INSTALL_DATADIR}/report")
+install(DIRECTORY "${PROJECT_SOURCE_DIR}/firmware/platform/" DESTINATION "${SRPCTL_INSTALL_PLATFORMDIR}")
+file(GLOB toolchains CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/toolchains/*.cmake")
+install(FILES ${toolchains} DESTINATION "${SRPCTL_INSTALL_TOOLCHAINSDIR}")
+
+configure_package_config_file("${CMAKE_CURRENT_LIST_DIR}/srpctlConfig.cmake.in"
+  "${CMAKE_BINARY_DIR}/package/srpctlConfig.cmake"
+  INSTALL_DESTINATION "${SRPCTL_INSTALL_CMAKEDIR}"
+  PATH_VARS SRPCTL_INSTALL_PLATFORMDIR SRPCTL_INSTALL_TOOLCHAINSDIR
+  NO_CHECK_REQUIRED_COMPONENTS_MACRO)
+# ARCH_INDEPENDENT: the host prefix serves 32-bit targets too (the firmware is header-only, the tools run
+# on the build host), so the version check must not compare CMAKE_SIZEOF_VOID_P.
+write_basic_package_version_file("${CMAKE_BINARY_DIR}/package/srpctlConfigVersion.cmake"
+  VERSION "${PROJECT_VERSION}" COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
+install(FILES "${CMAKE_BINARY_DIR}/package/srpctlConfig.cmake" "${CMAKE_BINARY_DIR}/package/srpctlConfigVersion.cmake"
+              "${CMAKE_CURRENT_LIST_DIR}/SrpctlTargets.cmake"
+        DESTINATION "${SRPCTL_INSTALL_CMAKEDIR}")

@@ -1,0 +1,22 @@
+# The installed package (docs/integration.md): cmake --install of this build into a temporary prefix, no
+# installed file naming the source or build tree, the prefix moved elsewhere and still working (tools,
+# report data), and a consumer project (consumer/) built against it natively and cross for Cortex-M4F,
+# run under QEMU. Not in the sanitized build: the package is the same there, only slower.
+if(SRPCTL_SANITIZE)
+  return()
+endif()
+
+set(work "${CMAKE_CURRENT_BINARY_DIR}/work")
+set(common "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}" "-DBUILD_DIR=${CMAKE_BINARY_DIR}" "-DWORK=${work}"
+           "-DVERSION=${PROJECT_VERSION}" "-DCONSUMER=${CMAKE_CURRENT_SOURCE_DIR}/consumer"
+           "-DMISSION=${PROJECT_SOURCE_DIR}/missions/paper.toml")
+
+add_test(NAME install.relocated_prefix
+  COMMAND "${CMAKE_COMMAND}" ${common} -DCASE=relocated_prefix -P "${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake")
+set_tests_properties(install.relocated_prefix PROPERTIES FIXTURES_SETUP srpctl_installed LABELS install)
+
+foreach(case consumer.host consumer.cortex-m4f)
+  add_test(NAME install.${case}
+    COMMAND "${CMAKE_COMMAND}" ${common} -DCASE=${case} -P "${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake")
+  set_tests_properties(install.${case} PROPERTIES FIXTURES_REQUIRED srpctl_installed LABELS install)
+endforeach()
