@@ -20,3 +20,10 @@ foreach(case consumer.host consumer.cortex-m4f)
     COMMAND "${CMAKE_COMMAND}" ${common} -DCASE=${case} -P "${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake")
   set_tests_properties(install.${case} PROPERTIES FIXTURES_REQUIRED srpctl_installed LABELS install)
 endforeach()
+# The cross consumer needs the Arm toolchain and QEMU (toolchains/install-debian-packages.sh); without
+# them the test is reported as disabled, not passed.
+find_program(SRPCTL_ARM_NONE_EABI_GXX arm-none-eabi-g++)
+find_program(SRPCTL_QEMU_SYSTEM_ARM qemu-system-arm)
+if(NOT SRPCTL_ARM_NONE_EABI_GXX OR NOT SRPCTL_QEMU_SYSTEM_ARM)
+  set_tests_properties(install.consumer.cortex-m4f PROPERTIES DISABLED TRUE)
+endif()

@@ -33,7 +33,7 @@ function(build_consumer dir_var toolchain)
   run(out "${CMAKE_COMMAND}" -S "${CONSUMER}" -B "${dir}" -G Ninja -DCMAKE_BUILD_TYPE=Release
       "-DCMAKE_TOOLCHAIN_FILE=${prefix}/share/srpctl/toolchains/${toolchain}.cmake" "-DCMAKE_PREFIX_PATH=${prefix}"
       "-DSRPCTL_CONSUMER_MISSION=${MISSION}")
-  run(out "${CMAKE_COMMAND}" --build "${dir}")
+  run(out "${CMAKE_COMMAND}" --build "${dir}" --parallel 2)  # a share of the 2 cores, beside other tests
   # The package found is the moved prefix, the gaingen run is its own, the platform compiled from its sources.
   file(STRINGS "${dir}/CMakeCache.txt" found REGEX "^srpctl_DIR:")
   if(NOT found STREQUAL "srpctl_DIR:PATH=${prefix}/lib/cmake/srpctl")
