@@ -14,28 +14,12 @@
 #   srpctl_NAME_sil    MODULE     (native builds) the C entry point as a shared object, for hostsim --firmware
 # and, with PIL_STEPS and tests enabled, the processor-in-the-loop tests of every emitted arithmetic (golden
 # traces recorded by hostsim on the host, replayed on this build's target; docs/trace-format.md). gaingen
-# and hostsim are this build's own targets in a native srpctl build, otherwise the host tools named by
-# SRPCTL_GAINGEN and SRPCTL_HOSTSIM (a cross build of srpctl: the host preset's; a consumer: the package's).
+# and hostsim are the native tools of srpctl_native_tool (SrpctlTargets.cmake): this build's own, the host
+# preset's in srpctl's cross builds, the package's host binaries in a consumer.
 # HIL_STEPS: the mission's samples (its horizon), the most a HIL test may ask of it (tests/hil).
 # Editing the mission file reruns gaingen and rebuilds what depends on it, nothing more.
 
 set(SRPCTL_MISSION_MODULE_DIR "${CMAKE_CURRENT_LIST_DIR}")
-
-# Sets `command_var` to the host tool `tool` (gaingen or hostsim) to run at build time, `depends_var` to
-# what a custom command running it depends on.
-function(srpctl_host_tool tool command_var depends_var)
-  string(TOUPPER "${tool}" upper)
-  if(TARGET ${tool} AND NOT CMAKE_CROSSCOMPILING)
-    set(${command_var} "$<TARGET_FILE:${tool}>" PARENT_SCOPE)
-    set(${depends_var} ${tool} PARENT_SCOPE)
-  elseif(SRPCTL_${upper} AND EXISTS "${SRPCTL_${upper}}")
-    set(${command_var} "${SRPCTL_${upper}}" PARENT_SCOPE)
-    set(${depends_var} "${SRPCTL_${upper}}" PARENT_SCOPE)
-  else()
-    message(FATAL_ERROR "srpctl: no host ${tool} (SRPCTL_${upper} is \"${SRPCTL_${upper}}\"); build srpctl's host "
-                        "preset first or point SRPCTL_${upper} at a native ${tool}")
-  endif()
-endfunction()
 
 function(srpctl_add_mission)
   cmake_parse_arguments(ARG "NO_PROGRAMS" "NAME;MISSION;PIL_STEPS;PIL_FAULTS;HIL_STEPS" "PIL_REQUIRE;PIL_FAULTS_REQUIRE" ${ARGN})
@@ -54,7 +38,7 @@ function(srpctl_add_mission)
   set(gen "${dir}/include/srpctl/gains")
   # Relative to the top source dir, so the banner (which names the file) is the same in every checkout.
   file(RELATIVE_PATH mission_rel "${CMAKE_SOURCE_DIR}" "${mission}")
-  srpctl_host_tool(gaingen gaingen gaingen_dep)
+  srpctl_native_tool(gaingen gaingen gaingen_dep)
   add_custom_command(OUTPUT "${gen}/${name}.hpp" "${gen}/${name}.h" "${gen}/${name}.cpp" "${gen}/design.json"
     COMMAND "${gaingen}" design "${mission_rel}" --out "${gen}" --stem ${name} --identifier ${name} --quiet
     DEPENDS "${mission}" ${gaingen_dep}
@@ -124,7 +108,7 @@ endfunction()
 # required statuses prove that the trace reaches the paths it is meant to (rejections, degradation,
 # saturation, norm limit).
 function(srpctl_add_pil_tests name mission steps faults require faults_require)
-  srpctl_host_tool(hostsim hostsim hostsim_dep)
+  srpctl_native_tool(hostsim hostsim hostsim_dep)
   foreach(arith IN ITEMS double float q31)
     foreach(variant IN ITEMS closed-loop faults)
       set(out "${CMAKE_BINARY_DIR}/pil/${name}-${arith}-${variant}")
