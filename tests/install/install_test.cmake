@@ -3,9 +3,9 @@
 #                             contains SOURCE_DIR or BUILD_DIR; the prefix is moved to WORK/moved/srpctl;
 #                             there gaingen --version, hostsim --version, gaingen design and hostsim run +
 #                             report (the report script found from hostsim's executable) work
-#   CASE=consumer.host        consumer/ configured and built with Ninja against the moved prefix with the
-#                             installed host toolchain file, run: exit 0
-#   CASE=consumer.cortex-m4f  the same with the installed cortex-m4f toolchain file (cross), the image run
+#   CASE=example.host         CONSUMER (examples/flight-app) configured and built with Ninja against the moved
+#                             prefix with the installed host toolchain file, its programs run: exit 0
+#   CASE=example.cortex-m4f   the same with the installed cortex-m4f toolchain file (cross), the images run
 #                             under qemu-system-arm -M mps2-an386: exit 0
 #   cmake -DSOURCE_DIR=... -DBUILD_DIR=... -DWORK=dir -DVERSION=x.y.z -DCONSUMER=... -DMISSION=... -DCASE=...
 #         -P install_test.cmake
@@ -26,13 +26,12 @@ function(literal_regex out_var path)
   set(${out_var} "${escaped}" PARENT_SCOPE)
 endfunction()
 
-# Configures, builds and returns the build directory of consumer/ for a toolchain file of the prefix.
+# Configures, builds and returns the build directory of CONSUMER for a toolchain file of the prefix.
 function(build_consumer dir_var toolchain)
   set(dir "${WORK}/consumer-${toolchain}")
   file(REMOVE_RECURSE "${dir}")
   run(out "${CMAKE_COMMAND}" -S "${CONSUMER}" -B "${dir}" -G Ninja -DCMAKE_BUILD_TYPE=Release
-      "-DCMAKE_TOOLCHAIN_FILE=${prefix}/share/srpctl/toolchains/${toolchain}.cmake" "-DCMAKE_PREFIX_PATH=${prefix}"
-      "-DSRPCTL_CONSUMER_MISSION=${MISSION}")
+      "-DCMAKE_TOOLCHAIN_FILE=${prefix}/share/srpctl/toolchains/${toolchain}.cmake" "-DCMAKE_PREFIX_PATH=${prefix}")
   run(out "${CMAKE_COMMAND}" --build "${dir}" --parallel 2)  # a share of the 2 cores, beside other tests
   # The package found is the moved prefix, the gaingen run is its own, the platform compiled from its sources.
   file(STRINGS "${dir}/CMakeCache.txt" found REGEX "^srpctl_DIR:")
@@ -100,16 +99,20 @@ if(CASE STREQUAL "relocated_prefix")
     message(FATAL_ERROR "hostsim report wrote no report.html")
   endif()
   message(STATUS "${count} files installed, none naming the source or build tree; moved prefix works")
-elseif(CASE STREQUAL "consumer.host")
+elseif(CASE STREQUAL "example.host")
   build_consumer(dir host-gcc)
-  run(out "${dir}/consumer")
-  message(STATUS "${out}")
-elseif(CASE STREQUAL "consumer.cortex-m4f")
+  foreach(program flight_cpp flight_c)
+    run(out "${dir}/${program}")
+    message(STATUS "${out}")
+  endforeach()
+elseif(CASE STREQUAL "example.cortex-m4f")
   build_consumer(dir cortex-m4f)
-  # The cortex-m4f preset's emulator (CMakePresets.json); semihosting carries the exit status.
-  run(out qemu-system-arm -M mps2-an386 -nographic -monitor none -serial none
-      -semihosting-config enable=on,target=native -kernel "${dir}/consumer.elf")
-  message(STATUS "${out}")
+  # The cortex-m4f preset's emulator (CMakePresets.json); semihosting carries the exit status and the console.
+  foreach(program flight_cpp flight_c)
+    run(out qemu-system-arm -M mps2-an386 -nographic -monitor none -serial none
+        -semihosting-config enable=on,target=native -kernel "${dir}/${program}.elf")
+    message(STATUS "${out}")
+  endforeach()
 else()
   message(FATAL_ERROR "unknown CASE ${CASE}")
 endif()
