@@ -9,5 +9,5 @@ add_library(srpctl_mission
   src/atomic_file.cpp)
 add_library(srpctl::mission ALIAS srpctl_mission)
 target_include_directories(srpctl_mission PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
-target_link_libraries(srpctl_mission PUBLIC Eigen3::Eigen PRIVATE tomlplusplus::tomlplusplus)
+target_link_libraries(srpctl_mission PUBLIC Eigen3::Eigen PRIVATE tomlplusplus::tomlplusplus srpctl::firmware srpctl::link)
 srpctl_host_target(srpctl_mission)

@@ -20,6 +20,8 @@
 #include <toml++/toml.h>
 
 #include "srpctl/mission/input_error.hpp"
+#include "srpctl/firmware/controller.hpp"
+#include "srpctl/link/messages.hpp"
 
 namespace srpctl::mission {
 namespace {
@@ -442,6 +444,15 @@ void read_plant_section(const std::filesystem::path& file, const toml::table& ro
     p.G = G->value;
   }
   m.dimensions = {n, p.B.cols(), p.C.rows(), p.G.cols()};
+  // What the firmware allows (its step and the HIL link of version 1), refused here rather than as a
+  // compile error in the generated code.
+  if (p.B.cols() > static_cast<Eigen::Index>(fw::kMaxIeeeInputs))
+    s.fail("B", *B, "has " + std::to_string(p.B.cols()) + " columns (inputs); expected at most " +
+                        std::to_string(fw::kMaxIeeeInputs) + ", the most the firmware step takes (" +
+                        std::to_string(fw::kMaxQInputs) + " in q31)");
+  if (p.C.rows() > static_cast<Eigen::Index>(link::kMaxOutputs))
+    s.fail("C", *C, "has " + std::to_string(p.C.rows()) + " rows (outputs); expected at most " +
+                        std::to_string(link::kMaxOutputs) + ", the most the firmware's HIL link carries (docs/protocol.md)");
 }
 
 void read_controller_section(const std::filesystem::path& file, const toml::table& root, Mission& m) {
@@ -504,6 +515,11 @@ void read_observer_section(const std::filesystem::path& file, const toml::table&
   if (const auto disturbance = s.boolean("disturbance")) o.disturbance = disturbance->value;
   const Eigen::Index n = m.dimensions.states;
   const Eigen::Index count = n + (o.disturbance ? m.dimensions.disturbances : 0);
+  if (count > static_cast<Eigen::Index>(link::kMaxStates))
+    s.fail("disturbance", s.header(), "gives " + std::to_string(count) + " estimate states (" + std::to_string(n) +
+                                          " plant" + (o.disturbance ? " + " + std::to_string(m.dimensions.disturbances) + " disturbance" : "") +
+                                          "); expected at most " + std::to_string(link::kMaxStates) +
+                                          ", the most the firmware's HIL link carries (docs/protocol.md)");
   const std::string why = o.disturbance ? std::to_string(n) + " plant states + " +
                                               std::to_string(m.dimensions.disturbances) +
                                               " disturbance states, as disturbance = true"
@@ -825,6 +841,9 @@ void read_firmware_section(const std::filesystem::path& file, const toml::table&
   out.command_range = range("command_range", dims.inputs, "one per input", "[m/s^2]");
   out.disturbance_range = range("disturbance_range", dims.disturbances, "one per column of G", "[m/s^2]");
   const bool q31 = std::find(out.arithmetics.begin(), out.arithmetics.end(), Arithmetic::q31) != out.arithmetics.end();
+  if (q31 && dims.inputs > static_cast<Eigen::Index>(fw::kMaxQInputs))
+    s.fail("arithmetics", s.header(), "lists \"q31\" for a plant of " + std::to_string(dims.inputs) + " inputs; expected at most " +
+                                          std::to_string(fw::kMaxQInputs) + " inputs in q31 (the norm limit's sum), or no \"q31\"");
   if (q31) {
     const char* state_key = physical ? "position_error_range" : "state_error_range";
     if (!out.state_error_range) s.fail_missing(state_key, "declared signal ranges, as \"q31\" is emitted");

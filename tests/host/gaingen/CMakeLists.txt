@@ -25,6 +25,7 @@ endforeach()
 # issue 3's "Bad input (a test for each)", one process run each (cli_errors_test.cmake).
 foreach(case missing-file unreadable-file file-of-100-MB not-toml unknown-key wrong-type zero-sample-time
              negative-sample-time zero-mass negative-mass zero-area negative-area non-square-A mismatched-dimensions
+             more-inputs-than-the-firmware-takes q31-with-four-inputs
              Q-not-positive-semidefinite R-not-positive-definite nan inf-in-matrix minus-inf-in-vector unstable-pole
              poles-not-in-conjugate-pairs pole-repeated-beyond-rank-B uncontrollable-plant undetectable-plant
              gamma-not-attainable)

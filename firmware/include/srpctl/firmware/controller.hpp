@@ -113,6 +113,11 @@ struct StepCounters {
   std::uint32_t resets = 0;
 };
 
+/// The most commands the step takes: the norm limit sums NU squares of up to 2^62 in uint64 in fixed
+/// point (so 3), and scales through sqrt_1_to_4 in IEEE (so 4). gaingen refuses larger plants up front.
+inline constexpr std::size_t kMaxQInputs = 3;
+inline constexpr std::size_t kMaxIeeeInputs = 4;
+
 template <typename Formats, std::size_t NX, std::size_t ND, std::size_t NU, std::size_t NY>
 class ObserverController {
  public:
@@ -122,7 +127,7 @@ class ObserverController {
   using Command = typename Formats::Command;
   static constexpr std::size_t N = NX + ND;
 
-  static_assert(NU <= (is_q_v<Command> ? 3u : 4u),
+  static_assert(NU <= (is_q_v<Command> ? kMaxQInputs : kMaxIeeeInputs),
                 "ObserverController: the norm limit handles NU <= 3 commands in fixed point (NU squares of up to "
                 "2^62 summed in uint64) and NU <= 4 in IEEE (sqrt_1_to_4)");
 
