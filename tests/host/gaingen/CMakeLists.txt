@@ -34,3 +34,10 @@ foreach(case missing-file unreadable-file file-of-100-MB not-toml unknown-key wr
             "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-error-${case}" -DCASE=${case}
             -P "${CMAKE_CURRENT_SOURCE_DIR}/cli_errors_test.cmake")
 endforeach()
+
+# The generated header refuses another major version of srpctl.
+add_test(NAME gaingen.header_refuses_another_major_version
+  COMMAND "${CMAKE_COMMAND}" "-DCXX=${CMAKE_CXX_COMPILER}"
+          "-DHEADER=${CMAKE_BINARY_DIR}/srpctl-missions/paper/include/srpctl/gains/paper.hpp"
+          "-DINCLUDES=${PROJECT_SOURCE_DIR}/firmware/include|${CMAKE_BINARY_DIR}/include" "-DMAJOR=${PROJECT_VERSION_MAJOR}"
+          "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/major-version" -P "${CMAKE_CURRENT_SOURCE_DIR}/major_version_test.cmake")

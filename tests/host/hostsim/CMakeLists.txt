@@ -7,10 +7,11 @@ endforeach()
 add_test(NAME hostsim.version_cli
   COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/version_cli_test.py" "$<TARGET_FILE:hostsim>" "${PROJECT_VERSION}")
 
-foreach(case bad-input infeasible outputs deterministic q31 golden)
+foreach(case bad-input infeasible outputs deterministic q31 golden cache firmware)
   add_test(NAME hostsim.run_cli.${case}
     COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/run_cli_test.py" "$<TARGET_FILE:hostsim>" "${PROJECT_SOURCE_DIR}"
-            "${CMAKE_CURRENT_BINARY_DIR}/run-${case}" ${case})
+            "${CMAKE_CURRENT_BINARY_DIR}/run-${case}" ${case} "$<TARGET_FILE:srpctl_paper_sil>"
+            "$<TARGET_FILE:srpctl_leo_cubesat_sil>")
 endforeach()
 
 add_executable(hostsim_tests random_test.cpp simulate_test.cpp montecarlo_test.cpp)

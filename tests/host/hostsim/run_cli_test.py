@@ -11,11 +11,12 @@ import subprocess
 import sys
 
 HOSTSIM, SOURCE, WORK, CASE = sys.argv[1:5]
+EXTRA = sys.argv[5:]  # case "firmware": the paper mission's module built by srpctl_add_mission, then another one
 PAPER = os.path.join(SOURCE, "missions", "paper.toml")
 
 
-def run(*args):
-    return subprocess.run([HOSTSIM, "run", *args], capture_output=True, text=True, timeout=120)
+def run(*args, env=None, command="run"):
+    return subprocess.run([HOSTSIM, command, *args], capture_output=True, text=True, timeout=120, env=env)
 
 
 def fresh(name):
@@ -177,6 +178,13 @@ elif CASE == "q31":
         expect(run(mine, "--out", d, "--arith", arith, "--method", "observer-lqr-dob", "--steps", "120"), 0)
         m = json.load(open(os.path.join(d, "metrics.json")))["observer-lqr-dob"]
         assert m["arithmetic"] == arith and m["gains"].startswith("firmware step compiled"), m
+    # ... and a Monte Carlo campaign of it in q31.
+    d = fresh("my-sat-montecarlo")
+    r = run(mine, "--runs", "4", "--seed", "1", "--arith", "q31", "--method", "observer-lqr-dob", "--jobs", "2", "--out", d,
+            command="montecarlo")
+    expect(r, 0)
+    rows = open(os.path.join(d, "runs.csv")).read().splitlines()
+    assert len(rows) == 5 and all(row.split(",")[2] in ("ok", "saturated") for row in rows[1:]), rows  # flown, none failed
 elif CASE == "golden":
     # The golden trace holds exactly what the firmware was given and answered (docs/trace-format.md),
     # checked against the CSV of the same run, a run without faults, and an independent FNV-1a.
@@ -251,7 +259,59 @@ elif CASE == "golden":
     every = fresh("golden-all")
     expect(run(path, "--out", every, "--steps", "20", "--golden"), 0)
     traces = sorted(n for n in os.listdir(every) if n.endswith(".trace"))
-    assert traces == ["paper-%s-double.trace" % m for m in ["lqr", "observer", "observer-lqr", "observer-lqr-dob"]] or \
-        traces == sorted(["%s-double.trace" % m for m in ["lqr", "observer", "observer-lqr", "observer-lqr-dob", "hinf"]]), traces
+    assert traces == sorted(["%s-double.trace" % m for m in ["lqr", "observer", "observer-lqr", "observer-lqr-dob", "hinf"]]), traces
+elif CASE == "cache":
+    # The firmware cache (firmware_module.hpp): a cold run says it compiles and where; a warm one is silent;
+    # a corrupt entry (its module's SHA-256 differs) is rebuilt, never loaded; an unwritable cache is exit 1
+    # with the directory named, nothing written.
+    short = mission("short.toml", [("R = [1.0, 1.0]", "R = [1.5, 1.0]")])
+    cache = fresh("cache")
+    env = dict(os.environ, SRPCTL_CACHE_DIR=cache)
+    args = ["--out", fresh("cache-out"), "--method", "observer-lqr-dob", "--arith", "q31", short]
+    r = run(*args, env=env)
+    expect(r, 0, r"hostsim: compiling the firmware step of paper \(.*\): " + re.escape(cache) + r"/sil/[0-9a-f]{64}")
+    entries = [e for e in os.listdir(os.path.join(cache, "sil")) if not e.startswith(".")]
+    assert len(entries) == 1, entries  # no temporary directory left behind
+    reference = files(args[1])
+    args[1] = fresh("cache-warm")
+    r = run(*args, env=env)
+    expect(r, 0)
+    assert "compiling" not in r.stderr, r.stderr
+    assert files(args[1]) == reference
+    module = os.path.join(cache, "sil", entries[0], "module.so")
+    with open(module, "r+b") as f:  # one byte of the module changed
+        f.seek(4096)
+        b = f.read(1)
+        f.seek(4096)
+        f.write(bytes([b[0] ^ 0xFF]))
+    args[1] = fresh("cache-corrupt")
+    r = run(*args, env=env)
+    expect(r, 0, r"the cache entry .* is corrupt \(its module's SHA-256 differs\); rebuilding it")
+    assert files(args[1]) == reference
+    blocked = os.path.join(WORK, "not-a-directory")
+    open(blocked, "w").write("a file where the cache directory would be\n")
+    args[1] = fresh("cache-unwritable")
+    r = run(*args, env=dict(os.environ, SRPCTL_CACHE_DIR=os.path.join(blocked, "cache")))
+    expect(r, 1, r"cannot create the firmware cache " + re.escape(os.path.join(blocked, "cache", "sil")) + r".*SRPCTL_CACHE_DIR")
+    expect_nothing_written(args[1])
+elif CASE == "firmware":
+    # --firmware: the mission's firmware as a user's project builds it (srpctl_add_mission's srpctl_<name>_sil)
+    # flies the same bits as the step hostsim compiles; a module of another mission is refused (exit 2).
+    paper_module, other_module = EXTRA
+    a, b = fresh("fw-compiled"), fresh("fw-user")
+    common = ["--method", "observer-lqr-dob", "--arith", "q31", "--steps", "400", PAPER]
+    expect(run("--out", a, *common), 0)
+    expect(run("--out", b, "--firmware", paper_module, *common), 0)
+    fa, fb = files(a), files(b)
+    assert fa["observer-lqr-dob.csv"] == fb["observer-lqr-dob.csv"]
+    assert json.loads(fb["metrics.json"])["observer-lqr-dob"]["gains"].startswith("firmware step " + paper_module)
+    c = fresh("fw-other")
+    r = run("--out", c, "--firmware", other_module, "--firmware-name", "paper", *common)
+    expect(r, 2, r"has no srpctl_paper_info\(\)")
+    r = run("--out", c, "--firmware", other_module, "--firmware-name", "leo_cubesat", *common)
+    expect(r, 2, r"flies other tables than this mission's design: its tables of mission \"leo-cubesat\"")
+    expect_nothing_written(c)
+    r = run("--out", c, "--firmware", paper_module, "--method", "lqr", PAPER)
+    expect(r, 2, r"--firmware flies the mission's own design \(method observer-lqr-dob\), not lqr")
 else:
     sys.exit("unknown case " + CASE)
