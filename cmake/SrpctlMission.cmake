@@ -16,7 +16,8 @@
 # traces recorded by hostsim on the host, replayed on this build's target; docs/trace-format.md). gaingen
 # and hostsim are the native tools of srpctl_native_tool (SrpctlTargets.cmake): this build's own, the host
 # preset's in srpctl's cross builds, the package's host binaries in a consumer.
-# HIL_STEPS: the mission's samples (its horizon), the most a HIL test may ask of it (tests/hil).
+# PIL_STEPS ALL: the whole horizon. HIL_STEPS: the mission's samples (its horizon), the most a HIL test may
+# ask of it (tests/hil; ALL: always the whole horizon).
 # Editing the mission file reruns gaingen and rebuilds what depends on it, nothing more.
 
 set(SRPCTL_MISSION_MODULE_DIR "${CMAKE_CURRENT_LIST_DIR}")
@@ -109,6 +110,10 @@ endfunction()
 # saturation, norm limit).
 function(srpctl_add_pil_tests name mission steps faults require faults_require)
   srpctl_native_tool(hostsim hostsim hostsim_dep)
+  set(steps_args --steps ${steps})
+  if(steps STREQUAL "ALL")
+    set(steps_args)  # the mission's whole horizon
+  endif()
   foreach(arith IN ITEMS double float q31)
     foreach(variant IN ITEMS closed-loop faults)
       set(out "${CMAKE_BINARY_DIR}/pil/${name}-${arith}-${variant}")
@@ -124,7 +129,7 @@ function(srpctl_add_pil_tests name mission steps faults require faults_require)
       endif()
       add_custom_command(OUTPUT "${trace}.trace" "${trace}.expected"
         COMMAND "${CMAKE_COMMAND}" -E make_directory "${CMAKE_BINARY_DIR}/pil"
-        COMMAND "${hostsim}" run "${mission}" --method observer-lqr-dob --arith ${arith} --steps ${steps}
+        COMMAND "${hostsim}" run "${mission}" --method observer-lqr-dob --arith ${arith} ${steps_args}
                 ${fault_args} --golden --out "${out}" > "${out}.log"
         DEPENDS "${mission}" ${hostsim_dep}
         COMMENT "hostsim run --golden: ${name} ${arith} ${variant}"

@@ -13,3 +13,5 @@ set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE ONLY)
 set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE BOTH)
 set(CMAKE_CXX_FLAGS_INIT "-ffp-contract=off")
 set(CMAKE_C_FLAGS_INIT "-ffp-contract=off")
+# The emulator test programs run under, with the target tree for the dynamic loader.
+set(CMAKE_CROSSCOMPILING_EMULATOR "qemu-aarch64;-L;/usr/aarch64-linux-gnu")

@@ -7,3 +7,6 @@ set(CMAKE_TRY_COMPILE_TARGET_TYPE STATIC_LIBRARY)
 set(SRPCTL_CPU_FLAGS "-mcpu=cortex-m7 -mthumb -mfpu=fpv5-d16 -mfloat-abi=hard")
 set(CMAKE_CXX_FLAGS_INIT "${SRPCTL_CPU_FLAGS} -ffp-contract=off")
 set(CMAKE_C_FLAGS_INIT "${SRPCTL_CPU_FLAGS} -ffp-contract=off")
+# The emulator test programs run under: the MPS2 FPGA image with a Cortex-M7, semihosting for the
+# console, the exit status and files.
+set(CMAKE_CROSSCOMPILING_EMULATOR "qemu-system-arm;-M;mps2-an500;-nographic;-monitor;none;-serial;none;-semihosting-config;enable=on,target=native;-kernel")

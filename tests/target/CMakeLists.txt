@@ -55,16 +55,16 @@ srpctl_add_mission(NAME lag_axis MISSION missions/lag-axis.toml HIL_STEPS 201
   PIL_FAULTS "30:nan,40:inf,60-75:drop,100:set=1e3,120:offset=5"
   PIL_FAULTS_REQUIRE rejection=1 rejection=2 rejection=3 degraded)
 
-# The step from each shipped mission's generated tables, every emitted arithmetic, through faults.
+# The step from each declared mission's generated tables, every emitted arithmetic, through faults.
 function(srpctl_loop_digest name image)
   add_executable(${image} loop_digest.cpp)
   target_link_libraries(${image} PRIVATE srpctl_${name}_program)
   srpctl_target_program(${image})
 endfunction()
-foreach(name IN ITEMS paper leo_cubesat explicit_example lag_axis)
+get_property(missions GLOBAL PROPERTY SRPCTL_MISSIONS)  # every declared mission (srpctl_add_mission)
+foreach(name IN LISTS missions)
   srpctl_loop_digest(${name} loop_digest_${name})
-  string(REPLACE "_" "-" mission "${name}")
-  add_test(NAME target.loop_digest.${mission}
+  add_test(NAME target.loop_digest.${name}
     COMMAND "${CMAKE_COMMAND}" "-DEMULATOR=${emulator}" "-DPROGRAM=$<TARGET_FILE:loop_digest_${name}>"
             "-DOUTPUT=${SRPCTL_DIGEST_DIR}/loop_${name}.txt" -P "${capture}")
 endforeach()

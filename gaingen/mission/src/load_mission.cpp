@@ -809,6 +809,10 @@ void read_firmware_section(const std::filesystem::path& file, const toml::table&
       }
       out.arithmetics.push_back(*kind);
     }
+    // double is always emitted: the design the other arithmetics are judged against, and the model the
+    // firmware's own tests and examples fly (docs/mission-format.md).
+    if (std::find(out.arithmetics.begin(), out.arithmetics.end(), Arithmetic::float64) == out.arithmetics.end())
+      out.arithmetics.insert(out.arithmetics.begin(), Arithmetic::float64);
   }
   const PlantDimensions& dims = m.dimensions;
   const auto range = [&](std::string_view key, Eigen::Index length, const std::string& meaning, const std::string& unit) {

@@ -205,6 +205,8 @@ TEST_CASE("declared ranges make the per-signal vectors", "[mission]") {
   CHECK(*m.firmware.state_error_range == (Eigen::VectorXd(4) << 100.0, 100.0, 1.0, 2.0).finished());
   CHECK(*m.firmware.output_error_range == Eigen::VectorXd::Constant(2, 100.0));
   CHECK(*m.firmware.command_range == Eigen::VectorXd::Constant(2, 0.05));
+  // double, the reference design, is emitted although only q31 is asked for.
+  CHECK(m.firmware.arithmetics == std::vector<Arithmetic>{Arithmetic::float64, Arithmetic::q31});
 }
 
 TEST_CASE("a position range without a velocity range is rejected", "[mission]") {
