@@ -95,7 +95,9 @@ namespace mission = gains::${name};
   set_property(GLOBAL PROPERTY SRPCTL_MISSION_FILE_${name} "${mission}")
   set_property(GLOBAL PROPERTY SRPCTL_MISSION_HIL_STEPS_${name} "${ARG_HIL_STEPS}")
 
-  if(ARG_PIL_STEPS AND (SRPCTL_BUILD_TESTS OR BUILD_TESTING))
+  # PIL tests whenever PIL_STEPS is given (add_test does nothing without enable_testing), except in a build of
+  # srpctl without tests.
+  if(ARG_PIL_STEPS AND NOT (DEFINED SRPCTL_BUILD_TESTS AND NOT SRPCTL_BUILD_TESTS))
     srpctl_add_pil_tests(${name} "${mission}" "${ARG_PIL_STEPS}" "${ARG_PIL_FAULTS}" "${ARG_PIL_REQUIRE}"
                          "${ARG_PIL_FAULTS_REQUIRE}")
   endif()

@@ -10,9 +10,13 @@ project(srpctl_flight_app LANGUAGES C CXX)
 
 find_package(srpctl 0.2 REQUIRED)
 
+enable_testing()
 # The mission, once: its tables (srpctl_my_sat_gains), C entry point (srpctl_my_sat_c), replay and HIL
-# peer programs (replay_my_sat, hil_my_sat) for this build's target.
-srpctl_add_mission(NAME my_sat MISSION my-sat.toml)
+# peer programs (replay_my_sat, hil_my_sat) for this build's target, and its processor-in-the-loop tests
+# (ctest; golden traces recorded by the package's hostsim, replayed under the toolchain's emulator).
+srpctl_add_mission(NAME my_sat MISSION my-sat.toml
+  PIL_STEPS 300 PIL_FAULTS "40:nan@0,60:inf@2,100-112:drop,150:set=1e3@1"
+  PIL_FAULTS_REQUIRE rejection=1 rejection=2 rejection=3 degraded)
 
 add_executable(flight_cpp flight.cpp)
 target_link_libraries(flight_cpp PRIVATE srpctl_my_sat_gains)

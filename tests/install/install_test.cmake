@@ -4,9 +4,9 @@
 #                             there gaingen --version, hostsim --version, gaingen design and hostsim run +
 #                             report (the report script found from hostsim's executable) work
 #   CASE=example.host         CONSUMER (examples/flight-app) configured and built with Ninja against the moved
-#                             prefix with the installed host toolchain file, its programs run: exit 0
+#                             prefix with the installed host toolchain file, its programs and PIL tests run: exit 0
 #   CASE=example.cortex-m4f   the same with the installed cortex-m4f toolchain file (cross), the images run
-#                             under qemu-system-arm -M mps2-an386: exit 0
+#                             under qemu-system-arm -M mps2-an386, its PIL tests under the toolchain's emulator: exit 0
 #   cmake -DSOURCE_DIR=... -DBUILD_DIR=... -DWORK=dir -DVERSION=x.y.z -DCONSUMER=... -DMISSION=... -DCASE=...
 #         -P install_test.cmake
 set(prefix "${WORK}/moved/srpctl")
@@ -105,6 +105,8 @@ elseif(CASE STREQUAL "example.host")
     run(out "${dir}/${program}")
     message(STATUS "${out}")
   endforeach()
+  run(out "${CMAKE_CTEST_COMMAND}" --test-dir "${dir}" -j2 --output-on-failure --no-tests=error)  # the example's PIL tests
+  message(STATUS "${out}")
 elseif(CASE STREQUAL "example.cortex-m4f")
   build_consumer(dir cortex-m4f)
   # The cortex-m4f preset's emulator (CMakePresets.json); semihosting carries the exit status and the console.
@@ -113,6 +115,9 @@ elseif(CASE STREQUAL "example.cortex-m4f")
         -semihosting-config enable=on,target=native -kernel "${dir}/${program}.elf")
     message(STATUS "${out}")
   endforeach()
+  # The example's PIL tests on the emulated Cortex-M4F (the installed toolchain file names the emulator).
+  run(out "${CMAKE_CTEST_COMMAND}" --test-dir "${dir}" -j2 --output-on-failure --no-tests=error)
+  message(STATUS "${out}")
 else()
   message(FATAL_ERROR "unknown CASE ${CASE}")
 endif()
