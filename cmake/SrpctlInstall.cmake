@@ -40,5 +40,5 @@ write_basic_package_version_file("${CMAKE_BINARY_DIR}/package/srpctlConfigVersio
   VERSION "${PROJECT_VERSION}" COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
 install(FILES "${CMAKE_BINARY_DIR}/package/srpctlConfig.cmake" "${CMAKE_BINARY_DIR}/package/srpctlConfigVersion.cmake"
               "${CMAKE_CURRENT_LIST_DIR}/SrpctlTargets.cmake" "${CMAKE_CURRENT_LIST_DIR}/SrpctlMission.cmake"
-              "${CMAKE_CURRENT_LIST_DIR}/pil_check.py"
+              "${CMAKE_CURRENT_LIST_DIR}/pil_check.py" "${CMAKE_CURRENT_LIST_DIR}/hil_check.cmake"
         DESTINATION "${SRPCTL_INSTALL_CMAKEDIR}")

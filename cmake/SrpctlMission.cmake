@@ -1,7 +1,7 @@
 # One mission, one declaration: everything the verification chain needs from a mission file.
 #
 #   srpctl_add_mission(NAME name MISSION file.toml
-#                      [NO_PROGRAMS] [HIL_STEPS n]
+#                      [NO_PROGRAMS]
 #                      [PIL_STEPS n [PIL_FAULTS spec] [PIL_REQUIRE cond...] [PIL_FAULTS_REQUIRE cond...]])
 #
 # NAME is a C identifier: the C++ namespace srpctl::gains::NAME and the C prefix srpctl_NAME_. It gives
@@ -12,18 +12,18 @@
 #   replay_NAME, hil_NAME         the replay program (docs/trace-format.md) and the HIL peer (docs/protocol.md)
 #                                 of this build's target, in ${CMAKE_BINARY_DIR}/bin (not with NO_PROGRAMS)
 #   srpctl_NAME_sil    MODULE     (native builds) the C entry point as a shared object, for hostsim --firmware
-# and, with PIL_STEPS and tests enabled, the processor-in-the-loop tests of every emitted arithmetic (golden
-# traces recorded by hostsim on the host, replayed on this build's target; docs/trace-format.md). gaingen
+# and, with enable_testing(), the hardware-in-the-loop tests of every emitted arithmetic on this build's target
+# (hil.TARGET.NAME.ARITH) and, with PIL_STEPS, its processor-in-the-loop tests (target.pil.NAME.ARITH.VARIANT:
+# golden traces recorded by hostsim on the host, replayed on this build's target; docs/trace-format.md). gaingen
 # and hostsim are the native tools of srpctl_native_tool (SrpctlTargets.cmake): this build's own, the host
 # preset's in srpctl's cross builds, the package's host binaries in a consumer.
-# PIL_STEPS ALL: the whole horizon. HIL_STEPS: the mission's samples (its horizon), the most a HIL test may
-# ask of it (tests/hil; ALL: always the whole horizon).
+# PIL_STEPS ALL: the whole horizon.
 # Editing the mission file reruns gaingen and rebuilds what depends on it, nothing more.
 
 set(SRPCTL_MISSION_MODULE_DIR "${CMAKE_CURRENT_LIST_DIR}")
 
 function(srpctl_add_mission)
-  cmake_parse_arguments(ARG "NO_PROGRAMS" "NAME;MISSION;PIL_STEPS;PIL_FAULTS;HIL_STEPS" "PIL_REQUIRE;PIL_FAULTS_REQUIRE" ${ARGN})
+  cmake_parse_arguments(ARG "NO_PROGRAMS" "NAME;MISSION;PIL_STEPS;PIL_FAULTS" "PIL_REQUIRE;PIL_FAULTS_REQUIRE" ${ARGN})
   set(name "${ARG_NAME}")
   if(NOT name MATCHES "^[A-Za-z_][A-Za-z0-9_]*$")
     message(FATAL_ERROR "srpctl_add_mission: NAME \"${name}\" must be a C identifier (letters, digits, '_')")
@@ -90,10 +90,8 @@ namespace mission = gains::${name};
   endforeach()
   target_compile_definitions(replay_${name} PRIVATE "SRPCTL_REPLAY_BAREMETAL=$<STREQUAL:${SRPCTL_PLATFORM_KIND},baremetal>")
 
-  # The declared missions, for tests that run over all of them (srpctl's HIL tests).
+  # The declared missions, for tests that run over all of them (srpctl's loop digests).
   set_property(GLOBAL APPEND PROPERTY SRPCTL_MISSIONS ${name})
-  set_property(GLOBAL PROPERTY SRPCTL_MISSION_FILE_${name} "${mission}")
-  set_property(GLOBAL PROPERTY SRPCTL_MISSION_HIL_STEPS_${name} "${ARG_HIL_STEPS}")
 
   # PIL tests whenever PIL_STEPS is given (add_test does nothing without enable_testing), except in a build of
   # srpctl without tests.
@@ -101,25 +99,30 @@ namespace mission = gains::${name};
     srpctl_add_pil_tests(${name} "${mission}" "${ARG_PIL_STEPS}" "${ARG_PIL_FAULTS}" "${ARG_PIL_REQUIRE}"
                          "${ARG_PIL_FAULTS_REQUIRE}")
   endif()
+  if(NOT (DEFINED SRPCTL_BUILD_TESTS AND NOT SRPCTL_BUILD_TESTS))
+    srpctl_add_hil_tests(${name} "${mission}")
+  endif()
 endfunction()
 
-# Processor in the loop (docs/trace-format.md "Golden traces"): hostsim flies the mission's own design
-# closed loop in each arithmetic, with and without the injected sensor faults `faults`, and records every
-# measurement it delivered and every command, status and counter the firmware returned (`hostsim run
-# --golden`, at build time, on the host). The replay program of this build's target replays each trace
-# through that arithmetic's lane and must print the recorded output byte for byte (pil_check.py); the
-# required statuses prove that the trace reaches the paths it is meant to (rejections, degradation,
-# saturation, norm limit).
+# Processor in the loop (docs/trace-format.md "Golden traces"): per arithmetic, with and without the
+# injected sensor faults `faults`, a test records the golden trace of the mission's own design (`hostsim run
+# --method own --golden`, on the host: every measurement delivered, every command, status and counter the
+# firmware returned) and replays it on this build's target through that arithmetic's lane, requiring the
+# recorded output byte for byte (pil_check.py); the required statuses prove that the trace reaches the paths
+# it is meant to (rejections, degradation, saturation, norm limit). An arithmetic the mission does not emit is
+# reported skipped.
 function(srpctl_add_pil_tests name mission steps faults require faults_require)
   srpctl_native_tool(hostsim hostsim hostsim_dep)
   set(steps_args --steps ${steps})
   if(steps STREQUAL "ALL")
     set(steps_args)  # the mission's whole horizon
   endif()
+  set(baremetal)
+  if(SRPCTL_PLATFORM_KIND STREQUAL "baremetal")
+    set(baremetal --baremetal)
+  endif()
   foreach(arith IN ITEMS double float q31)
     foreach(variant IN ITEMS closed-loop faults)
-      set(out "${CMAKE_BINARY_DIR}/pil/${name}-${arith}-${variant}")
-      set(trace "${out}/observer-lqr-dob-${arith}")
       set(fault_args)
       set(conditions "${require}")
       if(variant STREQUAL "faults")
@@ -129,26 +132,63 @@ function(srpctl_add_pil_tests name mission steps faults require faults_require)
         set(fault_args --sensor-faults "${faults}")
         set(conditions "${faults_require}")
       endif()
-      add_custom_command(OUTPUT "${trace}.trace" "${trace}.expected"
-        COMMAND "${CMAKE_COMMAND}" -E make_directory "${CMAKE_BINARY_DIR}/pil"
-        COMMAND "${hostsim}" run "${mission}" --method observer-lqr-dob --arith ${arith} ${steps_args}
-                ${fault_args} --golden --out "${out}" > "${out}.log"
-        DEPENDS "${mission}" ${hostsim_dep}
-        COMMENT "hostsim run --golden: ${name} ${arith} ${variant}"
-        VERBATIM)
-      add_custom_target(pil_golden_${name}_${arith}_${variant} ALL DEPENDS "${trace}.trace" "${trace}.expected")
-      if(SRPCTL_PLATFORM_KIND STREQUAL "baremetal")
-        set(trace_args -append "${trace}.trace ${arith}")
-      else()
-        set(trace_args "${trace}.trace" ${arith})
-      endif()
       set(require_args)
       foreach(condition IN LISTS conditions)
         list(APPEND require_args --require ${condition})
       endforeach()
       add_test(NAME target.pil.${name}.${arith}.${variant}
-        COMMAND /usr/bin/python3 "${SRPCTL_MISSION_MODULE_DIR}/pil_check.py" --expected "${trace}.expected" ${require_args}
-                -- ${CMAKE_CROSSCOMPILING_EMULATOR} "$<TARGET_FILE:replay_${name}>" ${trace_args})
+        COMMAND /usr/bin/python3 "${SRPCTL_MISSION_MODULE_DIR}/pil_check.py" --hostsim "${hostsim}" --mission "${mission}"
+                --arith ${arith} --work "${CMAKE_BINARY_DIR}/pil/${name}-${arith}-${variant}" ${steps_args} ${fault_args}
+                ${baremetal} ${require_args} -- ${CMAKE_CROSSCOMPILING_EMULATOR} "$<TARGET_FILE:replay_${name}>")
+      set_tests_properties(target.pil.${name}.${arith}.${variant} PROPERTIES SKIP_RETURN_CODE 77)
     endforeach()
+  endforeach()
+endfunction()
+
+# hostsim hil's --target for this build's toolchain, and the samples a HIL test flies by default: on the host
+# 10000 (2000 in Debug and sanitizer builds), under emulation fewer, where each step is a round trip through an
+# emulated processor (bench/hil): 200 on the MPS2 boards, 600 under qemu-user. SRPCTL_HIL_STEPS overrides it
+# (empty: the whole horizon).
+function(srpctl_hil_target target_var steps_var)
+  if(NOT CMAKE_CROSSCOMPILING)
+    set(target host)
+    set(steps 10000)
+    if(SRPCTL_SANITIZE OR NOT CMAKE_BUILD_TYPE STREQUAL "Release")
+      set(steps 2000)
+    endif()
+  elseif(SRPCTL_PLATFORM_KIND STREQUAL "baremetal")
+    if(CMAKE_SYSTEM_PROCESSOR MATCHES "m7" OR CMAKE_CXX_FLAGS MATCHES "cortex-m7")
+      set(target cortex-m7)
+    else()
+      set(target cortex-m4f)
+    endif()
+    set(steps 200)
+  elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "aarch64")
+    set(target aarch64)
+    set(steps 600)
+  else()
+    set(target riscv64)
+    set(steps 600)
+  endif()
+  set(SRPCTL_HIL_STEPS "${steps}" CACHE STRING "the most samples a HIL test flies (empty: the whole horizon)")
+  set(${target_var} ${target} PARENT_SCOPE)
+  set(${steps_var} "${SRPCTL_HIL_STEPS}" PARENT_SCOPE)
+endfunction()
+
+# Hardware in the loop (docs/hostsim.md "hostsim hil"): per arithmetic, hostsim flies the mission's own design
+# with the mission's HIL peer of this build's target behind the link, at most SRPCTL_HIL_STEPS samples
+# (srpctl_hil_target), and must agree with software in the loop ("identical over N steps") and write the same
+# CSV as hostsim run (hil_check.cmake). An arithmetic the mission does not emit is reported skipped.
+function(srpctl_add_hil_tests name mission)
+  srpctl_native_tool(hostsim hostsim hostsim_dep)
+  srpctl_hil_target(target steps)
+  foreach(arith IN ITEMS double float q31)
+    add_test(NAME hil.${target}.${name}.${arith}
+      COMMAND "${CMAKE_COMMAND}" "-DHOSTSIM=${hostsim}" "-DMISSION=${mission}" -DMETHOD=own -DARITH=${arith}
+              -DTARGET=${target} "-DIMAGE=$<TARGET_FILE:hil_${name}>" "-DWORK=${CMAKE_BINARY_DIR}/hil/${name}-${arith}"
+              "-DMAX_STEPS=${steps}" -DCOMPARE_RUN=ON "-DEXPECT_OUTPUT=identical over [0-9]+ steps"
+              -P "${SRPCTL_MISSION_MODULE_DIR}/hil_check.cmake")
+    set_tests_properties(hil.${target}.${name}.${arith} PROPERTIES
+                         SKIP_REGULAR_EXPRESSION "the mission emits no q31 tables|the peer image has no such tables")
   endforeach()
 endfunction()

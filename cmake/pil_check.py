@@ -8,8 +8,16 @@ norm_limited. With --must-differ the replay must run to its end and differ (the 
 sees a change: another lane's replay of the same trace).
 
   pil_check.py --expected FILE [--require CONDITION]... [--must-differ] -- [EMULATOR ARGS...] PROGRAM ARGS...
-Exit status: 0 identical (and every condition met; with --must-differ: different), 1 otherwise.
+  pil_check.py --hostsim HOSTSIM --mission FILE --arith A --work DIR [--steps N] [--sensor-faults SPEC]
+               [--baremetal] [--require CONDITION]... -- [EMULATOR ARGS...] PROGRAM
+The second form first records the golden trace: `hostsim run FILE --method own --arith A --golden` (the
+mission's own design, the one its replay image carries) into DIR, then replays DIR/<method>-A.trace through
+lane A (PROGRAM TRACE A; bare metal: -append "TRACE A", read through semihosting).
+Exit status: 0 identical (and every condition met; with --must-differ: different), 77 skipped (the mission
+emits no such arithmetic), 1 otherwise.
 """
+import glob
+import os
 import argparse
 import subprocess
 import sys
@@ -23,16 +31,53 @@ for r in range(1, 5):
     CONDITIONS[f"rejection={r}"] = lambda s, r=r: s & 0xFF == r
 
 
+def record(args):
+    """The golden trace of the mission's own design in args.arith: (trace, expected), None when skipped."""
+    cmd = [args.hostsim, "run", args.mission, "--method", "own", "--arith", args.arith, "--golden", "--out", args.work]
+    if args.steps:
+        cmd += ["--steps", args.steps]
+    if args.sensor_faults:
+        cmd += ["--sensor-faults", args.sensor_faults]
+    run = subprocess.run(cmd, capture_output=True, text=True, timeout=600, check=False)
+    if run.returncode == 2 and "emits no q31 tables" in run.stderr:
+        print("pil: skipped: the mission emits no q31 tables")
+        return None
+    if run.returncode != 0:
+        print(f"pil: hostsim exited with status {run.returncode}:", " ".join(cmd))
+        print(run.stderr)
+        sys.exit(1)
+    traces = glob.glob(os.path.join(args.work, f"*-{args.arith}.trace"))
+    if len(traces) != 1:
+        print("pil: expected one golden trace in", args.work, "found", traces)
+        sys.exit(1)
+    return traces[0], traces[0][: -len(".trace")] + ".expected"
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--expected", required=True)
+    parser.add_argument("--expected")  # required unless --hostsim records it
     parser.add_argument("--require", action="append", default=[], choices=sorted(CONDITIONS))
     parser.add_argument("--must-differ", action="store_true")
+    parser.add_argument("--hostsim")
+    parser.add_argument("--mission")
+    parser.add_argument("--arith")
+    parser.add_argument("--work")
+    parser.add_argument("--steps")
+    parser.add_argument("--sensor-faults")
+    parser.add_argument("--baremetal", action="store_true")
     parser.add_argument("command", nargs=argparse.REMAINDER)
     args = parser.parse_args()
     command = args.command[1:] if args.command[:1] == ["--"] else args.command
     if not command:
         parser.error("no program to run")
+    if args.hostsim:
+        recorded = record(args)
+        if recorded is None:
+            return 77
+        trace, args.expected = recorded
+        command += ["-append", f"{trace} {args.arith}"] if args.baremetal else [trace, args.arith]
+    elif not args.expected:
+        parser.error("--expected or --hostsim is required")
     with open(args.expected, encoding="ascii") as f:
         expected = f.read().splitlines()
     try:
@@ -43,6 +88,9 @@ def main():
     # Bare-metal images write through semihosting, which QEMU may put on either stream.
     out = (run.stdout + run.stderr).decode("ascii", errors="replace")
     actual = out.splitlines()
+    if args.hostsim and run.returncode == 2 and "expected one this image has" in out:
+        print("pil: skipped: the mission emits no", args.arith, "tables (" + actual[-1] + ")")
+        return 77
     if run.returncode != 0:
         print(f"pil: the replay exited with status {run.returncode}:", " ".join(command))
         print("\n".join(actual[-10:]))

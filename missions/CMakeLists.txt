@@ -12,14 +12,14 @@ srpctl_add_mission(NAME leo_cubesat MISSION leo-cubesat.toml
   PIL_FAULTS "100:nan@2,120:inf@0,121:-inf@1,150-162:drop,200:set=1e12@0,230:offset=70@1,260:set=4.9e-324@2"
   PIL_REQUIRE saturated norm_limited
   PIL_FAULTS_REQUIRE rejection=1 rejection=2 rejection=3 rejection=4 degraded saturated)
-srpctl_add_mission(NAME explicit_example MISSION explicit-example.toml HIL_STEPS 601
+srpctl_add_mission(NAME explicit_example MISSION explicit-example.toml
   PIL_STEPS 300  # 15 s at 0.05 s
   PIL_FAULTS "40:nan,60:inf,61:-inf,80-95:drop,120:set=100,140:offset=1.5,160:set=-0"
   PIL_FAULTS_REQUIRE rejection=1 rejection=2 rejection=3 degraded)
 
 # A user's missions, with no edit here: -DSRPCTL_EXTRA_MISSIONS="NAME=path/to/mission.toml;..." declares each as
 # the shipped ones are, in every preset: its tables, C entry point, programs, PIL over the whole horizon (with a
-# NaN, an infinity and a dropout burst at its start) and the HIL tests of tests/hil (whole horizon).
+# NaN, an infinity and a dropout burst at its start), its loop digest and HIL tests.
 set(SRPCTL_EXTRA_MISSIONS "" CACHE STRING "NAME=mission.toml entries declared like the shipped missions")
 foreach(entry IN LISTS SRPCTL_EXTRA_MISSIONS)
   if(NOT entry MATCHES "^([A-Za-z_][A-Za-z0-9_]*)=(.+)$")
@@ -27,6 +27,6 @@ foreach(entry IN LISTS SRPCTL_EXTRA_MISSIONS)
   endif()
   set(name "${CMAKE_MATCH_1}")
   get_filename_component(file "${CMAKE_MATCH_2}" ABSOLUTE BASE_DIR "${CMAKE_SOURCE_DIR}")  # relative: to the source tree
-  srpctl_add_mission(NAME ${name} MISSION "${file}" HIL_STEPS ALL
+  srpctl_add_mission(NAME ${name} MISSION "${file}"
     PIL_STEPS ALL PIL_FAULTS "3:nan,5:inf,8-9:drop" PIL_FAULTS_REQUIRE rejection=1 rejection=2)
 endforeach()

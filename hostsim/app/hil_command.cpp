@@ -1,6 +1,7 @@
 // `hostsim hil MISSION.toml --target T --out DIR ...` (hil_command.hpp, docs/hostsim.md).
 #include "hil_command.hpp"
 
+#include <algorithm>
 #include <signal.h>
 
 #include <CLI/CLI.hpp>
@@ -136,7 +137,7 @@ int hil_command(const HilCliOptions& o, std::optional<ms::Arithmetic> arith) {
     const ms::Mission mission = ms::parse_mission(bytes, o.mission_file);
     const hs::Method own = hs::hil_method(mission);
     hs::Method method = own;
-    if (!o.method.empty()) {
+    if (!o.method.empty() && o.method != "own") {
       const auto m = hs::parse_method(o.method);
       if (!m)
         return fail(
@@ -154,6 +155,11 @@ int hil_command(const HilCliOptions& o, std::optional<ms::Arithmetic> arith) {
       hs::limit_samples(scenario, o.steps);
     } catch (const std::invalid_argument& e) {
       return fail(std::string("--steps: ") + e.what(), kBadInput);
+    }
+    if (o.max_steps != hs::kWholeHorizon) {
+      if (o.steps != hs::kWholeHorizon) return fail("--max-steps: expected --steps or --max-steps, not both", kBadInput);
+      if (o.max_steps < 1) return fail("--max-steps: " + std::to_string(o.max_steps) + ": expected at least 1", kBadInput);
+      hs::limit_samples(scenario, std::min(o.max_steps, scenario.samples + 1));
     }
     hs::ModuleOptions module;
     module.note = [](const std::string& text) { std::cerr << "hostsim: " << text << "\n"; };

@@ -39,6 +39,7 @@ struct HilCliOptions {
   std::string arith = "double";
   HilLinkCli link;
   long steps = srpctl::hostsim::kWholeHorizon;  // --steps N
+  long max_steps = srpctl::hostsim::kWholeHorizon;  // --max-steps N (kWholeHorizon: not given)
 };
 
 /// Runs `hostsim hil`; `arith` is --arith parsed (nullopt: not an arithmetic). Returns the exit status:

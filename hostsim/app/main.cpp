@@ -133,6 +133,7 @@ struct RunOptions {
   std::string method = "all";
   std::string arith = "double";
   long steps = srpctl::hostsim::kWholeHorizon;  // --steps N
+  long max_steps = srpctl::hostsim::kWholeHorizon;  // --max-steps N (kWholeHorizon: not given)
   std::string sensor_faults;  // --sensor-faults (empty: none)
   bool golden = false;
   std::string firmware;       // --firmware: a module built in the user's project (srpctl_<name>_sil)
@@ -164,13 +165,14 @@ int run(const RunOptions& o) {
     return status;
   };
   std::vector<hs::Method> methods;
+  const bool own = o.method == "own";  // the mission's own design, known once the mission is read
   if (o.method == "all") {
     methods.assign(std::begin(hs::kAllMethods), std::end(hs::kAllMethods));
   } else if (const auto m = hs::parse_method(o.method)) {
     methods.push_back(*m);
-  } else {
+  } else if (!own) {
     std::cerr << "hostsim run: error: --method: unknown method \"" << o.method
-              << "\"; expected all, open-loop, lqr, observer, observer-lqr, observer-lqr-dob or hinf\n";
+              << "\"; expected all, own, open-loop, lqr, observer, observer-lqr, observer-lqr-dob or hinf\n";
     return kExitBadInput;
   }
   const std::optional<ms::Arithmetic> parsed_arith = parse_arithmetic(o.arith);
@@ -201,6 +203,7 @@ int run(const RunOptions& o) {
     const std::string bytes = ms::read_mission_file(o.mission_file);
     const ms::Mission mission = ms::parse_mission(bytes, o.mission_file);
     const std::string sha = srpctl::gaingen::sha256_hex(bytes);
+    if (own) methods = {hs::own_method(mission)};
     if (arith == ms::Arithmetic::q31 && std::find(mission.firmware.arithmetics.begin(), mission.firmware.arithmetics.end(),
                                                   ms::Arithmetic::q31) == mission.firmware.arithmetics.end())
       return bad_option("--arith q31: the mission emits no q31 tables (firmware.arithmetics lacks \"q31\")");
@@ -210,6 +213,11 @@ int run(const RunOptions& o) {
       hs::limit_samples(scenario, o.steps);
     } catch (const std::invalid_argument& e) {
       return bad_option(std::string("--steps: ") + e.what());
+    }
+    if (o.max_steps != hs::kWholeHorizon) {
+      if (o.steps != hs::kWholeHorizon) return bad_option("--max-steps: expected --steps or --max-steps, not both");
+      if (o.max_steps < 1) return bad_option("--max-steps: " + std::to_string(o.max_steps) + ": expected at least 1");
+      hs::limit_samples(scenario, std::min(o.max_steps, scenario.samples + 1));
     }
     try {
       hs::check_sensor_faults(faults, scenario);
@@ -521,9 +529,12 @@ int main(int argc, char** argv) {
   run_cmd->add_option("mission", run_options.mission_file, "mission file (TOML)")->required();
   run_cmd->add_option("--out", run_options.out_dir, "output directory (created if missing)")->required();
   run_cmd->add_option("--method", run_options.method,
-                      "open-loop, lqr, observer, observer-lqr, observer-lqr-dob, hinf or all (default)");
+                      "open-loop, lqr, observer, observer-lqr, observer-lqr-dob, hinf, own (the mission's own design, "
+                      "the one its firmware flies) or all (default)");
   run_cmd->add_option("--arith", run_options.arith, "firmware arithmetic: double (default), float or q31");
   run_cmd->add_option("--steps", run_options.steps, "fly only the first N samples (default: the mission's horizon)");
+  run_cmd->add_option("--max-steps", run_options.max_steps,
+                      "fly at most the first N samples: the whole horizon when it is shorter (for harnesses)");
   run_cmd->add_option("--sensor-faults", run_options.sensor_faults,
                       "faults in the delivered measurement: K[-K2]:nan|inf|-inf|drop|offset=V|set=V[@AXIS],...");
   run_cmd->add_flag("--golden", run_options.golden,
@@ -543,6 +554,8 @@ int main(int argc, char** argv) {
   hil_cmd->add_option("--arith", hil_options.arith, "firmware arithmetic: double (default), float or q31");
   add_link_options(*hil_cmd, hil_options.link, "--target");
   hil_cmd->add_option("--steps", hil_options.steps, "fly only the first N samples (default: the mission's horizon)");
+  hil_cmd->add_option("--max-steps", hil_options.max_steps,
+                      "fly at most the first N samples: the whole horizon when it is shorter (for harnesses)");
   std::string report_dir, report_design, report_drift, report_campaign;
   CLI::App* report_cmd =
       app.add_subcommand("report", "write DIR/report.html and DIR/figures/ from a run's outputs and design.json");

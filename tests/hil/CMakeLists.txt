@@ -1,58 +1,13 @@
-# Hardware in the loop (docs/hostsim.md "hostsim hil", docs/protocol.md): hostsim flies each shipped
-# mission's own design with the peer image of this preset behind the link, in every arithmetic, and
-# must agree with software in the loop ("identical over N steps") and write the same CSV as hostsim run
-# (cmp). Then the link faults, each detected, counted and survived. Cross presets use the host build's
+# Hardware in the loop (docs/hostsim.md "hostsim hil", docs/protocol.md): the link faults, each detected,
+# counted and survived, and the peer's rules. Cross presets use the host build's
 # hostsim (srpctl_native_hostsim), as srpctl_add_gains uses its gaingen.
 srpctl_native_hostsim(hostsim hostsim_dep)
 
-# --target of hostsim hil for this preset, and the horizon: the first SRPCTL_HIL_STEPS samples (run and
-# hil limited alike with --steps): 10000 on the host (the paper's whole 40001 samples take 3-4 s per
-# test, as identical as the first 10000; leo-cubesat and explicit-example fly whole), fewer under
-# emulation, where each step is a round trip through an emulated processor (bench/hil).
-if(NOT CMAKE_CROSSCOMPILING)
-  set(target host)
-  set(steps 10000)
-  if(SRPCTL_SANITIZE OR NOT CMAKE_BUILD_TYPE STREQUAL "Release")
-    set(steps 2000)  # Debug + sanitizers: the same checks on a shorter horizon
-  endif()
-elseif(SRPCTL_PLATFORM_KIND STREQUAL "baremetal")
-  if(CMAKE_SYSTEM_PROCESSOR MATCHES "m7" OR CMAKE_CXX_FLAGS MATCHES "cortex-m7")
-    set(target cortex-m7)
-  else()
-    set(target cortex-m4f)
-  endif()
-  set(steps 200)
-elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "aarch64")
-  set(target aarch64)
-  set(steps 600)  # within every shipped mission's horizon (explicit-example: 601 samples)
-else()
-  set(target riscv64)
-  set(steps 600)
-endif()
-set(SRPCTL_HIL_STEPS "${steps}" CACHE STRING "samples per HIL test under emulation (empty: the whole horizon)")
-set(steps "${SRPCTL_HIL_STEPS}")
-
-set(check "${CMAKE_CURRENT_SOURCE_DIR}/hil_check.cmake")
+# The per-mission HIL tests come with each mission's declaration (srpctl_add_mission, cmake/SrpctlMission.cmake);
+# here the link faults, bad input and the peer's message rules, on this preset's target.
+srpctl_hil_target(target steps)
+set(check "${PROJECT_SOURCE_DIR}/cmake/hil_check.cmake")
 set(work "${CMAKE_CURRENT_BINARY_DIR}/out")
-# Every declared mission (srpctl_add_mission: the shipped ones and the test missions of other dimensions).
-get_property(missions GLOBAL PROPERTY SRPCTL_MISSIONS)
-foreach(name IN LISTS missions)
-  get_property(mission_file GLOBAL PROPERTY SRPCTL_MISSION_FILE_${name})
-  get_property(horizon GLOBAL PROPERTY SRPCTL_MISSION_HIL_STEPS_${name})
-  set(mission_steps "${steps}")
-  if(horizon STREQUAL "ALL" OR (NOT CMAKE_CROSSCOMPILING AND NOT name STREQUAL "paper"))
-    set(mission_steps "")  # the other missions' whole horizons are short (--steps beyond it is bad input)
-  elseif(horizon AND mission_steps AND horizon LESS mission_steps)
-    set(mission_steps "${horizon}")
-  endif()
-  foreach(arith IN ITEMS double float q31)
-    add_test(NAME hil.${target}.${name}.${arith}
-      COMMAND "${CMAKE_COMMAND}" "-DHOSTSIM=${hostsim}" "-DMISSION=${mission_file}"
-              -DMETHOD=observer-lqr-dob -DARITH=${arith} -DTARGET=${target} "-DIMAGE=$<TARGET_FILE:hil_${name}>"
-              "-DWORK=${work}/${name}-${arith}" "-DSTEPS=${mission_steps}" -DCOMPARE_RUN=ON
-              "-DEXPECT_OUTPUT=identical over [0-9]+ steps" -P "${check}")
-  endforeach()
-endforeach()
 
 # Link faults, both directions, each detected (counted in metrics.json "link"), survived (the trajectory
 # stays identical to SIL: every one is recovered by a retry) and not hanging (short timeouts).

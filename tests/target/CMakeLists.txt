@@ -45,12 +45,12 @@ endif()
 # The processor-in-the-loop test mission: the paper's plant with thrusters too weak for its gains (its file
 # says why), so that saturation and the norm limit act; and a mission of other dimensions (3 states, 1 input,
 # 1 output, explicit), flown through the same declaration as the shipped ones.
-srpctl_add_mission(NAME pil_saturation MISSION missions/pil-saturation.toml HIL_STEPS 301
+srpctl_add_mission(NAME pil_saturation MISSION missions/pil-saturation.toml
   PIL_STEPS 300  # the whole 30 s: saturated for 15 s, settled at 17.7 s
   PIL_FAULTS "20:nan@1,30:inf@0,31:-inf@1,40-50:drop,60:set=1e6@0,70:offset=30@1,80:set=-0@0,200:nan,220:offset=30@0,240-250:drop"
   PIL_REQUIRE saturated norm_limited
   PIL_FAULTS_REQUIRE rejection=1 rejection=2 rejection=3 rejection=4 degraded saturated norm_limited)
-srpctl_add_mission(NAME lag_axis MISSION missions/lag-axis.toml HIL_STEPS 201
+srpctl_add_mission(NAME lag_axis MISSION missions/lag-axis.toml
   PIL_STEPS 200
   PIL_FAULTS "30:nan,40:inf,60-75:drop,100:set=1e3,120:offset=5"
   PIL_FAULTS_REQUIRE rejection=1 rejection=2 rejection=3 degraded)
@@ -93,7 +93,8 @@ add_test(NAME target.replay.paper
           "-DARGS=${trace_args}" "-DOUTPUT=${SRPCTL_DIGEST_DIR}/replay_paper.txt" -P "${capture}")
 
 set(pil_check "${PROJECT_SOURCE_DIR}/cmake/pil_check.py")
-# The comparison sees a change: the q31 closed-loop trace replayed through the double lane must differ.
+# The comparison sees a change: the q31 closed-loop trace (recorded by its PIL test) replayed through the
+# double lane must differ.
 set(stem "${CMAKE_BINARY_DIR}/pil/paper-q31-closed-loop/observer-lqr-dob-q31")
 if(SRPCTL_PLATFORM_KIND STREQUAL "baremetal")
   set(trace_args -append "${stem}.trace double")
@@ -103,6 +104,7 @@ endif()
 add_test(NAME target.pil.paper.other_lane_differs
   COMMAND /usr/bin/python3 "${pil_check}" --expected "${stem}.expected" --must-differ --
           ${CMAKE_CROSSCOMPILING_EMULATOR} "$<TARGET_FILE:replay_paper>" ${trace_args})
+set_tests_properties(target.pil.paper.other_lane_differs PROPERTIES DEPENDS target.pil.paper.q31.closed-loop)
 
 # A lane the image does not have is refused (exit 2), before any step.
 if(SRPCTL_PLATFORM_KIND STREQUAL "baremetal")

@@ -75,6 +75,8 @@ if CASE == "bad-input":
         (["--out", "x", "--steps", "0", short], r"--steps: 0: expected 1 to 201 "),
         (["--out", "x", "--steps", "202", short], r"--steps: 202: expected 1 to 201 "),
         (["--out", "x", "--steps", "-3", short], r"--steps"),
+        (["--out", "x", "--steps", "20", "--max-steps", "30", short], r"--max-steps: expected --steps or --max-steps, not both"),
+        (["--out", "x", "--max-steps", "0", short], r"--max-steps: 0: expected at least 1"),
         (["--out", "x", "--sensor-faults", "12", short], r"--sensor-faults: \"12\": expected STEP\[-LAST\]:KIND"),
         (["--out", "x", "--sensor-faults", "5:boom", short], r"unknown kind \"boom\"; expected nan, inf, -inf, drop"),
         (["--out", "x", "--sensor-faults", "5-3:nan", short], r"the last step is before the first"),
@@ -97,6 +99,11 @@ if CASE == "bad-input":
         expect_nothing_written(out)
     r = subprocess.run([HOSTSIM, "run", short], capture_output=True, text=True)  # --out missing
     expect(r, 2)
+    # --max-steps flies at most N samples: the whole horizon when it is shorter, the first N otherwise.
+    for n, rows in (("100000", 201), ("50", 50)):
+        d = fresh("max-steps-" + n)
+        expect(run("--out", d, "--method", "lqr", "--max-steps", n, short), 0)
+        assert json.load(open(os.path.join(d, "metrics.json")))["lqr"]["samples"] == rows
 elif CASE == "infeasible":
     # hinf alone: exit 3 ("not available") until gaingen implements it, then a normal run.
     out = fresh("hinf-out")

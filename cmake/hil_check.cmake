@@ -1,7 +1,7 @@
-# One HIL test (tests/hil/CMakeLists.txt): optionally `hostsim run` of the same mission, method,
+# One HIL test (srpctl_add_hil_tests, tests/hil/CMakeLists.txt): optionally `hostsim run` of the same mission, method,
 # arithmetic and horizon, then `hostsim hil`; checks the exit status, the output against a regex, the
 # CSVs byte for byte (cmp) and metrics.json against regexes.
-#   -DHOSTSIM= -DMISSION= -DMETHOD= -DARITH= -DTARGET= -DIMAGE= -DWORK= -DSTEPS=
+#   -DHOSTSIM= -DMISSION= -DMETHOD= -DARITH= -DTARGET= -DIMAGE= -DWORK= -DSTEPS= | -DMAX_STEPS=
 #   [-DEXTRA=a|b|...] [-DEXPECT_STATUS=0] [-DEXPECT_OUTPUT=regex] [-DCOMPARE_RUN=ON]
 #   [-DMETRICS_REGEX=r1&&r2&&...]
 if(NOT DEFINED EXPECT_STATUS)
@@ -12,6 +12,8 @@ string(REPLACE "&&" ";" metrics_regex "${METRICS_REGEX}")
 set(steps_args)
 if(DEFINED STEPS AND NOT STEPS STREQUAL "")
   set(steps_args --steps ${STEPS})
+elseif(DEFINED MAX_STEPS AND NOT MAX_STEPS STREQUAL "")
+  set(steps_args --max-steps ${MAX_STEPS})  # at most: the whole horizon when it is shorter
 endif()
 file(REMOVE_RECURSE "${WORK}")
 if(COMPARE_RUN)
@@ -33,11 +35,24 @@ if(DEFINED EXPECT_OUTPUT AND NOT "${out}${err}" MATCHES "${EXPECT_OUTPUT}")
   message(FATAL_ERROR "the output does not match: ${EXPECT_OUTPUT}")
 endif()
 if(COMPARE_RUN)
-  execute_process(COMMAND cmp "${WORK}/run/${METHOD}.csv" "${WORK}/hil/${METHOD}.csv" RESULT_VARIABLE same OUTPUT_VARIABLE cmp_out)
+  # One CSV each, named by the method (METHOD may be "own": the mission's own design).
+  file(GLOB run_csv "${WORK}/run/*.csv")
+  file(GLOB hil_csv "${WORK}/hil/*.csv")
+  list(LENGTH run_csv n_run)
+  list(LENGTH hil_csv n_hil)
+  if(NOT n_run EQUAL 1 OR NOT n_hil EQUAL 1)
+    message(FATAL_ERROR "expected one CSV from each run, got ${run_csv} and ${hil_csv}")
+  endif()
+  get_filename_component(run_name "${run_csv}" NAME)
+  get_filename_component(hil_name "${hil_csv}" NAME)
+  if(NOT run_name STREQUAL hil_name)
+    message(FATAL_ERROR "hostsim run flew ${run_name}, hostsim hil ${hil_name}")
+  endif()
+  execute_process(COMMAND cmp "${run_csv}" "${hil_csv}" RESULT_VARIABLE same OUTPUT_VARIABLE cmp_out)
   if(NOT same EQUAL 0)
     message(FATAL_ERROR "the CSVs of hostsim run and hostsim hil differ: ${cmp_out}")
   endif()
-  message("cmp: ${WORK}/run/${METHOD}.csv and ${WORK}/hil/${METHOD}.csv are byte-identical")
+  message("cmp: ${run_csv} and ${hil_csv} are byte-identical")
 endif()
 if(metrics_regex)
   file(READ "${WORK}/hil/metrics.json" metrics)
