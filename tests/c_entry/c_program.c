@@ -51,7 +51,7 @@ static void print_step(const char* lane, uint32_t k, uint32_t status, const doub
   print(" ");
   print_u32(k);
   print(" ");
-  print_hex(status, 8);
+  print_hex(status, 16);
   for (j = 0; j < NU; ++j) {
     print(" ");
     print_hex(srpctl_test_bits(u[j]), 16);

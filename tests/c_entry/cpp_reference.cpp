@@ -17,15 +17,6 @@ using srpctl::fw::Vec;
 constexpr std::size_t NY = gains::kOutputs, NU = gains::kInputs, NZ = gains::kPlantStates + gains::kDisturbanceStates;
 constexpr std::uint32_t kSteps = 240;
 
-void print_hex(std::uint64_t v, int digits) {
-  char out[16];
-  for (int i = digits - 1; i >= 0; --i) {
-    out[i] = "0123456789abcdef"[v & 0xFu];
-    v >>= 4;
-  }
-  platform::console_write(out, static_cast<std::size_t>(digits));
-}
-
 // The lane's estimate unit (SI per stored unit), by arithmetic.
 const Vec<double, NZ>& estimate_unit(srpctl::fw::Arithmetic a) {
   switch (a) {
@@ -51,15 +42,15 @@ void run_lane(srpctl::fw::Arithmetic a, Controller& controller, double amplitude
     platform::console_print(" ");
     platform::console_print_u64(k);
     platform::console_print(" ");
-    print_hex(status, 8);
+    platform::console_print_hex64(status);
     for (const double c : u) {
       platform::console_print(" ");
-      print_hex(srpctl_test_bits(c), 16);
+      platform::console_print_hex64(srpctl_test_bits(c));
     }
     const auto& z = controller.estimate();
     for (std::size_t i = 0; i < NZ; ++i) {
       platform::console_print(" ");
-      print_hex(srpctl_test_bits(srpctl::fw::to_double(z[i]) * estimate_unit(a)[i]), 16);
+      platform::console_print_hex64(srpctl_test_bits(srpctl::fw::to_double(z[i]) * estimate_unit(a)[i]));
     }
     platform::console_print("\n");
     if (k == kSteps / 2) controller.reset();

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "srpctl/gaingen/emit.hpp"
+#include "srpctl/gaingen/stored_tables.hpp"
 
 namespace srpctl::gaingen {
 
@@ -54,9 +55,8 @@ struct Names {
 
 Names names_of(const EmitInput& in) {
   const std::string id = in.identifier.empty() ? identifier(in.mission.mission.name) : in.identifier;
-  const Design& d = in.design;
-  const Eigen::Index n = d.plant.A.rows();
-  return Names{id, "srpctl_" + id, "SRPCTL_" + upper(id), n, d.observer.A.rows() - n, d.plant.B.cols(), d.observer.C.rows()};
+  const TableDimensions t = table_dimensions(in.design);
+  return Names{id, "srpctl_" + id, "SRPCTL_" + upper(id), t.plant_states, t.disturbance_states, t.inputs, t.outputs};
 }
 
 std::string banner(const EmitInput& in, const char* comment_open, const char* comment_line) {

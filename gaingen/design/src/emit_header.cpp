@@ -110,12 +110,9 @@ struct TablesSection {
 TablesSection tables_section(const EmitInput& in) {
   const Design& d = in.design;
   const mission::Mission& m = in.mission;
-  const Eigen::Index n = d.plant.A.rows();
-  const Eigen::Index nz = d.observer.A.rows();
-  const Eigen::Index nd = nz - n;
-  const Eigen::Index nu = d.plant.B.cols();
-  const Eigen::Index ny = d.observer.C.rows();  // the measured outputs (every state for full-state tables)
-  const std::string dims = std::to_string(n) + ", " + std::to_string(nd) + ", " + std::to_string(nu) + ", " + std::to_string(ny);
+  const TableDimensions size = table_dimensions(d);
+  const std::string dims = std::to_string(size.plant_states) + ", " + std::to_string(size.disturbance_states) + ", " +
+                           std::to_string(size.inputs) + ", " + std::to_string(size.outputs);
   Emitter e;
   std::vector<std::string> lanes;
   // One aggregate initializer per arithmetic, member by member in fw::Gains order (stored_tables.hpp).
@@ -184,11 +181,8 @@ std::string tables_sha256(const EmitInput& in) { return sha256_hex(tables_sectio
 std::string emit_header(const EmitInput& in) {
   const Design& d = in.design;
   const mission::Mission& m = in.mission;
-  const Eigen::Index n = d.plant.A.rows();
-  const Eigen::Index nz = d.observer.A.rows();
-  const Eigen::Index nd = nz - n;
-  const Eigen::Index nu = d.plant.B.cols();
-  const Eigen::Index ny = d.observer.C.rows();  // the measured outputs (every state for full-state tables)
+  const TableDimensions t = table_dimensions(d);
+  const Eigen::Index n = t.plant_states, nz = t.states, nd = t.disturbance_states, nu = t.inputs, ny = t.outputs;
   const std::string ns = in.identifier.empty() ? identifier(m.mission.name) : in.identifier;
   const TablesSection tables = tables_section(in);
   const std::string sha = sha256_hex(tables.text);

@@ -20,11 +20,15 @@ Eigen::MatrixXd scalar(double v) { return Eigen::MatrixXd::Constant(1, 1, v); }
 
 }  // namespace
 
-StoredTables stored_tables(const Design& d, const mission::Mission& m, mission::Arithmetic a, const QuantizedDesign* q) {
+TableDimensions table_dimensions(const Design& d) {
   const Eigen::Index n = d.plant.A.rows();
   const Eigen::Index nz = d.observer.A.rows();
-  const Eigen::Index nu = d.plant.B.cols();
-  const Eigen::Index ny = d.observer.C.rows();  // the measured outputs (every state for full-state tables)
+  return TableDimensions{n, nz - n, d.plant.B.cols(), d.observer.C.rows(), nz};
+}
+
+StoredTables stored_tables(const Design& d, const mission::Mission& m, mission::Arithmetic a, const QuantizedDesign* q) {
+  const TableDimensions dims = table_dimensions(d);
+  const Eigen::Index n = dims.plant_states, nz = dims.states, nu = dims.inputs, ny = dims.outputs;
   const auto degraded_after = static_cast<double>(m.firmware.max_consecutive_rejections);
   StoredTables t;
   t.arithmetic = a;

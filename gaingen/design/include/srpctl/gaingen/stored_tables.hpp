@@ -48,6 +48,13 @@ struct StoredTables {
   std::vector<StoredField> fields;  // in fw::Gains member order
 };
 
+/// The dimensions of a design's tables, fw::Gains' template arguments (NX, ND, NU, NY), and N = NX + ND.
+struct TableDimensions {
+  Eigen::Index plant_states, disturbance_states, inputs, outputs, states;
+};
+/// outputs are the observer's measured outputs (every state for full-state tables).
+TableDimensions table_dimensions(const Design& design);
+
 /// The stored tables of `design` in arithmetic `a`; q31 needs the quantized design.
 StoredTables stored_tables(const Design& design, const mission::Mission& mission, mission::Arithmetic a,
                            const QuantizedDesign* quantized = nullptr);
