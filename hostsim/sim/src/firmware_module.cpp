@@ -32,7 +32,7 @@ namespace {
 // instances alike (namespace srpctl::gains::sil), and exported C++ inline variables are unified across the
 // whole process (STB_GNU_UNIQUE, even under RTLD_LOCAL), so only the C entry points (SRPCTL_API) may be
 // exported, or a second module would fly the first one's tables.
-const std::vector<std::string> kFlags = {"-std=c++17", "-O2", "-fPIC", "-shared", "-ffp-contract=off",
+const std::vector<std::string> kFlags = {"-std=c++17", "-O3", "-fPIC", "-shared", "-ffp-contract=off",
                                          "-fno-exceptions", "-fno-rtti", "-fvisibility=hidden",
                                          "-fvisibility-inlines-hidden", "-Wall", "-Wextra", "-Werror"};
 constexpr const char* kStem = "sil";

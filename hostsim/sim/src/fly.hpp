@@ -1,5 +1,5 @@
-// The sample loop (simulate.hpp), generic over the controller so that run-time tables and the
-// compiled-in q31 tables fly through the same code. Private to hostsim/sim.
+// The sample loop (simulate.hpp), generic over the controller (the loaded firmware step, or none for
+// open-loop). Private to hostsim/sim.
 // No heap in the loop: the vectors have hostsim's largest sizes as a fixed capacity (6 states, 3 inputs,
 // 6 measured outputs, 9 estimate components) and the run's sizes at run time; the truth state is the
 // padded 6-vector of scenario.hpp.
@@ -148,32 +148,5 @@ void fly(const Scenario& s, bool full_state, Eigen::Index nz, Eigen::Index nd, S
   out.metrics = metrics.result();
   if (progress) progress(1.0);
 }
-
-/// A firmware controller as a StepFn: SI in, SI out, the estimate converted with `estimate_unit`.
-template <typename Controller, std::size_t NY, std::size_t NU, std::size_t N>
-struct FirmwareStep {
-  Controller controller;
-  fw::Vec<double, N> estimate_unit;  // SI per stored unit of each estimate component
-
-  StepOutput operator()(const MeasurementVector& y, bool valid) {
-    fw::Vec<double, NY> y_si{};
-    for (std::size_t i = 0; i < NY; ++i) y_si[i] = y(static_cast<Eigen::Index>(i));
-    fw::Vec<double, NU> u_si{};
-    const fw::StepStatus st = controller.step_si(y_si, valid, u_si);
-    StepOutput o;
-    o.command.resize(NU);
-    for (std::size_t j = 0; j < NU; ++j) o.command(static_cast<Eigen::Index>(j)) = u_si[j];
-    o.estimate.resize(N);
-    const auto& z = controller.estimate();
-    for (std::size_t i = 0; i < N; ++i) o.estimate(static_cast<Eigen::Index>(i)) = fw::to_double(z[i]) * estimate_unit[i];
-    o.used = st.measurement_used;
-    o.rejection = static_cast<std::uint8_t>(st.rejection);
-    o.degraded = st.degraded;
-    o.saturated = static_cast<std::uint32_t>(st.saturated);
-    o.status_word = fw::status_word(st);
-    o.counters = controller.counters();
-    return o;
-  }
-};
 
 }  // namespace srpctl::hostsim::detail

@@ -136,10 +136,12 @@ bool asks_q31(const mission::Mission& m) {
 // The firmware step of a loaded module as the loop's StepFn: SI in, SI out (firmware_module.hpp).
 class ModuleStep {
  public:
+  // `estimate`, `counters`: whether the loop records them (Scenario::record_trace, record_firmware_io); a
+  // Monte Carlo run records neither, and is spared the two calls.
   ModuleStep(std::shared_ptr<const FirmwareModule> module, mission::Arithmetic a, Eigen::Index ny, Eigen::Index nu,
-             Eigen::Index nz)
+             Eigen::Index nz, bool estimate, bool counters)
       : module_(std::move(module)), lane_(&module_->lane(a)), storage_(module_->storage_bytes() / sizeof(double) + 1),
-        ny_(ny), nu_(nu), nz_(nz) {
+        ny_(ny), nu_(nu), nz_(nz), estimate_(estimate), counters_(counters) {
     (void)lane_->create(storage_.data());  // refused tables report tables_rejected on every step
   }
 
@@ -150,20 +152,24 @@ class ModuleStep {
     const std::uint32_t word = lane_->step_si(storage_.data(), y_si, valid ? 1 : 0, u_si);
     detail::StepOutput o;
     o.command = Eigen::Map<const detail::CommandVector>(u_si, nu_);
-    double z_si[detail::EstimateVector::MaxRowsAtCompileTime] = {};
-    lane_->estimate_si(storage_.data(), z_si);
-    o.estimate = Eigen::Map<const detail::EstimateVector>(z_si, nz_);
+    if (estimate_) {
+      double z_si[detail::EstimateVector::MaxRowsAtCompileTime] = {};
+      lane_->estimate_si(storage_.data(), z_si);
+      o.estimate = Eigen::Map<const detail::EstimateVector>(z_si, nz_);
+    }
     const fw::StepStatus st = fw::status_from_word(word);
     o.used = st.measurement_used;
     o.rejection = static_cast<std::uint8_t>(st.rejection);
     o.degraded = st.degraded;
     o.saturated = static_cast<std::uint32_t>(st.saturated);
     o.status_word = word;
-    srpctl_step_counters c{};
-    lane_->counters(storage_.data(), &c);
-    o.counters = fw::StepCounters{c.steps,           c.measurements_used, c.flagged_invalid,    c.not_finite,
-                                  c.out_of_range,    c.innovation_gate,   c.saturated_steps,    c.norm_limited_steps,
-                                  c.degraded_entries, c.consecutive_rejections, c.resets};
+    if (counters_) {
+      srpctl_step_counters c{};
+      lane_->counters(storage_.data(), &c);
+      o.counters = fw::StepCounters{c.steps,           c.measurements_used, c.flagged_invalid,    c.not_finite,
+                                    c.out_of_range,    c.innovation_gate,   c.saturated_steps,    c.norm_limited_steps,
+                                    c.degraded_entries, c.consecutive_rejections, c.resets};
+    }
     return o;
   }
 
@@ -172,6 +178,7 @@ class ModuleStep {
   const ModuleLane* lane_;
   std::vector<double> storage_;  // the controller, constructed in place by the module (double-aligned)
   Eigen::Index ny_, nu_, nz_;
+  bool estimate_, counters_;
 };
 
 gaingen::EmitInput emit_input(const MethodDesign& md) {
@@ -243,7 +250,7 @@ MethodResult fly_method(const Scenario& s, const PreparedMethod& prepared, missi
   const Eigen::Index nx = md.design.plant.A.rows();
   const Eigen::Index nz = md.design.observer.A.rows();
   const Eigen::Index ny = md.design.observer.C.rows();
-  ModuleStep step(md.module, a, ny, md.design.plant.B.cols(), nz);
+  ModuleStep step(md.module, a, ny, md.design.plant.B.cols(), nz, s.record_trace, s.record_firmware_io);
   detail::fly(s, md.full_state, nz, nz - nx, step, out, progress);
   out.gains_source = "firmware step " + md.module->source() + ", tables sha256 " + md.module->info().tables_sha256;
   return out;
