@@ -146,16 +146,13 @@ class ModuleStep {
   }
 
   detail::StepOutput operator()(const detail::MeasurementVector& y, bool valid) {
-    double y_si[detail::MeasurementVector::MaxRowsAtCompileTime] = {};
-    for (Eigen::Index i = 0; i < ny_; ++i) y_si[i] = y(i);
-    double u_si[detail::CommandVector::MaxRowsAtCompileTime] = {};
-    const std::uint32_t word = lane_->step_si(storage_.data(), y_si, valid ? 1 : 0, u_si);
+    // The vectors' own contiguous storage goes to the entry points: no copies on the way.
     detail::StepOutput o;
-    o.command = Eigen::Map<const detail::CommandVector>(u_si, nu_);
+    o.command.resize(nu_);
+    const std::uint32_t word = lane_->step_si(storage_.data(), y.data(), valid ? 1 : 0, o.command.data());
     if (estimate_) {
-      double z_si[detail::EstimateVector::MaxRowsAtCompileTime] = {};
-      lane_->estimate_si(storage_.data(), z_si);
-      o.estimate = Eigen::Map<const detail::EstimateVector>(z_si, nz_);
+      o.estimate.resize(nz_);
+      lane_->estimate_si(storage_.data(), o.estimate.data());
     }
     const fw::StepStatus st = fw::status_from_word(word);
     o.used = st.measurement_used;
