@@ -15,7 +15,6 @@
 #include "runtime_paths.hpp"
 #include "srpctl/astro/lambert.hpp"
 #include "srpctl/control/errors.hpp"
-#include "srpctl/gaingen/sha256.hpp"
 #include "srpctl/hostsim/hil.hpp"
 #include "srpctl/hostsim/montecarlo.hpp"
 #include "srpctl/hostsim/output.hpp"

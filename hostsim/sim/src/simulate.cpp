@@ -10,7 +10,6 @@
 #include "srpctl/gaingen/emit.hpp"
 #include "srpctl/gaingen/loop_report.hpp"
 #include "srpctl/gaingen/quantize.hpp"
-#include "srpctl/gaingen/sha256.hpp"
 #include "srpctl/hostsim/firmware_module.hpp"
 
 namespace srpctl::hostsim {
@@ -138,10 +137,10 @@ class ModuleStep {
  public:
   // `estimate`, `counters`: whether the loop records them (Scenario::record_trace, record_firmware_io); a
   // Monte Carlo run records neither, and is spared the two calls.
-  ModuleStep(std::shared_ptr<const FirmwareModule> module, mission::Arithmetic a, Eigen::Index ny, Eigen::Index nu,
-             Eigen::Index nz, bool estimate, bool counters)
+  ModuleStep(std::shared_ptr<const FirmwareModule> module, mission::Arithmetic a, Eigen::Index nu, Eigen::Index nz,
+             bool estimate, bool counters)
       : module_(std::move(module)), lane_(&module_->lane(a)), storage_(module_->storage_bytes() / sizeof(double) + 1),
-        ny_(ny), nu_(nu), nz_(nz), estimate_(estimate), counters_(counters) {
+        nu_(nu), nz_(nz), estimate_(estimate), counters_(counters) {
     (void)lane_->create(storage_.data());  // refused tables report tables_rejected on every step
   }
 
@@ -174,7 +173,7 @@ class ModuleStep {
   std::shared_ptr<const FirmwareModule> module_;
   const ModuleLane* lane_;
   std::vector<double> storage_;  // the controller, constructed in place by the module (double-aligned)
-  Eigen::Index ny_, nu_, nz_;
+  Eigen::Index nu_, nz_;
   bool estimate_, counters_;
 };
 
@@ -246,8 +245,7 @@ MethodResult fly_method(const Scenario& s, const PreparedMethod& prepared, missi
                           : std::string("--arith q31: the mission emits no q31 tables (firmware.arithmetics lacks \"q31\")"));
   const Eigen::Index nx = md.design.plant.A.rows();
   const Eigen::Index nz = md.design.observer.A.rows();
-  const Eigen::Index ny = md.design.observer.C.rows();
-  ModuleStep step(md.module, a, ny, md.design.plant.B.cols(), nz, s.record_trace, s.record_firmware_io);
+  ModuleStep step(md.module, a, md.design.plant.B.cols(), nz, s.record_trace, s.record_firmware_io);
   detail::fly(s, md.full_state, nz, nz - nx, step, out, progress);
   out.gains_source = "firmware step " + md.module->source() + ", tables sha256 " + md.module->info().tables_sha256;
   return out;
