@@ -11,6 +11,7 @@ add_library(srpctl_hostsim_sim STATIC
   src/golden.cpp
   src/montecarlo.cpp
   src/link_faults.cpp
+  src/sample_span.cpp
   src/peer_process.cpp
   src/hil.cpp)
 add_library(srpctl::hostsim_sim ALIAS srpctl_hostsim_sim)

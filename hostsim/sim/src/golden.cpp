@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "fly.hpp"
+#include "srpctl/hostsim/sample_span.hpp"
 #include "srpctl/firmware/digest.hpp"
 
 namespace srpctl::hostsim {
@@ -26,16 +27,15 @@ std::optional<long> parse_count(const std::string& text) {
 SensorFault parse_fault(const std::string& item) {
   const auto bad = [&item](const std::string& what) { return std::invalid_argument("\"" + item + "\": " + what); };
   const auto colon = item.find(':');
-  if (colon == std::string::npos) throw bad("expected STEP[-LAST]:KIND[@AXIS]");
+  if (colon == std::string::npos) throw bad("expected SPAN:KIND[@AXIS]");
   SensorFault f;
-  const std::string steps = item.substr(0, colon);
-  const auto dash = steps.find('-');
-  const auto first = parse_count(steps.substr(0, dash));
-  const auto last = dash == std::string::npos ? first : parse_count(steps.substr(dash + 1));
-  if (!first || !last) throw bad("the steps are K or K-LAST, non-negative integers");
-  if (*last < *first) throw bad("the last step is before the first");
-  f.first = *first;
-  f.last = *last;
+  try {
+    const SampleSpan span = parse_sample_span(std::string_view(item).substr(0, colon));
+    f.first = span.first;
+    f.last = span.last;
+  } catch (const std::invalid_argument& e) {
+    throw bad(e.what());
+  }
   std::string kind = item.substr(colon + 1);
   if (const auto at = kind.find('@'); at != std::string::npos) {
     const auto axis = parse_count(kind.substr(at + 1));

@@ -40,21 +40,12 @@ namespace {
   throw std::invalid_argument("--link-faults: \"" + item + "\": " + what);
 }
 
-long parse_long(const std::string& item, const std::string& text) {
-  long v = -1;
-  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (text.empty() || r.ec != std::errc() || r.ptr != text.data() + text.size() || v < 0)
-    bad(item, "\"" + text + "\" is not a sample index or count >= 0");
-  return v;
-}
-
-// "K" or "K+C" -> (K, C), C >= 1.
-std::pair<long, long> parse_samples(const std::string& item, const std::string& text) {
-  const auto plus = text.find('+');
-  const long first = parse_long(item, text.substr(0, plus));
-  const long count = plus == std::string::npos ? 1 : parse_long(item, text.substr(plus + 1));
-  if (count < 1) bad(item, "the count after '+' must be >= 1");
-  return {first, count};
+SampleSpan parse_samples(const std::string& item, const std::string& text) {
+  try {
+    return parse_sample_span(text);
+  } catch (const std::invalid_argument& e) {
+    bad(item, e.what());
+  }
 }
 
 }  // namespace
@@ -78,8 +69,7 @@ LinkFaultSpec parse_link_faults(const std::string& text) {
       continue;
     }
     if (item.rfind("silence@", 0) == 0) {
-      const auto [first, count] = parse_samples(item, item.substr(8));
-      spec.silences.push_back({first, count});
+      spec.silences.push_back(parse_samples(item, item.substr(8)));
       continue;
     }
     std::string rest = item;
@@ -92,7 +82,7 @@ LinkFaultSpec parse_link_faults(const std::string& text) {
       rest = rest.substr(3);
     }
     const auto op = rest.find_first_of("=@");
-    if (op == std::string::npos) bad(item, "expected [tx.|rx.]KIND=P, [tx.|rx.]KIND@K[+C], silence@K[+C] or seed=N");
+    if (op == std::string::npos) bad(item, "expected [tx.|rx.]KIND=P, [tx.|rx.]KIND@SPAN, silence@SPAN or seed=N");
     const std::string name = rest.substr(0, op);
     const LinkFault* kind = nullptr;
     for (const LinkFault& f : kAllLinkFaults)
@@ -110,8 +100,8 @@ LinkFaultSpec parse_link_faults(const std::string& text) {
       for (int d = 0; d < 2; ++d)
         if (direction < 0 || direction == d) spec.probability[static_cast<std::size_t>(d)][index] = p;
     } else {
-      const auto [first, count] = parse_samples(item, rest.substr(op + 1));
-      spec.schedule.push_back({direction == 1 ? LinkDirection::rx : LinkDirection::tx, *kind, first, count});
+      spec.schedule.push_back(
+          {direction == 1 ? LinkDirection::rx : LinkDirection::tx, *kind, parse_samples(item, rest.substr(op + 1))});
     }
   }
   return spec;
@@ -128,8 +118,8 @@ std::string LinkFaultInjector::apply(LinkDirection d, const std::string& frame) 
   const auto di = static_cast<std::size_t>(d);
   const bool first = first_of_sample_[di];
   first_of_sample_[di] = false;
-  for (const auto& s : spec_.silences) {
-    if (k_ >= s.first && k_ < s.first + s.count) {
+  for (const SampleSpan& s : spec_.silences) {
+    if (s.contains(k_)) {
       ++silenced_;
       return {};
     }
@@ -141,7 +131,7 @@ std::string LinkFaultInjector::apply(LinkDirection d, const std::string& frame) 
   }
   if (first) {
     for (const auto& s : spec_.schedule)
-      if (s.direction == d && k_ >= s.first && k_ < s.first + s.count) hit[static_cast<std::size_t>(s.kind)] = true;
+      if (s.direction == d && s.samples.contains(k_)) hit[static_cast<std::size_t>(s.kind)] = true;
   }
   std::string out = frame;
   const auto index = [this](std::size_t n) { return static_cast<std::size_t>(rng_.next_u64() % n); };

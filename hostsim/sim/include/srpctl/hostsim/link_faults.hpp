@@ -6,9 +6,9 @@
 // SPEC: comma-separated items
 //   seed=N               the injector's random stream (default 1; hostsim's xoshiro256**, random.hpp)
 //   [tx.|rx.]KIND=P      each frame of that direction (both without a prefix) gets KIND with probability P
-//   [tx.|rx.]KIND@K[+C]  the first frame of samples K .. K+C-1 (C = 1 by default) in that direction (tx
-//                        without a prefix) gets KIND
-//   silence@K[+C]        the peer is silent for samples K .. K+C-1: every frame both ways is lost
+//   [tx.|rx.]KIND@SPAN   the first frame of each sample of SPAN in that direction (tx without a prefix) gets KIND
+//   silence@SPAN         the peer is silent for the samples of SPAN: every frame both ways is lost
+// SPAN: K, K-LAST or K+COUNT (sample_span.hpp, the grammar --sensor-faults uses too).
 // KIND: corrupt (one bit of one byte flipped), truncate (cut short), oversize (replaced by more than a
 // frame's largest encoding), duplicate (sent twice), reorder (held back, delivered right after the first frame of
 // a later sample in its direction: after a newer frame), drop (lost), garbage (random bytes, zeros included, put before
@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "srpctl/hostsim/random.hpp"
+#include "srpctl/hostsim/sample_span.hpp"
 
 namespace srpctl::hostsim {
 
@@ -40,13 +41,10 @@ struct LinkFaultSpec {
   struct Scheduled {
     LinkDirection direction;
     LinkFault kind;
-    long first, count;
+    SampleSpan samples;
   };
   std::vector<Scheduled> schedule;
-  struct Silence {
-    long first, count;
-  };
-  std::vector<Silence> silences;
+  std::vector<SampleSpan> silences;
   bool empty() const;
 };
 
