@@ -3,10 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "fly.hpp"
 #include "srpctl/control/errors.hpp"
 #include "srpctl/gaingen/design.hpp"
+#include "srpctl/gaingen/design_variants.hpp"
 #include "srpctl/gaingen/emit.hpp"
 #include "srpctl/gaingen/loop_report.hpp"
 #include "srpctl/gaingen/quantize.hpp"
@@ -87,32 +89,21 @@ MethodDesign design_for(const mission::Mission& m, Method method) {
   switch (method) {
     case Method::open_loop: break;
     case Method::lqr: {
-      md.mission = gaingen::without_disturbance_states(md.mission);
-      md.design = gaingen::design(md.mission);
-      // Full-state tables: the estimate is the measured state (current form with C = L = Init = I).
-      gaingen::Design& d = md.design;
-      const Eigen::Index n = d.plant.A.rows();
-      d.observer.A = d.Ad;
-      d.observer.C = Eigen::MatrixXd::Identity(n, n);
-      d.observer.L = Eigen::MatrixXd::Identity(n, n);
-      d.init = Eigen::MatrixXd::Identity(n, n);
-      d.K_augmented = d.K;
-      // Measurement limits for all states: the declared state ranges; no innovation gate (exact state).
-      md.mission.firmware.output_error_range = md.mission.firmware.state_error_range;
-      md.mission.firmware.innovation_gate_m.reset();
+      gaingen::VariantDesign v = gaingen::full_state_feedback_design(md.mission);
+      md.mission = std::move(v.mission);
+      md.design = std::move(v.design);
       md.full_state = true;
       break;
     }
-    case Method::observer:
+    case Method::observer: {
+      gaingen::VariantDesign v = gaingen::estimation_only_design(md.mission);
+      md.mission = std::move(v.mission);
+      md.design = std::move(v.design);
+      break;
+    }
     case Method::observer_lqr:
       md.mission = gaingen::without_disturbance_states(md.mission);
       md.design = gaingen::design(md.mission);
-      if (method == Method::observer) {
-        md.design.K_augmented.setZero();
-        // B is an estimation experiment on a trajectory that leaves every declared range (the paper's
-        // passes the 10 km position range after 1.3 s): its measurements are not range-checked.
-        md.mission.firmware.output_error_range.reset();
-      }
       break;
     case Method::observer_lqr_dob:
       if (!m.observer.disturbance)
