@@ -10,6 +10,17 @@ option(SRPCTL_BUILD_TESTS "Build the tests" ON)
 option(SRPCTL_SANITIZE "Build host targets with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SRPCTL_REQUIRE_FP_CONTRACT_OFF "Refuse to configure without -ffp-contract=off (bit-exactness across targets)" ON)
 
+# ccache when installed (toolchains/install-debian-packages.sh installs it), for host and cross compilers
+# alike. Its cache is ccache's own (~/.cache/ccache, outside the clone); base_dir is the source tree, so
+# that clones in other folders of one machine hit each other's entries. SRPCTL_CCACHE=OFF turns it off.
+find_program(SRPCTL_CCACHE ccache)
+if(SRPCTL_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  foreach(lang C CXX)
+    set(CMAKE_${lang}_COMPILER_LAUNCHER "${CMAKE_COMMAND}" -E env "CCACHE_BASEDIR=${CMAKE_CURRENT_SOURCE_DIR}"
+                                        "${SRPCTL_CCACHE}")
+  endforeach()
+endif()
+
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(SrpctlTargets)
 include(SrpctlMission)

@@ -4,26 +4,40 @@
 SHELL := /bin/bash
 .SHELLFLAGS := -euo pipefail -c
 
-TEST_PRESETS := host host-sanitize cortex-m4f cortex-m7 aarch64-linux riscv64-linux
-DIGEST_PRESETS := host cortex-m4f cortex-m7 aarch64-linux riscv64-linux
+# make test builds the host code once, optimised with AddressSanitizer, UndefinedBehaviorSanitizer and
+# assertions (preset host-sanitize), runs every host test there, and hands its gaingen and hostsim to the
+# cross presets, whose images run under emulation. Their digests must equal the host's, bit for bit.
+HOST_TEST_PRESET := host-sanitize
+CROSS_PRESETS := cortex-m4f cortex-m7 aarch64-linux riscv64-linux
+CROSS_TOOLS = -DSRPCTL_GAINGEN=$(CURDIR)/build/$(HOST_TEST_PRESET)/bin/gaingen \
+              -DSRPCTL_HOSTSIM=$(CURDIR)/build/$(HOST_TEST_PRESET)/bin/hostsim
 DEMO_OUT := out/demo
 # HIL on the emulated Cortex-M4F runs at about 125 steps/s (bench/hil): 2000 samples (200 s) take ~20 s.
 DEMO_HIL_STEPS := 2000
+FORMATTED = git ls-files '*.cpp' '*.hpp' '*.h' '*.c'
 
-.PHONY: all setup test demo bench fuzz format clean
+.PHONY: all setup test check demo bench fuzz format format-check clean
 
 all: test
 
 setup:
 	toolchains/install-debian-packages.sh
 
-test: setup
-	for preset in $(TEST_PRESETS); do \
+test: setup format-check
+	echo "=== $(HOST_TEST_PRESET)"
+	cmake --workflow --preset $(HOST_TEST_PRESET)
+	for preset in $(CROSS_PRESETS); do \
 	  echo "=== $$preset"; \
-	  cmake --workflow --preset $$preset; \
+	  cmake --preset $$preset $(CROSS_TOOLS) && cmake --build --preset $$preset && ctest --preset $$preset; \
 	done
 	echo "=== cross-target arithmetic digests"
-	tests/target/compare-digests.sh build $(DIGEST_PRESETS)
+	tests/target/compare-digests.sh build $(HOST_TEST_PRESET) $(CROSS_PRESETS)
+
+# The edit-compile-test loop: the host preset (Release, no sanitizers), every host test.
+check:
+	cmake --preset host
+	cmake --build --preset host
+	ctest --preset host
 
 demo: setup
 	cmake --workflow --preset host
@@ -78,7 +92,11 @@ fuzz: setup
 	tests/fuzz/run-fuzz.sh 600 build/fuzz
 
 format:
-	git ls-files '*.cpp' '*.hpp' | xargs clang-format -i
+	$(FORMATTED) | xargs clang-format -i
+
+# Every C and C++ file as .clang-format wants it (make format rewrites them).
+format-check:
+	$(FORMATTED) | xargs clang-format --dry-run --Werror
 
 clean:
 	rm -rf build out

@@ -146,14 +146,14 @@ function(srpctl_add_pil_tests name mission steps faults require faults_require)
 endfunction()
 
 # hostsim hil's --target for this build's toolchain, and the samples a HIL test flies by default: on the host
-# 10000 (2000 in Debug and sanitizer builds), under emulation fewer, where each step is a round trip through an
+# 10000 (2000 in unoptimised builds), under emulation fewer, where each step is a round trip through an
 # emulated processor (bench/hil): 200 on the MPS2 boards, 600 under qemu-user. SRPCTL_HIL_STEPS overrides it
 # (empty: the whole horizon).
 function(srpctl_hil_target target_var steps_var)
   if(NOT CMAKE_CROSSCOMPILING)
     set(target host)
     set(steps 10000)
-    if(SRPCTL_SANITIZE OR NOT CMAKE_BUILD_TYPE STREQUAL "Release")
+    if(NOT CMAKE_BUILD_TYPE STREQUAL "Release")
       set(steps 2000)
     endif()
   elseif(SRPCTL_PLATFORM_KIND STREQUAL "baremetal")

@@ -10,6 +10,8 @@ set -euo pipefail
 packages=(
   # host build
   cmake make g++ ninja-build pkgconf
+  # compiler cache (CMakeLists.txt uses it when present; the cache lives outside the tree)
+  ccache
   # host libraries (design.md section 1, Dependencies)
   libeigen3-dev catch2 libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libboost-dev libbenchmark-dev
   # sanitizers and fuzzing runtime
@@ -21,6 +23,8 @@ packages=(
   qemu-system-arm qemu-user
   # figures, reference scripts, instruction counts
   python3 python3-numpy python3-scipy python3-matplotlib valgrind
+  # the formatting check of make test (.clang-format)
+  clang-format
   # the report's browser test (headless)
   chromium
   # Monte Carlo shards under GNU parallel (docs/montecarlo.md, tests/host/hostsim/montecarlo_cli_test.py)

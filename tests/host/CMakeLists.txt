@@ -2,32 +2,45 @@ find_package(Catch2 2 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 include(Catch)
 
-# The Catch2 cases of a test binary as CTests: one per TEST_CASE, so each failure mode is its own
-# named test. The sanitized build runs each binary once instead: its expensive shared fixtures (a
-# whole design with its loop analysis, computed once per process) and ASan's start-up are paid once,
-# not once per case; Catch2 still names every failing case in the log.
-function(srpctl_catch_tests target prefix)
-  if(SRPCTL_SANITIZE)
-    add_test(NAME "${prefix}all-cases" COMMAND ${target})
-  else()
-    catch_discover_tests(${target} TEST_PREFIX "${prefix}")
-  endif()
-endfunction()
-
 add_library(srpctl_catch_main OBJECT catch_main.cpp)
 target_link_libraries(srpctl_catch_main PUBLIC Catch2::Catch2)
 srpctl_host_target(srpctl_catch_main)
 
+# Test code is compiled at -O1: it needs no optimiser, and on the Eigen-heavy test sources -O2 and -O3 cost
+# more build time than the tests take to run; the libraries under test keep the build's optimisation.
+function(srpctl_test_compile_options target)
+  target_compile_options(${target} PRIVATE -O1)
+endfunction()
+srpctl_test_compile_options(srpctl_catch_main)
+
+# Catch2 and Eigen, parsed once into a precompiled header that every test binary reuses. GCC refuses a
+# precompiled header built with other flags, and CMake's -Winvalid-pch makes that a build error (-Werror).
+add_library(srpctl_test_pch OBJECT test_pch.cpp)
+target_link_libraries(srpctl_test_pch PUBLIC Catch2::Catch2 Eigen3::Eigen)
+target_precompile_headers(srpctl_test_pch PRIVATE <catch2/catch.hpp> <Eigen/Dense>)
+srpctl_host_target(srpctl_test_pch)
+srpctl_test_compile_options(srpctl_test_pch)
+
+# A Catch2 test binary: SOURCES linked with the one Catch2 main and LIBRARIES, every TEST_CASE a CTest named
+# PREFIX<case>, so that each failure mode is its own named test.
+function(srpctl_catch_test target)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "PREFIX" "SOURCES;LIBRARIES")
+  add_executable(${target} ${arg_SOURCES})
+  target_link_libraries(${target} PRIVATE srpctl_catch_main Catch2::Catch2 Eigen3::Eigen ${arg_LIBRARIES})
+  srpctl_host_target(${target})
+  srpctl_test_compile_options(${target})
+  target_precompile_headers(${target} REUSE_FROM srpctl_test_pch)
+  catch_discover_tests(${target} TEST_PREFIX "${arg_PREFIX}")
+endfunction()
+
 # Firmware on the host: arithmetic against exact integer and extended-precision references, the
 # control step against an Eigen double-precision implementation of the same equations.
-add_executable(firmware_tests fixed_point_test.cpp linalg_test.cpp controller_test.cpp controller_fault_test.cpp
-  controller_replay_test.cpp)
-target_link_libraries(firmware_tests PRIVATE srpctl_catch_main srpctl::firmware Catch2::Catch2 Eigen3::Eigen)
+srpctl_catch_test(firmware_tests PREFIX "firmware."
+  SOURCES fixed_point_test.cpp linalg_test.cpp controller_test.cpp controller_fault_test.cpp controller_replay_test.cpp
+  LIBRARIES srpctl::firmware)
 # The committed fault trace that every target replays (docs/trace-format.md).
 target_compile_definitions(firmware_tests PRIVATE
   "SRPCTL_FAULT_TRACE=\"${PROJECT_SOURCE_DIR}/tests/target/traces/faults.trace\"")
-srpctl_host_target(firmware_tests)
-srpctl_catch_tests(firmware_tests "firmware.")
 # Host tests of gaingen and hostsim parts, one folder each.
 foreach(part mission control placement analysis astro gaingen hostsim link)
   add_subdirectory(${part})

@@ -1,10 +1,7 @@
 # The installed package (docs/integration.md): cmake --install of this build into a temporary prefix, no
 # installed file naming the source or build tree, the prefix moved elsewhere and still working (tools,
 # report data), and the example flight application (examples/flight-app: its own project and mission, a C++
-# and a C program) built against it natively and cross for Cortex-M4F, run under QEMU. Not in the sanitized build: the package is the same there, only slower.
-if(SRPCTL_SANITIZE)
-  return()
-endif()
+# and a C program) built against it natively and cross for Cortex-M4F, run under QEMU.
 
 set(work "${CMAKE_CURRENT_BINARY_DIR}/work")
 set(common "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}" "-DBUILD_DIR=${CMAKE_BINARY_DIR}" "-DWORK=${work}"

@@ -1,19 +1,14 @@
 find_package(nlohmann_json 3 REQUIRED)
 
-add_executable(gaingen_tests sha256_test.cpp emitted_tables_test.cpp hinf_design_test.cpp table_layout_test.cpp to_gains_test.cpp)
-target_link_libraries(gaingen_tests PRIVATE srpctl_catch_main srpctl::gaingen srpctl::firmware Catch2::Catch2
-                      nlohmann_json::nlohmann_json)
-srpctl_host_target(gaingen_tests)
-target_link_libraries(gaingen_tests PRIVATE srpctl_paper_gains srpctl_leo_cubesat_gains srpctl_explicit_example_gains)
+srpctl_catch_test(gaingen_tests PREFIX "gaingen."
+  SOURCES sha256_test.cpp emitted_tables_test.cpp hinf_design_test.cpp table_layout_test.cpp to_gains_test.cpp
+  LIBRARIES srpctl::gaingen srpctl::firmware nlohmann_json::nlohmann_json srpctl_paper_gains srpctl_leo_cubesat_gains
+            srpctl_explicit_example_gains)
 target_compile_definitions(gaingen_tests PRIVATE "SRPCTL_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"" "SRPCTL_MISSIONS_DIR=\"${PROJECT_SOURCE_DIR}/missions\""
                            "SRPCTL_PAPER_DESIGN_JSON=\"${CMAKE_BINARY_DIR}/srpctl-missions/paper/include/srpctl/gains/design.json\"")
-srpctl_catch_tests(gaingen_tests "gaingen.")
 
-add_executable(loop_report_tests loop_report_test.cpp)
-target_link_libraries(loop_report_tests PRIVATE srpctl_catch_main srpctl::gaingen Catch2::Catch2)
+srpctl_catch_test(loop_report_tests PREFIX "gaingen.loops." SOURCES loop_report_test.cpp LIBRARIES srpctl::gaingen)
 target_compile_definitions(loop_report_tests PRIVATE "SRPCTL_PAPER_MISSION=\"${PROJECT_SOURCE_DIR}/missions/paper.toml\"")
-srpctl_host_target(loop_report_tests)
-srpctl_catch_tests(loop_report_tests "gaingen.loops.")
 
 foreach(case reproducible hinf version)
   add_test(NAME gaingen.cli.${case}

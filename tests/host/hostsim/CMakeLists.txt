@@ -14,21 +14,15 @@ foreach(case bad-input infeasible outputs deterministic q31 golden cache firmwar
             "$<TARGET_FILE:srpctl_leo_cubesat_sil>")
 endforeach()
 
-add_executable(hostsim_tests random_test.cpp simulate_test.cpp montecarlo_test.cpp)
+srpctl_catch_test(hostsim_tests PREFIX "hostsim."
+  SOURCES random_test.cpp sample_span_test.cpp simulate_test.cpp montecarlo_test.cpp LIBRARIES srpctl::hostsim_sim)
 target_include_directories(hostsim_tests PRIVATE "${PROJECT_SOURCE_DIR}/tests/reference/hostsim")
-target_link_libraries(hostsim_tests PRIVATE srpctl_catch_main srpctl::hostsim_sim Catch2::Catch2)
 target_compile_definitions(hostsim_tests PRIVATE "SRPCTL_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
-srpctl_host_target(hostsim_tests)
-srpctl_catch_tests(hostsim_tests "hostsim.")
 
 # The report: every figure renders in headless Chromium (Debian's chromium), nothing is fetched.
-# Not in the sanitized build: its C++ part is `hostsim run`, which run_cli covers there; the rest
-# is Python and Chromium.
-if(NOT SRPCTL_SANITIZE)
-  add_test(NAME hostsim.report.renders_in_chromium
-    COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/report_test.py" "$<TARGET_FILE:gaingen>" "$<TARGET_FILE:hostsim>"
-            "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/report")
-endif()
+add_test(NAME hostsim.report.renders_in_chromium
+  COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/report_test.py" "$<TARGET_FILE:gaingen>" "$<TARGET_FILE:hostsim>"
+          "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/report")
 
 # hostsim montecarlo / merge: split-independence (shards, jobs, GNU parallel, single re-runs), statistics
 # against numpy, failed runs listed, bad input.

@@ -77,8 +77,9 @@ double max_relative_pole_error(const MatrixXd& closed_loop, std::vector<cd> pole
   return worst;
 }
 
+// JacobiSVD: what BDCSVD runs below 16 columns anyway, at a small part of BDCSVD<complex>'s compile time.
 double svd_condition(const MatrixXcd& X) {
-  const Eigen::BDCSVD<MatrixXcd> svd(X);
+  const Eigen::JacobiSVD<MatrixXcd> svd(X);
   return svd.singularValues()(0) / svd.singularValues()(X.cols() - 1);
 }
 
