@@ -1,5 +1,5 @@
 # srpctl::hostsim_sim — the scenario (truth model, sensors, thrusters), the firmware in the loop, the
-# methods and their metrics, and the outputs of `hostsim run`.
+# methods and their metrics, the outputs of `hostsim run`, and Monte Carlo campaigns and their merge.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 add_library(srpctl_hostsim_sim STATIC
@@ -9,7 +9,13 @@ add_library(srpctl_hostsim_sim STATIC
   src/firmware_module.cpp
   src/output.cpp
   src/golden.cpp
+  src/dispersion.cpp
+  src/campaign_json.cpp
+  src/runs_csv.cpp
+  src/statistics.cpp
   src/montecarlo.cpp
+  src/merge_shards.cpp
+  src/atomic_files.cpp
   src/link_faults.cpp
   src/peer_process.cpp
   src/hil.cpp)

@@ -1,0 +1,108 @@
+// `hostsim merge` (merge_shards.hpp).
+#include "srpctl/hostsim/merge_shards.hpp"
+
+#include <algorithm>
+#include <cstddef>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "campaign_json.hpp"
+#include "runs_csv.hpp"
+#include "srpctl/hostsim/montecarlo.hpp"
+
+namespace srpctl::hostsim {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+std::string read_text(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw std::invalid_argument(file.string() + ": cannot read");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
+OutputFiles merge_shards(const std::vector<std::filesystem::path>& dirs) {
+  if (dirs.empty()) throw std::invalid_argument("no shard directories given");
+  std::optional<Json> first;
+  std::filesystem::path first_dir;
+  Campaign c;
+  std::vector<bool> seen;
+  std::vector<RunRow> rows;
+  for (const auto& dir : dirs) {
+    const std::filesystem::path cf = dir / "campaign.json";
+    Json j;
+    try {
+      j = Json::parse(read_text(cf));
+    } catch (const nlohmann::json::exception& e) {
+      throw std::invalid_argument(cf.string() + ": not JSON: " + e.what());
+    }
+    if (!j.contains("shard") || !j["shard"].is_array() || j["shard"].size() != 2)
+      throw std::invalid_argument(cf.string() + ": no shard [K, M]: not a hostsim montecarlo output");
+    Shard shard;
+    try {
+      shard = j["shard"].get<Shard>();
+    } catch (const nlohmann::json::exception&) {
+      throw std::invalid_argument(cf.string() + ": shard: expected [K, M] integers");
+    }
+    j.erase("shard");
+    const long k = shard.index, count = shard.count;
+    if (!first) {
+      first = j;
+      first_dir = dir;
+      try {
+        c = j.get<Campaign>();
+      } catch (const nlohmann::json::exception& e) {
+        throw std::invalid_argument(cf.string() + ": malformed campaign: " + e.what());
+      } catch (const std::invalid_argument& e) {  // an unknown method
+        throw std::invalid_argument(cf.string() + ": " + e.what());
+      }
+      seen.assign(static_cast<std::size_t>(count > 0 ? count : 0), false);
+    } else if (j != *first) {
+      throw std::invalid_argument(
+          cf.string() + ": a different campaign from " + (first_dir / "campaign.json").string() +
+          " (mission sha256, seed, runs, methods, arithmetic, --diverged-above or firmware differ): " + j.dump() +
+          " vs " + first->dump());
+    }
+    if (count < 1 || k < 0 || k >= count || static_cast<std::size_t>(count) != seen.size())
+      throw std::invalid_argument(cf.string() + ": shard [" + std::to_string(k) + ", " + std::to_string(count) +
+                                  "] does not belong to a split into " + std::to_string(seen.size()) + " shards");
+    if (seen[static_cast<std::size_t>(k)])
+      throw std::invalid_argument(cf.string() + ": shard " + std::to_string(k) + "/" + std::to_string(count) +
+                                  " given twice");
+    seen[static_cast<std::size_t>(k)] = true;
+    const std::filesystem::path rf = dir / "runs.csv";
+    std::vector<RunRow> part = detail::parse_runs_csv(read_text(rf), rf);
+    for (const RunRow& r : part)
+      if (r.run % count != k || r.run >= c.runs)
+        throw std::invalid_argument(rf.string() + ": run " + std::to_string(r.run) + " does not belong to shard " +
+                                    std::to_string(k) + "/" + std::to_string(count));
+    rows.insert(rows.end(), part.begin(), part.end());
+  }
+  for (std::size_t k = 0; k < seen.size(); ++k)
+    if (!seen[k])
+      throw std::invalid_argument("shard " + std::to_string(k) + "/" + std::to_string(seen.size()) + " is missing");
+  std::map<Method, std::size_t> order;
+  for (std::size_t i = 0; i < c.methods.size(); ++i) order[c.methods[i]] = i;
+  std::stable_sort(rows.begin(), rows.end(), [&](const RunRow& a, const RunRow& b) {
+    return a.run != b.run ? a.run < b.run : order[a.method] < order[b.method];
+  });
+  if (rows.size() != static_cast<std::size_t>(c.runs) * c.methods.size())
+    throw std::invalid_argument("the shards hold " + std::to_string(rows.size()) + " rows; the campaign has " +
+                                std::to_string(static_cast<std::size_t>(c.runs) * c.methods.size()));
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    if (rows[i].run != static_cast<long>(i / c.methods.size()) || rows[i].method != c.methods[i % c.methods.size()])
+      throw std::invalid_argument("run " + std::to_string(rows[i].run) + " " + to_string(rows[i].method) +
+                                  ": repeated or missing in the shards");
+  return campaign_files(c, Shard{0, 1}, rows);
+}
+
+}  // namespace srpctl::hostsim
