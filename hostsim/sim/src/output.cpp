@@ -5,6 +5,9 @@
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <optional>
+
+#include "run_metrics.hpp"
 
 namespace srpctl::hostsim {
 
@@ -114,12 +117,10 @@ std::string metrics_json(const Scenario& s, const std::vector<MethodResult>& res
   for (const MethodResult& r : results) {
     const Metrics& m = r.metrics;
     nlohmann::ordered_json e;
-    e["terminal_error_m"] = m.terminal_error_m;
-    e["rms_error_m"] = m.rms_error_m;
-    e["control_energy"] = m.control_energy;
-    e["settling_time_s"] = m.settling_time_s ? nlohmann::ordered_json(*m.settling_time_s) : nlohmann::ordered_json(nullptr);
-    e["steady_state_error_m"] = m.steady_state_error_m;
-    e["peak_error_m"] = m.peak_error_m;
+    for (const detail::RunMetric& metric : detail::kRunMetrics) {
+      const std::optional<double> v = metric.of(m);
+      e[metric.name] = v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
+    }
     e["arithmetic"] = std::string(mission::to_string(r.arithmetic));
     e["gains"] = r.gains_source;
     e["samples"] = r.trace.rows;

@@ -1,6 +1,6 @@
-// The metrics a Monte Carlo campaign keeps of each run and method: their names and where each one lives
-// in Metrics, in the order of runs.csv's metric columns and statistics.json's "metrics" (one list, so the
-// two files cannot disagree). Private to hostsim/sim.
+// The metrics kept of each run and method: their names and where each one lives in Metrics, in the order
+// of `hostsim run`'s metrics.json, and of a Monte Carlo campaign's runs.csv metric columns and
+// statistics.json "metrics" (one list, so the three files cannot disagree). Private to hostsim/sim.
 #pragma once
 
 #include <optional>

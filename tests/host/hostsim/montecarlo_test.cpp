@@ -1,4 +1,4 @@
-// The Monte Carlo draws (srpctl/hostsim/montecarlo.hpp): reproducible from (seed, run index) alone,
+// The Monte Carlo draws (srpctl/hostsim/dispersion.hpp): reproducible from (seed, run index) alone,
 // distributed as declared (sample moments within 5 standard errors), planar z draws zeroed, and the
 // dispersed mission taking exactly the drawn values.
 #include <catch2/catch.hpp>
