@@ -50,4 +50,11 @@ LinearPlant build_plant(const Mission& mission) {
   throw std::logic_error("build_plant: unknown plant model");
 }
 
+Eigen::VectorXd paper_srp_acceleration_m_s2(double w_m_s2, double theta0_rad, Eigen::Index dimension) {
+  Eigen::VectorXd a_m_s2 = Eigen::VectorXd::Zero(dimension);
+  a_m_s2(0) = w_m_s2 * std::cos(theta0_rad) * std::cos(theta0_rad);
+  a_m_s2(1) = w_m_s2 * std::sin(theta0_rad) * std::cos(theta0_rad);
+  return a_m_s2;
+}
+
 }  // namespace srpctl::mission

@@ -1,6 +1,7 @@
 // The plant models against identities: the gravity gradient is the Jacobian of two-body gravity (checked
 // by central differences), traceless in 3D, with eigenvalues 2 mu/r^3 and -mu/r^3; the planar model is the
-// in-plane block of the 3D one; the matrices have the structure B = G = [0; I], C = [I 0].
+// in-plane block of the 3D one; the matrices have the structure B = G = [0; I], C = [I 0]; the paper's constant SRP
+// has magnitude w cos theta0 along theta0.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -150,9 +151,19 @@ horizon = 10.0
   CHECK(plant.A(2, 2) == -3.0);
   CHECK(plant.C.rows() == 2);
   CHECK(plant.G.cols() == 2);
-  const Mission without_g = load_text(replace(replace(text, "G = [[1.0, 0.0], [0.0, 1.0], [0.0, 0.0]]\n", ""),
-                                              "-4.0, -5.0", "-4.0"));
+  const Mission without_g =
+      load_text(replace(replace(text, "G = [[1.0, 0.0], [0.0, 1.0], [0.0, 0.0]]\n", ""), "-4.0, -5.0", "-4.0"));
   CHECK(build_plant(without_g).G == build_plant(without_g).B);
+}
+
+TEST_CASE("the paper's constant SRP: a = w cos theta0 along the incidence direction, in the orbit plane", "[mission]") {
+  const double w = 1e-6, theta = 0.043;
+  const Eigen::VectorXd a = paper_srp_acceleration_m_s2(w, theta, 3);
+  REQUIRE(a.size() == 3);
+  CHECK(a.norm() == Approx(w * std::cos(theta)).epsilon(1e-14));
+  CHECK(std::atan2(a(1), a(0)) == Approx(theta).epsilon(1e-14));
+  CHECK(a(2) == 0.0);
+  CHECK(paper_srp_acceleration_m_s2(w, 0.0, 2) == Eigen::Vector2d(w, 0.0));
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 // vector and matrix has the size the plant dimensions below say it has.
 #pragma once
 
+#include <Eigen/Core>
 #include <complex>
 #include <cstdint>
 #include <filesystem>
@@ -16,26 +17,13 @@
 #include <string_view>
 #include <vector>
 
-#include <Eigen/Core>
-
 #include "srpctl/mission/input_error.hpp"
+#include "srpctl/mission/names.hpp"  // the enumerations and their keywords
 
 namespace srpctl::mission {
 
 // Files above this size are rejected before they are read (a mission file is a few kilobytes).
 inline constexpr std::uintmax_t kMaxMissionFileBytes = 1024 * 1024;
-
-enum class PlantModel {
-  paper,             // the paper's A (+omega^2 on both position axes); reproduced, not physical (design.md 6.1)
-  gravity_gradient,  // two-body gravity linearized about the MECO position (the physical default)
-  explicit_matrices  // A, B, C, G given in the file ("explicit")
-};
-enum class ControllerDesign { lqr, place, hinf };
-enum class ObserverDesign { place, kalman };
-enum class SrpModel { constant, cannonball, flat_plate };
-enum class ShadowModel { none, cylindrical };
-enum class LambertBranch { low, high };
-enum class Arithmetic { float64, float32, q31 };  // "double", "float", "q31"
 
 // Sizes of the linear plant x' = A x + B u + G w, y = C x (n states, m inputs, p outputs, q disturbances).
 struct PlantDimensions {
@@ -60,8 +48,8 @@ struct PlantSection {
 struct ControllerSection {
   double sample_time_s = 0.1;
   ControllerDesign design = ControllerDesign::lqr;
-  Eigen::MatrixXd Q;  // n x n, symmetric positive semidefinite (default identity)
-  Eigen::MatrixXd R;  // m x m, symmetric positive definite (default identity)
+  Eigen::MatrixXd Q;                        // n x n, symmetric positive semidefinite (default identity)
+  Eigen::MatrixXd R;                        // m x m, symmetric positive definite (default identity)
   std::vector<std::complex<double>> poles;  // continuous-time, n of them; required for design = place
   double gamma_backoff = 1.1;               // H-infinity: design gamma = gamma_backoff * gamma_min, > 1
 };
@@ -96,13 +84,13 @@ struct SrpSection {
   // theta0 (constant), or the flat plate's incidence: its normal is the Sun direction turned by this angle
   // about the z axis (the orbit normal of planar missions).
   double incidence_rad = 0.0;
-  double area_m2 = 0.0;                            // cannonball, flat-plate
-  double mass_kg = 0.0;                            // cannonball, flat-plate
-  double cr = 0.0;                                 // cannonball radiation-pressure coefficient, [1, 2]
-  double reflectivity = 0.0;                       // flat-plate specular reflectivity eps_s, [0, 1]
-  double diffuse = 0.0;                            // flat-plate diffuse reflectivity eps_d, eps_s + eps_d <= 1
-  double solar_flux_W_m2 = 1361.0;                 // at 1 AU
-  Eigen::VectorXd sun_direction;                   // unit vector Earth -> Sun, inertial frame (physical plants)
+  double area_m2 = 0.0;             // cannonball, flat-plate
+  double mass_kg = 0.0;             // cannonball, flat-plate
+  double cr = 0.0;                  // cannonball radiation-pressure coefficient, [1, 2]
+  double reflectivity = 0.0;        // flat-plate specular reflectivity eps_s, [0, 1]
+  double diffuse = 0.0;             // flat-plate diffuse reflectivity eps_d, eps_s + eps_d <= 1
+  double solar_flux_W_m2 = 1361.0;  // at 1 AU
+  Eigen::VectorXd sun_direction;    // unit vector Earth -> Sun, inertial frame (physical plants)
   ShadowModel shadow = ShadowModel::none;
 };
 
@@ -144,13 +132,14 @@ struct ActuatorsSection {
 // Declared signal ranges: the largest magnitude each signal may reach, per component; the fixed-point
 // formats are chosen from them. Required when q31 is emitted.
 struct FirmwareSection {
-  std::vector<Arithmetic> arithmetics{Arithmetic::float64, Arithmetic::float32};  // q31 only on request: it needs ranges
-  std::optional<Eigen::VectorXd> state_error_range;   // n entries [m..., m/s...]
-  std::optional<Eigen::VectorXd> output_error_range;  // p entries [m]
-  std::optional<Eigen::VectorXd> command_range;       // m entries [m/s^2]
-  std::optional<Eigen::VectorXd> disturbance_range;   // q entries [m/s^2]
-  std::optional<double> innovation_gate_m;            // reject y when any |y - C x_hat| exceeds it
-  int max_consecutive_rejections = 10;                // only with innovation_gate
+  std::vector<Arithmetic> arithmetics{Arithmetic::float64,
+                                      Arithmetic::float32};  // q31 only on request: it needs ranges
+  std::optional<Eigen::VectorXd> state_error_range;          // n entries [m..., m/s...]
+  std::optional<Eigen::VectorXd> output_error_range;         // p entries [m]
+  std::optional<Eigen::VectorXd> command_range;              // m entries [m/s^2]
+  std::optional<Eigen::VectorXd> disturbance_range;          // q entries [m/s^2]
+  std::optional<double> innovation_gate_m;                   // reject y when any |y - C x_hat| exceeds it
+  int max_consecutive_rejections = 10;                       // only with innovation_gate
 };
 
 // 1-sigma dispersions of a Monte Carlo campaign; relative ones are fractions of the nominal value.
@@ -163,9 +152,9 @@ struct MonteCarloSection {
   double srp_mass_sigma = 0.0;                // relative
   double srp_reflectivity_sigma = 0.0;        // relative, of cr or rho
   double srp_incidence_sigma_rad = 0.0;
-  double sensor_noise_sigma = 0.0;            // relative, of sensors.position_noise
-  double sensor_bias_sigma_m = 0.0;           // per axis, added to sensors.bias
-  double thrust_scale_sigma = 0.0;            // relative
+  double sensor_noise_sigma = 0.0;   // relative, of sensors.position_noise
+  double sensor_bias_sigma_m = 0.0;  // per axis, added to sensors.bias
+  double thrust_scale_sigma = 0.0;   // relative
   double thrust_misalignment_sigma_rad = 0.0;
 };
 
@@ -200,14 +189,5 @@ Mission load_mission(const std::filesystem::path& file);
 // or, when the key is absent (a default was used), of the nearest enclosing table that is present, else
 // 1:1. For messages about a valid mission whose design fails (the CLI's exit-3 errors).
 SourcePosition locate_key(std::string_view toml_text, std::string_view dotted_key);
-
-// The keyword spelling of each enumerator, as in the mission file ("gravity-gradient", "q31", ...).
-std::string_view to_string(PlantModel model);
-std::string_view to_string(ControllerDesign design);
-std::string_view to_string(ObserverDesign design);
-std::string_view to_string(SrpModel model);
-std::string_view to_string(ShadowModel shadow);
-std::string_view to_string(LambertBranch branch);
-std::string_view to_string(Arithmetic arithmetic);
 
 }  // namespace srpctl::mission

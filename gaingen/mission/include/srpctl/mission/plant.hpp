@@ -32,4 +32,11 @@ Eigen::MatrixXd gravity_gradient(double mu_m3_s2, const Eigen::VectorXd& r_m);
 //  - explicit: A, B, C, G as given.
 LinearPlant build_plant(const Mission& mission);
 
+// The paper's Section V constant SRP acceleration, the disturbance w entering through G (srp.model =
+// "constant" given as a magnitude and an incidence), in the inertial frame's orbital-plane axes:
+//   a = w [cos^2 theta0, sin theta0 cos theta0 (, 0)]   [m/s^2],   |a| = w cos theta0,
+// a black flat plate at incidence theta0 (the paper's eqs. 1-4) with its magnitude w = P A / m given.
+// Preconditions: w >= 0 [m/s^2] (the loader checks it), dimension 2 or 3 (z, the orbit normal, gets 0).
+Eigen::VectorXd paper_srp_acceleration_m_s2(double w_m_s2, double theta0_rad, Eigen::Index dimension);
+
 }  // namespace srpctl::mission
