@@ -190,13 +190,12 @@ Design design(const mission::Mission& m) {
   d.lqr_discrete =
       attributed("controller.Q", [&] { return report(control::dlqr(d.Ad, d.Bd, m.controller.Q, m.controller.R)); });
 
+  d.controller_design = std::string(mission::to_string(m.controller.design));
   switch (m.controller.design) {
     case mission::ControllerDesign::lqr:
-      d.controller_design = "lqr";
       d.K = d.lqr_discrete.K;
       break;
     case mission::ControllerDesign::place: {
-      d.controller_design = "place";
       const placement::PlaceResult pr = attributed("controller.poles", [&] {
         return placement::place(d.Ad, d.Bd, to_discrete(m.controller.poles, d.sample_time_s));
       });
@@ -205,7 +204,6 @@ Design design(const mission::Mission& m) {
       break;
     }
     case mission::ControllerDesign::hinf:
-      d.controller_design = "hinf";
       d.hinf = attributed("controller.gamma_backoff", [&] { return hinf_design(A, B, G, d.Ad, d.Bd, d.Gd, m.controller); });
       d.K = d.hinf->K_discrete;
       break;

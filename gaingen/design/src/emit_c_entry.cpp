@@ -12,6 +12,7 @@
 // The step functions return the status word of srpctl/firmware/c_api.h.
 #include <algorithm>
 #include <sstream>
+#include <string>
 #include <vector>
 
 #include "srpctl/gaingen/emit.hpp"
@@ -22,7 +23,7 @@ namespace srpctl::gaingen {
 namespace {
 
 struct Lane {
-  const char* arithmetic;  // C name part
+  std::string arithmetic;  // C name part: the arithmetic's keyword
   const char* table;       // the generated header's table
   const char* raw;         // C type of a stored value
   unsigned bit;            // srpctl_mission_info::arithmetic_mask
@@ -33,10 +34,11 @@ std::vector<Lane> lanes_of(const mission::Mission& m) {
   // In fw::Arithmetic order, as the tables of the generated header.
   for (const mission::Arithmetic a : {mission::Arithmetic::float64, mission::Arithmetic::float32, mission::Arithmetic::q31}) {
     if (std::find(m.firmware.arithmetics.begin(), m.firmware.arithmetics.end(), a) == m.firmware.arithmetics.end()) continue;
+    const std::string name(mission::to_string(a));
     switch (a) {
-      case mission::Arithmetic::float64: lanes.push_back({"double", "kDouble", "double", 0}); break;
-      case mission::Arithmetic::float32: lanes.push_back({"float", "kFloat", "float", 1}); break;
-      case mission::Arithmetic::q31: lanes.push_back({"q31", "kQ31", "int32_t", 2}); break;
+      case mission::Arithmetic::float64: lanes.push_back({name, "kDouble", "double", 0}); break;
+      case mission::Arithmetic::float32: lanes.push_back({name, "kFloat", "float", 1}); break;
+      case mission::Arithmetic::q31: lanes.push_back({name, "kQ31", "int32_t", 2}); break;
     }
   }
   return lanes;

@@ -72,7 +72,7 @@ std::vector<LoopReport> loop_reports(const Design& d, const std::optional<Design
   const Index n = d.Ad.rows(), m = d.Bd.cols(), p = C.rows();
 
   // Continuous state feedback: LQR on (A, B), or the H-infinity gain.
-  const bool flies_hinf = d.hinf && c == "hinf";
+  const bool flies_hinf = d.hinf && c == mission::to_string(mission::ControllerDesign::hinf);
   const MatrixXd& Kc = flies_hinf ? d.hinf->K : d.lqr_continuous.K;
   out.push_back(analyse(c + "-continuous", analysis::state_feedback_loop(d.plant.A, d.plant.B, Kc)));
 

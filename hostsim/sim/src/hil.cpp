@@ -27,22 +27,17 @@ std::string hex(const std::uint8_t* bytes, std::size_t n) {
   return out;
 }
 
-const char* arith_name(ln::Arith a) {
-  switch (a) {
-    case ln::Arith::kDouble:
-      return "double";
-    case ln::Arith::kFloat:
-      return "float";
-    case ln::Arith::kQ31:
-      return "q31";
-  }
-  return "?";
-}
+// The link's lane numbers are mission::Arithmetic's values (names.hpp).
+static_assert(static_cast<int>(ln::Arith::kDouble) == static_cast<int>(mission::Arithmetic::float64) &&
+              static_cast<int>(ln::Arith::kFloat) == static_cast<int>(mission::Arithmetic::float32) &&
+              static_cast<int>(ln::Arith::kQ31) == static_cast<int>(mission::Arithmetic::q31));
+
+std::string arith_name(ln::Arith a) { return std::string(mission::to_string(static_cast<mission::Arithmetic>(a))); }
 
 std::string arith_list(std::uint8_t mask) {
   std::string out;
-  for (const ln::Arith a : {ln::Arith::kDouble, ln::Arith::kFloat, ln::Arith::kQ31})
-    if ((mask & (1u << static_cast<unsigned>(a))) != 0) out += std::string(out.empty() ? "" : ", ") + arith_name(a);
+  for (const auto& [name, a] : mission::Keywords<mission::Arithmetic>::kAll)
+    if ((mask & (1u << static_cast<unsigned>(a))) != 0) out += std::string(out.empty() ? "" : ", ") + std::string(name);
   return out.empty() ? "none" : out;
 }
 
@@ -216,14 +211,16 @@ HilRun fly_hil(const Scenario& s, const mission::Mission& m, Method method, miss
   if (report.peer_tables_sha256 != tables_sha256) {
     const std::string peer_dims = std::to_string(nx) + "+" + std::to_string(nd) + " states, " + std::to_string(nu) +
                                   " inputs, " + std::to_string(ny) + " outputs";
-    const std::string dims = std::to_string(s.n) + " plant states, " + std::to_string(s.nu) + " inputs, " + std::to_string(s.ny) + " outputs";
-    throw Unsupported("the peer flies other tables than this mission's design: the peer's are of mission \"" +
-                      report.peer_mission + "\" (" + peer_dims + ", tables sha256 " + report.peer_tables_sha256 +
-                      "), this mission's \"" + m.mission.name + "\" (" + dims + ", tables sha256 " + tables_sha256 + ")" +
-                      (static_cast<Eigen::Index>(ny) != s.ny || static_cast<Eigen::Index>(nu) != s.nu
-                           ? ": the dimensions differ"
-                           : ": the gains, limits or Q formats differ") +
-                      "; rebuild the peer from this mission file (srpctl_add_mission) or give the mission it was built from");
+    const std::string dims = std::to_string(s.n) + " plant states, " + std::to_string(s.nu) + " inputs, " +
+                             std::to_string(s.ny) + " outputs";
+    throw Unsupported(
+        "the peer flies other tables than this mission's design: the peer's are of mission \"" + report.peer_mission +
+        "\" (" + peer_dims + ", tables sha256 " + report.peer_tables_sha256 + "), this mission's \"" + m.mission.name +
+        "\" (" + dims + ", tables sha256 " + tables_sha256 + ")" +
+        (static_cast<Eigen::Index>(ny) != s.ny || static_cast<Eigen::Index>(nu) != s.nu
+             ? ": the dimensions differ"
+             : ": the gains, limits or Q formats differ") +
+        "; rebuild the peer from this mission file (srpctl_add_mission) or give the mission it was built from");
   }
   if (static_cast<Eigen::Index>(ny) != s.ny || static_cast<Eigen::Index>(nu) != s.nu)
     throw Unsupported("the peer's tables have " + std::to_string(ny) + " outputs and " + std::to_string(nu) +

@@ -550,9 +550,7 @@ std::vector<std::pair<std::string, std::string>> merge_shards(const std::vector<
           c.methods.push_back(*pm);
         }
         const std::string a = j.at("arithmetic").get<std::string>();
-        c.arithmetic = a == "float" ? mission::Arithmetic::float32
-                       : a == "q31" ? mission::Arithmetic::q31
-                                    : mission::Arithmetic::float64;
+        c.arithmetic = mission::parse_keyword<mission::Arithmetic>(a, cf.string() + ": malformed campaign: arithmetic");
         if (!j.at("diverged_above_m").is_null()) c.diverged_above_m = j.at("diverged_above_m").get<double>();
         c.firmware = j.at("firmware").get<std::string>();
       } catch (const nlohmann::json::exception& e) {

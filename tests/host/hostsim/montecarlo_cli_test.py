@@ -218,6 +218,16 @@ def check_bad_input():
     r = mc("merge", a, b, "--out", fresh("bad-out"))
     if "different campaign" not in r.stderr:
         sys.exit(f"merge of different campaigns: unclear message {r.stderr!r}")
+    # An arithmetic no name stands for is refused, naming the choices, not read as double.
+    quad = fresh("bad-arith")
+    shutil.copytree(a, quad)
+    with open(os.path.join(quad, "campaign.json")) as f:
+        text = f.read()
+    with open(os.path.join(quad, "campaign.json"), "w") as f:
+        f.write(text.replace('"arithmetic": "double"', '"arithmetic": "quad"'))
+    r = mc("merge", quad, b, "--out", fresh("bad-out"))
+    if r.returncode != 2 or 'unknown arithmetic "quad"; expected double, float or q31' not in r.stderr:
+        sys.exit(f"merge of a campaign of arithmetic quad: exit {r.returncode}, {r.stderr!r}")
 
 
 def check_hil():
