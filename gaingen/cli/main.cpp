@@ -3,8 +3,8 @@
 //                                                   DIR/design.json
 //   gaingen check MISSION.toml              validates and prints the analysis, writes nothing
 //   gaingen --version                       prints "gaingen X.Y.Z" (srpctl/version.hpp)
-// Exit status (design.md 2.4): 0 success, 2 bad input, 3 infeasible design, 1 anything else. Nothing is
-// written unless everything succeeded; each file is written to a temporary and renamed.
+// Exit status (srpctl/mission/exit_status.hpp): 0 success, 2 bad input, 3 infeasible design, 1 anything else.
+// Nothing is written unless everything succeeded; each file is written to a temporary and renamed.
 #include <CLI/CLI.hpp>
 #include <Eigen/Dense>
 #include <cstdio>
@@ -20,20 +20,14 @@
 #include "srpctl/gaingen/quantize.hpp"
 #include "srpctl/gaingen/sha256.hpp"
 #include "srpctl/mission/atomic_file.hpp"
-#include "srpctl/mission/input_error.hpp"
+#include "srpctl/mission/exit_status.hpp"
 #include "srpctl/mission/mission.hpp"
-#include "srpctl/placement/place.hpp"
 #include "srpctl/version.hpp"
 
 namespace {
 
 namespace gg = srpctl::gaingen;
 namespace ms = srpctl::mission;
-
-constexpr int kExitOk = 0;
-constexpr int kExitOther = 1;
-constexpr int kExitBadInput = 2;
-constexpr int kExitInfeasible = 3;
 
 struct Result {
   ms::Mission mission;
@@ -86,16 +80,17 @@ void print_summary(const Result& r, std::ostream& out) {
       << "  plant " << ms::to_string(r.mission.plant.model) << ": " << d.plant.A.rows() << " states, "
       << d.plant.B.cols() << " inputs, " << d.plant.C.rows() << " outputs, sample time " << d.sample_time_s << " s\n"
       << "  rank: controllability " << d.rank.controllability << "/" << d.rank.states << ", observability "
-      << d.rank.observability << "/" << d.rank.states << ", with disturbance states "
-      << d.rank.augmented_observability << "/" << d.rank.augmented_states << "\n"
+      << d.rank.observability << "/" << d.rank.states << ", with disturbance states " << d.rank.augmented_observability
+      << "/" << d.rank.augmented_states << "\n"
       << "  LQR continuous: residual " << d.lqr_continuous.residual << "\n      K = " << d.lqr_continuous.K.format(fmt)
       << "\n  LQR discrete: residual " << d.lqr_discrete.residual << "\n      K = " << d.lqr_discrete.K.format(fmt)
-      << "\n  controller (" << d.controller_design << ") closed-loop eigenvalues:"
-      << eigen_line(d.controller_eigenvalues, d.sample_time_s) << "\n  observer ("
+      << "\n  controller (" << d.controller_design
+      << ") closed-loop eigenvalues:" << eigen_line(d.controller_eigenvalues, d.sample_time_s) << "\n  observer ("
       << ms::to_string(r.mission.observer.design) << (d.observer.disturbance ? ", disturbance states" : "")
       << ", current form) error eigenvalues:" << eigen_line(d.observer.eigenvalues, d.sample_time_s)
-      << "\n      L = " << d.observer.L.format(fmt) << "\n  disturbance cancellation K_d = "
-      << d.K_disturbance.format(fmt) << " (unmatched part " << d.unmatched_disturbance << ")\n"
+      << "\n      L = " << d.observer.L.format(fmt)
+      << "\n  disturbance cancellation K_d = " << d.K_disturbance.format(fmt) << " (unmatched part "
+      << d.unmatched_disturbance << ")\n"
       << "  closed-loop spectral radius " << d.loop_spectral_radius << "\n";
   if (d.hinf) {
     const gg::HinfReport& h = *d.hinf;
@@ -109,9 +104,9 @@ void print_summary(const Result& r, std::ostream& out) {
   if (r.quantized) {
     const gg::QuantizedDesign& q = *r.quantized;
     out << "  q31: estimate Q" << gg::kStateFracBits << ", measurements Q" << gg::kMeasurementFracBits << ", commands Q"
-        << gg::kCommandFracBits << "; formats phi-I Q" << q.phi_minus_i.frac_bits << ", gamma Q"
-        << q.gamma.frac_bits << ", C Q" << q.c.frac_bits << ", L Q" << q.l.frac_bits << ", K Q" << q.k.frac_bits
-        << ", init Q" << q.init.frac_bits << "\n      quantized loop spectral radius " << q.loop_spectral_radius
+        << gg::kCommandFracBits << "; formats phi-I Q" << q.phi_minus_i.frac_bits << ", gamma Q" << q.gamma.frac_bits
+        << ", C Q" << q.c.frac_bits << ", L Q" << q.l.frac_bits << ", K Q" << q.k.frac_bits << ", init Q"
+        << q.init.frac_bits << "\n      quantized loop spectral radius " << q.loop_spectral_radius
         << " (eigenvalues moved by at most " << q.max_loop_eigenvalue_shift << ")\n      rounding bound: state "
         << q.rounding_bound_state.transpose().format(fmt) << " [m, m/s], command "
         << q.rounding_bound_command.transpose().format(fmt) << " [m/s^2]"
@@ -119,30 +114,18 @@ void print_summary(const Result& r, std::ostream& out) {
   }
 }
 
-int report_failure(const std::string& file, const std::exception& e, int status) {
-  std::cerr << file << ": error: " << (status == kExitInfeasible ? "design infeasible: " : "") << e.what() << "\n";
-  return status;
-}
-
+// Runs the command; what ends it is reported as design.md 2.4 says (srpctl/mission/exit_status.hpp).
 template <typename Action>
 int guarded(const std::string& file, Action&& action) {
   try {
     action();
-    return kExitOk;
-  } catch (const ms::InputError& e) {
-    std::cerr << e.what() << "\n";  // already FILE:LINE:COL: error: KEY: ...
-    return kExitBadInput;
-  } catch (const LocatedInfeasible& e) {
-    std::cerr << e.what() << "\n";
-    return kExitInfeasible;
-  } catch (const srpctl::control::InvalidInputError& e) {
-    return report_failure(file, e, kExitBadInput);
-  } catch (const srpctl::control::InfeasibleError& e) {
-    return report_failure(file, e, kExitInfeasible);
-  } catch (const srpctl::placement::PlacementError& e) {
-    return report_failure(file, e, kExitInfeasible);
-  } catch (const std::exception& e) {
-    return report_failure(file, e, kExitOther);
+    return ms::exit_code(ms::ExitStatus::ok);
+  } catch (...) {
+    return ms::report_exception(
+        file, std::cerr,
+        {{ms::is_a<LocatedInfeasible>, ms::ExitStatus::infeasible, ""},  // already FILE:LINE:COL: error: KEY:
+         {ms::is_a<srpctl::control::InvalidInputError>, ms::ExitStatus::bad_input, ms::error_prefix(file)},
+         gg::design_infeasible(file)});
   }
 }
 
@@ -159,21 +142,26 @@ int main(int argc, char** argv) {
   bool quiet = false;
 
   CLI::App* design = app.add_subcommand(
-      "design", "design the gains and write DIR/STEM.hpp (tables), DIR/STEM.h and DIR/STEM.cpp (C entry point), DIR/design.json");
+      "design",
+      "design the gains and write DIR/STEM.hpp (tables), DIR/STEM.h and DIR/STEM.cpp (C entry point), DIR/design.json");
   design->add_option("mission", mission_file, "mission file (TOML)")->required();
   design->add_option("--out", out_dir, "output directory (created if missing)")->required();
   design->add_option("--stem", stem, "file name of the generated sources, without extension (default gains)")
       ->check([](const std::string& v) {
-        const bool ok = !v.empty() && v.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-") ==
-                                          std::string::npos;
+        const bool ok =
+            !v.empty() && v.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-") ==
+                              std::string::npos;
         return ok ? std::string() : "expected letters, digits, '_' or '-'";
       });
-  design->add_option("--identifier", id,
-                     "C++ namespace srpctl::gains::ID and C prefix srpctl_ID_ (default: the mission name, other characters "
-                     "than letters, digits and '_' as '_')")
+  design
+      ->add_option(
+          "--identifier", id,
+          "C++ namespace srpctl::gains::ID and C prefix srpctl_ID_ (default: the mission name, other characters "
+          "than letters, digits and '_' as '_')")
       ->check([](const std::string& v) {
-        const bool ok = !v.empty() && !(v[0] >= '0' && v[0] <= '9') &&
-                        v.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") == std::string::npos;
+        const bool ok =
+            !v.empty() && !(v[0] >= '0' && v[0] <= '9') &&
+            v.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") == std::string::npos;
         return ok ? std::string() : "expected a C identifier: letters, digits and '_', not starting with a digit";
       });
   design->add_flag("--quiet", quiet, "print nothing but errors");
@@ -184,7 +172,7 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int status = app.exit(e);
-    return status == 0 ? kExitOk : kExitBadInput;
+    return ms::exit_code(status == 0 ? ms::ExitStatus::ok : ms::ExitStatus::bad_input);
   }
 
   if (*check) {

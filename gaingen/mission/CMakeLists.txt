@@ -1,9 +1,11 @@
-# srpctl::mission — mission files (TOML, validated key by key), the linear plant models, atomic output files.
+# srpctl::mission — mission files (TOML, validated key by key), the linear plant models, atomic output files,
+# the CLIs' exit statuses.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(tomlplusplus 3 REQUIRED)
 
 add_library(srpctl_mission
   src/input_error.cpp
+  src/exit_status.cpp
   src/toml_section.cpp
   src/validate.cpp
   src/sections/plant.cpp

@@ -1,10 +1,10 @@
 // `hostsim hil MISSION.toml --target T --out DIR ...` (hil_command.hpp, docs/hostsim.md).
 #include "hil_command.hpp"
 
-#include <algorithm>
 #include <signal.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -13,14 +13,13 @@
 #include <vector>
 
 #include "runtime_paths.hpp"
-#include "srpctl/astro/lambert.hpp"
-#include "srpctl/control/errors.hpp"
+#include "srpctl/gaingen/design.hpp"
 #include "srpctl/hostsim/hil.hpp"
 #include "srpctl/hostsim/montecarlo.hpp"
 #include "srpctl/hostsim/output.hpp"
 #include "srpctl/hostsim/scenario.hpp"
-#include "srpctl/mission/input_error.hpp"
-#include "srpctl/placement/place.hpp"
+#include "srpctl/mission/exit_status.hpp"
+#include "srpctl/mission/names.hpp"
 
 namespace {
 
@@ -73,9 +72,11 @@ void add_link_options(CLI::App& cmd, HilLinkCli& link, const std::string& target
   cmd.add_option("--image", link.image, "peer image (default: build/<preset>/bin/hil_<mission>[.elf])");
   cmd.add_option("--timeout-ms", link.timeout_ms, "wait per attempt for a reply [ms] (default 1000)")
       ->check(CLI::Range(1, 600000));
-  cmd.add_option("--hello-timeout-ms", link.hello_timeout_ms, "wait per HELLO attempt [ms] (default 10000: an emulator boots first)")
+  cmd.add_option("--hello-timeout-ms", link.hello_timeout_ms,
+                 "wait per HELLO attempt [ms] (default 10000: an emulator boots first)")
       ->check(CLI::Range(1, 600000));
-  cmd.add_option("--attempts", link.attempts, "attempts per sample and for HELLO (default 4)")->check(CLI::Range(1, 100));
+  cmd.add_option("--attempts", link.attempts, "attempts per sample and for HELLO (default 4)")
+      ->check(CLI::Range(1, 100));
   cmd.add_option("--max-lost", link.max_lost, "lost samples in a row that end the run (default 10)")
       ->check(CLI::Range(1L, 1000000000L));
   cmd.add_option("--link-faults", link.faults, "faults to inject on the link (docs/hostsim.md)");
@@ -112,23 +113,22 @@ hs::HilOptions hil_options(const HilLinkCli& link, const std::string& target_opt
   return options;
 }
 
-int hil_command(const HilCliOptions& o, std::optional<ms::Arithmetic> arith) {
-  constexpr int kOk = 0, kDiffer = 1, kOther = 1, kBadInput = 2, kInfeasible = 3;
-  const auto fail = [&](const std::string& what, int status) {
-    std::cerr << o.mission_file << ": error: " << what << "\n";
-    return status;
+int hil_command(const HilCliOptions& o) {
+  using ms::ExitStatus;
+  const std::string command = "hostsim hil";
+  // Bad input found here: `WHERE: error: WHAT`, exit status 2.
+  const auto bad_input = [](const std::string& where, const std::string& what) {
+    std::cerr << ms::error_prefix(where) << what << "\n";
+    return ms::exit_code(ExitStatus::bad_input);
   };
-  if (!arith) {
-    std::cerr << "hostsim hil: error: --arith: unknown arithmetic \"" << o.arith
-              << "\"; expected double, float or q31\n";
-    return kBadInput;
-  }
+  const auto fail = [&](const std::string& what) { return bad_input(o.mission_file, what); };
+  const std::optional<ms::Arithmetic> arith = ms::from_string<ms::Arithmetic>(o.arith);
+  if (!arith) return bad_input(command, "--arith: " + ms::unknown_keyword<ms::Arithmetic>(o.arith));
   hs::HilOptions options;
   try {
     options = hil_options(o.link, "--target", o.mission_file);
   } catch (const std::invalid_argument& e) {
-    std::cerr << "hostsim hil: error: " << e.what() << "\n";
-    return kBadInput;
+    return bad_input(command, e.what());
   }
   ::signal(SIGPIPE, SIG_IGN);  // a peer that exits turns writes into EPIPE, reported as such
   try {
@@ -139,25 +139,23 @@ int hil_command(const HilCliOptions& o, std::optional<ms::Arithmetic> arith) {
     if (!o.method.empty() && o.method != "own") {
       const auto m = hs::parse_method(o.method);
       if (!m)
-        return fail(
-            "--method: unknown method \"" + o.method + "\"; expected the mission's own design, " + hs::to_string(own),
-            kBadInput);
+        return fail("--method: unknown method \"" + o.method + "\"; expected the mission's own design, " +
+                    hs::to_string(own));
       method = *m;
     }
     if (method != own)
       return fail(std::string("--method ") + hs::to_string(method) +
-                      ": the peer's tables implement the mission's own design, " + hs::to_string(own) +
-                      "; fly other methods with hostsim run",
-                  kBadInput);
+                  ": the peer's tables implement the mission's own design, " + hs::to_string(own) +
+                  "; fly other methods with hostsim run");
     hs::Scenario scenario = hs::build_scenario(mission);
     try {
       hs::limit_samples(scenario, o.steps);
     } catch (const std::invalid_argument& e) {
-      return fail(std::string("--steps: ") + e.what(), kBadInput);
+      return fail(std::string("--steps: ") + e.what());
     }
     if (o.max_steps != hs::kWholeHorizon) {
-      if (o.steps != hs::kWholeHorizon) return fail("--max-steps: expected --steps or --max-steps, not both", kBadInput);
-      if (o.max_steps < 1) return fail("--max-steps: " + std::to_string(o.max_steps) + ": expected at least 1", kBadInput);
+      if (o.steps != hs::kWholeHorizon) return fail("--max-steps: expected --steps or --max-steps, not both");
+      if (o.max_steps < 1) return fail("--max-steps: " + std::to_string(o.max_steps) + ": expected at least 1");
       hs::limit_samples(scenario, std::min(o.max_steps, scenario.samples + 1));
     }
     hs::ModuleOptions module;
@@ -175,30 +173,21 @@ int hil_command(const HilCliOptions& o, std::optional<ms::Arithmetic> arith) {
     hs::write_files_atomically(o.out_dir, files);
     const hs::HostLinkCounters& c = hil.link.host;
     std::cout << "hostsim hil: " << mission.mission.name << ", " << hs::to_string(method) << ", " << o.arith
-              << ", peer " << (o.link.target.empty() ? "host" : o.link.target) << " (" << options.peer_command.back() << "): " << c.sent << " messages sent, " << c.received
-              << " received, " << c.timeouts << " timeouts, " << c.retries << " retries, " << c.lost_samples
-              << " samples lost, " << c.frame.errors() << " bad frames\n";
+              << ", peer " << (o.link.target.empty() ? "host" : o.link.target) << " (" << options.peer_command.back()
+              << "): " << c.sent << " messages sent, " << c.received << " received, " << c.timeouts << " timeouts, "
+              << c.retries << " retries, " << c.lost_samples << " samples lost, " << c.frame.errors()
+              << " bad frames\n";
     if (difference.empty()) {
       std::cout << "identical over " << hil.result.trace.rows << " steps\n";
-      return kOk;
+      return ms::exit_code(ExitStatus::ok);
     }
     std::cout << "differ: " << difference << "\n";
-    return kDiffer;
-  } catch (const ms::InputError& e) {
-    std::cerr << e.what() << "\n";
-    return kBadInput;
-  } catch (const srpctl::astro::LambertError& e) {
-    return fail(std::string("guidance: no reference arc: ") + e.what(), kBadInput);
-  } catch (const hs::Unsupported& e) {
-    return fail(e.what(), kBadInput);
-  } catch (const srpctl::control::InfeasibleError& e) {
-    return fail(std::string("design infeasible: ") + e.what(), kInfeasible);
-  } catch (const srpctl::placement::PlacementError& e) {
-    return fail(std::string("design infeasible: ") + e.what(), kInfeasible);
-  } catch (const hs::HilLinkError& e) {
-    std::cerr << "hostsim hil: error: link: " << e.what() << "\n";
-    return kOther;
-  } catch (const std::exception& e) {
-    return fail(e.what(), kOther);
+    return ms::exit_code(ExitStatus::other);  // HIL and SIL differ (docs/hostsim.md)
+  } catch (...) {
+    return ms::report_exception(o.mission_file, std::cerr,
+                                {hs::no_reference_arc_error(o.mission_file),
+                                 hs::unsupported_error(o.mission_file),
+                                 srpctl::gaingen::design_infeasible(o.mission_file),
+                                 {ms::is_a<hs::HilLinkError>, ExitStatus::other, ms::error_prefix(command, "link: ")}});
   }
 }

@@ -16,7 +16,7 @@ class App;
 /// --link-faults (hostsim hil, and hostsim montecarlo --hil).
 struct HilLinkCli {
   std::string target;  // empty: not given (hostsim hil: host; hostsim montecarlo: no link, SIL)
-  std::string image;  // empty: build/<preset>/bin/hil_<mission stem>[.elf] beside hostsim's own build/<preset>
+  std::string image;   // empty: build/<preset>/bin/hil_<mission stem>[.elf] beside hostsim's own build/<preset>
   int timeout_ms = 1000;
   int hello_timeout_ms = 10000;
   int attempts = 4;
@@ -36,12 +36,12 @@ struct HilCliOptions {
   std::string mission_file;
   std::string out_dir;
   std::string method;  // empty: the mission's own design
-  std::string arith = "double";
+  std::string arith{srpctl::mission::to_string(srpctl::mission::Arithmetic::float64)};
   HilLinkCli link;
-  long steps = srpctl::hostsim::kWholeHorizon;  // --steps N
+  long steps = srpctl::hostsim::kWholeHorizon;      // --steps N
   long max_steps = srpctl::hostsim::kWholeHorizon;  // --max-steps N (kWholeHorizon: not given)
 };
 
-/// Runs `hostsim hil`; `arith` is --arith parsed (nullopt: not an arithmetic). Returns the exit status:
-/// 0 HIL and SIL identical, 1 they differ or the link failed, 2 bad input, 3 infeasible design.
-int hil_command(const HilCliOptions& options, std::optional<srpctl::mission::Arithmetic> arith);
+/// Runs `hostsim hil`. Returns the exit status (srpctl/mission/exit_status.hpp): 0 HIL and SIL identical,
+/// 1 they differ or the link failed, 2 bad input, 3 infeasible design.
+int hil_command(const HilCliOptions& options);

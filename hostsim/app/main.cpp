@@ -5,10 +5,10 @@
 // (design.md 2.4, docs/hostsim.md), a summary table on stdout, progress on stderr when it is a terminal.
 // --steps flies only the first N samples; --sensor-faults injects faults into the delivered measurement;
 // --golden also writes DIR/<method>-<arith>.trace and .expected (docs/trace-format.md).
-// Exit status: 0; 2 bad input (mission errors as FILE:LINE:COL: error: KEY: ..., unknown method or
-// arithmetic, dimensions or q31 tables not compiled in); 3 the method's design is infeasible (with
-// --method all such a method is listed under "unavailable" instead); 1 anything else. Nothing is written
-// unless every requested output was computed.
+// Exit status (srpctl/mission/exit_status.hpp): 0; 2 bad input (mission errors as FILE:LINE:COL: error:
+// KEY: ..., unknown method or arithmetic, dimensions or q31 tables not compiled in); 3 the method's design
+// is infeasible (with --method all such a method is listed under "unavailable" instead); 1 anything else.
+// Nothing is written unless every requested output was computed.
 //   hostsim montecarlo MISSION.toml --runs N --seed S [--jobs J] [--shard K/M] [--method NAME|all]
 //                      [--arith A] [--diverged-above M] --out DIR
 //   hostsim merge DIR1 DIR2 ... --out DIR
@@ -22,7 +22,6 @@
 // or malformed numbers); 3 more revolutions than the time of flight allows; 1 anything else.
 //   hostsim --version   prints "hostsim X.Y.Z" (srpctl/version.hpp)
 #include <signal.h>
-
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -43,8 +42,11 @@
 #include <utility>
 #include <vector>
 
+#include "hil_command.hpp"
+#include "runtime_paths.hpp"
 #include "srpctl/astro/lambert.hpp"
 #include "srpctl/control/errors.hpp"
+#include "srpctl/gaingen/design.hpp"
 #include "srpctl/gaingen/sha256.hpp"
 #include "srpctl/hostsim/golden.hpp"
 #include "srpctl/hostsim/montecarlo.hpp"
@@ -52,20 +54,18 @@
 #include "srpctl/hostsim/scenario.hpp"
 #include "srpctl/hostsim/simulate.hpp"
 #include "srpctl/mission/atomic_file.hpp"
-#include "srpctl/mission/input_error.hpp"
+#include "srpctl/mission/exit_status.hpp"
 #include "srpctl/mission/mission.hpp"
 #include "srpctl/placement/place.hpp"
 #include "srpctl/version.hpp"
-#include "hil_command.hpp"
-#include "runtime_paths.hpp"
 
 namespace {
 
-constexpr int kExitOk = 0;
-constexpr int kExitOther = 1;
-constexpr int kExitBadInput = 2;
-constexpr int kExitInfeasible = 3;
+namespace ms = srpctl::mission;
+using ms::exit_code;
+using ms::ExitStatus;
 
+// A bad option or argument, reported as `hostsim COMMAND: error: WHAT` with exit status 2.
 struct BadInput : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
@@ -99,7 +99,7 @@ int lambert(double mu, const std::vector<double>& r1_in, const std::vector<doubl
     if (revs > feasible) {
       std::cerr << "hostsim lambert: error: --revs " << revs << " is infeasible: a time of flight of " << tof
                 << " allows at most " << feasible << " revolution(s)\n";
-      return kExitInfeasible;
+      return exit_code(ExitStatus::infeasible);
     }
     const auto solutions = srpctl::astro::solve_lambert(mu, r1, r2, tof, revs, retrograde);
     nlohmann::json out;
@@ -114,16 +114,13 @@ int lambert(double mu, const std::vector<double>& r1_in, const std::vector<doubl
       out["solutions"].push_back(j);
     }
     std::cout << out.dump(2) << "\n";
-    return kExitOk;
-  } catch (const BadInput& e) {
-    std::cerr << "hostsim lambert: error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const srpctl::astro::LambertError& e) {
-    std::cerr << "hostsim lambert: error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "hostsim lambert: error: " << e.what() << "\n";
-    return kExitOther;
+    return exit_code(ExitStatus::ok);
+  } catch (...) {
+    const std::string command = "hostsim lambert";
+    return ms::report_exception(
+        command, std::cerr,
+        {{ms::is_a<BadInput>, ExitStatus::bad_input, ms::error_prefix(command)},
+         {ms::is_a<srpctl::astro::LambertError>, ExitStatus::bad_input, ms::error_prefix(command)}});
   }
 }
 
@@ -131,10 +128,10 @@ struct RunOptions {
   std::string mission_file;
   std::string out_dir;
   std::string method = "all";
-  std::string arith = "double";
-  long steps = srpctl::hostsim::kWholeHorizon;  // --steps N
+  std::string arith{ms::to_string(ms::Arithmetic::float64)};
+  long steps = srpctl::hostsim::kWholeHorizon;      // --steps N
   long max_steps = srpctl::hostsim::kWholeHorizon;  // --max-steps N (kWholeHorizon: not given)
-  std::string sensor_faults;  // --sensor-faults (empty: none)
+  std::string sensor_faults;                        // --sensor-faults (empty: none)
   bool golden = false;
   std::string firmware;       // --firmware: a module built in the user's project (srpctl_<name>_sil)
   std::string firmware_name;  // --firmware-name: its srpctl_add_mission NAME
@@ -149,20 +146,11 @@ srpctl::hostsim::ModuleOptions module_options(const std::string& firmware, const
   return m;
 }
 
-// --arith's keyword: double, float or q31 (nullopt for anything else).
-std::optional<srpctl::mission::Arithmetic> parse_arithmetic(const std::string& keyword) {
-  if (keyword == "double") return srpctl::mission::Arithmetic::float64;
-  if (keyword == "float") return srpctl::mission::Arithmetic::float32;
-  if (keyword == "q31") return srpctl::mission::Arithmetic::q31;
-  return std::nullopt;
-}
-
 int run(const RunOptions& o) {
   namespace hs = srpctl::hostsim;
-  namespace ms = srpctl::mission;
-  const auto fail = [&](const std::string& what, int status) {
-    std::cerr << o.mission_file << ": error: " << what << "\n";
-    return status;
+  const auto fail = [&](const std::string& what, ExitStatus status) {
+    std::cerr << ms::error_prefix(o.mission_file) << what << "\n";
+    return exit_code(status);
   };
   std::vector<hs::Method> methods;
   const bool own = o.method == "own";  // the mission's own design, known once the mission is read
@@ -173,19 +161,15 @@ int run(const RunOptions& o) {
   } else if (!own) {
     std::cerr << "hostsim run: error: --method: unknown method \"" << o.method
               << "\"; expected all, own, open-loop, lqr, observer, observer-lqr, observer-lqr-dob or hinf\n";
-    return kExitBadInput;
+    return exit_code(ExitStatus::bad_input);
   }
-  const std::optional<ms::Arithmetic> parsed_arith = parse_arithmetic(o.arith);
-  if (!parsed_arith) {
-    std::cerr << "hostsim run: error: --arith: unknown arithmetic \"" << o.arith
-              << "\"; expected double, float or q31\n";
-    return kExitBadInput;
-  }
-  const ms::Arithmetic arith = *parsed_arith;
   const auto bad_option = [](const std::string& what) {
-    std::cerr << "hostsim run: error: " << what << "\n";
-    return kExitBadInput;
+    std::cerr << ms::error_prefix("hostsim run") << what << "\n";
+    return exit_code(ExitStatus::bad_input);
   };
+  const std::optional<ms::Arithmetic> parsed_arith = ms::from_string<ms::Arithmetic>(o.arith);
+  if (!parsed_arith) return bad_option("--arith: " + ms::unknown_keyword<ms::Arithmetic>(o.arith));
+  const ms::Arithmetic arith = *parsed_arith;
   std::vector<hs::SensorFault> faults;
   if (!o.sensor_faults.empty()) {
     try {
@@ -204,8 +188,9 @@ int run(const RunOptions& o) {
     const ms::Mission mission = ms::parse_mission(bytes, o.mission_file);
     const std::string sha = srpctl::gaingen::sha256_hex(bytes);
     if (own) methods = {hs::own_method(mission)};
-    if (arith == ms::Arithmetic::q31 && std::find(mission.firmware.arithmetics.begin(), mission.firmware.arithmetics.end(),
-                                                  ms::Arithmetic::q31) == mission.firmware.arithmetics.end())
+    if (arith == ms::Arithmetic::q31 &&
+        std::find(mission.firmware.arithmetics.begin(), mission.firmware.arithmetics.end(), ms::Arithmetic::q31) ==
+            mission.firmware.arithmetics.end())
       return bad_option("--arith q31: the mission emits no q31 tables (firmware.arithmetics lacks \"q31\")");
     const hs::ModuleOptions module = module_options(o.firmware, o.firmware_name);
     hs::Scenario scenario = hs::build_scenario(mission);
@@ -246,19 +231,21 @@ int run(const RunOptions& o) {
         results.push_back(hs::run_method(scenario, mission, m, arith, progress, module));
       } catch (const srpctl::control::InfeasibleError& e) {
         if (!all)
-          return fail(std::string("method ") + hs::to_string(m) + ": design infeasible: " + e.what(), kExitInfeasible);
+          return fail(std::string("method ") + hs::to_string(m) + ": design infeasible: " + e.what(),
+                      ExitStatus::infeasible);
         unavailable.push_back({m, std::string("design infeasible: ") + e.what()});
       } catch (const srpctl::placement::PlacementError& e) {
         if (!all)
-          return fail(std::string("method ") + hs::to_string(m) + ": design infeasible: " + e.what(), kExitInfeasible);
+          return fail(std::string("method ") + hs::to_string(m) + ": design infeasible: " + e.what(),
+                      ExitStatus::infeasible);
         unavailable.push_back({m, std::string("design infeasible: ") + e.what()});
       } catch (const hs::Unsupported& e) {
-        if (!all) return fail(std::string("method ") + hs::to_string(m) + ": " + e.what(), kExitBadInput);
+        if (!all) return fail(std::string("method ") + hs::to_string(m) + ": " + e.what(), ExitStatus::bad_input);
         unavailable.push_back({m, e.what()});
       }
       if (progress_shown) std::fprintf(stderr, "\n");
     }
-    if (results.empty()) return fail("no method could be run", kExitInfeasible);
+    if (results.empty()) return fail("no method could be run", ExitStatus::infeasible);
     // Everything is computed before the first byte is written.
     std::vector<std::pair<std::string, std::string>> files;
     for (const hs::MethodResult& r : results)
@@ -268,7 +255,8 @@ int run(const RunOptions& o) {
       hs::append_number(sample_time, scenario.sample_time_s);
       for (const hs::MethodResult& r : results) {
         if (r.method == hs::Method::open_loop) continue;  // no firmware
-        // Named by what the directory does not say: the method and the arithmetic (the files' comments name the mission).
+        // Named by what the directory does not say: the method and the arithmetic (the files' comments name the
+        // mission).
         const std::string stem = std::string(hs::to_string(r.method)) + "-" + std::string(ms::to_string(arith));
         std::string command = "hostsim run " + std::filesystem::path(o.mission_file).filename().string() +
                               " --method " + hs::to_string(r.method) + " --arith " + std::string(ms::to_string(arith));
@@ -292,21 +280,14 @@ int run(const RunOptions& o) {
     std::cout << "mission " << mission.mission.name << " (" << ms::to_string(mission.plant.model) << " plant, "
               << scenario.samples << " samples of " << scenario.sample_time_s << " s, arithmetic " << o.arith << ")\n"
               << table;
-    return kExitOk;
-  } catch (const ms::InputError& e) {
-    std::cerr << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const srpctl::astro::LambertError& e) {
-    // The arc depends on several keys together (positions, time of flight, revolutions): no one position.
-    std::cerr << o.mission_file << ":0:0: error: guidance: no reference arc: " << e.what()
-              << "; expected a target, time of flight and revolution count that a Lambert arc can meet\n";
-    return kExitBadInput;
-  } catch (const hs::Unsupported& e) {
-    return fail(e.what(), kExitBadInput);
-  } catch (const srpctl::control::InfeasibleError& e) {
-    return fail(std::string("design infeasible: ") + e.what(), kExitInfeasible);
-  } catch (const std::exception& e) {
-    return fail(e.what(), kExitOther);
+    return exit_code(ExitStatus::ok);
+  } catch (...) {
+    return ms::report_exception(
+        o.mission_file, std::cerr,
+        {hs::no_reference_arc_error(
+             o.mission_file + ":0:0",
+             "; expected a target, time of flight and revolution count that a Lambert arc can meet"),
+         hs::unsupported_error(o.mission_file), srpctl::gaingen::design_infeasible(o.mission_file)});
   }
 }
 
@@ -318,7 +299,7 @@ struct MonteCarloOptions {
   int jobs = 0;      // 0: all cores
   std::string shard;
   std::string method;  // empty: the mission's controlled methods
-  std::string arith = "double";
+  std::string arith{ms::to_string(ms::Arithmetic::float64)};
   std::optional<double> diverged_above_m;
   HilLinkCli link;  // --hil TARGET and the link's options; target empty: the firmware linked in (SIL)
   std::string firmware, firmware_name;  // as RunOptions
@@ -344,7 +325,6 @@ srpctl::hostsim::Shard parse_shard(const std::string& text, const char* what) {
 
 int montecarlo(const MonteCarloOptions& o) {
   namespace hs = srpctl::hostsim;
-  namespace ms = srpctl::mission;
   try {
     if (o.runs <= 0 || o.runs > 10000000)
       throw BadInput("--runs: " + std::to_string(o.runs) + ": expected a number of runs from 1 to 10^7");
@@ -363,8 +343,8 @@ int montecarlo(const MonteCarloOptions& o) {
       if (count == nullptr) throw BadInput("SLURM_ARRAY_TASK_ID is set without SLURM_ARRAY_TASK_COUNT");
       shard = parse_shard(std::string(id) + "/" + count, "SLURM_ARRAY_TASK_ID/SLURM_ARRAY_TASK_COUNT");
     }
-    const std::optional<ms::Arithmetic> parsed_arith = parse_arithmetic(o.arith);
-    if (!parsed_arith) throw BadInput("--arith: unknown arithmetic \"" + o.arith + "\"; expected double, float or q31");
+    const std::optional<ms::Arithmetic> parsed_arith = ms::from_string<ms::Arithmetic>(o.arith);
+    if (!parsed_arith) throw BadInput("--arith: " + ms::unknown_keyword<ms::Arithmetic>(o.arith));
     const ms::Arithmetic arith = *parsed_arith;
     const std::string bytes = ms::read_mission_file(o.mission_file);
     const ms::Mission mission = ms::parse_mission(bytes, o.mission_file);
@@ -387,8 +367,9 @@ int montecarlo(const MonteCarloOptions& o) {
       throw BadInput("--method: unknown method \"" + o.method +
                      "\"; expected all, open-loop, lqr, observer, observer-lqr, observer-lqr-dob or hinf");
     }
-    if (arith == ms::Arithmetic::q31 && std::find(mission.firmware.arithmetics.begin(), mission.firmware.arithmetics.end(),
-                                                  ms::Arithmetic::q31) == mission.firmware.arithmetics.end())
+    if (arith == ms::Arithmetic::q31 &&
+        std::find(mission.firmware.arithmetics.begin(), mission.firmware.arithmetics.end(), ms::Arithmetic::q31) ==
+            mission.firmware.arithmetics.end())
       throw BadInput("--arith q31: the mission emits no q31 tables (firmware.arithmetics lacks \"q31\")");
     co.module = module_options(o.firmware, o.firmware_name);
     hs::Scenario nominal = hs::build_scenario(mission);  // it must exist (reference arc, dimensions)
@@ -401,8 +382,10 @@ int montecarlo(const MonteCarloOptions& o) {
       }
       const hs::Method own = hs::hil_method(mission);
       if (!o.method.empty() && co.campaign.methods != std::vector<hs::Method>{own})
-        throw BadInput("--method " + o.method + ": over the link (--hil) a campaign flies the peer's tables, the "
-                       "mission's own design " + hs::to_string(own));
+        throw BadInput("--method " + o.method +
+                       ": over the link (--hil) a campaign flies the peer's tables, the "
+                       "mission's own design " +
+                       hs::to_string(own));
       co.campaign.methods = {own};
       ::signal(SIGPIPE, SIG_IGN);  // a peer that exits turns writes into EPIPE, reported as such
       co.campaign.firmware = "hil " + o.link.target + (o.link.faults.empty() ? "" : " link-faults " + o.link.faults);
@@ -415,7 +398,8 @@ int montecarlo(const MonteCarloOptions& o) {
       if (!o.link.image.empty() || !o.link.faults.empty() || o.link.timeout_ms != defaults.timeout_ms ||
           o.link.hello_timeout_ms != defaults.hello_timeout_ms || o.link.attempts != defaults.attempts ||
           o.link.max_lost != defaults.max_lost)
-        throw BadInput("--image, --link-faults, --timeout-ms, --hello-timeout-ms, --attempts and --max-lost need --hil TARGET");
+        throw BadInput(
+            "--image, --link-faults, --timeout-ms, --hello-timeout-ms, --attempts and --max-lost need --hil TARGET");
     }
     co.shard = shard;
     co.jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
@@ -424,55 +408,40 @@ int montecarlo(const MonteCarloOptions& o) {
     hs::write_files_atomically(o.out_dir, hs::campaign_files(co.campaign, shard, rows));
     long bad = 0;
     for (const auto& r : rows)
-      bad += r.status == hs::RunStatus::failed || r.status == hs::RunStatus::diverged || r.status == hs::RunStatus::link_lost;
+      bad += r.status == hs::RunStatus::failed || r.status == hs::RunStatus::diverged ||
+             r.status == hs::RunStatus::link_lost;
     std::cout << "hostsim montecarlo: " << rows.size() / co.campaign.methods.size() << " runs (shard " << shard.index
               << "/" << shard.count << ") x " << co.campaign.methods.size() << " methods, " << bad
               << " failed, diverged or link-lost rows; " << o.out_dir << "/runs.csv, statistics.json, campaign.json\n";
-    return kExitOk;
-  } catch (const BadInput& e) {
-    std::cerr << "hostsim montecarlo: error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const ms::InputError& e) {
-    std::cerr << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const srpctl::astro::LambertError& e) {
-    std::cerr << o.mission_file << ":0:0: error: guidance: no reference arc: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const hs::Unsupported& e) {
-    std::cerr << o.mission_file << ": error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const srpctl::control::InfeasibleError& e) {
-    std::cerr << o.mission_file << ": error: design infeasible: " << e.what() << "\n";
-    return kExitInfeasible;
-  } catch (const srpctl::placement::PlacementError& e) {
-    std::cerr << o.mission_file << ": error: design infeasible: " << e.what() << "\n";
-    return kExitInfeasible;
-  } catch (const std::exception& e) {
-    std::cerr << "hostsim montecarlo: error: " << e.what() << "\n";
-    return kExitOther;
+    return exit_code(ExitStatus::ok);
+  } catch (...) {
+    const std::string command = "hostsim montecarlo";
+    return ms::report_exception(command, std::cerr,
+                                {{ms::is_a<BadInput>, ExitStatus::bad_input, ms::error_prefix(command)},
+                                 hs::no_reference_arc_error(o.mission_file + ":0:0"),
+                                 hs::unsupported_error(o.mission_file),
+                                 srpctl::gaingen::design_infeasible(o.mission_file)});
   }
 }
 
 int merge(const std::vector<std::string>& dirs, const std::string& out_dir) {
   namespace hs = srpctl::hostsim;
   std::vector<std::pair<std::string, std::string>> files;
+  const std::string command = "hostsim merge";
   try {
     std::vector<std::filesystem::path> paths(dirs.begin(), dirs.end());
     files = hs::merge_shards(paths);
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "hostsim merge: error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "hostsim merge: error: " << e.what() << "\n";
-    return kExitOther;
+  } catch (...) {
+    // merge_shards says what is wrong with the shards as std::invalid_argument.
+    return ms::report_exception(command, std::cerr,
+                                {{ms::is_a<std::invalid_argument>, ExitStatus::bad_input, ms::error_prefix(command)}});
   }
   try {
     hs::write_files_atomically(out_dir, files);
-  } catch (const std::exception& e) {
-    std::cerr << "hostsim merge: error: " << e.what() << "\n";
-    return kExitOther;
+  } catch (...) {
+    return ms::report_exception(command, std::cerr);
   }
-  return kExitOk;
+  return exit_code(ExitStatus::ok);
 }
 
 // `hostsim report DIR`: the figures are matplotlib's, so the page is drawn by Debian's Python
@@ -484,11 +453,11 @@ int report(const std::string& dir, const std::string& design, const std::string&
     script = data_dir() / "report" / "make_report.py";
   } catch (const std::filesystem::filesystem_error& e) {
     std::fprintf(stderr, "hostsim report: error: cannot locate the report script: %s\n", e.what());
-    return kExitOther;
+    return exit_code(ExitStatus::other);
   }
   if (!std::filesystem::is_regular_file(script)) {
     std::fprintf(stderr, "hostsim report: error: no report script at %s\n", script.c_str());
-    return kExitOther;
+    return exit_code(ExitStatus::other);
   }
   std::vector<std::string> args{SRPCTL_PYTHON, script.string(), dir};
   for (const auto& [flag, value] :
@@ -502,7 +471,7 @@ int report(const std::string& dir, const std::string& design, const std::string&
   argv.push_back(nullptr);
   ::execv(SRPCTL_PYTHON, argv.data());
   std::fprintf(stderr, "hostsim report: error: cannot run %s: %s\n", SRPCTL_PYTHON, std::strerror(errno));
-  return kExitOther;
+  return exit_code(ExitStatus::other);
 }
 
 }  // namespace
@@ -539,15 +508,17 @@ int main(int argc, char** argv) {
                       "faults in the delivered measurement: K[-K2]:nan|inf|-inf|drop|offset=V|set=V[@AXIS],...");
   run_cmd->add_flag("--golden", run_options.golden,
                     "also write DIR/<method>-<arith>.trace and .expected (docs/trace-format.md)");
-  run_cmd->add_option("--firmware", run_options.firmware,
-                      "fly this build of the mission's firmware (srpctl_add_mission's srpctl_<name>_sil module) instead "
-                      "of compiling its generated tables");
+  run_cmd->add_option(
+      "--firmware", run_options.firmware,
+      "fly this build of the mission's firmware (srpctl_add_mission's srpctl_<name>_sil module) instead "
+      "of compiling its generated tables");
   run_cmd->add_option("--firmware-name", run_options.firmware_name,
                       "the NAME the firmware was declared with (default: the mission name as an identifier)");
   HilCliOptions hil_options;
   CLI::App* hil_cmd = app.add_subcommand(
-      "hil", "fly the mission's own design with the firmware in a separate process or emulator over the link, "
-             "compare it with software in the loop; writes DIR/<method>.csv and DIR/metrics.json");
+      "hil",
+      "fly the mission's own design with the firmware in a separate process or emulator over the link, "
+      "compare it with software in the loop; writes DIR/<method>.csv and DIR/metrics.json");
   hil_cmd->add_option("mission", hil_options.mission_file, "mission file (TOML)")->required();
   hil_cmd->add_option("--out", hil_options.out_dir, "output directory (created if missing)")->required();
   hil_cmd->add_option("--method", hil_options.method, "the method (default and only choice: the mission's own design)");
@@ -596,10 +567,10 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int status = app.exit(e);
-    return status == 0 ? kExitOk : kExitBadInput;
+    return exit_code(status == 0 ? ExitStatus::ok : ExitStatus::bad_input);
   }
   if (*run_cmd) return run(run_options);
-  if (*hil_cmd) return hil_command(hil_options, parse_arithmetic(hil_options.arith));
+  if (*hil_cmd) return hil_command(hil_options);
   if (*report_cmd) return report(report_dir, report_design, report_drift, report_campaign);
   if (*mc_cmd) {
     if (div_opt->count() > 0) mc.diverged_above_m = diverged_above;

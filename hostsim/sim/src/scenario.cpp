@@ -1,9 +1,10 @@
 // The truth model (scenario.hpp).
 #include "srpctl/hostsim/scenario.hpp"
 
-#include <stdexcept>
 #include <cmath>
+#include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "srpctl/astro/encke.hpp"
 #include "srpctl/astro/kepler.hpp"
@@ -82,6 +83,15 @@ void limit_samples(Scenario& s, long n) {
   s.samples = n - 1;
 }
 
+mission::ErrorKind unsupported_error(std::string_view file) {
+  return {mission::is_a<Unsupported>, mission::ExitStatus::bad_input, mission::error_prefix(file)};
+}
+
+mission::ErrorKind no_reference_arc_error(std::string_view where, std::string suffix) {
+  return {mission::is_a<astro::LambertError>, mission::ExitStatus::bad_input,
+          mission::error_prefix(where, "guidance: no reference arc: "), std::move(suffix)};
+}
+
 Scenario build_scenario(const mission::Mission& m) {
   Scenario s;
   s.mission = &m;
@@ -117,7 +127,8 @@ Scenario build_scenario(const mission::Mission& m) {
     s.reference_t0.r_N = r1;
     s.reference_t0.v_N = arc.v1;
     const Eigen::Vector3d dv0 =
-        (m.scenario.meco_velocity_m_s ? Eigen::Vector3d(to3(*m.scenario.meco_velocity_m_s) - arc.v1) : Eigen::Vector3d::Zero()) +
+        (m.scenario.meco_velocity_m_s ? Eigen::Vector3d(to3(*m.scenario.meco_velocity_m_s) - arc.v1)
+                                      : Eigen::Vector3d::Zero()) +
         to3(m.scenario.injection_velocity_error_m_s);
     const Eigen::Vector3d dr0 = to3(m.scenario.injection_position_error_m);
     s.srp = srp_model(m);
@@ -146,7 +157,9 @@ Scenario build_scenario(const mission::Mission& m) {
   return s;
 }
 
-astro::CartesianState reference_at(const Scenario& s, double t) { return astro::propagate_kepler(s.mu, s.reference_t0, t); }
+astro::CartesianState reference_at(const Scenario& s, double t) {
+  return astro::propagate_kepler(s.mu, s.reference_t0, t);
+}
 
 Vector6d advance(const Scenario& s, double t0, double t1, const Vector6d& y, const Eigen::Vector3d& u,
                  astro::Dopri5Stats* total) {
@@ -190,7 +203,8 @@ Vector6d advance(const Scenario& s, double t0, double t1, const Vector6d& y, con
   return out;
 }
 
-Vector6d advance_sample(const Scenario& s, long k, const Vector6d& y, const Eigen::Vector3d& u, astro::Dopri5Stats* total) {
+Vector6d advance_sample(const Scenario& s, long k, const Vector6d& y, const Eigen::Vector3d& u,
+                        astro::Dopri5Stats* total) {
   if (s.exact_step) return y + (s.PhiMinusI6 * y + s.Gamma6 * u + s.disturbance_step6);
   const double T = s.sample_time_s;
   return advance(s, static_cast<double>(k) * T, static_cast<double>(k + 1) * T, y, u, total);

@@ -1,5 +1,5 @@
 # Tests of srpctl::mission: every rejected input with its exact FILE:LINE:COL and key, the shipped missions,
-# the plant models against identities, the atomic file writer and the keyword tables.
+# the plant models against identities, the atomic file writer, the keyword tables and the exit statuses.
 add_executable(mission_tests
   mission_errors_test.cpp
   mission_sections_test.cpp
@@ -7,7 +7,8 @@ add_executable(mission_tests
   plant_test.cpp
   atomic_file_test.cpp
   locate_key_test.cpp
-  names_test.cpp)
+  names_test.cpp
+  exit_status_test.cpp)
 # srpctl::firmware and srpctl::link (header-only): names_test checks their arithmetic spelling and numbering.
 target_link_libraries(mission_tests PRIVATE srpctl_catch_main srpctl::mission srpctl::firmware srpctl::link
                       Catch2::Catch2)

@@ -21,12 +21,15 @@
 
 #include <Eigen/Dense>
 #include <complex>
+#include <exception>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
 #include "srpctl/control/errors.hpp"
+#include "srpctl/mission/exit_status.hpp"
 #include "srpctl/mission/mission.hpp"
 #include "srpctl/mission/plant.hpp"
 #include "srpctl/placement/place.hpp"
@@ -38,7 +41,8 @@ namespace srpctl::gaingen {
 // (mission::locate_key); what() is the reason.
 class InfeasibleDesign : public control::InfeasibleError {
  public:
-  InfeasibleDesign(std::string key, const std::string& reason) : control::InfeasibleError(reason), key_(std::move(key)) {}
+  InfeasibleDesign(std::string key, const std::string& reason)
+      : control::InfeasibleError(reason), key_(std::move(key)) {}
   const std::string& key() const noexcept { return key_; }
 
  private:
@@ -60,13 +64,22 @@ decltype(auto) attributed(const std::string& key, F&& f) {
   }
 }
 
+// How the CLIs report a design that does not exist (a control::InfeasibleError, InfeasibleDesign among them,
+// or a placement::PlacementError): exit status 3, `FILE: error: design infeasible: WHAT`.
+inline bool is_design_failure(const std::exception& e) {
+  return mission::is_a<control::InfeasibleError>(e) || mission::is_a<placement::PlacementError>(e);
+}
+inline mission::ErrorKind design_infeasible(std::string_view file) {
+  return {is_design_failure, mission::ExitStatus::infeasible, mission::error_prefix(file, "design infeasible: ")};
+}
+
 using ComplexList = std::vector<std::complex<double>>;
 
 struct RankReport {
   Eigen::Index states = 0;
   Eigen::Index controllability = 0;
   Eigen::Index observability = 0;
-  Eigen::Index augmented_states = 0;        // with disturbance states (= states without them)
+  Eigen::Index augmented_states = 0;  // with disturbance states (= states without them)
   Eigen::Index augmented_observability = 0;
   ComplexList uncontrollable_modes;
   ComplexList unobservable_modes;
@@ -108,8 +121,8 @@ struct HinfReport {
 
 struct ObserverReport {
   std::string form = "current";
-  Eigen::MatrixXd A, C, L;  // Phi, C_z and the current-form gain
-  ComplexList eigenvalues;  // of (I - L C_z) Phi
+  Eigen::MatrixXd A, C, L;                      // Phi, C_z and the current-form gain
+  ComplexList eigenvalues;                      // of (I - L C_z) Phi
   std::optional<double> eigenvector_condition;  // pole placement only
   bool disturbance = false;
 };
@@ -121,16 +134,16 @@ struct Design {
   RankReport rank;
   LqrReport lqr_continuous, lqr_discrete;
   std::optional<HinfReport> hinf;
-  std::string controller_design;            // "lqr" | "place" | "hinf"
-  Eigen::MatrixXd K;                        // the discrete gain flown, m x n
-  ComplexList controller_eigenvalues;       // of A_d - B_d K
+  std::string controller_design;                           // "lqr" | "place" | "hinf"
+  Eigen::MatrixXd K;                                       // the discrete gain flown, m x n
+  ComplexList controller_eigenvalues;                      // of A_d - B_d K
   std::optional<double> controller_eigenvector_condition;  // place only
   ObserverReport observer;
-  Eigen::MatrixXd K_disturbance;            // m x q, the cancellation gain (0 columns without disturbance states)
-  double unmatched_disturbance = 0.0;       // ||(I - B_d B_d^+) G_d||_F / ||G_d||_F
-  Eigen::MatrixXd K_augmented;              // [K, K_disturbance]: u = -K_augmented z
-  Eigen::MatrixXd init;                     // z0 = init y: least squares C^+ on the plant part, 0 elsewhere
-  ComplexList loop_eigenvalues;             // the whole discrete loop: plant + observer (separation)
+  Eigen::MatrixXd K_disturbance;       // m x q, the cancellation gain (0 columns without disturbance states)
+  double unmatched_disturbance = 0.0;  // ||(I - B_d B_d^+) G_d||_F / ||G_d||_F
+  Eigen::MatrixXd K_augmented;         // [K, K_disturbance]: u = -K_augmented z
+  Eigen::MatrixXd init;                // z0 = init y: least squares C^+ on the plant part, 0 elsewhere
+  ComplexList loop_eigenvalues;        // the whole discrete loop: plant + observer (separation)
   double loop_spectral_radius = 0.0;
 };
 

@@ -23,16 +23,18 @@
 // explicit plants: scenario.initial_state.
 #pragma once
 
-#include <limits>
 #include <Eigen/Core>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "srpctl/astro/dopri5.hpp"
 #include "srpctl/astro/srp.hpp"
 #include "srpctl/astro/state.hpp"
+#include "srpctl/mission/exit_status.hpp"
 #include "srpctl/mission/mission.hpp"
 #include "srpctl/mission/plant.hpp"
 
@@ -54,8 +56,8 @@ struct SensorFault {
   enum class Kind { nan, inf, minus_inf, drop, offset, set };
   long first = 0, last = 0;  // steps k
   Kind kind = Kind::nan;
-  double value_m = 0.0;      // offset: added [m]; set: the value delivered [m]
-  int axis = -1;             // -1: every component
+  double value_m = 0.0;  // offset: added [m]; set: the value delivered [m]
+  int axis = -1;         // -1: every component
 };
 
 /// Parses SPEC = FAULT{,FAULT}, FAULT = K[-K2]:KIND[@AXIS], KIND = nan | inf | -inf | drop | offset=V | set=V
@@ -65,11 +67,11 @@ std::vector<SensorFault> parse_sensor_faults(const std::string& spec);
 struct Scenario {
   const mission::Mission* mission = nullptr;  // the mission it was built from (outlives the Scenario)
   TruthModel truth = TruthModel::linear;
-  bool physical = true;      // positions and velocities in m, m/s (not an explicit plant)
-  int dimension = 2;         // physical plants: 2 or 3
+  bool physical = true;                        // positions and velocities in m, m/s (not an explicit plant)
+  int dimension = 2;                           // physical plants: 2 or 3
   Eigen::Index n = 0, nu = 0, ny = 0, nq = 0;  // model states, inputs, outputs, disturbances
-  mission::LinearPlant plant;                   // the continuous model (linear truth; C for the sensor)
-  Eigen::Matrix<double, 6, 6> A6;               // plant.A, B, G padded with zeros (linear truth)
+  mission::LinearPlant plant;                  // the continuous model (linear truth; C for the sensor)
+  Eigen::Matrix<double, 6, 6> A6;              // plant.A, B, G padded with zeros (linear truth)
   Eigen::Matrix<double, 6, 3> B6, G6;
   double mu = 0.0;
   astro::CartesianState reference_t0;  // the arc at t = 0 (physical plants)
@@ -77,7 +79,7 @@ struct Scenario {
   Eigen::VectorXd disturbance;         // explicit plants: the constant w (nq entries)
   Vector6d initial;                    // y(0)
   double sample_time_s = 0.0;
-  long samples = 0;                    // horizon / sample time, rounded to the nearest integer
+  long samples = 0;  // horizon / sample time, rounded to the nearest integer
   astro::Dopri5Options integrator;
   // The exact step (header comment): Φ − I, Γ and Γ_w w padded to 6 states and 3 inputs with zeros.
   bool exact_step = false;
@@ -99,6 +101,12 @@ struct Scenario {
 /// Builds the scenario of a validated mission. Throws astro::LambertError / AstroError (bad geometry),
 /// Unsupported for explicit plants beyond 6 states or 3 inputs/disturbances.
 Scenario build_scenario(const mission::Mission& mission);
+
+/// How the CLIs report the two errors above (exit status 2): Unsupported as `FILE: error: WHAT`, and no
+/// Lambert arc as `WHERE: error: guidance: no reference arc: WHAT` + `suffix`, WHERE the file or FILE:0:0:
+/// the arc depends on several keys together (positions, time of flight, revolutions), so on no one position.
+mission::ErrorKind unsupported_error(std::string_view file);
+mission::ErrorKind no_reference_arc_error(std::string_view where, std::string suffix = {});
 
 /// `--steps N` of hostsim run and hil: fly only the first N samples (k = 0 .. N-1, the horizon (N-1) T).
 /// Throws std::invalid_argument (the message says what is expected) unless 1 <= N <= samples + 1.
