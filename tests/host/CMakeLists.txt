@@ -2,16 +2,18 @@ find_package(Catch2 2 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 include(Catch)
 
+# The Catch2 main, at -O0: the test framework needs no optimiser, and with the sanitizers GCC 12's -O1
+# reports a false -Wmaybe-uninitialized in the std::regex that Catch2 uses.
 add_library(srpctl_catch_main OBJECT catch_main.cpp)
 target_link_libraries(srpctl_catch_main PUBLIC Catch2::Catch2)
 srpctl_host_target(srpctl_catch_main)
+target_compile_options(srpctl_catch_main PRIVATE -O0)
 
 # Test code is compiled at -O1: it needs no optimiser, and on the Eigen-heavy test sources -O2 and -O3 cost
 # more build time than the tests take to run; the libraries under test keep the build's optimisation.
 function(srpctl_test_compile_options target)
   target_compile_options(${target} PRIVATE -O1)
 endfunction()
-srpctl_test_compile_options(srpctl_catch_main)
 
 # Catch2 and Eigen, parsed once into a precompiled header that every test binary reuses. GCC refuses a
 # precompiled header built with other flags, and CMake's -Winvalid-pch makes that a build error (-Werror).

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "srpctl/mission/names.hpp"
+
 namespace srpctl::hostsim {
 
 using Json = nlohmann::ordered_json;
@@ -37,9 +39,7 @@ void from_json(const Json& j, Campaign& c) {
   // "methods" that is not an array differently).
   for (const auto& m : j.at("methods")) c.methods.push_back(m.get<Method>());
   const std::string a = j.at("arithmetic").get<std::string>();
-  c.arithmetic = a == "float" ? mission::Arithmetic::float32
-                 : a == "q31" ? mission::Arithmetic::q31
-                              : mission::Arithmetic::float64;
+  c.arithmetic = mission::parse_keyword<mission::Arithmetic>(a, "malformed campaign: arithmetic");
   if (!j.at("diverged_above_m").is_null()) c.diverged_above_m = j.at("diverged_above_m").get<double>();
   c.firmware = j.at("firmware").get<std::string>();
 }

@@ -62,7 +62,7 @@ OutputFiles merge_shards(const std::vector<std::filesystem::path>& dirs) {
         c = j.get<Campaign>();
       } catch (const nlohmann::json::exception& e) {
         throw std::invalid_argument(cf.string() + ": malformed campaign: " + e.what());
-      } catch (const std::invalid_argument& e) {  // an unknown method
+      } catch (const std::invalid_argument& e) {  // an unknown method or arithmetic
         throw std::invalid_argument(cf.string() + ": " + e.what());
       }
       seen.assign(static_cast<std::size_t>(count > 0 ? count : 0), false);
