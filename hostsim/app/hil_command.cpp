@@ -14,8 +14,8 @@
 
 #include "runtime_paths.hpp"
 #include "srpctl/gaingen/design.hpp"
+#include "srpctl/hostsim/atomic_files.hpp"
 #include "srpctl/hostsim/hil.hpp"
-#include "srpctl/hostsim/montecarlo.hpp"
 #include "srpctl/hostsim/output.hpp"
 #include "srpctl/hostsim/scenario.hpp"
 #include "srpctl/mission/exit_status.hpp"

@@ -55,7 +55,6 @@
 #include "srpctl/hostsim/output.hpp"
 #include "srpctl/hostsim/scenario.hpp"
 #include "srpctl/hostsim/simulate.hpp"
-#include "srpctl/mission/atomic_file.hpp"
 #include "srpctl/mission/exit_status.hpp"
 #include "srpctl/mission/mission.hpp"
 #include "srpctl/placement/place.hpp"
