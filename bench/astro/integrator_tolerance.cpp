@@ -46,8 +46,8 @@ int main() {
     d.tail<3>() = -kMu / (rn * rn * rn) * r;
     return d;
   };
-  std::printf("%-26s %8s %9s %9s %11s %14s %14s\n", "orbit (10 periods)", "rtol", "accepted", "rejected",
-              "evaluations", "|dr| [m]", "|dr|/|r|");
+  std::printf("%-26s %8s %9s %9s %11s %14s %14s\n", "orbit (10 periods)", "rtol", "accepted", "rejected", "evaluations",
+              "|dr| [m]", "|dr|/|r|");
   for (const Orbit& o : orbits) {
     const double t1 = 10.0 * period_s(o.x0);
     const CartesianState exact = srpctl::astro::propagate_kepler(kMu, o.x0, t1);

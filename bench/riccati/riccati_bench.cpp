@@ -17,7 +17,8 @@ System random_system(Eigen::Index n) {
   const Eigen::Index m = std::max<Eigen::Index>(1, n / 2);
   std::mt19937_64 gen(20240601u + static_cast<unsigned>(n));
   std::normal_distribution<double> g(0.0, 1.0 / std::sqrt(static_cast<double>(n)));
-  System s{Eigen::MatrixXd(n, n), Eigen::MatrixXd(n, m), Eigen::MatrixXd::Identity(n, n), Eigen::MatrixXd::Identity(m, m)};
+  System s{Eigen::MatrixXd(n, n), Eigen::MatrixXd(n, m), Eigen::MatrixXd::Identity(n, n),
+           Eigen::MatrixXd::Identity(m, m)};
   for (Eigen::Index i = 0; i < n; ++i) {
     for (Eigen::Index j = 0; j < n; ++j) s.A(i, j) = g(gen);
     for (Eigen::Index j = 0; j < m; ++j) s.B(i, j) = g(gen);

@@ -42,9 +42,15 @@ static void reading(uint32_t k, double y[NY]) {
 typedef uint32_t (*step_fn)(void* controller, const double* y, int valid, double* u);
 typedef void (*counters_fn)(const void* controller, srpctl_step_counters* counters);
 
-static uint32_t step_double(void* c, const double* y, int valid, double* u) { return srpctl_my_sat_double_step_si(c, y, valid, u); }
-static uint32_t step_float(void* c, const double* y, int valid, double* u) { return srpctl_my_sat_float_step_si(c, y, valid, u); }
-static uint32_t step_q31(void* c, const double* y, int valid, double* u) { return srpctl_my_sat_q31_step_si(c, y, valid, u); }
+static uint32_t step_double(void* c, const double* y, int valid, double* u) {
+  return srpctl_my_sat_double_step_si(c, y, valid, u);
+}
+static uint32_t step_float(void* c, const double* y, int valid, double* u) {
+  return srpctl_my_sat_float_step_si(c, y, valid, u);
+}
+static uint32_t step_q31(void* c, const double* y, int valid, double* u) {
+  return srpctl_my_sat_q31_step_si(c, y, valid, u);
+}
 static void counters_double(const void* c, srpctl_step_counters* n) { srpctl_my_sat_double_counters(c, n); }
 static void counters_float(const void* c, srpctl_step_counters* n) { srpctl_my_sat_float_counters(c, n); }
 static void counters_q31(const void* c, srpctl_step_counters* n) { srpctl_my_sat_q31_counters(c, n); }

@@ -31,7 +31,7 @@ template <typename Controller>
 bool fly(srpctl::fw::Arithmetic a, Controller& controller) {
   Vec<double, N> z{};
   for (std::size_t i = 0; i < NX; ++i) z[i] = i < NY ? 1.0 : 0.0;  // 1 m off station per axis
-  for (std::size_t i = NX; i < N; ++i) z[i] = 1e-6;                 // [m/s^2]
+  for (std::size_t i = NX; i < N; ++i) z[i] = 1e-6;                // [m/s^2]
   const auto measure = [&z] {
     Vec<double, NY> y{};
     for (std::size_t r = 0; r < NY; ++r)
@@ -71,6 +71,7 @@ int main() {
   platform::console_print("\n");
   bool ok = true;
   gains::Lanes::Controllers controllers = gains::Lanes::make();
-  gains::Lanes::for_each(controllers, [&ok](srpctl::fw::Arithmetic a, auto& controller) { ok = fly(a, controller) && ok; });
+  gains::Lanes::for_each(controllers,
+                         [&ok](srpctl::fw::Arithmetic a, auto& controller) { ok = fly(a, controller) && ok; });
   return ok ? 0 : 1;
 }

@@ -2,9 +2,9 @@
 // arithmetic compiled in (the generated header's Lanes), the one to fly chosen by the host's HELLO.
 // Compiled once per mission (srpctl_add_mission): "srpctl/mission.hpp" names the mission's generated
 // header as srpctl::mission. HELLO_ACK reports the mission's name and the SHA-256 of its tables
-// (kTablesSha256), which hostsim matches. The link is platform::link_* (stdin/stdout on Linux, UART0 on the MPS2 boards);
-// nothing else is written to it. Runs until the input ends (Linux; exit status 0) or forever (bare
-// metal: the host ends the emulator).
+// (kTablesSha256), which hostsim matches. The link is platform::link_* (stdin/stdout on Linux, UART0 on the MPS2
+// boards); nothing else is written to it. Runs until the input ends (Linux; exit status 0) or forever (bare metal: the
+// host ends the emulator).
 //
 // Per message (docs/protocol.md, "The peer"):
 //   HELLO        a new session (fresh controller, expect k = 0) unless it repeats the session's HELLO;
@@ -88,7 +88,8 @@ class Peer {
   using Lanes = gains::Lanes;
   static constexpr std::uint8_t kArithMask = Lanes::kMask;
   static_assert(static_cast<unsigned>(link::Arith::kDouble) == static_cast<unsigned>(srpctl::fw::Arithmetic::kDouble) &&
-                    static_cast<unsigned>(link::Arith::kFloat) == static_cast<unsigned>(srpctl::fw::Arithmetic::kFloat) &&
+                    static_cast<unsigned>(link::Arith::kFloat) ==
+                        static_cast<unsigned>(srpctl::fw::Arithmetic::kFloat) &&
                     static_cast<unsigned>(link::Arith::kQ31) == static_cast<unsigned>(srpctl::fw::Arithmetic::kQ31),
                 "the link numbers the arithmetics as fw::Arithmetic");
 

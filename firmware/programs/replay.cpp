@@ -70,9 +70,12 @@ bool parse_hex64(const char*& p, std::uint64_t& v) {
   for (int i = 0; i < 16; ++i) {
     const char c = *p++;
     int d;
-    if (c >= '0' && c <= '9') d = c - '0';
-    else if (c >= 'a' && c <= 'f') d = c - 'a' + 10;
-    else return false;
+    if (c >= '0' && c <= '9')
+      d = c - '0';
+    else if (c >= 'a' && c <= 'f')
+      d = c - 'a' + 10;
+    else
+      return false;
     v = (v << 4) | static_cast<std::uint64_t>(d);
   }
   return *p == ' ' || *p == '\0';
@@ -113,9 +116,10 @@ void step_lane(Arithmetic a, Controller& controller, std::uint32_t k, const Vec<
 template <typename Controller>
 void print_counters(Arithmetic a, const Controller& controller, srpctl::fw::Digest& digest) {
   const srpctl::fw::StepCounters& c = controller.counters();
-  const std::uint32_t values[] = {c.steps, c.measurements_used, c.flagged_invalid, c.not_finite, c.out_of_range,
-                                  c.innovation_gate, c.saturated_steps, c.norm_limited_steps, c.degraded_entries,
-                                  c.consecutive_rejections, c.resets};
+  const std::uint32_t values[] = {
+      c.steps,           c.measurements_used, c.flagged_invalid,    c.not_finite,       c.out_of_range,
+      c.innovation_gate, c.saturated_steps,   c.norm_limited_steps, c.degraded_entries, c.consecutive_rejections,
+      c.resets};
   platform::console_print("n ");
   platform::console_print(srpctl::fw::name(a));
   for (const std::uint32_t v : values) {
@@ -181,7 +185,8 @@ int replay(int argc, char** argv) {
     for (std::size_t i = 0; i < NY; ++i) {
       std::uint64_t bits = 0;
       if (i > 0 && *p++ != ' ') return fail(line_number, "measurements are separated by one space");
-      if (!parse_hex64(p, bits)) return fail(line_number, "a measurement is 16 lower-case hex digits (IEEE binary64 bits)");
+      if (!parse_hex64(p, bits))
+        return fail(line_number, "a measurement is 16 lower-case hex digits (IEEE binary64 bits)");
       std::memcpy(&y[i], &bits, sizeof bits);
     }
     if (*p != '\0') return fail(line_number, "more measurements than the mission's outputs");

@@ -64,9 +64,10 @@ static void print_step(const char* lane, uint32_t k, uint32_t status, const doub
 }
 
 static void print_counters(const char* lane, const srpctl_step_counters* c) {
-  const uint32_t values[11] = {c->steps,           c->measurements_used, c->flagged_invalid,    c->not_finite,
-                               c->out_of_range,    c->innovation_gate,   c->saturated_steps,    c->norm_limited_steps,
-                               c->degraded_entries, c->consecutive_rejections, c->resets};
+  const uint32_t values[11] = {
+      c->steps,           c->measurements_used, c->flagged_invalid,    c->not_finite,       c->out_of_range,
+      c->innovation_gate, c->saturated_steps,   c->norm_limited_steps, c->degraded_entries, c->consecutive_rejections,
+      c->resets};
   int i;
   print("n ");
   print(lane);
@@ -78,24 +79,24 @@ static void print_counters(const char* lane, const srpctl_step_counters* c) {
 }
 
 /* One lane: STEPS steps, a reset halfway. */
-#define RUN_LANE(lane)                                                          \
-  static int run_##lane(double amplitude) {                                     \
-    CAT(SRPCTL_TEST_PREFIX, lane) controller;                                   \
-    srpctl_test_sequence sequence = {0x5EEDull};                                \
-    srpctl_step_counters counters;                                              \
-    double y[NY], u[NU], z[NZ];                                                 \
-    uint32_t k;                                                                 \
-    if (FN(lane, _create)(&controller) != 0) return 1;                          \
-    for (k = 0; k < STEPS; ++k) {                                               \
-      const int valid = srpctl_test_measure(&sequence, k, amplitude, y, NY);    \
-      const uint32_t status = FN(lane, _step_si)(&controller, y, valid, u);     \
-      FN(lane, _estimate_si)(&controller, z);                                   \
-      print_step(#lane, k, status, u, z);                                       \
-      if (k == STEPS / 2u) FN(lane, _reset)(&controller);                       \
-    }                                                                           \
-    FN(lane, _counters)(&controller, &counters);                                \
-    print_counters(#lane, &counters);                                           \
-    return 0;                                                                   \
+#define RUN_LANE(lane)                                                       \
+  static int run_##lane(double amplitude) {                                  \
+    CAT(SRPCTL_TEST_PREFIX, lane) controller;                                \
+    srpctl_test_sequence sequence = {0x5EEDull};                             \
+    srpctl_step_counters counters;                                           \
+    double y[NY], u[NU], z[NZ];                                              \
+    uint32_t k;                                                              \
+    if (FN(lane, _create)(&controller) != 0) return 1;                       \
+    for (k = 0; k < STEPS; ++k) {                                            \
+      const int valid = srpctl_test_measure(&sequence, k, amplitude, y, NY); \
+      const uint32_t status = FN(lane, _step_si)(&controller, y, valid, u);  \
+      FN(lane, _estimate_si)(&controller, z);                                \
+      print_step(#lane, k, status, u, z);                                    \
+      if (k == STEPS / 2u) FN(lane, _reset)(&controller);                    \
+    }                                                                        \
+    FN(lane, _counters)(&controller, &counters);                             \
+    print_counters(#lane, &counters);                                        \
+    return 0;                                                                \
   }
 
 RUN_LANE(double)

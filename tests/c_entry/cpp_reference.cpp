@@ -20,9 +20,12 @@ constexpr std::uint32_t kSteps = 240;
 // The lane's estimate unit (SI per stored unit), by arithmetic.
 const Vec<double, NZ>& estimate_unit(srpctl::fw::Arithmetic a) {
   switch (a) {
-    case srpctl::fw::Arithmetic::kDouble: return gains::kDoubleEstimateUnit;
-    case srpctl::fw::Arithmetic::kFloat: return gains::kFloatEstimateUnit;
-    case srpctl::fw::Arithmetic::kQ31: break;
+    case srpctl::fw::Arithmetic::kDouble:
+      return gains::kDoubleEstimateUnit;
+    case srpctl::fw::Arithmetic::kFloat:
+      return gains::kFloatEstimateUnit;
+    case srpctl::fw::Arithmetic::kQ31:
+      break;
   }
   return gains::kQ31EstimateUnit;
 }
@@ -56,9 +59,10 @@ void run_lane(srpctl::fw::Arithmetic a, Controller& controller, double amplitude
     if (k == kSteps / 2) controller.reset();
   }
   const srpctl::fw::StepCounters& c = controller.counters();
-  const std::uint32_t values[] = {c.steps,           c.measurements_used, c.flagged_invalid,    c.not_finite,
-                                  c.out_of_range,    c.innovation_gate,   c.saturated_steps,    c.norm_limited_steps,
-                                  c.degraded_entries, c.consecutive_rejections, c.resets};
+  const std::uint32_t values[] = {
+      c.steps,           c.measurements_used, c.flagged_invalid,    c.not_finite,       c.out_of_range,
+      c.innovation_gate, c.saturated_steps,   c.norm_limited_steps, c.degraded_entries, c.consecutive_rejections,
+      c.resets};
   platform::console_print("n ");
   platform::console_print(lane);
   for (const std::uint32_t v : values) {
@@ -77,6 +81,7 @@ int main() {
   platform::console_print(gains::kTablesSha256);
   platform::console_print("\n");
   gains::Lanes::Controllers controllers = gains::Lanes::make();
-  gains::Lanes::for_each(controllers, [](srpctl::fw::Arithmetic a, auto& controller) { run_lane(a, controller, SRPCTL_TEST_AMPLITUDE); });
+  gains::Lanes::for_each(
+      controllers, [](srpctl::fw::Arithmetic a, auto& controller) { run_lane(a, controller, SRPCTL_TEST_AMPLITUDE); });
   return 0;
 }

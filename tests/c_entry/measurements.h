@@ -32,10 +32,10 @@ static inline int srpctl_test_measure(srpctl_test_sequence* s, uint32_t k, doubl
     /* the top 53 bits as a double in [0, 1), then [-1, 1) */
     y[i] = amplitude * ((double)(s->state >> 11) * (1.0 / 9007199254740992.0) * 2.0 - 1.0);
   }
-  if (k % 37u == 5u) y[0] = srpctl_test_from_bits(0x7FF8000000000000ull); /* NaN */
+  if (k % 37u == 5u) y[0] = srpctl_test_from_bits(0x7FF8000000000000ull);     /* NaN */
   if (k % 41u == 9u) y[n - 1] = srpctl_test_from_bits(0xFFF0000000000000ull); /* -infinity */
-  if (k % 53u == 17u) y[0] = 1e30; /* an outlier beyond every range */
-  return k % 29u == 13u ? 0 : 1;  /* a flagged dropout */
+  if (k % 53u == 17u) y[0] = 1e30;                                            /* an outlier beyond every range */
+  return k % 29u == 13u ? 0 : 1;                                              /* a flagged dropout */
 }
 
 #endif /* SRPCTL_TESTS_C_ENTRY_MEASUREMENTS_H */

@@ -1,6 +1,5 @@
 // Measurements that lie, and limits: one test per failure mode of the firmware step.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -74,13 +73,15 @@ TEST_CASE("a measurement flagged invalid is not used and the estimate propagates
 
 TEST_CASE("NaN in a measurement is rejected as not finite", "[controller][fault]") {
   Running<Double> run(50);
-  require_propagated_only(run, Eigen::Vector2d(std::numeric_limits<double>::quiet_NaN(), 0.0), true, Rejection::kNotFinite);
+  require_propagated_only(run, Eigen::Vector2d(std::numeric_limits<double>::quiet_NaN(), 0.0), true,
+                          Rejection::kNotFinite);
   CHECK(run.fw.counters().not_finite == 1);
 }
 
 TEST_CASE("infinity in a measurement is rejected as not finite", "[controller][fault]") {
   Running<Double> run(50);
-  require_propagated_only(run, Eigen::Vector2d(0.0, -std::numeric_limits<double>::infinity()), true, Rejection::kNotFinite);
+  require_propagated_only(run, Eigen::Vector2d(0.0, -std::numeric_limits<double>::infinity()), true,
+                          Rejection::kNotFinite);
   CHECK(run.fw.counters().not_finite == 1);
 }
 
@@ -150,7 +151,8 @@ TEST_CASE("saturated commands are what the observer propagates with", "[controll
   const Eigen::VectorXd predicted = design().phi * z + design().gamma * Eigen::Vector2d(-0.02, 0.02);
   const auto status = fw.step_si(Vec<double, NY>{0.0, 0.0}, false, u);  // propagate only
   CHECK(status.rejection == Rejection::kFlaggedInvalid);
-  for (std::size_t i = 0; i < N; ++i) CHECK(fw.estimate()[i] == Approx(predicted(static_cast<Eigen::Index>(i))).epsilon(1e-13));
+  for (std::size_t i = 0; i < N; ++i)
+    CHECK(fw.estimate()[i] == Approx(predicted(static_cast<Eigen::Index>(i))).epsilon(1e-13));
   CHECK(fw.counters().saturated_steps == 2);
 }
 
@@ -191,9 +193,11 @@ void check_norm_limit(double tolerance_m_s2) {
   const Ranges ranges;
   const bool q = srpctl::fw::is_q_v<typename Formats::State>;
   for (std::size_t i = 0; i < N; ++i)
-    z(static_cast<Eigen::Index>(i)) = srpctl::fw::to_double(fw.estimate()[i]) * (q ? ranges.state(static_cast<Eigen::Index>(i)) : 1.0);
+    z(static_cast<Eigen::Index>(i)) =
+        srpctl::fw::to_double(fw.estimate()[i]) * (q ? ranges.state(static_cast<Eigen::Index>(i)) : 1.0);
   for (std::size_t j = 0; j < NU; ++j) {
-    ua(static_cast<Eigen::Index>(j)) = srpctl::fw::to_double(fw.applied_command()[j]) * (q ? ranges.command(static_cast<Eigen::Index>(j)) : 1.0);
+    ua(static_cast<Eigen::Index>(j)) =
+        srpctl::fw::to_double(fw.applied_command()[j]) * (q ? ranges.command(static_cast<Eigen::Index>(j)) : 1.0);
     CHECK(ua(static_cast<Eigen::Index>(j)) == u[j]);
   }
   const Eigen::VectorXd predicted = design().phi * z + design().gamma * ua;
@@ -203,7 +207,8 @@ void check_norm_limit(double tolerance_m_s2) {
     const double scale = q ? ranges.state(static_cast<Eigen::Index>(i)) : 1.0;
     // q31: a few LSB of the state (2^-30 of its range); IEEE: a few roundings of the format.
     const double relative = std::is_same_v<typename Formats::State, float> ? 1e-6 : 1e-12;
-    CHECK(std::abs(got - predicted(static_cast<Eigen::Index>(i))) <= (q ? 4e-9 * scale : relative * (1 + std::abs(got))));
+    CHECK(std::abs(got - predicted(static_cast<Eigen::Index>(i))) <=
+          (q ? 4e-9 * scale : relative * (1 + std::abs(got))));
   }
 }
 

@@ -2,10 +2,9 @@
 // the Eigen double-precision reference of the same equations, and the discrete plant.
 #pragma once
 
-#include <catch2/catch.hpp>
-
 #include <Eigen/Dense>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 
 #include "loop_design.hpp"
@@ -98,7 +97,8 @@ Gains<Formats, NX, ND, NU, NY> make_gains(const LoopDesign& d, double u_limit = 
   const double s_ref = su.diagonal().maxCoeff();
   g.max_norm = srpctl::fw::from_double<typename Formats::Command>(g.norm_limited ? norm_limit_si / s_ref : 0.0);
   for (std::size_t j = 0; j < NU; ++j)
-    g.norm_weight[j] = srpctl::fw::from_double<typename Formats::NormWeight>(su(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(j)) / s_ref);
+    g.norm_weight[j] = srpctl::fw::from_double<typename Formats::NormWeight>(
+        su(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(j)) / s_ref);
   return g;
 }
 
@@ -126,7 +126,8 @@ struct ReferenceStep {
 struct Plant {
   const LoopDesign& d;
   Eigen::VectorXd x;
-  Eigen::Vector2d srp_mps2 = Eigen::Vector2d(1e-6 * std::cos(0.043) * std::cos(0.043), 1e-6 * std::sin(0.043) * std::cos(0.043));
+  Eigen::Vector2d srp_mps2 =
+      Eigen::Vector2d(1e-6 * std::cos(0.043) * std::cos(0.043), 1e-6 * std::sin(0.043) * std::cos(0.043));
   void advance(const Eigen::VectorXd& u) {
     const Eigen::VectorXd z = (Eigen::VectorXd(N) << x, srp_mps2).finished();
     x = (d.phi * z + d.gamma * u).head(NX);
@@ -135,10 +136,10 @@ struct Plant {
 };
 
 struct Tracking {
-  double max_command_error = 0;   // [m/s^2]
+  double max_command_error = 0;            // [m/s^2]
   double max_position_estimate_error = 0;  // [m]
-  double final_position_error = 0;  // [m]
-  double final_disturbance_error = 0;  // [m/s^2]
+  double final_position_error = 0;         // [m]
+  double final_disturbance_error = 0;      // [m/s^2]
 };
 
 // Runs the firmware step (arithmetic of Formats) and the reference side by side, each closing its own
@@ -164,7 +165,9 @@ Tracking track(const LoopDesign& d, int steps, const Eigen::VectorXd& x0) {
     const bool q = srpctl::fw::is_q_v<typename Formats::State>;
     // Fixed-size: GCC 12 reports a false -Warray-bounds on dynamic Eigen temporaries here.
     Eigen::Matrix<double, N, 1> z;
-    for (std::size_t i = 0; i < N; ++i) z(static_cast<Eigen::Index>(i)) = srpctl::fw::to_double(fw.estimate()[i]) * (q ? ranges.state(static_cast<Eigen::Index>(i)) : 1.0);
+    for (std::size_t i = 0; i < N; ++i)
+      z(static_cast<Eigen::Index>(i)) =
+          srpctl::fw::to_double(fw.estimate()[i]) * (q ? ranges.state(static_cast<Eigen::Index>(i)) : 1.0);
     const Eigen::Vector2d position_error = z.head<2>() - ref.z.head<2>();
     t.max_position_estimate_error = std::max(t.max_position_estimate_error, position_error.cwiseAbs().maxCoeff());
     plant_fw.advance(u_fw);

@@ -4,7 +4,6 @@
 // its own fault decisions: the statuses agree step for step and the commands stay within the stated
 // bounds (double 2e-14, float 4e-6, q31 3e-7 m/s^2).
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -75,8 +74,10 @@ struct FaultReference {
       z = zbar;
       if (r == Rejection::kNone) {
         const Eigen::VectorXd e = y - d.c * zbar;
-        if (e.cwiseAbs().maxCoeff() > 500.0) r = Rejection::kInnovationGate;
-        else z = zbar + d.l * e;
+        if (e.cwiseAbs().maxCoeff() > 500.0)
+          r = Rejection::kInnovationGate;
+        else
+          z = zbar + d.l * e;
       }
     }
     u = initialized ? Eigen::VectorXd((-d.k * z).cwiseMax(-0.02).cwiseMin(0.02)) : Eigen::VectorXd::Zero(NU);
@@ -88,7 +89,10 @@ template <typename Formats>
 double replay_against_reference(Rejection* first_mismatch) {
   const std::vector<TraceStep> trace = read_trace();
   REQUIRE(trace.size() == 600);
-  const LoopDesign& d = [] () -> const LoopDesign& { static const LoopDesign design = make_loop_design(); return design; }();
+  const LoopDesign& d = []() -> const LoopDesign& {
+    static const LoopDesign design = make_loop_design();
+    return design;
+  }();
   const auto gains = make_gains<Formats>(d);
   auto fw = srpctl::fw::make_controller(gains);
   FaultReference ref{d};

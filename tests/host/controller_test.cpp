@@ -1,9 +1,8 @@
 // The observer/controller step (firmware/include/srpctl/firmware/controller.hpp) for double, float
 // and Q formats, against an Eigen double-precision implementation of the same equations, closed around
 // a discrete plant; and one test per measurement fault.
-#include <catch2/catch.hpp>
-
 #include <Eigen/Dense>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
 
@@ -33,7 +32,8 @@ TEST_CASE("the test design is a genuine one: stable regulator and observer", "[c
 TEST_CASE("double step equals the Eigen reference of the same equations", "[controller]") {
   const LoopDesign d = srpctl::test::make_loop_design();
   const Tracking t = track<IeeeFormats<double>>(d, 3000, kInjectionError);
-  INFO("max |u_fw - u_ref| = " << t.max_command_error << " m/s^2, position estimate " << t.max_position_estimate_error << " m");
+  INFO("max |u_fw - u_ref| = " << t.max_command_error << " m/s^2, position estimate " << t.max_position_estimate_error
+                               << " m");
   // Only the summation order differs (measured 5.1e-15 m/s^2 against commands up to 0.02 m/s^2).
   CHECK(t.max_command_error <= 2e-14);
   CHECK(t.max_position_estimate_error <= 1e-9);
@@ -50,7 +50,8 @@ TEST_CASE("float step tracks the double reference within 4e-6 m/s^2", "[controll
 TEST_CASE("q31 step tracks the double reference within 3e-7 m/s^2", "[controller]") {
   const LoopDesign d = srpctl::test::make_loop_design();
   const Tracking t = track<Q31Formats>(d, 3000, kInjectionError);
-  INFO("max |u_q31 - u_double| = " << t.max_command_error << " m/s^2, position estimate " << t.max_position_estimate_error << " m");
+  INFO("max |u_q31 - u_double| = " << t.max_command_error << " m/s^2, position estimate "
+                                   << t.max_position_estimate_error << " m");
   // Normalised Q30 signals carry 30 bits; measured 1.3e-7 m/s^2, position estimate within 1.2e-4 m.
   CHECK(t.max_command_error <= 3e-7);
 }
@@ -59,7 +60,8 @@ TEST_CASE("q31 step with a Q29 estimate and word-boundary prediction tracks the 
           "[controller]") {
   const LoopDesign d = srpctl::test::make_loop_design();
   const Tracking t = track<srpctl::test::Q31WordFormats>(d, 3000, kInjectionError);
-  INFO("max |u_q31 - u_double| = " << t.max_command_error << " m/s^2, position estimate " << t.max_position_estimate_error << " m");
+  INFO("max |u_q31 - u_double| = " << t.max_command_error << " m/s^2, position estimate "
+                                   << t.max_position_estimate_error << " m");
   // One bit fewer in the estimate than Q31Formats, the price of the two-instruction finish of the
   // prediction and correction (gaingen's layout); measured 2.9e-7 m/s^2 (Q31Formats 1.3e-7), position
   // estimate within 4.8e-4 m.

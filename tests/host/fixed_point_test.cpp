@@ -2,14 +2,14 @@
 // references: std::floor(x + 1/2) in long double (to nearest, ties toward +infinity) for conversions, native
 // __int128 for exact products
 // and sums, x87 long double (64-bit significand: exact for one int32*int32) for the 0.5 LSB bound.
-#include <catch2/catch.hpp>
+#include "srpctl/firmware/fixed_point.hpp"
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <random>
 
-#include "srpctl/firmware/fixed_point.hpp"
 #include "srpctl/firmware/linalg.hpp"
 
 namespace {
@@ -47,8 +47,8 @@ std::int32_t random_raw(std::mt19937_64& rng) {
 
 }  // namespace
 
-TEMPLATE_TEST_CASE("from_double rounds to nearest, ties toward plus infinity", "[fixed]",
-                   Q<31>, Q<24>, Q<20>, Q<15>, Q<0>) {
+TEMPLATE_TEST_CASE("from_double rounds to nearest, ties toward plus infinity", "[fixed]", Q<31>, Q<24>, Q<20>, Q<15>,
+                   Q<0>) {
   constexpr int F = TestType::kFracBits;
   std::mt19937_64 rng(1);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
@@ -113,9 +113,9 @@ TEMPLATE_TEST_CASE("sum, difference and negation saturate instead of wrapping", 
   CHECK((TestType::max() + TestType::max()) == TestType::max());
 }
 
-TEMPLATE_TEST_CASE("products round once to 0.5 LSB of the output and saturate", "[fixed]",
-                   (std::pair<Q<31>, Q<31>>), (std::pair<Q<20>, Q<31>>), (std::pair<Q<15>, Q<27>>),
-                   (std::pair<Q<0>, Q<31>>), (std::pair<Q<31>, Q<0>>)) {
+TEMPLATE_TEST_CASE("products round once to 0.5 LSB of the output and saturate", "[fixed]", (std::pair<Q<31>, Q<31>>),
+                   (std::pair<Q<20>, Q<31>>), (std::pair<Q<15>, Q<27>>), (std::pair<Q<0>, Q<31>>),
+                   (std::pair<Q<31>, Q<0>>)) {
   using A = typename TestType::first_type;
   using B = typename TestType::second_type;
   constexpr int kOut = A::kFracBits <= B::kFracBits ? A::kFracBits : B::kFracBits;
@@ -239,7 +239,8 @@ TEST_CASE("int64 headroom sums equal the exact sums up to the bound, most negati
 // prediction with Q29 states: the products' bound is 2^63 - 1 - 2^31.
 TEST_CASE("word-boundary sums equal the exact sums at the headroom bound and saturate at both ends", "[fixed]") {
   using srpctl::fw::QHeadroomAccumulator;
-  static_assert(QHeadroomAccumulator<61, 29>::value_outside<29>() && !QHeadroomAccumulator<61, 29>::value_outside<30>() &&
+  static_assert(QHeadroomAccumulator<61, 29>::value_outside<29>() &&
+                    !QHeadroomAccumulator<61, 29>::value_outside<30>() &&
                     !QHeadroomAccumulator<61, 30>::value_outside<30>(),
                 "only a value in the result's format of a shift-32 sum stays out");
   const auto check = [](Q<29> v, auto&& terms) {
@@ -300,7 +301,8 @@ TEST_CASE("int64 headroom sums round ties toward plus infinity at every result s
     REQUIRE(s1.result<Q<0>>().raw() == k + 1);
     QHeadroomAccumulator<32, 0> s32;
     s32.mac(Q<1>::from_raw(2 * k + 1), Q<31>::from_raw(1 << 30));  // (2k+1) 2^30 / 2^32: k/2 + 1/4 ...
-    REQUIRE(s32.result<Q<0>>().raw() == static_cast<std::int32_t>(round_shift_ref((2 * i128{k} + 1) * (i128{1} << 30), 32)));
+    REQUIRE(s32.result<Q<0>>().raw() ==
+            static_cast<std::int32_t>(round_shift_ref((2 * i128{k} + 1) * (i128{1} << 30), 32)));
     QHeadroomAccumulator<32, 0> s32_tie(Q<0>::from_raw(k));
     s32_tie.mac(Q<1>::from_raw(1), Q<31>::from_raw(kMin));  // k - 1/2 exactly: a tie at the high word
     REQUIRE(s32_tie.result<Q<0>>().raw() == k);

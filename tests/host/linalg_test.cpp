@@ -2,14 +2,13 @@
 // Q formats against a long-double reference of the same real products, at the bound each promises:
 //   IEEE: |y - y_ref| <= gamma_n * sum|terms|, gamma_n = n u / (1 - n u) (Higham, eq. 3.5);
 //   Q:    |y - y_ref| <= 0.5 LSB of the output format (exact sum, one rounding), when not saturated.
-#include <catch2/catch.hpp>
+#include "srpctl/firmware/linalg.hpp"
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstddef>
 #include <limits>
 #include <random>
-
-#include "srpctl/firmware/linalg.hpp"
 
 namespace {
 
@@ -61,8 +60,8 @@ T draw(std::mt19937_64& rng, double scale) {
 }  // namespace
 
 TEMPLATE_TEST_CASE("mul, mul_add, mul_sub and dot meet the bound of their arithmetic", "[linalg]",
-                   (Types<float, float, float>), (Types<double, double, double>),
-                   (Types<Q<31>, Q<31>, Q<31>>), (Types<Q<28>, Q<20>, Q<20>>), (Types<Q<15>, Q<24>, Q<10>>)) {
+                   (Types<float, float, float>), (Types<double, double, double>), (Types<Q<31>, Q<31>, Q<31>>),
+                   (Types<Q<28>, Q<20>, Q<20>>), (Types<Q<15>, Q<24>, Q<10>>)) {
   using TM = typename TestType::TM;
   using TX = typename TestType::TX;
   using TY = typename TestType::TY;
@@ -70,7 +69,8 @@ TEMPLATE_TEST_CASE("mul, mul_add, mul_sub and dot meet the bound of their arithm
   constexpr std::size_t C = 8;
   // Scales that use each format's range without saturating the results.
   const double m_scale = srpctl::fw::is_q_v<TM> ? 0.9 * srpctl::fw::to_double(srpctl::fw::highest<TM>()) : 3.0;
-  const double x_scale = srpctl::fw::is_q_v<TX> ? 0.9 * srpctl::fw::to_double(srpctl::fw::highest<TX>()) / (m_scale * C) * 0.5 : 100.0;
+  const double x_scale =
+      srpctl::fw::is_q_v<TX> ? 0.9 * srpctl::fw::to_double(srpctl::fw::highest<TX>()) / (m_scale * C) * 0.5 : 100.0;
   const double y_scale = srpctl::fw::is_q_v<TY> ? 0.4 * srpctl::fw::to_double(srpctl::fw::highest<TY>()) : 100.0;
   std::mt19937_64 rng(7);
   for (int trial = 0; trial < 2000; ++trial) {
@@ -102,7 +102,8 @@ TEMPLATE_TEST_CASE("mul, mul_add, mul_sub and dot meet the bound of their arithm
   }
 }
 
-TEMPLATE_TEST_CASE("saturate clamps per element, reports a mask and never passes NaN", "[linalg]", float, double, Q<31>, Q<20>) {
+TEMPLATE_TEST_CASE("saturate clamps per element, reports a mask and never passes NaN", "[linalg]", float, double, Q<31>,
+                   Q<20>) {
   using T = TestType;
   const auto v = [](double d) { return srpctl::fw::from_double<T>(d); };
   Vec<T, 4> lo{v(-0.5), v(-0.5), v(0.1), v(-0.5)};

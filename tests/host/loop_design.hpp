@@ -13,11 +13,11 @@ namespace srpctl::test {
 
 struct LoopDesign {
   double sample_time_s = 0.1;
-  Eigen::MatrixXd a, b;                 // continuous plant
-  Eigen::MatrixXd phi, gamma, c;        // augmented discrete observer model [x; d]
-  Eigen::MatrixXd k;                    // [K_x, K_d], u = -k z
-  Eigen::MatrixXd l;                    // current-estimator gain
-  Eigen::MatrixXd init;                 // z0 = init y
+  Eigen::MatrixXd a, b;           // continuous plant
+  Eigen::MatrixXd phi, gamma, c;  // augmented discrete observer model [x; d]
+  Eigen::MatrixXd k;              // [K_x, K_d], u = -k z
+  Eigen::MatrixXd l;              // current-estimator gain
+  Eigen::MatrixXd init;           // z0 = init y
 };
 
 // e^{M} by scaling and squaring of a Taylor series; fine for the small, well-scaled M used here.
@@ -56,11 +56,12 @@ inline Eigen::MatrixXd dare_by_recursion(const Eigen::MatrixXd& a, const Eigen::
 
 inline LoopDesign make_loop_design() {
   LoopDesign d;
-  const double mu = 3.986004418e14;                        // [m^3/s^2]
-  const Eigen::Vector2d r0(4292.8714e3, 8924.1676e3);      // MECO position [m]
+  const double mu = 3.986004418e14;                    // [m^3/s^2]
+  const Eigen::Vector2d r0(4292.8714e3, 8924.1676e3);  // MECO position [m]
   const double r = r0.norm();
   const Eigen::Vector2d rhat = r0 / r;
-  const Eigen::Matrix2d gravity_gradient = mu / (r * r * r) * (3.0 * rhat * rhat.transpose() - Eigen::Matrix2d::Identity());
+  const Eigen::Matrix2d gravity_gradient =
+      mu / (r * r * r) * (3.0 * rhat * rhat.transpose() - Eigen::Matrix2d::Identity());
   d.a = Eigen::MatrixXd::Zero(4, 4);
   d.a.topRightCorner(2, 2) = Eigen::Matrix2d::Identity();
   d.a.bottomLeftCorner(2, 2) = gravity_gradient;

@@ -4,7 +4,6 @@
 // operator new or the exception runtime, this link fails. The program is linked, never run.
 #include <cstddef>
 #include <cstdint>
-
 #include <srpctl/gains/paper.hpp>
 
 #include "srpctl/firmware/controller.hpp"
@@ -40,7 +39,8 @@ template <typename Table>
 std::uint32_t exercise_step(const Table& table, const volatile std::uint8_t* seed) {
   auto controller = srpctl::fw::make_controller(table);
   srpctl::fw::Vec<double, 2> u{};
-  const auto status = controller.step_si(srpctl::fw::Vec<double, 2>{static_cast<double>(seed[0]), 0.0}, seed[1] != 0, u);
+  const auto status =
+      controller.step_si(srpctl::fw::Vec<double, 2>{static_cast<double>(seed[0]), 0.0}, seed[1] != 0, u);
   controller.reset();
   return status.saturated + static_cast<std::uint32_t>(u[0] > 0.0) + controller.counters().steps;
 }

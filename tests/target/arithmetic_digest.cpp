@@ -18,7 +18,7 @@ using srpctl::target_test::Digest;
 using srpctl::target_test::Runner;
 using srpctl::target_test::SplitMix64;
 
-constexpr std::size_t kN = 6;   // the 6-state loop: 4 states + 2 disturbance states
+constexpr std::size_t kN = 6;  // the 6-state loop: 4 states + 2 disturbance states
 constexpr int kCases = 200;
 
 // Powers of two are exact in every format: spreading magnitudes by them keeps the inputs themselves
@@ -85,7 +85,9 @@ void matrix_cases(Runner& run, SplitMix64& rng, double m_scale, double x_scale, 
 // Saturation is reached at both ends.
 void headroom_cases(Runner& run, SplitMix64& rng) {
   using srpctl::fw::QHeadroomAccumulator;
-  const auto raw = [&rng](int halvings) { return static_cast<std::int32_t>(static_cast<std::uint32_t>(rng.next() >> 32)) >> halvings; };
+  const auto raw = [&rng](int halvings) {
+    return static_cast<std::int32_t>(static_cast<std::uint32_t>(rng.next() >> 32)) >> halvings;
+  };
   // Every operand drawn into its own variable, in order: the order of evaluation of a call's arguments
   // differs between targets.
   const auto q = [&raw](int halvings, auto format) { return decltype(format)::from_raw(raw(halvings)); };

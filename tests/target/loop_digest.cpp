@@ -2,8 +2,8 @@
 // arithmetic the mission emits closes the loop around the same double-precision discrete plant (the
 // design's own model, with a constant disturbance), through measurement faults injected at fixed
 // steps. Compiled once per mission: "srpctl/mission.hpp" names its generated header as srpctl::mission,
-// whose Lanes are the arithmetics. Self-checks count the faults; the digest of every command bit and status must be identical
-// on every target (tests/target/compare-digests.sh).
+// whose Lanes are the arithmetics. Self-checks count the faults; the digest of every command bit and status must be
+// identical on every target (tests/target/compare-digests.sh).
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -34,11 +34,16 @@ enum class Fault { kNone, kNaN, kInfinity, kDropout, kOutlier };
 Fault fault_at(int k) {
   if (k >= 1500 && k < 1520) return Fault::kDropout;
   switch (k % 250) {
-    case 50: return Fault::kNaN;
-    case 100: return Fault::kInfinity;
-    case 150: return Fault::kDropout;
-    case 200: return Fault::kOutlier;
-    default: return Fault::kNone;
+    case 50:
+      return Fault::kNaN;
+    case 100:
+      return Fault::kInfinity;
+    case 150:
+      return Fault::kDropout;
+    case 200:
+      return Fault::kOutlier;
+    default:
+      return Fault::kNone;
   }
 }
 
@@ -47,8 +52,8 @@ struct Plant {
   // tables' stored parts (gains.hpp): x+ = x + [A_d - I, G_d] z + B_d u, d constant, y = C_x x.
   Vec<double, N> z{};
   void advance(const Vec<double, NU>& u) {
-    const Vec<double, NX> dx = srpctl::fw::mul_add<double>(srpctl::fw::mul<double>(gains::kDouble.phi_minus_i, z),
-                                                           gains::kDouble.gamma, u);
+    const Vec<double, NX> dx =
+        srpctl::fw::mul_add<double>(srpctl::fw::mul<double>(gains::kDouble.phi_minus_i, z), gains::kDouble.gamma, u);
     for (std::size_t i = 0; i < NX; ++i) z[i] = z[i] + dx[i];
   }
   Vec<double, NY> measure() const {
@@ -78,11 +83,23 @@ void run_loop(Runner& run, Controller& controller, const char* arithmetic) {
     for (auto& v : y) v += 1e-3 * noise.symmetric_unit();
     bool valid = true;
     switch (fault_at(k)) {
-      case Fault::kNone: break;
-      case Fault::kNaN: y[0] = std::numeric_limits<double>::quiet_NaN(); ++injected_not_finite; break;
-      case Fault::kInfinity: y[NY - 1] = -std::numeric_limits<double>::infinity(); ++injected_not_finite; break;
-      case Fault::kDropout: valid = false; ++injected_dropouts; break;
-      case Fault::kOutlier: y[0] += 1e30; break;
+      case Fault::kNone:
+        break;
+      case Fault::kNaN:
+        y[0] = std::numeric_limits<double>::quiet_NaN();
+        ++injected_not_finite;
+        break;
+      case Fault::kInfinity:
+        y[NY - 1] = -std::numeric_limits<double>::infinity();
+        ++injected_not_finite;
+        break;
+      case Fault::kDropout:
+        valid = false;
+        ++injected_dropouts;
+        break;
+      case Fault::kOutlier:
+        y[0] += 1e30;
+        break;
     }
     Vec<double, NU> u{};
     const srpctl::fw::StepStatus status = controller.step_si(y, valid, u);
@@ -105,8 +122,7 @@ void run_loop(Runner& run, Controller& controller, const char* arithmetic) {
 int main() {
   Runner run("loop");
   gains::Lanes::Controllers controllers = gains::Lanes::make();
-  gains::Lanes::for_each(controllers, [&](srpctl::fw::Arithmetic a, auto& controller) {
-    run_loop(run, controller, srpctl::fw::name(a));
-  });
+  gains::Lanes::for_each(
+      controllers, [&](srpctl::fw::Arithmetic a, auto& controller) { run_loop(run, controller, srpctl::fw::name(a)); });
   return run.finish();
 }

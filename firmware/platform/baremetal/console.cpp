@@ -1,8 +1,9 @@
 // Bare-metal console: semihosting SYS_WRITE0 in NUL-terminated chunks.
+#include "srpctl/platform/console.hpp"
+
 #include <cstdint>
 
 #include "semihosting.hpp"
-#include "srpctl/platform/console.hpp"
 
 namespace srpctl::platform {
 
@@ -59,7 +60,8 @@ bool input_open(int, char**) noexcept {
 }
 
 long input_read(char* buffer, std::size_t capacity) noexcept {
-  const std::uint32_t block[3] = {g_input, reinterpret_cast<std::uint32_t>(buffer), static_cast<std::uint32_t>(capacity)};
+  const std::uint32_t block[3] = {g_input, reinterpret_cast<std::uint32_t>(buffer),
+                                  static_cast<std::uint32_t>(capacity)};
   const std::uint32_t not_read = semihosting::call(semihosting::Op::kRead, block);
   if (not_read > capacity) return -1;
   return static_cast<long>(capacity - not_read);

@@ -1,9 +1,10 @@
 // Linux targets (host, AArch64, RISC-V under qemu-user): stdout through write(2).
-#include <cerrno>
+#include "srpctl/platform/console.hpp"
+
 #include <fcntl.h>
 #include <unistd.h>
 
-#include "srpctl/platform/console.hpp"
+#include <cerrno>
 
 namespace srpctl::platform {
 

@@ -26,8 +26,7 @@ DiscreteModel c2d_zoh(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const 
   block.block(0, n, n, m) = B * sample_time_s;
   block.block(0, n + m, n, q) = G * sample_time_s;
   const Eigen::MatrixXd E = expm(block);
-  return DiscreteModel{E.topLeftCorner(n, n), E.block(0, n, n, m), E.block(0, n + m, n, q),
-                       sample_time_s};
+  return DiscreteModel{E.topLeftCorner(n, n), E.block(0, n, n, m), E.block(0, n + m, n, q), sample_time_s};
 }
 
 }  // namespace srpctl::control

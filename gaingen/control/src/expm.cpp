@@ -24,16 +24,23 @@ constexpr double kTheta13 = 4.25;
 // Padé [m/m] numerator coefficients b_0..b_m of e^x (Higham 2005, eq. 2.2, scaled to integers).
 constexpr std::array<double, 4> kB3 = {120.0, 60.0, 12.0, 1.0};
 constexpr std::array<double, 6> kB5 = {30240.0, 15120.0, 3360.0, 420.0, 30.0, 1.0};
-constexpr std::array<double, 8> kB7 = {17297280.0, 8648640.0, 1995840.0, 277200.0,
-                                       25200.0,    1512.0,    56.0,      1.0};
-constexpr std::array<double, 10> kB9 = {17643225600.0, 8821612800.0, 2075673600.0, 302702400.0,
-                                        30270240.0,    2162160.0,    110880.0,     3960.0,
-                                        90.0,          1.0};
-constexpr std::array<double, 14> kB13 = {
-    64764752532480000.0, 32382376266240000.0, 7771770303897600.0, 1187353796428800.0,
-    129060195264000.0,   10559470521600.0,    670442572800.0,     33522128640.0,
-    1323241920.0,        40840800.0,          960960.0,           16380.0,
-    182.0,               1.0};
+constexpr std::array<double, 8> kB7 = {17297280.0, 8648640.0, 1995840.0, 277200.0, 25200.0, 1512.0, 56.0, 1.0};
+constexpr std::array<double, 10> kB9 = {17643225600.0, 8821612800.0, 2075673600.0, 302702400.0, 30270240.0,
+                                        2162160.0,     110880.0,     3960.0,       90.0,        1.0};
+constexpr std::array<double, 14> kB13 = {64764752532480000.0,
+                                         32382376266240000.0,
+                                         7771770303897600.0,
+                                         1187353796428800.0,
+                                         129060195264000.0,
+                                         10559470521600.0,
+                                         670442572800.0,
+                                         33522128640.0,
+                                         1323241920.0,
+                                         40840800.0,
+                                         960960.0,
+                                         16380.0,
+                                         182.0,
+                                         1.0};
 
 double norm1(const MatrixXd& M) { return M.cwiseAbs().colwise().sum().maxCoeff(); }
 
@@ -86,10 +93,8 @@ MatrixXd pade_low(const std::array<double, N>& b, const MatrixXd& A, const Matri
 MatrixXd pade13(const MatrixXd& A, const MatrixXd& A2, const MatrixXd& A4, const MatrixXd& A6) {
   const auto& b = kB13;
   const MatrixXd I = MatrixXd::Identity(A.rows(), A.cols());
-  const MatrixXd U =
-      A * (A6 * (b[13] * A6 + b[11] * A4 + b[9] * A2) + b[7] * A6 + b[5] * A4 + b[3] * A2 + b[1] * I);
-  const MatrixXd V =
-      A6 * (b[12] * A6 + b[10] * A4 + b[8] * A2) + b[6] * A6 + b[4] * A4 + b[2] * A2 + b[0] * I;
+  const MatrixXd U = A * (A6 * (b[13] * A6 + b[11] * A4 + b[9] * A2) + b[7] * A6 + b[5] * A4 + b[3] * A2 + b[1] * I);
+  const MatrixXd V = A6 * (b[12] * A6 + b[10] * A4 + b[8] * A2) + b[6] * A6 + b[4] * A4 + b[2] * A2 + b[0] * I;
   return (V - U).partialPivLu().solve(V + U);
 }
 

@@ -1,10 +1,9 @@
 #include "srpctl/control/hinf.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <functional>
 #include <limits>
-
-#include <Eigen/Eigenvalues>
 
 #include "srpctl/control/errors.hpp"
 #include "srpctl/control/format.hpp"
@@ -204,14 +203,14 @@ HinfSolution hinf_care(const MatrixXd& A, const MatrixXd& B, const MatrixXd& G, 
   return care_at(validate(A, B, G, Q, R), gamma, options);
 }
 
-HinfSolution hinf_dare(const MatrixXd& Ad, const MatrixXd& Bd, const MatrixXd& Gd, const MatrixXd& Q,
-                       const MatrixXd& R, double gamma, const HinfOptions& options) {
+HinfSolution hinf_dare(const MatrixXd& Ad, const MatrixXd& Bd, const MatrixXd& Gd, const MatrixXd& Q, const MatrixXd& R,
+                       double gamma, const HinfOptions& options) {
   require_gamma(gamma);
   return dare_at(validate(Ad, Bd, Gd, Q, R), gamma, options);
 }
 
-bool hinf_care_feasible(const MatrixXd& A, const MatrixXd& B, const MatrixXd& G, const MatrixXd& Q,
-                        const MatrixXd& R, double gamma, const HinfOptions& options, std::string* why) {
+bool hinf_care_feasible(const MatrixXd& A, const MatrixXd& B, const MatrixXd& G, const MatrixXd& Q, const MatrixXd& R,
+                        double gamma, const HinfOptions& options, std::string* why) {
   require_gamma(gamma);
   const Problem p = validate(A, B, G, Q, R);
   return feasible([&](double g) { return care_at(p, g, options); }, gamma, why);
@@ -227,13 +226,15 @@ bool hinf_dare_feasible(const MatrixXd& Ad, const MatrixXd& Bd, const MatrixXd& 
 GammaSearch hinf_gamma_min_continuous(const MatrixXd& A, const MatrixXd& B, const MatrixXd& G, const MatrixXd& Q,
                                       const MatrixXd& R, const HinfOptions& options) {
   const Problem p = validate(A, B, G, Q, R);
-  return search(p, Domain::continuous, [&](double g) { return care_at(p, g, options); }, options);
+  return search(
+      p, Domain::continuous, [&](double g) { return care_at(p, g, options); }, options);
 }
 
 GammaSearch hinf_gamma_min_discrete(const MatrixXd& Ad, const MatrixXd& Bd, const MatrixXd& Gd, const MatrixXd& Q,
                                     const MatrixXd& R, const HinfOptions& options) {
   const Problem p = validate(Ad, Bd, Gd, Q, R);
-  return search(p, Domain::discrete, [&](double g) { return dare_at(p, g, options); }, options);
+  return search(
+      p, Domain::discrete, [&](double g) { return dare_at(p, g, options); }, options);
 }
 
 }  // namespace srpctl::control

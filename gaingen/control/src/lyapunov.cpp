@@ -1,10 +1,9 @@
 #include "srpctl/control/lyapunov.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <complex>
 #include <limits>
-
-#include <Eigen/Eigenvalues>
 
 #include "srpctl/control/errors.hpp"
 #include "srpctl/control/format.hpp"
@@ -46,8 +45,8 @@ MatrixXd finish(const SchurData& d, const MatrixXcd& Y) {
 MatrixXd solve_continuous_lyapunov(const MatrixXd& A, const MatrixXd& C) {
   const SchurData d = prepare(A, C, "continuous Lyapunov equation");
   const Index n = A.rows();
-  const double tiny = kSingularFactor * std::numeric_limits<double>::epsilon() *
-                      std::max(A.norm(), std::numeric_limits<double>::min());
+  const double tiny =
+      kSingularFactor * std::numeric_limits<double>::epsilon() * std::max(A.norm(), std::numeric_limits<double>::min());
   // T^* Y + Y T = F, column j: (T^* + t_jj I) y_j = f_j - sum_{k<j} t_kj y_k  (lower triangular).
   MatrixXcd Y = MatrixXcd::Zero(n, n);
   const MatrixXcd Tadj = d.T.adjoint();

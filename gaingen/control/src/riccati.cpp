@@ -1,12 +1,11 @@
 #include "srpctl/control/riccati.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <complex>
 #include <limits>
 #include <string>
-
-#include <Eigen/Eigenvalues>
 
 #include "srpctl/control/errors.hpp"
 #include "srpctl/control/format.hpp"
@@ -45,7 +44,8 @@ void require_square(const MatrixXd& M, Index n, const std::string& what) {
 MatrixXd symmetric_input(const MatrixXd& M, const std::string& what) {
   const double asym = (M - M.transpose()).norm();
   if (asym > kInputSymmetryTolerance * M.norm())
-    throw InvalidInputError(what + " is not symmetric (||" + what + " - " + what + "^T||_F = " + format_sci(asym) + ")");
+    throw InvalidInputError(what + " is not symmetric (||" + what + " - " + what + "^T||_F = " + format_sci(asym) +
+                            ")");
   return 0.5 * (M + M.transpose());
 }
 
@@ -79,8 +79,16 @@ VectorXd symplectic_balancing(const MatrixXd& A, const MatrixXd& M, const Matrix
       if (c == 0.0 || r == 0.0) continue;
       const double s = c + r;
       int f = 0;
-      while (c < r / 2.0) { c *= 2.0; r /= 2.0; ++f; }
-      while (c / 2.0 >= r) { c /= 2.0; r *= 2.0; --f; }
+      while (c < r / 2.0) {
+        c *= 2.0;
+        r /= 2.0;
+        ++f;
+      }
+      while (c / 2.0 >= r) {
+        c /= 2.0;
+        r *= 2.0;
+        --f;
+      }
       if (c + r < 0.95 * s && f != 0) {
         converged = false;
         e(i) += f;
@@ -106,13 +114,13 @@ SubspaceSolution stable_graph(const MatrixXd& H, Index n, Kind kind) {
   const double axis_tol = kAxisFactor * kEps * H.norm();
   const double closest = schur.T.diagonal().real().cwiseAbs().minCoeff();
   if (closest <= axis_tol || schur.selected != n) {
-    throw InfeasibleError(
-        std::string(kind == Kind::continuous ? "Hamiltonian has eigenvalues on the imaginary axis"
-                                             : "symplectic pencil has eigenvalues on the unit circle") +
-        " (closest |Re| = " + format_sci(closest) + " of the " +
-        (kind == Kind::continuous ? "Hamiltonian" : "Cayley-transformed pencil") + ", " +
-        std::to_string(schur.selected) + " stable eigenvalues for " + std::to_string(n) +
-        " states): no stabilizing solution");
+    throw InfeasibleError(std::string(kind == Kind::continuous
+                                          ? "Hamiltonian has eigenvalues on the imaginary axis"
+                                          : "symplectic pencil has eigenvalues on the unit circle") +
+                          " (closest |Re| = " + format_sci(closest) + " of the " +
+                          (kind == Kind::continuous ? "Hamiltonian" : "Cayley-transformed pencil") + ", " +
+                          std::to_string(schur.selected) + " stable eigenvalues for " + std::to_string(n) +
+                          " states): no stabilizing solution");
   }
   const MatrixXcd U11 = schur.U.topLeftCorner(n, n);
   const MatrixXcd U21 = schur.U.bottomLeftCorner(n, n);
@@ -188,8 +196,7 @@ void check_solution(RiccatiSolution& sol, const MatrixXd& closed_loop, Kind kind
   for (Index i = 0; i < sol.closed_loop_eigenvalues.size(); ++i) {
     const cd z = sol.closed_loop_eigenvalues(i);
     const bool stable = kind == Kind::continuous ? z.real() < 0.0 : std::abs(z) < 1.0;
-    if (!stable)
-      throw InfeasibleError(eq + ": closed loop not stable (eigenvalue " + format_complex(z) + ")");
+    if (!stable) throw InfeasibleError(eq + ": closed loop not stable (eigenvalue " + format_complex(z) + ")");
   }
 }
 
@@ -357,8 +364,8 @@ RiccatiSolution care(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q, co
   return care(A, B, Q, R, MatrixXd::Zero(A.rows(), B.cols()), options);
 }
 
-RiccatiSolution care(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q, const MatrixXd& R,
-                     const MatrixXd& S, const RiccatiOptions& options) {
+RiccatiSolution care(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q, const MatrixXd& R, const MatrixXd& S,
+                     const RiccatiOptions& options) {
   const LqrProblem p = prepare_lqr(A, B, Q, R, S, TimeDomain::continuous, options);
   RiccatiSolution sol = solve_care_general(p.A, sym(B * p.Rinv * B.transpose()), p.Q, psd_check_options(p.Q, options));
   sol.K = p.Rinv * (B.transpose() * sol.X + S.transpose());
@@ -370,8 +377,8 @@ RiccatiSolution dare(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q, co
   return dare(A, B, Q, R, MatrixXd::Zero(A.rows(), B.cols()), options);
 }
 
-RiccatiSolution dare(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q, const MatrixXd& R,
-                     const MatrixXd& S, const RiccatiOptions& options) {
+RiccatiSolution dare(const MatrixXd& A, const MatrixXd& B, const MatrixXd& Q, const MatrixXd& R, const MatrixXd& S,
+                     const RiccatiOptions& options) {
   const LqrProblem p = prepare_lqr(A, B, Q, R, S, TimeDomain::discrete, options);
   RiccatiSolution sol = dare_core(p.A, B, p.Q, p.R, p.Rinv, options);
   // K of the original equation: (R + B^T X B)^-1 (B^T X A + S^T).

@@ -26,9 +26,9 @@ ControllabilityStaircase controllability_staircase(const MatrixXd& A, const Matr
   const Index n = A.rows();
   ControllabilityStaircase result;
   result.T = MatrixXd::Identity(n, n);
-  MatrixXd At = A;            // T' A T, built up block by block
-  MatrixXd coupling = B;      // the block that reaches the states not yet controllable
-  Index offset = 0;           // dimension of the controllable part found so far
+  MatrixXd At = A;        // T' A T, built up block by block
+  MatrixXd coupling = B;  // the block that reaches the states not yet controllable
+  Index offset = 0;       // dimension of the controllable part found so far
   while (offset < n && coupling.cols() > 0) {
     Eigen::JacobiSVD<MatrixXd> svd(coupling, Eigen::ComputeFullU);
     const auto& sigma = svd.singularValues();
@@ -93,8 +93,7 @@ void require_stabilizable(const MatrixXd& A, const MatrixXd& B, TimeDomain domai
   if (bad.empty()) return;
   throw InfeasibleError("(A,B) not stabilizable: mode" + std::string(bad.size() > 1 ? "s " : " ") +
                         format_complex_list(bad) + " uncontrollable and not " +
-                        (domain == TimeDomain::continuous ? "in the open left half plane"
-                                                          : "inside the unit circle"));
+                        (domain == TimeDomain::continuous ? "in the open left half plane" : "inside the unit circle"));
 }
 
 }  // namespace srpctl::control

@@ -39,9 +39,7 @@ std::string describe(const ComplexList& poles) {
   return out.str();
 }
 
-Eigen::MatrixXd pseudo_inverse(const Eigen::MatrixXd& m) {
-  return m.completeOrthogonalDecomposition().pseudoInverse();
-}
+Eigen::MatrixXd pseudo_inverse(const Eigen::MatrixXd& m) { return m.completeOrthogonalDecomposition().pseudoInverse(); }
 
 LqrReport report(const control::RiccatiSolution& s) {
   LqrReport r;
@@ -178,15 +176,16 @@ Design design(const mission::Mission& m) {
       throw InfeasibleDesign(
           "observer.disturbance",
           "the disturbance-augmented pair (Phi, [C 0]) is not observable (rank " + std::to_string(aug.rank) + " of " +
-          std::to_string(nz) + "; modes " + describe(aug.deficient_modes) +
-          "): constant disturbances through G cannot all be told apart from the state with these measurements");
+              std::to_string(nz) + "; modes " + describe(aug.deficient_modes) +
+              "): constant disturbances through G cannot all be told apart from the state with these measurements");
     }
   } else {
     d.rank.augmented_observability = obsv.rank;
   }
 
   // LQR, continuous and discrete, always reported (design.json lqr.*).
-  d.lqr_continuous = attributed("controller.Q", [&] { return report(control::lqr(A, B, m.controller.Q, m.controller.R)); });
+  d.lqr_continuous =
+      attributed("controller.Q", [&] { return report(control::lqr(A, B, m.controller.Q, m.controller.R)); });
   d.lqr_discrete =
       attributed("controller.Q", [&] { return report(control::dlqr(d.Ad, d.Bd, m.controller.Q, m.controller.R)); });
 
@@ -204,7 +203,8 @@ Design design(const mission::Mission& m) {
       break;
     }
     case mission::ControllerDesign::hinf:
-      d.hinf = attributed("controller.gamma_backoff", [&] { return hinf_design(A, B, G, d.Ad, d.Bd, d.Gd, m.controller); });
+      d.hinf =
+          attributed("controller.gamma_backoff", [&] { return hinf_design(A, B, G, d.Ad, d.Bd, d.Gd, m.controller); });
       d.K = d.hinf->K_discrete;
       break;
   }
@@ -226,7 +226,7 @@ Design design(const mission::Mission& m) {
   d.observer.eigenvalues = eigenvalues_of((Eigen::MatrixXd::Identity(nz, nz) - d.observer.L * cz) * phi);
   if (spectral_radius(d.observer.eigenvalues) >= 1.0) {
     throw InfeasibleDesign(observer_key, "the observer error dynamics are not stable (spectral radius " +
-                                   std::to_string(spectral_radius(d.observer.eigenvalues)) + ")");
+                                             std::to_string(spectral_radius(d.observer.eigenvalues)) + ")");
   }
 
   // Disturbance cancellation and the augmented gain.
@@ -251,7 +251,7 @@ Design design(const mission::Mission& m) {
   d.loop_spectral_radius = spectral_radius(d.loop_eigenvalues);
   if (d.loop_spectral_radius >= 1.0) {
     throw InfeasibleDesign("controller.design", "the closed loop is not stable (spectral radius " +
-                                   std::to_string(d.loop_spectral_radius) + ")");
+                                                    std::to_string(d.loop_spectral_radius) + ")");
   }
   return d;
 }

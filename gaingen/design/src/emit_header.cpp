@@ -17,7 +17,8 @@ namespace {
 
 // %a is exact for every double; a float is exactly a double, so its %a plus "f" is exact too.
 std::string hex_double(double v) {
-  if (std::isinf(v)) return v > 0 ? "std::numeric_limits<double>::infinity()" : "-std::numeric_limits<double>::infinity()";
+  if (std::isinf(v))
+    return v > 0 ? "std::numeric_limits<double>::infinity()" : "-std::numeric_limits<double>::infinity()";
   char buf[64];
   std::snprintf(buf, sizeof buf, "%a", v);
   return buf;
@@ -58,9 +59,12 @@ struct Emitter {
 
   std::string literal(Kind kind, double v, int frac_bits = 0) const {
     switch (kind) {
-      case Kind::kDouble: return hex_double(v);
-      case Kind::kFloat: return hex_float(v);
-      case Kind::kQ: break;
+      case Kind::kDouble:
+        return hex_double(v);
+      case Kind::kFloat:
+        return hex_float(v);
+      case Kind::kQ:
+        break;
     }
     std::ostringstream s;
     s << "fw::Q<" << frac_bits << ">::from_raw(" << static_cast<long long>(v) << ")";
@@ -120,12 +124,24 @@ TablesSection tables_section(const EmitInput& in) {
     for (const StoredField& f : t.fields) {
       const char* name = f.name.c_str();
       switch (f.kind) {
-        case StoredField::Kind::kMatrix: e.matrix(name, kind, f.value, f.frac_bits); break;
-        case StoredField::Kind::kVector: e.vector(name, kind, f.value.col(0), f.frac_bits); break;
-        case StoredField::Kind::kBoundary: e.vector(name, Kind::kDouble, f.value.col(0)); break;
-        case StoredField::Kind::kFlag: e.out << "    /*" << name << "*/ " << (f.value(0, 0) != 0.0 ? "true" : "false") << ",\n"; break;
-        case StoredField::Kind::kCount: e.out << "    /*" << name << "*/ " << static_cast<std::uint32_t>(f.value(0, 0)) << "u,\n"; break;
-        case StoredField::Kind::kScalar: e.out << "    /*" << name << "*/ " << e.literal(kind, f.value(0, 0), f.frac_bits) << ",\n"; break;
+        case StoredField::Kind::kMatrix:
+          e.matrix(name, kind, f.value, f.frac_bits);
+          break;
+        case StoredField::Kind::kVector:
+          e.vector(name, kind, f.value.col(0), f.frac_bits);
+          break;
+        case StoredField::Kind::kBoundary:
+          e.vector(name, Kind::kDouble, f.value.col(0));
+          break;
+        case StoredField::Kind::kFlag:
+          e.out << "    /*" << name << "*/ " << (f.value(0, 0) != 0.0 ? "true" : "false") << ",\n";
+          break;
+        case StoredField::Kind::kCount:
+          e.out << "    /*" << name << "*/ " << static_cast<std::uint32_t>(f.value(0, 0)) << "u,\n";
+          break;
+        case StoredField::Kind::kScalar:
+          e.out << "    /*" << name << "*/ " << e.literal(kind, f.value(0, 0), f.frac_bits) << ",\n";
+          break;
       }
     }
     e.out << "};\n";
@@ -134,7 +150,8 @@ TablesSection tables_section(const EmitInput& in) {
   // In fw::Arithmetic order whatever the mission file's order: the tables section (and its SHA-256) and
   // Lanes depend on which arithmetics are asked for, not on how they are listed.
   for (const mission::Arithmetic a : {mission::Arithmetic::float64, mission::Arithmetic::float32}) {
-    if (std::find(m.firmware.arithmetics.begin(), m.firmware.arithmetics.end(), a) == m.firmware.arithmetics.end()) continue;
+    if (std::find(m.firmware.arithmetics.begin(), m.firmware.arithmetics.end(), a) == m.firmware.arithmetics.end())
+      continue;
     const bool is_double = a == mission::Arithmetic::float64;
     const char* type = is_double ? "double" : "float";
     const char* name = is_double ? "kDouble" : "kFloat";
@@ -148,9 +165,9 @@ TablesSection tables_section(const EmitInput& in) {
 
   if (in.quantized) {
     const QuantizedDesign& q = *in.quantized;
-    e.out << "\n// q31: signals normalised by the declared [firmware] ranges, the estimate stored as Q" << kStateFracBits
-          << ", measurements and commands as Q" << kMeasurementFracBits << " and Q" << kCommandFracBits
-          << "; coefficient formats chosen by gaingen (design.json quantization.*).\n"
+    e.out << "\n// q31: signals normalised by the declared [firmware] ranges, the estimate stored as Q"
+          << kStateFracBits << ", measurements and commands as Q" << kMeasurementFracBits << " and Q"
+          << kCommandFracBits << "; coefficient formats chosen by gaingen (design.json quantization.*).\n"
           << "struct Q31Formats {\n"
           << "  using State = fw::Q<" << kStateFracBits << ">;\n"
           << "  using Measurement = fw::Q<" << kMeasurementFracBits << ">;\n"
@@ -203,8 +220,9 @@ std::string emit_header(const EmitInput& in) {
   e.out << "#pragma once\n\n#include <cstddef>\n#include <limits>\n\n#include \"srpctl/firmware/controller.hpp\"\n"
         << "#include \"srpctl/firmware/lanes.hpp\"\n#include \"srpctl/version.hpp\"\n\n"
         << "// Tables and step are one major version: another major version's firmware may read them otherwise.\n"
-        << "static_assert(SRPCTL_VERSION_MAJOR == " << SRPCTL_VERSION_MAJOR << ", \"generated by gaingen " << kGeneratorVersion
-        << " for srpctl " << SRPCTL_VERSION_MAJOR << ".x, compiled against srpctl \" SRPCTL_VERSION_STRING \": regenerate it\");\n\n"
+        << "static_assert(SRPCTL_VERSION_MAJOR == " << SRPCTL_VERSION_MAJOR << ", \"generated by gaingen "
+        << kGeneratorVersion << " for srpctl " << SRPCTL_VERSION_MAJOR
+        << ".x, compiled against srpctl \" SRPCTL_VERSION_STRING \": regenerate it\");\n\n"
         << "namespace srpctl::gains::" << ns << " {\n\nnamespace fw = srpctl::fw;\n\n"
         << "inline constexpr char kMissionName[] = " << c_string(m.mission.name) << ";\n"
         << "inline constexpr char kGenerator[] = \"gaingen " << kGeneratorVersion << "\";\n"
@@ -221,7 +239,8 @@ std::string emit_header(const EmitInput& in) {
         << "// change it).\n"
         << "inline constexpr char kTablesSha256[] = \"" << sha << "\";\n";
   e.out << tables.text;
-  e.out << "\n// The emitted arithmetics, one controller each in programs that serve them all (fw::Lanes).\nusing Lanes = fw::Lanes<";
+  e.out << "\n// The emitted arithmetics, one controller each in programs that serve them all (fw::Lanes).\nusing "
+           "Lanes = fw::Lanes<";
   for (std::size_t i = 0; i < tables.lanes.size(); ++i) e.out << (i == 0 ? "" : ", ") << tables.lanes[i];
   e.out << ">;\n";
   // SI per stored unit of each estimate component, per lane: telemetry of the estimate (the SRP

@@ -92,8 +92,9 @@ void ensure_headroom(std::vector<SumKind> kinds, int out_frac_bits, bool value_t
       for (const SumKind& k : kinds)
         if (k.m->frac_bits > finest->frac_bits) finest = k.m;
       if (finest->frac_bits == 0) {
-        throw control::InfeasibleError("fixed point: the scaled " + finest->name +
-                                       " table overflows the firmware's int64 sums in any Q format; widen the declared [firmware] ranges");
+        throw control::InfeasibleError(
+            "fixed point: the scaled " + finest->name +
+            " table overflows the firmware's int64 sums in any Q format; widen the declared [firmware] ranges");
       }
       *finest = quantize_matrix(finest->name, finest->scaled, finest->frac_bits - 1);
     }
@@ -216,20 +217,22 @@ QuantizedDesign quantize(const Design& d, const mission::Mission& m) {
   out.command_unit = out.command_range;
   const Eigen::VectorXd u_max_si =
       m.actuators.max_acceleration_m_s2 ? *m.actuators.max_acceleration_m_s2 : out.command_range;
-  out.u_max_raw = (u_max_si.cwiseQuotient(out.command_range) * std::ldexp(1.0, kU))
-                      .unaryExpr([](double v) { return std::min(round_nearest(v), kRawMax); });
+  out.u_max_raw = (u_max_si.cwiseQuotient(out.command_range) * std::ldexp(1.0, kU)).unaryExpr([](double v) {
+    return std::min(round_nearest(v), kRawMax);
+  });
   out.y_max_raw = Eigen::VectorXd::Constant(p, std::ldexp(1.0, kY));  // the declared range itself
   const double gate_si = fw.innovation_gate_m ? *fw.innovation_gate_m : std::numeric_limits<double>::infinity();
-  out.gate_raw = (gate_si * out.measurement_scale * std::ldexp(1.0, kY))
-                     .unaryExpr([](double v) { return std::min(round_nearest(v), kRawMax); });
+  out.gate_raw = (gate_si * out.measurement_scale * std::ldexp(1.0, kY)).unaryExpr([](double v) {
+    return std::min(round_nearest(v), kRawMax);
+  });
   out.norm_limited = m.actuators.max_norm_m_s2.has_value();
   const double s_ref = out.command_range.maxCoeff();
   out.norm_weight_raw = (out.command_range / s_ref * std::ldexp(1.0, kU)).unaryExpr(&round_nearest);
-  out.max_norm_raw = out.norm_limited
-                         ? std::min(std::floor(*m.actuators.max_norm_m_s2 / s_ref * std::ldexp(1.0, kU)), kRawMax)
-                         : 0.0;
+  out.max_norm_raw =
+      out.norm_limited ? std::min(std::floor(*m.actuators.max_norm_m_s2 / s_ref * std::ldexp(1.0, kU)), kRawMax) : 0.0;
   if (out.norm_limited && out.max_norm_raw < 1.0) {
-    throw control::InfeasibleError("fixed point: actuators.max_norm is below one LSB of the stored command; narrow the declared command range");
+    throw control::InfeasibleError(
+        "fixed point: actuators.max_norm is below one LSB of the stored command; narrow the declared command range");
   }
   return out;
 }

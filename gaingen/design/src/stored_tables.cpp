@@ -26,7 +26,8 @@ TableDimensions table_dimensions(const Design& d) {
   return TableDimensions{n, nz - n, d.plant.B.cols(), d.observer.C.rows(), nz};
 }
 
-StoredTables stored_tables(const Design& d, const mission::Mission& m, mission::Arithmetic a, const QuantizedDesign* q) {
+StoredTables stored_tables(const Design& d, const mission::Mission& m, mission::Arithmetic a,
+                           const QuantizedDesign* q) {
   const TableDimensions dims = table_dimensions(d);
   const Eigen::Index n = dims.plant_states, nz = dims.states, nu = dims.inputs, ny = dims.outputs;
   const auto degraded_after = static_cast<double>(m.firmware.max_consecutive_rejections);
@@ -39,10 +40,12 @@ StoredTables stored_tables(const Design& d, const mission::Mission& m, mission::
     const Eigen::VectorXd u_max = limit_or(m.actuators.max_acceleration_m_s2, nu, huge);
     const Eigen::VectorXd y_max = limit_or(m.firmware.output_error_range, ny, huge);
     const double gate = m.firmware.innovation_gate_m ? *m.firmware.innovation_gate_m : huge;
-    f.push_back({"phi_minus_i", Kind::kMatrix,
-                 phi_minus_i_plant_rows(d.observer.A - Eigen::MatrixXd::Identity(nz, nz), n, "gains.hpp: observer.A - I")});
+    f.push_back(
+        {"phi_minus_i", Kind::kMatrix,
+         phi_minus_i_plant_rows(d.observer.A - Eigen::MatrixXd::Identity(nz, nz), n, "gains.hpp: observer.A - I")});
     f.push_back({"gamma", Kind::kMatrix, d.Bd});
-    f.push_back({"minus_c", Kind::kMatrix, -c_plant_columns(d.observer.C, n, "gains.hpp: observer.C")});  // negation is exact
+    f.push_back(
+        {"minus_c", Kind::kMatrix, -c_plant_columns(d.observer.C, n, "gains.hpp: observer.C")});  // negation is exact
     f.push_back({"l", Kind::kMatrix, d.observer.L});
     f.push_back({"minus_k", Kind::kMatrix, -d.K_augmented});
     f.push_back({"init", Kind::kMatrix, d.init});
@@ -60,9 +63,11 @@ StoredTables stored_tables(const Design& d, const mission::Mission& m, mission::
     return t;
   }
   if (q == nullptr) throw std::invalid_argument("stored_tables: q31 tables need the quantized design");
-  f.push_back({"phi_minus_i", Kind::kMatrix, phi_minus_i_plant_rows(q->phi_minus_i.raw, n, "gains.hpp: quantized phi_minus_i"),
+  f.push_back({"phi_minus_i", Kind::kMatrix,
+               phi_minus_i_plant_rows(q->phi_minus_i.raw, n, "gains.hpp: quantized phi_minus_i"),
                q->phi_minus_i.frac_bits});
-  f.push_back({"gamma", Kind::kMatrix, gamma_plant_rows(q->gamma.raw, n, "gains.hpp: quantized gamma"), q->gamma.frac_bits});
+  f.push_back(
+      {"gamma", Kind::kMatrix, gamma_plant_rows(q->gamma.raw, n, "gains.hpp: quantized gamma"), q->gamma.frac_bits});
   f.push_back({"minus_c", Kind::kMatrix, -c_plant_columns(q->c.raw, n, "gains.hpp: quantized c"), q->c.frac_bits});
   f.push_back({"l", Kind::kMatrix, q->l.raw, q->l.frac_bits});
   f.push_back({"minus_k", Kind::kMatrix, -q->k.raw, q->k.frac_bits});

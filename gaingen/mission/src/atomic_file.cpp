@@ -54,7 +54,8 @@ TemporaryFile create_temporary_next_to(const std::filesystem::path& path) {
     const std::filesystem::path candidate = directory / ("." + path.filename().string() + suffix);
     const int fd = ::open(candidate.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd >= 0) return TemporaryFile(fd, candidate);
-    if (errno != EEXIST) throw_errno(errno, "cannot create a temporary file for " + path.string() + " in " + directory.string());
+    if (errno != EEXIST)
+      throw_errno(errno, "cannot create a temporary file for " + path.string() + " in " + directory.string());
   }
   throw_errno(EEXIST, "cannot create a temporary file for " + path.string() + ": 100 names taken");
 }
@@ -62,7 +63,8 @@ TemporaryFile create_temporary_next_to(const std::filesystem::path& path) {
 }  // namespace
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view bytes) {
-  if (path.empty() || !path.has_filename()) throw_errno(EINVAL, "cannot write \"" + path.string() + "\": not a file name");
+  if (path.empty() || !path.has_filename())
+    throw_errno(EINVAL, "cannot write \"" + path.string() + "\": not a file name");
   TemporaryFile temporary = create_temporary_next_to(path);
   const char* data = bytes.data();
   std::size_t remaining = bytes.size();

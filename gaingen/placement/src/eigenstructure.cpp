@@ -59,8 +59,8 @@ Matrix admissible_space(const Matrix& A_minus_lambda, const MatrixXd& U1, int r)
 // that share the basis of S(λ), λ the pole with Im λ > 0.
 struct PoleSpace {
   bool is_complex = false;
-  MatrixXd real_basis;     // n×r, real pole
-  MatrixXcd complex_basis; // n×r, complex pair (basis of S(λ), Im λ > 0)
+  MatrixXd real_basis;      // n×r, real pole
+  MatrixXcd complex_basis;  // n×r, complex pair (basis of S(λ), Im λ > 0)
 };
 
 // Orthonormal basis of the orthogonal complement of the columns of X other than `skip`: the trailing
@@ -214,24 +214,24 @@ std::vector<std::pair<int, int>> tits_yang_update_order(int n_real, int n) {
   const auto add_lone_real = [&] {
     if (half == 0 && n_real == 1) add(1, 1);
   };
-  if (n_real > 0) add(n_real, 1);  // the largest real index with the smallest
+  if (n_real > 0) add(n_real, 1);                              // the largest real index with the smallest
   for (int p = 1; p < half + odd; ++p) add(2 * p, 2 * p + 1);  // 1.a
-  add_complex_pairs();                                        // 1.b
+  add_complex_pairs();                                         // 1.b
   for (int p = 1; p <= half; ++p) add(2 * p - 1, 2 * p);       // 1.c
-  add_lone_real();                                            // 1.d
+  add_lone_real();                                             // 1.d
   add_complex_pairs();
-  for (int j = 2; j < half + odd; ++j) {                       // 2.a
+  for (int j = 2; j < half + odd; ++j) {  // 2.a
     for (int i = 1; i <= half; ++i) add(i, i + j);
   }
-  add_lone_real();                                            // 2.b
+  add_lone_real();  // 2.b
   add_complex_pairs();
-  for (int j = 2; j < half + odd; ++j) {                       // 2.c
+  for (int j = 2; j < half + odd; ++j) {  // 2.c
     for (int i = half + 1; i <= n_real; ++i) add(i, i + j > n_real ? i + j - n_real : i + j);
   }
-  add_lone_real();                                            // 2.d
+  add_lone_real();  // 2.d
   add_complex_pairs();
-  for (int i = 1; i <= half; ++i) add(i, i + half);            // 3.a
-  add_lone_real();                                            // 3.b
+  for (int i = 1; i <= half; ++i) add(i, i + half);  // 3.a
+  add_lone_real();                                   // 3.b
   add_complex_pairs();
   return order;
 }

@@ -1,13 +1,12 @@
 // Internal: robust eigenstructure assignment on a controllable pair (KNV 1985, Tits & Yang 1996).
 #pragma once
 
-#include "srpctl/placement/place.hpp"
-
 #include <Eigen/Dense>
-
 #include <complex>
 #include <utility>
 #include <vector>
+
+#include "srpctl/placement/place.hpp"
 
 namespace srpctl::placement::detail {
 

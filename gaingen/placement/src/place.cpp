@@ -2,8 +2,6 @@
 // controllable part, and the independent verification of the spectrum of A − BK.
 #include "srpctl/placement/place.hpp"
 
-#include "eigenstructure.hpp"
-
 #include <algorithm>
 #include <array>
 #include <charconv>
@@ -11,6 +9,8 @@
 #include <limits>
 #include <string>
 #include <tuple>
+
+#include "eigenstructure.hpp"
 
 namespace srpctl::placement {
 namespace {
@@ -231,7 +231,9 @@ PlaceResult place(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const std:
     result.max_relative_pole_error =
         std::max(result.max_relative_pole_error, std::abs(computed[match[j]] - requested) / denominator);
     // The uncontrollable case was not optimized as a whole: take the eigenvectors of A − BK.
-    if (!controllable) result.X.col(static_cast<Eigen::Index>(j)) = eig.eigenvectors().col(static_cast<Eigen::Index>(match[j])).normalized();
+    if (!controllable)
+      result.X.col(static_cast<Eigen::Index>(j)) =
+          eig.eigenvectors().col(static_cast<Eigen::Index>(match[j])).normalized();
   }
   result.condition_number = condition_number(result.X);
   if (!(result.max_relative_pole_error <= options.max_relative_pole_error)) {

@@ -22,7 +22,9 @@ constexpr double b1 = 35.0 / 384.0, b3 = 500.0 / 1113.0, b4 = 125.0 / 192.0, b5 
 constexpr double e1 = 71.0 / 57600.0, e3 = -71.0 / 16695.0, e4 = 71.0 / 1920.0, e5 = -17253.0 / 339200.0,
                  e6 = 22.0 / 525.0, e7 = -1.0 / 40.0;
 
-double rms_norm(const Vector6d& e, const Vector6d& scale) { return std::sqrt((e.cwiseQuotient(scale)).squaredNorm() / 6.0); }
+double rms_norm(const Vector6d& e, const Vector6d& scale) {
+  return std::sqrt((e.cwiseQuotient(scale)).squaredNorm() / 6.0);
+}
 
 }  // namespace
 
@@ -31,7 +33,8 @@ Vector6d integrate_dopri5(const OdeRhs& f, double t0, const Vector6d& y0, double
   if (!(options.rtol > 0.0) || !std::isfinite(options.rtol) || !(options.atol.array() > 0.0).all() ||
       !options.atol.allFinite())
     throw AstroError("dopri5: rtol and every atol must be positive and finite");
-  if (!std::isfinite(t0) || !std::isfinite(t1) || !y0.allFinite()) throw AstroError("dopri5: t0, t1 and y0 must be finite");
+  if (!std::isfinite(t0) || !std::isfinite(t1) || !y0.allFinite())
+    throw AstroError("dopri5: t0, t1 and y0 must be finite");
   Dopri5Stats local;
   Dopri5Stats& st = stats != nullptr ? *stats : local;
   st = Dopri5Stats{};
@@ -76,7 +79,8 @@ Vector6d integrate_dopri5(const OdeRhs& f, double t0, const Vector6d& y0, double
     const double remaining = std::abs(t1 - t);
     const bool final_step = h >= remaining * (1.0 - 1e-12);
     if (final_step) h = remaining;
-    if (h < 1e-14 * std::max(std::abs(t), span)) throw AstroError("dopri5: step size underflow at t = " + std::to_string(t));
+    if (h < 1e-14 * std::max(std::abs(t), span))
+      throw AstroError("dopri5: step size underflow at t = " + std::to_string(t));
     const double hs = dir * h;
 
     const Vector6d k2 = eval(t + c2 * hs, y + hs * (a21 * k1));

@@ -47,7 +47,8 @@ EnckeResult integrate_encke(double mu, const CartesianState& reference, double r
   if (!(opt.initial_step > 0.0)) {
     opt.initial_step = std::abs(t1 - t0);
     const double alpha = 2.0 / reference.r_N.norm() - reference.v_N.squaredNorm() / mu;  // 1/a
-    if (alpha > 0.0) opt.initial_step = std::min(opt.initial_step, 2.0 * kPi / (std::sqrt(mu) * alpha * std::sqrt(alpha)) / 100.0);
+    if (alpha > 0.0)
+      opt.initial_step = std::min(opt.initial_step, 2.0 * kPi / (std::sqrt(mu) * alpha * std::sqrt(alpha)) / 100.0);
   }
   EnckeResult out;
   const Vector6d y1 = integrate_dopri5(rhs, t0, y0, t1, opt, &out.stats);
@@ -60,7 +61,8 @@ EnckeResult integrate_encke(double mu, const CartesianState& reference, double r
 }
 
 CartesianState propagate_perturbed(double mu, const CartesianState& x_t0, double t0, double t1,
-                                   const PerturbingAcceleration& a_p, const Dopri5Options& options, Dopri5Stats* stats) {
+                                   const PerturbingAcceleration& a_p, const Dopri5Options& options,
+                                   Dopri5Stats* stats) {
   const EnckeResult r = integrate_encke(mu, x_t0, t0, CartesianState{}, t0, t1, a_p, options);
   if (stats != nullptr) *stats = r.stats;
   return r.state_N;

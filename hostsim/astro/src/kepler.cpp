@@ -56,15 +56,17 @@ double stumpff_c3(double psi) {
 }
 
 CartesianState propagate_kepler(double mu, const CartesianState& x0, double dt) {
-  if (!(mu > 0.0) || !std::isfinite(mu)) throw AstroError("propagate_kepler: mu must be positive and finite, got " + std::to_string(mu));
+  if (!(mu > 0.0) || !std::isfinite(mu))
+    throw AstroError("propagate_kepler: mu must be positive and finite, got " + std::to_string(mu));
   if (!all_finite(x0.r_N) || !all_finite(x0.v_N) || !std::isfinite(dt))
     throw AstroError("propagate_kepler: the initial state and dt must be finite");
   const double r0 = x0.r_N.norm();
-  if (!(r0 > 0.0)) throw AstroError("propagate_kepler: |r0| must be positive (the orbit's origin is the attracting centre)");
+  if (!(r0 > 0.0))
+    throw AstroError("propagate_kepler: |r0| must be positive (the orbit's origin is the attracting centre)");
   if (dt == 0.0) return x0;
 
   const double sqrt_mu = std::sqrt(mu);
-  const double sigma0 = x0.r_N.dot(x0.v_N) / sqrt_mu;  // r0·v0/√μ
+  const double sigma0 = x0.r_N.dot(x0.v_N) / sqrt_mu;         // r0·v0/√μ
   const double alpha = 2.0 / r0 - x0.v_N.squaredNorm() / mu;  // 1/a
 
   // Bracket [lo, hi] of the root and a starting point. F(0) = −√μ dt.
@@ -91,9 +93,10 @@ CartesianState propagate_kepler(double mu, const CartesianState& x0, double dt) 
     double edge = chi;
     for (int i = 0;; ++i) {
       const double psi = alpha * edge * edge;
-      const double f = sigma0 * edge * edge * stumpff_c2(psi) + (1.0 - alpha * r0) * edge * edge * edge * stumpff_c3(psi) +
-                       r0 * edge - sqrt_mu * dt;
-      if (i > 200) throw AstroError("propagate_kepler: cannot bracket the universal anomaly (dt too large for this conic)");
+      const double f = sigma0 * edge * edge * stumpff_c2(psi) +
+                       (1.0 - alpha * r0) * edge * edge * edge * stumpff_c3(psi) + r0 * edge - sqrt_mu * dt;
+      if (i > 200)
+        throw AstroError("propagate_kepler: cannot bracket the universal anomaly (dt too large for this conic)");
       // F is increasing; an overflowing F (sinh of a huge √−ψ) lies beyond the root as well.
       if (!std::isfinite(f) || (dt > 0.0 && f >= 0.0) || (dt < 0.0 && f <= 0.0)) break;
       edge *= 2.0;
@@ -146,7 +149,8 @@ CartesianState propagate_kepler(double mu, const CartesianState& x0, double dt) 
     chi = next;
   }
   if (!converged) throw AstroError("propagate_kepler: the universal-anomaly iteration did not converge in 200 steps");
-  if (!(r > 0.0)) throw AstroError("propagate_kepler: the trajectory reaches the attracting centre (rectilinear orbit)");
+  if (!(r > 0.0))
+    throw AstroError("propagate_kepler: the trajectory reaches the attracting centre (rectilinear orbit)");
 
   const double chi2 = chi * chi;
   const double f = 1.0 - chi2 * c2 / r0;
@@ -156,7 +160,8 @@ CartesianState propagate_kepler(double mu, const CartesianState& x0, double dt) 
   CartesianState x;
   x.r_N = f * x0.r_N + g * x0.v_N;
   x.v_N = fdot * x0.r_N + gdot * x0.v_N;
-  if (!all_finite(x.r_N) || !all_finite(x.v_N)) throw AstroError("propagate_kepler: the propagated state is not finite");
+  if (!all_finite(x.r_N) || !all_finite(x.v_N))
+    throw AstroError("propagate_kepler: the propagated state is not finite");
   return x;
 }
 

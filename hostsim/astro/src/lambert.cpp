@@ -3,16 +3,15 @@
 // the time residual and bracketed (safeguarded) iterations.
 #include "srpctl/astro/lambert.hpp"
 
-#include "srpctl/astro/kepler.hpp"
-
 #include <Eigen/Geometry>
-
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <limits>
 #include <sstream>
 #include <string>
+
+#include "srpctl/astro/kepler.hpp"
 
 namespace srpctl::astro {
 namespace {
@@ -28,12 +27,12 @@ constexpr double kLandingCheck = 1e-6;
 
 // The non-dimensional problem (Izzo §2) and what is needed to map its solutions back to velocities.
 struct Geometry {
-  double lambda = 0.0;  // λ ∈ (−1, 1), sign by orientation
-  double T = 0.0;       // non-dimensional time of flight
+  double lambda = 0.0;      // λ ∈ (−1, 1), sign by orientation
+  double T = 0.0;           // non-dimensional time of flight
   double time_scale = 0.0;  // T = time_scale · tof
-  double gamma = 0.0;   // √(μ s / 2)
-  double rho = 0.0;     // (|r1| − |r2|)/c
-  double sigma = 0.0;   // √(1 − ρ²)
+  double gamma = 0.0;       // √(μ s / 2)
+  double rho = 0.0;         // (|r1| − |r2|)/c
+  double sigma = 0.0;       // √(1 − ρ²)
   double r1n = 0.0;
   double r2n = 0.0;
   Eigen::Vector3d ir1, ir2, it1, it2;  // radial and transverse unit vectors at both ends
@@ -190,7 +189,8 @@ MinimumTime minimum_time(double lambda, int n_revs) {
 int max_revolutions(const Geometry& g) {
   const double upper = std::floor(g.T / kPi);
   if (upper > kMaxRevolutionsRepresentable)
-    throw LambertError("lambert: the time of flight spans more than " + num(kMaxRevolutionsRepresentable) + " revolutions");
+    throw LambertError("lambert: the time of flight spans more than " + num(kMaxRevolutionsRepresentable) +
+                       " revolutions");
   int n = static_cast<int>(upper);
   if (n > 0 && minimum_time(g.lambda, n).T > g.T) --n;
   return n;
@@ -224,8 +224,8 @@ Root householder(const Geometry& g, double x0, int n_revs, double lo, double hi,
     if (!(next > lo && next < hi)) next = std::isfinite(hi) ? 0.5 * (lo + hi) : lo + 2.0 * (std::abs(lo) + 1.0);
     x = next;
   }
-  throw LambertError("lambert: Householder iteration did not converge (N = " + std::to_string(n_revs) + ", lambda = " +
-                     num(g.lambda) + ", T = " + num(g.T) + ")");
+  throw LambertError("lambert: Householder iteration did not converge (N = " + std::to_string(n_revs) +
+                     ", lambda = " + num(g.lambda) + ", T = " + num(g.T) + ")");
 }
 
 LambertSolution make_solution(const Geometry& g, const Root& root, int n_revs, LambertBranch branch) {
@@ -260,7 +260,8 @@ const char* to_string(LambertBranch branch) {
   return "none";
 }
 
-int lambert_max_revolutions(double mu, const Eigen::Vector3d& r1, const Eigen::Vector3d& r2, double tof, bool retrograde) {
+int lambert_max_revolutions(double mu, const Eigen::Vector3d& r1, const Eigen::Vector3d& r2, double tof,
+                            bool retrograde) {
   return max_revolutions(make_geometry(mu, r1, r2, tof, retrograde));
 }
 
@@ -272,9 +273,9 @@ std::vector<LambertSolution> solve_lambert(double mu, const Eigen::Vector3d& r1,
     const int feasible = max_revolutions(g);
     if (max_revs > feasible) {
       const double t_min = minimum_time(g.lambda, feasible + 1).T / g.time_scale;
-      throw LambertError("lambert: no " + std::to_string(feasible + 1) + "-revolution solution: the time of flight " + num(tof) +
-                         " is below that count's minimum " + num(t_min) + "; at most " + std::to_string(feasible) +
-                         " revolution(s) are feasible");
+      throw LambertError("lambert: no " + std::to_string(feasible + 1) + "-revolution solution: the time of flight " +
+                         num(tof) + " is below that count's minimum " + num(t_min) + "; at most " +
+                         std::to_string(feasible) + " revolution(s) are feasible");
     }
   }
   std::vector<LambertSolution> solutions;

@@ -10,7 +10,8 @@ namespace srpctl::astro {
 namespace {
 
 void check_unit(const Eigen::Vector3d& u, const char* what) {
-  if (!u.allFinite() || std::abs(u.norm() - 1.0) > 1e-9) throw AstroError(std::string("srp: ") + what + " must be a unit vector");
+  if (!u.allFinite() || std::abs(u.norm() - 1.0) > 1e-9)
+    throw AstroError(std::string("srp: ") + what + " must be a unit vector");
 }
 
 void check_body(double area_m2, double mass_kg) {
@@ -27,12 +28,14 @@ void check_optics(const FlatPlateSrp& p) {
 }  // namespace
 
 double solar_radiation_pressure(double sun_distance_m) {
-  if (!(sun_distance_m > 0.0) || !std::isfinite(sun_distance_m)) throw AstroError("srp: the Sun distance must be positive");
+  if (!(sun_distance_m > 0.0) || !std::isfinite(sun_distance_m))
+    throw AstroError("srp: the Sun distance must be positive");
   const double ratio = kAstronomicalUnit / sun_distance_m;
   return kSolarFlux1AU / kSpeedOfLight * ratio * ratio;
 }
 
-Eigen::Vector3d cannonball_acceleration(const CannonballSrp& body, const Eigen::Vector3d& sun_unit_N, double pressure_N_m2) {
+Eigen::Vector3d cannonball_acceleration(const CannonballSrp& body, const Eigen::Vector3d& sun_unit_N,
+                                        double pressure_N_m2) {
   check_body(body.area_m2, body.mass_kg);
   check_unit(sun_unit_N, "the Sun direction");
   if (!(body.cr >= 0.0) || !std::isfinite(body.cr)) throw AstroError("srp: Cr must be non-negative and finite");
@@ -58,7 +61,8 @@ Eigen::Vector3d flat_plate_acceleration(const FlatPlateSrp& plate, const Eigen::
   const Eigen::Vector3d n = cos_theta < 0.0 ? Eigen::Vector3d(-normal_unit_N) : normal_unit_N;
   cos_theta = std::abs(cos_theta);
   const double pa = pressure_N_m2 * plate.area_m2 / plate.mass_kg;
-  return -pa * cos_theta * ((1.0 - plate.specular) * sun_unit_N + 2.0 * (plate.specular * cos_theta + plate.diffuse / 3.0) * n);
+  return -pa * cos_theta *
+         ((1.0 - plate.specular) * sun_unit_N + 2.0 * (plate.specular * cos_theta + plate.diffuse / 3.0) * n);
 }
 
 Eigen::Vector3d paper_constant_srp(double w_m_s2, double theta0_rad) {
@@ -80,7 +84,8 @@ Eigen::Vector3d srp_acceleration(const SrpModel& model, const Eigen::Vector3d& r
     case SrpKind::constant:
       return model.constant_N;
     case SrpKind::cannonball:
-      return cannonball_acceleration(model.cannonball, model.sun_unit_N, solar_radiation_pressure(model.sun_distance_m));
+      return cannonball_acceleration(model.cannonball, model.sun_unit_N,
+                                     solar_radiation_pressure(model.sun_distance_m));
     case SrpKind::flat_plate:
       return flat_plate_acceleration(model.plate, model.plate_normal_N, model.sun_unit_N,
                                      solar_radiation_pressure(model.sun_distance_m));

@@ -32,9 +32,18 @@ namespace {
 // instances alike (namespace srpctl::gains::sil), and exported C++ inline variables are unified across the
 // whole process (STB_GNU_UNIQUE, even under RTLD_LOCAL), so only the C entry points (SRPCTL_API) may be
 // exported, or a second module would fly the first one's tables.
-const std::vector<std::string> kFlags = {"-std=c++17", "-O3", "-fPIC", "-shared", "-ffp-contract=off",
-                                         "-fno-exceptions", "-fno-rtti", "-fvisibility=hidden",
-                                         "-fvisibility-inlines-hidden", "-Wall", "-Wextra", "-Werror"};
+const std::vector<std::string> kFlags = {"-std=c++17",
+                                         "-O3",
+                                         "-fPIC",
+                                         "-shared",
+                                         "-ffp-contract=off",
+                                         "-fno-exceptions",
+                                         "-fno-rtti",
+                                         "-fvisibility=hidden",
+                                         "-fvisibility-inlines-hidden",
+                                         "-Wall",
+                                         "-Wextra",
+                                         "-Werror"};
 constexpr const char* kStem = "sil";
 constexpr const char* kIdentifier = "sil";
 
@@ -82,7 +91,8 @@ std::string headers_digest(const fs::path& include) {
     if (e.is_regular_file()) files.push_back(e.path());
   std::sort(files.begin(), files.end());
   std::string all;
-  for (const fs::path& f : files) all += fs::relative(f, include).generic_string() + "\n" + gaingen::sha256_hex(read_file(f)) + "\n";
+  for (const fs::path& f : files)
+    all += fs::relative(f, include).generic_string() + "\n" + gaingen::sha256_hex(read_file(f)) + "\n";
   return gaingen::sha256_hex(all);
 }
 
@@ -155,8 +165,9 @@ std::shared_ptr<const FirmwareModule> FirmwareModule::load(const fs::path& file,
   using Info = const srpctl_mission_info* (*)();
   const auto info = reinterpret_cast<Info>(symbol("info"));
   if (info == nullptr)
-    throw Unsupported("the firmware " + file.string() + " has no " + prefix + "info(): not the C entry point of a mission " +
-                      "named " + identifier + " (srpctl_add_mission NAME, or gaingen design --identifier)");
+    throw Unsupported("the firmware " + file.string() + " has no " + prefix +
+                      "info(): not the C entry point of a mission " + "named " + identifier +
+                      " (srpctl_add_mission NAME, or gaingen design --identifier)");
   m->info_ = info();
   for (const auto& [name, arithmetic] : mission::Keywords<mission::Arithmetic>::kAll) {
     const std::size_t i = lane_index(arithmetic);
@@ -184,7 +195,8 @@ fs::path cache_dir() {
   throw CacheError("no cache directory for the compiled firmware: set SRPCTL_CACHE_DIR (or XDG_CACHE_HOME or HOME)");
 }
 
-std::shared_ptr<const FirmwareModule> compile_module(const gaingen::EmitInput& design_in, const ModuleOptions& options) {
+std::shared_ptr<const FirmwareModule> compile_module(const gaingen::EmitInput& design_in,
+                                                     const ModuleOptions& options) {
   gaingen::EmitInput in = design_in;
   in.identifier = kIdentifier;
   in.stem = kStem;
@@ -197,8 +209,8 @@ std::shared_ptr<const FirmwareModule> compile_module(const gaingen::EmitInput& d
   const std::string cxx = compiler();
   std::string flags;
   for (const std::string& f : kFlags) flags += f + " ";
-  const std::string key = gaingen::sha256_hex("srpctl sil module 1\n" + cxx + "\n" + SRPCTL_HOST_CXX_ID + "\n" + flags + "\n" +
-                                              headers_digest(include) + "\n" + gaingen::sha256_hex(hpp) + "\n" +
+  const std::string key = gaingen::sha256_hex("srpctl sil module 1\n" + cxx + "\n" + SRPCTL_HOST_CXX_ID + "\n" + flags +
+                                              "\n" + headers_digest(include) + "\n" + gaingen::sha256_hex(hpp) + "\n" +
                                               gaingen::sha256_hex(h) + "\n" + gaingen::sha256_hex(cpp));
   const fs::path root = cache_dir() / "sil";
   const fs::path entry = root / key;
@@ -206,15 +218,20 @@ std::shared_ptr<const FirmwareModule> compile_module(const gaingen::EmitInput& d
   std::error_code ec;
   if (fs::exists(entry, ec)) {
     if (entry_intact(entry)) return FirmwareModule::load(entry / "module.so", kIdentifier, description);
-    if (options.note) options.note("the cache entry " + entry.string() + " is corrupt (its module's SHA-256 differs); rebuilding it");
+    if (options.note)
+      options.note("the cache entry " + entry.string() + " is corrupt (its module's SHA-256 differs); rebuilding it");
     fs::remove_all(entry, ec);
   }
   fs::create_directories(root, ec);
-  if (ec) throw CacheError("cannot create the firmware cache " + root.string() + ": " + ec.message() + " (set SRPCTL_CACHE_DIR)");
+  if (ec)
+    throw CacheError("cannot create the firmware cache " + root.string() + ": " + ec.message() +
+                     " (set SRPCTL_CACHE_DIR)");
   std::random_device rd;
   const fs::path work = root / (key + ".tmp-" + std::to_string(getpid()) + "-" + std::to_string(rd()));
   fs::create_directory(work, ec);
-  if (ec) throw CacheError("cannot write the firmware cache " + root.string() + ": " + ec.message() + " (set SRPCTL_CACHE_DIR)");
+  if (ec)
+    throw CacheError("cannot write the firmware cache " + root.string() + ": " + ec.message() +
+                     " (set SRPCTL_CACHE_DIR)");
   struct Cleanup {
     fs::path dir;
     ~Cleanup() {
@@ -225,7 +242,8 @@ std::shared_ptr<const FirmwareModule> compile_module(const gaingen::EmitInput& d
   write_file(work / (std::string(kStem) + ".hpp"), hpp);
   write_file(work / (std::string(kStem) + ".h"), h);
   write_file(work / (std::string(kStem) + ".cpp"), cpp);
-  if (options.note) options.note("compiling the firmware step of " + in.mission.mission.name + " (" + cxx + "): " + entry.string());
+  if (options.note)
+    options.note("compiling the firmware step of " + in.mission.mission.name + " (" + cxx + "): " + entry.string());
   const auto start = std::chrono::steady_clock::now();
   std::vector<std::string> argv{cxx};
   argv.insert(argv.end(), kFlags.begin(), kFlags.end());
@@ -233,7 +251,8 @@ std::shared_ptr<const FirmwareModule> compile_module(const gaingen::EmitInput& d
                            (work / (std::string(kStem) + ".cpp")).string()});
   const int status = run(argv, work / "compile.log");
   if (status != 0)
-    throw CacheError("compiling the firmware step failed (" + cxx + (status < 0 ? ": cannot run it" : ", exit status " + std::to_string(status)) +
+    throw CacheError("compiling the firmware step failed (" + cxx +
+                     (status < 0 ? ": cannot run it" : ", exit status " + std::to_string(status)) +
                      "; SRPCTL_CXX names another compiler):" + first_lines(read_file(work / "compile.log"), 12));
   write_file(work / "module.so.sha256", gaingen::sha256_hex(read_file(work / "module.so")) + "\n");
   fs::rename(work, entry, ec);
@@ -254,18 +273,20 @@ void require_tables(const FirmwareModule& module, const std::string& tables_sha2
   const Eigen::Index n = in.design.plant.A.rows();
   const auto nz = static_cast<std::uint32_t>(in.design.observer.A.rows());
   const auto dims = [](std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) {
-    return "(" + std::to_string(a) + " plant states, " + std::to_string(b) + " disturbance states, " + std::to_string(c) +
-           " inputs, " + std::to_string(d) + " outputs)";
+    return "(" + std::to_string(a) + " plant states, " + std::to_string(b) + " disturbance states, " +
+           std::to_string(c) + " inputs, " + std::to_string(d) + " outputs)";
   };
-  const std::string want = dims(static_cast<std::uint32_t>(n), nz - static_cast<std::uint32_t>(n),
-                                static_cast<std::uint32_t>(in.design.plant.B.cols()), static_cast<std::uint32_t>(in.design.plant.C.rows()));
+  const std::string want =
+      dims(static_cast<std::uint32_t>(n), nz - static_cast<std::uint32_t>(n),
+           static_cast<std::uint32_t>(in.design.plant.B.cols()), static_cast<std::uint32_t>(in.design.plant.C.rows()));
   const std::string have = dims(i.plant_states, i.disturbance_states, i.inputs, i.outputs);
   if (tables_sha256 != i.tables_sha256)
-    throw Unsupported("the firmware " + module.source() + " flies other tables than this mission's design: its tables of mission \"" +
-                      i.name + "\" " + have + ", " + i.generator + ", sha256 " + i.tables_sha256 + "; this design " + want +
-                      ", gaingen " + gaingen::kGeneratorVersion + ", sha256 " + tables_sha256 +
-                      (have != want ? " (the dimensions differ)" : " (same dimensions: the gains, limits or formats differ)") +
-                      "; rebuild it from this mission file");
+    throw Unsupported(
+        "the firmware " + module.source() + " flies other tables than this mission's design: its tables of mission \"" +
+        i.name + "\" " + have + ", " + i.generator + ", sha256 " + i.tables_sha256 + "; this design " + want +
+        ", gaingen " + gaingen::kGeneratorVersion + ", sha256 " + tables_sha256 +
+        (have != want ? " (the dimensions differ)" : " (same dimensions: the gains, limits or formats differ)") +
+        "; rebuild it from this mission file");
 }
 
 }  // namespace srpctl::hostsim

@@ -66,7 +66,8 @@ void fly(const Scenario& s, bool full_state, Eigen::Index nz, Eigen::Index nd, S
   Random rng(m.sensors.seed);
   // The sensor's random numbers change a reading only with noise or dropouts; without both none is drawn
   // (the paper's sensor: the same readings, 15 % of a Monte Carlo run saved).
-  const bool draws = !full_state && (m.sensors.dropout_probability > 0.0 || (m.sensors.position_noise_m.array() != 0.0).any());
+  const bool draws =
+      !full_state && (m.sensors.dropout_probability > 0.0 || (m.sensors.position_noise_m.array() != 0.0).any());
   const bool mapped = !s.thrust_map.isIdentity(0.0);
   // The thrusters' delay line: delay_samples commands, zeros first; `oldest` is the next to apply.
   std::vector<Eigen::Vector3d> pipeline(static_cast<std::size_t>(m.actuators.delay_samples), Eigen::Vector3d::Zero());
@@ -90,7 +91,8 @@ void fly(const Scenario& s, bool full_state, Eigen::Index nz, Eigen::Index nd, S
         for (Eigen::Index i = 0; i < s.ny; ++i) noise(i) = rng.normal() * m.sensors.position_noise_m(i);
       }
       // What the sensor reports: the absolute position for physical plants (quantized there), C x else.
-      for (Eigen::Index i = 0; i < s.ny; ++i) y(i) = draws ? e(i) + m.sensors.bias_m(i) + noise(i) : e(i) + m.sensors.bias_m(i);
+      for (Eigen::Index i = 0; i < s.ny; ++i)
+        y(i) = draws ? e(i) + m.sensors.bias_m(i) + noise(i) : e(i) + m.sensors.bias_m(i);
       if (q > 0.0) {
         Eigen::Vector3d offset = Eigen::Vector3d::Zero();
         if (s.physical) offset = reference_at(s, t).r_N;
@@ -112,7 +114,8 @@ void fly(const Scenario& s, bool full_state, Eigen::Index nz, Eigen::Index nd, S
       const Eigen::VectorXd& limit = *m.actuators.max_acceleration_m_s2;
       for (Eigen::Index j = 0; j < s.nu; ++j) u(j) = std::min(std::max(u(j), -limit(j)), limit(j));
     }
-    if (m.actuators.max_norm_m_s2 && norm_of(u, s.nu) > *m.actuators.max_norm_m_s2) u *= *m.actuators.max_norm_m_s2 / norm_of(u, s.nu);
+    if (m.actuators.max_norm_m_s2 && norm_of(u, s.nu) > *m.actuators.max_norm_m_s2)
+      u *= *m.actuators.max_norm_m_s2 / norm_of(u, s.nu);
     if (mapped) {  // a block diagonal map (scenario.hpp): the padding stays zero
       u = (s.thrust_map * u).eval();
       u.tail(3 - s.nu).setZero();

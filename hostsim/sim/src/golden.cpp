@@ -9,8 +9,8 @@
 #include <stdexcept>
 
 #include "fly.hpp"
-#include "srpctl/hostsim/sample_span.hpp"
 #include "srpctl/firmware/digest.hpp"
+#include "srpctl/hostsim/sample_span.hpp"
 
 namespace srpctl::hostsim {
 namespace {

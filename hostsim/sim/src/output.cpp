@@ -43,11 +43,13 @@ std::vector<std::string> state_names(const Scenario& s, const std::string& prefi
   return names;
 }
 
-std::vector<std::string> axis_names(const Scenario& s, Eigen::Index count, const std::string& prefix, const std::string& unit) {
+std::vector<std::string> axis_names(const Scenario& s, Eigen::Index count, const std::string& prefix,
+                                    const std::string& unit) {
   std::vector<std::string> names;
   const char* axes[] = {"x", "y", "z"};
   for (Eigen::Index i = 0; i < count; ++i)
-    names.push_back(prefix + (s.physical && i < 3 ? std::string(axes[i]) : std::to_string(i + 1)) + (s.physical ? unit : "_u"));
+    names.push_back(prefix + (s.physical && i < 3 ? std::string(axes[i]) : std::to_string(i + 1)) +
+                    (s.physical ? unit : "_u"));
   return names;
 }
 
@@ -129,9 +131,8 @@ std::string metrics_json(const Scenario& s, const std::vector<MethodResult>& res
                        {"accepted_steps", r.integrator.accepted},
                        {"rejected_steps", r.integrator.rejected},
                        {"evaluations", r.integrator.evaluations}};
-    e["firmware"] = {{"measurements_used", r.measurements_used},
-                     {"rejected", r.rejected},
-                     {"saturated_steps", r.saturated_steps}};
+    e["firmware"] = {
+        {"measurements_used", r.measurements_used}, {"rejected", r.rejected}, {"saturated_steps", r.saturated_steps}};
     j[to_string(r.method)] = e;
   }
   if (!unavailable.empty()) {
@@ -147,8 +148,8 @@ std::string summary_table(const Scenario& s, const std::vector<MethodResult>& re
   const char* unit = s.physical ? "m" : "u";
   std::string out;
   char line[256];
-  std::snprintf(line, sizeof line, "%-17s %14s %14s %14s %12s %14s\n", "method", "terminal", "rms", "energy", "settling",
-                "steady state");
+  std::snprintf(line, sizeof line, "%-17s %14s %14s %14s %12s %14s\n", "method", "terminal", "rms", "energy",
+                "settling", "steady state");
   out += line;
   std::snprintf(line, sizeof line, "%-17s %14s %14s %14s %12s %14s\n", "", unit, unit, s.physical ? "m^2/s^3" : "u^2 s",
                 "s", unit);
@@ -161,11 +162,12 @@ std::string summary_table(const Scenario& s, const std::vector<MethodResult>& re
     } else {
       std::snprintf(settle, sizeof settle, "never");
     }
-    std::snprintf(line, sizeof line, "%-17s %14.6g %14.6g %14.6g %12s %14.6g\n", to_string(r.method), m.terminal_error_m,
-                  m.rms_error_m, m.control_energy, settle, m.steady_state_error_m);
+    std::snprintf(line, sizeof line, "%-17s %14.6g %14.6g %14.6g %12s %14.6g\n", to_string(r.method),
+                  m.terminal_error_m, m.rms_error_m, m.control_energy, settle, m.steady_state_error_m);
     out += line;
   }
-  for (const Unavailable& u : unavailable) out += std::string(to_string(u.method)) + ": not available: " + u.reason + "\n";
+  for (const Unavailable& u : unavailable)
+    out += std::string(to_string(u.method)) + ": not available: " + u.reason + "\n";
   return out;
 }
 

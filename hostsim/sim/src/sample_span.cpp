@@ -25,8 +25,7 @@ SampleSpan parse_sample_span(std::string_view text) {
   const auto op = text.find_first_of("-+");
   const auto first = parse_index(text.substr(0, op));
   const auto second = op == std::string_view::npos ? first : parse_index(text.substr(op + 1));
-  if (!first || !second)
-    throw std::invalid_argument("the samples are K, K-LAST or K+COUNT, non-negative integers");
+  if (!first || !second) throw std::invalid_argument("the samples are K, K-LAST or K+COUNT, non-negative integers");
   if (op == std::string_view::npos || text[op] == '-') {
     if (*second < *first) throw std::invalid_argument("the last sample is before the first");
     return {*first, *second};

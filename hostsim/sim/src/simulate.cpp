@@ -18,12 +18,18 @@ namespace srpctl::hostsim {
 
 const char* to_string(Method method) {
   switch (method) {
-    case Method::open_loop: return "open-loop";
-    case Method::lqr: return "lqr";
-    case Method::observer: return "observer";
-    case Method::observer_lqr: return "observer-lqr";
-    case Method::observer_lqr_dob: return "observer-lqr-dob";
-    case Method::hinf: return "hinf";
+    case Method::open_loop:
+      return "open-loop";
+    case Method::lqr:
+      return "lqr";
+    case Method::observer:
+      return "observer";
+    case Method::observer_lqr:
+      return "observer-lqr";
+    case Method::observer_lqr_dob:
+      return "observer-lqr-dob";
+    case Method::hinf:
+      return "hinf";
   }
   return "?";
 }
@@ -87,7 +93,8 @@ mission::Mission with_controller(const mission::Mission& m, Method method) {
 MethodDesign design_for(const mission::Mission& m, Method method) {
   MethodDesign md{with_controller(m, method), {}, false, std::nullopt, nullptr, own_method(m)};
   switch (method) {
-    case Method::open_loop: break;
+    case Method::open_loop:
+      break;
     case Method::lqr: {
       gaingen::VariantDesign v = gaingen::full_state_feedback_design(md.mission);
       md.mission = std::move(v.mission);
@@ -107,8 +114,9 @@ MethodDesign design_for(const mission::Mission& m, Method method) {
       break;
     case Method::observer_lqr_dob:
       if (!m.observer.disturbance)
-        throw Unsupported("observer-lqr-dob needs disturbance states: the mission has observer.disturbance = false "
-                          "(set it to true, with the disturbance states' poles or [kalman] disturbance_noise)");
+        throw Unsupported(
+            "observer-lqr-dob needs disturbance states: the mission has observer.disturbance = false "
+            "(set it to true, with the disturbance states' poles or [kalman] disturbance_noise)");
       md.design = gaingen::design(md.mission);
       break;
     case Method::hinf:
@@ -130,8 +138,13 @@ class ModuleStep {
   // Monte Carlo run records neither, and is spared the two calls.
   ModuleStep(std::shared_ptr<const FirmwareModule> module, mission::Arithmetic a, Eigen::Index nu, Eigen::Index nz,
              bool estimate, bool counters)
-      : module_(std::move(module)), lane_(&module_->lane(a)), storage_(module_->storage_bytes() / sizeof(double) + 1),
-        nu_(nu), nz_(nz), estimate_(estimate), counters_(counters) {
+      : module_(std::move(module)),
+        lane_(&module_->lane(a)),
+        storage_(module_->storage_bytes() / sizeof(double) + 1),
+        nu_(nu),
+        nz_(nz),
+        estimate_(estimate),
+        counters_(counters) {
     (void)lane_->create(storage_.data());  // refused tables report tables_rejected on every step
   }
 
@@ -153,9 +166,10 @@ class ModuleStep {
     if (counters_) {
       srpctl_step_counters c{};
       lane_->counters(storage_.data(), &c);
-      o.counters = fw::StepCounters{c.steps,           c.measurements_used, c.flagged_invalid,    c.not_finite,
-                                    c.out_of_range,    c.innovation_gate,   c.saturated_steps,    c.norm_limited_steps,
-                                    c.degraded_entries, c.consecutive_rejections, c.resets};
+      o.counters = fw::StepCounters{
+          c.steps,           c.measurements_used, c.flagged_invalid,    c.not_finite,       c.out_of_range,
+          c.innovation_gate, c.saturated_steps,   c.norm_limited_steps, c.degraded_entries, c.consecutive_rejections,
+          c.resets};
     }
     return o;
   }
@@ -192,12 +206,14 @@ PreparedMethod prepare_method(const mission::Mission& m, Method method, const Mo
     if (!own)
       throw Unsupported("--firmware flies the mission's own design (method " + std::string(to_string(own_method(m))) +
                         "), not " + to_string(method));
-    const std::string id = options.firmware_identifier.empty() ? gaingen::identifier(m.mission.name) : options.firmware_identifier;
+    const std::string id =
+        options.firmware_identifier.empty() ? gaingen::identifier(m.mission.name) : options.firmware_identifier;
     md->module = FirmwareModule::load(options.firmware, id, options.firmware.string());
     // The user's firmware carries the mission's own arithmetics: match on those tables.
     mission::Mission mine = md->mission;
     mine.firmware.arithmetics = m.firmware.arithmetics;
-    require_tables(*md->module, gaingen::tables_sha256(gaingen::EmitInput{mine, md->design, md->quantized, "", ""}), in);
+    require_tables(*md->module, gaingen::tables_sha256(gaingen::EmitInput{mine, md->design, md->quantized, "", ""}),
+                   in);
   } else {
     md->module = compile_module(in, options);
     require_tables(*md->module, gaingen::tables_sha256(in), in);
@@ -213,7 +229,8 @@ std::string own_tables_sha256(const mission::Mission& m) {
   return gaingen::tables_sha256(gaingen::EmitInput{md.mission, md.design, q, "", ""});
 }
 
-MethodResult fly_method(const Scenario& s, const PreparedMethod& prepared, mission::Arithmetic a, const Progress& progress) {
+MethodResult fly_method(const Scenario& s, const PreparedMethod& prepared, mission::Arithmetic a,
+                        const Progress& progress) {
   MethodResult out;
   out.method = prepared.method;
   out.arithmetic = a;
@@ -229,11 +246,12 @@ MethodResult fly_method(const Scenario& s, const PreparedMethod& prepared, missi
   }
   const MethodDesign& md = *prepared.design;
   if (a == mission::Arithmetic::q31 && !md.quantized)
-    throw Unsupported(prepared.method != md.own
-                          ? std::string("--arith q31: method ") + to_string(prepared.method) +
-                                " has no q31 tables: gaingen quantizes the mission's own design only (method " +
-                                to_string(md.own) + "); run it with --arith double|float"
-                          : std::string("--arith q31: the mission emits no q31 tables (firmware.arithmetics lacks \"q31\")"));
+    throw Unsupported(
+        prepared.method != md.own
+            ? std::string("--arith q31: method ") + to_string(prepared.method) +
+                  " has no q31 tables: gaingen quantizes the mission's own design only (method " + to_string(md.own) +
+                  "); run it with --arith double|float"
+            : std::string("--arith q31: the mission emits no q31 tables (firmware.arithmetics lacks \"q31\")"));
   const Eigen::Index nx = md.design.plant.A.rows();
   const Eigen::Index nz = md.design.observer.A.rows();
   ModuleStep step(md.module, a, md.design.plant.B.cols(), nz, s.record_trace, s.record_firmware_io);

@@ -1,13 +1,12 @@
 // The own Dormand–Prince 5(4) against Boost.Odeint's runge_kutta_dopri5 (same tableau: one step agrees
 // to rounding; controlled integration agrees within the tolerance) and against Kepler.
-#include <catch2/catch.hpp>
+#include "srpctl/astro/dopri5.hpp"
 
 #include <array>
+#include <boost/numeric/odeint.hpp>
+#include <catch2/catch.hpp>
 #include <cmath>
 
-#include <boost/numeric/odeint.hpp>
-
-#include "srpctl/astro/dopri5.hpp"
 #include "srpctl/astro/kepler.hpp"
 
 namespace {
@@ -99,8 +98,8 @@ TEST_CASE("dopri5: controlled integration over an orbit agrees with Boost.Odeint
     Array6 x{};
     Eigen::Map<Vector6d>(x.data()) = y0;
     const auto boost_steps = boost::numeric::odeint::integrate_adaptive(
-        boost::numeric::odeint::make_controlled<boost::numeric::odeint::runge_kutta_dopri5<Array6>>(tol, tol), two_body_odeint,
-        x, 0.0, t1, 10.0);
+        boost::numeric::odeint::make_controlled<boost::numeric::odeint::runge_kutta_dopri5<Array6>>(tol, tol),
+        two_body_odeint, x, 0.0, t1, 10.0);
     const Vector6d boost_y = Eigen::Map<const Vector6d>(x.data());
     const double e_own = pos_rel(own, exact);
     const double e_boost = pos_rel(boost_y, exact);

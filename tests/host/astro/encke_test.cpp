@@ -1,12 +1,12 @@
 // Encke integration: resolution of a millimetre-level SRP deviation against the scipy linearized
 // reference (tests/reference/astro/make_reference.py), per-sample chaining, and 10 unperturbed orbits
 // against Kepler with energy and angular momentum conservation.
-#include <catch2/catch.hpp>
+#include "srpctl/astro/encke.hpp"
 
+#include <catch2/catch.hpp>
 #include <cmath>
 
 #include "astro_reference.inc"
-#include "srpctl/astro/encke.hpp"
 #include "srpctl/astro/kepler.hpp"
 #include "srpctl/astro/srp.hpp"
 
@@ -31,7 +31,8 @@ CartesianState circular_meco() {
 TEST_CASE("Encke f(q) is 1 - (1+q)^-1.5 without cancellation", "[encke]") {
   for (double q : {-0.5, -0.1, 0.3, 2.0}) CHECK(encke_f(q) == Approx(1.0 - std::pow(1.0 + q, -1.5)).epsilon(1e-14));
   // Small q: f ≈ (3/2) q − (15/8) q² + (35/16) q³, where the direct form has lost most digits.
-  for (double q : {1e-12, -3e-9, 1e-6}) CHECK(encke_f(q) == Approx(1.5 * q - 15.0 / 8.0 * q * q + 35.0 / 16.0 * q * q * q).epsilon(1e-15));
+  for (double q : {1e-12, -3e-9, 1e-6})
+    CHECK(encke_f(q) == Approx(1.5 * q - 15.0 / 8.0 * q * q + 35.0 / 16.0 * q * q * q).epsilon(1e-15));
   CHECK(encke_f(0.0) == 0.0);
   CHECK_THROWS_AS(encke_f(-1.0), AstroError);
 }
@@ -39,8 +40,8 @@ TEST_CASE("Encke f(q) is 1 - (1+q)^-1.5 without cancellation", "[encke]") {
 TEST_CASE("Encke resolves a 1e-6 m/s² push over 200 s to a nanometre (2 cm deviation)", "[encke]") {
   const Eigen::Vector3d a = paper_constant_srp(1e-6, 0.043);
   const PerturbingAcceleration push = [&](double, const CartesianState&) { return a; };
-  const EnckeResult res = integrate_encke(kMu, circular_meco(), 0.0, CartesianState{}, 0.0, astro_ref::kEnckeArc_s, push,
-                                          encke_options(1e-12, 1e-12, 1e-15));
+  const EnckeResult res = integrate_encke(kMu, circular_meco(), 0.0, CartesianState{}, 0.0, astro_ref::kEnckeArc_s,
+                                          push, encke_options(1e-12, 1e-12, 1e-15));
   const Eigen::Vector3d dr = res.deviation_N.r_N;
   const Eigen::Vector3d half_at2 = 0.5 * a * astro_ref::kEnckeArc_s * astro_ref::kEnckeArc_s;
   // Against the scipy linearized solution; nonlinearity is O(|δ|/r) ≈ 2e-9 of the 33 µm gravity-gradient
@@ -52,7 +53,8 @@ TEST_CASE("Encke resolves a 1e-6 m/s² push over 200 s to a nanometre (2 cm devi
   CHECK(dr.norm() == Approx(0.0199676).epsilon(1e-5));
   CHECK((dr - half_at2).norm() == Approx(astro_ref::kEnckeGravityGradient_m).epsilon(1e-4));
   WARN("encke 200 s: |dr| = " << dr.norm() << " m, |dr - at^2/2| = " << (dr - half_at2).norm() << " m, vs scipy "
-                              << (dr - vec(astro_ref::kEnckeDeltaR_m)).norm() << " m, " << res.stats.accepted << " steps");
+                              << (dr - vec(astro_ref::kEnckeDeltaR_m)).norm() << " m, " << res.stats.accepted
+                              << " steps");
 }
 
 TEST_CASE("Encke over 2000 samples of 0.1 s: fixed reference to 1e-12 m, rectified to 1e-6 m", "[encke]") {
@@ -88,11 +90,13 @@ TEST_CASE("Encke over 10 unperturbed orbits matches Kepler and conserves energy 
   const double a = rp / (1.0 - e);
   const double vp = std::sqrt(kMu * (1.0 + e) / rp);
   const CartesianState x0{{rp, 0.0, 0.0}, {0.0, vp * std::cos(0.9), vp * std::sin(0.9)}};
-  const CartesianState reference{x0.r_N - Eigen::Vector3d(1000.0, -500.0, 300.0), x0.v_N - Eigen::Vector3d(0.5, 1.0, -0.3)};
+  const CartesianState reference{x0.r_N - Eigen::Vector3d(1000.0, -500.0, 300.0),
+                                 x0.v_N - Eigen::Vector3d(0.5, 1.0, -0.3)};
   const CartesianState deviation{x0.r_N - reference.r_N, x0.v_N - reference.v_N};
   const double t1 = 10.0 * 2.0 * kPi * std::sqrt(a * a * a / kMu);
   const PerturbingAcceleration none = [](double, const CartesianState&) { return Eigen::Vector3d::Zero().eval(); };
-  const EnckeResult res = integrate_encke(kMu, reference, 0.0, deviation, 0.0, t1, none, encke_options(1e-11, 1e-6, 1e-9));
+  const EnckeResult res =
+      integrate_encke(kMu, reference, 0.0, deviation, 0.0, t1, none, encke_options(1e-11, 1e-6, 1e-9));
   const CartesianState exact = propagate_kepler(kMu, x0, t1);
   const double e0 = specific_energy(kMu, x0);
   const Eigen::Vector3d h0 = specific_angular_momentum(x0);

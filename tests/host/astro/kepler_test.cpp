@@ -1,12 +1,12 @@
 // Universal-variable Kepler propagation against the orbital-elements solution of
 // tests/reference/astro/make_reference.py, Vallado's Example 2-4, and identities.
-#include <catch2/catch.hpp>
+#include "srpctl/astro/kepler.hpp"
 
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 
 #include "astro_reference.inc"
-#include "srpctl/astro/kepler.hpp"
 
 namespace {
 
@@ -40,7 +40,8 @@ long double c3_ref(long double psi) {
 
 TEST_CASE("Stumpff functions match their closed forms within 1e-14 relative", "[kepler]") {
   // Includes both sides of the series/closed-form switch at |psi| = 4.
-  for (double psi : {-600.0, -50.0, -4.000001, -3.999999, -1.0, -0.3, 0.3, 1.0, 3.999999, 4.000001, 20.0, 39.0, 250.0}) {
+  for (double psi :
+       {-600.0, -50.0, -4.000001, -3.999999, -1.0, -0.3, 0.3, 1.0, 3.999999, 4.000001, 20.0, 39.0, 250.0}) {
     INFO("psi = " << psi);
     CHECK(std::abs(stumpff_c2(psi) - static_cast<double>(c2_ref(psi))) <= 1e-14 * std::abs(stumpff_c2(psi)));
     CHECK(std::abs(stumpff_c3(psi) - static_cast<double>(c3_ref(psi))) <= 1e-14 * std::abs(stumpff_c3(psi)));

@@ -1,8 +1,9 @@
 // Lambert (Izzo 2015) against the published vectors of design.md §4, the scipy-refined values of
 // tests/reference/astro/make_reference.py, 10,000 random problems whose every solution is propagated
 // by Kepler onto r2, branch structure, and the error cases.
-#include <catch2/catch.hpp>
+#include "srpctl/astro/lambert.hpp"
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -10,7 +11,6 @@
 
 #include "astro_reference.inc"
 #include "srpctl/astro/kepler.hpp"
-#include "srpctl/astro/lambert.hpp"
 
 namespace {
 
@@ -114,8 +114,8 @@ TEST_CASE("Lambert multi-revolution: both branches around the minimum-time solut
     CHECK(high.revs == n);
     CHECK(low.branch == LambertBranch::low);
     CHECK(high.branch == LambertBranch::high);
-    CHECK(low.x < high.x);                             // left / right of x_min
-    CHECK(rel(low.v1, high.v1) > 1e-3);                // two distinct arcs
+    CHECK(low.x < high.x);               // left / right of x_min
+    CHECK(rel(low.v1, high.v1) > 1e-3);  // two distinct arcs
     for (const auto* s : {&low, &high}) {
       const auto arrival = srpctl::astro::propagate_kepler(kMuKm, {r1, s->v1}, tof);
       CHECK(rel(arrival.r_N, r2) <= 1e-11);
@@ -180,7 +180,8 @@ TEST_CASE("Lambert: 10,000 random problems land on r2 within 1e-9 relative", "[l
       worst_v = std::max(worst_v, ev);
       worst_iterations = std::max(worst_iterations, s.iterations);
       if (!(er <= 1e-9)) {
-        FAIL("problem " << i << " revs " << s.revs << " branch " << srpctl::astro::to_string(s.branch) << ": miss " << er);
+        FAIL("problem " << i << " revs " << s.revs << " branch " << srpctl::astro::to_string(s.branch) << ": miss "
+                        << er);
       }
       const double hz = r1.cross(s.v1).z();
       if (std::abs(r1.normalized().cross(r2.normalized()).z()) > 1e-6 && (retro ? hz > 0.0 : hz < 0.0))
@@ -188,15 +189,17 @@ TEST_CASE("Lambert: 10,000 random problems land on r2 within 1e-9 relative", "[l
       ++solutions;
     }
   }
-  INFO("worst position miss " << worst_r << ", worst arrival velocity " << worst_v << ", max iterations " << worst_iterations);
+  INFO("worst position miss " << worst_r << ", worst arrival velocity " << worst_v << ", max iterations "
+                              << worst_iterations);
   CHECK(problems == 10000);
   CHECK(multi_problems > 2500);
   CHECK(near_collision < solutions / 50);  // measured: 320 of 22236
   CHECK(worst_r <= 1e-9);
   CHECK(worst_v <= 1e-8);
-  WARN("astro.lambert random: " << solutions << " solutions, " << multi_problems
-                                << " multi-revolution problems, " << near_collision << " near-collision arcs (worst miss " << worst_near_collision << "); worst |r(tof) - r2|/|r2| = " << worst_r
-                                << ", worst |v(tof) - v2|/|v2| = " << worst_v << ", max iterations " << worst_iterations);
+  WARN("astro.lambert random: " << solutions << " solutions, " << multi_problems << " multi-revolution problems, "
+                                << near_collision << " near-collision arcs (worst miss " << worst_near_collision
+                                << "); worst |r(tof) - r2|/|r2| = " << worst_r << ", worst |v(tof) - v2|/|v2| = "
+                                << worst_v << ", max iterations " << worst_iterations);
 }
 
 TEST_CASE("Lambert rejects a non-positive time of flight", "[lambert][errors]") {
@@ -218,8 +221,10 @@ TEST_CASE("Lambert rejects 0 and 180 degree transfers within the stated angle", 
   CHECK_THROWS_WITH(solve_lambert(kMuKm, {7000, 0, 0}, {9000, 0, 0}, 3000.0), Catch::Contains("0 degrees"));
   CHECK_THROWS_WITH(solve_lambert(kMuKm, {7000, 0, 0}, {-9000, 0, 0}, 3000.0), Catch::Contains("180 degrees"));
   const double inside = 0.5 * eps;
-  CHECK_THROWS_AS(solve_lambert(kMuKm, {7000, 0, 0}, {-9000 * std::cos(inside), 9000 * std::sin(inside), 0}, 3000.0), LambertError);
-  CHECK_THROWS_AS(solve_lambert(kMuKm, {7000, 0, 0}, {9000 * std::cos(inside), 0, 9000 * std::sin(inside)}, 3000.0), LambertError);
+  CHECK_THROWS_AS(solve_lambert(kMuKm, {7000, 0, 0}, {-9000 * std::cos(inside), 9000 * std::sin(inside), 0}, 3000.0),
+                  LambertError);
+  CHECK_THROWS_AS(solve_lambert(kMuKm, {7000, 0, 0}, {9000 * std::cos(inside), 0, 9000 * std::sin(inside)}, 3000.0),
+                  LambertError);
   // Just outside the tolerance the problem is solved and the arc lands on r2.
   const double outside = 2.0 * eps;
   const Eigen::Vector3d r2(-9000 * std::cos(outside), 9000 * std::sin(outside), 0);

@@ -1,10 +1,10 @@
 // SRP models and cylindrical shadow against hand-computed values (numbers worked out separately with
 // a desk calculator / python from the formulas quoted in srp.hpp) and geometric identities.
-#include <catch2/catch.hpp>
+#include "srpctl/astro/srp.hpp"
 
+#include <catch2/catch.hpp>
 #include <cmath>
 
-#include "srpctl/astro/srp.hpp"
 #include "srpctl/astro/state.hpp"
 
 namespace {
@@ -62,7 +62,7 @@ TEST_CASE("Flat plate SRP vector form agrees with its components and with a flip
   CHECK(a.dot(n) == Approx(c.normal).epsilon(1e-13));
   CHECK(a.dot(t) == Approx(c.tangential).epsilon(1e-13));
   CHECK(std::abs(a.dot(n.cross(t))) <= 1e-22);
-  CHECK((flat_plate_acceleration(plate, -n, s) - a).norm() <= 1e-22);  // two-sided plate
+  CHECK((flat_plate_acceleration(plate, -n, s) - a).norm() <= 1e-22);          // two-sided plate
   CHECK(flat_plate_acceleration(plate, t, Eigen::Vector3d(n)).norm() == 0.0);  // edge-on
   CHECK_THROWS_AS(flat_plate_components({20.0, 500.0, 0.7, 0.4}, 0.1), AstroError);
   CHECK_THROWS_AS(flat_plate_components(plate, 2.0), AstroError);
@@ -79,15 +79,15 @@ TEST_CASE("Paper constant SRP: w [cos² θ0, sin θ0 cos θ0] with w = 1e-6 m/s�
 TEST_CASE("Cylindrical shadow: behind the Earth inside R_E is dark, elsewhere lit", "[srp]") {
   const Eigen::Vector3d s(1, 0, 0);
   const double re = kEarthEquatorialRadius;
-  CHECK(cylindrical_illumination({-7e6, 0, 0}, s) == 0.0);                 // anti-Sun point
-  CHECK(cylindrical_illumination({-7e6, re - 1.0, 0}, s) == 0.0);          // just inside the cylinder
+  CHECK(cylindrical_illumination({-7e6, 0, 0}, s) == 0.0);         // anti-Sun point
+  CHECK(cylindrical_illumination({-7e6, re - 1.0, 0}, s) == 0.0);  // just inside the cylinder
   CHECK(cylindrical_illumination({-7e6, 0, -(re - 1.0)}, s) == 0.0);
-  CHECK(cylindrical_illumination({-7e6, re + 1.0, 0}, s) == 1.0);          // just outside
+  CHECK(cylindrical_illumination({-7e6, re + 1.0, 0}, s) == 1.0);           // just outside
   CHECK(cylindrical_illumination({-4e8, 0.72 * re, 0.72 * re}, s) == 1.0);  // off-axis distance 1.018 R_E
   CHECK(cylindrical_illumination({-4e8, 0.70 * re, 0.70 * re}, s) == 0.0);  // 0.990 R_E, far down the cylinder
-  CHECK(cylindrical_illumination({7e6, 0, 0}, s) == 1.0);                  // sunward side
-  CHECK(cylindrical_illumination({0, 7e6, 0}, s) == 1.0);                  // terminator plane
-  CHECK(cylindrical_illumination({-1.0, 0, 0}, s) == 0.0);                 // just behind, on axis
+  CHECK(cylindrical_illumination({7e6, 0, 0}, s) == 1.0);                   // sunward side
+  CHECK(cylindrical_illumination({0, 7e6, 0}, s) == 1.0);                   // terminator plane
+  CHECK(cylindrical_illumination({-1.0, 0, 0}, s) == 0.0);                  // just behind, on axis
   // Around a circular orbit of radius r the shadow arc is 2·asin(R_E/r) wide, centred on the anti-Sun point.
   const double r = 7e6;
   const double half = std::asin(re / r);

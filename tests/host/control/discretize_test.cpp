@@ -1,12 +1,12 @@
 // Zero-order hold against Octave's c2d(..., 'zoh') (tests/reference/control/c2d_reference.m).
-#include <catch2/catch.hpp>
+#include "srpctl/control/discretize.hpp"
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
 
-#include "srpctl/control/discretize.hpp"
 #include "srpctl/control/errors.hpp"
 #include "test_util.hpp"
 

@@ -1,11 +1,11 @@
 // Matrix exponential against closed forms and identities (the Octave comparison is in discretize_test).
-#include <catch2/catch.hpp>
+#include "srpctl/control/expm.hpp"
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
 
 #include "srpctl/control/errors.hpp"
-#include "srpctl/control/expm.hpp"
 #include "test_util.hpp"
 
 using Eigen::MatrixXd;
@@ -72,7 +72,8 @@ TEST_CASE("expm does not overscale a highly non-normal matrix", "[expm]") {
 TEST_CASE("expm of a rotation generator is the rotation", "[expm]") {
   for (double theta : {1e-6, 0.3, 2.0, 40.0}) {
     const MatrixXd A = (MatrixXd(2, 2) << 0, -theta, theta, 0).finished();
-    const MatrixXd R = (MatrixXd(2, 2) << std::cos(theta), -std::sin(theta), std::sin(theta), std::cos(theta)).finished();
+    const MatrixXd R =
+        (MatrixXd(2, 2) << std::cos(theta), -std::sin(theta), std::sin(theta), std::cos(theta)).finished();
     CHECK(rel_diff(expm(A), R) <= 1e-14 * std::max(1.0, theta));
   }
 }

@@ -1,17 +1,16 @@
 // H-infinity state feedback (control/hinf.hpp) against Octave's care/dare (SLICOT SB02OD) with an
 // independent bisection (tests/reference/control/hinf_reference.m), against closed forms of gamma_min,
 // the defining identities of the solution at gamma, and one test per failure mode.
-#include <catch2/catch.hpp>
+#include "srpctl/control/hinf.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
 #include <vector>
 
-#include <Eigen/Eigenvalues>
-
 #include "srpctl/control/errors.hpp"
-#include "srpctl/control/hinf.hpp"
 #include "test_util.hpp"
 
 using Eigen::MatrixXd;
@@ -53,13 +52,15 @@ Problem load(const HinfReference& r) {
 }
 
 const HinfReference& reference(const std::string& name) {
-  const auto it = std::find_if(kReferences.begin(), kReferences.end(), [&](const HinfReference& r) { return r.name == name; });
+  const auto it =
+      std::find_if(kReferences.begin(), kReferences.end(), [&](const HinfReference& r) { return r.name == name; });
   REQUIRE(it != kReferences.end());
   return *it;
 }
 
 GammaSearch gamma_min(const HinfReference& r, const Problem& p) {
-  return r.discrete ? hinf_gamma_min_discrete(p.A, p.B, p.G, p.Q, p.R) : hinf_gamma_min_continuous(p.A, p.B, p.G, p.Q, p.R);
+  return r.discrete ? hinf_gamma_min_discrete(p.A, p.B, p.G, p.Q, p.R)
+                    : hinf_gamma_min_continuous(p.A, p.B, p.G, p.Q, p.R);
 }
 
 HinfSolution solve(const HinfReference& r, const Problem& p, double gamma) {
@@ -244,7 +245,8 @@ TEST_CASE("H-infinity with an imaginary-axis mode unobservable through Q attains
 TEST_CASE("H-infinity gamma_min indistinguishable from zero is reported", "[hinf]") {
   // A stable plant and Q = 0: u = 0 gives z = 0, every gamma > 0 is feasible.
   const MatrixXd one = MatrixXd::Identity(1, 1);
-  CHECK_THROWS_WITH(hinf_gamma_min_continuous(-one, one, one, 0.0 * one, one), Catch::Contains("indistinguishable from 0"));
+  CHECK_THROWS_WITH(hinf_gamma_min_continuous(-one, one, one, 0.0 * one, one),
+                    Catch::Contains("indistinguishable from 0"));
 }
 
 TEST_CASE("H-infinity with G = 0 is invalid input", "[hinf]") {

@@ -1,10 +1,10 @@
 // Lyapunov and Stein equations: residuals, symmetry, and closed-form cases.
-#include <catch2/catch.hpp>
+#include "srpctl/control/lyapunov.hpp"
 
+#include <catch2/catch.hpp>
 #include <random>
 
 #include "srpctl/control/errors.hpp"
-#include "srpctl/control/lyapunov.hpp"
 
 using Eigen::MatrixXd;
 using namespace srpctl::control;

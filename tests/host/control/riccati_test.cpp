@@ -1,15 +1,15 @@
 // CARE/DARE against Octave's lqr/dlqr (SLICOT) on the paper, gravity-gradient, CAREX and DAREX
 // problems (tests/reference/control/riccati_reference.m), the checks after every solve, and the
 // failures that must be loud.
-#include <catch2/catch.hpp>
+#include "srpctl/control/riccati.hpp"
 
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cstdio>
 #include <string>
 #include <vector>
 
 #include "srpctl/control/errors.hpp"
-#include "srpctl/control/riccati.hpp"
 #include "test_util.hpp"
 
 using Eigen::MatrixXd;
@@ -115,7 +115,8 @@ TEST_CASE("CARE with a nearly singular R (CAREX 8) is solved more accurately tha
   CHECK(rel_diff(sol.K, p.K) <= 1e-6);
 }
 
-TEST_CASE("hard CAREX examples (scipy: bad residual accuracy) are solved to closed form or certified residual", "[riccati]") {
+TEST_CASE("hard CAREX examples (scipy: bad residual accuracy) are solved to closed form or certified residual",
+          "[riccati]") {
   {  // CAREX 7, eps = 1e-6: A = diag(1, -2), B = [eps; 0], Q = ones, R = 1, decoupled row by row:
      // x11 = (1 + sqrt(1 + eps^2))/eps^2, x12 = 1/(1 + eps^2 x11), x22 = (1 - eps^2 x12^2)/4.
     const double e = 1e-6;
@@ -226,7 +227,8 @@ TEST_CASE("DARE on an unstabilizable pair fails and names the mode", "[riccati]"
   CHECK_NOTHROW(dare(A, B2, MatrixXd::Identity(2, 2), MatrixXd::Identity(1, 1)));
 }
 
-TEST_CASE("CARE with an unobservable mode on the imaginary axis fails: Hamiltonian eigenvalues on the axis", "[riccati]") {
+TEST_CASE("CARE with an unobservable mode on the imaginary axis fails: Hamiltonian eigenvalues on the axis",
+          "[riccati]") {
   // Undamped oscillator, Q = 0: the Hamiltonian has eigenvalues +-i.
   const MatrixXd A = (MatrixXd(2, 2) << 0, 1, -1, 0).finished();
   const MatrixXd B = (MatrixXd(2, 1) << 0, 1).finished();
@@ -271,7 +273,8 @@ TEST_CASE("an unrefined, asymmetric invariant-subspace solution is reported", "[
 
 TEST_CASE("an indefinite solution is rejected unless the caller allows it", "[riccati]") {
   // Scalar a x*2 - m x^2 + q = 0 with q < 0: stabilizing x = (a + sqrt(a^2 + m q))/m < 0 for a < 0.
-  const MatrixXd a = MatrixXd::Constant(1, 1, -1.0), m = MatrixXd::Constant(1, 1, 1.0), q = MatrixXd::Constant(1, 1, -0.5);
+  const MatrixXd a = MatrixXd::Constant(1, 1, -1.0), m = MatrixXd::Constant(1, 1, 1.0),
+                 q = MatrixXd::Constant(1, 1, -0.5);
   const std::string why = infeasible_reason([&] { solve_care_general(a, m, q); });
   CHECK(has(why, "not positive semidefinite"));
   RiccatiOptions opt;
@@ -285,7 +288,8 @@ TEST_CASE("solve_care_general solves the H-infinity Riccati equation with an ind
   {
     const double av = 0.5, bv = 1.0, gv = 1.0, gamma = 2.0, q = 1.0;
     const double mv = bv * bv - gv * gv / (gamma * gamma);
-    const auto sol = solve_care_general(MatrixXd::Constant(1, 1, av), MatrixXd::Constant(1, 1, mv), MatrixXd::Constant(1, 1, q));
+    const auto sol =
+        solve_care_general(MatrixXd::Constant(1, 1, av), MatrixXd::Constant(1, 1, mv), MatrixXd::Constant(1, 1, q));
     CHECK(std::abs(sol.X(0, 0) - (av + std::sqrt(av * av + mv * q)) / mv) <= 1e-14);
     CHECK(sol.closed_loop_eigenvalues(0).real() < 0.0);
   }

@@ -1,9 +1,8 @@
 // Ordered Schur form: a unitary similarity, triangular, with the selected eigenvalues leading.
-#include <catch2/catch.hpp>
-
-#include <random>
-
 #include "srpctl/control/schur.hpp"
+
+#include <catch2/catch.hpp>
+#include <random>
 
 using Eigen::MatrixXd;
 using srpctl::control::ordered_schur;
@@ -18,7 +17,8 @@ TEST_CASE("ordered_schur moves the selected eigenvalues first and stays a simila
     const auto s = ordered_schur(M, [](std::complex<double> z) { return z.real() < 0.0; });
     const Eigen::Index N = n;
     // Similarity and unitarity to working precision.
-    CHECK((s.U * s.T * s.U.adjoint() - M.cast<std::complex<double>>()).norm() <= 1e-13 * M.norm() * static_cast<double>(N));
+    CHECK((s.U * s.T * s.U.adjoint() - M.cast<std::complex<double>>()).norm() <=
+          1e-13 * M.norm() * static_cast<double>(N));
     CHECK((s.U.adjoint() * s.U - Eigen::MatrixXcd::Identity(N, N)).norm() <= 1e-13 * static_cast<double>(N));
     CHECK(s.T.triangularView<Eigen::StrictlyLower>().toDenseMatrix().norm() == 0.0);
     // Ordering and count against an independent eigenvalue solver.

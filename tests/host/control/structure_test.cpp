@@ -1,11 +1,11 @@
 // Controllability/observability staircase on systems with known (hidden) uncontrollable modes.
-#include <catch2/catch.hpp>
+#include "srpctl/control/structure.hpp"
 
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <string>
 
 #include "srpctl/control/errors.hpp"
-#include "srpctl/control/structure.hpp"
 #include "test_util.hpp"
 
 using Eigen::MatrixXd;
@@ -17,7 +17,8 @@ namespace {
 MatrixXd rotation(Eigen::Index n) {
   MatrixXd M(n, n);
   for (Eigen::Index i = 0; i < n; ++i)
-    for (Eigen::Index j = 0; j < n; ++j) M(i, j) = std::sin(1.0 + 3.0 * static_cast<double>(i) + 7.0 * static_cast<double>(j));
+    for (Eigen::Index j = 0; j < n; ++j)
+      M(i, j) = std::sin(1.0 + 3.0 * static_cast<double>(i) + 7.0 * static_cast<double>(j));
   return Eigen::HouseholderQR<MatrixXd>(M).householderQ();
 }
 
@@ -43,7 +44,8 @@ HiddenModes hidden_modes() {
 
 }  // namespace
 
-TEST_CASE("controllability finds the rank and the uncontrollable modes of a hidden block-triangular system", "[structure]") {
+TEST_CASE("controllability finds the rank and the uncontrollable modes of a hidden block-triangular system",
+          "[structure]") {
   const auto sys = hidden_modes();
   const auto c = controllability(sys.A, sys.B);
   CHECK(c.states == 4);
@@ -106,7 +108,8 @@ TEST_CASE("controllability handles repeated eigenvalues where a per-eigenvalue t
   CHECK(controllability(J, (MatrixXd(3, 1) << 1, 0, 0).finished()).rank == 1);
 }
 
-TEST_CASE("the paper and gravity-gradient models are controllable by two accelerations and observable from position", "[structure]") {
+TEST_CASE("the paper and gravity-gradient models are controllable by two accelerations and observable from position",
+          "[structure]") {
   const double w2 = test::paper_w2_1_s2();
   MatrixXd A = MatrixXd::Zero(4, 4);
   A.topRightCorner(2, 2).setIdentity();

@@ -1,8 +1,7 @@
 #pragma once
 // Helpers shared by the control tests.
-#include <vector>
-
 #include <Eigen/Dense>
+#include <vector>
 
 namespace srpctl::control::test {
 

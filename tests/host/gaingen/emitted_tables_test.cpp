@@ -1,14 +1,12 @@
 // The generated header of the paper mission (compiled into this test by srpctl_add_gains) against
 // the design.json that the same gaingen run wrote: the constexpr tables are exactly the numbers the
 // design computed, bit for bit; and the design itself meets its defining identities.
-#include <catch2/catch.hpp>
-
 #include <Eigen/Dense>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <complex>
 #include <fstream>
 #include <nlohmann/json.hpp>
-
 #include <srpctl/gains/paper.hpp>
 
 namespace {
@@ -28,7 +26,8 @@ const json& design() {
 Eigen::MatrixXd matrix(const json& rows) {
   Eigen::MatrixXd m(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(rows.at(0).size()));
   for (Eigen::Index r = 0; r < m.rows(); ++r)
-    for (Eigen::Index c = 0; c < m.cols(); ++c) m(r, c) = rows.at(static_cast<std::size_t>(r)).at(static_cast<std::size_t>(c)).get<double>();
+    for (Eigen::Index c = 0; c < m.cols(); ++c)
+      m(r, c) = rows.at(static_cast<std::size_t>(r)).at(static_cast<std::size_t>(c)).get<double>();
   return m;
 }
 
@@ -36,7 +35,8 @@ template <typename Table>
 Eigen::MatrixXd to_eigen(const Table& t) {
   Eigen::MatrixXd m(static_cast<Eigen::Index>(t.size()), static_cast<Eigen::Index>(t[0].size()));
   for (std::size_t r = 0; r < t.size(); ++r)
-    for (std::size_t c = 0; c < t[0].size(); ++c) m(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = srpctl::fw::to_double(t[r][c]);
+    for (std::size_t c = 0; c < t[0].size(); ++c)
+      m(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = srpctl::fw::to_double(t[r][c]);
   return m;
 }
 

@@ -2,12 +2,10 @@
 // gamma_min against its closed form sqrt(r) (G = B, R = r I, A not Hurwitz; tests/host/control/hinf_test.cpp
 // and the Octave reference there), the flown gain is the discrete game's, and the discrete fallback
 // when the continuous design gamma is below the discrete gamma_min.
+#include <Eigen/Dense>
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <string>
-
-#include <Eigen/Dense>
 
 #include "srpctl/control/hinf.hpp"
 #include "srpctl/gaingen/design.hpp"

@@ -1,9 +1,8 @@
 // SHA-256 against the FIPS 180-2 appendix B test vectors.
-#include <catch2/catch.hpp>
-
-#include <string>
-
 #include "srpctl/gaingen/sha256.hpp"
+
+#include <catch2/catch.hpp>
+#include <string>
 
 using srpctl::gaingen::sha256_hex;
 

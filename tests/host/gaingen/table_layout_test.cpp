@@ -2,16 +2,16 @@
 // refusal of a design whose dropped parts are not zero: one test per matrix and source (the double
 // design, the quantized raws). gaingen::design builds the structure, so these designs are the paper's
 // with one entry changed, as a bug in the design would change it.
-#include <catch2/catch.hpp>
+#include "srpctl/gaingen/table_layout.hpp"
 
 #include <Eigen/Dense>
+#include <catch2/catch.hpp>
 #include <optional>
 #include <string>
 
 #include "srpctl/gaingen/design.hpp"
 #include "srpctl/gaingen/emit.hpp"
 #include "srpctl/gaingen/quantize.hpp"
-#include "srpctl/gaingen/table_layout.hpp"
 #include "srpctl/mission/mission.hpp"
 
 namespace {
@@ -51,7 +51,8 @@ TEST_CASE("the stored parts are the plant rows of Phi - I and Gamma and the plan
   CHECK(gg::gamma_plant_rows(gamma, n, "x") == p.design.Bd);
   CHECK(gg::c_plant_columns(p.design.observer.C, n, "x") == p.design.plant.C);
   CHECK(gg::c_plant_columns(p.quantized->c.raw, n, "x") == p.quantized->c.raw.leftCols(n));
-  CHECK_THROWS_WITH(gg::c_plant_columns(p.design.plant.C, n + 1, "C"), Contains("C: is 2x4, smaller than the stored 2x5"));
+  CHECK_THROWS_WITH(gg::c_plant_columns(p.design.plant.C, n + 1, "C"),
+                    Contains("C: is 2x4, smaller than the stored 2x5"));
 }
 
 TEST_CASE("emit_header refuses a design whose Phi - I has a nonzero disturbance row", "[gaingen][layout]") {

@@ -1,9 +1,10 @@
 // to_gains builds, at run time, the very tables gaingen emits into gains.hpp from the same stored_tables:
 // for every shipped mission and every emitted arithmetic the two agree bit for bit (srpctl_add_mission
 // generated the headers from missions/*.toml); same_tables sees a change in any member.
-#include <catch2/catch.hpp>
+#include "srpctl/gaingen/to_gains.hpp"
 
 #include <array>
+#include <catch2/catch.hpp>
 #include <string>
 #include <type_traits>
 
@@ -11,7 +12,6 @@
 #include "srpctl/gaingen/design.hpp"
 #include "srpctl/gaingen/quantize.hpp"
 #include "srpctl/gaingen/stored_tables.hpp"
-#include "srpctl/gaingen/to_gains.hpp"
 #include "srpctl/gains/explicit_example.hpp"
 #include "srpctl/gains/leo_cubesat.hpp"
 #include "srpctl/gains/paper.hpp"
@@ -54,9 +54,10 @@ struct ThreeMembers {
   srpctl::fw::Q<30> c;
 };
 static_assert(srpctl::gaingen::detail::aggregate_fields<ThreeMembers>() == 3, "aggregate_fields counts members");
-static_assert(srpctl::gaingen::detail::aggregate_fields<srpctl::fw::Gains<srpctl::fw::IeeeFormats<float>, 2, 1, 1, 1>>() ==
-                  srpctl::gaingen::detail::listed_fields<srpctl::fw::Gains<srpctl::fw::IeeeFormats<float>, 2, 1, 1, 1>>(),
-              "fw::for_each_field lists every member");
+static_assert(
+    srpctl::gaingen::detail::aggregate_fields<srpctl::fw::Gains<srpctl::fw::IeeeFormats<float>, 2, 1, 1, 1>>() ==
+        srpctl::gaingen::detail::listed_fields<srpctl::fw::Gains<srpctl::fw::IeeeFormats<float>, 2, 1, 1, 1>>(),
+    "fw::for_each_field lists every member");
 
 }  // namespace
 
@@ -82,7 +83,8 @@ TEST_CASE("to_gains refuses tables of other dimensions or Q formats", "[gains]")
   CHECK_THROWS_AS(build<Wrong>(d, m), std::invalid_argument);
   const auto q = srpctl::gaingen::quantize(d, m);
   struct OtherFormats : srpctl::gains::paper::Q31Formats {
-    using L = srpctl::fw::Q<srpctl::gains::paper::Q31Formats::L::kFracBits == 0 ? 1 : srpctl::gains::paper::Q31Formats::L::kFracBits - 1>;
+    using L = srpctl::fw::Q<
+        srpctl::gains::paper::Q31Formats::L::kFracBits == 0 ? 1 : srpctl::gains::paper::Q31Formats::L::kFracBits - 1>;
   };
   using WrongQ = srpctl::fw::Gains<OtherFormats, 4, 2, 2, 2>;
   CHECK_THROWS_AS(build<WrongQ>(d, m, &q), std::invalid_argument);
@@ -126,8 +128,7 @@ TEST_CASE("to_gains refuses a design whose C has a nonzero disturbance column", 
 TEST_CASE("to_gains refuses quantized Phi - I with a nonzero disturbance row", "[gains]") {
   PaperDesign p;
   p.q.phi_minus_i.raw(PaperDesign::n + 1, 0) = 1.0;
-  CHECK_THROWS_WITH(build<PaperQ31>(p.d, p.m, &p.q),
-                    Contains("gains.hpp: quantized phi_minus_i: entry (5, 0) is 1;"));
+  CHECK_THROWS_WITH(build<PaperQ31>(p.d, p.m, &p.q), Contains("gains.hpp: quantized phi_minus_i: entry (5, 0) is 1;"));
 }
 
 TEST_CASE("to_gains refuses quantized Gamma with a nonzero disturbance row", "[gains]") {

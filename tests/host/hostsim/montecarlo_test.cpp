@@ -1,13 +1,14 @@
 // The Monte Carlo draws (srpctl/hostsim/dispersion.hpp): reproducible from (seed, run index) alone,
 // distributed as declared (sample moments within 5 standard errors), planar z draws zeroed, and the
 // dispersed mission taking exactly the drawn values.
+#include "srpctl/hostsim/montecarlo.hpp"
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <set>
 #include <string>
 #include <vector>
 
-#include "srpctl/hostsim/montecarlo.hpp"
 #include "srpctl/mission/mission.hpp"
 
 namespace hs = srpctl::hostsim;

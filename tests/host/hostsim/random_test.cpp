@@ -1,12 +1,12 @@
 // hostsim's reproducible random numbers against the independent Python implementation
 // (tests/reference/hostsim/rng_reference.py, its printed numbers in rng_reference.inc), bit for bit.
-#include <catch2/catch.hpp>
+#include "srpctl/hostsim/random.hpp"
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
 
 #include "rng_reference.inc"
-#include "srpctl/hostsim/random.hpp"
 
 namespace {
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
@@ -59,7 +59,7 @@ TEST_CASE("normals have zero mean and unit variance within sampling error", "[ra
   }
   const double mean = sum / n;
   const double var = sum2 / n - mean * mean;
-  CHECK(std::abs(mean) <= 5.0 / std::sqrt(n));      // 5 sigma of the sample mean
+  CHECK(std::abs(mean) <= 5.0 / std::sqrt(n));             // 5 sigma of the sample mean
   CHECK(std::abs(var - 1.0) <= 5.0 * std::sqrt(2.0 / n));  // 5 sigma of the sample variance
 }
 

@@ -2,7 +2,6 @@
 #include "srpctl/hostsim/sample_span.hpp"
 
 #include <catch2/catch.hpp>
-
 #include <limits>
 #include <stdexcept>
 #include <string>

@@ -1,23 +1,23 @@
 // hostsim run's loop against identities and independent solutions: the chained Encke truth over 10
 // orbits against Kepler, the paper model's closed loops against their analytic discrete steady states,
 // and the observer-only method's divergence. Horizons are short (200 s of the paper's 4000 s).
-#include <catch2/catch.hpp>
+#include "srpctl/hostsim/simulate.hpp"
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <optional>
-#include <utility>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "srpctl/astro/kepler.hpp"
 #include "srpctl/gaingen/design.hpp"
 #include "srpctl/hostsim/random.hpp"
 #include "srpctl/hostsim/scenario.hpp"
-#include "srpctl/hostsim/simulate.hpp"
 #include "srpctl/mission/mission.hpp"
 #include "srpctl/mission/plant.hpp"
 
@@ -26,7 +26,9 @@ namespace {
 namespace hs = srpctl::hostsim;
 namespace ms = srpctl::mission;
 
-std::string shipped(const char* name) { return ms::read_mission_file(std::string(SRPCTL_SOURCE_DIR) + "/missions/" + name); }
+std::string shipped(const char* name) {
+  return ms::read_mission_file(std::string(SRPCTL_SOURCE_DIR) + "/missions/" + name);
+}
 
 std::string replace(std::string text, const std::string& from, const std::string& to) {
   const auto at = text.find(from);
@@ -102,8 +104,12 @@ absolute_tolerance = 1e-9
   // Bound: 10 um after 10 orbits (~16 h), the deviation from the arc having grown to 87 km (measured
   // 1.6e-6 m at rtol 1e-13).
   CHECK(position_error <= 1e-5);
-  WARN("10 orbits through hostsim's loop: energy " << worst_e << ", momentum " << worst_h << ", |r - r_kepler| = "
-                                                  << position_error << " m, |delta| = " << Eigen::Vector2d(x.r_N.x() - hs::reference_at(s, r.trace.t.back()).r_N.x(), x.r_N.y() - hs::reference_at(s, r.trace.t.back()).r_N.y()).norm() << " m");
+  WARN("10 orbits through hostsim's loop: energy "
+       << worst_e << ", momentum " << worst_h << ", |r - r_kepler| = " << position_error << " m, |delta| = "
+       << Eigen::Vector2d(x.r_N.x() - hs::reference_at(s, r.trace.t.back()).r_N.x(),
+                          x.r_N.y() - hs::reference_at(s, r.trace.t.back()).r_N.y())
+              .norm()
+       << " m");
 }
 
 TEST_CASE("paper model, constant SRP: observer-lqr-dob removes the bias (steady-state error below 1 cm)", "[hostsim]") {
@@ -176,8 +182,8 @@ TEST_CASE("paper model: the observer alone (no control) diverges as the paper sa
 }
 
 TEST_CASE("the same mission flown twice gives identical traces", "[hostsim]") {
-  const ms::Mission m = ms::parse_mission(replace(shipped("leo-cubesat.toml"), "horizon = 1800.0", "horizon = 120.0"),
-                                          "leo-120s.toml");
+  const ms::Mission m =
+      ms::parse_mission(replace(shipped("leo-cubesat.toml"), "horizon = 1800.0", "horizon = 120.0"), "leo-120s.toml");
   const hs::MethodResult a = fly(m, hs::Method::observer_lqr_dob, ms::Arithmetic::float32);
   const hs::MethodResult b = fly(m, hs::Method::observer_lqr_dob, ms::Arithmetic::float32);
   CHECK(a.trace.x == b.trace.x);
@@ -205,7 +211,8 @@ TEST_CASE("sensor: bias, quantization of the reported position and dropouts as t
     const double bias[] = {0.5, -0.25};
     for (std::size_t i = 0; i < 2; ++i) {
       // The sensor reports the absolute position rounded to 1 cm; the firmware gets it minus the arc.
-      const double reported = 0.01 * std::round((rho(static_cast<Eigen::Index>(i)) + r.trace.x[4 * ku + i] + bias[i]) / 0.01);
+      const double reported =
+          0.01 * std::round((rho(static_cast<Eigen::Index>(i)) + r.trace.x[4 * ku + i] + bias[i]) / 0.01);
       CHECK(r.trace.y[2 * ku + i] == reported - rho(static_cast<Eigen::Index>(i)));
     }
   }
@@ -215,10 +222,9 @@ TEST_CASE("sensor: bias, quantization of the reported position and dropouts as t
 }
 
 TEST_CASE("sensor noise has the stated standard deviation and every method sees the same sequence", "[hostsim]") {
-  const ms::Mission m = ms::parse_mission(
-      replace(replace(shipped("paper.toml"), "horizon = 4000.0", "horizon = 200.0"), "position_noise = 0.0 ",
-              "position_noise = [2.0, 0.5] "),
-      "paper-noise.toml");
+  const ms::Mission m = ms::parse_mission(replace(replace(shipped("paper.toml"), "horizon = 4000.0", "horizon = 200.0"),
+                                                  "position_noise = 0.0 ", "position_noise = [2.0, 0.5] "),
+                                          "paper-noise.toml");
   const hs::Scenario s = hs::build_scenario(m);
   const hs::MethodResult a = hs::run_method(s, m, hs::Method::open_loop, ms::Arithmetic::float64);
   const hs::MethodResult b = hs::run_method(s, m, hs::Method::observer_lqr_dob, ms::Arithmetic::float64);
@@ -229,7 +235,8 @@ TEST_CASE("sensor noise has the stated standard deviation and every method sees 
     for (std::size_t k = 0; k < static_cast<std::size_t>(a.trace.rows); ++k) {
       const double noise_a = a.trace.y[2 * k + i] - a.trace.x[4 * k + i];
       const double noise_b = b.trace.y[2 * k + i] - b.trace.x[4 * k + i];
-      CHECK(std::abs(noise_a - noise_b) <= 1e-15 * (10.0 + std::abs(a.trace.x[4 * k + i]) + std::abs(b.trace.x[4 * k + i])));
+      CHECK(std::abs(noise_a - noise_b) <=
+            1e-15 * (10.0 + std::abs(a.trace.x[4 * k + i]) + std::abs(b.trace.x[4 * k + i])));
       sum += noise_a;
       sum2 += noise_a * noise_a;
     }
@@ -240,8 +247,8 @@ TEST_CASE("sensor noise has the stated standard deviation and every method sees 
 }
 
 TEST_CASE("thrusters apply the command one sample late, saturated per axis and in norm", "[hostsim]") {
-  const ms::Mission m = ms::parse_mission(replace(shipped("leo-cubesat.toml"), "horizon = 1800.0", "horizon = 300.0"),
-                                          "leo-300s.toml");
+  const ms::Mission m =
+      ms::parse_mission(replace(shipped("leo-cubesat.toml"), "horizon = 1800.0", "horizon = 300.0"), "leo-300s.toml");
   const hs::Scenario s = hs::build_scenario(m);
   const hs::MethodResult r = hs::run_method(s, m, hs::Method::observer_lqr_dob, ms::Arithmetic::float64);
   const double limit = 1.0e-3;  // max_acceleration and max_norm of the mission
@@ -286,14 +293,15 @@ TEST_CASE("metrics: eqs. 23-25, settling and steady state on traces with known v
   CHECK(m.terminal_error_m == T);
   CHECK(m.rms_error_m == Approx(std::sqrt(T * T / 3.0 + h * h / 6.0)).epsilon(1e-15));
   CHECK(m.control_energy == Approx(25.0 * T).epsilon(1e-15));
-  CHECK(m.steady_state_error_m == T);   // growing: the last 10 % holds the maximum
+  CHECK(m.steady_state_error_m == T);     // growing: the last 10 % holds the maximum
   CHECK(!m.settling_time_s.has_value());  // it ends at its peak
   // e_k = exp(-k / 10): within 2 % of the peak (e_0 = 1) from k = ceil(10 ln 50) = 40 on.
   for (long k = 0; k <= n; ++k) tr.e[static_cast<std::size_t>(k)] = std::exp(-static_cast<double>(k) / 10.0);
   m = hs::compute_metrics(tr, h);
   REQUIRE(m.settling_time_s.has_value());
   CHECK(*m.settling_time_s == 40 * h);
-  CHECK(m.steady_state_error_m == Approx(std::exp(-(n - 3) / 10.0)).epsilon(1e-15));  // max over the last 4 of 41 samples
+  CHECK(m.steady_state_error_m ==
+        Approx(std::exp(-(n - 3) / 10.0)).epsilon(1e-15));  // max over the last 4 of 41 samples
 }
 
 namespace {
@@ -325,7 +333,9 @@ std::pair<double, double> open_loop_errors(const ms::Mission& m, Want want) {
 
 }  // namespace
 
-TEST_CASE("linear truth: the exact zero-order-hold step lands on the closed-form solutions of the paper and explicit plants", "[hostsim]") {
+TEST_CASE(
+    "linear truth: the exact zero-order-hold step lands on the closed-form solutions of the paper and explicit plants",
+    "[hostsim]") {
   SECTION("paper saddle over 4000 s") {
     // The paper's A decouples into x'' = w2 x + a per axis (a = the constant SRP, no command in the open
     // loop): x(t) = cosh(wt) x0 + sinh(wt)/w v0 + (cosh(wt) - 1)/w2 a, v(t) = w sinh(wt) x0 + cosh(wt) v0 +

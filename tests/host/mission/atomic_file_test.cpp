@@ -1,15 +1,15 @@
 // write_file_atomically: the whole content or nothing, and no temporary left behind either way.
-#include <catch2/catch.hpp>
+#include "srpctl/mission/atomic_file.hpp"
 
 #include <sys/stat.h>
 
+#include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
 #include <system_error>
 
-#include "srpctl/mission/atomic_file.hpp"
 #include "test_support.hpp"
 
 namespace srpctl::mission::test {
@@ -21,7 +21,8 @@ std::string read_all(const std::filesystem::path& file) {
 }
 
 std::size_t entries_in(const std::filesystem::path& directory) {
-  return static_cast<std::size_t>(std::distance(std::filesystem::directory_iterator(directory), std::filesystem::directory_iterator()));
+  return static_cast<std::size_t>(
+      std::distance(std::filesystem::directory_iterator(directory), std::filesystem::directory_iterator()));
 }
 
 TEST_CASE("an atomic write creates the file with exactly the bytes and nothing else", "[mission]") {

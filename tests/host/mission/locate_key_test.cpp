@@ -1,6 +1,5 @@
 // mission::locate_key, which points gaingen's exit-3 messages at the key whose request failed.
 #include <catch2/catch.hpp>
-
 #include <string>
 
 #include "srpctl/mission/mission.hpp"

@@ -1,7 +1,6 @@
 // The sections beyond the contract ([srp], [scenario], [sensors], [actuators], [firmware], [kalman],
 // [montecarlo]): defaults, derived values, and one TEST_CASE per rejected input.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <string>
 
@@ -59,7 +58,8 @@ TEST_CASE("complex poles in conjugate pairs are accepted, in any order", "[missi
 }
 
 TEST_CASE("without disturbance states the observer takes one pole per plant state", "[mission]") {
-  const Mission m = load_text(replace(M, "poles = [-1.0, -1.1, -1.2, -1.3, -1.4, -1.5]", "poles = [-1.0, -1.1, -1.2, -1.3]\ndisturbance = false"));
+  const Mission m = load_text(replace(M, "poles = [-1.0, -1.1, -1.2, -1.3, -1.4, -1.5]",
+                                      "poles = [-1.0, -1.1, -1.2, -1.3]\ndisturbance = false"));
   CHECK(m.observer.poles.size() == 4);
 }
 
@@ -93,12 +93,14 @@ TEST_CASE("an SRP parameter the chosen model does not use is rejected", "[missio
 }
 
 TEST_CASE("constant SRP given both as magnitude and as vector is rejected", "[mission]") {
-  const std::string text = M + "\n[srp]\nmodel = \"constant\"\nacceleration = 1e-6\nacceleration_vector = [1e-6, 0.0]\n";
+  const std::string text =
+      M + "\n[srp]\nmodel = \"constant\"\nacceleration = 1e-6\nacceleration_vector = [1e-6, 0.0]\n";
   expect_error(text, at(text, "[1e-6, 0.0]"), "srp.acceleration_vector");
 }
 
 TEST_CASE("an incidence of 90 degrees or more is rejected", "[mission]") {
-  const std::string text = M + "\n[srp]\nmodel = \"flat-plate\"\narea = 1.0\nmass = 10.0\nreflectivity = 0.3\nincidence = 1.6\n";
+  const std::string text =
+      M + "\n[srp]\nmodel = \"flat-plate\"\narea = 1.0\nmass = 10.0\nreflectivity = 0.3\nincidence = 1.6\n";
   expect_error(text, after(text, "incidence = "), "srp.incidence");
 }
 
@@ -108,13 +110,15 @@ TEST_CASE("a reflectivity above 1 is rejected", "[mission]") {
 }
 
 TEST_CASE("specular plus diffuse reflectivity above 1 is rejected", "[mission]") {
-  const std::string text = M + "\n[srp]\nmodel = \"flat-plate\"\narea = 1.0\nmass = 10.0\nreflectivity = 0.7\ndiffuse = 0.4\n";
+  const std::string text =
+      M + "\n[srp]\nmodel = \"flat-plate\"\narea = 1.0\nmass = 10.0\nreflectivity = 0.7\ndiffuse = 0.4\n";
   expect_error(text, after(text, "diffuse = "), "srp.diffuse");
 }
 
 TEST_CASE("a flat plate loads its optics and incidence", "[mission]") {
-  const Mission m = load_text(M + "\n[srp]\nmodel = \"flat-plate\"\narea = 1.0\nmass = 10.0\nreflectivity = 0.6\n"
-                                  "diffuse = 0.2\nincidence = 0.3\nshadow = \"cylindrical\"\n");
+  const Mission m = load_text(M +
+                              "\n[srp]\nmodel = \"flat-plate\"\narea = 1.0\nmass = 10.0\nreflectivity = 0.6\n"
+                              "diffuse = 0.2\nincidence = 0.3\nshadow = \"cylindrical\"\n");
   CHECK(m.srp->model == SrpModel::flat_plate);
   CHECK(m.srp->reflectivity == 0.6);
   CHECK(m.srp->diffuse == 0.2);
@@ -199,8 +203,9 @@ TEST_CASE("q31 without declared signal ranges is rejected", "[mission]") {
 }
 
 TEST_CASE("declared ranges make the per-signal vectors", "[mission]") {
-  const Mission m = load_text(M + "\n[firmware]\narithmetics = [\"q31\"]\nposition_error_range = 100.0\n"
-                                  "velocity_error_range = [1.0, 2.0]\ncommand_range = 0.05\ndisturbance_range = 1e-5\n");
+  const Mission m = load_text(M +
+                              "\n[firmware]\narithmetics = [\"q31\"]\nposition_error_range = 100.0\n"
+                              "velocity_error_range = [1.0, 2.0]\ncommand_range = 0.05\ndisturbance_range = 1e-5\n");
   REQUIRE(m.firmware.state_error_range.has_value());
   CHECK(*m.firmware.state_error_range == (Eigen::VectorXd(4) << 100.0, 100.0, 1.0, 2.0).finished());
   CHECK(*m.firmware.output_error_range == Eigen::VectorXd::Constant(2, 100.0));
@@ -245,7 +250,8 @@ TEST_CASE("a Kalman observer without [kalman] is rejected", "[mission]") {
 
 TEST_CASE("a Kalman measurement noise that is not positive definite is rejected", "[mission]") {
   const std::string text = replace(M, "[observer]\n", kKalmanObserver) +
-                           "\n[kalman]\nprocess_noise = [1e-12, 1e-12]\nmeasurement_noise = [1.0, 0.0]\ndisturbance_noise = [1e-18, 1e-18]\n";
+                           "\n[kalman]\nprocess_noise = [1e-12, 1e-12]\nmeasurement_noise = [1.0, "
+                           "0.0]\ndisturbance_noise = [1e-18, 1e-18]\n";
   expect_error(text, at(text, "[1.0, 0.0]"), "kalman.measurement_noise");
 }
 
@@ -256,8 +262,10 @@ TEST_CASE("a Kalman observer with disturbance states needs their noise", "[missi
 }
 
 TEST_CASE("a Kalman observer loads its noise covariances", "[mission]") {
-  const Mission m = load_text(replace(replace(M, "poles = [-1.0, -1.1, -1.2, -1.3, -1.4, -1.5]\n", ""), "[observer]\n", kKalmanObserver) +
-                              "\n[kalman]\nprocess_noise = [1e-12, 1e-12]\nmeasurement_noise = [4.0, 4.0]\ndisturbance_noise = [1e-18, 1e-18]\n");
+  const Mission m = load_text(
+      replace(replace(M, "poles = [-1.0, -1.1, -1.2, -1.3, -1.4, -1.5]\n", ""), "[observer]\n", kKalmanObserver) +
+      "\n[kalman]\nprocess_noise = [1e-12, 1e-12]\nmeasurement_noise = [4.0, 4.0]\ndisturbance_noise = [1e-18, "
+      "1e-18]\n");
   REQUIRE(m.kalman.has_value());
   CHECK(m.kalman->measurement_noise == 4.0 * Eigen::MatrixXd::Identity(2, 2));
   CHECK(m.observer.poles.empty());

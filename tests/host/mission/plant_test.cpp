@@ -2,16 +2,15 @@
 // by central differences), traceless in 3D, with eigenvalues 2 mu/r^3 and -mu/r^3; the planar model is the
 // in-plane block of the 3D one; the matrices have the structure B = G = [0; I], C = [I 0]; the paper's constant SRP
 // has magnitude w cos theta0 along theta0.
-#include <catch2/catch.hpp>
+#include "srpctl/mission/plant.hpp"
 
+#include <Eigen/Eigenvalues>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
-#include <Eigen/Eigenvalues>
-
 #include "srpctl/mission/mission.hpp"
-#include "srpctl/mission/plant.hpp"
 #include "test_support.hpp"
 
 namespace srpctl::mission::test {
@@ -36,7 +35,7 @@ Eigen::MatrixXd finite_difference_jacobian(const Eigen::VectorXd& r) {
 
 TEST_CASE("the gravity gradient is the Jacobian of two-body gravity (3D)", "[mission]") {
   for (const Eigen::Vector3d& r : {Eigen::Vector3d(6878137.0, 0.0, 0.0), Eigen::Vector3d(4292.87e3, 8924.17e3, -1500e3),
-                                  Eigen::Vector3d(-2.0e7, 3.0e7, 1.0e7)}) {
+                                   Eigen::Vector3d(-2.0e7, 3.0e7, 1.0e7)}) {
     const Eigen::MatrixXd analytic = gravity_gradient(kMu, r);
     const double scale = kMu / std::pow(r.norm(), 3);
     INFO("r = " << r.transpose());

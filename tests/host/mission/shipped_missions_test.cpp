@@ -1,6 +1,5 @@
 // The shipped missions load, validate, and carry the numbers their comments state, in SI units.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <filesystem>
 
@@ -56,7 +55,8 @@ TEST_CASE("leo-cubesat.toml loads: 500 km LEO, cannonball SRP, bounded thrust", 
   // The target is 1 km above the circular orbit, n * tof along it, on a 51.6 deg plane (rounded to 1 m).
   const Eigen::VectorXd& target = m.guidance->target_position_m;
   CHECK(std::abs(target.norm() - (m.scenario.meco_position_m.norm() + 1000.0)) < 1.0);
-  const double angle = std::acos(target.dot(m.scenario.meco_position_m) / (target.norm() * m.scenario.meco_position_m.norm()));
+  const double angle =
+      std::acos(target.dot(m.scenario.meco_position_m) / (target.norm() * m.scenario.meco_position_m.norm()));
   CHECK(angle == Approx(kLeoTransferAngle_rad).epsilon(1e-6));
   CHECK(std::atan2(target(2), target(1)) * 180.0 / std::acos(-1.0) == Approx(51.6).epsilon(1e-6));
   // SRP: A/m = 0.0225 m^2/kg, Cr A/m Phi/c ~ 1.3e-7 m/s^2.
@@ -88,7 +88,8 @@ TEST_CASE("explicit-example.toml loads: explicit matrices, G = B, Kalman observe
   CHECK(m.observer.design == ObserverDesign::kalman);
   REQUIRE(m.kalman.has_value());
   // Its measurement noise covariance is the sensor noise variance it says it is.
-  CHECK(m.kalman->measurement_noise(0, 0) == Approx(m.sensors.position_noise_m(0) * m.sensors.position_noise_m(0)).epsilon(1e-15));
+  CHECK(m.kalman->measurement_noise(0, 0) ==
+        Approx(m.sensors.position_noise_m(0) * m.sensors.position_noise_m(0)).epsilon(1e-15));
   const LinearPlant plant = build_plant(m);
   CHECK(plant.A == m.plant.A);
   CHECK(plant.G == m.plant.B);

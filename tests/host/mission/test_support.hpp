@@ -1,11 +1,10 @@
 // Helpers of the mission tests: a scratch directory per test, mission texts, and the expected error.
 #pragma once
 
-#include <catch2/catch.hpp>
-
 #include <unistd.h>
 
 #include <atomic>
+#include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
 #include <string>

@@ -3,21 +3,19 @@
 // here independently (complex Schur form), the eigenvector residual, the SVD condition number.
 #include "srpctl/placement/place.hpp"
 
-#include "eigenstructure.hpp"
-
-#include <catch2/catch.hpp>
-
 #include <Eigen/Dense>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <complex>
+#include <iterator>
 #include <limits>
 #include <set>
 #include <string>
-#include <iterator>
 #include <utility>
 #include <vector>
+
+#include "eigenstructure.hpp"
 
 namespace {
 
@@ -64,9 +62,8 @@ double max_relative_pole_error(const MatrixXd& closed_loop, std::vector<cd> pole
   const Eigen::ComplexEigenSolver<MatrixXcd> eig(closed_loop.cast<cd>(), false);
   REQUIRE(eig.info() == Eigen::Success);
   std::vector<cd> computed(eig.eigenvalues().data(), eig.eigenvalues().data() + eig.eigenvalues().size());
-  std::sort(poles.begin(), poles.end(), [](cd a, cd b) {
-    return a.real() < b.real() || (a.real() == b.real() && a.imag() < b.imag());
-  });
+  std::sort(poles.begin(), poles.end(),
+            [](cd a, cd b) { return a.real() < b.real() || (a.real() == b.real() && a.imag() < b.imag()); });
   double worst = 0.0;
   for (const cd& p : poles) {
     const auto nearest = std::min_element(computed.begin(), computed.end(),
@@ -135,8 +132,8 @@ TEST_CASE("100 random multi-input systems: placed to 1e-9, kappa within 2x of sc
   }
   CHECK(count == 100);
   WARN("random systems: max relative pole error " << worst_error << " (scipy's gains: " << scipy_worst_error
-                                                  << "), kappa / scipy kappa in [" << best_ratio << ", "
-                                                  << worst_ratio << "]");
+                                                  << "), kappa / scipy kappa in [" << best_ratio << ", " << worst_ratio
+                                                  << "]");
 }
 
 TEST_CASE("KNV0 method: kappa within 2x of scipy KNV0 on the real-pole systems") {
@@ -177,7 +174,8 @@ TEST_CASE("X is the unit-column eigenvector matrix of A - BK and kappa its 2-nor
     const PlaceResult r = place(s.A, s.B, s.poles);
     const MatrixXcd closed_loop = (s.A - s.B * r.K).cast<cd>();
     Eigen::VectorXcd lambda(static_cast<Eigen::Index>(r.requested_poles.size()));
-    for (std::size_t j = 0; j < r.requested_poles.size(); ++j) lambda(static_cast<Eigen::Index>(j)) = r.requested_poles[j];
+    for (std::size_t j = 0; j < r.requested_poles.size(); ++j)
+      lambda(static_cast<Eigen::Index>(j)) = r.requested_poles[j];
     const double residual = (closed_loop * r.X - r.X * lambda.asDiagonal()).norm() / closed_loop.norm();
     CHECK(residual <= 1e-13 * r.condition_number);
     for (Eigen::Index j = 0; j < r.X.cols(); ++j) CHECK(std::abs(r.X.col(j).norm() - 1.0) <= 1e-14);
@@ -290,15 +288,15 @@ TEST_CASE("rejects a pole repeated more than rank(B) times") {
 
 TEST_CASE("rejects complex poles that are not in conjugate pairs") {
   const System s = knv_example();
-  CHECK_THROWS_WITH(place(s.A, s.B, {cd(-1.0, 1.0), cd(-1.0, -2.0), -2.0, -3.0}),
-                    Catch::Contains("conjugate pairs"));
+  CHECK_THROWS_WITH(place(s.A, s.B, {cd(-1.0, 1.0), cd(-1.0, -2.0), -2.0, -3.0}), Catch::Contains("conjugate pairs"));
   CHECK_THROWS_WITH(place(s.A, s.B, {cd(-1.0, 1.0), cd(-1.0, 1.0), cd(-1.0, -1.0), -3.0}),
                     Catch::Contains("-1+1i is requested 2 time(s) but its conjugate -1-1i 1 time(s)"));
 }
 
 TEST_CASE("rejects a number of poles different from n") {
   const System s = knv_example();
-  CHECK_THROWS_WITH(place(s.A, s.B, {-1.0, -2.0, -3.0}), Catch::Contains("3 poles requested for a state of dimension n = 4"));
+  CHECK_THROWS_WITH(place(s.A, s.B, {-1.0, -2.0, -3.0}),
+                    Catch::Contains("3 poles requested for a state of dimension n = 4"));
   CHECK_THROWS_WITH(place(s.A, s.B, {-1.0, -2.0, -3.0, -4.0, -5.0}), Catch::Contains("exactly n poles"));
 }
 
@@ -353,15 +351,9 @@ TEST_CASE("rejects complex poles for KNV method 0") {
 // an orthogonal change of coordinates so that the staircase has work to do.
 System hidden_uncontrollable_mode() {
   MatrixXd A_block(4, 4);
-  A_block << 1.0, 2.0, 0.3, 0.7,
-             -1.0, 0.5, 1.1, -0.4,
-             0.2, 0.9, -1.5, 0.6,
-             0.0, 0.0, 0.0, -0.5;
+  A_block << 1.0, 2.0, 0.3, 0.7, -1.0, 0.5, 1.1, -0.4, 0.2, 0.9, -1.5, 0.6, 0.0, 0.0, 0.0, -0.5;
   MatrixXd B_block(4, 2);
-  B_block << 1.0, 0.0,
-             0.5, 1.0,
-             0.0, 2.0,
-             0.0, 0.0;
+  B_block << 1.0, 0.0, 0.5, 1.0, 0.0, 2.0, 0.0, 0.0;
   const MatrixXd Q = Eigen::HouseholderQR<MatrixXd>(MatrixXd::Random(4, 4)).householderQ();
   return {Q * A_block * Q.transpose(), Q * B_block, {}};
 }
@@ -423,10 +415,10 @@ MatrixXd series_expm(const MatrixXd& M) {
 }
 
 TEST_CASE("paper observer: L for (Ad^T, C^T) places z = exp(s T) on the ZOH plant") {
-  const double mu = 3.986004418e14;                      // [m^3/s^2]
+  const double mu = 3.986004418e14;                        // [m^3/s^2]
   const double r0 = std::hypot(4292.8714e3, 8924.1676e3);  // [m]
-  const double w2 = mu / (r0 * r0 * r0);                 // [1/s^2]
-  const double T = 0.1;                                  // [s]
+  const double w2 = mu / (r0 * r0 * r0);                   // [1/s^2]
+  const double T = 0.1;                                    // [s]
   MatrixXd A = MatrixXd::Zero(4, 4);
   A(0, 2) = A(1, 3) = 1.0;
   A(2, 0) = A(3, 1) = w2;
@@ -454,7 +446,8 @@ TEST_CASE("paper observer: L for (Ad^T, C^T) places z = exp(s T) on the ZOH plan
   CHECK(r.condition_number <= kKappaFactor * c.kappa_yt);
   CHECK(r.condition_number >= c.kappa_yt / kKappaFactor);
   WARN("paper observer: kappa " << r.condition_number << " (scipy " << c.kappa_yt << "), pole error "
-                                << r.max_relative_pole_error << ", L =\n" << L);
+                                << r.max_relative_pole_error << ", L =\n"
+                                << L);
 }
 
 }  // namespace

@@ -24,7 +24,7 @@
 #define SRPCTL_API
 #endif
 
-#define SRPCTL_STATUS_REJECTION(word) ((uint32_t)(word) & 0xFFu)
+#define SRPCTL_STATUS_REJECTION(word) ((uint32_t)(word)&0xFFu)
 #define SRPCTL_STATUS_SATURATION(word) (((uint32_t)(word) >> 8) & 0xFFu)
 #define SRPCTL_STATUS_DEGRADED (1u << 16)
 #define SRPCTL_STATUS_MEASUREMENT_USED (1u << 17)
@@ -55,12 +55,12 @@ typedef struct srpctl_step_counters {
 
 /* What a mission's firmware carries, for tools that load it (hostsim) and for telemetry. */
 typedef struct srpctl_mission_info {
-  const char* name;           /* [mission] name */
-  const char* tables_sha256;  /* SHA-256 of the emitted tables (64 hex digits): what the firmware flies */
-  const char* generator;      /* the gaingen version that emitted it */
+  const char* name;          /* [mission] name */
+  const char* tables_sha256; /* SHA-256 of the emitted tables (64 hex digits): what the firmware flies */
+  const char* generator;     /* the gaingen version that emitted it */
   uint32_t plant_states, disturbance_states, inputs, outputs;
-  uint32_t arithmetic_mask;   /* bit 0 double, bit 1 float, bit 2 q31 */
-  uint32_t storage_bytes;     /* sizeof a controller struct (every arithmetic's is the same size) */
+  uint32_t arithmetic_mask; /* bit 0 double, bit 1 float, bit 2 q31 */
+  uint32_t storage_bytes;   /* sizeof a controller struct (every arithmetic's is the same size) */
 } srpctl_mission_info;
 
 #endif /* SRPCTL_FIRMWARE_C_API_H */

@@ -58,7 +58,8 @@ template <const auto& Table, std::size_t Bytes>
 int create(void* storage) {
   using C = ControllerOf<Table>;
   static_assert(sizeof(C) <= Bytes, "c_entry: the generated storage is smaller than the controller");
-  constexpr std::size_t kStorageAlign = alignof(std::int64_t) > alignof(double) ? alignof(std::int64_t) : alignof(double);
+  constexpr std::size_t kStorageAlign =
+      alignof(std::int64_t) > alignof(double) ? alignof(std::int64_t) : alignof(double);
   static_assert(alignof(C) <= kStorageAlign && alignof(C) <= alignof(void*) * 2,
                 "c_entry: the controller needs more alignment than the generated storage has");
   ::new (storage) C(Table);
@@ -96,9 +97,10 @@ void reset(void* storage) {
 template <typename Controller>
 void counters(const void* storage, srpctl_step_counters* out) {
   const StepCounters& c = object<Controller>(storage).counters();
-  *out = srpctl_step_counters{c.steps,           c.measurements_used,  c.flagged_invalid,  c.not_finite,
-                              c.out_of_range,    c.innovation_gate,    c.saturated_steps,  c.norm_limited_steps,
-                              c.degraded_entries, c.consecutive_rejections, c.resets};
+  *out = srpctl_step_counters{
+      c.steps,           c.measurements_used, c.flagged_invalid,    c.not_finite,       c.out_of_range,
+      c.innovation_gate, c.saturated_steps,   c.norm_limited_steps, c.degraded_entries, c.consecutive_rejections,
+      c.resets};
 }
 static_assert(sizeof(srpctl_step_counters) == sizeof(StepCounters), "c_api.h: srpctl_step_counters is StepCounters");
 

@@ -39,10 +39,10 @@ namespace srpctl::fw {
 /// Why a measurement was not used.
 enum class Rejection : std::uint8_t {
   kNone = 0,
-  kFlaggedInvalid,   // the sensor said so
-  kNotFinite,        // NaN or infinity
-  kOutOfRange,       // outside Gains::y_min..y_max (or not representable in the arithmetic)
-  kInnovationGate,   // |y - C zbar| beyond Gains::innovation_gate: an outlier
+  kFlaggedInvalid,  // the sensor said so
+  kNotFinite,       // NaN or infinity
+  kOutOfRange,      // outside Gains::y_min..y_max (or not representable in the arithmetic)
+  kInnovationGate,  // |y - C zbar| beyond Gains::innovation_gate: an outlier
 };
 
 /// What one step did. One 32-bit word of bit-fields, so that the step returns it in a register (AAPCS,
@@ -190,7 +190,8 @@ class ObserverController {
     } else {
       if (g.norm_limited && !(g.max_norm > Command{0} && g.max_norm <= highest<Command>())) return false;
       for (std::size_t j = 0; j < NU && g.norm_limited; ++j)
-        if (!(g.norm_weight[j] >= Command{0} && g.norm_weight[j] <= highest<Command>())) return false;  // no NaN, no inf
+        if (!(g.norm_weight[j] >= Command{0} && g.norm_weight[j] <= highest<Command>()))
+          return false;  // no NaN, no inf
       for (std::size_t i = 0; i < NY; ++i)
         if (!(g.innovation_gate[i] >= Measurement{0})) return false;
     }
@@ -199,8 +200,10 @@ class ObserverController {
 
   /// Tables of other dimensions or another arithmetic are a compile error, with this message.
   template <typename OtherFormats, std::size_t ONX, std::size_t OND, std::size_t ONU, std::size_t ONY>
-  explicit ObserverController(const Gains<OtherFormats, ONX, OND, ONU, ONY>&) : gains_(nullptr), mode_(Mode::kTablesRejected) {
-    static_assert(ONX != ONX, "ObserverController: the gain tables' dimensions or arithmetic differ from the controller's");
+  explicit ObserverController(const Gains<OtherFormats, ONX, OND, ONU, ONY>&)
+      : gains_(nullptr), mode_(Mode::kTablesRejected) {
+    static_assert(ONX != ONX,
+                  "ObserverController: the gain tables' dimensions or arithmetic differ from the controller's");
   }
 
   /// One step with a measurement in stored units (gains.hpp). `u` receives the command to apply.
@@ -236,8 +239,8 @@ class ObserverController {
   /// Precondition: g passes check_tables (max_norm > 0).
   //   IEEE: n2 = sum (w_j u_j)^2 (each product and sum rounded, index order); when n2 > max_norm^2
   //         (or overflows to infinity), ||W u|| = m sqrt(sum (w_j u_j / m)^2), m = max |w_j u_j| > 0, which
-  //         cannot overflow (the sum is in [1, NU], sqrt_1_to_4), and u_j <- u_j (max_norm / ||W u||): the limited norm is max_norm within a
-  //         few rounding errors (relative 4 u, tested).
+  //         cannot overflow (the sum is in [1, NU], sqrt_1_to_4), and u_j <- u_j (max_norm / ||W u||): the limited norm
+  //         is max_norm within a few rounding errors (relative 4 u, tested).
   //   Q:    v_j = w_j u_j rounded to the command format (|v_j| <= 2^31), n2 = sum v_j^2 exactly in uint64
   //         (NU <= 3: < 3 2^62), compared with max_norm_raw^2 (< 2^62). When larger: r = ceil(sqrt(n2))
   //         exactly (integers only; r < 2^32, r > max_norm_raw), f = floor(max_norm_raw 2^32 / r)
@@ -263,8 +266,9 @@ class ObserverController {
       const std::uint64_t factor = norm_ratio_q32(n2, static_cast<std::uint32_t>(limit));
       for (std::size_t j = 0; j < NU; ++j) {
         const std::int32_t raw = u[j].raw();
-        const std::uint64_t magnitude = raw < 0 ? std::uint64_t{0} - static_cast<std::uint64_t>(static_cast<std::int64_t>(raw))
-                                                : static_cast<std::uint64_t>(raw);  // <= 2^31
+        const std::uint64_t magnitude =
+            raw < 0 ? std::uint64_t{0} - static_cast<std::uint64_t>(static_cast<std::int64_t>(raw))
+                    : static_cast<std::uint64_t>(raw);                              // <= 2^31
         const auto scaled = static_cast<std::int32_t>((magnitude * factor) >> 32);  // < |raw|
         u[j] = Command::from_raw(raw < 0 ? -scaled : scaled);
       }
@@ -393,7 +397,8 @@ class ObserverController {
   }
 
   // z <- zbar = z + (Phi - I) z + Gamma u_applied; the disturbance rows are z itself (gains.hpp).
-  __attribute__((always_inline)) static void predict(const GainsType& g, Vec<State, N>& z, const Vec<Command, NU>& u_applied) {
+  __attribute__((always_inline)) static void predict(const GainsType& g, Vec<State, N>& z,
+                                                     const Vec<Command, NU>& u_applied) {
     using Sum = HeadroomAccumulation<State, Product<typename Formats::PhiMinusI, State>,
                                      Product<typename Formats::Gamma, Command>>;
     Vec<State, NX> x{};
@@ -408,8 +413,8 @@ class ObserverController {
   }
 
   // y + (-C) zbar, -C = [-C_x 0]. False when an innovation is beyond the gate.
-  __attribute__((always_inline)) static bool innovation(const GainsType& g, const Vec<Measurement, NY>& y, const Vec<State, N>& zbar,
-                         Vec<Measurement, NY>& e) {
+  __attribute__((always_inline)) static bool innovation(const GainsType& g, const Vec<Measurement, NY>& y,
+                                                        const Vec<State, N>& zbar, Vec<Measurement, NY>& e) {
     using Sum = HeadroomAccumulation<Measurement, Product<typename Formats::C, State>>;
     bool within = true;
     SRPCTL_UNROLL for (std::size_t i = 0; i < NY; ++i) {
@@ -437,7 +442,8 @@ class ObserverController {
   }
 
   // z <- z + L e (z holds zbar).
-  __attribute__((always_inline)) static void correct(const GainsType& g, Vec<State, N>& z, const Vec<Measurement, NY>& e) {
+  __attribute__((always_inline)) static void correct(const GainsType& g, Vec<State, N>& z,
+                                                     const Vec<Measurement, NY>& e) {
     using Sum = HeadroomAccumulation<State, Product<typename Formats::L, Measurement>>;
     SRPCTL_UNROLL for (std::size_t r = 0; r < N; ++r) {
       Sum acc(z[r]);
@@ -473,11 +479,20 @@ class ObserverController {
   // Gains::degraded_after in a row. Off the nominal path: out of line, optimised for size (cold).
   __attribute__((noinline, cold)) void count_rejection(Rejection r) {
     switch (r) {
-      case Rejection::kNone: break;
-      case Rejection::kFlaggedInvalid: ++counters_.flagged_invalid; break;
-      case Rejection::kNotFinite: ++counters_.not_finite; break;
-      case Rejection::kOutOfRange: ++counters_.out_of_range; break;
-      case Rejection::kInnovationGate: ++counters_.innovation_gate; break;
+      case Rejection::kNone:
+        break;
+      case Rejection::kFlaggedInvalid:
+        ++counters_.flagged_invalid;
+        break;
+      case Rejection::kNotFinite:
+        ++counters_.not_finite;
+        break;
+      case Rejection::kOutOfRange:
+        ++counters_.out_of_range;
+        break;
+      case Rejection::kInnovationGate:
+        ++counters_.innovation_gate;
+        break;
     }
     if (counters_.consecutive_rejections < 0xFFFFFFFFu) ++counters_.consecutive_rejections;
     if (!degraded_ && counters_.consecutive_rejections >= gains_->degraded_after) {

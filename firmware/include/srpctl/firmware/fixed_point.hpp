@@ -38,9 +38,7 @@ struct Wide {
   std::uint64_t hi = 0;
   std::uint64_t lo = 0;
 
-  static constexpr std::uint64_t sign_fill(std::int64_t v) {
-    return v < 0 ? ~std::uint64_t{0} : std::uint64_t{0};
-  }
+  static constexpr std::uint64_t sign_fill(std::int64_t v) { return v < 0 ? ~std::uint64_t{0} : std::uint64_t{0}; }
 
   // *this += v * 2^shift, for 0 <= shift <= 63. Exact (|v| * 2^63 < 2^127).
   constexpr void add_shifted(std::int64_t v, int shift) {
@@ -328,7 +326,8 @@ class QAccumulator {
 template <int F, int FOut>
 class QHeadroomAccumulator {
   static_assert(F >= 0 && F <= 62, "QHeadroomAccumulator<F>: F must be in [0, 62]");
-  static_assert(FOut >= 0 && FOut <= F, "QHeadroomAccumulator: the result needs more fractional bits than the sum carries");
+  static_assert(FOut >= 0 && FOut <= F,
+                "QHeadroomAccumulator: the result needs more fractional bits than the sum carries");
   static constexpr int kShift = F - FOut;
 
  public:
@@ -360,7 +359,8 @@ class QHeadroomAccumulator {
   template <int FV>
   constexpr void add(Q<FV> v) {
     static_assert(FV <= F, "QHeadroomAccumulator::add: the addend has more fractional bits than the sum");
-    static_assert(!value_outside<FV>(), "QHeadroomAccumulator::add: a word-boundary sum takes its value term at construction");
+    static_assert(!value_outside<FV>(),
+                  "QHeadroomAccumulator::add: a word-boundary sum takes its value term at construction");
     pos_ += shifted<FV>(v);
   }
 
@@ -384,7 +384,8 @@ class QHeadroomAccumulator {
       // forms the value ahead of the test (10 instructions more of the q31 step at -O3, 284 -> 294).
       if (__builtin_expect((hi >> (kShift - 1)) != (hi >> 31), 0))
         return Out::from_raw(static_cast<std::int32_t>(0x7FFFFFFFu ^ static_cast<std::uint32_t>(hi >> 31)));
-      return Out::from_raw(static_cast<std::int32_t>((lo >> kShift) | (static_cast<std::uint32_t>(hi) << (32 - kShift))));
+      return Out::from_raw(
+          static_cast<std::int32_t>((lo >> kShift) | (static_cast<std::uint32_t>(hi) << (32 - kShift))));
     } else if constexpr (kShift == 32) {
       // floor((x + 2^31) / 2^32) = hi + (1 if lo >= 2^31): within int32 by the headroom bound, so the
       // uint32 sum is the exact value (modular conversion to int32: GCC, every target).

@@ -20,11 +20,10 @@
 // C and K are stored negated, -C_x and -K, so that every sum of the step adds its products:
 // e = y + (-C_x) zbar, u = (-K) z. A 32-bit core multiply-accumulates into 64 bits (SMLAL) but has no
 // 64-bit multiply-subtract, so a subtracted product costs a second int64 sum and a 64-bit subtraction
-// (fixed_point.hpp, QHeadroomAccumulator's neg): 11 instructions of the q31 step on Cortex-M4. The bits are those of y - C zbar and -K z in every
-// arithmetic: negation is exact (gaingen's raws are within +-(2^31 - 1)), IEEE a - b is a + (-b), and
-// an int64 sum is exact.
-// Fixed point: every signal is normalised by gaingen (z_s = S^-1 z with S the declared ranges), so the
-// Q formats of the signals and of each coefficient matrix are gaingen's choice, given by Formats.
+// (fixed_point.hpp, QHeadroomAccumulator's neg): 11 instructions of the q31 step on Cortex-M4. The bits are those of y
+// - C zbar and -K z in every arithmetic: negation is exact (gaingen's raws are within +-(2^31 - 1)), IEEE a - b is a +
+// (-b), and an int64 sum is exact. Fixed point: every signal is normalised by gaingen (z_s = S^-1 z with S the declared
+// ranges), so the Q formats of the signals and of each coefficient matrix are gaingen's choice, given by Formats.
 // `measurement_scale` and `command_unit` convert at the boundary, both as multiplications.
 #pragma once
 
@@ -68,8 +67,8 @@ struct Gains {
   static constexpr std::size_t kOutputs = NY;
 
   Mat<typename Formats::PhiMinusI, NX, N> phi_minus_i;  // [A_d - I, G_d]: the plant rows of Phi - I
-  Mat<typename Formats::Gamma, NX, NU> gamma;            // B_d: the plant rows of Gamma
-  Mat<typename Formats::C, NY, NX> minus_c;              // -C_x: the plant columns of C, negated
+  Mat<typename Formats::Gamma, NX, NU> gamma;           // B_d: the plant rows of Gamma
+  Mat<typename Formats::C, NY, NX> minus_c;             // -C_x: the plant columns of C, negated
   Mat<typename Formats::L, N, NY> l;
   Mat<typename Formats::K, NU, N> minus_k;  // -K
   Mat<typename Formats::Init, N, NY> init;

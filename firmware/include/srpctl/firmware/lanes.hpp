@@ -23,9 +23,12 @@ inline constexpr std::size_t kArithmeticCount = 3;
 /// The name the CLIs, traces and design.json use ("double", "float", "q31").
 constexpr const char* name(Arithmetic a) {
   switch (a) {
-    case Arithmetic::kDouble: return "double";
-    case Arithmetic::kFloat: return "float";
-    case Arithmetic::kQ31: return "q31";
+    case Arithmetic::kDouble:
+      return "double";
+    case Arithmetic::kFloat:
+      return "float";
+    case Arithmetic::kQ31:
+      return "q31";
   }
   return "?";
 }
@@ -52,10 +55,8 @@ struct Lanes {
   static constexpr std::size_t kCount = sizeof...(Tables);
   static constexpr Arithmetic kArithmetics[kCount] = {arithmetic_of<typename std::decay_t<decltype(Tables)>::Fmt>()...};
   /// Bit a set for each arithmetic a present (the HIL link's arith_mask).
-  static constexpr std::uint8_t kMask =
-      static_cast<std::uint8_t>(((1u << static_cast<unsigned>(
-                                      arithmetic_of<typename std::decay_t<decltype(Tables)>::Fmt>())) |
-                                 ...));
+  static constexpr std::uint8_t kMask = static_cast<std::uint8_t>(
+      ((1u << static_cast<unsigned>(arithmetic_of<typename std::decay_t<decltype(Tables)>::Fmt>())) | ...));
 
   /// Fresh controllers, one per lane, in list order.
   static constexpr Controllers make() { return Controllers{make_controller(Tables)...}; }

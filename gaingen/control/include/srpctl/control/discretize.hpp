@@ -10,10 +10,10 @@
 namespace srpctl::control {
 
 struct DiscreteModel {
-  Eigen::MatrixXd A;      // A_d, n x n
-  Eigen::MatrixXd B;      // B_d, n x m
-  Eigen::MatrixXd G;      // G_d, n x q (n x 0 when no disturbance input was given)
-  double sample_time_s;   // T [s]
+  Eigen::MatrixXd A;     // A_d, n x n
+  Eigen::MatrixXd B;     // B_d, n x m
+  Eigen::MatrixXd G;     // G_d, n x q (n x 0 when no disturbance input was given)
+  double sample_time_s;  // T [s]
 };
 
 DiscreteModel c2d_zoh(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, double sample_time_s);

@@ -48,13 +48,13 @@ namespace srpctl::control {
 
 struct HinfOptions {
   double relative_tolerance = 1e-6;  // of the gamma_min bisection (design.md asks for 1e-4 or better)
-  int max_doublings = 128;  // of gamma_0 before "no gamma is attainable"
+  int max_doublings = 128;           // of gamma_0 before "no gamma is attainable"
   // Of gamma_0 before "gamma_min indistinguishable from 0". Below 2^-20 gamma_0 ~ 1e-6 gamma_0 the
   // gamma^-2 G G^T term outweighs B R^-1 B^T by 1e12 and ||H|| grows like gamma^-2: at 2^-25 gamma_0 the
   // imaginary-axis test (|Re lambda| > 10 eps ||H||_F, riccati.cpp) already fails for a stable plant with
   // Q = 0, whose X = 0 is feasible at every gamma.
   int max_halvings = 20;
-  RiccatiOptions riccati;            // require_psd is ignored: X >= 0 is part of the feasibility test
+  RiccatiOptions riccati;  // require_psd is ignored: X >= 0 is part of the feasibility test
 };
 
 // The game at one gamma. Continuous: X of H-CARE, K = R^-1 B^T X, closed loop A - B K. Discrete: X of

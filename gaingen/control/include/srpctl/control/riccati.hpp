@@ -51,19 +51,19 @@ struct RiccatiOptions {
   double residual_tolerance = 1e-10;
   double symmetry_tolerance = 1e-6;
   double psd_tolerance = 1e-10;
-  bool require_psd = true;          // false for H-infinity gamma iteration callers that test X >= 0 themselves
+  bool require_psd = true;  // false for H-infinity gamma iteration callers that test X >= 0 themselves
   bool balance = true;
   int max_newton_steps = 3;
   double rank_tolerance = kDefaultRankTolerance;  // stabilizability test
 };
 
 struct RiccatiSolution {
-  Eigen::MatrixXd X;                           // stabilizing solution, symmetric
-  Eigen::MatrixXd K;                           // state feedback u = -K x (0 x n for solve_care_general)
-  Eigen::VectorXcd closed_loop_eigenvalues;    // of A - M X, resp. A - B K
-  double relative_residual = 0.0;              // as defined above
-  double subspace_asymmetry = 0.0;             // ||X - X^T||_F / ||X||_F before Newton and symmetrization
-  int newton_steps = 0;                        // refinement steps taken
+  Eigen::MatrixXd X;                         // stabilizing solution, symmetric
+  Eigen::MatrixXd K;                         // state feedback u = -K x (0 x n for solve_care_general)
+  Eigen::VectorXcd closed_loop_eigenvalues;  // of A - M X, resp. A - B K
+  double relative_residual = 0.0;            // as defined above
+  double subspace_asymmetry = 0.0;           // ||X - X^T||_F / ||X||_F before Newton and symmetrization
+  int newton_steps = 0;                      // refinement steps taken
 };
 
 // A^T X + X A - X M X + Q = 0. No stabilizability pre-check (M may be indefinite); K is empty.

@@ -9,16 +9,15 @@
 // exact unitary similarity, so the reordering is backward stable. For a real matrix and a selection
 // closed under complex conjugation, the selected subspace is real: U(:, 0:k) spans it in complex
 // coordinates, and products such as U21 U11^{-1} are real up to rounding.
+#include <Eigen/Dense>
 #include <complex>
 #include <functional>
-
-#include <Eigen/Dense>
 
 namespace srpctl::control {
 
 struct OrderedSchur {
-  Eigen::MatrixXcd U;   // unitary
-  Eigen::MatrixXcd T;   // upper triangular, diagonal = eigenvalues, selected ones first
+  Eigen::MatrixXcd U;  // unitary
+  Eigen::MatrixXcd T;  // upper triangular, diagonal = eigenvalues, selected ones first
   Eigen::Index selected = 0;
 };
 

@@ -12,10 +12,9 @@
 //
 // Stabilizable: every uncontrollable mode is strictly stable, Re(lambda) < 0 (continuous time) or
 // |lambda| < 1 (discrete time). Detectable: the same for the unobservable modes.
+#include <Eigen/Dense>
 #include <complex>
 #include <vector>
-
-#include <Eigen/Dense>
 
 namespace srpctl::control {
 
@@ -25,9 +24,9 @@ enum class TimeDomain { continuous, discrete };
 inline constexpr double kDefaultRankTolerance = 1e-10;
 
 struct ModeAnalysis {
-  Eigen::Index rank = 0;                               // dimension of the controllable/observable part
-  Eigen::Index states = 0;                             // n
-  std::vector<std::complex<double>> deficient_modes;   // uncontrollable/unobservable eigenvalues
+  Eigen::Index rank = 0;                              // dimension of the controllable/observable part
+  Eigen::Index states = 0;                            // n
+  std::vector<std::complex<double>> deficient_modes;  // uncontrollable/unobservable eigenvalues
   bool full_rank() const { return rank == states; }
 };
 

@@ -25,7 +25,7 @@ struct EmitInput {
   const mission::Mission& mission;
   const Design& design;
   const std::optional<QuantizedDesign>& quantized;  // present iff q31 is requested
-  std::string mission_file_name;                     // as given on the command line, for the banner
+  std::string mission_file_name;                    // as given on the command line, for the banner
   std::string mission_sha256;
   std::string identifier = "";  // the namespace and C prefix; empty: identifier(mission.name)
   std::string stem = "gains";   // file names: <stem>.hpp, <stem>.h (C entry point), <stem>.cpp

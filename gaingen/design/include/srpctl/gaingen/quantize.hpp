@@ -21,12 +21,12 @@
 // int64 headroom (the firmware's sums are int64, fixed_point.hpp QHeadroomAccumulator): every sum the
 // step forms, at its scale F_acc = max(F_out, F_M + F_x over its products), must satisfy
 //   2^31 * (2^(F_acc - F_v) [value term, if any] + sum_c |M_rc raw| 2^(F_acc - F_M - F_x)) <= 2^63 - 1 - 2^(s-1)
-// with s = F_acc - F_out (no value term when s = 32: it stays out of the int64), for every row r: the bound with every signal at its most negative raw value
-// -2^31 (the largest magnitude any int32 signal takes). The sums: prediction (value z, Phi - I and Gamma
-// in one sum), innovation (value y, C), correction (value zbar, L), start (Init), command (K). When a row
-// fails, the coefficient matrix of that sum with the most fractional bits loses one (its raws halve) and
-// the check repeats; a matrix at F = 0 that still fails is refused (InfeasibleError). The firmware checks
-// the same bound on the emitted raws (ObserverController::check_tables, static_assert in gains.hpp).
+// with s = F_acc - F_out (no value term when s = 32: it stays out of the int64), for every row r: the bound with every
+// signal at its most negative raw value -2^31 (the largest magnitude any int32 signal takes). The sums: prediction
+// (value z, Phi - I and Gamma in one sum), innovation (value y, C), correction (value zbar, L), start (Init), command
+// (K). When a row fails, the coefficient matrix of that sum with the most fractional bits loses one (its raws halve)
+// and the check repeats; a matrix at F = 0 that still fails is refused (InfeasibleError). The firmware checks the same
+// bound on the emitted raws (ObserverController::check_tables, static_assert in gains.hpp).
 //
 // Norm limit (mission actuators.max_norm, optional): in stored units the command is u_s = S_u^-1 u, so
 // ||u_SI|| = S_ref ||W u_s|| with W = diag(S_u,j / S_ref), S_ref = max_j S_u,j (W <= I, Q30 holds 1),
@@ -56,10 +56,10 @@ inline constexpr int kCommandFracBits = 30;      // u_s, and the norm limit's we
 struct QuantizedMatrix {
   std::string name;
   int frac_bits = 0;
-  double max_abs = 0.0;     // largest scaled entry
-  double max_error = 0.0;   // largest |quantized - scaled|
-  Eigen::MatrixXd scaled;   // exact double, stored units
-  Eigen::MatrixXd raw;      // integers round(scaled * 2^F), |raw| <= 2^31 - 1
+  double max_abs = 0.0;    // largest scaled entry
+  double max_error = 0.0;  // largest |quantized - scaled|
+  Eigen::MatrixXd scaled;  // exact double, stored units
+  Eigen::MatrixXd raw;     // integers round(scaled * 2^F), |raw| <= 2^31 - 1
 };
 
 struct QuantizedDesign {

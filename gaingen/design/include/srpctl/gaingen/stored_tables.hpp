@@ -37,7 +37,7 @@ struct StoredField {
     kCount,     // std::uint32_t
     kScalar,    // one value of the command type
   };
-  std::string name;       // the fw::Gains member
+  std::string name;  // the fw::Gains member
   Kind kind;
   Eigen::MatrixXd value;  // vectors as one column, scalars as 1 x 1
   int frac_bits = 0;      // the Q format of a q31 field's raw integers (0: IEEE, or not a Q field)

@@ -69,7 +69,8 @@ template <typename T, std::size_t R, std::size_t C>
 void assign(fw::Mat<T, R, C>& out, const StoredField& f) {
   if (f.value.rows() != static_cast<Eigen::Index>(R) || f.value.cols() != static_cast<Eigen::Index>(C))
     throw std::invalid_argument("to_gains: " + f.name + " is " + std::to_string(f.value.rows()) + "x" +
-                                std::to_string(f.value.cols()) + ", the table " + std::to_string(R) + "x" + std::to_string(C));
+                                std::to_string(f.value.cols()) + ", the table " + std::to_string(R) + "x" +
+                                std::to_string(C));
   for (std::size_t r = 0; r < R; ++r)
     for (std::size_t c = 0; c < C; ++c)
       out[r][c] = value_of<T>(f.value(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)), f.frac_bits, f.name);
@@ -77,9 +78,10 @@ void assign(fw::Mat<T, R, C>& out, const StoredField& f) {
 template <typename T, std::size_t N>
 void assign(fw::Vec<T, N>& out, const StoredField& f) {
   if (f.value.rows() != static_cast<Eigen::Index>(N) || f.value.cols() != 1)
-    throw std::invalid_argument("to_gains: " + f.name + " has " + std::to_string(f.value.size()) + " entries, the table " +
-                                std::to_string(N));
-  for (std::size_t i = 0; i < N; ++i) out[i] = value_of<T>(f.value(static_cast<Eigen::Index>(i), 0), f.frac_bits, f.name);
+    throw std::invalid_argument("to_gains: " + f.name + " has " + std::to_string(f.value.size()) +
+                                " entries, the table " + std::to_string(N));
+  for (std::size_t i = 0; i < N; ++i)
+    out[i] = value_of<T>(f.value(static_cast<Eigen::Index>(i), 0), f.frac_bits, f.name);
 }
 inline void assign(bool& out, const StoredField& f) { out = f.value(0, 0) != 0.0; }
 inline void assign(std::uint32_t& out, const StoredField& f) { out = static_cast<std::uint32_t>(f.value(0, 0)); }
@@ -115,8 +117,9 @@ G to_gains(const StoredTables& t) {
   fw::for_each_field(
       [&](const char* name, auto& member) {
         if (i >= t.fields.size() || t.fields[i].name != name)
-          throw std::invalid_argument(std::string("to_gains: member ") + std::to_string(i) + " of fw::Gains is " + name +
-                                      ", of the stored tables " + (i < t.fields.size() ? t.fields[i].name : "missing"));
+          throw std::invalid_argument(std::string("to_gains: member ") + std::to_string(i) + " of fw::Gains is " +
+                                      name + ", of the stored tables " +
+                                      (i < t.fields.size() ? t.fields[i].name : "missing"));
         detail::assign(member, t.fields[i++]);
       },
       g);
@@ -130,7 +133,8 @@ bool same_tables(const G& a, const G& b) {
   static_assert(detail::listed_fields<G>() == detail::aggregate_fields<G>(),
                 "fw::for_each_field does not list every member of fw::Gains");
   bool equal = true;
-  fw::for_each_field([&equal](const char*, const auto& x, const auto& y) { equal = equal && detail::same(x, y); }, a, b);
+  fw::for_each_field([&equal](const char*, const auto& x, const auto& y) { equal = equal && detail::same(x, y); }, a,
+                     b);
   return equal;
 }
 

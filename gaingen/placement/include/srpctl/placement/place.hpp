@@ -60,7 +60,6 @@
 #pragma once
 
 #include <Eigen/Dense>
-
 #include <complex>
 #include <stdexcept>
 #include <vector>
@@ -99,14 +98,14 @@ struct PlaceResult {
   // max_j |computed_j − requested_j| / |requested_j|; for a requested pole at 0 the denominator is
   // max_k |requested_k| (1 if all poles are 0).
   double max_relative_pole_error = 0.0;
-  int iterations = 0;                // sweeps performed (0: nothing to optimize, r = 1 or r = n)
-  bool converged = true;             // |det X| settled within relative_tolerance before max_sweeps
-  int controllable_dimension = 0;    // n_c of the staircase form (n when (A, B) is controllable)
+  int iterations = 0;              // sweeps performed (0: nothing to optimize, r = 1 or r = n)
+  bool converged = true;           // |det X| settled within relative_tolerance before max_sweeps
+  int controllable_dimension = 0;  // n_c of the staircase form (n when (A, B) is controllable)
 };
 
 // Computes K with eig(A − B K) = poles (see the file comment for the method, preconditions and checks).
-PlaceResult place(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
-                  const std::vector<std::complex<double>>& poles, const PlaceOptions& options = {});
+PlaceResult place(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const std::vector<std::complex<double>>& poles,
+                  const PlaceOptions& options = {});
 
 // The controllability staircase of srpctl::control (Van Dooren 1981), with place()'s rank decision:
 // singular values <= n eps ||[A B]||_F count as zero.

@@ -13,7 +13,6 @@
 #pragma once
 
 #include <Eigen/Core>
-
 #include <functional>
 #include <limits>
 
@@ -23,11 +22,11 @@ using Vector6d = Eigen::Matrix<double, 6, 1>;
 using OdeRhs = std::function<Vector6d(double t, const Vector6d& y)>;
 
 struct Dopri5Options {
-  double rtol = 1e-10;                                      // relative tolerance (all components)
-  Vector6d atol = Vector6d::Constant(1e-12);                // absolute tolerance per component
-  double initial_step = 0.0;                                // |h0|; 0 selects Hairer's estimate
+  double rtol = 1e-10;                                        // relative tolerance (all components)
+  Vector6d atol = Vector6d::Constant(1e-12);                  // absolute tolerance per component
+  double initial_step = 0.0;                                  // |h0|; 0 selects Hairer's estimate
   double max_step = std::numeric_limits<double>::infinity();  // |h| ≤ max_step
-  int max_steps = 1000000;                                  // accepted + rejected steps before failing
+  int max_steps = 1000000;                                    // accepted + rejected steps before failing
 };
 
 struct Dopri5Stats {

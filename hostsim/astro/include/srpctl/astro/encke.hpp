@@ -5,8 +5,8 @@
 //   f(q) = 1 − (1 + q)^(−3/2) = q (3 + 3q + q²) / ((1 + s) s),  s = (1 + q)^(3/2),
 // the last form being Battin's cancellation-free evaluation (R. H. Battin, "An Introduction to the
 // Mathematics and Methods of Astrodynamics", rev. ed., AIAA 1999, on Encke's method; q here is
-// defined with the reference ρ as base). δ is millions of times smaller than r, so the integrator's relative tolerance acts
-// on the perturbation itself: a 1e-6 m/s² push over 200 s (δ ≈ 2 cm) is resolved to nanometres
+// defined with the reference ρ as base). δ is millions of times smaller than r, so the integrator's relative tolerance
+// acts on the perturbation itself: a 1e-6 m/s² push over 200 s (δ ≈ 2 cm) is resolved to nanometres
 // (tests/host/astro/encke_test.cpp). ρ(t) comes from propagate_kepler at each stage time.
 // Integration: integrate_dopri5 on y = [δr; δv], ending exactly at t1.
 #pragma once

@@ -11,11 +11,11 @@
 //   branch "high" : x > x_min(N)  (right of it).
 // Each root is found by Householder's third-order iteration from Izzo's starting guesses (his paper
 // and pykep's lambert_problem.cpp), safeguarded: a step that leaves the root's bracket (−1, ∞) for
-// N = 0, (−1, x_min) or (x_min, 1) for the two N > 0 branches is replaced by bisection, so the iteration cannot cross to the
-// other branch. Exit criterion: |T(x) − T| ≤ 1e-13·T (the arc then reaches r2 at tof·(1 ± 1e-13)),
-// or the bracket has collapsed to 4 ulp with |T(x) − T| ≤ 1e-10·T; at most 50 iterations, else LambertError.
-// Every solution is then propagated (propagate_kepler) for tof and must land within 1e-6·|r2| of r2,
-// else LambertError: measured landing is ~1e-11 relative, ~1e-9 for near-collision swing-bys.
+// N = 0, (−1, x_min) or (x_min, 1) for the two N > 0 branches is replaced by bisection, so the iteration cannot cross
+// to the other branch. Exit criterion: |T(x) − T| ≤ 1e-13·T (the arc then reaches r2 at tof·(1 ± 1e-13)), or the
+// bracket has collapsed to 4 ulp with |T(x) − T| ≤ 1e-10·T; at most 50 iterations, else LambertError. Every solution is
+// then propagated (propagate_kepler) for tof and must land within 1e-6·|r2| of r2, else LambertError: measured landing
+// is ~1e-11 relative, ~1e-9 for near-collision swing-bys.
 //
 // Orientation: with r̂1 × r̂2 = ĥ sinΔθ, a prograde transfer has its angular momentum along +z
 // (h·ẑ ≥ 0; in 2D, counter-clockwise); retrograde the opposite. For (r1 × r2)·ẑ = 0 exactly (the transfer
@@ -25,7 +25,6 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>  // cross products on Vector3d
-
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -41,12 +40,12 @@ class LambertError : public std::runtime_error {
 enum class LambertBranch { none, low, high };  // none: single revolution (N = 0)
 
 struct LambertSolution {
-  int revs = 0;                                   // complete revolutions N
-  LambertBranch branch = LambertBranch::none;     // low/high for N > 0 (see above)
-  Eigen::Vector3d v1 = Eigen::Vector3d::Zero();   // velocity at r1 [units of r/t]
-  Eigen::Vector3d v2 = Eigen::Vector3d::Zero();   // velocity at r2
-  int iterations = 0;                             // Householder iterations used
-  double x = 0.0;                                 // Izzo's variable of the solution
+  int revs = 0;                                  // complete revolutions N
+  LambertBranch branch = LambertBranch::none;    // low/high for N > 0 (see above)
+  Eigen::Vector3d v1 = Eigen::Vector3d::Zero();  // velocity at r1 [units of r/t]
+  Eigen::Vector3d v2 = Eigen::Vector3d::Zero();  // velocity at r2
+  int iterations = 0;                            // Householder iterations used
+  double x = 0.0;                                // Izzo's variable of the solution
 };
 
 // Smallest angle between r1 and r2 (and between r1 and −r2) that defines a transfer plane [rad].

@@ -10,10 +10,10 @@
 
 namespace srpctl::astro {
 
-inline constexpr double kSolarFlux1AU = 1361.0;             // Φ [W/m²]
-inline constexpr double kSpeedOfLight = 299792458.0;        // c [m/s]
-inline constexpr double kAstronomicalUnit = 149597870700.0; // AU [m] (IAU 2012)
-inline constexpr double kEarthEquatorialRadius = 6378137.0; // R_E [m] (WGS-84)
+inline constexpr double kSolarFlux1AU = 1361.0;              // Φ [W/m²]
+inline constexpr double kSpeedOfLight = 299792458.0;         // c [m/s]
+inline constexpr double kAstronomicalUnit = 149597870700.0;  // AU [m] (IAU 2012)
+inline constexpr double kEarthEquatorialRadius = 6378137.0;  // R_E [m] (WGS-84)
 
 // P(d) = (Φ/c)(AU/d)² [N/m²]; d > 0 [m].
 double solar_radiation_pressure(double sun_distance_m = kAstronomicalUnit);
@@ -52,15 +52,16 @@ PlateComponents flat_plate_components(const FlatPlateSrp& plate, double incidenc
                                       double pressure_N_m2 = solar_radiation_pressure());
 // Vector form for a plate normal n̂_N (unit) and Sun direction ŝ_N (unit).
 Eigen::Vector3d flat_plate_acceleration(const FlatPlateSrp& plate, const Eigen::Vector3d& normal_unit_N,
-                                        const Eigen::Vector3d& sun_unit_N, double pressure_N_m2 = solar_radiation_pressure());
+                                        const Eigen::Vector3d& sun_unit_N,
+                                        double pressure_N_m2 = solar_radiation_pressure());
 
 // The paper's Section V constant SRP acceleration in the orbital-plane (p, q) axes of N:
 //   a = w [cos²θ0, sinθ0 cosθ0, 0]  (|a| = w cosθ0),  paper values w = 1e-6 m/s², θ0 = 0.043 rad.
 Eigen::Vector3d paper_constant_srp(double w_m_s2 = 1e-6, double theta0_rad = 0.043);
 
-// Cylindrical Earth shadow (Montenbruck & Gill, sec. 3.4, cylindrical model): the spacecraft at r_N (Earth-centred) is in
-// shadow iff it is behind the Earth (r·ŝ < 0) and within the shadow cylinder (|r − (r·ŝ)ŝ| < R_E).
-// Returns the illuminated fraction ν ∈ {0, 1}.
+// Cylindrical Earth shadow (Montenbruck & Gill, sec. 3.4, cylindrical model): the spacecraft at r_N (Earth-centred) is
+// in shadow iff it is behind the Earth (r·ŝ < 0) and within the shadow cylinder (|r − (r·ŝ)ŝ| < R_E). Returns the
+// illuminated fraction ν ∈ {0, 1}.
 double cylindrical_illumination(const Eigen::Vector3d& r_N, const Eigen::Vector3d& sun_unit_N,
                                 double body_radius_m = kEarthEquatorialRadius);
 
@@ -69,13 +70,13 @@ double cylindrical_illumination(const Eigen::Vector3d& r_N, const Eigen::Vector3
 enum class SrpKind { none, constant, cannonball, flat_plate };
 struct SrpModel {
   SrpKind kind = SrpKind::none;
-  Eigen::Vector3d constant_N = Eigen::Vector3d::Zero();      // kind = constant: a [m/s²], e.g. paper_constant_srp()
+  Eigen::Vector3d constant_N = Eigen::Vector3d::Zero();       // kind = constant: a [m/s²], e.g. paper_constant_srp()
   CannonballSrp cannonball;                                   // kind = cannonball
   FlatPlateSrp plate;                                         // kind = flat_plate
   Eigen::Vector3d plate_normal_N = Eigen::Vector3d::UnitX();  // unit
   Eigen::Vector3d sun_unit_N = Eigen::Vector3d::UnitX();      // unit, from the Earth towards the Sun
   double sun_distance_m = kAstronomicalUnit;
-  bool shadow = false;                                        // cylindrical Earth shadow switches every kind off
+  bool shadow = false;  // cylindrical Earth shadow switches every kind off
   double shadow_radius_m = kEarthEquatorialRadius;
 };
 // The model's acceleration [m/s²] at the Earth-centred position r_N [m].

@@ -7,7 +7,6 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>  // cross products on Vector3d
-
 #include <stdexcept>
 #include <string>
 

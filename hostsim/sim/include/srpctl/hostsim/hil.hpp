@@ -56,7 +56,7 @@ struct HilLinkReport {
   std::array<std::uint32_t, link::kStepCounterCount> firmware{};         // the firmware's StepCounters
   std::array<std::array<std::uint32_t, kLinkFaultKinds>, 2> injected{};  // by the fault injector
   std::uint32_t silenced = 0;
-  std::string peer_mission;  // HELLO_ACK's mission name
+  std::string peer_mission;        // HELLO_ACK's mission name
   std::string peer_tables_sha256;  // HELLO_ACK: the SHA-256 of the tables the peer flies (hex)
 };
 
@@ -69,8 +69,8 @@ struct HilRun {
 Method hil_method(const mission::Mission& mission);
 
 /// Flies `method` of the mission with the peer in the loop. Throws Unsupported (exit 2) for another
-/// method than hil_method, a peer that flies other tables (`tables_sha256`: own_tables_sha256) or other dimensions, or an
-/// arithmetic the image lacks; HilLinkError (exit 1) when the link fails for good.
+/// method than hil_method, a peer that flies other tables (`tables_sha256`: own_tables_sha256) or other dimensions, or
+/// an arithmetic the image lacks; HilLinkError (exit 1) when the link fails for good.
 HilRun fly_hil(const Scenario& scenario, const mission::Mission& mission, Method method, mission::Arithmetic arithmetic,
                const std::string& tables_sha256, const HilOptions& options);
 

@@ -34,9 +34,9 @@ class Random {
  public:
   explicit Random(std::uint64_t seed);
 
-  std::uint64_t next_u64();       // xoshiro256**
-  double uniform();               // [0, 1)
-  double normal();                // N(0, 1), polar method
+  std::uint64_t next_u64();  // xoshiro256**
+  double uniform();          // [0, 1)
+  double normal();           // N(0, 1), polar method
 
  private:
   std::array<std::uint64_t, 4> s_{};

@@ -37,15 +37,16 @@
 namespace srpctl::hostsim {
 
 enum class Method { open_loop, lqr, observer, observer_lqr, observer_lqr_dob, hinf };
-inline constexpr Method kAllMethods[] = {Method::open_loop,    Method::lqr,          Method::observer,
-                                         Method::observer_lqr, Method::observer_lqr_dob, Method::hinf};
+inline constexpr Method kAllMethods[] = {Method::open_loop,        Method::lqr, Method::observer, Method::observer_lqr,
+                                         Method::observer_lqr_dob, Method::hinf};
 
 const char* to_string(Method method);
 std::optional<Method> parse_method(const std::string& name);
 
 /// Everything recorded at the samples k = 0 .. N (row-major per group).
 struct Trace {
-  Eigen::Index n = 0, nz = 0, nd = 0, nu = 0, ny = 0;  // state, estimate (0 open loop), disturbance estimate, inputs, outputs
+  Eigen::Index n = 0, nz = 0, nd = 0, nu = 0,
+               ny = 0;  // state, estimate (0 open loop), disturbance estimate, inputs, outputs
   long rows = 0;
   bool full_state = false;      // the measurement is the whole state (method lqr)
   std::vector<double> t;        // [s]
@@ -60,21 +61,21 @@ struct Trace {
   // Scenario::record_firmware_io (golden traces, docs/trace-format.md): what the firmware was given and
   // answered, exactly, one entry per step.
   struct FirmwareIo {
-    std::vector<double> y;                // ny per row: the delivered bits, also when flagged invalid
-    std::vector<std::uint8_t> valid;      // the flag delivered with it
-    std::vector<double> command;          // nu per row: what step_si returned
-    std::vector<std::uint32_t> status;    // fw::status_word
-    fw::StepCounters counters{};          // after the last step
+    std::vector<double> y;              // ny per row: the delivered bits, also when flagged invalid
+    std::vector<std::uint8_t> valid;    // the flag delivered with it
+    std::vector<double> command;        // nu per row: what step_si returned
+    std::vector<std::uint32_t> status;  // fw::status_word
+    fw::StepCounters counters{};        // after the last step
   } io;
 };
 
 struct Metrics {
-  double terminal_error_m = 0.0;     // |C x(t_N)|  (paper eq. 23: the arc ends at the target)
-  double rms_error_m = 0.0;          // sqrt(1/T ∫ |C x|² dt)  (eq. 24, trapezoidal rule on the samples)
-  double control_energy = 0.0;       // ∫ uᵀu dt = Σ |u_k|² T  (eq. 25, exact for the held command) [m²/s³]
+  double terminal_error_m = 0.0;          // |C x(t_N)|  (paper eq. 23: the arc ends at the target)
+  double rms_error_m = 0.0;               // sqrt(1/T ∫ |C x|² dt)  (eq. 24, trapezoidal rule on the samples)
+  double control_energy = 0.0;            // ∫ uᵀu dt = Σ |u_k|² T  (eq. 25, exact for the held command) [m²/s³]
   std::optional<double> settling_time_s;  // docs/hostsim.md; empty: never settles
-  double steady_state_error_m = 0.0; // max |C x| over the last 10 % of the horizon
-  double peak_error_m = 0.0;         // max |C x|
+  double steady_state_error_m = 0.0;      // max |C x| over the last 10 % of the horizon
+  double peak_error_m = 0.0;              // max |C x|
 };
 
 /// The metrics of rows k = 0 .. rows−1 given one at a time (|e_k| = ‖e_k‖₂, t_k, u_k), without storing them:
@@ -129,7 +130,8 @@ using Progress = std::function<void(double)>;
 /// cannot fly (q31 for another method than the mission's own, dimensions beyond hostsim's), CacheError
 /// when the step cannot be compiled or cached.
 MethodResult run_method(const Scenario& scenario, const mission::Mission& mission, Method method,
-                        mission::Arithmetic arithmetic, const Progress& progress = {}, const ModuleOptions& options = {});
+                        mission::Arithmetic arithmetic, const Progress& progress = {},
+                        const ModuleOptions& options = {});
 
 /// A method's gains designed and compiled once (on the nominal mission), to fly many dispersed scenarios
 /// (Monte Carlo): run_method = fly_method(prepare_method). Throws as run_method.
