@@ -4,8 +4,9 @@
 SHELL := /bin/bash
 .SHELLFLAGS := -euo pipefail -c
 
-# make test builds the host code once, optimised with AddressSanitizer, UndefinedBehaviorSanitizer and
-# assertions (preset host-sanitize), runs every host test there, and hands its gaingen and hostsim to the
+# make test builds the host code once, at -O1 with AddressSanitizer, UndefinedBehaviorSanitizer and
+# assertions (preset host-sanitize: -O1 is ASan's recommended level, and compiles the Eigen-heavy design
+# code about 30% faster than -O2), runs every host test there, and hands its gaingen and hostsim to the
 # cross presets, whose images run under emulation. Their digests must equal the host's, bit for bit.
 HOST_TEST_PRESET := host-sanitize
 CROSS_PRESETS := cortex-m4f cortex-m7 aarch64-linux riscv64-linux
