@@ -33,7 +33,7 @@ SampleSpan parse_sample_span(std::string_view text) {
   if (*second < 1) throw std::invalid_argument("the count after '+' must be >= 1");
   if (*second - 1 > std::numeric_limits<long>::max() - *first)
     throw std::invalid_argument("K+COUNT ends beyond the largest sample index");
-  return {*first, *first + *second - 1};
+  return {*first, *first + (*second - 1)};
 }
 
 }  // namespace srpctl::hostsim
