@@ -76,6 +76,7 @@ bench: setup
 	build/host/bin/lambert_bench
 	/usr/bin/python3 bench/lambert/compare_scipy.py build/host/bin/lambert_bench
 	build/host/bin/integrator_tolerance
+	build/host/bin/dopri5_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 	/usr/bin/python3 bench/hostsim/run_bench.py build/host/bin/hostsim build/host/bin/gaingen --horizon 400
 	/usr/bin/python3 bench/hostsim/montecarlo_bench.py build/host/bin/hostsim --runs 400 --repeat 3
 	/usr/bin/python3 bench/hostsim/module_bench.py build/host/bin/hostsim build/host/bin/seam_bench build/host/lib/libsrpctl_paper_sil.so

@@ -2,54 +2,24 @@
 // propagating two-body orbits for 10 periods at relative tolerances 1e-6 … 1e-13 (absolute tolerance
 // rtol · 1 m and rtol · 1 mm/s), against the analytic Kepler solution (universal variables,
 // propagate_kepler). Prints accepted and rejected steps, evaluations of f, and the final position error.
-// Orbits: a 7000 km circular LEO, the paper's MECO orbit (r = 9903 km, v = 7.8 km/s, e = 0.23) and a
+// Orbits (orbits.hpp): a 7000 km circular LEO, the paper's MECO orbit (r = 9903 km, v = 7.8 km/s, e = 0.23) and a
 // Molniya-like e = 0.7 orbit, where step control matters.
-#include <cmath>
 #include <cstdio>
 
+#include "orbits.hpp"
 #include "srpctl/astro/dopri5.hpp"
 #include "srpctl/astro/kepler.hpp"
 #include "srpctl/astro/state.hpp"
 
-namespace {
-
-using srpctl::astro::CartesianState;
-using srpctl::astro::Vector6d;
-constexpr double kMu = 3.986004418e14;
-constexpr double kPi = 3.14159265358979323846;
-
-struct Orbit {
-  const char* name;
-  CartesianState x0;
-};
-
-double period_s(const CartesianState& x) {
-  const double a = -kMu / (2.0 * srpctl::astro::specific_energy(kMu, x));
-  return 2.0 * kPi * std::sqrt(a * a * a / kMu);
-}
-
-}  // namespace
-
 int main() {
-  const double r_leo = 7000e3;
-  const double rp = 6678e3, ra = 39000e3, a = 0.5 * (rp + ra);
-  const Orbit orbits[] = {
-      {"LEO circular 7000 km", {{r_leo, 0, 0}, {0, std::sqrt(kMu / r_leo), 0}}},
-      {"paper MECO (e = 0.23)", {{4292.87e3, 8924.17e3, 0}, {7800.0, 0, 0}}},
-      {"e = 0.71, perigee 300 km", {{rp, 0, 0}, {0, std::sqrt(kMu * (2.0 / rp - 1.0 / a)), 0}}},
-  };
-  const srpctl::astro::OdeRhs f = [](double, const Vector6d& y) {
-    const Eigen::Vector3d r = y.head<3>();
-    const double rn = r.norm();
-    Vector6d d;
-    d.head<3>() = y.tail<3>();
-    d.tail<3>() = -kMu / (rn * rn * rn) * r;
-    return d;
-  };
+  using srpctl::astro::CartesianState;
+  using srpctl::astro::Vector6d;
+  using srpctl::bench::kMu;
+  const srpctl::astro::OdeRhs f = srpctl::bench::two_body;
   std::printf("%-26s %8s %9s %9s %11s %14s %14s\n", "orbit (10 periods)", "rtol", "accepted", "rejected", "evaluations",
               "|dr| [m]", "|dr|/|r|");
-  for (const Orbit& o : orbits) {
-    const double t1 = 10.0 * period_s(o.x0);
+  for (const srpctl::bench::Orbit& o : srpctl::bench::test_orbits()) {
+    const double t1 = 10.0 * srpctl::bench::period_s(o.x0);
     const CartesianState exact = srpctl::astro::propagate_kepler(kMu, o.x0, t1);
     for (double rtol = 1e-6; rtol >= 0.99e-13; rtol /= 10.0) {
       srpctl::astro::Dopri5Options opt;
