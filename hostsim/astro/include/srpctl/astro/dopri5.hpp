@@ -10,6 +10,25 @@
 // consecutive calls chain on the firmware sample boundaries without drift. t1 < t0 integrates backward.
 // The embedded-error test is per component: atol is a vector, so position and velocity (or their
 // Encke deviations) each get a tolerance in their own unit.
+//
+// Why this one and not Boost.Odeint's runge_kutta_dopri5 (the same tableau; tests/host/astro/dopri5_test.cpp
+// keeps it as the independent reference), measured by bench/astro/dopri5_bench.cpp (make bench) against
+// odeint's make_controlled(abs, rel) + integrate_adaptive (Boost 1.74), same f, same first step:
+//   - Work at equal final error against Kepler (two-body Cowell, 3 periods of a 7000 km LEO, the paper's MECO
+//     orbit and an e = 0.71 orbit, tol 1e-8, 1e-10, 1e-12): odeint needs 6–15 % more evaluations of f when
+//     matched to this one's error, 3–14 % when this one is matched to odeint's. The surplus is mostly rejected
+//     steps (1.5–4.8 × as many; odeint grows the step again right after a rejection, this one does not); its
+//     accepted steps are 0–4 % more, except 10 % and 7 % at 1e-8 on the MECO and e = 0.71 orbits.
+//   - hostsim's use (Encke deviation, one call per 0.1 s or 10 s sample, paper.toml's and srp-drift-24h.toml's
+//     tolerances): the same work, one step and 7 evaluations per sample for both, results equal to 4e-9 m.
+//   - Expressible: odeint's default error checker takes one scalar abs and rel (max norm, scale abs +
+//     rel·(|y| + h·|f|)), so no separate atol in m and m/s (encke_options); integrate_adaptive has no step
+//     limit (a singular f runs on), accepts a step with a non-finite f and reports no rejections. A wrapper
+//     would need its own error checker, step loop and checks, i.e. most of this file.
+//   - Time (CPU time on a loaded 2-core machine, 3 runs × 5 repetitions, cv ≤ 5 % on Cowell, ≤ 9 % on Encke):
+//     odeint's steps cost less: on the cheap two-body f it takes 3 % more to 17 % less time in spite of the
+//     extra evaluations; on the Encke f (a Kepler solve per evaluation) the two are within ±6 %, the sign
+//     changing from run to run.
 #pragma once
 
 #include <Eigen/Core>
