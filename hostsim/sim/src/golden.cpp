@@ -15,15 +15,6 @@
 namespace srpctl::hostsim {
 namespace {
 
-// A whole non-negative decimal integer, or nullopt.
-std::optional<long> parse_count(const std::string& text) {
-  long v = 0;
-  const char* end = text.data() + text.size();
-  const auto r = std::from_chars(text.data(), end, v);
-  if (text.empty() || r.ec != std::errc() || r.ptr != end || v < 0) return std::nullopt;
-  return v;
-}
-
 SensorFault parse_fault(const std::string& item) {
   const auto bad = [&item](const std::string& what) { return std::invalid_argument("\"" + item + "\": " + what); };
   const auto colon = item.find(':');
@@ -38,7 +29,7 @@ SensorFault parse_fault(const std::string& item) {
   }
   std::string kind = item.substr(colon + 1);
   if (const auto at = kind.find('@'); at != std::string::npos) {
-    const auto axis = parse_count(kind.substr(at + 1));
+    const auto axis = parse_index(std::string_view(kind).substr(at + 1));
     if (!axis || *axis > 1000) throw bad("@AXIS is a measurement component index 0, 1, ...");
     f.axis = static_cast<int>(*axis);
     kind.resize(at);

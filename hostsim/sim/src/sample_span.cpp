@@ -8,9 +8,7 @@
 #include <string>
 
 namespace srpctl::hostsim {
-namespace {
 
-// A whole non-negative decimal integer, or nullopt.
 std::optional<long> parse_index(std::string_view text) {
   long v = 0;
   const char* end = text.data() + text.size();
@@ -18,8 +16,6 @@ std::optional<long> parse_index(std::string_view text) {
   if (text.empty() || r.ec != std::errc() || r.ptr != end || v < 0) return std::nullopt;
   return v;
 }
-
-}  // namespace
 
 SampleSpan parse_sample_span(std::string_view text) {
   const auto op = text.find_first_of("-+");

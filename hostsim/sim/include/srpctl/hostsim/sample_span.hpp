@@ -6,6 +6,7 @@
 // K, LAST and COUNT are non-negative decimal integers.
 #pragma once
 
+#include <optional>
 #include <string_view>
 
 namespace srpctl::hostsim {
@@ -17,6 +18,9 @@ struct SampleSpan {
   long count() const { return last - first + 1; }
   bool contains(long k) const { return k >= first && k <= last; }
 };
+
+/// A whole non-negative decimal integer (a span's K, LAST or COUNT, a fault's @AXIS), or nullopt.
+std::optional<long> parse_index(std::string_view text);
 
 /// The span `text` writes. Throws std::invalid_argument saying what is expected; the caller names the option
 /// and item it came from.
