@@ -99,9 +99,18 @@ for line in open(log + "/nm_100"):
         check += size
     elif "g_controller" in name:
         ram += size
+# The step's frames: step_once, the controller's members but the construction check, the sums, and the
+# norm limit (norm_limit.hpp: limit_norm, ieee_norm_factor).
+def step_frame(line):
+    if "step_once" in line or "QHeadroomAccumulator" in line:
+        return True
+    if "srpctl::fw::limit_norm" in line or "::ieee_norm_factor" in line:
+        return True
+    return "ObserverController" in line and not construction_check(line)
+
 stack = 0
 for line in open(su):
-    if "step_once" in line or ("ObserverController" in line and not construction_check(line)) or "QHeadroomAccumulator" in line:
+    if step_frame(line):
         stack += int(line.split()[-2])
 print("%-8s %10d %9d %8d B %8d B %6d B %8d B %6d B  %s" % (
     arithmetic, per_step, in_step, code, check, tables, ram, stack, " ".join(libraries) or "-"))

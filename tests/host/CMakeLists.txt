@@ -11,8 +11,13 @@ target_compile_options(srpctl_catch_main PRIVATE -O0)
 
 # Test code is compiled at -O1: it needs no optimiser, and on the Eigen-heavy test sources -O2 and -O3 cost
 # more build time than the tests take to run; the libraries under test keep the build's optimisation.
+# Without assertions (the host preset's NDEBUG), GCC 12 at -O1 reports a false -Wmaybe-uninitialized in
+# Eigen's DenseStorage copy constructor; host-sanitize (assertions on) keeps the warning for test code.
 function(srpctl_test_compile_options target)
   target_compile_options(${target} PRIVATE -O1)
+  if(NOT SRPCTL_SANITIZE)
+    target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+  endif()
 endfunction()
 
 # Catch2 and Eigen, parsed once into a precompiled header that every test binary reuses. GCC refuses a
@@ -39,7 +44,7 @@ endfunction()
 # control step against an Eigen double-precision implementation of the same equations.
 srpctl_catch_test(firmware_tests PREFIX "firmware."
   SOURCES fixed_point_test.cpp linalg_test.cpp controller_test.cpp controller_fault_test.cpp controller_replay_test.cpp
-  LIBRARIES srpctl::firmware)
+  LIBRARIES srpctl_test_support)
 # The committed fault trace that every target replays (docs/trace-format.md).
 target_compile_definitions(firmware_tests PRIVATE
   "SRPCTL_FAULT_TRACE=\"${PROJECT_SOURCE_DIR}/tests/target/traces/faults.trace\"")

@@ -168,7 +168,7 @@ TEST_CASE("fixed point: a measurement the format cannot represent is rejected, n
   CHECK(nan_status.rejection == Rejection::kNotFinite);
 }
 
-// The norm limit (gains.hpp, controller.hpp limit_norm): after the per-axis limits, a command longer
+// The norm limit (gains.hpp, norm_limit.hpp limit_norm): after the per-axis limits, a command longer
 // than max_norm is scaled to it, the observer propagates with the limited command, the status says so.
 template <typename Formats>
 void check_norm_limit(double tolerance_m_s2) {
@@ -236,7 +236,6 @@ TEST_CASE("without a norm limit the per-axis limits alone apply", "[controller][
 // unequal weights. The limited weighted norm never exceeds the limit by more than one LSB, and the
 // scaled command keeps the signs and the ratio to one LSB per axis (reference: long double).
 TEST_CASE("fixed point norm limit at the boundaries: no overflow, never longer than the limit", "[controller][fault]") {
-  using Ctl = ObserverController<Q31Formats, NX, ND, NU, NY>;
   auto g = make_gains<Q31Formats>(design());
   g.norm_limited = true;
   const std::int32_t ends[] = {kMinRaw(), -kMaxRaw(), -1, 0, 1, 3, kMaxRaw() / 3, kMaxRaw()};
@@ -246,11 +245,11 @@ TEST_CASE("fixed point norm limit at the boundaries: no overflow, never longer t
     g.norm_weight = {Q<30>::from_raw(1 << 30), Q<30>::from_raw(w0)};
     for (const std::int32_t limit : limits) {
       g.max_norm = Q<30>::from_raw(limit);
-      REQUIRE(Ctl::check_tables(g));
+      REQUIRE(srpctl::fw::check_tables(g));
       for (const std::int32_t a : ends)
         for (const std::int32_t b : ends) {
           Vec<Q<30>, NU> u{Q<30>::from_raw(a), Q<30>::from_raw(b)};
-          const bool limited = Ctl::limit_norm(g, u);
+          const bool limited = srpctl::fw::limit_norm(g, u);
           const long double wa = static_cast<long double>(a);
           const long double wb = static_cast<long double>(b) * w0 / (1 << 30);
           const long double before = std::sqrt(wa * wa + wb * wb);
@@ -279,21 +278,20 @@ TEST_CASE("fixed point norm limit at the boundaries: no overflow, never longer t
 TEST_CASE("tables that break the int64 headroom or the limits are refused", "[controller][fault]") {
   using Ctl = ObserverController<Q31Formats, NX, ND, NU, NY>;
   auto g = make_gains<Q31Formats>(design());
-  REQUIRE(Ctl::check_tables(g));
+  REQUIRE(srpctl::fw::check_tables(g));
   // Prediction row 0 at F = 61, result shift 31: sum |raw| of Phi - I and Gamma may reach 2^31 - 1.
   auto at_bound = g;
   for (auto& v : at_bound.phi_minus_i[0]) v = Q<31>{};
   for (auto& v : at_bound.gamma[0]) v = Q<31>{};
   at_bound.phi_minus_i[0][0] = Q<31>::from_raw(kMaxRaw());
-  CHECK(Ctl::check_tables(at_bound));
+  CHECK(srpctl::fw::check_tables(at_bound));
   auto beyond = at_bound;
   beyond.gamma[0][1] = Q<31>::from_raw(-1);
-  CHECK_FALSE(Ctl::check_tables(beyond));
-  using DoubleCtl = ObserverController<Double, NX, ND, NU, NY>;
+  CHECK_FALSE(srpctl::fw::check_tables(beyond));
   auto nan_weight = make_gains<Double>(design(), 0.02, 500.0, 0.015);
-  REQUIRE(DoubleCtl::check_tables(nan_weight));
+  REQUIRE(srpctl::fw::check_tables(nan_weight));
   nan_weight.norm_weight[1] = std::numeric_limits<double>::quiet_NaN();
-  CHECK_FALSE(DoubleCtl::check_tables(nan_weight));
+  CHECK_FALSE(srpctl::fw::check_tables(nan_weight));
   Ctl fw(beyond);
   Vec<double, NU> u{1.0, 1.0};
   const auto status = fw.step_si(Vec<double, NY>{10.0, 10.0}, true, u);

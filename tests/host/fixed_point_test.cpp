@@ -10,7 +10,7 @@
 #include <limits>
 #include <random>
 
-#include "srpctl/firmware/linalg.hpp"
+#include "srpctl/test/matrix_ops.hpp"
 
 namespace {
 
@@ -164,17 +164,17 @@ TEMPLATE_TEST_CASE("dot products are exact sums rounded once, for any partial su
       b[k] = TestType::from_raw(random_raw(rng));
       exact += i128{a[k].raw()} * b[k].raw();
     }
-    REQUIRE(srpctl::fw::dot<TestType>(a, b).raw() == clamp_i128(round_shift_ref(exact, F)));
+    REQUIRE(srpctl::test::dot<TestType>(a, b).raw() == clamp_i128(round_shift_ref(exact, F)));
   }
   // Nine products of min*min: every partial sum beyond the second exceeds int64.
   srpctl::fw::Vec<TestType, 9> mins{};
   mins.fill(TestType::min());
-  CHECK(srpctl::fw::dot<TestType>(mins, mins) == TestType::max());
+  CHECK(srpctl::test::dot<TestType>(mins, mins) == TestType::max());
   srpctl::fw::Vec<TestType, 9> neg = mins;
   for (std::size_t k = 0; k < 9; ++k) neg[k] = k % 2 == 0 ? TestType::min() : TestType::max();
   i128 exact = 0;
   for (std::size_t k = 0; k < 9; ++k) exact += i128{mins[k].raw()} * neg[k].raw();
-  CHECK(srpctl::fw::dot<TestType>(mins, neg).raw() == clamp_i128(round_shift_ref(exact, F)));
+  CHECK(srpctl::test::dot<TestType>(mins, neg).raw() == clamp_i128(round_shift_ref(exact, F)));
 }
 
 TEST_CASE("format conversion rounds when narrowing and saturates when widening", "[fixed]") {

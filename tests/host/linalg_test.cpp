@@ -1,5 +1,6 @@
-// Fixed-size linear algebra (firmware/include/srpctl/firmware/linalg.hpp) for float, double and
-// Q formats against a long-double reference of the same real products, at the bound each promises:
+// The matrix-vector kernels of the tests (tests/support/srpctl/test/matrix_ops.hpp) and the saturation of
+// the firmware (linalg.hpp) for float, double and Q formats against a long-double reference of the same real products,
+// at the bound each promises:
 //   IEEE: |y - y_ref| <= gamma_n * sum|terms|, gamma_n = n u / (1 - n u) (Higham, eq. 3.5);
 //   Q:    |y - y_ref| <= 0.5 LSB of the output format (exact sum, one rounding), when not saturated.
 #include "srpctl/firmware/linalg.hpp"
@@ -9,6 +10,8 @@
 #include <cstddef>
 #include <limits>
 #include <random>
+
+#include "srpctl/test/matrix_ops.hpp"
 
 namespace {
 
@@ -81,9 +84,9 @@ TEMPLATE_TEST_CASE("mul, mul_add, mul_sub and dot meet the bound of their arithm
       for (auto& e : row) e = draw<TM>(rng, m_scale);
     for (auto& e : x) e = draw<TX>(rng, x_scale);
     for (auto& e : y0) e = draw<TY>(rng, y_scale);
-    const Vec<TY, R> y = srpctl::fw::mul<TY>(m, x);
-    const Vec<TY, R> ya = srpctl::fw::mul_add<TY>(y0, m, x);
-    const Vec<TY, R> ys = srpctl::fw::mul_sub<TY>(y0, m, x);
+    const Vec<TY, R> y = srpctl::test::mul<TY>(m, x);
+    const Vec<TY, R> ya = srpctl::test::mul_add<TY>(y0, m, x);
+    const Vec<TY, R> ys = srpctl::test::mul_sub<TY>(y0, m, x);
     for (std::size_t r = 0; r < R; ++r) {
       long double exact = 0;
       long double magnitude = 0;
@@ -97,7 +100,7 @@ TEMPLATE_TEST_CASE("mul, mul_add, mul_sub and dot meet the bound of their arithm
       REQUIRE(std::fabs(ld(ya[r]) - (y0r + exact)) <= bound<TY>(C + 1, magnitude + std::fabs(y0r)));
       REQUIRE(std::fabs(ld(ys[r]) - (y0r - exact)) <= bound<TY>(C + 1, magnitude + std::fabs(y0r)));
     }
-    const TY d = srpctl::fw::dot<TY>(m[0], x);
+    const TY d = srpctl::test::dot<TY>(m[0], x);
     REQUIRE(d == y[0]);
   }
 }
@@ -129,8 +132,8 @@ TEMPLATE_TEST_CASE("saturate clamps per element, reports a mask and never passes
 TEMPLATE_TEST_CASE("saturating element-wise sums for Q", "[linalg]", Q<31>, Q<15>) {
   const Vec<TestType, 2> a{TestType::max(), TestType::min()};
   const Vec<TestType, 2> b{TestType::lsb(), TestType::lsb()};
-  const auto s = srpctl::fw::add(a, b);
-  const auto d = srpctl::fw::sub(a, b);
+  const auto s = srpctl::test::add(a, b);
+  const auto d = srpctl::test::sub(a, b);
   CHECK(s[0] == TestType::max());
   CHECK(s[1] == TestType::from_raw(TestType::min().raw() + 1));
   CHECK(d[0] == TestType::from_raw(TestType::max().raw() - 1));
@@ -141,7 +144,7 @@ TEST_CASE("float denormals are kept, not flushed", "[linalg]") {
   const float tiny = std::numeric_limits<float>::denorm_min();
   const Vec<float, 3> a{tiny * 1000.0f, -tiny * 3.0f, 1.0e-39f};
   const Vec<float, 3> ones{1.0f, 1.0f, 1.0f};
-  const float d = srpctl::fw::dot<float>(a, ones);
+  const float d = srpctl::test::dot<float>(a, ones);
   CHECK(std::fpclassify(d) == FP_SUBNORMAL);
   CHECK(d == (tiny * 997.0f) + 1.0e-39f);
   Vec<float, 1> x{tiny};
@@ -151,7 +154,7 @@ TEST_CASE("float denormals are kept, not flushed", "[linalg]") {
   // Products that underflow into the subnormal range round there (gradual underflow), as IEEE says.
   const Mat<float, 1, 2> m{{{1.0e-20f, 1.0e-20f}}};
   const Vec<float, 2> v{1.0e-20f, -0.5e-20f};
-  const auto y = srpctl::fw::mul<float>(m, v);
+  const auto y = srpctl::test::mul<float>(m, v);
   CHECK(std::fpclassify(y[0]) == FP_SUBNORMAL);
   CHECK(y[0] == (1.0e-20f * 1.0e-20f) - (1.0e-20f * 0.5e-20f));
 }

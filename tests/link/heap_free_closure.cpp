@@ -11,26 +11,24 @@
 
 namespace {
 
-using srpctl::fw::Mat;
 using srpctl::fw::Q;
 using srpctl::fw::Vec;
 
+// The scalar arithmetic and the saturation (linalg.hpp) for one set of formats.
 template <typename TM, typename TX, typename TY>
 std::uint32_t exercise(const volatile std::uint8_t* seed) {
-  Mat<TM, 6, 6> m{};
-  Vec<TX, 6> x{};
-  Vec<TY, 6> y{};
+  Vec<TY, 6> r{};
+  Vec<TY, 6> lo{};
+  Vec<TY, 6> hi{};
   for (std::size_t i = 0; i < 6; ++i) {
-    x[i] = srpctl::fw::from_double<TX>(static_cast<double>(seed[i]));
-    y[i] = srpctl::fw::from_double<TY>(static_cast<double>(seed[i + 6]));
-    for (std::size_t j = 0; j < 6; ++j) m[i][j] = srpctl::fw::from_double<TM>(static_cast<double>(seed[i * 6 + j]));
+    const auto m = srpctl::fw::from_double<TM>(static_cast<double>(seed[i]));
+    const auto x = srpctl::fw::from_double<TX>(static_cast<double>(seed[i + 6]));
+    r[i] = srpctl::fw::multiply<TY>(m, x);
+    lo[i] = srpctl::fw::from_double<TY>(-static_cast<double>(seed[i + 12]));
+    hi[i] = srpctl::fw::from_double<TY>(static_cast<double>(seed[i + 18]));
   }
-  Vec<TY, 6> r = srpctl::fw::mul_add<TY>(y, m, x);
-  r = srpctl::fw::mul_sub<TY>(r, m, x);
-  r = srpctl::fw::add(r, srpctl::fw::mul<TY>(m, x));
-  r = srpctl::fw::sub(r, y);
-  std::uint32_t mask = srpctl::fw::saturate(r, y, y);
-  mask ^= srpctl::fw::to_double(srpctl::fw::dot<TY>(m[0], x)) > 0.0 ? 1u : 0u;
+  std::uint32_t mask = srpctl::fw::saturate(r, lo, hi);
+  mask ^= srpctl::fw::to_double(r[0] + r[1] - r[2]) > 0.0 ? 1u : 0u;
   return mask;
 }
 

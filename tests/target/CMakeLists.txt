@@ -1,6 +1,6 @@
 # The arithmetic digest: the same cases on every target; make test compares the digests across presets.
 add_executable(arithmetic_digest arithmetic_digest.cpp)
-target_link_libraries(arithmetic_digest PRIVATE srpctl::firmware)
+target_link_libraries(arithmetic_digest PRIVATE srpctl_test_support)
 srpctl_target_program(arithmetic_digest)
 
 set(SRPCTL_DIGEST_DIR "${CMAKE_BINARY_DIR}/digests")
@@ -16,7 +16,7 @@ add_test(NAME target.arithmetic_digest
 # (all four cross targets; plain x86-64 has none, so the host is not asked).
 if(CMAKE_CROSSCOMPILING)
   add_executable(arithmetic_digest_fp_contract_fast arithmetic_digest.cpp)
-  target_link_libraries(arithmetic_digest_fp_contract_fast PRIVATE srpctl::firmware)
+  target_link_libraries(arithmetic_digest_fp_contract_fast PRIVATE srpctl_test_support)
   srpctl_target_program(arithmetic_digest_fp_contract_fast)
   target_compile_options(arithmetic_digest_fp_contract_fast PRIVATE -ffp-contract=fast)
   add_test(NAME target.fp_contract_changes_digest
@@ -58,7 +58,7 @@ srpctl_add_mission(NAME lag_axis MISSION missions/lag-axis.toml
 # The step from each declared mission's generated tables, every emitted arithmetic, through faults.
 function(srpctl_loop_digest name image)
   add_executable(${image} loop_digest.cpp)
-  target_link_libraries(${image} PRIVATE srpctl_${name}_program)
+  target_link_libraries(${image} PRIVATE srpctl_${name}_program srpctl_test_support)
   srpctl_target_program(${image})
 endfunction()
 get_property(missions GLOBAL PROPERTY SRPCTL_MISSIONS)  # every declared mission (srpctl_add_mission)

@@ -8,6 +8,7 @@
 #include "runner.hpp"
 #include "srpctl/firmware/fixed_point.hpp"
 #include "srpctl/firmware/linalg.hpp"
+#include "srpctl/test/matrix_ops.hpp"
 
 namespace {
 
@@ -60,12 +61,12 @@ void matrix_cases(Runner& run, SplitMix64& rng, double m_scale, double x_scale, 
       for (auto& e : row) e = draw<TM>(rng, m_scale);
     for (auto& e : x) e = draw<TX>(rng, x_scale);
     for (auto& e : y0) e = draw<TY>(rng, y_scale);
-    fold(run.digest(), srpctl::fw::mul<TY>(m, x));
-    fold(run.digest(), srpctl::fw::mul_add<TY>(y0, m, x));
-    fold(run.digest(), srpctl::fw::mul_sub<TY>(y0, m, x));
-    fold(run.digest(), srpctl::fw::dot<TY>(m[0], x));
-    Vec<TY, kN> s = srpctl::fw::add(y0, srpctl::fw::mul<TY>(m, x));
-    fold(run.digest(), srpctl::fw::sub(s, y0));
+    fold(run.digest(), srpctl::test::mul<TY>(m, x));
+    fold(run.digest(), srpctl::test::mul_add<TY>(y0, m, x));
+    fold(run.digest(), srpctl::test::mul_sub<TY>(y0, m, x));
+    fold(run.digest(), srpctl::test::dot<TY>(m[0], x));
+    Vec<TY, kN> s = srpctl::test::add(y0, srpctl::test::mul<TY>(m, x));
+    fold(run.digest(), srpctl::test::sub(s, y0));
     Vec<TY, kN> lo{};
     Vec<TY, kN> hi{};
     for (std::size_t i = 0; i < kN; ++i) {
@@ -155,16 +156,16 @@ void exact_checks(Runner& run) {
             "0.5 * -3 LSB = -1.5 LSB rounds up to -1");
   const Vec<Q<31>, 4> big{Q<31>::min(), Q<31>::min(), Q<31>::min(), Q<31>::min()};
   const Vec<Q<31>, 4> alt{Q<31>::min(), Q<31>::min(), Q<31>::max(), Q<31>::max()};
-  run.check(srpctl::fw::dot<Q<31>>(big, big) == Q<31>::max(), "4 * (min*min) saturates, no wrap");
+  run.check(srpctl::test::dot<Q<31>>(big, big) == Q<31>::max(), "4 * (min*min) saturates, no wrap");
   // min*min + min*min passes 2^63 (an int64 overflow); adding 2 * min*max brings the exact sum back to
   // 2^32 in units of 2^-62, which is 2 LSB of Q31.
-  run.check(srpctl::fw::dot<Q<31>>(big, alt).raw() == 2, "partial sums beyond int64 stay exact");
+  run.check(srpctl::test::dot<Q<31>>(big, alt).raw() == 2, "partial sums beyond int64 stay exact");
   volatile float tiny = 1.0e-40f;  // a float denormal: must survive, not flush to zero
   volatile float one = 1.0f;
   run.check(tiny * one == tiny && tiny != 0.0f, "float denormal survives a multiply");
   Vec<float, 2> denormals{1.0e-40f, -3.0e-41f};
   Vec<float, 2> ones{1.0f, 1.0f};
-  run.check(srpctl::fw::dot<float>(denormals, ones) == 1.0e-40f - 3.0e-41f, "denormal dot product is exact");
+  run.check(srpctl::test::dot<float>(denormals, ones) == 1.0e-40f - 3.0e-41f, "denormal dot product is exact");
 }
 
 }  // namespace

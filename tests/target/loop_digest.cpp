@@ -12,6 +12,7 @@
 #include "srpctl/firmware/controller.hpp"
 #include "srpctl/firmware/lanes.hpp"
 #include "srpctl/mission.hpp"
+#include "srpctl/test/matrix_ops.hpp"
 
 namespace {
 
@@ -52,8 +53,8 @@ struct Plant {
   // tables' stored parts (gains.hpp): x+ = x + [A_d - I, G_d] z + B_d u, d constant, y = C_x x.
   Vec<double, N> z{};
   void advance(const Vec<double, NU>& u) {
-    const Vec<double, NX> dx =
-        srpctl::fw::mul_add<double>(srpctl::fw::mul<double>(gains::kDouble.phi_minus_i, z), gains::kDouble.gamma, u);
+    const Vec<double, NX> dx = srpctl::test::mul_add<double>(srpctl::test::mul<double>(gains::kDouble.phi_minus_i, z),
+                                                             gains::kDouble.gamma, u);
     for (std::size_t i = 0; i < NX; ++i) z[i] = z[i] + dx[i];
   }
   Vec<double, NY> measure() const {
@@ -62,7 +63,7 @@ struct Plant {
     // C x from the stored -C_x: -0 - (-C_x) x, the bits of -0 + C_x x (mul's sum) exactly.
     Vec<double, NY> minus_zero{};
     for (double& v : minus_zero) v = -0.0;
-    return srpctl::fw::mul_sub<double>(minus_zero, gains::kDouble.minus_c, x);
+    return srpctl::test::mul_sub<double>(minus_zero, gains::kDouble.minus_c, x);
   }
 };
 
@@ -72,7 +73,7 @@ void run_loop(Runner& run, Controller& controller, const char* arithmetic) {
   // Start 1 output unit off the arc (positions through Init), with a small constant disturbance.
   Vec<double, NY> ones{};
   for (auto& v : ones) v = 1.0;
-  plant.z = srpctl::fw::mul<double>(gains::kDouble.init, ones);
+  plant.z = srpctl::test::mul<double>(gains::kDouble.init, ones);
   for (std::size_t i = NX; i < N; ++i) plant.z[i] = 1e-6;
   SplitMix64 noise(0x51A7E11Eull);
   std::uint32_t injected_not_finite = 0;
@@ -105,8 +106,9 @@ void run_loop(Runner& run, Controller& controller, const char* arithmetic) {
     const srpctl::fw::StepStatus status = controller.step_si(y, valid, u);
     degraded_seen = degraded_seen || status.degraded;
     for (const double c : u) run.digest().add(c);
-    run.digest().add(static_cast<std::uint32_t>(status.rejection) | (status.saturated << 8) |
-                     (status.degraded ? 1u << 16 : 0u) | (status.measurement_used ? 1u << 17 : 0u));
+    // The status word's bits 0-17 (step_status.hpp): rejection, saturation mask, degraded, measurement used.
+    run.digest().add(srpctl::fw::pack_status(status.rejection, status.saturated, status.degraded,
+                                             status.measurement_used, false, false, false));
     plant.advance(u);
   }
   const srpctl::fw::StepCounters& c = controller.counters();

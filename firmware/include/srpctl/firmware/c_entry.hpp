@@ -63,7 +63,7 @@ int create(void* storage) {
   static_assert(alignof(C) <= kStorageAlign && alignof(C) <= alignof(void*) * 2,
                 "c_entry: the controller needs more alignment than the generated storage has");
   ::new (storage) C(Table);
-  return C::check_tables(Table) ? 0 : 1;
+  return check_tables(Table) ? 0 : 1;
 }
 
 template <typename Controller>

@@ -294,7 +294,7 @@ class QAccumulator {
 /// Fast accumulator of a sum of Q-format products and values at F fractional bits, in int64, rounded
 /// into Q<FOut> (FOut <= F): what the control step uses (one SMLAL per product on Cortex-M). It gives
 /// the same bits as QAccumulator, the exact 128-bit one, under a precondition on the operands that the
-/// step's tables guarantee (ObserverController::check_tables; gaingen chooses the coefficient formats so
+/// step's tables guarantee (check_tables, table_checks.hpp; gaingen chooses the coefficient formats so
 /// that it holds):
 ///
 ///   Headroom: let s = F - FOut be the shift of the result. Every partial sum, in units of 2^-F, stays
@@ -340,7 +340,7 @@ class QHeadroomAccumulator {
       : pos_(value_outside<FV>() ? 0 : start(v)), value_(value_outside<FV>() ? v.raw() : 0) {}
 
   /// True when a value term of format Q<FV> is kept out of the int64 sum (a word-boundary sum, above):
-  /// the headroom bound then has no term for it (ObserverController::check_tables, gaingen).
+  /// the headroom bound then has no term for it (check_tables in table_checks.hpp, gaingen).
   template <int FV>
   static constexpr bool value_outside() {
     return detail::value_outside_sum(kShift, F - FV);

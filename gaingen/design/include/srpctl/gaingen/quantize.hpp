@@ -26,7 +26,7 @@
 // (value z, Phi - I and Gamma in one sum), innovation (value y, C), correction (value zbar, L), start (Init), command
 // (K). When a row fails, the coefficient matrix of that sum with the most fractional bits loses one (its raws halve)
 // and the check repeats; a matrix at F = 0 that still fails is refused (InfeasibleError). The firmware checks the same
-// bound on the emitted raws (ObserverController::check_tables, static_assert in gains.hpp).
+// bound on the emitted raws (fw::check_tables in table_checks.hpp, static_assert in gains.hpp).
 //
 // Norm limit (mission actuators.max_norm, optional): in stored units the command is u_s = S_u^-1 u, so
 // ||u_SI|| = S_ref ||W u_s|| with W = diag(S_u,j / S_ref), S_ref = max_j S_u,j (W <= I, Q30 holds 1),

@@ -1,0 +1,116 @@
+// What one step of the observer/controller (controller.hpp) reports: why a measurement was not used
+// (Rejection), what the step did (StepStatus, one 32-bit word) and the counts since construction
+// (StepCounters). The status word's bit layout is defined once here (status_bit, pack_status): the
+// encoding of the replay traces (docs/trace-format.md) and the HIL link (docs/protocol.md), the word the
+// step forms, and, proved at compile time for the compiling target, StepStatus's bit-field layout.
+#pragma once
+
+#include <cstdint>
+
+#include "srpctl/firmware/linalg.hpp"
+
+namespace srpctl::fw {
+
+/// Why a measurement was not used.
+enum class Rejection : std::uint8_t {
+  kNone = 0,
+  kFlaggedInvalid,  // the sensor said so
+  kNotFinite,       // NaN or infinity
+  kOutOfRange,      // outside Gains::y_min..y_max (or not representable in the arithmetic)
+  kInnovationGate,  // |y - C zbar| beyond Gains::innovation_gate: an outlier
+};
+
+/// The bit positions of the status word: bits 0-7 rejection, 8-15 saturation mask, 16 degraded,
+/// 17 measurement used, 18 initialized, 19 norm limited, 20 tables rejected; the other bits are 0.
+namespace status_bit {
+inline constexpr unsigned kRejection = 0;  // 8 bits: the Rejection
+inline constexpr unsigned kSaturated = 8;  // 8 bits: the SaturationMask of the command axes
+inline constexpr unsigned kDegraded = 16;
+inline constexpr unsigned kMeasurementUsed = 17;
+inline constexpr unsigned kInitialized = 18;
+inline constexpr unsigned kNormLimited = 19;
+inline constexpr unsigned kTablesRejected = 20;  // the highest
+}  // namespace status_bit
+
+/// The status word of these fields (status_bit), in shifts and ors only: status_word's encoding, and
+/// what the step returns through status_from_word. Inlined before any other pass (always_inline), so that
+/// the step's code stays that of the expression written in place (identical at -O3 and -Os on Cortex-M4F).
+__attribute__((always_inline)) constexpr std::uint32_t pack_status(Rejection rejection, SaturationMask saturated,
+                                                                   bool degraded, bool measurement_used,
+                                                                   bool initialized, bool norm_limited,
+                                                                   bool tables_rejected) {
+  return (static_cast<std::uint32_t>(rejection) << status_bit::kRejection) |
+         ((saturated & 0xFFu) << status_bit::kSaturated) | (degraded ? 1u << status_bit::kDegraded : 0u) |
+         (measurement_used ? 1u << status_bit::kMeasurementUsed : 0u) |
+         (initialized ? 1u << status_bit::kInitialized : 0u) | (norm_limited ? 1u << status_bit::kNormLimited : 0u) |
+         (tables_rejected ? 1u << status_bit::kTablesRejected : 0u);
+}
+
+/// What one step did. One 32-bit word of bit-fields, so that the step returns it in a register (AAPCS,
+/// AAPCS64, RISC-V and x86-64 return a composite of at most 4 bytes in one), not through memory; the fields
+/// are in status_word's bit order.
+struct StepStatus {
+  Rejection rejection : 8;
+  SaturationMask saturated : 8;  // command axes limited this step (NU <= 4: ObserverController asserts it)
+  bool degraded : 1;             // Gains::degraded_after or more consecutive rejections
+  bool measurement_used : 1;     // this step's measurement initialised or corrected it
+  bool initialized : 1;          // an estimate exists
+  bool norm_limited : 1;         // the command was scaled down to Gains::max_norm this step
+  bool tables_rejected : 1;      // the tables fail check_tables: no estimate, command zero
+
+  constexpr StepStatus()
+      : rejection(Rejection::kNone),
+        saturated(0),
+        degraded(false),
+        measurement_used(false),
+        initialized(false),
+        norm_limited(false),
+        tables_rejected(false) {}
+
+  /// Everything as designed: estimate corrected by a good measurement, no limit hit.
+  constexpr bool nominal() const {
+    return initialized && measurement_used && !degraded && saturated == 0 && !norm_limited && !tables_rejected;
+  }
+};
+
+/// The status as one word, the encoding of the replay traces (docs/trace-format.md) and the HIL link
+/// (docs/protocol.md): the bit positions of status_bit.
+constexpr std::uint32_t status_word(const StepStatus& s) {
+  return pack_status(s.rejection, s.saturated, s.degraded, s.measurement_used, s.initialized, s.norm_limited,
+                     s.tables_rejected);
+}
+
+/// The status of a word in status_word's encoding (bits above 20 must be 0). One register move where
+/// the target's bit-field layout is status_word's bit order, as with GCC's little-endian ABIs, which the
+/// static_assert below proves for the compiling target (a constant evaluation, so it checks the ABI
+/// actually used): the step forms its status as one word with shifts and ors, where field by field
+/// assignment of bit-fields costs two instructions per field.
+constexpr StepStatus status_from_word(std::uint32_t w) { return __builtin_bit_cast(StepStatus, w); }
+
+namespace detail {
+constexpr bool status_layout_is_status_word() {
+  for (unsigned b = 0; b <= status_bit::kTablesRejected; ++b)
+    if (status_word(status_from_word(1u << b)) != 1u << b) return false;
+  constexpr std::uint32_t kAll = (2u << status_bit::kTablesRejected) - 1u;  // bits 0-20
+  return status_word(status_from_word(kAll)) == kAll;
+}
+}  // namespace detail
+static_assert(sizeof(StepStatus) == 4 && detail::status_layout_is_status_word(),
+              "StepStatus: the bit-field layout differs from status_word's encoding on this target");
+
+/// Counts since construction (reset() keeps them; it counts itself).
+struct StepCounters {
+  std::uint32_t steps = 0;
+  std::uint32_t measurements_used = 0;
+  std::uint32_t flagged_invalid = 0;
+  std::uint32_t not_finite = 0;
+  std::uint32_t out_of_range = 0;
+  std::uint32_t innovation_gate = 0;
+  std::uint32_t saturated_steps = 0;
+  std::uint32_t norm_limited_steps = 0;
+  std::uint32_t degraded_entries = 0;
+  std::uint32_t consecutive_rejections = 0;
+  std::uint32_t resets = 0;
+};
+
+}  // namespace srpctl::fw
