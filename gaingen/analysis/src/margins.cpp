@@ -66,10 +66,7 @@ double golden_max(const std::function<double(double)>& f, double lo, double hi, 
 
 double max_singular_value(const MatrixXcd& M) { return Eigen::JacobiSVD<MatrixXcd>(M).singularValues()(0); }
 
-MatrixXcd sensitivity(const StateSpace& loop, double w) {
-  const MatrixXcd L = frequency_response(loop, w);
-  return (MatrixXcd::Identity(L.rows(), L.cols()) + L).inverse();
-}
+MatrixXcd sensitivity(const MatrixXcd& L) { return (MatrixXcd::Identity(L.rows(), L.cols()) + L).inverse(); }
 
 // Continuous equivalents |s| [rad/s] of the eigenvalues of M (a loop's open- or closed-loop matrix).
 void append_pole_frequencies(const StateSpace& loop, const MatrixXd& M, std::vector<double>* out) {
@@ -83,22 +80,6 @@ void append_pole_frequencies(const StateSpace& loop, const MatrixXd& M, std::vec
       out->push_back(std::abs(eig(i)));
     }
   }
-}
-
-// The grid's points without those that fall on a pole of the loop (an undamped open-loop mode, as the
-// gravity-gradient plant's along-track oscillation): L is infinite there, and S = 0, T = I are limits.
-std::vector<double> usable_points(const StateSpace& loop, const FrequencyGrid& grid) {
-  std::vector<double> out;
-  for (double w : grid.points()) {
-    try {
-      (void)frequency_response(loop, w);
-      out.push_back(w);
-    } catch (const control::InvalidInputError&) {
-    }
-  }
-  if (out.size() < 2)
-    throw control::InvalidInputError("analysis: fewer than two grid points are not poles of the loop");
-  return out;
 }
 
 }  // namespace
@@ -133,8 +114,22 @@ FrequencyGrid default_grid(const StateSpace& loop) {
   return grid;
 }
 
-std::complex<double> channel_loop(const StateSpace& loop, int channel, double w) {
-  const MatrixXcd L = frequency_response(loop, w);
+// The grid's points without those that fall on a pole of the loop (an undamped open-loop mode, as the
+// gravity-gradient plant's along-track oscillation): L is infinite there, and S = 0, T = I are limits.
+LoopSamples sample(const FrequencyResponse& loop, const FrequencyGrid& grid) {
+  LoopSamples out;
+  for (double w : grid.points()) {
+    std::optional<MatrixXcd> L = loop.try_at(w);
+    if (!L) continue;
+    out.w_rad_s.push_back(w);
+    out.L.push_back(*std::move(L));
+  }
+  if (out.w_rad_s.size() < 2)
+    throw control::InvalidInputError("analysis: fewer than two grid points are not poles of the loop");
+  return out;
+}
+
+std::complex<double> channel_loop(const MatrixXcd& L, int channel) {
   const Index m = L.rows();
   if (L.cols() != m || channel < 0 || channel >= m)
     throw control::InvalidInputError("analysis: channel_loop needs a square loop and a channel in range");
@@ -144,14 +139,18 @@ std::complex<double> channel_loop(const StateSpace& loop, int channel, double w)
   return closed_others(channel, channel);
 }
 
-std::vector<ChannelMargins> channel_margins(const StateSpace& loop, const FrequencyGrid& grid) {
-  validate(loop);
-  const std::vector<double> w = usable_points(loop, grid);
+std::complex<double> channel_loop(const StateSpace& loop, int channel, double w) {
+  return channel_loop(frequency_response(loop, w), channel);
+}
+
+std::vector<ChannelMargins> channel_margins(const FrequencyResponse& loop, const LoopSamples& samples) {
+  const StateSpace& system = loop.system();
+  const std::vector<double>& w = samples.w_rad_s;
   std::vector<ChannelMargins> out;
-  for (int ch = 0; ch < static_cast<int>(loop.inputs()); ++ch) {
+  for (int ch = 0; ch < static_cast<int>(system.inputs()); ++ch) {
     ChannelMargins m;
     m.channel = ch;
-    const auto l = [&](double x) { return channel_loop(loop, ch, x); };
+    const auto l = [&](double x) { return channel_loop(loop.at(x), ch); };
     const auto imag = [&](double x) { return l(x).imag(); };
     const auto mag_minus_one = [&](double x) { return std::abs(l(x)) - 1.0; };
     const auto phase_crossover = [&](double wc, std::complex<double> at) {
@@ -165,16 +164,16 @@ std::vector<ChannelMargins> channel_margins(const StateSpace& loop, const Freque
     };
     // w = 0 and (discrete) the Nyquist frequency: l is real there, a crossover when negative. The
     // response is infinite at an integrator: no crossover then.
-    for (double w_end : {0.0, loop.discrete() ? kPi / loop.sample_time_s : -1.0}) {
+    for (double w_end : {0.0, system.discrete() ? kPi / system.sample_time_s : -1.0}) {
       if (w_end < 0.0) continue;
       try {
         phase_crossover(w_end, l(w_end));
       } catch (const control::InvalidInputError&) {
       }
     }
-    std::complex<double> prev = l(w[0]);
+    std::complex<double> prev = channel_loop(samples.L[0], ch);
     for (std::size_t k = 1; k < w.size(); ++k) {
-      const std::complex<double> cur = l(w[k]);
+      const std::complex<double> cur = channel_loop(samples.L[k], ch);
       if ((prev.imag() < 0.0) != (cur.imag() < 0.0)) {
         const std::optional<double> wc = bisect(imag, w[k - 1], w[k]);
         if (wc) {
@@ -200,6 +199,11 @@ std::vector<ChannelMargins> channel_margins(const StateSpace& loop, const Freque
   return out;
 }
 
+std::vector<ChannelMargins> channel_margins(const StateSpace& loop, const FrequencyGrid& grid) {
+  const FrequencyResponse response(loop);
+  return channel_margins(response, sample(response, grid));
+}
+
 DiskMargin disk_from_alpha(double alpha, double sigma) {
   DiskMargin d;
   d.sigma = sigma;
@@ -218,41 +222,47 @@ DiskMargin disk_from_alpha(double alpha, double sigma) {
   return d;
 }
 
-DiskMargin disk_margin(const StateSpace& loop, double sigma, const FrequencyGrid& grid) {
-  validate(loop);
-  if (!closed_loop_stable(loop)) {
-    DiskMargin d = disk_from_alpha(0.0, sigma);
-    return d;
-  }
-  const Index m = loop.inputs();
+DiskMargin disk_margin(const FrequencyResponse& loop, double sigma, const LoopSamples& samples) {
+  if (!closed_loop_stable(loop.system())) return disk_from_alpha(0.0, sigma);
+  const Index m = loop.system().inputs();
   const MatrixXcd shift = MatrixXcd::Identity(m, m) * (0.5 * (sigma - 1.0));
-  const auto peak = [&](double w) { return max_singular_value(sensitivity(loop, w) + shift); };
-  const std::vector<double> w = usable_points(loop, grid);
+  const auto peak_of = [&](const MatrixXcd& L) { return max_singular_value(sensitivity(L) + shift); };
+  const std::vector<double>& w = samples.w_rad_s;
   std::size_t best = 0;
   std::vector<double> v(w.size());
   for (std::size_t k = 0; k < w.size(); ++k) {
-    v[k] = peak(w[k]);
+    v[k] = peak_of(samples.L[k]);
     if (v[k] > v[best]) best = k;
   }
   double w_peak = w[best];
   double value = v[best];
+  const auto peak = [&](double x) { return peak_of(loop.at(x)); };
   if (best > 0 && best + 1 < w.size()) value = std::max(value, golden_max(peak, w[best - 1], w[best + 1], &w_peak));
   DiskMargin d = disk_from_alpha(1.0 / value, sigma);
   d.peak_frequency_rad_s = w_peak;
   return d;
 }
 
-SingularValueCurves sensitivity_singular_values(const StateSpace& loop, const FrequencyGrid& grid) {
-  validate(loop);
+DiskMargin disk_margin(const StateSpace& loop, double sigma, const FrequencyGrid& grid) {
+  const FrequencyResponse response(loop);
+  return disk_margin(response, sigma, sample(response, grid));
+}
+
+SingularValueCurves sensitivity_singular_values(const LoopSamples& samples) {
   SingularValueCurves out;
-  out.w_rad_s = usable_points(loop, grid);
-  for (double w : out.w_rad_s) {
-    const MatrixXcd S = sensitivity(loop, w);
+  out.w_rad_s = samples.w_rad_s;
+  for (const MatrixXcd& L : samples.L) {
+    const MatrixXcd S = sensitivity(L);
     const MatrixXcd T = MatrixXcd::Identity(S.rows(), S.cols()) - S;
     out.sensitivity.push_back(Eigen::JacobiSVD<MatrixXcd>(S).singularValues());
     out.complementary_sensitivity.push_back(Eigen::JacobiSVD<MatrixXcd>(T).singularValues());
   }
   return out;
+}
+
+SingularValueCurves sensitivity_singular_values(const StateSpace& loop, const FrequencyGrid& grid) {
+  const FrequencyResponse response(loop);
+  return sensitivity_singular_values(sample(response, grid));
 }
 
 MatrixXd closed_loop_matrix(const StateSpace& loop) {

@@ -1,7 +1,6 @@
 #include "srpctl/analysis/state_space.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 #include "srpctl/control/errors.hpp"
@@ -31,25 +30,6 @@ void validate(const StateSpace& s) {
   require(s.D.rows() == s.C.rows() && s.D.cols() == s.B.cols(), "D must be outputs x inputs");
   require(s.A.allFinite() && s.B.allFinite() && s.C.allFinite() && s.D.allFinite(), "the matrices must be finite");
   require(std::isfinite(s.sample_time_s) && s.sample_time_s >= 0.0, "the sample time must be >= 0");
-}
-
-Eigen::MatrixXcd frequency_response(const StateSpace& s, double w_rad_s) {
-  require(std::isfinite(w_rad_s) && w_rad_s >= 0.0, "the frequency must be finite and >= 0");
-  const std::complex<double> point =
-      s.discrete() ? std::polar(1.0, w_rad_s * s.sample_time_s) : std::complex<double>(0.0, w_rad_s);
-  const Index n = s.states();
-  if (n == 0) return s.D.cast<std::complex<double>>();
-  Eigen::MatrixXcd M = -s.A.cast<std::complex<double>>();
-  M.diagonal().array() += point;
-  const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(M);
-  // A singular (sI - A) means w hits a pole; reciprocal condition below eps is that, numerically.
-  if (!(lu.rcond() > 1e-14)) {
-    char w[32];
-    std::snprintf(w, sizeof w, "%.6g", w_rad_s);
-    require(false, std::string("the frequency ") + w + " rad/s is a pole of the system");
-  }
-  return s.C.cast<std::complex<double>>() * lu.solve(s.B.cast<std::complex<double>>()) +
-         s.D.cast<std::complex<double>>();
 }
 
 StateSpace series(const StateSpace& first, const StateSpace& second) {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "srpctl/analysis/frequency_response.hpp"
+#include "srpctl/analysis/margins.hpp"
 #include "srpctl/analysis/state_space.hpp"
 #include "srpctl/control/errors.hpp"
 
@@ -36,16 +38,20 @@ LoopReport analyse(const std::string& method, const StateSpace& loop) {
   r.sample_time_s = loop.sample_time_s;
   const auto cl = eigenvalues(analysis::closed_loop_matrix(loop));
   r.modes = loop.discrete() ? analysis::discrete_modes(cl, loop.sample_time_s) : analysis::continuous_modes(cl);
+  // One reduction of the loop, its response on each grid once (frequency_response.hpp).
+  const analysis::FrequencyResponse response(loop);
   const analysis::FrequencyGrid grid = analysis::default_grid(loop);
-  r.channels = analysis::channel_margins(loop, grid);
-  r.balanced = analysis::disk_margin(loop, 0.0, grid);
-  r.return_difference = analysis::disk_margin(loop, 1.0, grid);
-  const analysis::FrequencyGrid data{grid.w_min_rad_s, grid.w_max_rad_s, kDataPointsPerDecade};
-  r.sigma = analysis::sensitivity_singular_values(loop, data);
+  const analysis::LoopSamples samples = analysis::sample(response, grid);
+  r.channels = analysis::channel_margins(response, samples);
+  r.balanced = analysis::disk_margin(response, 0.0, samples);
+  r.return_difference = analysis::disk_margin(response, 1.0, samples);
+  const analysis::LoopSamples data =
+      analysis::sample(response, {grid.w_min_rad_s, grid.w_max_rad_s, kDataPointsPerDecade});
+  r.sigma = analysis::sensitivity_singular_values(data);
   r.w_rad_s = r.sigma.w_rad_s;
   for (int ch = 0; ch < static_cast<int>(loop.inputs()); ++ch) {
     std::vector<std::complex<double>> curve;
-    for (double w : r.w_rad_s) curve.push_back(analysis::channel_loop(loop, ch, w));
+    for (const Eigen::MatrixXcd& L : data.L) curve.push_back(analysis::channel_loop(L, ch));
     r.nyquist.push_back(std::move(curve));
   }
   return r;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <complex>
 
+#include "srpctl/analysis/frequency_response.hpp"
 #include "srpctl/analysis/margins.hpp"
 #include "srpctl/analysis/modes.hpp"
 #include "srpctl/analysis/state_space.hpp"

@@ -30,6 +30,7 @@
 #include <optional>
 #include <vector>
 
+#include "srpctl/analysis/frequency_response.hpp"
 #include "srpctl/analysis/state_space.hpp"
 
 namespace srpctl::analysis {
@@ -70,19 +71,31 @@ struct SingularValueCurves {
   std::vector<Eigen::VectorXd> complementary_sensitivity;  // sigma_i(T(jw)), descending
 };
 
-/// The scalar loop of one channel with all others closed (header comment), at w.
+/// A loop's response L at the points of a grid that are not poles of the loop: computed once, and shared
+/// by the margins and curves below. control::InvalidInputError when fewer than two points remain.
+struct LoopSamples {
+  std::vector<double> w_rad_s;
+  std::vector<Eigen::MatrixXcd> L;
+};
+LoopSamples sample(const FrequencyResponse& loop, const FrequencyGrid& grid);
+
+/// The scalar loop of one channel with all others closed (header comment), from L at one point, or at w.
+std::complex<double> channel_loop(const Eigen::MatrixXcd& L, int channel);
 std::complex<double> channel_loop(const StateSpace& loop, int channel, double w_rad_s);
 
-/// Classical margins of every channel.
+/// Classical margins of every channel: on the samples, refined with the loop's response between them.
+std::vector<ChannelMargins> channel_margins(const FrequencyResponse& loop, const LoopSamples& samples);
 std::vector<ChannelMargins> channel_margins(const StateSpace& loop, const FrequencyGrid& grid);
 
-/// Multivariable disk margin of skew sigma (0: balanced, 1: return difference) over the grid.
+/// Multivariable disk margin of skew sigma (0: balanced, 1: return difference) over the samples.
 /// Precondition: the closed loop (I + L) is stable; an unstable closed loop gives alpha = 0.
+DiskMargin disk_margin(const FrequencyResponse& loop, double sigma, const LoopSamples& samples);
 DiskMargin disk_margin(const StateSpace& loop, double sigma, const FrequencyGrid& grid);
 
 /// Gains and phase tolerated by a disk of size alpha and skew sigma (Seiler et al., eq. 13).
 DiskMargin disk_from_alpha(double alpha, double sigma);
 
+SingularValueCurves sensitivity_singular_values(const LoopSamples& samples);
 SingularValueCurves sensitivity_singular_values(const StateSpace& loop, const FrequencyGrid& grid);
 
 /// The state matrix of the loop closed with unit negative feedback (u_in = u_out):

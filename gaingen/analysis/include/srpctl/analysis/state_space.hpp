@@ -1,9 +1,9 @@
-// Linear time-invariant systems for the loop analysis of a design (issue 7): frequency responses, the loop
-// broken at the plant input for state feedback and for observer-based feedback, disturbance step responses.
+// Linear time-invariant systems for the loop analysis of a design: the loop broken at the plant input for
+// state feedback and for observer-based feedback, disturbance step responses.
 //
 //   continuous (sample_time_s = 0):  x' = A x + B u,   y = C x + D u,   H(s) = C (sI - A)^-1 B + D
 //   discrete   (sample_time_s = T):  x+ = A x + B u,   y = C x + D u,   H(z) = C (zI - A)^-1 B + D
-// A frequency w [rad/s] is evaluated at s = jw or z = exp(jwT).
+// A frequency w [rad/s] is evaluated at s = jw or z = exp(jwT) (frequency_response.hpp).
 //
 // Loops are broken at the plant input (Doyle & Stein 1981): a signal u_in enters the plant, the controller
 // answers u_out = -L u_in, so that closing the loop (u_in = u_out) is the feedback the firmware flies and
@@ -36,10 +36,6 @@ struct StateSpace {
 
 /// Checks the shapes (A square, B, C, D conforming) and finiteness; throws control::InvalidInputError.
 void validate(const StateSpace& system);
-
-/// H(jw) or H(exp(jwT)), w [rad/s] >= 0. Precondition: the point is not an eigenvalue of A (else
-/// control::InvalidInputError: the response is infinite there).
-Eigen::MatrixXcd frequency_response(const StateSpace& system, double w_rad_s);
 
 /// first, then second: y = second(first(u)). Both continuous or both discrete with one sample time.
 StateSpace series(const StateSpace& first, const StateSpace& second);

@@ -1,0 +1,66 @@
+#include "srpctl/analysis/frequency_response.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "srpctl/control/errors.hpp"
+
+namespace srpctl::analysis {
+namespace {
+
+using Eigen::Index;
+using cd = std::complex<double>;
+
+// |re| + |im|: as cheap as a comparison needs, within a factor sqrt(2) of |z|.
+double abs1(cd z) { return std::abs(z.real()) + std::abs(z.imag()); }
+
+}  // namespace
+
+FrequencyResponse::FrequencyResponse(const StateSpace& system)
+    : system_(system),
+      A_(-system.A.cast<cd>()),
+      B_(system.B.cast<cd>()),
+      C_(system.C.cast<cd>()),
+      D_(system.D.cast<cd>()) {
+  validate(system_);
+}
+
+std::optional<Eigen::MatrixXcd> FrequencyResponse::try_at(double w_rad_s) const {
+  if (!(std::isfinite(w_rad_s) && w_rad_s >= 0.0))
+    throw control::InvalidInputError("analysis: the frequency must be finite and >= 0");
+  const Index n = A_.rows();
+  if (n == 0) return D_;
+  const cd point = system_.discrete() ? std::polar(1.0, w_rad_s * system_.sample_time_s) : cd(0.0, w_rad_s);
+  Eigen::MatrixXcd M = A_;
+  M.diagonal().array() += point;
+  double norm1 = 0.0;
+  for (Index c = 0; c < n; ++c) {
+    double column = 0.0;
+    for (Index r = 0; r < n; ++r) column += abs1(M(r, c));
+    norm1 = std::max(norm1, column);
+  }
+  const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(M);
+  for (Index k = 0; k < n; ++k)
+    if (!(abs1(lu.matrixLU()(k, k)) > 1e-14 * norm1)) return std::nullopt;
+  Eigen::MatrixXcd out = C_ * lu.solve(B_) + D_;
+  if (!out.allFinite()) return std::nullopt;
+  return out;
+}
+
+Eigen::MatrixXcd FrequencyResponse::at(double w_rad_s) const {
+  std::optional<Eigen::MatrixXcd> h = try_at(w_rad_s);
+  if (!h) {
+    char w[32];
+    std::snprintf(w, sizeof w, "%.6g", w_rad_s);
+    throw control::InvalidInputError(std::string("analysis: the frequency ") + w + " rad/s is a pole of the system");
+  }
+  return *std::move(h);
+}
+
+Eigen::MatrixXcd frequency_response(const StateSpace& system, double w_rad_s) {
+  return FrequencyResponse(system).at(w_rad_s);
+}
+
+}  // namespace srpctl::analysis
