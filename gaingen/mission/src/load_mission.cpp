@@ -30,11 +30,19 @@ std::string read_mission_file(const std::filesystem::path& file) {
   }
   std::ifstream in(file, std::ios::binary);
   if (!in) fail("cannot open for reading; expected a readable TOML mission file");
-  // Read at most one byte more than the limit: the file may have grown since file_size.
-  std::string bytes(static_cast<std::size_t>(kMaxMissionFileBytes) + 1, '\0');
+  // The file may have grown since file_size: read one byte more than it had, and only when that byte
+  // arrives the rest, up to one byte more than the limit. (A buffer of the limit's size for every file
+  // cost a 1 MiB zero-fill and its page faults per run.)
+  std::string bytes(static_cast<std::size_t>(size) + 1, '\0');
   in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  auto got = static_cast<std::size_t>(in.gcount());
+  if (got == bytes.size() && !in.bad()) {
+    bytes.resize(static_cast<std::size_t>(kMaxMissionFileBytes) + 1);
+    in.read(bytes.data() + got, static_cast<std::streamsize>(bytes.size() - got));
+    got += static_cast<std::size_t>(in.gcount());
+  }
   if (in.bad()) fail("read failed; expected a readable TOML mission file");
-  bytes.resize(static_cast<std::size_t>(in.gcount()));
+  bytes.resize(got);
   if (bytes.size() > kMaxMissionFileBytes) {
     fail("grew above " + std::to_string(kMaxMissionFileBytes) +
          " bytes while being read; expected a mission file of at most that size");
