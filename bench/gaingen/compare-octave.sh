@@ -3,7 +3,7 @@
 # doing the same design on the paper mission with controller.design = "hinf" (c2d, lqr, dlqr, place of the
 # disturbance observer, H-infinity gamma_min bisection in continuous and discrete time; gaingen also
 # quantizes and writes gains.hpp and design.json). Both run REPS times, interleaved, in one invocation;
-# prints the median wall time of each and their ratio. Also times `gaingen design missions/paper.toml`
+# prints the minimum, median and maximum wall time of each and their ratios. Also times `gaingen design missions/paper.toml`
 # (the shipped LQR design, no H-infinity) for reference.
 #   bench/gaingen/compare-octave.sh [BUILD_DIR] [REPS]
 set -euo pipefail
@@ -29,7 +29,8 @@ time_ms() {
   t1=$(now_ns)
   echo $(( (t1 - t0) / 1000 ))
 }
-median() { sort -n | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
+# spread: "min median max" of the numbers on stdin.
+spread() { sort -n | awk '{ v[NR] = $1 } END { m = (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2; print v[1], m, v[NR] }'; }
 
 : > "$work/gaingen_hinf"; : > "$work/gaingen_lqr"; : > "$work/octave"
 for ((i = 0; i < reps; ++i)); do
@@ -37,14 +38,14 @@ for ((i = 0; i < reps; ++i)); do
   time_ms "$gaingen" design "$root/missions/paper.toml" --out "$work/out-lqr" --quiet >> "$work/gaingen_lqr"
   time_ms octave-cli --no-gui --norc "$here/paper_design.m" >> "$work/octave"
 done
-g=$(median < "$work/gaingen_hinf")
-l=$(median < "$work/gaingen_lqr")
-o=$(median < "$work/octave")
-echo "=== gaingen vs Octave, paper mission, whole process, median of $reps interleaved runs (wall time)"
-awk -v g="$g" -v l="$l" -v o="$o" 'BEGIN {
-  printf "gaingen design (hinf: c2d, lqr, dlqr, place, H-inf bisection x2, q31, emit)  %9.1f ms\n", g / 1000
-  printf "octave-cli bench/gaingen/paper_design.m (same design, no emission)         %9.1f ms\n", o / 1000
-  printf "ratio octave / gaingen                                                      %9.1f\n", o / g
-  printf "gaingen design missions/paper.toml (lqr, no H-inf)                           %9.1f ms\n", l / 1000
+read -r g_min g g_max <<< "$(spread < "$work/gaingen_hinf")"
+read -r l_min l l_max <<< "$(spread < "$work/gaingen_lqr")"
+read -r o_min o o_max <<< "$(spread < "$work/octave")"
+echo "=== gaingen vs Octave, paper mission, whole process, $reps interleaved runs (wall time: min / median / max)"
+awk -v g0="$g_min" -v g="$g" -v g1="$g_max" -v l0="$l_min" -v l="$l" -v l1="$l_max" -v o0="$o_min" -v o="$o" -v o1="$o_max" 'BEGIN {
+  printf "gaingen design (hinf: c2d, lqr, dlqr, place, H-inf bisection x2, q31, emit)  %7.1f / %7.1f / %7.1f ms\n", g0 / 1000, g / 1000, g1 / 1000
+  printf "octave-cli bench/gaingen/paper_design.m (same design, no emission)         %7.1f / %7.1f / %7.1f ms\n", o0 / 1000, o / 1000, o1 / 1000
+  printf "ratio octave / gaingen: of the medians %.1f, of the minima %.1f (goal: at least 10)\n", o / g, o0 / g0
+  printf "gaingen design missions/paper.toml (lqr, no H-inf)                           %7.1f / %7.1f / %7.1f ms\n", l0 / 1000, l / 1000, l1 / 1000
 }'
 grep -o 'gamma_min continuous [0-9.e+-]* discrete [0-9.e+-]*' "$work/last" | sed 's/^/octave: /' || true
