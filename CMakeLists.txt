@@ -12,12 +12,14 @@ option(SRPCTL_REQUIRE_FP_CONTRACT_OFF "Refuse to configure without -ffp-contract
 
 # ccache when installed (toolchains/install-debian-packages.sh installs it), for host and cross compilers
 # alike. Its cache is ccache's own (~/.cache/ccache, outside the clone); base_dir is the source tree, so
-# that clones in other folders of one machine hit each other's entries. SRPCTL_CCACHE=OFF turns it off.
+# that clones in other folders of one machine hit each other's entries. Without sloppiness pch_defines and
+# time_macros, ccache refuses every source compiled with a precompiled header (the tests' shared one) as
+# uncacheable. SRPCTL_CCACHE=OFF turns it off.
 find_program(SRPCTL_CCACHE ccache)
 if(SRPCTL_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   foreach(lang C CXX)
     set(CMAKE_${lang}_COMPILER_LAUNCHER "${CMAKE_COMMAND}" -E env "CCACHE_BASEDIR=${CMAKE_CURRENT_SOURCE_DIR}"
-                                        "${SRPCTL_CCACHE}")
+                                        "CCACHE_SLOPPINESS=pch_defines,time_macros" "${SRPCTL_CCACHE}")
   endforeach()
 endif()
 
