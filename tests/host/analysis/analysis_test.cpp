@@ -320,6 +320,27 @@ TEST_CASE("grid points on an undamped open-loop mode are stepped over", "[analys
   CHECK(*m[0].gain_crossover_rad_s == Approx((1.0 + std::sqrt(5.0)) / 2.0).epsilon(1e-10));
 }
 
+TEST_CASE("a loop sampled once on a grid gives the point-wise responses, and skips only the pole", "[analysis]") {
+  // The oscillator of the test above (poles +-j), its grid through the pole: every sample is the response
+  // frequency_response gives at that point, bit for bit, and only w = 1 rad/s is missing.
+  MatrixXd A(2, 2), B(2, 1), K(1, 2);
+  A << 0, 1, -1, 0;
+  B << 0, 1;
+  K << 0.5, 1;
+  const an::FrequencyResponse response(an::state_feedback_loop(A, B, K));
+  const an::FrequencyGrid grid{0.1, 10.0, 50};
+  const an::LoopSamples samples = an::sample(response, grid);
+  REQUIRE(samples.w_rad_s.size() + 1 == grid.points().size());
+  CHECK(std::find(samples.w_rad_s.begin(), samples.w_rad_s.end(), 1.0) == samples.w_rad_s.end());
+  CHECK_FALSE(response.try_at(1.0).has_value());
+  for (std::size_t k = 0; k < samples.w_rad_s.size(); ++k) {
+    const double w = samples.w_rad_s[k];
+    CHECK(samples.L[k] == an::frequency_response(response.system(), w));
+    // L(jw) = K (jwI - A)^-1 B = (0.5 + jw) / (1 - w^2) for this loop.
+    CHECK(std::abs(samples.L[k](0, 0) - cd(0.5, w) / (1.0 - w * w)) <= 1e-14 * std::abs(samples.L[k](0, 0)));
+  }
+}
+
 TEST_CASE("an unstable closed loop has no disk margin", "[analysis][errors]") {
   // L = -2/(s+1): u_in = u_out closes to s + 1 - 2 = s - 1, unstable.
   const StateSpace loop{MatrixXd::Constant(1, 1, -1.0), MatrixXd::Ones(1, 1), MatrixXd::Constant(1, 1, -2.0),
