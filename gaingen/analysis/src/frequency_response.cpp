@@ -13,8 +13,57 @@ namespace {
 using Eigen::Index;
 using cd = std::complex<double>;
 
-// |re| + |im|: as cheap as a comparison needs, within a factor sqrt(2) of |z|.
+// |re| + |im|: as cheap as a comparison needs, within a factor sqrt(2) of |z| (LAPACK's cabs1).
 double abs1(cd z) { return std::abs(z.real()) + std::abs(z.imag()); }
+
+// 1 / z by Smith's algorithm: no overflow for any finite nonzero z, and no call to the C runtime's
+// general complex division (which also handles infinities, at several times the cost).
+cd reciprocal(cd z) {
+  const double a = z.real(), b = z.imag();
+  if (std::abs(a) >= std::abs(b)) {
+    const double r = b / a, d = a + b * r;
+    return {1.0 / d, -r / d};
+  }
+  const double r = a / b, d = a * r + b;
+  return {r / d, -1.0 / d};
+}
+
+// Solves M X = X in place by Gaussian elimination with partial pivoting (the largest |re| + |im| in the
+// column leads, as LAPACK's zgetf2 picks it), M overwritten. False when a pivot is at most `tiny`: M is
+// singular to working precision. Eigen's PartialPivLU does the same arithmetic, but for these sizes
+// (n <= 12) its blocking, heap temporaries and |z| by hypot cost more than the elimination itself.
+bool solve_in_place(Eigen::MatrixXcd& M, Eigen::MatrixXcd& X, double tiny) {
+  const Index n = M.rows(), m = X.cols();
+  for (Index k = 0; k < n; ++k) {
+    Index p = k;
+    for (Index i = k + 1; i < n; ++i)
+      if (abs1(M(i, k)) > abs1(M(p, k))) p = i;
+    if (!(abs1(M(p, k)) > tiny)) return false;
+    if (p != k) {
+      M.row(k).swap(M.row(p));
+      X.row(k).swap(X.row(p));
+    }
+    const cd inverse = reciprocal(M(k, k));
+    for (Index i = k + 1; i < n; ++i) M(i, k) *= inverse;
+    for (Index j = k + 1; j < n; ++j) {
+      const cd u = M(k, j);
+      for (Index i = k + 1; i < n; ++i) M(i, j) -= M(i, k) * u;
+    }
+    for (Index j = 0; j < m; ++j) {
+      const cd x = X(k, j);
+      for (Index i = k + 1; i < n; ++i) X(i, j) -= M(i, k) * x;
+    }
+    M(k, k) = inverse;  // the back substitution multiplies by it
+  }
+  for (Index j = 0; j < m; ++j) {
+    for (Index k = n - 1; k >= 0; --k) {
+      const cd x = X(k, j) * M(k, k);
+      X(k, j) = x;
+      for (Index i = 0; i < k; ++i) X(i, j) -= M(i, k) * x;
+    }
+  }
+  return true;
+}
 
 }  // namespace
 
@@ -41,10 +90,9 @@ std::optional<Eigen::MatrixXcd> FrequencyResponse::try_at(double w_rad_s) const 
     for (Index r = 0; r < n; ++r) column += abs1(M(r, c));
     norm1 = std::max(norm1, column);
   }
-  const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(M);
-  for (Index k = 0; k < n; ++k)
-    if (!(abs1(lu.matrixLU()(k, k)) > 1e-14 * norm1)) return std::nullopt;
-  Eigen::MatrixXcd out = C_ * lu.solve(B_) + D_;
+  Eigen::MatrixXcd X = B_;
+  if (!solve_in_place(M, X, 1e-14 * norm1)) return std::nullopt;
+  Eigen::MatrixXcd out = C_ * X + D_;
   if (!out.allFinite()) return std::nullopt;
   return out;
 }
