@@ -28,6 +28,13 @@ cd reciprocal(cd z) {
   return {r / d, -1.0 / d};
 }
 
+// acc - a b, written out: the same bits as std::complex's product when nothing is infinite or NaN (GCC
+// forms ac - bd and ad + bc, then checks for NaN to call __muldc3); without that check in the inner loops.
+inline cd minus_product(cd acc, cd a, cd b) {
+  return {acc.real() - (a.real() * b.real() - a.imag() * b.imag()),
+          acc.imag() - (a.real() * b.imag() + a.imag() * b.real())};
+}
+
 // Solves M X = X in place by Gaussian elimination with partial pivoting (the largest |re| + |im| in the
 // column leads, as LAPACK's zgetf2 picks it), M overwritten. False when a pivot is at most `tiny`: M is
 // singular to working precision. Eigen's PartialPivLU does the same arithmetic, but for these sizes
@@ -47,11 +54,11 @@ bool solve_in_place(Eigen::MatrixXcd& M, Eigen::MatrixXcd& X, double tiny) {
     for (Index i = k + 1; i < n; ++i) M(i, k) *= inverse;
     for (Index j = k + 1; j < n; ++j) {
       const cd u = M(k, j);
-      for (Index i = k + 1; i < n; ++i) M(i, j) -= M(i, k) * u;
+      for (Index i = k + 1; i < n; ++i) M(i, j) = minus_product(M(i, j), M(i, k), u);
     }
     for (Index j = 0; j < m; ++j) {
       const cd x = X(k, j);
-      for (Index i = k + 1; i < n; ++i) X(i, j) -= M(i, k) * x;
+      for (Index i = k + 1; i < n; ++i) X(i, j) = minus_product(X(i, j), M(i, k), x);
     }
     M(k, k) = inverse;  // the back substitution multiplies by it
   }
@@ -59,7 +66,7 @@ bool solve_in_place(Eigen::MatrixXcd& M, Eigen::MatrixXcd& X, double tiny) {
     for (Index k = n - 1; k >= 0; --k) {
       const cd x = X(k, j) * M(k, k);
       X(k, j) = x;
-      for (Index i = 0; i < k; ++i) X(i, j) -= M(i, k) * x;
+      for (Index i = 0; i < k; ++i) X(i, j) = minus_product(X(i, j), M(i, k), x);
     }
   }
   return true;
@@ -68,11 +75,7 @@ bool solve_in_place(Eigen::MatrixXcd& M, Eigen::MatrixXcd& X, double tiny) {
 }  // namespace
 
 FrequencyResponse::FrequencyResponse(const StateSpace& system)
-    : system_(system),
-      A_(-system.A.cast<cd>()),
-      B_(system.B.cast<cd>()),
-      C_(system.C.cast<cd>()),
-      D_(system.D.cast<cd>()) {
+    : system_(system), A_(-system.A.cast<cd>()), B_(system.B.cast<cd>()), C_(system.C), D_(system.D.cast<cd>()) {
   validate(system_);
 }
 
@@ -92,7 +95,16 @@ std::optional<Eigen::MatrixXcd> FrequencyResponse::try_at(double w_rad_s) const 
   }
   Eigen::MatrixXcd X = B_;
   if (!solve_in_place(M, X, 1e-14 * norm1)) return std::nullopt;
-  Eigen::MatrixXcd out = C_ * X + D_;
+  // out = D + C X (real C: two real products per term), summed in index order.
+  Eigen::MatrixXcd out = D_;
+  for (Index j = 0; j < out.cols(); ++j)
+    for (Index k = 0; k < n; ++k) {
+      const cd x = X(k, j);
+      for (Index i = 0; i < out.rows(); ++i) {
+        const double c = C_(i, k);
+        out(i, j) += cd(c * x.real(), c * x.imag());
+      }
+    }
   if (!out.allFinite()) return std::nullopt;
   return out;
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <type_traits>
 
 #include "srpctl/control/errors.hpp"
 
@@ -64,9 +65,35 @@ double golden_max(const std::function<double(double)>& f, double lo, double hi, 
   return std::max(fc, fd);
 }
 
-double max_singular_value(const MatrixXcd& M) { return Eigen::JacobiSVD<MatrixXcd>(M).singularValues()(0); }
+// The m x m matrices of one point (L, S, the channel loops' systems) on the stack for up to four inputs
+// (the firmware's most, norm_limit.hpp), on the heap beyond: they are formed thousands of times a design.
+using SmallSquare = Eigen::Matrix<std::complex<double>, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, 4, 4>;
 
-MatrixXcd sensitivity(const MatrixXcd& L) { return (MatrixXcd::Identity(L.rows(), L.cols()) + L).inverse(); }
+// Calls f with L as a SmallSquare when it fits, else as a MatrixXcd: one template body for both.
+template <typename F>
+auto with_square(const MatrixXcd& L, F&& f) {
+  if (L.rows() <= 4 && L.cols() <= 4) return f(SmallSquare(L));
+  return f(L);
+}
+
+// sigma_max(M): for 1 x 1 and 2 x 2 from the eigenvalues of M^H M in closed form,
+//   sigma_max^2 = (t + sqrt(t^2 - 4 d)) / 2,  t = ||M||_F^2,  d = |det M|^2  (no cancellation: both terms
+// are >= 0), larger sizes by a Jacobi SVD.
+template <typename Square>
+double max_singular_value(const Square& M) {
+  if (M.rows() == 1 && M.cols() == 1) return std::abs(M(0, 0));
+  if (M.rows() == 2 && M.cols() == 2) {
+    const double t = M.squaredNorm();
+    const double d = std::norm(M(0, 0) * M(1, 1) - M(0, 1) * M(1, 0));
+    return std::sqrt(0.5 * (t + std::sqrt(std::max(0.0, t * t - 4.0 * d))));
+  }
+  return Eigen::JacobiSVD<Square>(M).singularValues()(0);
+}
+
+template <typename Square>
+Square sensitivity(const Square& L) {
+  return (Square::Identity(L.rows(), L.cols()) + L).inverse();
+}
 
 // Continuous equivalents |s| [rad/s] of the eigenvalues of M (a loop's open- or closed-loop matrix).
 void append_pole_frequencies(const StateSpace& loop, const MatrixXd& M, std::vector<double>* out) {
@@ -133,10 +160,14 @@ std::complex<double> channel_loop(const MatrixXcd& L, int channel) {
   const Index m = L.rows();
   if (L.cols() != m || channel < 0 || channel >= m)
     throw control::InvalidInputError("analysis: channel_loop needs a square loop and a channel in range");
-  MatrixXcd E = MatrixXcd::Identity(m, m);
-  E(channel, channel) = 0.0;
-  const MatrixXcd closed_others = (MatrixXcd::Identity(m, m) + L * E).partialPivLu().solve(L);
-  return closed_others(channel, channel);
+  return with_square(L, [&](const auto& Ls) {
+    using Square = std::decay_t<decltype(Ls)>;
+    // (I + L E) has the columns of I + L but column `channel` of I: L E is L with that column zeroed.
+    Square I_plus_LE = Square::Identity(m, m) + Ls;
+    I_plus_LE.col(channel) = Square::Identity(m, m).col(channel);
+    const Square closed_others = I_plus_LE.partialPivLu().solve(Ls);
+    return closed_others(channel, channel);
+  });
 }
 
 std::complex<double> channel_loop(const StateSpace& loop, int channel, double w) {
@@ -225,8 +256,13 @@ DiskMargin disk_from_alpha(double alpha, double sigma) {
 DiskMargin disk_margin(const FrequencyResponse& loop, double sigma, const LoopSamples& samples) {
   if (!closed_loop_stable(loop.system())) return disk_from_alpha(0.0, sigma);
   const Index m = loop.system().inputs();
-  const MatrixXcd shift = MatrixXcd::Identity(m, m) * (0.5 * (sigma - 1.0));
-  const auto peak_of = [&](const MatrixXcd& L) { return max_singular_value(sensitivity(L) + shift); };
+  const double shift = 0.5 * (sigma - 1.0);
+  const auto peak_of = [&](const MatrixXcd& L) {
+    return with_square(L, [&](const auto& Ls) {
+      using Square = std::decay_t<decltype(Ls)>;
+      return max_singular_value(Square(sensitivity(Ls) + shift * Square::Identity(m, m)));
+    });
+  };
   const std::vector<double>& w = samples.w_rad_s;
   std::size_t best = 0;
   std::vector<double> v(w.size());
@@ -252,7 +288,7 @@ SingularValueCurves sensitivity_singular_values(const LoopSamples& samples) {
   SingularValueCurves out;
   out.w_rad_s = samples.w_rad_s;
   for (const MatrixXcd& L : samples.L) {
-    const MatrixXcd S = sensitivity(L);
+    const MatrixXcd S = sensitivity(L);  // the curves: every singular value, by a Jacobi SVD
     const MatrixXcd T = MatrixXcd::Identity(S.rows(), S.cols()) - S;
     out.sensitivity.push_back(Eigen::JacobiSVD<MatrixXcd>(S).singularValues());
     out.complementary_sensitivity.push_back(Eigen::JacobiSVD<MatrixXcd>(T).singularValues());

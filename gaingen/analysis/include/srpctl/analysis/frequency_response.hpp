@@ -39,7 +39,9 @@ class FrequencyResponse {
  private:
   StateSpace system_;
   Eigen::MatrixXcd A_;  // -A: pI - A is A_ with p added on the diagonal
-  Eigen::MatrixXcd B_, C_, D_;
+  Eigen::MatrixXcd B_;
+  Eigen::MatrixXd C_;
+  Eigen::MatrixXcd D_;
 };
 
 /// H(jw) or H(exp(jwT)) at one point: FrequencyResponse(system).at(w_rad_s).
