@@ -7,6 +7,7 @@
 #include <limits>
 #include <type_traits>
 
+#include "complex_solve.hpp"
 #include "srpctl/control/errors.hpp"
 
 namespace srpctl::analysis {
@@ -90,9 +91,14 @@ double max_singular_value(const Square& M) {
   return Eigen::JacobiSVD<Square>(M).singularValues()(0);
 }
 
+// S = (I + L)^-1. A singular I + L (the closed loop has a pole on the axis at this point) gives an
+// infinite S: the disk margin is 0 there.
 template <typename Square>
 Square sensitivity(const Square& L) {
-  return (Square::Identity(L.rows(), L.cols()) + L).inverse();
+  Square M = Square::Identity(L.rows(), L.cols()) + L;
+  Square S = Square::Identity(L.rows(), L.cols());
+  if (!detail::solve_in_place(M, S, 0.0)) S.setConstant(std::numeric_limits<double>::infinity());
+  return S;
 }
 
 // Continuous equivalents |s| [rad/s] of the eigenvalues of M (a loop's open- or closed-loop matrix).
@@ -165,8 +171,9 @@ std::complex<double> channel_loop(const MatrixXcd& L, int channel) {
     // (I + L E) has the columns of I + L but column `channel` of I: L E is L with that column zeroed.
     Square I_plus_LE = Square::Identity(m, m) + Ls;
     I_plus_LE.col(channel) = Square::Identity(m, m).col(channel);
-    const Square closed_others = I_plus_LE.partialPivLu().solve(Ls);
-    return closed_others(channel, channel);
+    Square closed_others = Ls.col(channel);  // only column `channel` of (I + L E)^-1 L is needed
+    if (!detail::solve_in_place(I_plus_LE, closed_others, 0.0)) return std::complex<double>(kInf, 0.0);
+    return closed_others(channel, 0);
   });
 }
 
@@ -289,7 +296,9 @@ SingularValueCurves sensitivity_singular_values(const LoopSamples& samples) {
   out.w_rad_s = samples.w_rad_s;
   for (const MatrixXcd& L : samples.L) {
     const MatrixXcd S = sensitivity(L);  // the curves: every singular value, by a Jacobi SVD
-    const MatrixXcd T = MatrixXcd::Identity(S.rows(), S.cols()) - S;
+    // T = L (I + L)^-1 = L S, not I - S: where |L| is small (above the bandwidth) I - S cancels, and its
+    // relative error grows as eps / |T| (1e-10 at |T| = 1e-6).
+    const MatrixXcd T = L * S;
     out.sensitivity.push_back(Eigen::JacobiSVD<MatrixXcd>(S).singularValues());
     out.complementary_sensitivity.push_back(Eigen::JacobiSVD<MatrixXcd>(T).singularValues());
   }
