@@ -1,35 +1,44 @@
 // CSV, metrics.json and the summary table (output.hpp).
 #include "srpctl/hostsim/output.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <stdexcept>
 
 #include "run_metrics.hpp"
 
 namespace srpctl::hostsim {
 
-void append_number(std::string& out, double v) {
+namespace {
+
+// The longest shortest-round-trip double std::to_chars writes ("-2.2250738585072014e-308") and the longest
+// unsigned (4294967295) fit in this: a CSV row of C fields needs at most C * (kMaxField + 1) characters.
+constexpr std::size_t kMaxField = 24;
+
+// Writes v at p (at most kMaxField characters), returns the end: the CSVs' number format.
+char* put(char* p, double v) {
   if (std::isnan(v)) {
-    out += "nan";
-    return;
+    std::memcpy(p, "nan", 3);
+    return p + 3;
   }
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  out.append(buf, r.ptr);
+  return std::to_chars(p, p + kMaxField, v).ptr;
+}
+
+char* put(char* p, unsigned v) { return std::to_chars(p, p + kMaxField, v).ptr; }
+
+}  // namespace
+
+void append_number(std::string& out, double v) {
+  char buf[kMaxField];
+  out.append(buf, put(buf, v));
 }
 
 namespace {
-
-void put(std::string& out, double v) { append_number(out, v); }
-
-void put(std::string& out, unsigned v) {
-  char buf[16];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  out.append(buf, r.ptr);
-}
 
 std::vector<std::string> state_names(const Scenario& s, const std::string& prefix_pos, const std::string& hat) {
   std::vector<std::string> names;
@@ -55,7 +64,7 @@ std::vector<std::string> axis_names(const Scenario& s, Eigen::Index count, const
 
 }  // namespace
 
-std::string trace_csv(const Scenario& s, const MethodResult& r) {
+std::string trace_csv(const Scenario& s, const MethodResult& r, long every) {
   const Trace& tr = r.trace;
   std::vector<std::string> cols{"t_s"};
   for (const auto& c : state_names(s, "", "")) cols.push_back(c);
@@ -75,40 +84,55 @@ std::string trace_csv(const Scenario& s, const MethodResult& r) {
   const char* ref_axes[] = {"ref_x_m", "ref_y_m", "ref_z_m"};
   if (s.physical)
     for (int i = 0; i < s.dimension; ++i) cols.emplace_back(ref_axes[i]);
-  std::string out;
-  out.reserve(static_cast<std::size_t>(tr.rows) * cols.size() * 12);
+  std::string header;
   for (std::size_t i = 0; i < cols.size(); ++i) {
-    if (i != 0) out += ',';
-    out += cols[i];
+    if (i != 0) header += ',';
+    header += cols[i];
   }
-  out += '\n';
-  const auto group = [&](const std::vector<double>& v, Eigen::Index width, long k) {
-    for (Eigen::Index i = 0; i < width; ++i) {
-      out += ',';
-      put(out, v[static_cast<std::size_t>(k * width + i)]);
-    }
-  };
-  for (long k = 0; k < tr.rows; ++k) {
+  header += '\n';
+  if (every < 1) throw std::invalid_argument("trace_csv: every must be >= 1, not " + std::to_string(every));
+  // Rows k = 0, step, 2 step, ... and the last one (a step beyond the rows writes the same as one of rows,
+  // and k + step cannot overflow).
+  const long step = std::min(every, std::max(tr.rows, 1L));
+  const long last = tr.rows - 1;
+  const long written = tr.rows == 0 ? 0 : last / step + 1 + (last % step != 0 ? 1 : 0);
+  const auto next = [&](long k) { return k < last && k + step > last ? last : k + step; };
+  // Each row is formatted into `row` and appended whole to a string sized for the longest rows: no
+  // reallocation and one append per row (the CSVs are most of hostsim run's time).
+  const std::size_t row_capacity = cols.size() * (kMaxField + 1);
+  std::string out;
+  out.reserve(header.size() + static_cast<std::size_t>(written) * row_capacity);
+  out += header;
+  std::vector<char> row(row_capacity);
+  for (long k = 0; k < tr.rows; k = next(k)) {
     const auto ku = static_cast<std::size_t>(k);
-    put(out, tr.t[ku]);
-    group(tr.x, tr.n, k);
-    group(tr.z, tr.nz, k);
-    group(tr.command, tr.nu, k);
-    group(tr.u, tr.nu, k);
-    group(tr.y, tr.ny, k);
+    char* p = row.data();
+    const auto group = [&](const std::vector<double>& v, Eigen::Index width) {
+      for (Eigen::Index i = 0; i < width; ++i) {
+        *p++ = ',';
+        p = put(p, v[static_cast<std::size_t>(k * width + i)]);
+      }
+    };
+    p = put(p, tr.t[ku]);
+    group(tr.x, tr.n);
+    group(tr.z, tr.nz);
+    group(tr.command, tr.nu);
+    group(tr.u, tr.nu);
+    group(tr.y, tr.ny);
     for (const unsigned v : {unsigned{tr.valid[ku]}, unsigned{tr.used[ku]}, unsigned{tr.rejection[ku]},
                              unsigned{tr.degraded[ku]}, unsigned{tr.saturated[ku]}}) {
-      out += ',';
-      put(out, v);
+      *p++ = ',';
+      p = put(p, v);
     }
     if (s.physical) {
       const astro::CartesianState ref = reference_at(s, tr.t[ku]);
       for (int i = 0; i < s.dimension; ++i) {
-        out += ',';
-        put(out, ref.r_N(i));
+        *p++ = ',';
+        p = put(p, ref.r_N(i));
       }
     }
-    out += '\n';
+    *p++ = '\n';
+    out.append(row.data(), p);
   }
   return out;
 }

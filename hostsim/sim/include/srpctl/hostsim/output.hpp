@@ -21,7 +21,9 @@ namespace srpctl::hostsim {
 /// Appends v in shortest round-trip form (std::to_chars; "nan" for NaN): the CSVs' number format.
 void append_number(std::string& out, double v);
 
-std::string trace_csv(const Scenario& s, const MethodResult& r);
+/// The CSV of a trace: the header, then rows k = 0, every, 2 every, ... and always the last one (every = 1:
+/// every row). Throws std::invalid_argument for every < 1.
+std::string trace_csv(const Scenario& s, const MethodResult& r, long every = 1);
 
 struct Unavailable {
   Method method;
