@@ -96,6 +96,21 @@ std::string headers_digest(const fs::path& include) {
   return gaingen::sha256_hex(all);
 }
 
+// The firmware headers and their digest. They do not change under a running hostsim, so they are read
+// once per process, not once per method (or per Monte Carlo worker).
+struct FirmwareHeaders {
+  fs::path include;
+  std::string digest;
+};
+
+const FirmwareHeaders& firmware_headers() {
+  static const FirmwareHeaders headers = [] {
+    const fs::path include = firmware_include_dir();
+    return FirmwareHeaders{include, headers_digest(include)};
+  }();
+  return headers;
+}
+
 // Runs argv, its output into `log`; the exit status (or -1 if it could not start).
 int run(const std::vector<std::string>& argv, const fs::path& log) {
   posix_spawn_file_actions_t actions;
@@ -205,12 +220,13 @@ std::shared_ptr<const FirmwareModule> compile_module(const gaingen::EmitInput& d
   const std::string hpp = gaingen::emit_header(in);
   const std::string h = gaingen::emit_c_header(in);
   const std::string cpp = gaingen::emit_c_source(in);
-  const fs::path include = firmware_include_dir();
+  const FirmwareHeaders& headers = firmware_headers();
+  const fs::path& include = headers.include;
   const std::string cxx = compiler();
   std::string flags;
   for (const std::string& f : kFlags) flags += f + " ";
   const std::string key = gaingen::sha256_hex("srpctl sil module 1\n" + cxx + "\n" + SRPCTL_HOST_CXX_ID + "\n" + flags +
-                                              "\n" + headers_digest(include) + "\n" + gaingen::sha256_hex(hpp) + "\n" +
+                                              "\n" + headers.digest + "\n" + gaingen::sha256_hex(hpp) + "\n" +
                                               gaingen::sha256_hex(h) + "\n" + gaingen::sha256_hex(cpp));
   const fs::path root = cache_dir() / "sil";
   const fs::path entry = root / key;
