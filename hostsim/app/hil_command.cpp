@@ -167,7 +167,7 @@ int hil_command(const HilCliOptions& o) {
     nlohmann::ordered_json metrics = nlohmann::ordered_json::parse(hs::metrics_json(scenario, {hil.result}, {}));
     metrics["link"] = nlohmann::ordered_json::parse(hs::link_json(hil.link));
     metrics["sil"] = difference.empty() ? nlohmann::ordered_json("identical") : nlohmann::ordered_json(difference);
-    std::vector<std::pair<std::string, std::string>> files;
+    hs::OutputFiles files;
     files.emplace_back(std::string(hs::to_string(method)) + ".csv", hs::trace_csv(scenario, hil.result));
     files.emplace_back("metrics.json", metrics.dump(2) + "\n");
     hs::write_files_atomically(o.out_dir, files);

@@ -55,6 +55,7 @@
 #include "srpctl/hostsim/output.hpp"
 #include "srpctl/hostsim/scenario.hpp"
 #include "srpctl/hostsim/simulate.hpp"
+#include "srpctl/mission/atomic_file.hpp"
 #include "srpctl/mission/exit_status.hpp"
 #include "srpctl/mission/mission.hpp"
 #include "srpctl/placement/place.hpp"
@@ -247,10 +248,12 @@ int run(const RunOptions& o) {
       if (progress_shown) std::fprintf(stderr, "\n");
     }
     if (results.empty()) return fail("no method could be run", ExitStatus::infeasible);
-    // Everything is computed before the first byte is written.
-    std::vector<std::pair<std::string, std::string>> files;
+    // Everything is computed before the first byte is written: the CSVs are formatted from the traces as they
+    // are staged (write_files_atomically).
+    hs::OutputFiles files;
     for (const hs::MethodResult& r : results)
-      files.emplace_back(std::string(hs::to_string(r.method)) + ".csv", hs::trace_csv(scenario, r));
+      files.emplace_back(std::string(hs::to_string(r.method)) + ".csv",
+                         [&scenario, &r](const ms::ByteSink& sink) { hs::write_trace_csv(scenario, r, 1, sink); });
     if (o.golden) {
       std::string sample_time;
       hs::append_number(sample_time, scenario.sample_time_s);
@@ -263,14 +266,14 @@ int run(const RunOptions& o) {
                               " --method " + hs::to_string(r.method) + " --arith " + std::string(ms::to_string(arith));
         if (o.steps != hs::kWholeHorizon) command += " --steps " + std::to_string(o.steps);
         if (!o.sensor_faults.empty()) command += " --sensor-faults " + o.sensor_faults;
-        const hs::GoldenTrace g = hs::golden_trace(
+        hs::GoldenTrace g = hs::golden_trace(
             r, {"golden trace: " + command,
                 "mission " + mission.mission.name + ", file sha256 " + sha + ", " +
                     std::to_string(scenario.samples + 1) + " steps of " + sample_time + " s, tables " + r.gains_source,
                 "replayed by: replay_<mission> TRACE " + std::string(ms::to_string(arith)) + " (prints " + stem +
                     ".expected)"});
-        files.emplace_back(stem + ".trace", g.trace);
-        files.emplace_back(stem + ".expected", g.expected);
+        files.emplace_back(stem + ".trace", std::move(g.trace));
+        files.emplace_back(stem + ".expected", std::move(g.expected));
       }
     }
     files.emplace_back("metrics.json", hs::metrics_json(scenario, results, unavailable));
@@ -427,7 +430,7 @@ int montecarlo(const MonteCarloOptions& o) {
 
 int merge(const std::vector<std::string>& dirs, const std::string& out_dir) {
   namespace hs = srpctl::hostsim;
-  std::vector<std::pair<std::string, std::string>> files;
+  hs::OutputFiles files;
   const std::string command = "hostsim merge";
   try {
     std::vector<std::filesystem::path> paths(dirs.begin(), dirs.end());

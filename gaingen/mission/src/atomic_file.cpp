@@ -63,20 +63,26 @@ TemporaryFile create_temporary_next_to(const std::filesystem::path& path) {
 }  // namespace
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view bytes) {
+  write_file_atomically(path, [bytes](const ByteSink& sink) { sink(bytes); });
+}
+
+void write_file_atomically(const std::filesystem::path& path, const std::function<void(const ByteSink&)>& produce) {
   if (path.empty() || !path.has_filename())
     throw_errno(EINVAL, "cannot write \"" + path.string() + "\": not a file name");
   TemporaryFile temporary = create_temporary_next_to(path);
-  const char* data = bytes.data();
-  std::size_t remaining = bytes.size();
-  while (remaining > 0) {
-    const ssize_t written = ::write(temporary.fd(), data, remaining);
-    if (written < 0) {
-      if (errno == EINTR) continue;
-      throw_errno(errno, "cannot write " + temporary.path().string());
+  produce([&temporary](std::string_view bytes) {
+    const char* data = bytes.data();
+    std::size_t remaining = bytes.size();
+    while (remaining > 0) {
+      const ssize_t written = ::write(temporary.fd(), data, remaining);
+      if (written < 0) {
+        if (errno == EINTR) continue;
+        throw_errno(errno, "cannot write " + temporary.path().string());
+      }
+      data += written;
+      remaining -= static_cast<std::size_t>(written);
     }
-    data += written;
-    remaining -= static_cast<std::size_t>(written);
-  }
+  });
   if (::fsync(temporary.fd()) != 0) throw_errno(errno, "cannot fsync " + temporary.path().string());
   if (temporary.close() != 0) throw_errno(errno, "cannot close " + temporary.path().string());
   if (::rename(temporary.path().c_str(), path.c_str()) != 0) {

@@ -64,7 +64,7 @@ std::vector<std::string> axis_names(const Scenario& s, Eigen::Index count, const
 
 }  // namespace
 
-std::string trace_csv(const Scenario& s, const MethodResult& r, long every) {
+void write_trace_csv(const Scenario& s, const MethodResult& r, long every, const mission::ByteSink& sink) {
   const Trace& tr = r.trace;
   std::vector<std::string> cols{"t_s"};
   for (const auto& c : state_names(s, "", "")) cols.push_back(c);
@@ -95,18 +95,17 @@ std::string trace_csv(const Scenario& s, const MethodResult& r, long every) {
   // and k + step cannot overflow).
   const long step = std::min(every, std::max(tr.rows, 1L));
   const long last = tr.rows - 1;
-  const long written = tr.rows == 0 ? 0 : last / step + 1 + (last % step != 0 ? 1 : 0);
   const auto next = [&](long k) { return k < last && k + step > last ? last : k + step; };
-  // Each row is formatted into `row` and appended whole to a string sized for the longest rows: no
-  // reallocation and one append per row (the CSVs are most of hostsim run's time).
+  sink(header);
+  // The rows are formatted into one buffer, handed on whenever less than a longest row is left: large
+  // writes, and no fresh memory to fault in for each file (the CSVs are most of hostsim run's time).
   const std::size_t row_capacity = cols.size() * (kMaxField + 1);
-  std::string out;
-  out.reserve(header.size() + static_cast<std::size_t>(written) * row_capacity);
-  out += header;
-  std::vector<char> row(row_capacity);
+  std::vector<char> buffer(std::max<std::size_t>(std::size_t{1} << 18, 2 * row_capacity));
+  char* const begin = buffer.data();
+  char* const flush_at = begin + buffer.size() - row_capacity;
+  char* p = begin;
   for (long k = 0; k < tr.rows; k = next(k)) {
     const auto ku = static_cast<std::size_t>(k);
-    char* p = row.data();
     const auto group = [&](const std::vector<double>& v, Eigen::Index width) {
       for (Eigen::Index i = 0; i < width; ++i) {
         *p++ = ',';
@@ -132,8 +131,17 @@ std::string trace_csv(const Scenario& s, const MethodResult& r, long every) {
       }
     }
     *p++ = '\n';
-    out.append(row.data(), p);
+    if (p > flush_at) {
+      sink(std::string_view(begin, static_cast<std::size_t>(p - begin)));
+      p = begin;
+    }
   }
+  sink(std::string_view(begin, static_cast<std::size_t>(p - begin)));
+}
+
+std::string trace_csv(const Scenario& s, const MethodResult& r, long every) {
+  std::string out;
+  write_trace_csv(s, r, every, [&out](std::string_view bytes) { out.append(bytes); });
   return out;
 }
 

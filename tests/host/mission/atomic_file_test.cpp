@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <stdexcept>
 #include <string>
 #include <system_error>
 
@@ -50,6 +51,32 @@ TEST_CASE("an atomic write of 8 MiB round-trips", "[mission]") {
   for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = static_cast<char>('a' + (i * 7919u) % 26u);
   write_file_atomically(file, bytes);
   CHECK(read_all(file) == bytes);
+}
+
+TEST_CASE("an atomic write of produced chunks writes them in order", "[mission]") {
+  ScratchDirectory scratch;
+  const std::filesystem::path file = scratch.path() / "rows.csv";
+  write_file_atomically(file, [](const ByteSink& sink) {
+    sink("t_s\n");
+    sink("");
+    for (int k = 0; k < 3; ++k) sink(std::to_string(k) + "\n");
+  });
+  CHECK(read_all(file) == "t_s\n0\n1\n2\n");
+  CHECK(entries_in(scratch.path()) == 1);
+}
+
+TEST_CASE("a producer that throws leaves the old file and no temporary", "[mission]") {
+  ScratchDirectory scratch;
+  const std::filesystem::path file = scratch.path() / "rows.csv";
+  write_text(file, "old");
+  CHECK_THROWS_AS(write_file_atomically(file,
+                                        [](const ByteSink& sink) {
+                                          sink("half a file");
+                                          throw std::runtime_error("formatting failed");
+                                        }),
+                  std::runtime_error);
+  CHECK(read_all(file) == "old");
+  CHECK(entries_in(scratch.path()) == 1);
 }
 
 TEST_CASE("an empty atomic write makes an empty file", "[mission]") {

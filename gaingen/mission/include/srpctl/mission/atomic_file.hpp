@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string_view>
 
 namespace srpctl::mission {
@@ -13,5 +14,12 @@ namespace srpctl::mission {
 // (naming the path and the failed step) and leaves no temporary file behind; `path` is then untouched.
 // The new file gets mode 0666 minus the umask, like a file created by open(2).
 void write_file_atomically(const std::filesystem::path& path, std::string_view bytes);
+
+/// Takes the bytes of a file in order, a chunk at a time.
+using ByteSink = std::function<void(std::string_view)>;
+
+// The same for bytes made while they are written (a file too large to hold whole): `produce` gives them to
+// the sink in order. If it throws, the temporary file is removed and `path` is untouched.
+void write_file_atomically(const std::filesystem::path& path, const std::function<void(const ByteSink&)>& produce);
 
 }  // namespace srpctl::mission

@@ -4,14 +4,29 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "srpctl/mission/atomic_file.hpp"
+
 namespace srpctl::hostsim {
 
-/// (file name, bytes), in the order they are written.
-using OutputFiles = std::vector<std::pair<std::string, std::string>>;
+/// A file's name and its bytes, or what makes them while the file is staged (a CSV formatted a buffer at a
+/// time, never held whole).
+struct OutputFile {
+  using Produce = std::function<void(const mission::ByteSink&)>;
+  OutputFile(std::string file_name, std::string file_bytes)
+      : name(std::move(file_name)), bytes(std::move(file_bytes)) {}
+  OutputFile(std::string file_name, Produce make) : name(std::move(file_name)), produce(std::move(make)) {}
+  std::string name;
+  std::string bytes;  // unless produce is set
+  Produce produce;
+};
+
+/// In the order they are written.
+using OutputFiles = std::vector<OutputFile>;
 
 /// Writes the files into dir (created if missing): all staged whole under hidden names first
 /// (mission::write_file_atomically), then renamed; a failure while staging leaves none of them.

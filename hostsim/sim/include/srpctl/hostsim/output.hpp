@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "srpctl/hostsim/simulate.hpp"
+#include "srpctl/mission/atomic_file.hpp"
 
 namespace srpctl::hostsim {
 
@@ -24,6 +25,9 @@ void append_number(std::string& out, double v);
 /// The CSV of a trace: the header, then rows k = 0, every, 2 every, ... and always the last one (every = 1:
 /// every row). Throws std::invalid_argument for every < 1.
 std::string trace_csv(const Scenario& s, const MethodResult& r, long every = 1);
+
+/// trace_csv's bytes given to `sink` a large chunk at a time, for writing the file without holding it whole.
+void write_trace_csv(const Scenario& s, const MethodResult& r, long every, const mission::ByteSink& sink);
 
 struct Unavailable {
   Method method;
