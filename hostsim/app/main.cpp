@@ -1,9 +1,10 @@
 // hostsim: the double-precision truth model and every way to run the firmware against it.
 //   hostsim run MISSION.toml --out DIR [--method NAME|all] [--arith double|float|q31] [--steps N]
-//               [--sensor-faults SPEC] [--golden]
+//               [--sensor-faults SPEC] [--every N] [--golden]
 // flies the methods (srpctl/hostsim/simulate.hpp) and writes DIR/<method>.csv and DIR/metrics.json
 // (design.md 2.4, docs/hostsim.md), a summary table on stdout, progress on stderr when it is a terminal.
 // --steps flies only the first N samples; --sensor-faults injects faults into the delivered measurement;
+// --every N writes only samples 0, N, 2N, ... and the last to the CSVs (the metrics use every sample);
 // --golden also writes DIR/<method>-<arith>.trace and .expected (docs/trace-format.md).
 // Exit status (srpctl/mission/exit_status.hpp): 0; 2 bad input (mission errors as FILE:LINE:COL: error:
 // KEY: ..., unknown method or arithmetic, dimensions or q31 tables not compiled in); 3 the method's design
@@ -53,6 +54,7 @@
 #include "srpctl/hostsim/merge_shards.hpp"
 #include "srpctl/hostsim/montecarlo.hpp"
 #include "srpctl/hostsim/output.hpp"
+#include "srpctl/hostsim/sample_span.hpp"
 #include "srpctl/hostsim/scenario.hpp"
 #include "srpctl/hostsim/simulate.hpp"
 #include "srpctl/mission/atomic_file.hpp"
@@ -134,6 +136,7 @@ struct RunOptions {
   long steps = srpctl::hostsim::kWholeHorizon;      // --steps N
   long max_steps = srpctl::hostsim::kWholeHorizon;  // --max-steps N (kWholeHorizon: not given)
   std::string sensor_faults;                        // --sensor-faults (empty: none)
+  std::string every = "1";                          // --every N (parsed here: "" and "x" are bad input too)
   bool golden = false;
   std::string firmware;       // --firmware: a module built in the user's project (srpctl_<name>_sil)
   std::string firmware_name;  // --firmware-name: its srpctl_add_mission NAME
@@ -180,6 +183,10 @@ int run(const RunOptions& o) {
       return bad_option(std::string("--sensor-faults: ") + e.what());
     }
   }
+  const std::optional<long> every = hs::parse_index(o.every);
+  if (!every || *every < 1)
+    return bad_option("--every: \"" + o.every +
+                      "\": expected an integer N >= 1 (the CSVs hold samples 0, N, 2N, ... and the last)");
   if (o.golden && methods.size() == 1 && methods[0] == hs::Method::open_loop)
     return bad_option(
         "--golden: method open-loop runs no firmware, so it has no golden trace; expected a controlled "
@@ -252,8 +259,9 @@ int run(const RunOptions& o) {
     // are staged (write_files_atomically).
     hs::OutputFiles files;
     for (const hs::MethodResult& r : results)
-      files.emplace_back(std::string(hs::to_string(r.method)) + ".csv",
-                         [&scenario, &r](const ms::ByteSink& sink) { hs::write_trace_csv(scenario, r, 1, sink); });
+      files.emplace_back(
+          std::string(hs::to_string(r.method)) + ".csv",
+          [&scenario, &r, n = *every](const ms::ByteSink& sink) { hs::write_trace_csv(scenario, r, n, sink); });
     if (o.golden) {
       std::string sample_time;
       hs::append_number(sample_time, scenario.sample_time_s);
@@ -510,6 +518,10 @@ int main(int argc, char** argv) {
                       "fly at most the first N samples: the whole horizon when it is shorter (for harnesses)");
   run_cmd->add_option("--sensor-faults", run_options.sensor_faults,
                       "faults in the delivered measurement: K[-K2]:nan|inf|-inf|drop|offset=V|set=V[@AXIS],...");
+  run_cmd
+      ->add_option("--every", run_options.every,
+                   "write samples 0, N, 2N, ... and the last to the CSVs (default 1: all); the metrics use all")
+      ->type_name("N");
   run_cmd->add_flag("--golden", run_options.golden,
                     "also write DIR/<method>-<arith>.trace and .expected (docs/trace-format.md)");
   run_cmd->add_option(

@@ -193,6 +193,37 @@ elif CASE == "q31":
     expect(r, 0)
     rows = open(os.path.join(d, "runs.csv")).read().splitlines()
     assert len(rows) == 5 and all(row.split(",")[2] in ("ok", "saturated") for row in rows[1:]), rows  # flown, none failed
+elif CASE == "every":
+    # --every N: the CSVs hold rows k = 0, N, 2N, ... and the last, byte for byte those of the full CSV; the
+    # metrics (metrics.json, the summary table) are those of every sample.
+    path = mission("every.toml")
+    full = fresh("every-1")
+    r_full = run(path, "--out", full, "--method", "all")
+    expect(r_full, 0)
+    everything = files(full)
+    for n in (10, 7, 1000):
+        d = fresh("every-%d" % n)
+        r = run(path, "--out", d, "--method", "all", "--every", str(n))
+        expect(r, 0)
+        decimated = files(d)
+        assert sorted(decimated) == sorted(everything), sorted(decimated)
+        assert decimated["metrics.json"] == everything["metrics.json"], n
+        assert r.stdout == r_full.stdout, (n, r.stdout, r_full.stdout)
+        for name in [f for f in everything if f.endswith(".csv")]:
+            header, *rows = everything[name].splitlines(keepends=True)
+            assert len(rows) == 201, len(rows)  # 20 s at 0.1 s, both ends
+            kept = sorted(set(range(0, len(rows), n)) | {len(rows) - 1})
+            assert decimated[name] == header + b"".join(rows[k] for k in kept), (n, name)
+            assert decimated[name].endswith(rows[-1])
+    for bad in ["0", "-3", "x", "", "1.5", "10x", "99999999999999999999"]:
+        out = fresh("every-bad")
+        r = run(path, "--out", out, "--every", bad)
+        expect(r, 2, r"--every: \"%s\": expected an integer N >= 1" % re.escape(bad))
+        expect_nothing_written(out)
+    out = fresh("every-missing")
+    r = run(path, "--out", out, "--every")
+    expect(r, 2, r"--every")
+    expect_nothing_written(out)
 elif CASE == "golden":
     # The golden trace holds exactly what the firmware was given and answered (docs/trace-format.md),
     # checked against the CSV of the same run, a run without faults, and an independent FNV-1a.
