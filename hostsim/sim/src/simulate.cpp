@@ -58,6 +58,8 @@ void prepare_trace(Trace& tr, const Scenario& s, Eigen::Index nz, Eigen::Index n
   tr.z.reserve(rows * static_cast<std::size_t>(nz));
   tr.command.reserve(rows * static_cast<std::size_t>(s.nu));
   tr.y.reserve(rows * static_cast<std::size_t>(ny));
+  for (auto* flags : {&tr.valid, &tr.used, &tr.rejection, &tr.degraded}) flags->reserve(rows);
+  tr.saturated.reserve(rows);
 }
 
 }  // namespace detail
