@@ -30,11 +30,20 @@ std::string read_mission_file(const std::filesystem::path& file) {
   }
   std::ifstream in(file, std::ios::binary);
   if (!in) fail("cannot open for reading; expected a readable TOML mission file");
-  // Read at most one byte more than the limit: the file may have grown since file_size.
-  std::string bytes(static_cast<std::size_t>(kMaxMissionFileBytes) + 1, '\0');
-  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  if (in.bad()) fail("read failed; expected a readable TOML mission file");
-  bytes.resize(static_cast<std::size_t>(in.gcount()));
+  // Read at most one byte more than the limit: the file may have grown since file_size. The buffer starts at
+  // the size found and grows only if the file did (a zero-filled megabyte for a few kB costs more than the parse).
+  std::string bytes;
+  std::size_t read = 0;
+  std::size_t capacity = static_cast<std::size_t>(size) + 1;
+  for (;;) {
+    bytes.resize(capacity);
+    in.read(bytes.data() + read, static_cast<std::streamsize>(capacity - read));
+    if (in.bad()) fail("read failed; expected a readable TOML mission file");
+    read += static_cast<std::size_t>(in.gcount());
+    if (read < capacity || capacity > kMaxMissionFileBytes) break;
+    capacity = std::min(2 * capacity, static_cast<std::size_t>(kMaxMissionFileBytes) + 1);
+  }
+  bytes.resize(read);
   if (bytes.size() > kMaxMissionFileBytes) {
     fail("grew above " + std::to_string(kMaxMissionFileBytes) +
          " bytes while being read; expected a mission file of at most that size");
