@@ -220,6 +220,7 @@ int run(const RunOptions& o) {
     }
     scenario.sensor_faults = faults;
     scenario.record_firmware_io = o.golden;
+    scenario.trace_every = *every;
     if (o.golden) {
       for (const char c : mission.mission.name)
         if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.')
@@ -259,9 +260,8 @@ int run(const RunOptions& o) {
     // are staged (write_files_atomically).
     hs::OutputFiles files;
     for (const hs::MethodResult& r : results)
-      files.emplace_back(
-          std::string(hs::to_string(r.method)) + ".csv",
-          [&scenario, &r, n = *every](const ms::ByteSink& sink) { hs::write_trace_csv(scenario, r, n, sink); });
+      files.emplace_back(std::string(hs::to_string(r.method)) + ".csv",
+                         [&scenario, &r](const ms::ByteSink& sink) { hs::write_trace_csv(scenario, r, sink); });
     if (o.golden) {
       std::string sample_time;
       hs::append_number(sample_time, scenario.sample_time_s);

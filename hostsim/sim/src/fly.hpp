@@ -126,7 +126,7 @@ void fly(const Scenario& s, bool full_state, Eigen::Index nz, Eigen::Index nd, S
     if (so.used) ++out.measurements_used;
     if (so.rejection != 0) ++out.rejected;
     if (so.saturated != 0) ++out.saturated_steps;
-    if (s.record_trace) {  // scenario.hpp
+    if (s.record_trace && (k % s.trace_every == 0 || k == N)) {  // scenario.hpp
       tr.t.push_back(t);
       tr.e.insert(tr.e.end(), e.data(), e.data() + s.ny);
       tr.u.insert(tr.u.end(), u.data(), u.data() + s.nu);
@@ -148,6 +148,7 @@ void fly(const Scenario& s, bool full_state, Eigen::Index nz, Eigen::Index nd, S
       next_report = k + std::max(1L, N / 100);
     }
   }
+  out.samples = N + 1;
   out.metrics = metrics.result();
   if (progress) progress(1.0);
 }

@@ -109,7 +109,7 @@ GoldenTrace golden_trace(const MethodResult& r, const std::vector<std::string>& 
   const Trace& tr = r.trace;
   const Trace::FirmwareIo& io = tr.io;
   const auto rows = io.status.size();
-  if (rows == 0 || rows != static_cast<std::size_t>(tr.rows) || io.valid.size() != rows ||
+  if (rows == 0 || rows != static_cast<std::size_t>(r.samples) || io.valid.size() != rows ||
       io.y.size() != rows * static_cast<std::size_t>(tr.ny) ||
       io.command.size() != rows * static_cast<std::size_t>(tr.nu))
     throw std::logic_error("golden_trace: the run has no complete firmware record (Scenario::record_firmware_io)");

@@ -8,7 +8,6 @@
 #include <cstring>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <stdexcept>
 
 #include "run_metrics.hpp"
 
@@ -64,7 +63,7 @@ std::vector<std::string> axis_names(const Scenario& s, Eigen::Index count, const
 
 }  // namespace
 
-void write_trace_csv(const Scenario& s, const MethodResult& r, long every, const mission::ByteSink& sink) {
+void write_trace_csv(const Scenario& s, const MethodResult& r, const mission::ByteSink& sink) {
   const Trace& tr = r.trace;
   std::vector<std::string> cols{"t_s"};
   for (const auto& c : state_names(s, "", "")) cols.push_back(c);
@@ -90,12 +89,6 @@ void write_trace_csv(const Scenario& s, const MethodResult& r, long every, const
     header += cols[i];
   }
   header += '\n';
-  if (every < 1) throw std::invalid_argument("trace_csv: every must be >= 1, not " + std::to_string(every));
-  // Rows k = 0, step, 2 step, ... and the last one (a step beyond the rows writes the same as one of rows,
-  // and k + step cannot overflow).
-  const long step = std::min(every, std::max(tr.rows, 1L));
-  const long last = tr.rows - 1;
-  const auto next = [&](long k) { return k < last && k + step > last ? last : k + step; };
   sink(header);
   // The rows are formatted into one buffer, handed on whenever less than a longest row is left: large
   // writes, and no fresh memory to fault in for each file (the CSVs are most of hostsim run's time).
@@ -104,7 +97,7 @@ void write_trace_csv(const Scenario& s, const MethodResult& r, long every, const
   char* const begin = buffer.data();
   char* const flush_at = begin + buffer.size() - row_capacity;
   char* p = begin;
-  for (long k = 0; k < tr.rows; k = next(k)) {
+  for (long k = 0; k < tr.rows; ++k) {
     const auto ku = static_cast<std::size_t>(k);
     const auto group = [&](const std::vector<double>& v, Eigen::Index width) {
       for (Eigen::Index i = 0; i < width; ++i) {
@@ -139,9 +132,9 @@ void write_trace_csv(const Scenario& s, const MethodResult& r, long every, const
   sink(std::string_view(begin, static_cast<std::size_t>(p - begin)));
 }
 
-std::string trace_csv(const Scenario& s, const MethodResult& r, long every) {
+std::string trace_csv(const Scenario& s, const MethodResult& r) {
   std::string out;
-  write_trace_csv(s, r, every, [&out](std::string_view bytes) { out.append(bytes); });
+  write_trace_csv(s, r, [&out](std::string_view bytes) { out.append(bytes); });
   return out;
 }
 
@@ -157,7 +150,7 @@ std::string metrics_json(const Scenario& s, const std::vector<MethodResult>& res
     }
     e["arithmetic"] = std::string(mission::to_string(r.arithmetic));
     e["gains"] = r.gains_source;
-    e["samples"] = r.trace.rows;
+    e["samples"] = r.samples;
     // The exact step integrates nothing (scenario.hpp): its step counts are 0.
     e["integrator"] = {{"method", s.exact_step ? "exact zero-order hold" : "dormand-prince 5(4)"},
                        {"accepted_steps", r.integrator.accepted},

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <utility>
 
 #include "fly.hpp"
@@ -50,7 +51,10 @@ void prepare_trace(Trace& tr, const Scenario& s, Eigen::Index nz, Eigen::Index n
   tr.nu = s.nu;
   tr.ny = ny;
   if (!s.record_trace) return;
-  const auto rows = static_cast<std::size_t>(s.samples + 1);
+  if (s.trace_every < 1) throw std::invalid_argument("Scenario::trace_every must be >= 1");
+  // Samples 0, every, 2 every, ... up to s.samples, and s.samples itself.
+  const long every = s.trace_every;
+  const auto rows = static_cast<std::size_t>(s.samples / every + 1 + (s.samples % every != 0 ? 1 : 0));
   tr.t.reserve(rows);
   tr.e.reserve(rows * static_cast<std::size_t>(s.ny));
   tr.u.reserve(rows * static_cast<std::size_t>(s.nu));

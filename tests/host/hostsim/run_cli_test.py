@@ -215,6 +215,13 @@ elif CASE == "every":
             kept = sorted(set(range(0, len(rows), n)) | {len(rows) - 1})
             assert decimated[name] == header + b"".join(rows[k] for k in kept), (n, name)
             assert decimated[name].endswith(rows[-1])
+    # The golden files hold every step whatever the CSVs keep.
+    golden = {}
+    for n in ("1", "10"):
+        d = fresh("every-golden-" + n)
+        expect(run(path, "--out", d, "--method", "lqr", "--golden", "--every", n), 0)
+        golden[n] = {k: v for k, v in files(d).items() if not k.endswith(".csv")}
+    assert golden["1"] == golden["10"] and "lqr-double.trace" in golden["1"], sorted(golden["10"])
     for bad in ["0", "-3", "x", "", "1.5", "10x", "99999999999999999999"]:
         out = fresh("every-bad")
         r = run(path, "--out", out, "--every", bad)

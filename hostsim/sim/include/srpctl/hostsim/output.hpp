@@ -22,12 +22,11 @@ namespace srpctl::hostsim {
 /// Appends v in shortest round-trip form (std::to_chars; "nan" for NaN): the CSVs' number format.
 void append_number(std::string& out, double v);
 
-/// The CSV of a trace: the header, then rows k = 0, every, 2 every, ... and always the last one (every = 1:
-/// every row). Throws std::invalid_argument for every < 1.
-std::string trace_csv(const Scenario& s, const MethodResult& r, long every = 1);
+/// The CSV of a trace: the header, then one row per recorded sample (Scenario::trace_every).
+std::string trace_csv(const Scenario& s, const MethodResult& r);
 
 /// trace_csv's bytes given to `sink` a large chunk at a time, for writing the file without holding it whole.
-void write_trace_csv(const Scenario& s, const MethodResult& r, long every, const mission::ByteSink& sink);
+void write_trace_csv(const Scenario& s, const MethodResult& r, const mission::ByteSink& sink);
 
 struct Unavailable {
   Method method;

@@ -94,6 +94,9 @@ struct Scenario {
   // (MetricsAccumulator, the same numbers). Monte Carlo: storing per-sample rows was a fifth of a run's time
   // (bench/hostsim/montecarlo_bench.py).
   bool record_trace = true;
+  // The trace holds samples k = 0, trace_every, 2 trace_every, ... and always the last (hostsim run --every):
+  // the metrics still see every sample, and the rows not written are neither stored nor formatted.
+  long trace_every = 1;
   std::vector<SensorFault> sensor_faults;  // applied in order at each step (empty: none)
   bool record_firmware_io = false;         // Trace::io (golden traces)
 };

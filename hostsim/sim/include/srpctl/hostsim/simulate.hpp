@@ -118,6 +118,7 @@ struct MethodResult {
   Metrics metrics;
   astro::Dopri5Stats integrator;
   std::uint32_t measurements_used = 0, rejected = 0, saturated_steps = 0;
+  long samples = 0;          // flown (the trace holds fewer rows with Scenario::trace_every > 1)
   std::string gains_source;  // where the firmware step came from, and its tables' SHA-256
 };
 
