@@ -92,7 +92,9 @@ std::string headers_digest(const fs::path& include) {
   std::sort(files.begin(), files.end());
   std::string all;
   for (const fs::path& f : files)
-    all += fs::relative(f, include).generic_string() + "\n" + gaingen::sha256_hex(read_file(f)) + "\n";
+    // Lexically: the iterator's paths are under `include`, and fs::relative would canonicalize both for each
+    // header (system calls; the same names unless a header is a symbolic link).
+    all += f.lexically_relative(include).generic_string() + "\n" + gaingen::sha256_hex(read_file(f)) + "\n";
   return gaingen::sha256_hex(all);
 }
 
