@@ -66,7 +66,8 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view b
   write_file_atomically(path, [bytes](const ByteSink& sink) { sink(bytes); });
 }
 
-void write_file_atomically(const std::filesystem::path& path, const std::function<void(const ByteSink&)>& produce) {
+std::filesystem::path write_temporary_next_to(const std::filesystem::path& path,
+                                              const std::function<void(const ByteSink&)>& produce) {
   if (path.empty() || !path.has_filename())
     throw_errno(EINVAL, "cannot write \"" + path.string() + "\": not a file name");
   TemporaryFile temporary = create_temporary_next_to(path);
@@ -85,18 +86,28 @@ void write_file_atomically(const std::filesystem::path& path, const std::functio
   });
   if (::fsync(temporary.fd()) != 0) throw_errno(errno, "cannot fsync " + temporary.path().string());
   if (temporary.close() != 0) throw_errno(errno, "cannot close " + temporary.path().string());
-  if (::rename(temporary.path().c_str(), path.c_str()) != 0) {
-    throw_errno(errno, "cannot rename " + temporary.path().string() + " to " + path.string());
-  }
   temporary.release();
-  // Make the rename durable. The complete file is already in place, so a failure here (some file systems
-  // refuse fsync on directories) is not reported: the caller's file is correct either way.
+  return temporary.path();
+}
+
+void sync_directory_of(const std::filesystem::path& path) {
   const std::filesystem::path directory = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
   const int directory_fd = ::open(directory.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (directory_fd >= 0) {
     ::fsync(directory_fd);
     ::close(directory_fd);
   }
+}
+
+void write_file_atomically(const std::filesystem::path& path, const std::function<void(const ByteSink&)>& produce) {
+  const std::filesystem::path temporary = write_temporary_next_to(path, produce);
+  if (::rename(temporary.c_str(), path.c_str()) != 0) {
+    const int error = errno;
+    ::unlink(temporary.c_str());
+    throw_errno(error, "cannot rename " + temporary.string() + " to " + path.string());
+  }
+  // Make the rename durable. The complete file is already in place, so a failure here is not reported.
+  sync_directory_of(path);
 }
 
 }  // namespace srpctl::mission

@@ -9,15 +9,13 @@ namespace srpctl::hostsim {
 
 void write_files_atomically(const std::filesystem::path& dir, const OutputFiles& files) {
   std::filesystem::create_directories(dir);
+  // Each file staged as its own temporary (written, fsynced), renamed only when all are; one directory fsync
+  // for all the renames.
   std::vector<std::filesystem::path> staged;
   try {
     for (const OutputFile& f : files) {
-      staged.push_back(dir / ("." + f.name + ".hostsim-staged"));
-      if (f.produce) {
-        mission::write_file_atomically(staged.back(), f.produce);
-      } else {
-        mission::write_file_atomically(staged.back(), f.bytes);
-      }
+      const OutputFile::Produce bytes = [&f](const mission::ByteSink& sink) { sink(f.bytes); };
+      staged.push_back(mission::write_temporary_next_to(dir / f.name, f.produce ? f.produce : bytes));
     }
   } catch (...) {
     std::error_code ignored;
@@ -25,6 +23,7 @@ void write_files_atomically(const std::filesystem::path& dir, const OutputFiles&
     throw;
   }
   for (std::size_t i = 0; i < files.size(); ++i) std::filesystem::rename(staged[i], dir / files[i].name);
+  if (!files.empty()) mission::sync_directory_of(dir / files.front().name);
 }
 
 }  // namespace srpctl::hostsim

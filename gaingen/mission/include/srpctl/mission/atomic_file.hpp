@@ -22,4 +22,14 @@ using ByteSink = std::function<void(std::string_view)>;
 // the sink in order. If it throws, the temporary file is removed and `path` is untouched.
 void write_file_atomically(const std::filesystem::path& path, const std::function<void(const ByteSink&)>& produce);
 
+// The first half of write_file_atomically, for files that appear together (hostsim's output directories): the
+// bytes in a new temporary file next to `path`, fsynced and closed; returns its name, for the caller to rename
+// into place (then sync_directory_of) or remove. Throws as write_file_atomically, leaving no temporary.
+std::filesystem::path write_temporary_next_to(const std::filesystem::path& path,
+                                              const std::function<void(const ByteSink&)>& produce);
+
+// fsyncs the directory holding `path`, making the renames into it durable. Not reported when it fails (some
+// file systems refuse fsync on directories): the files are correct either way.
+void sync_directory_of(const std::filesystem::path& path);
+
 }  // namespace srpctl::mission

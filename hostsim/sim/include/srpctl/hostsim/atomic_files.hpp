@@ -28,8 +28,9 @@ struct OutputFile {
 /// In the order they are written.
 using OutputFiles = std::vector<OutputFile>;
 
-/// Writes the files into dir (created if missing): all staged whole under hidden names first
-/// (mission::write_file_atomically), then renamed; a failure while staging leaves none of them.
+/// Writes the files into dir (created if missing): all staged whole under hidden temporary names first
+/// (mission::write_temporary_next_to: written, fsynced), then renamed, and the directory fsynced once; a
+/// failure while staging leaves none of them.
 void write_files_atomically(const std::filesystem::path& dir, const OutputFiles& files);
 
 }  // namespace srpctl::hostsim
