@@ -1,9 +1,10 @@
 // hostsim: the double-precision truth model and every way to run the firmware against it.
 //   hostsim run MISSION.toml --out DIR [--method NAME|all] [--arith double|float|q31] [--steps N]
-//               [--sensor-faults SPEC] [--golden]
+//               [--sensor-faults SPEC] [--every N] [--golden]
 // flies the methods (srpctl/hostsim/simulate.hpp) and writes DIR/<method>.csv and DIR/metrics.json
 // (design.md 2.4, docs/hostsim.md), a summary table on stdout, progress on stderr when it is a terminal.
 // --steps flies only the first N samples; --sensor-faults injects faults into the delivered measurement;
+// --every N writes only samples 0, N, 2N, ... and the last to the CSVs (the metrics use every sample);
 // --golden also writes DIR/<method>-<arith>.trace and .expected (docs/trace-format.md).
 // Exit status (srpctl/mission/exit_status.hpp): 0; 2 bad input (mission errors as FILE:LINE:COL: error:
 // KEY: ..., unknown method or arithmetic, dimensions or q31 tables not compiled in); 3 the method's design
@@ -53,8 +54,10 @@
 #include "srpctl/hostsim/merge_shards.hpp"
 #include "srpctl/hostsim/montecarlo.hpp"
 #include "srpctl/hostsim/output.hpp"
+#include "srpctl/hostsim/sample_span.hpp"
 #include "srpctl/hostsim/scenario.hpp"
 #include "srpctl/hostsim/simulate.hpp"
+#include "srpctl/mission/atomic_file.hpp"
 #include "srpctl/mission/exit_status.hpp"
 #include "srpctl/mission/mission.hpp"
 #include "srpctl/placement/place.hpp"
@@ -133,6 +136,7 @@ struct RunOptions {
   long steps = srpctl::hostsim::kWholeHorizon;      // --steps N
   long max_steps = srpctl::hostsim::kWholeHorizon;  // --max-steps N (kWholeHorizon: not given)
   std::string sensor_faults;                        // --sensor-faults (empty: none)
+  std::string every = "1";                          // --every N (parsed here: "" and "x" are bad input too)
   bool golden = false;
   std::string firmware;       // --firmware: a module built in the user's project (srpctl_<name>_sil)
   std::string firmware_name;  // --firmware-name: its srpctl_add_mission NAME
@@ -179,6 +183,10 @@ int run(const RunOptions& o) {
       return bad_option(std::string("--sensor-faults: ") + e.what());
     }
   }
+  const std::optional<long> every = hs::parse_index(o.every);
+  if (!every || *every < 1)
+    return bad_option("--every: \"" + o.every +
+                      "\": expected an integer N >= 1 (the CSVs hold samples 0, N, 2N, ... and the last)");
   if (o.golden && methods.size() == 1 && methods[0] == hs::Method::open_loop)
     return bad_option(
         "--golden: method open-loop runs no firmware, so it has no golden trace; expected a controlled "
@@ -212,6 +220,7 @@ int run(const RunOptions& o) {
     }
     scenario.sensor_faults = faults;
     scenario.record_firmware_io = o.golden;
+    scenario.trace_every = *every;
     if (o.golden) {
       for (const char c : mission.mission.name)
         if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.')
@@ -247,10 +256,12 @@ int run(const RunOptions& o) {
       if (progress_shown) std::fprintf(stderr, "\n");
     }
     if (results.empty()) return fail("no method could be run", ExitStatus::infeasible);
-    // Everything is computed before the first byte is written.
-    std::vector<std::pair<std::string, std::string>> files;
+    // Everything is computed before the first byte is written: the CSVs are formatted from the traces as they
+    // are staged (write_files_atomically).
+    hs::OutputFiles files;
     for (const hs::MethodResult& r : results)
-      files.emplace_back(std::string(hs::to_string(r.method)) + ".csv", hs::trace_csv(scenario, r));
+      files.emplace_back(std::string(hs::to_string(r.method)) + ".csv",
+                         [&scenario, &r](const ms::ByteSink& sink) { hs::write_trace_csv(scenario, r, sink); });
     if (o.golden) {
       std::string sample_time;
       hs::append_number(sample_time, scenario.sample_time_s);
@@ -263,14 +274,14 @@ int run(const RunOptions& o) {
                               " --method " + hs::to_string(r.method) + " --arith " + std::string(ms::to_string(arith));
         if (o.steps != hs::kWholeHorizon) command += " --steps " + std::to_string(o.steps);
         if (!o.sensor_faults.empty()) command += " --sensor-faults " + o.sensor_faults;
-        const hs::GoldenTrace g = hs::golden_trace(
+        hs::GoldenTrace g = hs::golden_trace(
             r, {"golden trace: " + command,
                 "mission " + mission.mission.name + ", file sha256 " + sha + ", " +
                     std::to_string(scenario.samples + 1) + " steps of " + sample_time + " s, tables " + r.gains_source,
                 "replayed by: replay_<mission> TRACE " + std::string(ms::to_string(arith)) + " (prints " + stem +
                     ".expected)"});
-        files.emplace_back(stem + ".trace", g.trace);
-        files.emplace_back(stem + ".expected", g.expected);
+        files.emplace_back(stem + ".trace", std::move(g.trace));
+        files.emplace_back(stem + ".expected", std::move(g.expected));
       }
     }
     files.emplace_back("metrics.json", hs::metrics_json(scenario, results, unavailable));
@@ -427,7 +438,7 @@ int montecarlo(const MonteCarloOptions& o) {
 
 int merge(const std::vector<std::string>& dirs, const std::string& out_dir) {
   namespace hs = srpctl::hostsim;
-  std::vector<std::pair<std::string, std::string>> files;
+  hs::OutputFiles files;
   const std::string command = "hostsim merge";
   try {
     std::vector<std::filesystem::path> paths(dirs.begin(), dirs.end());
@@ -507,6 +518,10 @@ int main(int argc, char** argv) {
                       "fly at most the first N samples: the whole horizon when it is shorter (for harnesses)");
   run_cmd->add_option("--sensor-faults", run_options.sensor_faults,
                       "faults in the delivered measurement: K[-K2]:nan|inf|-inf|drop|offset=V|set=V[@AXIS],...");
+  run_cmd
+      ->add_option("--every", run_options.every,
+                   "write samples 0, N, 2N, ... and the last to the CSVs (default 1: all); the metrics use all")
+      ->type_name("N");
   run_cmd->add_flag("--golden", run_options.golden,
                     "also write DIR/<method>-<arith>.trace and .expected (docs/trace-format.md)");
   run_cmd->add_option(

@@ -92,8 +92,25 @@ std::string headers_digest(const fs::path& include) {
   std::sort(files.begin(), files.end());
   std::string all;
   for (const fs::path& f : files)
-    all += fs::relative(f, include).generic_string() + "\n" + gaingen::sha256_hex(read_file(f)) + "\n";
+    // Lexically: the iterator's paths are under `include`, and fs::relative would canonicalize both for each
+    // header (system calls; the same names unless a header is a symbolic link).
+    all += f.lexically_relative(include).generic_string() + "\n" + gaingen::sha256_hex(read_file(f)) + "\n";
   return gaingen::sha256_hex(all);
+}
+
+// The firmware headers and their digest. They do not change under a running hostsim, so they are read
+// once per process, not once per method (or per Monte Carlo worker).
+struct FirmwareHeaders {
+  fs::path include;
+  std::string digest;
+};
+
+const FirmwareHeaders& firmware_headers() {
+  static const FirmwareHeaders headers = [] {
+    const fs::path include = firmware_include_dir();
+    return FirmwareHeaders{include, headers_digest(include)};
+  }();
+  return headers;
 }
 
 // Runs argv, its output into `log`; the exit status (or -1 if it could not start).
@@ -205,12 +222,13 @@ std::shared_ptr<const FirmwareModule> compile_module(const gaingen::EmitInput& d
   const std::string hpp = gaingen::emit_header(in);
   const std::string h = gaingen::emit_c_header(in);
   const std::string cpp = gaingen::emit_c_source(in);
-  const fs::path include = firmware_include_dir();
+  const FirmwareHeaders& headers = firmware_headers();
+  const fs::path& include = headers.include;
   const std::string cxx = compiler();
   std::string flags;
   for (const std::string& f : kFlags) flags += f + " ";
   const std::string key = gaingen::sha256_hex("srpctl sil module 1\n" + cxx + "\n" + SRPCTL_HOST_CXX_ID + "\n" + flags +
-                                              "\n" + headers_digest(include) + "\n" + gaingen::sha256_hex(hpp) + "\n" +
+                                              "\n" + headers.digest + "\n" + gaingen::sha256_hex(hpp) + "\n" +
                                               gaingen::sha256_hex(h) + "\n" + gaingen::sha256_hex(cpp));
   const fs::path root = cache_dir() / "sil";
   const fs::path entry = root / key;

@@ -1,9 +1,11 @@
 // CSV, metrics.json and the summary table (output.hpp).
 #include "srpctl/hostsim/output.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <nlohmann/json.hpp>
 #include <optional>
 
@@ -11,25 +13,31 @@
 
 namespace srpctl::hostsim {
 
-void append_number(std::string& out, double v) {
+namespace {
+
+// The longest shortest-round-trip double std::to_chars writes ("-2.2250738585072014e-308") and the longest
+// unsigned (4294967295) fit in this: a CSV row of C fields needs at most C * (kMaxField + 1) characters.
+constexpr std::size_t kMaxField = 24;
+
+// Writes v at p (at most kMaxField characters), returns the end: the CSVs' number format.
+char* put(char* p, double v) {
   if (std::isnan(v)) {
-    out += "nan";
-    return;
+    std::memcpy(p, "nan", 3);
+    return p + 3;
   }
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  out.append(buf, r.ptr);
+  return std::to_chars(p, p + kMaxField, v).ptr;
+}
+
+char* put(char* p, unsigned v) { return std::to_chars(p, p + kMaxField, v).ptr; }
+
+}  // namespace
+
+void append_number(std::string& out, double v) {
+  char buf[kMaxField];
+  out.append(buf, put(buf, v));
 }
 
 namespace {
-
-void put(std::string& out, double v) { append_number(out, v); }
-
-void put(std::string& out, unsigned v) {
-  char buf[16];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  out.append(buf, r.ptr);
-}
 
 std::vector<std::string> state_names(const Scenario& s, const std::string& prefix_pos, const std::string& hat) {
   std::vector<std::string> names;
@@ -55,7 +63,7 @@ std::vector<std::string> axis_names(const Scenario& s, Eigen::Index count, const
 
 }  // namespace
 
-std::string trace_csv(const Scenario& s, const MethodResult& r) {
+void write_trace_csv(const Scenario& s, const MethodResult& r, const mission::ByteSink& sink) {
   const Trace& tr = r.trace;
   std::vector<std::string> cols{"t_s"};
   for (const auto& c : state_names(s, "", "")) cols.push_back(c);
@@ -75,41 +83,58 @@ std::string trace_csv(const Scenario& s, const MethodResult& r) {
   const char* ref_axes[] = {"ref_x_m", "ref_y_m", "ref_z_m"};
   if (s.physical)
     for (int i = 0; i < s.dimension; ++i) cols.emplace_back(ref_axes[i]);
-  std::string out;
-  out.reserve(static_cast<std::size_t>(tr.rows) * cols.size() * 12);
+  std::string header;
   for (std::size_t i = 0; i < cols.size(); ++i) {
-    if (i != 0) out += ',';
-    out += cols[i];
+    if (i != 0) header += ',';
+    header += cols[i];
   }
-  out += '\n';
-  const auto group = [&](const std::vector<double>& v, Eigen::Index width, long k) {
-    for (Eigen::Index i = 0; i < width; ++i) {
-      out += ',';
-      put(out, v[static_cast<std::size_t>(k * width + i)]);
-    }
-  };
+  header += '\n';
+  sink(header);
+  // The rows are formatted into one buffer, handed on whenever less than a longest row is left: large
+  // writes, and no fresh memory to fault in for each file (the CSVs are most of hostsim run's time).
+  const std::size_t row_capacity = cols.size() * (kMaxField + 1);
+  std::vector<char> buffer(std::max<std::size_t>(std::size_t{1} << 18, 2 * row_capacity));
+  char* const begin = buffer.data();
+  char* const flush_at = begin + buffer.size() - row_capacity;
+  char* p = begin;
   for (long k = 0; k < tr.rows; ++k) {
     const auto ku = static_cast<std::size_t>(k);
-    put(out, tr.t[ku]);
-    group(tr.x, tr.n, k);
-    group(tr.z, tr.nz, k);
-    group(tr.command, tr.nu, k);
-    group(tr.u, tr.nu, k);
-    group(tr.y, tr.ny, k);
+    const auto group = [&](const std::vector<double>& v, Eigen::Index width) {
+      for (Eigen::Index i = 0; i < width; ++i) {
+        *p++ = ',';
+        p = put(p, v[static_cast<std::size_t>(k * width + i)]);
+      }
+    };
+    p = put(p, tr.t[ku]);
+    group(tr.x, tr.n);
+    group(tr.z, tr.nz);
+    group(tr.command, tr.nu);
+    group(tr.u, tr.nu);
+    group(tr.y, tr.ny);
     for (const unsigned v : {unsigned{tr.valid[ku]}, unsigned{tr.used[ku]}, unsigned{tr.rejection[ku]},
                              unsigned{tr.degraded[ku]}, unsigned{tr.saturated[ku]}}) {
-      out += ',';
-      put(out, v);
+      *p++ = ',';
+      p = put(p, v);
     }
     if (s.physical) {
       const astro::CartesianState ref = reference_at(s, tr.t[ku]);
       for (int i = 0; i < s.dimension; ++i) {
-        out += ',';
-        put(out, ref.r_N(i));
+        *p++ = ',';
+        p = put(p, ref.r_N(i));
       }
     }
-    out += '\n';
+    *p++ = '\n';
+    if (p > flush_at) {
+      sink(std::string_view(begin, static_cast<std::size_t>(p - begin)));
+      p = begin;
+    }
   }
+  sink(std::string_view(begin, static_cast<std::size_t>(p - begin)));
+}
+
+std::string trace_csv(const Scenario& s, const MethodResult& r) {
+  std::string out;
+  write_trace_csv(s, r, [&out](std::string_view bytes) { out.append(bytes); });
   return out;
 }
 
@@ -125,7 +150,7 @@ std::string metrics_json(const Scenario& s, const std::vector<MethodResult>& res
     }
     e["arithmetic"] = std::string(mission::to_string(r.arithmetic));
     e["gains"] = r.gains_source;
-    e["samples"] = r.trace.rows;
+    e["samples"] = r.samples;
     // The exact step integrates nothing (scenario.hpp): its step counts are 0.
     e["integrator"] = {{"method", s.exact_step ? "exact zero-order hold" : "dormand-prince 5(4)"},
                        {"accepted_steps", r.integrator.accepted},

@@ -15,13 +15,18 @@
 #include <vector>
 
 #include "srpctl/hostsim/simulate.hpp"
+#include "srpctl/mission/atomic_file.hpp"
 
 namespace srpctl::hostsim {
 
 /// Appends v in shortest round-trip form (std::to_chars; "nan" for NaN): the CSVs' number format.
 void append_number(std::string& out, double v);
 
+/// The CSV of a trace: the header, then one row per recorded sample (Scenario::trace_every).
 std::string trace_csv(const Scenario& s, const MethodResult& r);
+
+/// trace_csv's bytes given to `sink` a large chunk at a time, for writing the file without holding it whole.
+void write_trace_csv(const Scenario& s, const MethodResult& r, const mission::ByteSink& sink);
 
 struct Unavailable {
   Method method;
