@@ -124,6 +124,104 @@ double spectral_radius(const ComplexList& eigenvalues) {
   return rho;
 }
 
+namespace {
+
+// The observer's model: the discrete plant, with constant disturbance states when the mission asks for
+// them (gains.hpp): phi = [A_d G_d; 0 I], cz = [C 0]. Checks that the augmented pair is observable.
+struct ObserverModel {
+  Eigen::MatrixXd phi, cz;
+};
+
+ObserverModel observer_model(const mission::Mission& m, Design& d) {
+  const Eigen::MatrixXd& C = d.plant.C;
+  const Eigen::Index n = d.plant.A.rows();
+  const Eigen::Index p = C.rows();
+  const Eigen::Index q = d.plant.G.cols();
+  const bool with_disturbance = m.observer.disturbance;
+  const Eigen::Index nz = with_disturbance ? n + q : n;
+  ObserverModel om{Eigen::MatrixXd::Identity(nz, nz), Eigen::MatrixXd::Zero(p, nz)};
+  Eigen::MatrixXd& phi = om.phi;
+  Eigen::MatrixXd& cz = om.cz;
+  phi.topLeftCorner(n, n) = d.Ad;
+  cz.leftCols(n) = C;
+  if (with_disturbance) phi.topRightCorner(n, q) = d.Gd;
+  d.rank.augmented_states = nz;
+  if (with_disturbance) {
+    const control::ModeAnalysis aug = control::observability(phi, cz);
+    d.rank.augmented_observability = aug.rank;
+    d.rank.augmented_unobservable_modes = aug.deficient_modes;
+    if (!aug.full_rank()) {
+      throw InfeasibleDesign(
+          "observer.disturbance",
+          "the disturbance-augmented pair (Phi, [C 0]) is not observable (rank " + std::to_string(aug.rank) + " of " +
+              std::to_string(nz) + "; modes " + describe(aug.deficient_modes) +
+              "): constant disturbances through G cannot all be told apart from the state with these measurements");
+    }
+  } else {
+    d.rank.augmented_observability = d.rank.observability;
+    d.rank.augmented_unobservable_modes.clear();
+  }
+  return om;
+}
+
+// The observer for that model, the augmented gain, the start map and the whole loop's spectrum.
+void design_observer(const mission::Mission& m, const ObserverModel& om, Design& d) {
+  const Eigen::MatrixXd& B = d.plant.B;
+  const Eigen::MatrixXd& C = d.plant.C;
+  const Eigen::Index n = d.plant.A.rows();
+  const Eigen::Index p = C.rows();
+  const Eigen::Index q = d.plant.G.cols();
+  const bool with_disturbance = m.observer.disturbance;
+  const Eigen::Index nz = om.phi.rows();
+  const Eigen::MatrixXd& phi = om.phi;
+  const Eigen::MatrixXd& cz = om.cz;
+  const std::string observer_key = m.observer.design == mission::ObserverDesign::place ? "observer.poles" : "kalman";
+  if (m.observer.design == mission::ObserverDesign::place) {
+    ComplexList poles = m.observer.poles;
+    d.observer = attributed(observer_key, [&] { return place_observer(phi, cz, to_discrete(poles, d.sample_time_s)); });
+  } else {
+    const mission::KalmanSection& k = *m.kalman;
+    Eigen::MatrixXd w = Eigen::MatrixXd::Zero(nz, nz);
+    w.topLeftCorner(n, n) = d.Gd * k.process_noise * d.Gd.transpose();
+    if (with_disturbance) w.bottomRightCorner(q, q) = k.disturbance_noise;
+    d.observer = attributed(observer_key, [&] { return kalman_observer(phi, cz, w, k.measurement_noise); });
+  }
+  d.observer.disturbance = with_disturbance;
+  d.observer.eigenvalues = eigenvalues_of((Eigen::MatrixXd::Identity(nz, nz) - d.observer.L * cz) * phi);
+  if (spectral_radius(d.observer.eigenvalues) >= 1.0) {
+    throw InfeasibleDesign(observer_key, "the observer error dynamics are not stable (spectral radius " +
+                                             std::to_string(spectral_radius(d.observer.eigenvalues)) + ")");
+  }
+
+  // Disturbance cancellation and the augmented gain.
+  d.K_disturbance = Eigen::MatrixXd::Zero(B.cols(), with_disturbance ? q : 0);
+  d.unmatched_disturbance = 0.0;
+  if (with_disturbance) {
+    d.K_disturbance = pseudo_inverse(d.Bd) * d.Gd;
+    const double g_norm = d.Gd.norm();
+    d.unmatched_disturbance = g_norm > 0.0 ? (d.Gd - d.Bd * d.K_disturbance).norm() / g_norm : 0.0;
+  }
+  d.K_augmented = Eigen::MatrixXd::Zero(B.cols(), nz);
+  d.K_augmented.leftCols(n) = d.K;
+  if (with_disturbance) d.K_augmented.rightCols(q) = d.K_disturbance;
+
+  d.init = Eigen::MatrixXd::Zero(nz, p);
+  d.init.topRows(n) = pseudo_inverse(C);
+
+  // The whole loop [x; e] (e = z - [x; d], d constant): separation gives the union of the regulator
+  // and observer spectra, plus q unit eigenvalues of the constant disturbance itself, which the loop
+  // cancels but cannot change; they are not part of the closed-loop stability and are left out.
+  d.loop_eigenvalues = d.controller_eigenvalues;
+  d.loop_eigenvalues.insert(d.loop_eigenvalues.end(), d.observer.eigenvalues.begin(), d.observer.eigenvalues.end());
+  d.loop_spectral_radius = spectral_radius(d.loop_eigenvalues);
+  if (d.loop_spectral_radius >= 1.0) {
+    throw InfeasibleDesign("controller.design", "the closed loop is not stable (spectral radius " +
+                                                    std::to_string(d.loop_spectral_radius) + ")");
+  }
+}
+
+}  // namespace
+
 Design design(const mission::Mission& m) {
   Design d;
   d.plant = mission::build_plant(m);
@@ -132,8 +230,6 @@ Design design(const mission::Mission& m) {
   const Eigen::MatrixXd& C = d.plant.C;
   const Eigen::MatrixXd& G = d.plant.G;
   const Eigen::Index n = A.rows();
-  const Eigen::Index p = C.rows();
-  const Eigen::Index q = G.cols();
   d.sample_time_s = m.controller.sample_time_s;
 
   const control::DiscreteModel zoh = control::c2d_zoh(A, B, G, d.sample_time_s);
@@ -159,29 +255,7 @@ Design design(const mission::Mission& m) {
                                " are not stable; no observer can estimate them");
   }
 
-  // Observer model, with constant disturbance states when asked for.
-  const bool with_disturbance = m.observer.disturbance;
-  const Eigen::Index nz = with_disturbance ? n + q : n;
-  Eigen::MatrixXd phi = Eigen::MatrixXd::Identity(nz, nz);
-  phi.topLeftCorner(n, n) = d.Ad;
-  Eigen::MatrixXd cz = Eigen::MatrixXd::Zero(p, nz);
-  cz.leftCols(n) = C;
-  if (with_disturbance) phi.topRightCorner(n, q) = d.Gd;
-  d.rank.augmented_states = nz;
-  if (with_disturbance) {
-    const control::ModeAnalysis aug = control::observability(phi, cz);
-    d.rank.augmented_observability = aug.rank;
-    d.rank.augmented_unobservable_modes = aug.deficient_modes;
-    if (!aug.full_rank()) {
-      throw InfeasibleDesign(
-          "observer.disturbance",
-          "the disturbance-augmented pair (Phi, [C 0]) is not observable (rank " + std::to_string(aug.rank) + " of " +
-              std::to_string(nz) + "; modes " + describe(aug.deficient_modes) +
-              "): constant disturbances through G cannot all be told apart from the state with these measurements");
-    }
-  } else {
-    d.rank.augmented_observability = obsv.rank;
-  }
+  const ObserverModel om = observer_model(m, d);
 
   // LQR, continuous and discrete, always reported (design.json lqr.*).
   d.lqr_continuous =
@@ -210,49 +284,14 @@ Design design(const mission::Mission& m) {
   }
   d.controller_eigenvalues = eigenvalues_of(d.Ad - d.Bd * d.K);
 
-  // Observer.
-  const std::string observer_key = m.observer.design == mission::ObserverDesign::place ? "observer.poles" : "kalman";
-  if (m.observer.design == mission::ObserverDesign::place) {
-    ComplexList poles = m.observer.poles;
-    d.observer = attributed(observer_key, [&] { return place_observer(phi, cz, to_discrete(poles, d.sample_time_s)); });
-  } else {
-    const mission::KalmanSection& k = *m.kalman;
-    Eigen::MatrixXd w = Eigen::MatrixXd::Zero(nz, nz);
-    w.topLeftCorner(n, n) = d.Gd * k.process_noise * d.Gd.transpose();
-    if (with_disturbance) w.bottomRightCorner(q, q) = k.disturbance_noise;
-    d.observer = attributed(observer_key, [&] { return kalman_observer(phi, cz, w, k.measurement_noise); });
-  }
-  d.observer.disturbance = with_disturbance;
-  d.observer.eigenvalues = eigenvalues_of((Eigen::MatrixXd::Identity(nz, nz) - d.observer.L * cz) * phi);
-  if (spectral_radius(d.observer.eigenvalues) >= 1.0) {
-    throw InfeasibleDesign(observer_key, "the observer error dynamics are not stable (spectral radius " +
-                                             std::to_string(spectral_radius(d.observer.eigenvalues)) + ")");
-  }
+  design_observer(m, om, d);
+  return d;
+}
 
-  // Disturbance cancellation and the augmented gain.
-  d.K_disturbance = Eigen::MatrixXd::Zero(B.cols(), with_disturbance ? q : 0);
-  if (with_disturbance) {
-    d.K_disturbance = pseudo_inverse(d.Bd) * d.Gd;
-    const double g_norm = d.Gd.norm();
-    d.unmatched_disturbance = g_norm > 0.0 ? (d.Gd - d.Bd * d.K_disturbance).norm() / g_norm : 0.0;
-  }
-  d.K_augmented = Eigen::MatrixXd::Zero(B.cols(), nz);
-  d.K_augmented.leftCols(n) = d.K;
-  if (with_disturbance) d.K_augmented.rightCols(q) = d.K_disturbance;
-
-  d.init = Eigen::MatrixXd::Zero(nz, p);
-  d.init.topRows(n) = pseudo_inverse(C);
-
-  // The whole loop [x; e] (e = z - [x; d], d constant): separation gives the union of the regulator
-  // and observer spectra, plus q unit eigenvalues of the constant disturbance itself, which the loop
-  // cancels but cannot change; they are not part of the closed-loop stability and are left out.
-  d.loop_eigenvalues = d.controller_eigenvalues;
-  d.loop_eigenvalues.insert(d.loop_eigenvalues.end(), d.observer.eigenvalues.begin(), d.observer.eigenvalues.end());
-  d.loop_spectral_radius = spectral_radius(d.loop_eigenvalues);
-  if (d.loop_spectral_radius >= 1.0) {
-    throw InfeasibleDesign("controller.design", "the closed loop is not stable (spectral radius " +
-                                                    std::to_string(d.loop_spectral_radius) + ")");
-  }
+Design redesign_observer(const Design& controller, const mission::Mission& m) {
+  Design d = controller;
+  const ObserverModel om = observer_model(m, d);
+  design_observer(m, om, d);
   return d;
 }
 

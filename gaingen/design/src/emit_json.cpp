@@ -127,7 +127,8 @@ std::string emit_json(const EmitInput& in) {
                          {"rounding_bound_command", vec(q.rounding_bound_command)}};
   }
   const std::optional<Design> without_disturbance =
-      d.observer.disturbance ? std::optional<Design>(design(without_disturbance_states(in.mission))) : std::nullopt;
+      d.observer.disturbance ? std::optional<Design>(redesign_observer(d, without_disturbance_states(in.mission)))
+                             : std::nullopt;
   j["analysis"] = {{"loops", loop_reports_json(loop_reports(d, without_disturbance))}};
   return j.dump(2) + "\n";
 }

@@ -150,6 +150,11 @@ struct Design {
 /// Designs every gain the mission asks for. Preconditions: a mission that passed mission::parse_mission.
 Design design(const mission::Mission& mission);
 
+/// design(mission) for a mission that differs from the one `controller` was designed for only in its
+/// [observer] and [kalman] sections (as without_disturbance_states makes it): the plant, the structure
+/// and the controller, which depend on neither, are taken from `controller` instead of designed again.
+Design redesign_observer(const Design& controller, const mission::Mission& mission);
+
 /// Spectral radius of a list of discrete eigenvalues.
 double spectral_radius(const ComplexList& eigenvalues);
 
