@@ -26,20 +26,28 @@ inline cd reciprocal(cd z) {
   return {r / d, -1.0 / d};
 }
 
-// acc - a b, written out: the same bits as std::complex's product when nothing is infinite or NaN (GCC
-// forms ac - bd and ad + bc, then checks for NaN to call __muldc3); without that check in the inner loops.
-inline cd minus_product(cd acc, cd a, cd b) {
-  return {acc.real() - (a.real() * b.real() - a.imag() * b.imag()),
-          acc.imag() - (a.real() * b.imag() + a.imag() * b.real())};
+// y <- y - a x over `count` contiguous complex entries, written out in real arithmetic: the same bits as
+// std::complex's product when nothing is infinite or NaN (GCC forms ac - bd and ad + bc, then checks for
+// NaN to call __muldc3), without that check in the inner loops. Storage is std::complex's (re, im).
+inline void subtract_scaled(double* y, const double* x, cd a, Index count) {
+  const double ar = a.real(), ai = a.imag();
+  for (Index i = 0; i < 2 * count; i += 2) {
+    const double xr = x[i], xi = x[i + 1];
+    y[i] -= xr * ar - xi * ai;
+    y[i + 1] -= xr * ai + xi * ar;
+  }
 }
 
 // Solves M X = X in place by Gaussian elimination with partial pivoting (the largest |re| + |im| in the
 // column leads, as LAPACK's zgetf2 picks it), M overwritten. False when a pivot is at most `tiny`: M is
 // singular to working precision. Eigen's PartialPivLU does the same arithmetic, but for these sizes
 // (n <= 12) its blocking, heap temporaries and |z| by hypot cost more than the elimination itself.
+// Column-major storage (Eigen's default): every update runs down a contiguous column.
 template <typename MatrixM, typename MatrixX>
 bool solve_in_place(MatrixM& M, MatrixX& X, double tiny) {
+  static_assert(!MatrixM::IsRowMajor && !MatrixX::IsRowMajor, "solve_in_place: column-major storage");
   const Index n = M.rows(), m = X.cols();
+  const auto column = [](auto& A, Index j) { return reinterpret_cast<double*>(A.data() + j * A.outerStride()); };
   for (Index k = 0; k < n; ++k) {
     Index p = k;
     for (Index i = k + 1; i < n; ++i)
@@ -51,21 +59,16 @@ bool solve_in_place(MatrixM& M, MatrixX& X, double tiny) {
     }
     const cd inverse = reciprocal(M(k, k));
     for (Index i = k + 1; i < n; ++i) M(i, k) *= inverse;
-    for (Index j = k + 1; j < n; ++j) {
-      const cd u = M(k, j);
-      for (Index i = k + 1; i < n; ++i) M(i, j) = minus_product(M(i, j), M(i, k), u);
-    }
-    for (Index j = 0; j < m; ++j) {
-      const cd x = X(k, j);
-      for (Index i = k + 1; i < n; ++i) X(i, j) = minus_product(X(i, j), M(i, k), x);
-    }
+    const double* l = column(M, k) + 2 * (k + 1);  // the multipliers below the pivot
+    for (Index j = k + 1; j < n; ++j) subtract_scaled(column(M, j) + 2 * (k + 1), l, M(k, j), n - k - 1);
+    for (Index j = 0; j < m; ++j) subtract_scaled(column(X, j) + 2 * (k + 1), l, X(k, j), n - k - 1);
     M(k, k) = inverse;  // the back substitution multiplies by it
   }
   for (Index j = 0; j < m; ++j) {
     for (Index k = n - 1; k >= 0; --k) {
       const cd x = X(k, j) * M(k, k);
       X(k, j) = x;
-      for (Index i = 0; i < k; ++i) X(i, j) = minus_product(X(i, j), M(i, k), x);
+      subtract_scaled(column(X, j), column(M, k), x, k);
     }
   }
   return true;
