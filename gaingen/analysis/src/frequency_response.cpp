@@ -18,18 +18,13 @@ using detail::solve_in_place;
 
 }  // namespace
 
-FrequencyResponse::FrequencyResponse(const StateSpace& system)
-    : system_(system), A_(-system.A.cast<cd>()), B_(system.B.cast<cd>()), C_(system.C), D_(system.D.cast<cd>()) {
-  validate(system_);
-}
+FrequencyResponse::Factor::Factor(const StateSpace& s)
+    : minus_A(-s.A.cast<cd>()), B(s.B.cast<cd>()), C(s.C), D(s.D.cast<cd>()) {}
 
-std::optional<Eigen::MatrixXcd> FrequencyResponse::try_at(double w_rad_s) const {
-  if (!(std::isfinite(w_rad_s) && w_rad_s >= 0.0))
-    throw control::InvalidInputError("analysis: the frequency must be finite and >= 0");
-  const Index n = A_.rows();
-  if (n == 0) return D_;
-  const cd point = system_.discrete() ? std::polar(1.0, w_rad_s * system_.sample_time_s) : cd(0.0, w_rad_s);
-  Eigen::MatrixXcd M = A_;
+std::optional<Eigen::MatrixXcd> FrequencyResponse::Factor::at(cd point) const {
+  const Index n = minus_A.rows();
+  if (n == 0) return D;
+  Eigen::MatrixXcd M = minus_A;
   M.diagonal().array() += point;
   double norm1 = 0.0;
   for (Index c = 0; c < n; ++c) {
@@ -37,20 +32,51 @@ std::optional<Eigen::MatrixXcd> FrequencyResponse::try_at(double w_rad_s) const 
     for (Index r = 0; r < n; ++r) column += abs1(M(r, c));
     norm1 = std::max(norm1, column);
   }
-  Eigen::MatrixXcd X = B_;
+  Eigen::MatrixXcd X = B;
   if (!solve_in_place(M, X, 1e-14 * norm1)) return std::nullopt;
   // out = D + C X (real C: two real products per term), summed in index order.
-  Eigen::MatrixXcd out = D_;
+  Eigen::MatrixXcd out = D;
   for (Index j = 0; j < out.cols(); ++j)
     for (Index k = 0; k < n; ++k) {
       const cd x = X(k, j);
       for (Index i = 0; i < out.rows(); ++i) {
-        const double c = C_(i, k);
+        const double c = C(i, k);
         out(i, j) += cd(c * x.real(), c * x.imag());
       }
     }
   if (!out.allFinite()) return std::nullopt;
   return out;
+}
+
+FrequencyResponse::FrequencyResponse(const StateSpace& system) : system_(system) {
+  validate(system_);
+  factors_.emplace_back(system_);
+}
+
+FrequencyResponse FrequencyResponse::of_series(const StateSpace& first, const StateSpace& second, bool negate) {
+  validate(first);
+  validate(second);
+  const StateSpace joined = series(first, second);
+  FrequencyResponse r(negate ? negated(joined) : joined);
+  r.factors_.clear();
+  r.factors_.emplace_back(first);
+  r.factors_.emplace_back(second);
+  r.negated_ = negate;
+  return r;
+}
+
+std::optional<Eigen::MatrixXcd> FrequencyResponse::try_at(double w_rad_s) const {
+  if (!(std::isfinite(w_rad_s) && w_rad_s >= 0.0))
+    throw control::InvalidInputError("analysis: the frequency must be finite and >= 0");
+  const cd point = system_.discrete() ? std::polar(1.0, w_rad_s * system_.sample_time_s) : cd(0.0, w_rad_s);
+  std::optional<Eigen::MatrixXcd> h = factors_.front().at(point);
+  for (std::size_t i = 1; h && i < factors_.size(); ++i) {
+    const std::optional<Eigen::MatrixXcd> next = factors_[i].at(point);
+    if (!next) return std::nullopt;
+    h = Eigen::MatrixXcd(*next * *h);
+  }
+  if (h && negated_) *h = -*h;
+  return h;
 }
 
 Eigen::MatrixXcd FrequencyResponse::at(double w_rad_s) const {

@@ -77,22 +77,24 @@ auto with_square(const MatrixXcd& L, F&& f) {
   return f(L);
 }
 
-// sigma_max(M): for 1 x 1 and 2 x 2 from the eigenvalues of M^H M in closed form,
-//   sigma_max^2 = (t + sqrt(t^2 - 4 d)) / 2,  t = ||M||_F^2,  d = |det M|^2  (no cancellation: both terms
-// are >= 0), larger sizes by a Jacobi SVD.
+// sigma_max(M). For 2 x 2 from the Hermitian H = M^H M = [a c; conj(c) b] in closed form,
+//   sigma_max^2 = (a + b)/2 + sqrt(((a - b)/2)^2 + |c|^2),
+// accurate to a few eps relative: the root's argument is a sum of squares, and its rounding is relative
+// to a + b (the form (t + sqrt(t^2 - 4 det))/2 lost half the digits when both singular values are close,
+// as for two identical channels). Larger sizes by a Jacobi SVD.
 template <typename Square>
 double max_singular_value(const Square& M) {
   if (M.rows() == 1 && M.cols() == 1) return std::abs(M(0, 0));
   if (M.rows() == 2 && M.cols() == 2) {
-    const double t = M.squaredNorm();
-    const double d = std::norm(M(0, 0) * M(1, 1) - M(0, 1) * M(1, 0));
-    return std::sqrt(0.5 * (t + std::sqrt(std::max(0.0, t * t - 4.0 * d))));
+    const double a = std::norm(M(0, 0)) + std::norm(M(1, 0));
+    const double b = std::norm(M(0, 1)) + std::norm(M(1, 1));
+    const std::complex<double> c = std::conj(M(0, 0)) * M(0, 1) + std::conj(M(1, 0)) * M(1, 1);
+    const double h = 0.5 * (a - b);
+    return std::sqrt(0.5 * (a + b) + std::sqrt(h * h + std::norm(c)));
   }
   return Eigen::JacobiSVD<Square>(M).singularValues()(0);
 }
 
-// S = (I + L)^-1. A singular I + L (the closed loop has a pole on the axis at this point) gives an
-// infinite S: the disk margin is 0 there.
 template <typename Square>
 Square sensitivity(const Square& L) {
   Square M = Square::Identity(L.rows(), L.cols()) + L;

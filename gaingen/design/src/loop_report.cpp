@@ -31,15 +31,15 @@ int step_samples(const std::vector<analysis::Mode>& modes, double sample_time_s)
   return static_cast<int>(std::clamp(samples, double{kMinStepSamples}, double{kMaxStepSamples}));
 }
 
-LoopReport analyse(const std::string& method, const StateSpace& loop) {
+LoopReport analyse(const std::string& method, const analysis::FrequencyResponse& response) {
+  const StateSpace& loop = response.system();
   LoopReport r;
   r.method = method;
   r.discrete = loop.discrete();
   r.sample_time_s = loop.sample_time_s;
   const auto cl = eigenvalues(analysis::closed_loop_matrix(loop));
   r.modes = loop.discrete() ? analysis::discrete_modes(cl, loop.sample_time_s) : analysis::continuous_modes(cl);
-  // One reduction of the loop, its response on each grid once (frequency_response.hpp).
-  const analysis::FrequencyResponse response(loop);
+  // The loop's response on each grid once (margins.hpp LoopSamples).
   const analysis::FrequencyGrid grid = analysis::default_grid(loop);
   const analysis::LoopSamples samples = analysis::sample(response, grid);
   r.channels = analysis::channel_margins(response, samples);
@@ -80,12 +80,13 @@ std::vector<LoopReport> loop_reports(const Design& d, const std::optional<Design
   // Continuous state feedback: LQR on (A, B), or the H-infinity gain.
   const bool flies_hinf = d.hinf && c == mission::to_string(mission::ControllerDesign::hinf);
   const MatrixXd& Kc = flies_hinf ? d.hinf->K : d.lqr_continuous.K;
-  out.push_back(analyse(c + "-continuous", analysis::state_feedback_loop(d.plant.A, d.plant.B, Kc)));
+  out.push_back(
+      analyse(c + "-continuous", analysis::FrequencyResponse(analysis::state_feedback_loop(d.plant.A, d.plant.B, Kc))));
 
   // The discrete state feedback flown, full state measured: the controller is u = -K x.
   const StateSpace plant_x{d.Ad, d.Bd, MatrixXd::Identity(n, n), MatrixXd::Zero(n, m), T};
   const StateSpace state_feedback{MatrixXd::Zero(0, 0), MatrixXd::Zero(0, n), MatrixXd::Zero(m, 0), -d.K, T};
-  LoopReport sf = analyse(c, analysis::state_feedback_loop(d.Ad, d.Bd, d.K, T));
+  LoopReport sf = analyse(c, analysis::FrequencyResponse(analysis::state_feedback_loop(d.Ad, d.Bd, d.K, T)));
   {
     const StateSpace cl = analysis::disturbance_closed_loop(plant_x, d.Gd, state_feedback);
     StateSpace position = cl;
@@ -106,12 +107,12 @@ std::vector<LoopReport> loop_reports(const Design& d, const std::optional<Design
     const Index nz = o.observer.A.rows();
     MatrixXd Gamma = MatrixXd::Zero(nz, m);
     Gamma.topRows(n) = o.Bd;
-    LoopReport r =
-        analyse(method, analysis::current_observer_feedback_loop(o.Ad, o.Bd, C, o.observer.A, Gamma, o.observer.C,
-                                                                 o.observer.L, o.K_augmented, T));
-    add_disturbance_step(
-        &r, plant_y, d.Gd,
-        analysis::current_observer_controller(o.observer.A, Gamma, o.observer.C, o.observer.L, o.K_augmented, T));
+    // The loop is current_observer_feedback_loop(...) = -(controller after plant), evaluated by parts.
+    const StateSpace controller =
+        analysis::current_observer_controller(o.observer.A, Gamma, o.observer.C, o.observer.L, o.K_augmented, T);
+    const StateSpace plant{o.Ad, o.Bd, C, MatrixXd::Zero(p, m), T};
+    LoopReport r = analyse(method, analysis::FrequencyResponse::of_series(plant, controller, true));
+    add_disturbance_step(&r, plant_y, d.Gd, controller);
     out.push_back(std::move(r));
   };
   if (d.observer.disturbance) {

@@ -18,6 +18,7 @@
 #include <Eigen/Dense>
 #include <complex>
 #include <optional>
+#include <vector>
 
 #include "srpctl/analysis/state_space.hpp"
 
@@ -28,20 +29,33 @@ class FrequencyResponse {
   /// Validates the system (validate).
   explicit FrequencyResponse(const StateSpace& system);
 
+  /// The response of series(first, second), negated when `negate` (state_space.hpp: the observer loops
+  /// are negated(series(plant, controller))), as the product second(p) first(p) of the parts' responses:
+  /// two LUs of n1 and n2 states instead of one of n1 + n2 (the observer-with-disturbance loop of the
+  /// paper mission: 4 + 6, a third of the work). A point is a pole when it is a pole of either part.
+  static FrequencyResponse of_series(const StateSpace& first, const StateSpace& second, bool negate);
+
   /// H at w [rad/s] >= 0 (finite), or nothing when the point is a pole of the system.
   std::optional<Eigen::MatrixXcd> try_at(double w_rad_s) const;
 
   /// H at w [rad/s]; control::InvalidInputError when the point is a pole (the response is infinite).
   Eigen::MatrixXcd at(double w_rad_s) const;
 
+  /// The system whose response this is (for of_series: the joined, possibly negated, system).
   const StateSpace& system() const { return system_; }
 
  private:
+  struct Factor {
+    explicit Factor(const StateSpace& s);
+    std::optional<Eigen::MatrixXcd> at(std::complex<double> point) const;
+    Eigen::MatrixXcd minus_A;  // pI - A is minus_A with p added on the diagonal
+    Eigen::MatrixXcd B;
+    Eigen::MatrixXd C;
+    Eigen::MatrixXcd D;
+  };
   StateSpace system_;
-  Eigen::MatrixXcd A_;  // -A: pI - A is A_ with p added on the diagonal
-  Eigen::MatrixXcd B_;
-  Eigen::MatrixXd C_;
-  Eigen::MatrixXcd D_;
+  std::vector<Factor> factors_;  // H = factors_[k-1] ... factors_[0], negated when negated_
+  bool negated_ = false;
 };
 
 /// H(jw) or H(exp(jwT)) at one point: FrequencyResponse(system).at(w_rad_s).
