@@ -7,6 +7,7 @@
 #include <complex>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace srpctl::gaingen::json_matrix {
@@ -16,7 +17,7 @@ inline nlohmann::json rows(const Eigen::MatrixXd& m) {
   for (Eigen::Index r = 0; r < m.rows(); ++r) {
     nlohmann::json row = nlohmann::json::array();
     for (Eigen::Index c = 0; c < m.cols(); ++c) row.push_back(m(r, c));
-    out.push_back(row);
+    out.push_back(std::move(row));
   }
   return out;
 }

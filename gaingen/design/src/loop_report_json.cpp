@@ -1,5 +1,7 @@
 #include "loop_report_json.hpp"
 
+#include <utility>
+
 #include "json_matrix.hpp"
 
 namespace srpctl::gaingen {
@@ -64,7 +66,7 @@ json loop_reports_json(const std::vector<LoopReport>& loops) {
                 {"disk_balanced", disk(r.balanced)},
                 {"disk_return_difference", disk(r.return_difference)}}},
               {"frequency_rad_s", r.w_rad_s},
-              {"nyquist", nyquist},
+              {"nyquist", std::move(nyquist)},
               {"sigma_sensitivity", curves(r.sigma.sensitivity)},
               {"sigma_complementary", curves(r.sigma.complementary_sensitivity)}};
     if (r.discrete) {
@@ -74,7 +76,8 @@ json loop_reports_json(const std::vector<LoopReport>& loops) {
         t.push_back(static_cast<double>(k) * r.sample_time_s);
         y.push_back(rows(r.disturbance_step[k]));
       }
-      j["disturbance_step"] = {{"t_s", t}, {"y_m_per_m_s2", y}, {"dc_gain", r.dc_gain ? rows(*r.dc_gain) : json()}};
+      j["disturbance_step"] = {
+          {"t_s", std::move(t)}, {"y_m_per_m_s2", std::move(y)}, {"dc_gain", r.dc_gain ? rows(*r.dc_gain) : json()}};
     }
     out.push_back(std::move(j));
   }
