@@ -13,6 +13,7 @@
 #include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "srpctl/control/errors.hpp"
 #include "srpctl/gaingen/design.hpp"
@@ -184,16 +185,17 @@ int main(int argc, char** argv) {
     in.stem = stem;
     in.identifier = id;
     // Everything rendered before anything is written: a failure leaves the directory as it was.
-    const std::string header = gg::emit_header(in);
-    const std::string c_header = gg::emit_c_header(in);
-    const std::string c_source = gg::emit_c_source(in);
-    const std::string json = gg::emit_json(in);
-    const std::filesystem::path dir(out_dir);
-    std::filesystem::create_directories(dir);
-    ms::write_file_atomically(dir / (stem + ".hpp"), header);
-    ms::write_file_atomically(dir / (stem + ".h"), c_header);
-    ms::write_file_atomically(dir / (stem + ".cpp"), c_source);
-    ms::write_file_atomically(dir / "design.json", json);
+    std::string header = gg::emit_header(in);
+    std::string c_header = gg::emit_c_header(in);
+    std::string c_source = gg::emit_c_source(in);
+    std::string json = gg::emit_json(in);
+    // The four files appear together: all staged before any is renamed into place.
+    ms::OutputFiles files;
+    files.emplace_back(stem + ".hpp", std::move(header));
+    files.emplace_back(stem + ".h", std::move(c_header));
+    files.emplace_back(stem + ".cpp", std::move(c_source));
+    files.emplace_back("design.json", std::move(json));
+    ms::write_files_atomically(out_dir, files);
     if (!quiet) print_summary(r, std::cout);
   });
 }

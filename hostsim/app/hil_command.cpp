@@ -14,10 +14,10 @@
 
 #include "runtime_paths.hpp"
 #include "srpctl/gaingen/design.hpp"
-#include "srpctl/hostsim/atomic_files.hpp"
 #include "srpctl/hostsim/hil.hpp"
 #include "srpctl/hostsim/output.hpp"
 #include "srpctl/hostsim/scenario.hpp"
+#include "srpctl/mission/atomic_file.hpp"
 #include "srpctl/mission/exit_status.hpp"
 #include "srpctl/mission/names.hpp"
 
@@ -167,10 +167,10 @@ int hil_command(const HilCliOptions& o) {
     nlohmann::ordered_json metrics = nlohmann::ordered_json::parse(hs::metrics_json(scenario, {hil.result}, {}));
     metrics["link"] = nlohmann::ordered_json::parse(hs::link_json(hil.link));
     metrics["sil"] = difference.empty() ? nlohmann::ordered_json("identical") : nlohmann::ordered_json(difference);
-    hs::OutputFiles files;
+    ms::OutputFiles files;
     files.emplace_back(std::string(hs::to_string(method)) + ".csv", hs::trace_csv(scenario, hil.result));
     files.emplace_back("metrics.json", metrics.dump(2) + "\n");
-    hs::write_files_atomically(o.out_dir, files);
+    ms::write_files_atomically(o.out_dir, files);
     const hs::HostLinkCounters& c = hil.link.host;
     std::cout << "hostsim hil: " << mission.mission.name << ", " << hs::to_string(method) << ", " << o.arith
               << ", peer " << (o.link.target.empty() ? "host" : o.link.target) << " (" << options.peer_command.back()

@@ -49,7 +49,6 @@
 #include "srpctl/control/errors.hpp"
 #include "srpctl/gaingen/design.hpp"
 #include "srpctl/gaingen/sha256.hpp"
-#include "srpctl/hostsim/atomic_files.hpp"
 #include "srpctl/hostsim/golden.hpp"
 #include "srpctl/hostsim/merge_shards.hpp"
 #include "srpctl/hostsim/montecarlo.hpp"
@@ -258,7 +257,7 @@ int run(const RunOptions& o) {
     if (results.empty()) return fail("no method could be run", ExitStatus::infeasible);
     // Everything is computed before the first byte is written: the CSVs are formatted from the traces as they
     // are staged (write_files_atomically).
-    hs::OutputFiles files;
+    ms::OutputFiles files;
     for (const hs::MethodResult& r : results)
       files.emplace_back(std::string(hs::to_string(r.method)) + ".csv",
                          [&scenario, &r](const ms::ByteSink& sink) { hs::write_trace_csv(scenario, r, sink); });
@@ -288,7 +287,7 @@ int run(const RunOptions& o) {
     const std::string table = hs::summary_table(scenario, results, unavailable);
     // Each file is staged whole under a hidden name, and only when every one is staged are they renamed
     // into place: a failure while writing (disk full) leaves none of them.
-    hs::write_files_atomically(o.out_dir, files);
+    ms::write_files_atomically(o.out_dir, files);
     std::cout << "mission " << mission.mission.name << " (" << ms::to_string(mission.plant.model) << " plant, "
               << scenario.samples << " samples of " << scenario.sample_time_s << " s, arithmetic " << o.arith << ")\n"
               << table;
@@ -417,7 +416,7 @@ int montecarlo(const MonteCarloOptions& o) {
     co.jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
     co.progress = isatty(STDERR_FILENO) == 1;
     const std::vector<hs::RunRow> rows = hs::run_campaign(mission, co);
-    hs::write_files_atomically(o.out_dir, hs::campaign_files(co.campaign, shard, rows));
+    ms::write_files_atomically(o.out_dir, hs::campaign_files(co.campaign, shard, rows));
     long bad = 0;
     for (const auto& r : rows)
       bad += r.status == hs::RunStatus::failed || r.status == hs::RunStatus::diverged ||
@@ -438,7 +437,7 @@ int montecarlo(const MonteCarloOptions& o) {
 
 int merge(const std::vector<std::string>& dirs, const std::string& out_dir) {
   namespace hs = srpctl::hostsim;
-  hs::OutputFiles files;
+  ms::OutputFiles files;
   const std::string command = "hostsim merge";
   try {
     std::vector<std::filesystem::path> paths(dirs.begin(), dirs.end());
@@ -449,7 +448,7 @@ int merge(const std::vector<std::string>& dirs, const std::string& out_dir) {
                                 {{ms::is_a<std::invalid_argument>, ExitStatus::bad_input, ms::error_prefix(command)}});
   }
   try {
-    hs::write_files_atomically(out_dir, files);
+    ms::write_files_atomically(out_dir, files);
   } catch (...) {
     return ms::report_exception(command, std::cerr);
   }

@@ -15,7 +15,6 @@ add_library(srpctl_hostsim_sim STATIC
   src/statistics.cpp
   src/montecarlo.cpp
   src/merge_shards.cpp
-  src/atomic_files.cpp
   src/link_faults.cpp
   src/sample_span.cpp
   src/peer_process.cpp

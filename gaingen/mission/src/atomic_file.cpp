@@ -110,4 +110,23 @@ void write_file_atomically(const std::filesystem::path& path, const std::functio
   sync_directory_of(path);
 }
 
+void write_files_atomically(const std::filesystem::path& dir, const OutputFiles& files) {
+  std::filesystem::create_directories(dir);
+  // Each file staged as its own temporary (written, fsynced), renamed only when all are; one directory fsync
+  // for all the renames.
+  std::vector<std::filesystem::path> staged;
+  try {
+    for (const OutputFile& f : files) {
+      const OutputFile::Produce bytes = [&f](const ByteSink& sink) { sink(f.bytes); };
+      staged.push_back(write_temporary_next_to(dir / f.name, f.produce ? f.produce : bytes));
+    }
+  } catch (...) {
+    std::error_code ignored;
+    for (const auto& path : staged) std::filesystem::remove(path, ignored);
+    throw;
+  }
+  for (std::size_t i = 0; i < files.size(); ++i) std::filesystem::rename(staged[i], dir / files[i].name);
+  if (!files.empty()) sync_directory_of(dir / files.front().name);
+}
+
 }  // namespace srpctl::mission

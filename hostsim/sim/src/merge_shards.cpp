@@ -30,7 +30,7 @@ std::string read_text(const std::filesystem::path& file) {
 
 }  // namespace
 
-OutputFiles merge_shards(const std::vector<std::filesystem::path>& dirs) {
+mission::OutputFiles merge_shards(const std::vector<std::filesystem::path>& dirs) {
   if (dirs.empty()) throw std::invalid_argument("no shard directories given");
   std::optional<Json> first;
   std::filesystem::path first_dir;

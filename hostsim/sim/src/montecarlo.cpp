@@ -118,7 +118,7 @@ std::vector<RunRow> run_campaign(const mission::Mission& mission, const Campaign
   return rows;
 }
 
-OutputFiles campaign_files(const Campaign& c, const Shard& shard, const std::vector<RunRow>& rows) {
+mission::OutputFiles campaign_files(const Campaign& c, const Shard& shard, const std::vector<RunRow>& rows) {
   nlohmann::ordered_json j = c;
   j["shard"] = shard;
   return {{"runs.csv", detail::runs_csv(rows)},

@@ -6,11 +6,11 @@
 #include <optional>
 #include <vector>
 
-#include "srpctl/hostsim/atomic_files.hpp"
 #include "srpctl/hostsim/campaign.hpp"
 #include "srpctl/hostsim/dispersion.hpp"
 #include "srpctl/hostsim/firmware_module.hpp"
 #include "srpctl/hostsim/hil.hpp"
+#include "srpctl/mission/atomic_file.hpp"
 #include "srpctl/mission/mission.hpp"
 
 namespace srpctl::hostsim {
@@ -32,6 +32,6 @@ std::vector<RunRow> run_campaign(const mission::Mission& mission, const Campaign
 
 /// The output files of a campaign or a shard of it, ordered as written (write_files_atomically):
 /// runs.csv, statistics.json, campaign.json. `rows` ordered by (run, method order).
-OutputFiles campaign_files(const Campaign& campaign, const Shard& shard, const std::vector<RunRow>& rows);
+mission::OutputFiles campaign_files(const Campaign& campaign, const Shard& shard, const std::vector<RunRow>& rows);
 
 }  // namespace srpctl::hostsim
