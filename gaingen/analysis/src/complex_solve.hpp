@@ -38,10 +38,11 @@ inline void subtract_scaled(double* y, const double* x, cd a, Index count) {
   }
 }
 
-// Solves M X = X in place by Gaussian elimination with partial pivoting (the largest |re| + |im| in the
-// column leads, as LAPACK's zgetf2 picks it), M overwritten. False when a pivot is at most `tiny`: M is
-// singular to working precision. Eigen's PartialPivLU does the same arithmetic, but for these sizes
-// (n <= 12) its blocking, heap temporaries and |z| by hypot cost more than the elimination itself.
+// Solves M Y = X in place, X overwritten by Y and M by its factors, by Gaussian elimination with partial
+// pivoting (the largest |re| + |im| in the column leads, as LAPACK's zgetf2 picks it). False when a pivot
+// is at most `tiny`: M is singular to working precision. Eigen's PartialPivLU is the same elimination,
+// but for these sizes (n <= 12) its blocking, heap temporaries and |z| by hypot cost more than the
+// elimination itself.
 // Column-major storage (Eigen's default): every update runs down a contiguous column.
 template <typename MatrixM, typename MatrixX>
 bool solve_in_place(MatrixM& M, MatrixX& X, double tiny) {

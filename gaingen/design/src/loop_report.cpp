@@ -110,8 +110,7 @@ std::vector<LoopReport> loop_reports(const Design& d, const std::optional<Design
     // The loop is current_observer_feedback_loop(...) = -(controller after plant), evaluated by parts.
     const StateSpace controller =
         analysis::current_observer_controller(o.observer.A, Gamma, o.observer.C, o.observer.L, o.K_augmented, T);
-    const StateSpace plant{o.Ad, o.Bd, C, MatrixXd::Zero(p, m), T};
-    LoopReport r = analyse(method, analysis::FrequencyResponse::of_series(plant, controller, true));
+    LoopReport r = analyse(method, analysis::FrequencyResponse::of_series(plant_y, controller, true));
     add_disturbance_step(&r, plant_y, d.Gd, controller);
     out.push_back(std::move(r));
   };

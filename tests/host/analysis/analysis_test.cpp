@@ -89,6 +89,31 @@ TEST_CASE("a series connection responds as the product of its parts", "[analysis
   }
 }
 
+TEST_CASE("a series loop evaluated by parts equals the joined system's response, poles included", "[analysis]") {
+  // -(ctrl after plant), as the observer loops are built: of_series multiplies the parts' responses.
+  const PaperPlant p;
+  const MatrixXd K = srpctl::control::lqr(p.A, p.B, MatrixXd::Identity(4, 4), MatrixXd::Identity(2, 2)).K;
+  const StateSpace plant{p.A, p.B, p.C, MatrixXd::Zero(2, 2), 0.0};
+  const StateSpace ctrl{p.A - p.B * K, MatrixXd::Identity(4, 2), K, MatrixXd::Constant(2, 2, 0.3), 0.0};
+  const an::FrequencyResponse parts = an::FrequencyResponse::of_series(plant, ctrl, true);
+  const an::FrequencyResponse joined(an::negated(an::series(plant, ctrl)));
+  CHECK(parts.system().A == joined.system().A);
+  CHECK(parts.system().C == joined.system().C);
+  for (double w : {1e-4, 0.1, 1.0, 10.0}) {
+    const MatrixXcd expected = *joined.try_at(w);
+    CHECK((*parts.try_at(w) - expected).norm() <= 1e-12 * expected.norm());
+  }
+  // A pole of either part is a pole of the product: the integrator 1/s in front of a lag, at w = 0.
+  const StateSpace integrator{MatrixXd::Zero(1, 1), MatrixXd::Ones(1, 1), MatrixXd::Ones(1, 1), MatrixXd::Zero(1, 1),
+                              0.0};
+  const StateSpace lag{MatrixXd::Constant(1, 1, -1.0), MatrixXd::Ones(1, 1), MatrixXd::Ones(1, 1), MatrixXd::Zero(1, 1),
+                       0.0};
+  CHECK_FALSE(an::FrequencyResponse::of_series(integrator, lag, false).try_at(0.0).has_value());
+  CHECK_FALSE(an::FrequencyResponse::of_series(lag, integrator, false).try_at(0.0).has_value());
+  CHECK(std::abs((*an::FrequencyResponse::of_series(integrator, lag, false).try_at(2.0))(0, 0) -
+                 1.0 / (cd(0.0, 2.0) * cd(1.0, 2.0))) < 1e-15);
+}
+
 TEST_CASE("the observer loops equal their transfer-function formulas, continuous and current form", "[analysis]") {
   const PaperPlant p;
   const MatrixXd K = srpctl::control::lqr(p.A, p.B, MatrixXd::Identity(4, 4), MatrixXd::Identity(2, 2)).K;
