@@ -10,7 +10,6 @@
 namespace srpctl::bench {
 
 constexpr double kMu = 3.986004418e14;  // m³/s²
-constexpr double kPi = 3.14159265358979323846;
 
 struct Orbit {
   const char* key;   // short, for benchmark names
@@ -34,7 +33,7 @@ inline std::vector<Orbit> test_orbits() {
 
 inline double period_s(const astro::CartesianState& x) {
   const double a = -kMu / (2.0 * astro::specific_energy(kMu, x));
-  return 2.0 * kPi * std::sqrt(a * a * a / kMu);
+  return 2.0 * M_PI * std::sqrt(a * a * a / kMu);
 }
 
 // Cowell two-body: y = [r; v], y' = [v; −μ r / |r|³].

@@ -20,23 +20,23 @@ trap 'rm -rf "$work"' EXIT
 sed 's/^design = "lqr"/design = "hinf"/' "$root/missions/paper.toml" > "$work/paper-hinf.toml"
 grep -q '^design = "hinf"' "$work/paper-hinf.toml" || { echo "compare-octave.sh: could not set design = hinf" >&2; exit 1; }
 
-now_ns() { date +%s%N; }
-# time_ms CMD...: wall time of one run [ms]; the command's output goes to $work/last.
-time_ms() {
-  local t0 t1
-  t0=$(now_ns)
+# time_us CMD...: wall time of one run [us], read from bash's own clock (EPOCHREALTIME: reading `date`
+# would add a process start, several ms on a small VM, to every run of both programs); the command's
+# output goes to $work/last.
+time_us() {
+  local t0="${EPOCHREALTIME/[.,]/}"
   "$@" > "$work/last" 2>&1 || { cat "$work/last" >&2; exit 1; }
-  t1=$(now_ns)
-  echo $(( (t1 - t0) / 1000 ))
+  local t1="${EPOCHREALTIME/[.,]/}"
+  echo $((10#$t1 - 10#$t0))
 }
 # spread: "min median max" of the numbers on stdin.
 spread() { sort -n | awk '{ v[NR] = $1 } END { m = (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2; print v[1], m, v[NR] }'; }
 
 : > "$work/gaingen_hinf"; : > "$work/gaingen_lqr"; : > "$work/octave"
 for ((i = 0; i < reps; ++i)); do
-  time_ms "$gaingen" design "$work/paper-hinf.toml" --out "$work/out-hinf" --quiet >> "$work/gaingen_hinf"
-  time_ms "$gaingen" design "$root/missions/paper.toml" --out "$work/out-lqr" --quiet >> "$work/gaingen_lqr"
-  time_ms octave-cli --no-gui --norc "$here/paper_design.m" >> "$work/octave"
+  time_us "$gaingen" design "$work/paper-hinf.toml" --out "$work/out-hinf" --quiet >> "$work/gaingen_hinf"
+  time_us "$gaingen" design "$root/missions/paper.toml" --out "$work/out-lqr" --quiet >> "$work/gaingen_lqr"
+  time_us octave-cli --no-gui --norc "$here/paper_design.m" >> "$work/octave"
 done
 read -r g_min g g_max <<< "$(spread < "$work/gaingen_hinf")"
 read -r l_min l l_max <<< "$(spread < "$work/gaingen_lqr")"

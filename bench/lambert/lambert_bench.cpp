@@ -15,7 +15,6 @@
 namespace {
 
 constexpr double kMu = 398600.4418;
-constexpr double kPi = 3.14159265358979323846;
 
 void BM_LambertSingleRevolution(benchmark::State& state) {
   const Eigen::Vector3d r1(15945.34, 0.0, 0.0);
@@ -27,7 +26,7 @@ BENCHMARK(BM_LambertSingleRevolution);
 void BM_LambertUpToTwoRevolutions(benchmark::State& state) {
   const Eigen::Vector3d r1(7000.0, 0.0, 0.0);
   const Eigen::Vector3d r2(-3000.0, 6000.0, 2000.0);
-  const double tof = 3.0 * 2.0 * kPi * std::sqrt(7000.0 * 7000.0 * 7000.0 / kMu);
+  const double tof = 3.0 * 2.0 * M_PI * std::sqrt(7000.0 * 7000.0 * 7000.0 / kMu);
   for (auto _ : state) benchmark::DoNotOptimize(srpctl::astro::solve_lambert(kMu, r1, r2, tof, 2));
   state.counters["solutions"] = 5;
 }

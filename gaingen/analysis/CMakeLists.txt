@@ -7,4 +7,4 @@ add_library(srpctl_analysis src/state_space.cpp src/frequency_response.cpp src/m
 add_library(srpctl::analysis ALIAS srpctl_analysis)
 target_include_directories(srpctl_analysis PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
 target_link_libraries(srpctl_analysis PUBLIC srpctl::control Eigen3::Eigen)
-srpctl_host_target(srpctl_analysis)
+srpctl_host_target(srpctl_analysis DESIGN_NUMERICS)

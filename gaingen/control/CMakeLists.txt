@@ -15,4 +15,4 @@ add_library(srpctl_control
 add_library(srpctl::control ALIAS srpctl_control)
 target_include_directories(srpctl_control PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
 target_link_libraries(srpctl_control PUBLIC Eigen3::Eigen)
-srpctl_host_target(srpctl_control)
+srpctl_host_target(srpctl_control DESIGN_NUMERICS)

@@ -8,4 +8,4 @@ target_include_directories(srpctl_gaingen PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/in
 # srpctl::firmware is public: emit.hpp includes its srpctl/version.hpp.
 target_link_libraries(srpctl_gaingen PUBLIC srpctl::mission srpctl::control srpctl::placement srpctl::analysis Eigen3::Eigen
                       srpctl::firmware PRIVATE nlohmann_json::nlohmann_json)
-srpctl_host_target(srpctl_gaingen)
+srpctl_host_target(srpctl_gaingen DESIGN_NUMERICS)

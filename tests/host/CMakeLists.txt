@@ -21,22 +21,38 @@ function(srpctl_test_compile_options target)
 endfunction()
 
 # Catch2 and Eigen, parsed once into a precompiled header that every test binary reuses. GCC refuses a
-# precompiled header built with other flags, and CMake's -Winvalid-pch makes that a build error (-Werror).
-add_library(srpctl_test_pch OBJECT test_pch.cpp)
-target_link_libraries(srpctl_test_pch PUBLIC Catch2::Catch2 Eigen3::Eigen)
-target_precompile_headers(srpctl_test_pch PRIVATE <catch2/catch.hpp> <Eigen/Dense>)
-srpctl_host_target(srpctl_test_pch)
-srpctl_test_compile_options(srpctl_test_pch)
+# precompiled header built with other flags, and CMake's -Winvalid-pch makes that a build error (-Werror):
+# the tests of the design numerics (srpctl_host_target's DESIGN_NUMERICS) have their own.
+function(srpctl_test_pch_name out kind)
+  if(kind)
+    set(${out} srpctl_test_pch_design_numerics PARENT_SCOPE)
+  else()
+    set(${out} srpctl_test_pch PARENT_SCOPE)
+  endif()
+endfunction()
+foreach(kind "" DESIGN_NUMERICS)
+  srpctl_test_pch_name(pch "${kind}")
+  add_library(${pch} OBJECT test_pch.cpp)
+  target_link_libraries(${pch} PUBLIC Catch2::Catch2 Eigen3::Eigen)
+  target_precompile_headers(${pch} PRIVATE <catch2/catch.hpp> <Eigen/Dense>)
+  srpctl_host_target(${pch} ${kind})
+  srpctl_test_compile_options(${pch})
+endforeach()
 
 # A Catch2 test binary: SOURCES linked with the one Catch2 main and LIBRARIES, every TEST_CASE a CTest named
-# PREFIX<case>, so that each failure mode is its own named test.
+# PREFIX<case>, so that each failure mode is its own named test. DESIGN_NUMERICS as srpctl_host_target's.
 function(srpctl_catch_test target)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "PREFIX" "SOURCES;LIBRARIES")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "DESIGN_NUMERICS" "PREFIX" "SOURCES;LIBRARIES")
+  set(kind "")
+  if(arg_DESIGN_NUMERICS)
+    set(kind DESIGN_NUMERICS)
+  endif()
   add_executable(${target} ${arg_SOURCES})
   target_link_libraries(${target} PRIVATE srpctl_catch_main Catch2::Catch2 Eigen3::Eigen ${arg_LIBRARIES})
-  srpctl_host_target(${target})
+  srpctl_host_target(${target} ${kind})
   srpctl_test_compile_options(${target})
-  target_precompile_headers(${target} REUSE_FROM srpctl_test_pch)
+  srpctl_test_pch_name(pch "${kind}")
+  target_precompile_headers(${target} REUSE_FROM ${pch})
   catch_discover_tests(${target} TEST_PREFIX "${arg_PREFIX}")
 endfunction()
 

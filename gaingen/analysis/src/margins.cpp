@@ -17,7 +17,6 @@ using Eigen::Index;
 using Eigen::MatrixXcd;
 using Eigen::MatrixXd;
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Root of f between lo and hi, where f changes sign, to 1e-12 relative in w. A sign change across a pole
@@ -144,7 +143,7 @@ FrequencyGrid default_grid(const StateSpace& loop) {
   // Half a grid step off the slowest pole, so that no grid point falls a whole number of decades from it.
   constexpr int kPointsPerDecade = 200;
   FrequencyGrid grid{0.1 * slowest * std::pow(10.0, 0.5 / kPointsPerDecade), 100.0 * fastest, kPointsPerDecade};
-  if (loop.discrete()) grid.w_max_rad_s = std::min(grid.w_max_rad_s, kPi / loop.sample_time_s);
+  if (loop.discrete()) grid.w_max_rad_s = std::min(grid.w_max_rad_s, M_PI / loop.sample_time_s);
   if (grid.w_min_rad_s >= grid.w_max_rad_s) grid.w_min_rad_s = 1e-3 * grid.w_max_rad_s;
   return grid;
 }
@@ -204,7 +203,7 @@ std::vector<ChannelMargins> channel_margins(const FrequencyResponse& loop, const
     };
     // w = 0 and (discrete) the Nyquist frequency: l is real there, a crossover when negative. The
     // response is infinite at an integrator: no crossover then.
-    for (double w_end : {0.0, system.discrete() ? kPi / system.sample_time_s : -1.0}) {
+    for (double w_end : {0.0, system.discrete() ? M_PI / system.sample_time_s : -1.0}) {
       if (w_end < 0.0) continue;
       try {
         phase_crossover(w_end, l(w_end));
@@ -224,7 +223,7 @@ std::vector<ChannelMargins> channel_margins(const FrequencyResponse& loop, const
       if ((std::abs(prev) < 1.0) != (std::abs(cur) < 1.0)) {
         const std::optional<double> wc = bisect(mag_minus_one, w[k - 1], w[k]);
         if (wc && std::abs(std::abs(l(*wc)) - 1.0) <= 1e-6) {
-          double pm = 180.0 + std::arg(l(*wc)) * 180.0 / kPi;
+          double pm = 180.0 + std::arg(l(*wc)) * 180.0 / M_PI;
           if (pm > 180.0) pm -= 360.0;
           if (!m.phase_margin_deg || std::abs(pm) < std::abs(*m.phase_margin_deg)) {
             m.phase_margin_deg = pm;
@@ -258,7 +257,7 @@ DiskMargin disk_from_alpha(double alpha, double sigma) {
     c = d.gain_lower;
   else
     c = (1.0 + d.gain_lower * d.gain_upper) / (d.gain_lower + d.gain_upper);
-  d.phase_deg = std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / kPi;
+  d.phase_deg = std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / M_PI;
   return d;
 }
 

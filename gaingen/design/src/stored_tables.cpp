@@ -10,8 +10,6 @@ namespace srpctl::gaingen {
 
 namespace {
 
-using Kind = StoredField::Kind;
-
 Eigen::VectorXd limit_or(const std::optional<Eigen::VectorXd>& v, Eigen::Index size, double huge) {
   return v ? *v : Eigen::VectorXd::Constant(size, huge);
 }
@@ -41,48 +39,51 @@ StoredTables stored_tables(const Design& d, const mission::Mission& m, mission::
     const Eigen::VectorXd y_max = limit_or(m.firmware.output_error_range, ny, huge);
     const double gate = m.firmware.innovation_gate_m ? *m.firmware.innovation_gate_m : huge;
     f.push_back(
-        {"phi_minus_i", Kind::kMatrix,
+        {"phi_minus_i", StoredField::Kind::kMatrix,
          phi_minus_i_plant_rows(d.observer.A - Eigen::MatrixXd::Identity(nz, nz), n, "gains.hpp: observer.A - I")});
-    f.push_back({"gamma", Kind::kMatrix, d.Bd});
+    f.push_back({"gamma", StoredField::Kind::kMatrix, d.Bd});
+    f.push_back({"minus_c", StoredField::Kind::kMatrix,
+                 -c_plant_columns(d.observer.C, n, "gains.hpp: observer.C")});  // negation is exact
+    f.push_back({"l", StoredField::Kind::kMatrix, d.observer.L});
+    f.push_back({"minus_k", StoredField::Kind::kMatrix, -d.K_augmented});
+    f.push_back({"init", StoredField::Kind::kMatrix, d.init});
+    f.push_back({"u_min", StoredField::Kind::kVector, -u_max});
+    f.push_back({"u_max", StoredField::Kind::kVector, u_max});
+    f.push_back({"norm_limited", StoredField::Kind::kFlag, scalar(m.actuators.max_norm_m_s2 ? 1.0 : 0.0)});
     f.push_back(
-        {"minus_c", Kind::kMatrix, -c_plant_columns(d.observer.C, n, "gains.hpp: observer.C")});  // negation is exact
-    f.push_back({"l", Kind::kMatrix, d.observer.L});
-    f.push_back({"minus_k", Kind::kMatrix, -d.K_augmented});
-    f.push_back({"init", Kind::kMatrix, d.init});
-    f.push_back({"u_min", Kind::kVector, -u_max});
-    f.push_back({"u_max", Kind::kVector, u_max});
-    f.push_back({"norm_limited", Kind::kFlag, scalar(m.actuators.max_norm_m_s2 ? 1.0 : 0.0)});
-    f.push_back({"max_norm", Kind::kScalar, scalar(m.actuators.max_norm_m_s2.value_or(0.0))});  // [m/s^2], W = I
-    f.push_back({"norm_weight", Kind::kVector, Eigen::VectorXd::Ones(nu)});
-    f.push_back({"y_min", Kind::kVector, -y_max});
-    f.push_back({"y_max", Kind::kVector, y_max});
-    f.push_back({"innovation_gate", Kind::kVector, Eigen::VectorXd::Constant(ny, gate)});
-    f.push_back({"degraded_after", Kind::kCount, scalar(degraded_after)});
-    f.push_back({"measurement_scale", Kind::kBoundary, Eigen::VectorXd::Ones(ny)});
-    f.push_back({"command_unit", Kind::kBoundary, Eigen::VectorXd::Ones(nu)});
+        {"max_norm", StoredField::Kind::kScalar, scalar(m.actuators.max_norm_m_s2.value_or(0.0))});  // [m/s^2], W = I
+    f.push_back({"norm_weight", StoredField::Kind::kVector, Eigen::VectorXd::Ones(nu)});
+    f.push_back({"y_min", StoredField::Kind::kVector, -y_max});
+    f.push_back({"y_max", StoredField::Kind::kVector, y_max});
+    f.push_back({"innovation_gate", StoredField::Kind::kVector, Eigen::VectorXd::Constant(ny, gate)});
+    f.push_back({"degraded_after", StoredField::Kind::kCount, scalar(degraded_after)});
+    f.push_back({"measurement_scale", StoredField::Kind::kBoundary, Eigen::VectorXd::Ones(ny)});
+    f.push_back({"command_unit", StoredField::Kind::kBoundary, Eigen::VectorXd::Ones(nu)});
     return t;
   }
   if (q == nullptr) throw std::invalid_argument("stored_tables: q31 tables need the quantized design");
-  f.push_back({"phi_minus_i", Kind::kMatrix,
+  f.push_back({"phi_minus_i", StoredField::Kind::kMatrix,
                phi_minus_i_plant_rows(q->phi_minus_i.raw, n, "gains.hpp: quantized phi_minus_i"),
                q->phi_minus_i.frac_bits});
+  f.push_back({"gamma", StoredField::Kind::kMatrix, gamma_plant_rows(q->gamma.raw, n, "gains.hpp: quantized gamma"),
+               q->gamma.frac_bits});
   f.push_back(
-      {"gamma", Kind::kMatrix, gamma_plant_rows(q->gamma.raw, n, "gains.hpp: quantized gamma"), q->gamma.frac_bits});
-  f.push_back({"minus_c", Kind::kMatrix, -c_plant_columns(q->c.raw, n, "gains.hpp: quantized c"), q->c.frac_bits});
-  f.push_back({"l", Kind::kMatrix, q->l.raw, q->l.frac_bits});
-  f.push_back({"minus_k", Kind::kMatrix, -q->k.raw, q->k.frac_bits});
-  f.push_back({"init", Kind::kMatrix, q->init.raw, q->init.frac_bits});
-  f.push_back({"u_min", Kind::kVector, -q->u_max_raw, kCommandFracBits});
-  f.push_back({"u_max", Kind::kVector, q->u_max_raw, kCommandFracBits});
-  f.push_back({"norm_limited", Kind::kFlag, scalar(q->norm_limited ? 1.0 : 0.0)});
-  f.push_back({"max_norm", Kind::kScalar, scalar(q->max_norm_raw), kCommandFracBits});  // stored units (quantize.hpp)
-  f.push_back({"norm_weight", Kind::kVector, q->norm_weight_raw, kCommandFracBits});
-  f.push_back({"y_min", Kind::kVector, -q->y_max_raw, kMeasurementFracBits});
-  f.push_back({"y_max", Kind::kVector, q->y_max_raw, kMeasurementFracBits});
-  f.push_back({"innovation_gate", Kind::kVector, q->gate_raw, kMeasurementFracBits});
-  f.push_back({"degraded_after", Kind::kCount, scalar(degraded_after)});
-  f.push_back({"measurement_scale", Kind::kBoundary, q->measurement_scale});
-  f.push_back({"command_unit", Kind::kBoundary, q->command_unit});
+      {"minus_c", StoredField::Kind::kMatrix, -c_plant_columns(q->c.raw, n, "gains.hpp: quantized c"), q->c.frac_bits});
+  f.push_back({"l", StoredField::Kind::kMatrix, q->l.raw, q->l.frac_bits});
+  f.push_back({"minus_k", StoredField::Kind::kMatrix, -q->k.raw, q->k.frac_bits});
+  f.push_back({"init", StoredField::Kind::kMatrix, q->init.raw, q->init.frac_bits});
+  f.push_back({"u_min", StoredField::Kind::kVector, -q->u_max_raw, kCommandFracBits});
+  f.push_back({"u_max", StoredField::Kind::kVector, q->u_max_raw, kCommandFracBits});
+  f.push_back({"norm_limited", StoredField::Kind::kFlag, scalar(q->norm_limited ? 1.0 : 0.0)});
+  f.push_back({"max_norm", StoredField::Kind::kScalar, scalar(q->max_norm_raw),
+               kCommandFracBits});  // stored units (quantize.hpp)
+  f.push_back({"norm_weight", StoredField::Kind::kVector, q->norm_weight_raw, kCommandFracBits});
+  f.push_back({"y_min", StoredField::Kind::kVector, -q->y_max_raw, kMeasurementFracBits});
+  f.push_back({"y_max", StoredField::Kind::kVector, q->y_max_raw, kMeasurementFracBits});
+  f.push_back({"innovation_gate", StoredField::Kind::kVector, q->gate_raw, kMeasurementFracBits});
+  f.push_back({"degraded_after", StoredField::Kind::kCount, scalar(degraded_after)});
+  f.push_back({"measurement_scale", StoredField::Kind::kBoundary, q->measurement_scale});
+  f.push_back({"command_unit", StoredField::Kind::kBoundary, q->command_unit});
   return t;
 }
 

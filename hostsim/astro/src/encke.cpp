@@ -7,9 +7,7 @@
 #include "srpctl/astro/kepler.hpp"
 
 namespace srpctl::astro {
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}  // namespace
+namespace {}  // namespace
 
 double encke_f(double q) {
   if (!(q > -1.0)) throw AstroError("encke: q must exceed -1 (the deviation reaches the attracting centre)");
@@ -48,7 +46,7 @@ EnckeResult integrate_encke(double mu, const CartesianState& reference, double r
     opt.initial_step = std::abs(t1 - t0);
     const double alpha = 2.0 / reference.r_N.norm() - reference.v_N.squaredNorm() / mu;  // 1/a
     if (alpha > 0.0)
-      opt.initial_step = std::min(opt.initial_step, 2.0 * kPi / (std::sqrt(mu) * alpha * std::sqrt(alpha)) / 100.0);
+      opt.initial_step = std::min(opt.initial_step, 2.0 * M_PI / (std::sqrt(mu) * alpha * std::sqrt(alpha)) / 100.0);
   }
   EnckeResult out;
   const Vector6d y1 = integrate_dopri5(rhs, t0, y0, t1, opt, &out.stats);

@@ -14,7 +14,6 @@ Eigen::Vector3d specific_angular_momentum(const CartesianState& x) { return x.r_
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
 // Σ_k (−ψ)^k / (2k + first)! for |ψ| < 4: terms fall below 1e-17 of the sum within 14 terms.
@@ -78,10 +77,10 @@ CartesianState propagate_kepler(double mu, const CartesianState& x0, double dt) 
   // The threshold α·r0 > 1e-9 keeps the period finite and representable; flatter conics use the
   // expanding bracket below, which is valid for every conic.
   if (alpha * r0 > 1e-9) {
-    const double period = 2.0 * kPi / (sqrt_mu * alpha * std::sqrt(alpha));
+    const double period = 2.0 * M_PI / (sqrt_mu * alpha * std::sqrt(alpha));
     dt_eff = std::fmod(dt, period);
     if (dt_eff == 0.0) return x0;  // whole revolutions
-    const double chi_rev = 2.0 * kPi / std::sqrt(alpha);
+    const double chi_rev = 2.0 * M_PI / std::sqrt(alpha);
     if (dt_eff >= 0.0) {
       hi = chi_rev;
     } else {

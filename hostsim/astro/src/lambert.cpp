@@ -16,8 +16,6 @@
 namespace srpctl::astro {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kEps = std::numeric_limits<double>::epsilon();
 constexpr double kTimeTolerance = 1e-13;  // relative |T(x) − T| at which a root is accepted
 constexpr int kMaxIterations = 50;
 constexpr double kMaxRevolutionsRepresentable = 1e7;
@@ -113,7 +111,7 @@ double x_to_tof(double lambda, double x, int n_revs) {
       const double alfa = 2.0 * std::acos(x);
       double beta = 2.0 * std::asin(std::sqrt(lambda * lambda / a));
       if (lambda < 0.0) beta = -beta;
-      return a * std::sqrt(a) * ((alfa - std::sin(alfa)) - (beta - std::sin(beta)) + 2.0 * kPi * n) / 2.0;
+      return a * std::sqrt(a) * ((alfa - std::sin(alfa)) - (beta - std::sin(beta)) + 2.0 * M_PI * n) / 2.0;
     }
     const double alfa = 2.0 * std::acosh(x);
     double beta = 2.0 * std::asinh(std::sqrt(-lambda * lambda / a));
@@ -128,14 +126,14 @@ double x_to_tof(double lambda, double x, int n_revs) {
     const double eta = z - lambda * x;
     const double s1 = 0.5 * (1.0 - lambda - x * eta);
     const double q = 4.0 / 3.0 * hypergeometric_f(s1);
-    return (eta * eta * eta * q + 4.0 * lambda * eta) / 2.0 + n * kPi / std::pow(rho, 1.5);
+    return (eta * eta * eta * q + 4.0 * lambda * eta) / 2.0 + n * M_PI / std::pow(rho, 1.5);
   }
   // Lancaster's form
   const double y = std::sqrt(rho);
   const double g = x * z - lambda * e;
   double d = 0.0;
   if (e < 0.0) {
-    d = n * kPi + std::acos(g);
+    d = n * M_PI + std::acos(g);
   } else {
     const double f = y * (z - lambda * x);
     d = std::log(f + g);
@@ -187,7 +185,7 @@ MinimumTime minimum_time(double lambda, int n_revs) {
 // Largest feasible N (Izzo 2015: N ≤ floor(T/π); only that top count needs the T_min check since
 // T_min(N − 1) ≤ T00 + (N − 1)π ≤ Nπ ≤ T).
 int max_revolutions(const Geometry& g) {
-  const double upper = std::floor(g.T / kPi);
+  const double upper = std::floor(g.T / M_PI);
   if (upper > kMaxRevolutionsRepresentable)
     throw LambertError("lambert: the time of flight spans more than " + num(kMaxRevolutionsRepresentable) +
                        " revolutions");
@@ -214,7 +212,8 @@ Root householder(const Geometry& g, double x0, int n_revs, double lo, double hi,
     } else {
       hi = x;
     }
-    if (std::isfinite(hi) && (hi - lo) <= 4.0 * kEps * std::max(std::abs(lo), std::abs(hi))) {
+    if (std::isfinite(hi) &&
+        (hi - lo) <= 4.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(lo), std::abs(hi))) {
       if (std::abs(delta) <= 1e-10 * g.T) return {x, it};
       break;
     }
@@ -300,9 +299,9 @@ std::vector<LambertSolution> solve_lambert(double mu, const Eigen::Vector3d& r1,
     const MinimumTime tmin = minimum_time(l, n);
     const double nd = static_cast<double>(n);
     // Izzo's starting guesses for the two branches.
-    double tmp = std::pow((nd * kPi + kPi) / (8.0 * g.T), 2.0 / 3.0);
+    double tmp = std::pow((nd * M_PI + M_PI) / (8.0 * g.T), 2.0 / 3.0);
     const double x0_low = (tmp - 1.0) / (tmp + 1.0);
-    tmp = std::pow(8.0 * g.T / (nd * kPi), 2.0 / 3.0);
+    tmp = std::pow(8.0 * g.T / (nd * M_PI), 2.0 / 3.0);
     const double x0_high = (tmp - 1.0) / (tmp + 1.0);
     solutions.push_back(make_solution(g, householder(g, x0_low, n, -1.0, tmin.x, true), n, LambertBranch::low));
     solutions.push_back(make_solution(g, householder(g, x0_high, n, tmin.x, 1.0, false), n, LambertBranch::high));

@@ -23,7 +23,6 @@ using Eigen::MatrixXd;
 using srpctl::analysis::StateSpace;
 using cd = std::complex<double>;
 namespace an = srpctl::analysis;
-constexpr double kPi = 3.14159265358979323846;
 
 // The paper's plant (design.md 6.1-6.3): x = [x, y, vx, vy], two inputs, position measured.
 struct PaperPlant {
@@ -175,7 +174,7 @@ TEST_CASE("margins of 4/(s+1)^3: gain margin 2 at sqrt(3) rad/s, phase margin in
   const double wc = std::sqrt(std::pow(4.0, 2.0 / 3.0) - 1.0);
   REQUIRE(m[0].phase_margin_deg);
   CHECK(*m[0].gain_crossover_rad_s == Approx(wc).epsilon(1e-10));
-  CHECK(*m[0].phase_margin_deg == Approx(180.0 - 3.0 * std::atan(wc) * 180.0 / kPi).epsilon(1e-9));
+  CHECK(*m[0].phase_margin_deg == Approx(180.0 - 3.0 * std::atan(wc) * 180.0 / M_PI).epsilon(1e-9));
 }
 
 TEST_CASE("margins of 2/(s(s+1)): infinite gain margin, phase margin 90 deg - atan(w_c)", "[analysis]") {
@@ -188,7 +187,7 @@ TEST_CASE("margins of 2/(s(s+1)): infinite gain margin, phase margin 90 deg - at
   CHECK_FALSE(m[0].gain_margin_upper);
   const double wc = std::sqrt((std::sqrt(17.0) - 1.0) / 2.0);
   REQUIRE(m[0].phase_margin_deg);
-  CHECK(*m[0].phase_margin_deg == Approx(90.0 - std::atan(wc) * 180.0 / kPi).epsilon(1e-9));
+  CHECK(*m[0].phase_margin_deg == Approx(90.0 - std::atan(wc) * 180.0 / M_PI).epsilon(1e-9));
 }
 
 TEST_CASE("disk margins of the integrator loop k/s: balanced alpha 2 (90 deg), return difference alpha 1 (60 deg)",
@@ -214,7 +213,7 @@ TEST_CASE("disk_from_alpha gives the published gain and phase intervals", "[anal
   const an::DiskMargin d = an::disk_from_alpha(0.75, 0.0);
   CHECK(d.gain_lower == Approx(1.25 / 2.75).epsilon(1e-14));
   CHECK(d.gain_upper == Approx(2.75 / 1.25).epsilon(1e-14));
-  CHECK(d.phase_deg == Approx(2.0 * std::atan(0.375) * 180.0 / kPi).epsilon(1e-12));
+  CHECK(d.phase_deg == Approx(2.0 * std::atan(0.375) * 180.0 / M_PI).epsilon(1e-12));
 }
 
 TEST_CASE("continuous LQR keeps Kalman's inequality: at least -6 dB, +inf and 60 deg in every channel at once",

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "srpctl/astro/kepler.hpp"
+#include "test_util.hpp"
 
 namespace {
 
@@ -17,8 +18,7 @@ using srpctl::astro::Dopri5Stats;
 using srpctl::astro::integrate_dopri5;
 using srpctl::astro::Vector6d;
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kMu = 3.986004418e14;
+using srpctl::astro::test::kMu;
 using Array6 = std::array<double, 6>;
 
 // Cowell two-body, the test problem for both integrators.
@@ -46,7 +46,7 @@ Vector6d initial_state() {
 
 double period() {
   const double a = 7.0e6 / 0.5;
-  return 2.0 * kPi * std::sqrt(a * a * a / kMu);
+  return 2.0 * M_PI * std::sqrt(a * a * a / kMu);
 }
 
 Vector6d kepler(const Vector6d& y0, double dt) {

@@ -9,14 +9,14 @@
 #include "astro_reference.inc"
 #include "srpctl/astro/kepler.hpp"
 #include "srpctl/astro/srp.hpp"
+#include "test_util.hpp"
 
 namespace {
 
 using namespace srpctl::astro;
-constexpr double kMu = 3.986004418e14;
-constexpr double kPi = 3.14159265358979323846;
+using srpctl::astro::test::kMu;
 
-Eigen::Vector3d vec(const double (&a)[3]) { return Eigen::Vector3d(a[0], a[1], a[2]); }
+using srpctl::astro::test::vec;
 
 // Circular orbit of the reference script (radius and phase of the paper's MECO point).
 CartesianState circular_meco() {
@@ -93,7 +93,7 @@ TEST_CASE("Encke over 10 unperturbed orbits matches Kepler and conserves energy 
   const CartesianState reference{x0.r_N - Eigen::Vector3d(1000.0, -500.0, 300.0),
                                  x0.v_N - Eigen::Vector3d(0.5, 1.0, -0.3)};
   const CartesianState deviation{x0.r_N - reference.r_N, x0.v_N - reference.v_N};
-  const double t1 = 10.0 * 2.0 * kPi * std::sqrt(a * a * a / kMu);
+  const double t1 = 10.0 * 2.0 * M_PI * std::sqrt(a * a * a / kMu);
   const PerturbingAcceleration none = [](double, const CartesianState&) { return Eigen::Vector3d::Zero().eval(); };
   const EnckeResult res =
       integrate_encke(kMu, reference, 0.0, deviation, 0.0, t1, none, encke_options(1e-11, 1e-6, 1e-9));

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "astro_reference.inc"
+#include "test_util.hpp"
 
 namespace {
 
@@ -16,11 +17,9 @@ using srpctl::astro::propagate_kepler;
 using srpctl::astro::stumpff_c2;
 using srpctl::astro::stumpff_c3;
 
-constexpr double kPi = 3.14159265358979323846;
+using srpctl::astro::test::vec;
 
-Eigen::Vector3d vec(const double (&a)[3]) { return Eigen::Vector3d(a[0], a[1], a[2]); }
-
-double rel(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return (a - b).norm() / b.norm(); }
+using srpctl::astro::test::rel;
 
 // Closed forms in long double (about 3 more digits than double) away from ψ = 0.
 long double c2_ref(long double psi) {
@@ -77,7 +76,7 @@ TEST_CASE("Kepler propagation reproduces Vallado Example 2-4 to its published di
 TEST_CASE("Kepler propagation of a circular orbit is a rotation at the mean motion", "[kepler]") {
   const double mu = 1.0;
   const CartesianState x0{{1.0, 0.0, 0.0}, {0.0, 1.0, 0.0}};
-  for (double t : {0.1, 1.0, kPi, 5.0, 2.0 * kPi, 4.0 * kPi, 2.0 * kPi * 7.25, -3.0, -2.0 * kPi}) {
+  for (double t : {0.1, 1.0, M_PI, 5.0, 2.0 * M_PI, 4.0 * M_PI, 2.0 * M_PI * 7.25, -3.0, -2.0 * M_PI}) {
     const CartesianState x = propagate_kepler(mu, x0, t);
     CHECK((x.r_N - Eigen::Vector3d(std::cos(t), std::sin(t), 0.0)).norm() <= 1e-14 * std::max(1.0, std::abs(t)));
     CHECK((x.v_N - Eigen::Vector3d(-std::sin(t), std::cos(t), 0.0)).norm() <= 1e-14 * std::max(1.0, std::abs(t)));

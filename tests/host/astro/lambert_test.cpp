@@ -11,6 +11,7 @@
 
 #include "astro_reference.inc"
 #include "srpctl/astro/kepler.hpp"
+#include "test_util.hpp"
 
 namespace {
 
@@ -19,12 +20,11 @@ using srpctl::astro::LambertError;
 using srpctl::astro::LambertSolution;
 using srpctl::astro::solve_lambert;
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kMuKm = 398600.4418;
 
-Eigen::Vector3d vec(const double (&a)[3]) { return Eigen::Vector3d(a[0], a[1], a[2]); }
+using srpctl::astro::test::vec;
 
-double rel(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return (a - b).norm() / b.norm(); }
+using srpctl::astro::test::rel;
 
 // Portable uniform in [0, 1): mt19937_64's sequence is fixed by the standard, the distributions are not.
 class Uniform {
@@ -39,11 +39,11 @@ class Uniform {
 
 Eigen::Vector3d random_direction(Uniform& u, bool planar) {
   if (planar) {
-    const double a = u(0.0, 2.0 * kPi);
+    const double a = u(0.0, 2.0 * M_PI);
     return {std::cos(a), std::sin(a), 0.0};
   }
   const double z = u(-1.0, 1.0);
-  const double a = u(0.0, 2.0 * kPi);
+  const double a = u(0.0, 2.0 * M_PI);
   const double s = std::sqrt(1.0 - z * z);
   return {s * std::cos(a), s * std::sin(a), z};
 }
@@ -76,12 +76,12 @@ TEST_CASE("Lambert reproduces Curtis Example 5.2 (3D)", "[lambert]") {
 
 TEST_CASE("Lambert solves the retrograde quarter orbit of the unit circle", "[lambert]") {
   // mu = 1, 270° clockwise along the unit circle: v1 = (0, -1, 0), v2 = (1, 0, 0) exactly.
-  const auto sols = solve_lambert(1.0, {1, 0, 0}, {0, 1, 0}, 1.5 * kPi, 0, true);
+  const auto sols = solve_lambert(1.0, {1, 0, 0}, {0, 1, 0}, 1.5 * M_PI, 0, true);
   REQUIRE(sols.size() == 1);
   CHECK((sols[0].v1 - Eigen::Vector3d(0, -1, 0)).norm() <= 1e-13);
   CHECK((sols[0].v2 - Eigen::Vector3d(1, 0, 0)).norm() <= 1e-13);
   // The prograde quarter (90° counter-clockwise, tof = π/2) is the same circle the other way.
-  const auto pro = solve_lambert(1.0, {1, 0, 0}, {0, 1, 0}, 0.5 * kPi);
+  const auto pro = solve_lambert(1.0, {1, 0, 0}, {0, 1, 0}, 0.5 * M_PI);
   CHECK((pro[0].v1 - Eigen::Vector3d(0, 1, 0)).norm() <= 1e-13);
   CHECK((pro[0].v2 - Eigen::Vector3d(-1, 0, 0)).norm() <= 1e-13);
 }
@@ -102,7 +102,7 @@ TEST_CASE("Lambert orientation: prograde has h along +z, retrograde along -z, al
 TEST_CASE("Lambert multi-revolution: both branches around the minimum-time solution", "[lambert]") {
   const Eigen::Vector3d r1(7000.0, 0.0, 0.0);
   const Eigen::Vector3d r2(0.0, 8000.0, 1000.0);
-  const double tof = 3.0 * 2.0 * kPi * std::sqrt(7500.0 * 7500.0 * 7500.0 / kMuKm);
+  const double tof = 3.0 * 2.0 * M_PI * std::sqrt(7500.0 * 7500.0 * 7500.0 / kMuKm);
   const int nmax = srpctl::astro::lambert_max_revolutions(kMuKm, r1, r2, tof);
   REQUIRE(nmax >= 2);
   const auto sols = solve_lambert(kMuKm, r1, r2, tof, nmax);
@@ -153,7 +153,7 @@ TEST_CASE("Lambert: 10,000 random problems land on r2 within 1e-9 relative", "[l
     const double sin_angle = r1.normalized().cross(r2.normalized()).norm();
     if (sin_angle < 1e-3) r2 = length * 2.0 * r1.normalized().cross(Eigen::Vector3d(0.3, -0.5, 0.8)).normalized();
     if (planar) r2.z() = 0.0;
-    const double t_circ = 2.0 * kPi * std::sqrt(std::pow(r1.norm(), 3) / mu);
+    const double t_circ = 2.0 * M_PI * std::sqrt(std::pow(r1.norm(), 3) / mu);
     const double tof = t_circ * std::exp(u(std::log(0.02), std::log(6.0)));
     const bool retro = u() < 0.5;
     const int nmax = std::min(3, srpctl::astro::lambert_max_revolutions(mu, r1, r2, tof, retro));
@@ -236,7 +236,7 @@ TEST_CASE("Lambert rejects 0 and 180 degree transfers within the stated angle", 
 TEST_CASE("Lambert rejects an infeasible revolution count and names the feasible one", "[lambert][errors]") {
   const Eigen::Vector3d r1(7000.0, 0.0, 0.0);
   const Eigen::Vector3d r2(0.0, 7000.0, 0.0);
-  const double period = 2.0 * kPi * std::sqrt(7000.0 * 7000.0 * 7000.0 / kMuKm);
+  const double period = 2.0 * M_PI * std::sqrt(7000.0 * 7000.0 * 7000.0 / kMuKm);
   // 1.5 periods: one revolution is feasible, two are not (and 1.1 periods is below T_min(1)).
   REQUIRE(srpctl::astro::lambert_max_revolutions(kMuKm, r1, r2, 1.5 * period) == 1);
   CHECK(srpctl::astro::lambert_max_revolutions(kMuKm, r1, r2, 1.1 * period) == 0);
@@ -252,7 +252,7 @@ TEST_CASE("Lambert near the minimum time: both branches still land on r2 and sta
   const Eigen::Vector3d r1(7000.0, 0.0, 0.0);
   const Eigen::Vector3d r2(-3000.0, 6000.0, 2000.0);
   for (int n = 1; n <= 3; ++n) {
-    double lo = 0.5 * n * 2.0 * kPi * std::sqrt(7000.0 * 7000.0 * 7000.0 / kMuKm);
+    double lo = 0.5 * n * 2.0 * M_PI * std::sqrt(7000.0 * 7000.0 * 7000.0 / kMuKm);
     double hi = 4.0 * lo;
     REQUIRE(srpctl::astro::lambert_max_revolutions(kMuKm, r1, r2, lo) < n);
     REQUIRE(srpctl::astro::lambert_max_revolutions(kMuKm, r1, r2, hi) >= n);
@@ -279,7 +279,7 @@ TEST_CASE("Lambert near the minimum time: both branches still land on r2 and sta
 TEST_CASE("Lambert with many revolutions (N = 50) converges on both branches", "[lambert]") {
   const Eigen::Vector3d r1(7000.0, 0.0, 0.0);
   const Eigen::Vector3d r2(0.0, 7200.0, -500.0);
-  const double tof = 60.0 * 2.0 * kPi * std::sqrt(7100.0 * 7100.0 * 7100.0 / kMuKm);
+  const double tof = 60.0 * 2.0 * M_PI * std::sqrt(7100.0 * 7100.0 * 7100.0 / kMuKm);
   const int nmax = srpctl::astro::lambert_max_revolutions(kMuKm, r1, r2, tof);
   REQUIRE(nmax >= 50);
   const auto sols = solve_lambert(kMuKm, r1, r2, tof, 50);

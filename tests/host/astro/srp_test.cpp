@@ -9,7 +9,6 @@
 
 namespace {
 using namespace srpctl::astro;
-constexpr double kPi = 3.14159265358979323846;
 }  // namespace
 
 TEST_CASE("SRP pressure at 1 AU is 1361/c and falls with the inverse square", "[srp]") {
@@ -32,22 +31,22 @@ TEST_CASE("Flat plate SRP components at 30 degrees incidence (Montenbruck & Gill
   // A/m = 0.04, ε_s = 0.3, ε_d = 0.2 (ε_a = 0.5), θ = 30°:
   //   a_n = −P·0.04·(1.3·0.75 + (2/3)·0.2·0.866025) = −1.98021e-7,  a_t = −P·0.04·0.7·0.866025·0.5 = −5.50422e-8.
   const FlatPlateSrp plate{20.0, 500.0, 0.3, 0.2};
-  const PlateComponents c = flat_plate_components(plate, kPi / 6.0);
+  const PlateComponents c = flat_plate_components(plate, M_PI / 6.0);
   CHECK(c.normal == Approx(-1.9802095798866514e-07).epsilon(1e-14));
   CHECK(c.tangential == Approx(-5.5042238733399673e-08).epsilon(1e-14));
 }
 
 TEST_CASE("Flat plate SRP of a black plate is the paper's eqs. 1-4 (cos² and cos·sin)", "[srp]") {
   const FlatPlateSrp black{20.0, 500.0, 0.0, 0.0};
-  const PlateComponents c = flat_plate_components(black, kPi / 6.0);
+  const PlateComponents c = flat_plate_components(black, M_PI / 6.0);
   // E·A·cos²θ/(m c) and E·A·cosθ·sinθ/(m c) with E = 1361 W/m², A = 20 m², m = 500 kg.
   CHECK(c.normal == Approx(-1.361942200694055e-07).epsilon(1e-14));
   CHECK(c.tangential == Approx(-7.863176961914238e-08).epsilon(1e-14));
   // Purely absorbing: the acceleration is along −ŝ with magnitude P A/m cosθ.
   const Eigen::Vector3d n(1, 0, 0);
-  const Eigen::Vector3d s(std::cos(kPi / 6.0), std::sin(kPi / 6.0), 0);
+  const Eigen::Vector3d s(std::cos(M_PI / 6.0), std::sin(M_PI / 6.0), 0);
   const Eigen::Vector3d a = flat_plate_acceleration(black, n, s);
-  CHECK((a + solar_radiation_pressure() * 0.04 * std::cos(kPi / 6.0) * s).norm() <= 1e-22);
+  CHECK((a + solar_radiation_pressure() * 0.04 * std::cos(M_PI / 6.0) * s).norm() <= 1e-22);
 }
 
 TEST_CASE("Flat plate SRP vector form agrees with its components and with a flipped normal", "[srp]") {
@@ -94,10 +93,10 @@ TEST_CASE("Cylindrical shadow: behind the Earth inside R_E is dark, elsewhere li
   int dark = 0;
   const int samples = 36000;
   for (int k = 0; k < samples; ++k) {
-    const double phi = 2.0 * kPi * (k + 0.5) / samples;
+    const double phi = 2.0 * M_PI * (k + 0.5) / samples;
     dark += cylindrical_illumination({r * std::cos(phi), r * std::sin(phi), 0}, s) == 0.0 ? 1 : 0;
   }
-  CHECK(std::abs(dark - 2.0 * half / (2.0 * kPi) * samples) <= 1.0);
+  CHECK(std::abs(dark - 2.0 * half / (2.0 * M_PI) * samples) <= 1.0);
 }
 
 TEST_CASE("SrpModel selects each model and applies the shadow to every kind", "[srp]") {
@@ -115,9 +114,9 @@ TEST_CASE("SrpModel selects each model and applies the shadow to every kind", "[
   CHECK((srp_acceleration(m, lit) - Eigen::Vector3d(0, -2.3606998145363618e-07 / (1.01 * 1.01), 0)).norm() <= 1e-21);
   m.kind = SrpKind::flat_plate;
   m.plate = {20.0, 500.0, 0.3, 0.2};
-  m.plate_normal_N = Eigen::Vector3d(0, std::cos(kPi / 6.0), std::sin(kPi / 6.0));
+  m.plate_normal_N = Eigen::Vector3d(0, std::cos(M_PI / 6.0), std::sin(M_PI / 6.0));
   m.sun_distance_m = kAstronomicalUnit;
-  const PlateComponents c = flat_plate_components(m.plate, kPi / 6.0);
+  const PlateComponents c = flat_plate_components(m.plate, M_PI / 6.0);
   CHECK(srp_acceleration(m, lit).dot(m.plate_normal_N) == Approx(c.normal).epsilon(1e-13));
   for (SrpKind kind : {SrpKind::constant, SrpKind::cannonball, SrpKind::flat_plate}) {
     m.kind = kind;

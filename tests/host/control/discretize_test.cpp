@@ -24,7 +24,7 @@ struct C2dReference {
   std::vector<double> A, B, Ad, Bd;
 };
 
-const std::vector<C2dReference> kReferences = {
+const std::vector<C2dReference> kC2dReferences = {
 #include "c2d_reference.inc"
 };
 
@@ -34,8 +34,8 @@ constexpr double kTol = 1e-12;
 }  // namespace
 
 TEST_CASE("c2d_zoh matches Octave c2d on the paper, gravity-gradient, stiff and large-norm models", "[c2d]") {
-  REQUIRE(kReferences.size() == 8);
-  for (const auto& r : kReferences) {
+  REQUIRE(kC2dReferences.size() == 8);
+  for (const auto& r : kC2dReferences) {
     INFO(r.name);
     const MatrixXd A = from_rows(r.A, r.n, r.n);
     const MatrixXd B = from_rows(r.B, r.n, r.m);
@@ -109,7 +109,7 @@ TEST_CASE("c2d_zoh of the gravity-gradient model matches its closed form for sho
 }
 
 TEST_CASE("c2d_zoh with a disturbance input equals the discretization of [B G]", "[c2d]") {
-  const auto& r = kReferences.at(1);  // gravity-gradient 2D
+  const auto& r = kC2dReferences.at(1);  // gravity-gradient 2D
   const MatrixXd A = from_rows(r.A, r.n, r.n);
   const MatrixXd B = from_rows(r.B, r.n, r.m);
   const MatrixXd G = (MatrixXd(4, 1) << 0.0, 0.0, 0.6, 0.8).finished();
@@ -134,7 +134,7 @@ TEST_CASE("c2d_zoh rejects bad shapes and sample times", "[c2d]") {
 
 // Not run by default: prints the distance from Octave per model (for the report).
 TEST_CASE("c2d accuracy report", "[.report]") {
-  for (const auto& r : kReferences) {
+  for (const auto& r : kC2dReferences) {
     const auto d = c2d_zoh(from_rows(r.A, r.n, r.n), from_rows(r.B, r.n, r.m), r.T);
     std::printf("%-32s dAd %.2e  dBd %.2e\n", r.name, rel_diff(d.A, from_rows(r.Ad, r.n, r.n)),
                 rel_diff(d.B, from_rows(r.Bd, r.n, r.m)));

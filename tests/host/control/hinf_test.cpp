@@ -28,7 +28,7 @@ struct HinfReference {
   std::vector<double> A, B, G, Q, R, X, K;
 };
 
-const std::vector<HinfReference> kReferences = {
+const std::vector<HinfReference> kHinfReferences = {
 #include "hinf_reference.inc"
 };
 
@@ -40,40 +40,40 @@ constexpr double kGammaTol = 2e-6;
 // factor 10 of margin for the other presets.
 constexpr double kSolutionTol = 1e-11;
 // Relative residual, computed here from the equation (riccati.hpp's normalization). Measured: <= 1e-16.
-constexpr double kResidualTol = 1e-14;
+constexpr double kHinfResidualTol = 1e-14;
 
-struct Problem {
+struct HinfProblem {
   MatrixXd A, B, G, Q, R, X, K;
 };
 
-Problem load(const HinfReference& r) {
+HinfProblem load(const HinfReference& r) {
   return {from_rows(r.A, r.n, r.n), from_rows(r.B, r.n, r.m), from_rows(r.G, r.n, r.q), from_rows(r.Q, r.n, r.n),
           from_rows(r.R, r.m, r.m), from_rows(r.X, r.n, r.n), from_rows(r.K, r.m, r.n)};
 }
 
 const HinfReference& reference(const std::string& name) {
-  const auto it =
-      std::find_if(kReferences.begin(), kReferences.end(), [&](const HinfReference& r) { return r.name == name; });
-  REQUIRE(it != kReferences.end());
+  const auto it = std::find_if(kHinfReferences.begin(), kHinfReferences.end(),
+                               [&](const HinfReference& r) { return r.name == name; });
+  REQUIRE(it != kHinfReferences.end());
   return *it;
 }
 
-GammaSearch gamma_min(const HinfReference& r, const Problem& p) {
+GammaSearch gamma_min(const HinfReference& r, const HinfProblem& p) {
   return r.discrete ? hinf_gamma_min_discrete(p.A, p.B, p.G, p.Q, p.R)
                     : hinf_gamma_min_continuous(p.A, p.B, p.G, p.Q, p.R);
 }
 
-HinfSolution solve(const HinfReference& r, const Problem& p, double gamma) {
+HinfSolution solve(const HinfReference& r, const HinfProblem& p, double gamma) {
   return r.discrete ? hinf_dare(p.A, p.B, p.G, p.Q, p.R, gamma) : hinf_care(p.A, p.B, p.G, p.Q, p.R, gamma);
 }
 
-bool feasible(const HinfReference& r, const Problem& p, double gamma) {
+bool feasible(const HinfReference& r, const HinfProblem& p, double gamma) {
   return r.discrete ? hinf_dare_feasible(p.A, p.B, p.G, p.Q, p.R, gamma)
                     : hinf_care_feasible(p.A, p.B, p.G, p.Q, p.R, gamma);
 }
 
 // The game Riccati residual, relative, written out from the equations of hinf.hpp.
-double game_residual(const HinfReference& r, const Problem& p, double gamma, const MatrixXd& X) {
+double game_residual(const HinfReference& r, const HinfProblem& p, double gamma, const MatrixXd& X) {
   if (!r.discrete) {
     const MatrixXd M = p.B * p.R.inverse() * p.B.transpose() - p.G * p.G.transpose() / (gamma * gamma);
     const MatrixXd AtX = p.A.transpose() * X;
@@ -103,9 +103,9 @@ double scalar_gamma_min(double a, double b, double g, double q, double r) {
 }  // namespace
 
 TEST_CASE("H-infinity gamma_min agrees with an independent Octave SLICOT bisection", "[hinf]") {
-  for (const HinfReference& r : kReferences) {
+  for (const HinfReference& r : kHinfReferences) {
     INFO(r.name);
-    const Problem p = load(r);
+    const HinfProblem p = load(r);
     const GammaSearch g = gamma_min(r, p);
     CHECK(std::abs(g.gamma_min - r.gamma_min) <= kGammaTol * r.gamma_min);
     CHECK(g.gamma_min / g.gamma_infeasible <= 1.0 + 1e-6);
@@ -114,9 +114,9 @@ TEST_CASE("H-infinity gamma_min agrees with an independent Octave SLICOT bisecti
 }
 
 TEST_CASE("H-infinity X and K at gamma agree with Octave care and dare", "[hinf]") {
-  for (const HinfReference& r : kReferences) {
+  for (const HinfReference& r : kHinfReferences) {
     INFO(r.name);
-    const Problem p = load(r);
+    const HinfProblem p = load(r);
     const HinfSolution s = solve(r, p, r.gamma);
     CHECK(rel_diff(s.X, p.X) <= kSolutionTol);
     CHECK(rel_diff(s.K, p.K) <= kSolutionTol);
@@ -124,12 +124,12 @@ TEST_CASE("H-infinity X and K at gamma agree with Octave care and dare", "[hinf]
 }
 
 TEST_CASE("H-infinity solution at gamma has a small residual, is symmetric, PSD and stabilizing", "[hinf]") {
-  for (const HinfReference& r : kReferences) {
+  for (const HinfReference& r : kHinfReferences) {
     INFO(r.name);
-    const Problem p = load(r);
+    const HinfProblem p = load(r);
     const HinfSolution s = solve(r, p, r.gamma);
-    CHECK(game_residual(r, p, r.gamma, s.X) <= kResidualTol);
-    CHECK(s.relative_residual <= kResidualTol);
+    CHECK(game_residual(r, p, r.gamma, s.X) <= kHinfResidualTol);
+    CHECK(s.relative_residual <= kHinfResidualTol);
     CHECK((s.X - s.X.transpose()).norm() == 0.0);
     const Eigen::SelfAdjointEigenSolver<MatrixXd> es(s.X, Eigen::EigenvaluesOnly);
     CHECK(es.eigenvalues().minCoeff() >= -1e-12 * es.eigenvalues().cwiseAbs().maxCoeff());
@@ -153,9 +153,9 @@ TEST_CASE("H-infinity solution at gamma has a small residual, is symmetric, PSD 
 }
 
 TEST_CASE("H-infinity is infeasible just below Octave's gamma_min and feasible just above", "[hinf]") {
-  for (const HinfReference& r : kReferences) {
+  for (const HinfReference& r : kHinfReferences) {
     INFO(r.name);
-    const Problem p = load(r);
+    const HinfProblem p = load(r);
     CHECK_FALSE(feasible(r, p, r.gamma_min * (1.0 - 1e-5)));
     CHECK(feasible(r, p, r.gamma_min * (1.0 + 1e-5)));
   }
@@ -183,7 +183,7 @@ TEST_CASE("H-infinity gamma_min is sqrt(r) for a matched disturbance on the pape
   for (const char* name : {"paper", "leo-cubesat"}) {
     INFO(name);
     const HinfReference& r = reference(name);
-    const Problem p = load(r);
+    const HinfProblem p = load(r);
     const double exact = std::sqrt(p.R(0, 0));
     const GammaSearch g = hinf_gamma_min_continuous(p.A, p.B, p.G, p.Q, p.R);
     CHECK(g.gamma_min >= exact);
@@ -195,13 +195,13 @@ TEST_CASE("H-infinity discrete gamma_min is above the continuous one on the pape
   // The discrete game on the sampled plant cannot do better than the continuous bound of the previous
   // test (the same interpolation argument at exp(p T)); Octave finds 1.0404 at T = 0.1 s.
   const HinfReference& r = reference("paper discrete");
-  const Problem p = load(r);
+  const HinfProblem p = load(r);
   CHECK(hinf_gamma_min_discrete(p.A, p.B, p.G, p.Q, p.R).gamma_min > 1.0);
 }
 
 TEST_CASE("solve_dare_general equals dare when R is positive definite", "[hinf]") {
   const HinfReference& r = reference("paper discrete");
-  const Problem p = load(r);
+  const HinfProblem p = load(r);
   const RiccatiSolution general = solve_dare_general(p.A, p.B, p.Q, p.R);
   const RiccatiSolution lqr = dare(p.A, p.B, p.Q, p.R);
   CHECK(rel_diff(general.X, lqr.X) <= 1e-12);
@@ -210,7 +210,7 @@ TEST_CASE("solve_dare_general equals dare when R is positive definite", "[hinf]"
 
 TEST_CASE("H-infinity below gamma_min is rejected with the reason", "[hinf]") {
   const HinfReference& r = reference("oscillator unmatched");
-  const Problem p = load(r);
+  const HinfProblem p = load(r);
   std::string why;
   CHECK_FALSE(hinf_care_feasible(p.A, p.B, p.G, p.Q, p.R, 0.9 * r.gamma_min, {}, &why));
   CHECK_THAT(why, Catch::Contains("gamma = "));
@@ -219,7 +219,7 @@ TEST_CASE("H-infinity below gamma_min is rejected with the reason", "[hinf]") {
 
 TEST_CASE("H-infinity discrete below gamma_min is rejected with the reason", "[hinf]") {
   const HinfReference& r = reference("oscillator unmatched discrete");
-  const Problem p = load(r);
+  const HinfProblem p = load(r);
   CHECK_THROWS_AS(hinf_dare(p.A, p.B, p.G, p.Q, p.R, 0.9 * r.gamma_min), InfeasibleError);
 }
 

@@ -26,7 +26,7 @@ struct RiccatiReference {
   std::vector<double> A, B, Q, R, S, X, K;
 };
 
-const std::vector<RiccatiReference> kReferences = {
+const std::vector<RiccatiReference> kRiccatiReferences = {
 #include "riccati_reference.inc"
 };
 
@@ -82,8 +82,8 @@ bool has(const std::string& s, const char* part) { return s.find(part) != std::s
 bool ill_conditioned_r(const RiccatiReference& r) { return std::string(r.name) == "CAREX 8"; }
 
 TEST_CASE("CARE and DARE match Octave lqr/dlqr on the paper, gravity-gradient, CAREX and DAREX problems", "[riccati]") {
-  REQUIRE(kReferences.size() == 34);
-  for (const auto& r : kReferences) {
+  REQUIRE(kRiccatiReferences.size() == 34);
+  for (const auto& r : kRiccatiReferences) {
     if (ill_conditioned_r(r)) continue;
     INFO(r.name);
     const Problem p = load(r);
@@ -104,8 +104,8 @@ TEST_CASE("CARE and DARE match Octave lqr/dlqr on the paper, gravity-gradient, C
 }
 
 TEST_CASE("CARE with a nearly singular R (CAREX 8) is solved more accurately than Octave's reference", "[riccati]") {
-  const auto it = std::find_if(kReferences.begin(), kReferences.end(), ill_conditioned_r);
-  REQUIRE(it != kReferences.end());
+  const auto it = std::find_if(kRiccatiReferences.begin(), kRiccatiReferences.end(), ill_conditioned_r);
+  REQUIRE(it != kRiccatiReferences.end());
   const Problem p = load(*it);
   const auto sol = care(p.A, p.B, p.Q, p.R);
   const double ours = residual_with_cross_term(*it, p, sol.X);
@@ -186,12 +186,12 @@ TEST_CASE("hard DAREX examples are solved to closed form or certified residual",
 }
 
 TEST_CASE("lqr and dlqr are care and dare without cross term", "[riccati]") {
-  const Problem p = load(kReferences.at(0));
+  const Problem p = load(kRiccatiReferences.at(0));
   const auto a = lqr(p.A, p.B, p.Q, p.R);
   const auto b = care(p.A, p.B, p.Q, p.R);
   CHECK(a.X == b.X);
   CHECK(a.K == b.K);
-  const auto& rd = kReferences.at(7);
+  const auto& rd = kRiccatiReferences.at(7);
   REQUIRE(rd.discrete);
   const Problem pd = load(rd);
   CHECK(dlqr(pd.A, pd.B, pd.Q, pd.R).K == dare(pd.A, pd.B, pd.Q, pd.R).K);
@@ -200,7 +200,7 @@ TEST_CASE("lqr and dlqr are care and dare without cross term", "[riccati]") {
 TEST_CASE("Newton refinement reaches the residual tolerance without balancing too", "[riccati]") {
   RiccatiOptions opt;
   opt.balance = false;
-  for (const auto& r : kReferences) {
+  for (const auto& r : kRiccatiReferences) {
     if (ill_conditioned_r(r)) continue;
     INFO(r.name);
     const Problem p = load(r);
@@ -245,7 +245,7 @@ TEST_CASE("DARE with an unobservable mode on the unit circle fails", "[riccati]"
 }
 
 TEST_CASE("a residual above the tolerance is reported with its value", "[riccati]") {
-  const Problem p = load(kReferences.at(0));
+  const Problem p = load(kRiccatiReferences.at(0));
   RiccatiOptions opt;
   opt.max_newton_steps = 0;
   opt.residual_tolerance = 1e-30;
@@ -258,9 +258,9 @@ TEST_CASE("an unrefined, asymmetric invariant-subspace solution is reported", "[
   // CAREX 14 (closed-loop |Re| = 5e-13) has an ill-conditioned stable subspace: relative asymmetry
   // ~6e-4 before Newton refinement. Without refinement (and with the residual check relaxed) the
   // symmetry check is the one that fires.
-  const auto it = std::find_if(kReferences.begin(), kReferences.end(),
+  const auto it = std::find_if(kRiccatiReferences.begin(), kRiccatiReferences.end(),
                                [](const RiccatiReference& r) { return std::string(r.name) == "CAREX 14"; });
-  REQUIRE(it != kReferences.end());
+  REQUIRE(it != kRiccatiReferences.end());
   const Problem p = load(*it);
   RiccatiOptions opt;
   opt.max_newton_steps = 0;
@@ -294,7 +294,7 @@ TEST_CASE("solve_care_general solves the H-infinity Riccati equation with an ind
     CHECK(sol.closed_loop_eigenvalues(0).real() < 0.0);
   }
   // Gravity-gradient model with disturbance through the inputs: M = B B^T - gamma^-2 B B^T.
-  const auto& r = kReferences.at(2);
+  const auto& r = kRiccatiReferences.at(2);
   const Problem p = load(r);
   const MatrixXd BBt = p.B * p.B.transpose();
   for (double gamma : {10.0, 2.0, 1.2}) {
@@ -314,7 +314,7 @@ TEST_CASE("solve_care_general solves the H-infinity Riccati equation with an ind
 }
 
 TEST_CASE("CARE and DARE reject invalid weights", "[riccati]") {
-  const Problem p = load(kReferences.at(0));
+  const Problem p = load(kRiccatiReferences.at(0));
   CHECK_THROWS_AS(care(p.A, p.B, p.Q, -p.R), InvalidInputError);
   CHECK_THROWS_AS(care(p.A, p.B, p.Q, MatrixXd::Zero(2, 2)), InvalidInputError);
   MatrixXd Qa = p.Q;
@@ -330,7 +330,7 @@ TEST_CASE("CARE and DARE reject invalid weights", "[riccati]") {
 
 // Not run by default: prints the accuracy table of the reference problems (for the report).
 TEST_CASE("riccati accuracy report", "[.report]") {
-  for (const auto& r : kReferences) {
+  for (const auto& r : kRiccatiReferences) {
     const Problem p = load(r);
     const RiccatiSolution sol = solve(r, p);
     std::printf("%-40s res %.2e  dK %.2e  dX %.2e  newton %d  asym %.1e\n", r.name, sol.relative_residual,

@@ -7,7 +7,7 @@ srpctl_catch_test(gaingen_tests PREFIX "gaingen."
 target_compile_definitions(gaingen_tests PRIVATE "SRPCTL_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"" "SRPCTL_MISSIONS_DIR=\"${PROJECT_SOURCE_DIR}/missions\""
                            "SRPCTL_PAPER_DESIGN_JSON=\"${CMAKE_BINARY_DIR}/srpctl-missions/paper/include/srpctl/gains/design.json\"")
 
-srpctl_catch_test(loop_report_tests PREFIX "gaingen.loops." SOURCES loop_report_test.cpp LIBRARIES srpctl::gaingen)
+srpctl_catch_test(loop_report_tests DESIGN_NUMERICS PREFIX "gaingen.loops." SOURCES loop_report_test.cpp LIBRARIES srpctl::gaingen)
 target_compile_definitions(loop_report_tests PRIVATE "SRPCTL_PAPER_MISSION=\"${PROJECT_SOURCE_DIR}/missions/paper.toml\"")
 
 foreach(case reproducible hinf version)

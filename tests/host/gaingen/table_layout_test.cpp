@@ -20,26 +20,26 @@ namespace gg = srpctl::gaingen;
 namespace ms = srpctl::mission;
 using Catch::Matchers::Contains;
 
-struct Paper {
+struct PaperTables {
   ms::Mission mission = ms::load_mission(std::string(SRPCTL_MISSIONS_DIR) + "/paper.toml");
   gg::Design design = gg::design(mission);
   std::optional<gg::QuantizedDesign> quantized = gg::quantize(design, mission);
   Eigen::Index n = design.plant.A.rows();
 };
 
-const Paper& paper() {
-  static const Paper p;
+const PaperTables& paper_tables() {
+  static const PaperTables p;
   return p;
 }
 
-std::string emit(const Paper& p) {
+std::string emit(const PaperTables& p) {
   return gg::emit_header(gg::EmitInput{p.mission, p.design, p.quantized, "paper.toml", "0"});
 }
 
 }  // namespace
 
 TEST_CASE("the stored parts are the plant rows of Phi - I and Gamma and the plant columns of C", "[gaingen][layout]") {
-  const Paper& p = paper();
+  const PaperTables& p = paper_tables();
   const Eigen::Index n = p.n, nz = p.design.observer.A.rows(), nu = p.design.Bd.cols();
   REQUIRE(nz == n + 2);
   const Eigen::MatrixXd phi_minus_i = p.design.observer.A - Eigen::MatrixXd::Identity(nz, nz);
@@ -56,7 +56,7 @@ TEST_CASE("the stored parts are the plant rows of Phi - I and Gamma and the plan
 }
 
 TEST_CASE("emit_header refuses a design whose Phi - I has a nonzero disturbance row", "[gaingen][layout]") {
-  Paper p = paper();
+  PaperTables p = paper_tables();
   p.design.observer.A(p.n + 1, 0) = 0.25;  // a disturbance state driven by a plant state
   CHECK_THROWS_AS(emit(p), std::invalid_argument);
   CHECK_THROWS_WITH(emit(p), Contains("gains.hpp: observer.A - I: entry (5, 0) is 0.25;") &&
@@ -64,27 +64,27 @@ TEST_CASE("emit_header refuses a design whose Phi - I has a nonzero disturbance 
 }
 
 TEST_CASE("emit_header refuses a design whose C has a nonzero disturbance column", "[gaingen][layout]") {
-  Paper p = paper();
+  PaperTables p = paper_tables();
   p.design.observer.C(1, p.n) = 0.5;  // a sensor that sees a disturbance state
   CHECK_THROWS_WITH(emit(p), Contains("gains.hpp: observer.C: entry (1, 4) is 0.5") &&
                                  Contains("expected C with zero disturbance columns"));
 }
 
 TEST_CASE("emit_header refuses quantized Phi - I with a nonzero disturbance row", "[gaingen][layout]") {
-  Paper p = paper();
+  PaperTables p = paper_tables();
   p.quantized->phi_minus_i.raw(p.n, p.n) = 1.0;
   CHECK_THROWS_WITH(emit(p), Contains("gains.hpp: quantized phi_minus_i: entry (4, 4) is 1;"));
 }
 
 TEST_CASE("emit_header refuses quantized Gamma with a nonzero disturbance row", "[gaingen][layout]") {
-  Paper p = paper();
+  PaperTables p = paper_tables();
   p.quantized->gamma.raw(p.n + 1, 1) = -3.0;  // a command that moves a disturbance state
   CHECK_THROWS_WITH(emit(p), Contains("gains.hpp: quantized gamma: entry (5, 1) is -3;") &&
                                  Contains("expected Gamma with zero disturbance rows"));
 }
 
 TEST_CASE("emit_header refuses quantized C with a nonzero disturbance column", "[gaingen][layout]") {
-  Paper p = paper();
+  PaperTables p = paper_tables();
   p.quantized->c.raw(0, p.n + 1) = 7.0;
   CHECK_THROWS_WITH(emit(p), Contains("gains.hpp: quantized c: entry (0, 5) is 7;"));
 }

@@ -19,8 +19,6 @@
 namespace srpctl::mission::test {
 namespace {
 
-const std::string& M = kMinimalMission;
-
 // An explicit-plant mission, for the matrix-shape cases.
 const std::string kExplicit = R"([mission]
 name = "explicit"

@@ -10,8 +10,6 @@
 namespace srpctl::mission::test {
 namespace {
 
-const std::string& M = kMinimalMission;
-
 TEST_CASE("defaults of a minimal mission", "[mission]") {
   const Mission m = load_text(M);
   CHECK(m.mission.mu_m3_s2 == 3.986004418e14);

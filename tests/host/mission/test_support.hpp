@@ -93,6 +93,8 @@ time_of_flight = 3000.0
 [scenario]
 meco_position = [7.0e6, 0.0]
 )";
+// Its short name in the case tables, which edit it once per case.
+inline const std::string& M = kMinimalMission;
 
 // Writes `text` to a scratch mission.toml, loads it, and checks that it fails with exactly
 // `FILE:POSITION: error: KEY: ` at the start of what(); returns the reason for further checks.
