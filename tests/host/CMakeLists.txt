@@ -22,15 +22,19 @@ endfunction()
 
 # Catch2 and Eigen, parsed once into a precompiled header that every test binary reuses. GCC refuses a
 # precompiled header built with other flags, and CMake's -Winvalid-pch makes that a build error (-Werror):
-# the tests of the design numerics (srpctl_host_target's DESIGN_NUMERICS) have their own.
+# under the sanitizers, the tests of the design numerics (srpctl_host_target's DESIGN_NUMERICS) have their own.
 function(srpctl_test_pch_name out kind)
-  if(kind)
+  if(kind AND SRPCTL_SANITIZE)
     set(${out} srpctl_test_pch_design_numerics PARENT_SCOPE)
   else()
     set(${out} srpctl_test_pch PARENT_SCOPE)
   endif()
 endfunction()
-foreach(kind "" DESIGN_NUMERICS)
+set(pch_kinds "")
+if(SRPCTL_SANITIZE)
+  set(pch_kinds DESIGN_NUMERICS)
+endif()
+foreach(kind "" ${pch_kinds})
   srpctl_test_pch_name(pch "${kind}")
   add_library(${pch} OBJECT test_pch.cpp)
   target_link_libraries(${pch} PUBLIC Catch2::Catch2 Eigen3::Eigen)
