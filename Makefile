@@ -4,12 +4,13 @@
 SHELL := /bin/bash
 .SHELLFLAGS := -euo pipefail -c
 
-# make test builds the host code once, at -O1 with AddressSanitizer, UndefinedBehaviorSanitizer and
-# assertions (preset host-sanitize: -O1 is ASan's recommended level, and compiles the Eigen-heavy design
-# code about 30% faster than -O2; each target's sources in batches, SRPCTL_UNITY_BUILD in
-# cmake/SrpctlTargets.cmake), runs every host test there, and hands its gaingen and hostsim to the
-# cross presets, whose images run under emulation. Their digests must equal the host's, bit for bit.
-# make check builds file by file (preset host), so that both ways compile.
+# make test builds the host code once, with Clang at -O1 with AddressSanitizer, UndefinedBehaviorSanitizer
+# and assertions (preset host-sanitize: Clang compiles the Eigen-heavy design code with ASan in under half
+# GCC's time, and -O1 is ASan's recommended level; each target's sources in batches, SRPCTL_UNITY_BUILD
+# in cmake/SrpctlTargets.cmake), runs every host test there, and hands its gaingen and hostsim to the
+# cross presets, whose GCC-built images run under emulation. Their digests must equal the host's, bit
+# for bit. make check builds file by file with GCC (preset host), so that both compilers and both ways
+# compile the host code.
 HOST_TEST_PRESET := host-sanitize
 CROSS_PRESETS := cortex-m4f cortex-m7 aarch64-linux riscv64-linux
 CROSS_TOOLS = -DSRPCTL_GAINGEN=$(CURDIR)/build/$(HOST_TEST_PRESET)/bin/gaingen \

@@ -28,10 +28,19 @@ struct AnyField {
     return T{};
   }
 };
+// Fewer initializers than members is the question asked here, which Clang's -Wmissing-field-initializers
+// would flag.
+#if defined(__clang__)
+#pragma clang diagnostic push
+#pragma clang diagnostic ignored "-Wmissing-field-initializers"
+#endif
 template <typename T, typename... A>
 constexpr auto can_brace_init(int) -> decltype(T{std::declval<A>()...}, true) {
   return true;
 }
+#if defined(__clang__)
+#pragma clang diagnostic pop
+#endif
 template <typename T, typename... A>
 constexpr bool can_brace_init(...) {
   return false;
