@@ -15,6 +15,10 @@
 #include <stdexcept>
 #include <utility>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include "srpctl/control/errors.hpp"
 #include "srpctl/gaingen/design.hpp"
 #include "srpctl/gaingen/emit.hpp"
@@ -133,6 +137,13 @@ int guarded(const std::string& file, Action&& action) {
 }  // namespace
 
 int main(int argc, char** argv) {
+#if defined(__GLIBC__)
+  // A design allocates and frees buffers above glibc's 128 KiB mmap threshold again and again (the loops'
+  // samples, design.json's text): from the heap, their pages are reused instead of mapped and faulted in
+  // afresh each time (a sixth of the page faults of a paper design).
+  mallopt(M_MMAP_THRESHOLD, 64 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
+#endif
   CLI::App app{"gaingen: observer and controller gains from a srpctl mission file"};
   app.set_version_flag("--version", std::string("gaingen ") + SRPCTL_VERSION_STRING);
   app.require_subcommand(1);

@@ -1,6 +1,4 @@
 // design.json (emit.hpp; keys of design.md section 2.3, plus the analysis behind them).
-#include <nlohmann/json.hpp>
-
 #include "json_matrix.hpp"
 #include "loop_report_json.hpp"
 #include "srpctl/analysis/modes.hpp"
@@ -11,126 +9,209 @@ namespace srpctl::gaingen {
 
 namespace {
 
-using nlohmann::json;
 using namespace json_matrix;
 
 // Natural frequency [rad/s] and damping of each discrete eigenvalue, through s = ln(z) / T (modes.hpp).
-json damping(const ComplexList& zs, double sample_time_s) {
-  json out = json::array();
+void damping(JsonWriter& w, const ComplexList& zs, double sample_time_s) {
+  w.begin_array();
   for (const analysis::Mode& m : analysis::discrete_modes(zs, sample_time_s)) {
-    out.push_back({{"z", pair(m.eigenvalue)},
-                   {"s", pair(m.s)},
-                   {"natural_frequency_rad_s", m.natural_frequency_rad_s},
-                   {"damping", m.damping}});
+    w.begin_object();
+    mode_members(w, m, "z");
+    w.end_object();
   }
-  return out;
+  w.end_array();
 }
 
-json lqr(const LqrReport& r) {
-  return {{"K", rows(r.K)}, {"P", rows(r.P)}, {"eigenvalues", pairs(r.eigenvalues)}, {"residual", r.residual}};
+void lqr(JsonWriter& w, const LqrReport& r) {
+  w.begin_object();
+  matrix(w, "K", r.K);
+  matrix(w, "P", r.P);
+  complex_list(w, "eigenvalues", r.eigenvalues);
+  number(w, "residual", r.residual);
+  w.end_object();
 }
 
-json quantized_matrix(const QuantizedMatrix& q) {
-  return {{"frac_bits", q.frac_bits}, {"max_abs", q.max_abs}, {"max_error", q.max_error}, {"scaled", rows(q.scaled)}};
+void quantized_matrix(JsonWriter& w, const char* key, const QuantizedMatrix& q) {
+  w.key(key);
+  w.begin_object();
+  integer(w, "frac_bits", q.frac_bits);
+  number(w, "max_abs", q.max_abs);
+  number(w, "max_error", q.max_error);
+  matrix(w, "scaled", q.scaled);
+  w.end_object();
+}
+
+void plant(JsonWriter& w, const EmitInput& in) {
+  const Design& d = in.design;
+  w.begin_object();
+  text(w, "model", mission::to_string(in.mission.plant.model));
+  matrix(w, "A", d.plant.A);
+  matrix(w, "B", d.plant.B);
+  matrix(w, "C", d.plant.C);
+  matrix(w, "G", d.plant.G);
+  w.end_object();
+}
+
+void rank(JsonWriter& w, const RankReport& r) {
+  w.begin_object();
+  integer(w, "controllability", r.controllability);
+  integer(w, "observability", r.observability);
+  integer(w, "states", r.states);
+  integer(w, "augmented_states", r.augmented_states);
+  integer(w, "augmented_observability", r.augmented_observability);
+  complex_list(w, "uncontrollable_modes", r.uncontrollable_modes);
+  complex_list(w, "unobservable_modes", r.unobservable_modes);
+  w.end_object();
+}
+
+void controller(JsonWriter& w, const Design& d) {
+  w.begin_object();
+  text(w, "design", d.controller_design);
+  matrix(w, "K", d.K);
+  complex_list(w, "eigenvalues", d.controller_eigenvalues);
+  w.key("poles");
+  damping(w, d.controller_eigenvalues, d.sample_time_s);
+  matrix(w, "K_disturbance", d.K_disturbance);
+  number(w, "unmatched_disturbance", d.unmatched_disturbance);
+  matrix(w, "K_augmented", d.K_augmented);
+  if (d.controller_eigenvector_condition) number(w, "eigenvector_condition", *d.controller_eigenvector_condition);
+  w.end_object();
+}
+
+void observer(JsonWriter& w, const EmitInput& in) {
+  const Design& d = in.design;
+  w.begin_object();
+  text(w, "form", d.observer.form);
+  text(w, "design", mission::to_string(in.mission.observer.design));
+  boolean(w, "disturbance", d.observer.disturbance);
+  matrix(w, "A", d.observer.A);
+  matrix(w, "C", d.observer.C);
+  matrix(w, "L", d.observer.L);
+  complex_list(w, "eigenvalues", d.observer.eigenvalues);
+  w.key("poles");
+  damping(w, d.observer.eigenvalues, d.sample_time_s);
+  matrix(w, "init", d.init);
+  // Time for the slowest error mode to fall to 1 % (modes.hpp).
+  number(w, "error_decay_time_1_percent_s", analysis::decay_time_s(d.observer.eigenvalues, d.sample_time_s, 100.0));
+  if (d.observer.eigenvector_condition) number(w, "eigenvector_condition", *d.observer.eigenvector_condition);
+  w.end_object();
+}
+
+void hinf(JsonWriter& w, const HinfReport& h, double backoff) {
+  w.begin_object();
+  number(w, "gamma_min", h.gamma_min);
+  number(w, "gamma", h.gamma);
+  number(w, "backoff", backoff);
+  matrix(w, "K", h.K);
+  matrix(w, "X", h.X);
+  complex_list(w, "eigenvalues", h.eigenvalues);
+  number(w, "residual", h.residual);
+  integer(w, "bracket_steps", h.bracket_steps);
+  integer(w, "bisection_steps", h.bisection_steps);
+  w.key("discrete");
+  w.begin_object();
+  number(w, "gamma_min", h.gamma_min_discrete);
+  number(w, "gamma", h.gamma_discrete);
+  text(w, "gamma_source", h.gamma_discrete_source);
+  matrix(w, "K", h.K_discrete);
+  matrix(w, "X", h.X_discrete);
+  complex_list(w, "eigenvalues", h.eigenvalues_discrete);
+  number(w, "residual", h.residual_discrete);
+  number(w, "worst_case_margin", h.worst_case_margin_discrete);
+  integer(w, "bracket_steps", h.bracket_steps_discrete);
+  integer(w, "bisection_steps", h.bisection_steps_discrete);
+  if (!h.gamma_discrete_note.empty()) text(w, "note", h.gamma_discrete_note);
+  w.end_object();
+  w.end_object();
+}
+
+void quantization(JsonWriter& w, const QuantizedDesign& q) {
+  w.begin_object();
+  integer(w, "state_frac_bits", kStateFracBits);
+  integer(w, "measurement_frac_bits", kMeasurementFracBits);
+  integer(w, "command_frac_bits", kCommandFracBits);
+  vector(w, "state_range", q.state_range);
+  vector(w, "measurement_range", q.measurement_range);
+  vector(w, "command_range", q.command_range);
+  quantized_matrix(w, "phi_minus_i", q.phi_minus_i);
+  quantized_matrix(w, "gamma", q.gamma);
+  quantized_matrix(w, "c", q.c);
+  quantized_matrix(w, "l", q.l);
+  quantized_matrix(w, "k", q.k);
+  quantized_matrix(w, "init", q.init);
+  complex_list(w, "loop_eigenvalues", q.loop_eigenvalues);
+  number(w, "loop_spectral_radius", q.loop_spectral_radius);
+  number(w, "max_loop_eigenvalue_shift", q.max_loop_eigenvalue_shift);
+  boolean(w, "rounding_bound_converged", q.rounding_bound_converged);
+  vector(w, "rounding_bound_state", q.rounding_bound_state);
+  vector(w, "rounding_bound_command", q.rounding_bound_command);
+  w.end_object();
 }
 
 }  // namespace
 
 std::string emit_json(const EmitInput& in) {
   const Design& d = in.design;
-  json j;
-  j["schema"] = 1;
-  j["generator"] = {{"name", "gaingen"}, {"version", kGeneratorVersion}};
-  j["mission"] = {{"name", in.mission.mission.name}, {"file", in.mission_file_name}, {"sha256", in.mission_sha256}};
-  j["tables_sha256"] = tables_sha256(in);  // what the firmware flies (emit.hpp)
-  j["plant"] = {{"model", mission::to_string(in.mission.plant.model)},
-                {"A", rows(d.plant.A)},
-                {"B", rows(d.plant.B)},
-                {"C", rows(d.plant.C)},
-                {"G", rows(d.plant.G)}};
-  j["rank"] = {{"controllability", d.rank.controllability},
-               {"observability", d.rank.observability},
-               {"states", d.rank.states},
-               {"augmented_states", d.rank.augmented_states},
-               {"augmented_observability", d.rank.augmented_observability},
-               {"uncontrollable_modes", pairs(d.rank.uncontrollable_modes)},
-               {"unobservable_modes", pairs(d.rank.unobservable_modes)}};
-  j["discrete"] = {{"sample_time", d.sample_time_s}, {"A", rows(d.Ad)}, {"B", rows(d.Bd)}, {"G", rows(d.Gd)}};
-  j["lqr"] = {{"continuous", lqr(d.lqr_continuous)}, {"discrete", lqr(d.lqr_discrete)}};
-  json controller = {{"design", d.controller_design},
-                     {"K", rows(d.K)},
-                     {"eigenvalues", pairs(d.controller_eigenvalues)},
-                     {"poles", damping(d.controller_eigenvalues, d.sample_time_s)},
-                     {"K_disturbance", rows(d.K_disturbance)},
-                     {"unmatched_disturbance", d.unmatched_disturbance},
-                     {"K_augmented", rows(d.K_augmented)}};
-  if (d.controller_eigenvector_condition) controller["eigenvector_condition"] = *d.controller_eigenvector_condition;
-  j["controller"] = controller;
-  json observer = {
-      {"form", d.observer.form},
-      {"design", mission::to_string(in.mission.observer.design)},
-      {"disturbance", d.observer.disturbance},
-      {"A", rows(d.observer.A)},
-      {"C", rows(d.observer.C)},
-      {"L", rows(d.observer.L)},
-      {"eigenvalues", pairs(d.observer.eigenvalues)},
-      {"poles", damping(d.observer.eigenvalues, d.sample_time_s)},
-      {"init", rows(d.init)},
-      // Time for the slowest error mode to fall to 1 % (modes.hpp).
-      {"error_decay_time_1_percent_s", analysis::decay_time_s(d.observer.eigenvalues, d.sample_time_s, 100.0)}};
-  if (d.observer.eigenvector_condition) observer["eigenvector_condition"] = *d.observer.eigenvector_condition;
-  j["observer"] = observer;
-  j["loop"] = {{"eigenvalues", pairs(d.loop_eigenvalues)}, {"spectral_radius", d.loop_spectral_radius}};
+  JsonWriter w;
+  w.begin_object();
+  integer(w, "schema", 1);
+  w.key("generator");
+  w.begin_object();
+  text(w, "name", "gaingen");
+  text(w, "version", kGeneratorVersion);
+  w.end_object();
+  w.key("mission");
+  w.begin_object();
+  text(w, "name", in.mission.mission.name);
+  text(w, "file", in.mission_file_name);
+  text(w, "sha256", in.mission_sha256);
+  w.end_object();
+  text(w, "tables_sha256", tables_sha256(in));  // what the firmware flies (emit.hpp)
+  w.key("plant");
+  plant(w, in);
+  w.key("rank");
+  rank(w, d.rank);
+  w.key("discrete");
+  w.begin_object();
+  number(w, "sample_time", d.sample_time_s);
+  matrix(w, "A", d.Ad);
+  matrix(w, "B", d.Bd);
+  matrix(w, "G", d.Gd);
+  w.end_object();
+  w.key("lqr");
+  w.begin_object();
+  w.key("continuous");
+  lqr(w, d.lqr_continuous);
+  w.key("discrete");
+  lqr(w, d.lqr_discrete);
+  w.end_object();
+  w.key("controller");
+  controller(w, d);
+  w.key("observer");
+  observer(w, in);
+  w.key("loop");
+  w.begin_object();
+  complex_list(w, "eigenvalues", d.loop_eigenvalues);
+  number(w, "spectral_radius", d.loop_spectral_radius);
+  w.end_object();
   if (d.hinf) {
-    const HinfReport& h = *d.hinf;
-    json discrete = {{"gamma_min", h.gamma_min_discrete},
-                     {"gamma", h.gamma_discrete},
-                     {"gamma_source", h.gamma_discrete_source},
-                     {"K", rows(h.K_discrete)},
-                     {"X", rows(h.X_discrete)},
-                     {"eigenvalues", pairs(h.eigenvalues_discrete)},
-                     {"residual", h.residual_discrete},
-                     {"worst_case_margin", h.worst_case_margin_discrete},
-                     {"bracket_steps", h.bracket_steps_discrete},
-                     {"bisection_steps", h.bisection_steps_discrete}};
-    if (!h.gamma_discrete_note.empty()) discrete["note"] = h.gamma_discrete_note;
-    j["hinf"] = {{"gamma_min", h.gamma_min},
-                 {"gamma", h.gamma},
-                 {"backoff", in.mission.controller.gamma_backoff},
-                 {"K", rows(h.K)},
-                 {"X", rows(h.X)},
-                 {"eigenvalues", pairs(h.eigenvalues)},
-                 {"residual", h.residual},
-                 {"bracket_steps", h.bracket_steps},
-                 {"bisection_steps", h.bisection_steps},
-                 {"discrete", discrete}};
+    w.key("hinf");
+    hinf(w, *d.hinf, in.mission.controller.gamma_backoff);
   }
   if (in.quantized) {
-    const QuantizedDesign& q = *in.quantized;
-    j["quantization"] = {{"state_frac_bits", kStateFracBits},
-                         {"measurement_frac_bits", kMeasurementFracBits},
-                         {"command_frac_bits", kCommandFracBits},
-                         {"state_range", vec(q.state_range)},
-                         {"measurement_range", vec(q.measurement_range)},
-                         {"command_range", vec(q.command_range)},
-                         {"phi_minus_i", quantized_matrix(q.phi_minus_i)},
-                         {"gamma", quantized_matrix(q.gamma)},
-                         {"c", quantized_matrix(q.c)},
-                         {"l", quantized_matrix(q.l)},
-                         {"k", quantized_matrix(q.k)},
-                         {"init", quantized_matrix(q.init)},
-                         {"loop_eigenvalues", pairs(q.loop_eigenvalues)},
-                         {"loop_spectral_radius", q.loop_spectral_radius},
-                         {"max_loop_eigenvalue_shift", q.max_loop_eigenvalue_shift},
-                         {"rounding_bound_converged", q.rounding_bound_converged},
-                         {"rounding_bound_state", vec(q.rounding_bound_state)},
-                         {"rounding_bound_command", vec(q.rounding_bound_command)}};
+    w.key("quantization");
+    quantization(w, *in.quantized);
   }
   const std::optional<Design> without_disturbance =
       d.observer.disturbance ? std::optional<Design>(redesign_observer(d, without_disturbance_states(in.mission)))
                              : std::nullopt;
-  j["analysis"] = {{"loops", loop_reports_json(loop_reports(d, without_disturbance))}};
-  return j.dump(2) + "\n";
+  w.key("analysis");
+  w.begin_object();
+  w.key("loops");
+  write_loop_reports(w, loop_reports(d, without_disturbance));
+  w.end_object();
+  w.end_object();
+  return w.finish();
 }
 
 }  // namespace srpctl::gaingen

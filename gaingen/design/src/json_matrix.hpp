@@ -1,50 +1,118 @@
 // How design.json writes numbers (internal to srpctl::gaingen): matrices as arrays of rows, vectors as
-// arrays, complex numbers as [re, im], and quantities that may be infinite or absent as null.
+// arrays, complex numbers as [re, im], and quantities that may be infinite or absent as null; and the
+// members of an object, key and value in one call.
 #pragma once
 
 #include <Eigen/Dense>
 #include <cmath>
 #include <complex>
-#include <nlohmann/json.hpp>
+#include <cstdint>
 #include <optional>
-#include <utility>
+#include <string_view>
 #include <vector>
+
+#include "json_writer.hpp"
+#include "srpctl/analysis/modes.hpp"
 
 namespace srpctl::gaingen::json_matrix {
 
-inline nlohmann::json rows(const Eigen::MatrixXd& m) {
-  nlohmann::json out = nlohmann::json::array();
+inline void rows(JsonWriter& w, const Eigen::MatrixXd& m) {
+  w.begin_array();
   for (Eigen::Index r = 0; r < m.rows(); ++r) {
-    nlohmann::json row = nlohmann::json::array();
-    for (Eigen::Index c = 0; c < m.cols(); ++c) row.push_back(m(r, c));
-    out.push_back(std::move(row));
+    w.begin_array();
+    for (Eigen::Index c = 0; c < m.cols(); ++c) w.number(m(r, c));
+    w.end_array();
   }
-  return out;
+  w.end_array();
 }
 
-inline nlohmann::json vec(const Eigen::VectorXd& v) {
-  nlohmann::json out = nlohmann::json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) out.push_back(v(i));
-  return out;
+inline void vec(JsonWriter& w, const Eigen::VectorXd& v) {
+  w.begin_array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) w.number(v(i));
+  w.end_array();
 }
 
-inline nlohmann::json pair(std::complex<double> z) { return nlohmann::json::array({z.real(), z.imag()}); }
-
-inline nlohmann::json pairs(const std::vector<std::complex<double>>& zs) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const auto& z : zs) out.push_back(pair(z));
-  return out;
+inline void pair(JsonWriter& w, std::complex<double> z) {
+  w.begin_array();
+  w.number(z.real());
+  w.number(z.imag());
+  w.end_array();
 }
 
-/// A finite number, or null (JSON has no infinity or NaN).
-inline nlohmann::json finite_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
-inline nlohmann::json optional_number(const std::optional<double>& x) {
-  return x ? finite_or_null(*x) : nlohmann::json();
+inline void pairs(JsonWriter& w, const std::vector<std::complex<double>>& zs) {
+  w.begin_array();
+  for (const auto& z : zs) pair(w, z);
+  w.end_array();
+}
+
+/// The number, or null when absent (JsonWriter::number writes infinities and NaN as null).
+inline void optional_number(JsonWriter& w, const std::optional<double>& x) {
+  if (x) {
+    w.number(*x);
+  } else {
+    w.null();
+  }
 }
 
 /// A gain factor in dB; null for 0 (-inf dB) and +inf.
-inline nlohmann::json decibels(double factor) {
-  return factor > 0.0 ? finite_or_null(20.0 * std::log10(factor)) : nlohmann::json();
+inline void decibels(JsonWriter& w, double factor) {
+  if (factor > 0.0) {
+    w.number(20.0 * std::log10(factor));
+  } else {
+    w.null();
+  }
+}
+
+// One member of an object: its key and its value.
+inline void matrix(JsonWriter& w, const char* key, const Eigen::MatrixXd& m) {
+  w.key(key);
+  rows(w, m);
+}
+inline void vector(JsonWriter& w, const char* key, const Eigen::VectorXd& v) {
+  w.key(key);
+  vec(w, v);
+}
+inline void complex_list(JsonWriter& w, const char* key, const std::vector<std::complex<double>>& zs) {
+  w.key(key);
+  pairs(w, zs);
+}
+inline void number(JsonWriter& w, const char* key, double x) {
+  w.key(key);
+  w.number(x);
+}
+inline void optional_number(JsonWriter& w, const char* key, const std::optional<double>& x) {
+  w.key(key);
+  optional_number(w, x);
+}
+inline void decibels(JsonWriter& w, const char* key, const std::optional<double>& factor) {
+  w.key(key);
+  if (factor) {
+    decibels(w, *factor);
+  } else {
+    w.null();
+  }
+}
+inline void integer(JsonWriter& w, const char* key, std::int64_t i) {
+  w.key(key);
+  w.integer(i);
+}
+inline void text(JsonWriter& w, const char* key, std::string_view s) {
+  w.key(key);
+  w.string(s);
+}
+inline void boolean(JsonWriter& w, const char* key, bool b) {
+  w.key(key);
+  w.boolean(b);
+}
+
+/// A mode's eigenvalue (under `eigenvalue_key`), continuous equivalent s, natural frequency and damping.
+inline void mode_members(JsonWriter& w, const analysis::Mode& m, const char* eigenvalue_key) {
+  w.key(eigenvalue_key);
+  pair(w, m.eigenvalue);
+  w.key("s");
+  pair(w, m.s);
+  number(w, "natural_frequency_rad_s", m.natural_frequency_rad_s);
+  number(w, "damping", m.damping);
 }
 
 }  // namespace srpctl::gaingen::json_matrix

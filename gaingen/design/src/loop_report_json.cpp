@@ -1,87 +1,116 @@
 #include "loop_report_json.hpp"
 
-#include <utility>
-
 #include "json_matrix.hpp"
 
 namespace srpctl::gaingen {
 namespace {
 
-using nlohmann::json;
 using namespace json_matrix;
 
-json modes(const std::vector<analysis::Mode>& ms) {
-  json out = json::array();
+void modes(JsonWriter& w, const std::vector<analysis::Mode>& ms) {
+  w.begin_array();
   for (const auto& m : ms) {
-    out.push_back({{"eigenvalue", pair(m.eigenvalue)},
-                   {"s", pair(m.s)},
-                   {"natural_frequency_rad_s", m.natural_frequency_rad_s},
-                   {"damping", m.damping},
-                   {"time_constant_s", m.time_constant_s},
-                   {"deadbeat", m.deadbeat}});
+    w.begin_object();
+    mode_members(w, m, "eigenvalue");
+    number(w, "time_constant_s", m.time_constant_s);
+    boolean(w, "deadbeat", m.deadbeat);
+    w.end_object();
   }
-  return out;
+  w.end_array();
 }
 
-json disk(const analysis::DiskMargin& d) {
-  return {{"sigma", d.sigma},
-          {"alpha", d.alpha},
-          {"gain_lower_db", decibels(d.gain_lower)},
-          {"gain_upper_db", decibels(d.gain_upper)},
-          {"phase_deg", d.phase_deg},
-          {"peak_frequency_rad_s", d.peak_frequency_rad_s}};
+void disk(JsonWriter& w, const char* key, const analysis::DiskMargin& d) {
+  w.key(key);
+  w.begin_object();
+  number(w, "sigma", d.sigma);
+  number(w, "alpha", d.alpha);
+  decibels(w, "gain_lower_db", d.gain_lower);
+  decibels(w, "gain_upper_db", d.gain_upper);
+  number(w, "phase_deg", d.phase_deg);
+  number(w, "peak_frequency_rad_s", d.peak_frequency_rad_s);
+  w.end_object();
 }
 
-json channels(const std::vector<analysis::ChannelMargins>& cs) {
-  json out = json::array();
+void channels(JsonWriter& w, const std::vector<analysis::ChannelMargins>& cs) {
+  w.begin_array();
   for (const auto& c : cs) {
-    out.push_back({{"channel", c.channel},
-                   {"gain_margin_upper_db", c.gain_margin_upper ? decibels(*c.gain_margin_upper) : json()},
-                   {"gain_margin_lower_db", c.gain_margin_lower ? decibels(*c.gain_margin_lower) : json()},
-                   {"phase_margin_deg", optional_number(c.phase_margin_deg)},
-                   {"gain_crossover_rad_s", optional_number(c.gain_crossover_rad_s)},
-                   {"phase_crossover_rad_s", optional_number(c.phase_crossover_rad_s)}});
+    w.begin_object();
+    integer(w, "channel", c.channel);
+    decibels(w, "gain_margin_upper_db", c.gain_margin_upper);
+    decibels(w, "gain_margin_lower_db", c.gain_margin_lower);
+    optional_number(w, "phase_margin_deg", c.phase_margin_deg);
+    optional_number(w, "gain_crossover_rad_s", c.gain_crossover_rad_s);
+    optional_number(w, "phase_crossover_rad_s", c.phase_crossover_rad_s);
+    w.end_object();
   }
-  return out;
+  w.end_array();
 }
 
-json curves(const std::vector<Eigen::VectorXd>& vs) {
-  json out = json::array();
-  for (const auto& v : vs) out.push_back(vec(v));
-  return out;
+void curves(JsonWriter& w, const char* key, const std::vector<Eigen::VectorXd>& vs) {
+  w.key(key);
+  w.begin_array();
+  for (const auto& v : vs) vec(w, v);
+  w.end_array();
+}
+
+void numbers(JsonWriter& w, const char* key, const std::vector<double>& xs) {
+  w.key(key);
+  w.begin_array();
+  for (const double x : xs) w.number(x);
+  w.end_array();
+}
+
+void disturbance_step(JsonWriter& w, const LoopReport& r) {
+  w.key("disturbance_step");
+  w.begin_object();
+  w.key("t_s");
+  w.begin_array();
+  for (std::size_t k = 0; k < r.disturbance_step.size(); ++k) w.number(static_cast<double>(k) * r.sample_time_s);
+  w.end_array();
+  w.key("y_m_per_m_s2");
+  w.begin_array();
+  for (const auto& y : r.disturbance_step) rows(w, y);
+  w.end_array();
+  if (r.dc_gain) {
+    matrix(w, "dc_gain", *r.dc_gain);
+  } else {
+    w.key("dc_gain");
+    w.null();
+  }
+  w.end_object();
 }
 
 }  // namespace
 
-json loop_reports_json(const std::vector<LoopReport>& loops) {
-  json out = json::array();
+void write_loop_reports(JsonWriter& w, const std::vector<LoopReport>& loops) {
+  w.begin_array();
   for (const LoopReport& r : loops) {
-    json nyquist = json::array();
-    for (const auto& curve : r.nyquist) nyquist.push_back(pairs(curve));
-    json j = {{"method", r.method},
-              {"domain", r.discrete ? "discrete" : "continuous"},
-              {"modes", modes(r.modes)},
-              {"margins",
-               {{"channels", channels(r.channels)},
-                {"disk_balanced", disk(r.balanced)},
-                {"disk_return_difference", disk(r.return_difference)}}},
-              {"frequency_rad_s", r.w_rad_s},
-              {"nyquist", std::move(nyquist)},
-              {"sigma_sensitivity", curves(r.sigma.sensitivity)},
-              {"sigma_complementary", curves(r.sigma.complementary_sensitivity)}};
+    w.begin_object();
+    text(w, "method", r.method);
+    text(w, "domain", r.discrete ? "discrete" : "continuous");
+    w.key("modes");
+    modes(w, r.modes);
+    w.key("margins");
+    w.begin_object();
+    w.key("channels");
+    channels(w, r.channels);
+    disk(w, "disk_balanced", r.balanced);
+    disk(w, "disk_return_difference", r.return_difference);
+    w.end_object();
+    numbers(w, "frequency_rad_s", r.w_rad_s);
+    w.key("nyquist");
+    w.begin_array();
+    for (const auto& curve : r.nyquist) pairs(w, curve);
+    w.end_array();
+    curves(w, "sigma_sensitivity", r.sigma.sensitivity);
+    curves(w, "sigma_complementary", r.sigma.complementary_sensitivity);
     if (r.discrete) {
-      j["sample_time_s"] = r.sample_time_s;
-      json t = json::array(), y = json::array();
-      for (std::size_t k = 0; k < r.disturbance_step.size(); ++k) {
-        t.push_back(static_cast<double>(k) * r.sample_time_s);
-        y.push_back(rows(r.disturbance_step[k]));
-      }
-      j["disturbance_step"] = {
-          {"t_s", std::move(t)}, {"y_m_per_m_s2", std::move(y)}, {"dc_gain", r.dc_gain ? rows(*r.dc_gain) : json()}};
+      number(w, "sample_time_s", r.sample_time_s);
+      disturbance_step(w, r);
     }
-    out.push_back(std::move(j));
+    w.end_object();
   }
-  return out;
+  w.end_array();
 }
 
 }  // namespace srpctl::gaingen

@@ -2,13 +2,14 @@
 // docs/design-json.md).
 #pragma once
 
-#include <nlohmann/json.hpp>
 #include <vector>
 
+#include "json_writer.hpp"
 #include "srpctl/gaingen/loop_report.hpp"
 
 namespace srpctl::gaingen {
 
-nlohmann::json loop_reports_json(const std::vector<LoopReport>& loops);
+/// The loops as one JSON array.
+void write_loop_reports(JsonWriter& w, const std::vector<LoopReport>& loops);
 
 }  // namespace srpctl::gaingen

@@ -9,6 +9,8 @@
 #include <random>
 #include <string>
 #include <system_error>
+#include <utility>
+#include <vector>
 
 namespace srpctl::mission {
 namespace {
@@ -21,8 +23,14 @@ namespace {
 class TemporaryFile {
  public:
   TemporaryFile(int fd, std::filesystem::path path) : fd_(fd), path_(std::move(path)) {}
+  TemporaryFile(TemporaryFile&& other) noexcept
+      : fd_(other.fd_), path_(std::move(other.path_)), released_(other.released_) {
+    other.fd_ = -1;
+    other.released_ = true;
+  }
   TemporaryFile(const TemporaryFile&) = delete;
   TemporaryFile& operator=(const TemporaryFile&) = delete;
+  TemporaryFile& operator=(TemporaryFile&&) = delete;
   ~TemporaryFile() {
     if (fd_ >= 0) ::close(fd_);
     if (!released_) ::unlink(path_.c_str());
@@ -66,8 +74,10 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view b
   write_file_atomically(path, [bytes](const ByteSink& sink) { sink(bytes); });
 }
 
-std::filesystem::path write_temporary_next_to(const std::filesystem::path& path,
-                                              const std::function<void(const ByteSink&)>& produce) {
+namespace {
+
+// A temporary next to `path` with the produced bytes written, neither synced nor closed.
+TemporaryFile stage_next_to(const std::filesystem::path& path, const std::function<void(const ByteSink&)>& produce) {
   if (path.empty() || !path.has_filename())
     throw_errno(EINVAL, "cannot write \"" + path.string() + "\": not a file name");
   TemporaryFile temporary = create_temporary_next_to(path);
@@ -84,8 +94,21 @@ std::filesystem::path write_temporary_next_to(const std::filesystem::path& path,
       remaining -= static_cast<std::size_t>(written);
     }
   });
+  return temporary;
+}
+
+// Its bytes on the disk (fsync), closed; removed on failure.
+void make_durable(TemporaryFile& temporary) {
   if (::fsync(temporary.fd()) != 0) throw_errno(errno, "cannot fsync " + temporary.path().string());
   if (temporary.close() != 0) throw_errno(errno, "cannot close " + temporary.path().string());
+}
+
+}  // namespace
+
+std::filesystem::path write_temporary_next_to(const std::filesystem::path& path,
+                                              const std::function<void(const ByteSink&)>& produce) {
+  TemporaryFile temporary = stage_next_to(path, produce);
+  make_durable(temporary);
   temporary.release();
   return temporary.path();
 }
@@ -112,20 +135,22 @@ void write_file_atomically(const std::filesystem::path& path, const std::functio
 
 void write_files_atomically(const std::filesystem::path& dir, const OutputFiles& files) {
   std::filesystem::create_directories(dir);
-  // Each file staged as its own temporary (written, fsynced), renamed only when all are; one directory fsync
-  // for all the renames.
-  std::vector<std::filesystem::path> staged;
-  try {
-    for (const OutputFile& f : files) {
-      const OutputFile::Produce bytes = [&f](const ByteSink& sink) { sink(f.bytes); };
-      staged.push_back(write_temporary_next_to(dir / f.name, f.produce ? f.produce : bytes));
-    }
-  } catch (...) {
-    std::error_code ignored;
-    for (const auto& path : staged) std::filesystem::remove(path, ignored);
-    throw;
+  // Each file staged as its own temporary, renamed only when all are on the disk; one directory fsync for
+  // all the renames. Any failure before the renames removes every temporary (~TemporaryFile).
+  std::vector<TemporaryFile> staged;
+  staged.reserve(files.size());
+  for (const OutputFile& f : files) {
+    const OutputFile::Produce bytes = [&f](const ByteSink& sink) { sink(f.bytes); };
+    staged.push_back(stage_next_to(dir / f.name, f.produce ? f.produce : bytes));
   }
-  for (std::size_t i = 0; i < files.size(); ++i) std::filesystem::rename(staged[i], dir / files[i].name);
+#if defined(__linux__)
+  // Start every file's writeback before waiting for the first: the fsyncs then wait on writes already under
+  // way together, not one after another. Only a hint: fsync below is what makes the data durable.
+  for (const TemporaryFile& t : staged) ::sync_file_range(t.fd(), 0, 0, SYNC_FILE_RANGE_WRITE);
+#endif
+  for (TemporaryFile& t : staged) make_durable(t);
+  for (TemporaryFile& t : staged) t.release();
+  for (std::size_t i = 0; i < files.size(); ++i) std::filesystem::rename(staged[i].path(), dir / files[i].name);
   if (!files.empty()) sync_directory_of(dir / files.front().name);
 }
 

@@ -2,10 +2,12 @@ find_package(nlohmann_json 3 REQUIRED)
 
 srpctl_catch_test(gaingen_tests PREFIX "gaingen."
   SOURCES sha256_test.cpp emitted_tables_test.cpp hinf_design_test.cpp table_layout_test.cpp to_gains_test.cpp
+          json_writer_test.cpp
   LIBRARIES srpctl::gaingen srpctl::firmware nlohmann_json::nlohmann_json srpctl_paper_gains srpctl_leo_cubesat_gains
             srpctl_explicit_example_gains)
 target_compile_definitions(gaingen_tests PRIVATE "SRPCTL_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"" "SRPCTL_MISSIONS_DIR=\"${PROJECT_SOURCE_DIR}/missions\""
                            "SRPCTL_PAPER_DESIGN_JSON=\"${CMAKE_BINARY_DIR}/srpctl-missions/paper/include/srpctl/gains/design.json\"")
+target_include_directories(gaingen_tests PRIVATE "${PROJECT_SOURCE_DIR}/gaingen/design/src")  # json_writer.hpp
 
 srpctl_catch_test(loop_report_tests DESIGN_NUMERICS PREFIX "gaingen.loops." SOURCES loop_report_test.cpp LIBRARIES srpctl::gaingen)
 target_compile_definitions(loop_report_tests PRIVATE "SRPCTL_PAPER_MISSION=\"${PROJECT_SOURCE_DIR}/missions/paper.toml\"")

@@ -52,8 +52,8 @@ struct OutputFile {
 using OutputFiles = std::vector<OutputFile>;
 
 /// Writes the files into dir (created if missing): all staged whole under hidden temporary names first
-/// (write_temporary_next_to: written, fsynced), then renamed, and the directory fsynced once; a
-/// failure while staging leaves none of them.
+/// (all written, then each fsynced, their writebacks under way together), then renamed, and the
+/// directory fsynced once; a failure while staging leaves none of them.
 void write_files_atomically(const std::filesystem::path& dir, const OutputFiles& files);
 
 }  // namespace srpctl::mission

@@ -1,0 +1,65 @@
+// A JSON text written as it is produced (internal to srpctl::gaingen: design.json), in exactly the bytes
+// nlohmann::json::dump(2) gives for the same value: two-space indentation, one element per line, "[]" and
+// "{}" when empty, an object's members in byte order of their keys whatever order they were written in,
+// numbers as nlohmann prints them (integers in decimal, doubles in the shortest text that reads back to the
+// same bits, NaN and infinities as null), strings escaped as nlohmann escapes them.
+//
+// Why not nlohmann::json itself: design.json holds some 30 000 numbers (the loops' frequency grids,
+// Nyquist and singular value curves), and building the document as a tree of json values first spent as
+// long as the loop analysis behind it (a heap node per number). tests/host/gaingen/json_writer_test.cpp
+// proves the bytes equal: nlohmann's parse then dump(2) of the output is the identity.
+//
+// Misuse is an internal error (std::logic_error): a key outside an object or twice in one, a value
+// where a key is due, an unclosed container at finish(). A string that is not UTF-8 is refused
+// (std::invalid_argument), as nlohmann refuses it.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace srpctl::gaingen {
+
+class JsonWriter {
+ public:
+  void begin_object();
+  void end_object();
+  void begin_array();
+  void end_array();
+
+  /// The next member's key, inside an object.
+  void key(std::string_view k);
+
+  void number(double x);  // null when not finite (JSON has no NaN or infinity)
+  void integer(std::int64_t i);
+  void boolean(bool b);
+  void string(std::string_view s);
+  void null();
+
+  /// The document and a final newline; the writer is empty afterwards.
+  std::string finish();
+
+ private:
+  struct Member {
+    std::string key;
+    std::size_t begin;  // the member's first byte (its indentation) in out_
+  };
+  struct Container {
+    bool object;
+    std::size_t count = 0;
+    bool key_pending = false;  // object: key() written, its value not yet
+    std::vector<Member> members;
+  };
+
+  void before_value();  // separator, newline and indentation, or the pending key's value position
+  void indent(std::size_t depth);
+  void sort_members(const Container& c);
+
+  std::string out_;
+  std::vector<Container> open_;
+  bool done_ = false;  // a top-level value was written
+};
+
+}  // namespace srpctl::gaingen
