@@ -154,6 +154,16 @@ std::string emit_json(const EmitInput& in) {
   const Design& d = in.design;
   JsonWriter w;
   w.begin_object();
+  // The analysis is nine tenths of the text and its key sorts first: written first, it never moves
+  // (JsonWriter puts the members in key order).
+  const std::optional<Design> without_disturbance =
+      d.observer.disturbance ? std::optional<Design>(redesign_observer(d, without_disturbance_states(in.mission)))
+                             : std::nullopt;
+  w.key("analysis");
+  w.begin_object();
+  w.key("loops");
+  write_loop_reports(w, loop_reports(d, without_disturbance));
+  w.end_object();
   integer(w, "schema", 1);
   w.key("generator");
   w.begin_object();
@@ -202,14 +212,6 @@ std::string emit_json(const EmitInput& in) {
     w.key("quantization");
     quantization(w, *in.quantized);
   }
-  const std::optional<Design> without_disturbance =
-      d.observer.disturbance ? std::optional<Design>(redesign_observer(d, without_disturbance_states(in.mission)))
-                             : std::nullopt;
-  w.key("analysis");
-  w.begin_object();
-  w.key("loops");
-  write_loop_reports(w, loop_reports(d, without_disturbance));
-  w.end_object();
   w.end_object();
   return w.finish();
 }

@@ -128,18 +128,22 @@ void JsonWriter::sort_members(const Container& c) {
   std::sort(order.begin(), order.end(), by_key);
   for (std::size_t i = 1; i < order.size(); ++i)
     if (!by_key(order[i - 1], order[i])) misuse(("the key \"" + c.members[order[i]].key + "\" twice").c_str());
-  if (std::is_sorted(order.begin(), order.end())) return;
-  const std::size_t begin = c.members.front().begin;
+  // Members already in their place at the front stay where they are: only the text from the first one
+  // out of place on is rewritten (writers put their large members first, in key order, so that they
+  // never move).
+  std::size_t first = 0;
+  while (first < order.size() && order[first] == first) ++first;
+  if (first == order.size()) return;
+  const std::size_t begin = c.members[first].begin;
   const auto end_of = [&](std::size_t i) {
     return i + 1 < c.members.size() ? c.members[i + 1].begin - 2 : out_.size();
   };
-  std::string sorted;
-  sorted.reserve(out_.size() - begin);
-  for (std::size_t i = 0; i < order.size(); ++i) {
-    if (i > 0) sorted += ",\n";
-    sorted.append(out_, c.members[order[i]].begin, end_of(order[i]) - c.members[order[i]].begin);
+  scratch_.clear();  // one buffer for every object sorted: its pages are touched once
+  for (std::size_t i = first; i < order.size(); ++i) {
+    if (i > first) scratch_ += ",\n";
+    scratch_.append(out_, c.members[order[i]].begin, end_of(order[i]) - c.members[order[i]].begin);
   }
-  out_.replace(begin, sorted.size(), sorted);
+  out_.replace(begin, scratch_.size(), scratch_);
 }
 
 void JsonWriter::begin_object() {

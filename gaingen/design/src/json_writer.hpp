@@ -58,6 +58,7 @@ class JsonWriter {
   void sort_members(const Container& c);
 
   std::string out_;
+  std::string scratch_;  // sort_members' reordered copy
   std::vector<Container> open_;
   bool done_ = false;  // a top-level value was written
 };

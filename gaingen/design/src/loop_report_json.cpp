@@ -85,11 +85,11 @@ void disturbance_step(JsonWriter& w, const LoopReport& r) {
 void write_loop_reports(JsonWriter& w, const std::vector<LoopReport>& loops) {
   w.begin_array();
   for (const LoopReport& r : loops) {
+    // In key order, as design.json has them: the curves never move (json_writer.hpp).
     w.begin_object();
-    text(w, "method", r.method);
+    if (r.discrete) disturbance_step(w, r);
     text(w, "domain", r.discrete ? "discrete" : "continuous");
-    w.key("modes");
-    modes(w, r.modes);
+    numbers(w, "frequency_rad_s", r.w_rad_s);
     w.key("margins");
     w.begin_object();
     w.key("channels");
@@ -97,17 +97,16 @@ void write_loop_reports(JsonWriter& w, const std::vector<LoopReport>& loops) {
     disk(w, "disk_balanced", r.balanced);
     disk(w, "disk_return_difference", r.return_difference);
     w.end_object();
-    numbers(w, "frequency_rad_s", r.w_rad_s);
+    text(w, "method", r.method);
+    w.key("modes");
+    modes(w, r.modes);
     w.key("nyquist");
     w.begin_array();
     for (const auto& curve : r.nyquist) pairs(w, curve);
     w.end_array();
-    curves(w, "sigma_sensitivity", r.sigma.sensitivity);
+    if (r.discrete) number(w, "sample_time_s", r.sample_time_s);
     curves(w, "sigma_complementary", r.sigma.complementary_sensitivity);
-    if (r.discrete) {
-      number(w, "sample_time_s", r.sample_time_s);
-      disturbance_step(w, r);
-    }
+    curves(w, "sigma_sensitivity", r.sigma.sensitivity);
     w.end_object();
   }
   w.end_array();
