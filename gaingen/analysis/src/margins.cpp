@@ -152,7 +152,10 @@ FrequencyGrid default_grid(const StateSpace& loop) {
 // gravity-gradient plant's along-track oscillation): L is infinite there, and S = 0, T = I are limits.
 LoopSamples sample(const FrequencyResponse& loop, const FrequencyGrid& grid) {
   LoopSamples out;
-  for (double w : grid.points()) {
+  const std::vector<double> points = grid.points();
+  out.w_rad_s.reserve(points.size());
+  out.L.reserve(points.size());
+  for (double w : points) {
     std::optional<MatrixXcd> L = loop.try_at(w);
     if (!L) continue;
     out.w_rad_s.push_back(w);
@@ -295,6 +298,8 @@ DiskMargin disk_margin(const StateSpace& loop, double sigma, const FrequencyGrid
 SingularValueCurves sensitivity_singular_values(const LoopSamples& samples) {
   SingularValueCurves out;
   out.w_rad_s = samples.w_rad_s;
+  out.sensitivity.reserve(samples.L.size());
+  out.complementary_sensitivity.reserve(samples.L.size());
   for (const MatrixXcd& L : samples.L) {
     const MatrixXcd S = sensitivity(L);  // the curves: every singular value, by a Jacobi SVD
     // T = L (I + L)^-1 = L S, not I - S: where |L| is small (above the bandwidth) I - S cancels, and its

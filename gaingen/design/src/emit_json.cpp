@@ -152,7 +152,7 @@ void quantization(JsonWriter& w, const QuantizedDesign& q) {
 
 std::string emit_json(const EmitInput& in) {
   const Design& d = in.design;
-  JsonWriter w;
+  JsonWriter w(std::size_t{1} << 20);  // design.json of the shipped missions: 0.2 to 2 MB
   w.begin_object();
   // The analysis is nine tenths of the text and its key sorts first: written first, it never moves
   // (JsonWriter puts the members in key order).

@@ -24,6 +24,10 @@ namespace srpctl::gaingen {
 
 class JsonWriter {
  public:
+  /// Room for `expected_bytes` of text up front: a document that grows by doubling copies itself into
+  /// fresh memory each time, and on design.json's scale those copies' page faults cost more than the text.
+  explicit JsonWriter(std::size_t expected_bytes = 0) { out_.reserve(expected_bytes); }
+
   void begin_object();
   void end_object();
   void begin_array();

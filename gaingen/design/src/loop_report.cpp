@@ -51,6 +51,7 @@ LoopReport analyse(const std::string& method, const analysis::FrequencyResponse&
   r.w_rad_s = r.sigma.w_rad_s;
   for (int ch = 0; ch < static_cast<int>(loop.inputs()); ++ch) {
     std::vector<std::complex<double>> curve;
+    curve.reserve(data.L.size());
     for (const Eigen::MatrixXcd& L : data.L) curve.push_back(analysis::channel_loop(L, ch));
     r.nyquist.push_back(std::move(curve));
   }
