@@ -129,7 +129,7 @@ int guarded(const std::string& file, Action&& action) {
     return ms::report_exception(
         file, std::cerr,
         {{ms::is_a<LocatedInfeasible>, ms::ExitStatus::infeasible, ""},  // already FILE:LINE:COL: error: KEY:
-         {ms::is_a<srpctl::control::InvalidInputError>, ms::ExitStatus::bad_input, ms::error_prefix(file)},
+         gg::design_bad_input(file),
          gg::design_infeasible(file)});
   }
 }

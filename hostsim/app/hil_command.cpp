@@ -187,6 +187,7 @@ int hil_command(const HilCliOptions& o) {
     return ms::report_exception(o.mission_file, std::cerr,
                                 {hs::no_reference_arc_error(o.mission_file),
                                  hs::unsupported_error(o.mission_file),
+                                 srpctl::gaingen::design_bad_input(o.mission_file),
                                  srpctl::gaingen::design_infeasible(o.mission_file),
                                  {ms::is_a<hs::HilLinkError>, ExitStatus::other, ms::error_prefix(command, "link: ")}});
   }

@@ -298,7 +298,8 @@ int run(const RunOptions& o) {
         {hs::no_reference_arc_error(
              o.mission_file + ":0:0",
              "; expected a target, time of flight and revolution count that a Lambert arc can meet"),
-         hs::unsupported_error(o.mission_file), srpctl::gaingen::design_infeasible(o.mission_file)});
+         hs::unsupported_error(o.mission_file), srpctl::gaingen::design_bad_input(o.mission_file),
+         srpctl::gaingen::design_infeasible(o.mission_file)});
   }
 }
 
@@ -431,6 +432,7 @@ int montecarlo(const MonteCarloOptions& o) {
                                 {{ms::is_a<BadInput>, ExitStatus::bad_input, ms::error_prefix(command)},
                                  hs::no_reference_arc_error(o.mission_file + ":0:0"),
                                  hs::unsupported_error(o.mission_file),
+                                 srpctl::gaingen::design_bad_input(o.mission_file),
                                  srpctl::gaingen::design_infeasible(o.mission_file)});
   }
 }

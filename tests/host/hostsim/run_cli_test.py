@@ -57,6 +57,14 @@ def files(out):
 
 if CASE == "bad-input":
     short = mission("short.toml")
+    # Input the mission's checks pass but the design numerics refuse: A T so large that exp(A T)
+    # overflows. gaingen exits 2 for it (gaingen.cli tests); hostsim the same.
+    with open(os.path.join(SOURCE, "missions", "explicit-example.toml")) as f:
+        explicit = f.read()
+    assert "[-1.0, -0.2]]" in explicit
+    overflow = os.path.join(WORK, "overflow.toml")
+    with open(overflow, "w") as f:
+        f.write(explicit.replace("[-1.0, -0.2]]", "[1.0e9, 0.0]]"))
     cases = [
         (["--out", "x", "--method", "lqrr", short], r"--method: unknown method \"lqrr\""),
         (["--out", "x", "--arith", "half", short], r"--arith: unknown arithmetic \"half\""),
@@ -91,6 +99,7 @@ if CASE == "bad-input":
         (["--out", "x", "--golden", "--method", "open-loop", short], r"--golden: method open-loop runs no firmware"),
         (["--out", "x", "--golden", mission("name.toml", [('name = "paper"', 'name = "a/b"')])],
          r"--golden: mission.name \"a/b\" names the golden files"),
+        (["--out", "x", "--method", "lqr", overflow], r"overflow\.toml: error: expm: the exponential overflows"),
     ]
     for args, pattern in cases:
         out = fresh("bad-out")

@@ -73,6 +73,12 @@ inline mission::ErrorKind design_infeasible(std::string_view file) {
   return {is_design_failure, mission::ExitStatus::infeasible, mission::error_prefix(file, "design infeasible: ")};
 }
 
+// How the CLIs report input that the mission's checks let through but the design numerics refuse (a
+// control::InvalidInputError, e.g. exp(A T) overflowing): exit status 2, `FILE: error: WHAT`.
+inline mission::ErrorKind design_bad_input(std::string_view file) {
+  return {mission::is_a<control::InvalidInputError>, mission::ExitStatus::bad_input, mission::error_prefix(file)};
+}
+
 using ComplexList = std::vector<std::complex<double>>;
 
 struct RankReport {
