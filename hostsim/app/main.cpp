@@ -27,6 +27,7 @@
 
 #include <CLI/CLI.hpp>
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <charconv>
@@ -258,9 +259,13 @@ int run(const RunOptions& o) {
     // Everything is computed before the first byte is written: the CSVs are formatted from the traces as they
     // are staged (write_files_atomically).
     ms::OutputFiles files;
+    const hs::MethodResult& longest = *std::max_element(
+        results.begin(), results.end(), [](const auto& a, const auto& b) { return a.trace.rows < b.trace.rows; });
+    const hs::ReferenceTrack track = hs::reference_track(scenario, longest.trace.t);
     for (const hs::MethodResult& r : results)
-      files.emplace_back(std::string(hs::to_string(r.method)) + ".csv",
-                         [&scenario, &r](const ms::ByteSink& sink) { hs::write_trace_csv(scenario, r, sink); });
+      files.emplace_back(
+          std::string(hs::to_string(r.method)) + ".csv",
+          [&scenario, &r, &track](const ms::ByteSink& sink) { hs::write_trace_csv(scenario, r, sink, &track); });
     if (o.golden) {
       std::string sample_time;
       hs::append_number(sample_time, scenario.sample_time_s);

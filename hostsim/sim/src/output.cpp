@@ -63,7 +63,17 @@ std::vector<std::string> axis_names(const Scenario& s, Eigen::Index count, const
 
 }  // namespace
 
-void write_trace_csv(const Scenario& s, const MethodResult& r, const mission::ByteSink& sink) {
+ReferenceTrack reference_track(const Scenario& s, const std::vector<double>& t_s) {
+  ReferenceTrack track;
+  if (!s.physical) return track;
+  track.t_s = t_s;
+  track.r_N_m.reserve(t_s.size());
+  for (const double t : t_s) track.r_N_m.push_back(reference_at(s, t).r_N);
+  return track;
+}
+
+void write_trace_csv(const Scenario& s, const MethodResult& r, const mission::ByteSink& sink,
+                     const ReferenceTrack* track) {
   const Trace& tr = r.trace;
   std::vector<std::string> cols{"t_s"};
   for (const auto& c : state_names(s, "", "")) cols.push_back(c);
@@ -117,10 +127,11 @@ void write_trace_csv(const Scenario& s, const MethodResult& r, const mission::By
       p = put(p, v);
     }
     if (s.physical) {
-      const astro::CartesianState ref = reference_at(s, tr.t[ku]);
+      const bool tracked = track != nullptr && ku < track->t_s.size() && track->t_s[ku] == tr.t[ku];
+      const Eigen::Vector3d ref = tracked ? track->r_N_m[ku] : reference_at(s, tr.t[ku]).r_N;
       for (int i = 0; i < s.dimension; ++i) {
         *p++ = ',';
-        p = put(p, ref.r_N(i));
+        p = put(p, ref(i));
       }
     }
     *p++ = '\n';

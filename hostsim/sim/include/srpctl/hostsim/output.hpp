@@ -11,6 +11,7 @@
 //   valid, used, rejection, degraded, saturated              sensor/firmware status (fw::Rejection codes)
 #pragma once
 
+#include <Eigen/Dense>
 #include <string>
 #include <vector>
 
@@ -25,8 +26,19 @@ void append_number(std::string& out, double v);
 /// The CSV of a trace: the header, then one row per recorded sample (Scenario::trace_every).
 std::string trace_csv(const Scenario& s, const MethodResult& r);
 
+/// The reference arc's position [m] (frame N) at each time of `t_s` [s]: the ref_* columns of a physical
+/// plant's CSVs, propagated once for all the methods of a run instead of once per method and row (a
+/// universal-variable Kepler solve each). Empty for an explicit plant.
+struct ReferenceTrack {
+  std::vector<double> t_s;
+  std::vector<Eigen::Vector3d> r_N_m;
+};
+ReferenceTrack reference_track(const Scenario& s, const std::vector<double>& t_s);
+
 /// trace_csv's bytes given to `sink` a large chunk at a time, for writing the file without holding it whole.
-void write_trace_csv(const Scenario& s, const MethodResult& r, const mission::ByteSink& sink);
+/// The ref_* columns come from `track` where its time equals the row's, else are propagated for the row.
+void write_trace_csv(const Scenario& s, const MethodResult& r, const mission::ByteSink& sink,
+                     const ReferenceTrack* track = nullptr);
 
 struct Unavailable {
   Method method;
