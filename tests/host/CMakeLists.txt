@@ -41,6 +41,11 @@ foreach(kind "" ${pch_kinds})
   target_precompile_headers(${pch} PRIVATE <catch2/catch.hpp> <Eigen/Dense>)
   srpctl_host_target(${pch} ${kind})
   srpctl_test_compile_options(${pch})
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    # Clang stamps a precompiled header with its build time, and ccache then misses every source that
+    # uses it (the ccache manual's "Precompiled headers").
+    target_compile_options(${pch} PRIVATE -Xclang -fno-pch-timestamp)
+  endif()
 endforeach()
 
 # A Catch2 test binary: SOURCES linked with the one Catch2 main and LIBRARIES, every TEST_CASE a CTest named
