@@ -8,6 +8,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SRPCTL_BUILD_TESTS "Build the tests" ON)
 option(SRPCTL_SANITIZE "Build host targets with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SRPCTL_BUILD_BENCH "Build the host benchmarks (make bench; make test's sanitized build leaves them out)" ON)
 option(SRPCTL_REQUIRE_FP_CONTRACT_OFF "Refuse to configure without -ffp-contract=off (bit-exactness across targets)" ON)
 
 # ccache when installed (toolchains/install-debian-packages.sh installs it), for host and cross compilers
@@ -56,7 +57,7 @@ if(SRPCTL_BUILD_TESTS)
   enable_testing()  # before the missions: their PIL tests
 endif()
 add_subdirectory(missions)  # after gaingen and hostsim: their tables are generated, their PIL traces recorded
-if(NOT CMAKE_CROSSCOMPILING)
+if(NOT CMAKE_CROSSCOMPILING AND SRPCTL_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 
