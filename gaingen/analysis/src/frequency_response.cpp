@@ -21,16 +21,10 @@ using detail::solve_in_place;
 FrequencyResponse::Factor::Factor(const StateSpace& s)
     : minus_A(-s.A.cast<cd>()), B(s.B.cast<cd>()), C(s.C), D(s.D.cast<cd>()) {}
 
-namespace {
-
-// The factor's response at one point, with pI - A and (pI - A)^-1 B held in `Square` and `Tall`:
-// stack storage of a fixed largest size for the loops' usual sizes, so that the thousands of points of a
-// design allocate nothing but their result. The same operations in the same order whatever the storage.
-template <typename Square, typename Tall>
-std::optional<Eigen::MatrixXcd> respond(const Eigen::MatrixXcd& minus_A, const Eigen::MatrixXcd& B,
-                                        const Eigen::MatrixXd& C, const Eigen::MatrixXcd& D, cd point) {
+std::optional<Eigen::MatrixXcd> FrequencyResponse::Factor::at(cd point) const {
   const Index n = minus_A.rows();
-  Square M = minus_A;
+  if (n == 0) return D;
+  Eigen::MatrixXcd M = minus_A;
   M.diagonal().array() += point;
   double norm1 = 0.0;
   for (Index c = 0; c < n; ++c) {
@@ -38,7 +32,7 @@ std::optional<Eigen::MatrixXcd> respond(const Eigen::MatrixXcd& minus_A, const E
     for (Index r = 0; r < n; ++r) column += abs1(M(r, c));
     norm1 = std::max(norm1, column);
   }
-  Tall X = B;
+  Eigen::MatrixXcd X = B;
   if (!solve_in_place(M, X, 1e-14 * norm1)) return std::nullopt;
   // out = D + C X (real C: two real products per term), summed in index order.
   Eigen::MatrixXcd out = D;
@@ -52,19 +46,6 @@ std::optional<Eigen::MatrixXcd> respond(const Eigen::MatrixXcd& minus_A, const E
     }
   if (!out.allFinite()) return std::nullopt;
   return out;
-}
-
-constexpr int kStackStates = 16, kStackInputs = 4;  // 4 KiB and 1 KiB of stack
-using StackSquare = Eigen::Matrix<cd, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kStackStates, kStackStates>;
-using StackTall = Eigen::Matrix<cd, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kStackStates, kStackInputs>;
-
-}  // namespace
-
-std::optional<Eigen::MatrixXcd> FrequencyResponse::Factor::at(cd point) const {
-  if (minus_A.rows() == 0) return D;
-  if (minus_A.rows() <= kStackStates && B.cols() <= kStackInputs)
-    return respond<StackSquare, StackTall>(minus_A, B, C, D, point);
-  return respond<Eigen::MatrixXcd, Eigen::MatrixXcd>(minus_A, B, C, D, point);
 }
 
 FrequencyResponse::FrequencyResponse(const StateSpace& system) : system_(system) {

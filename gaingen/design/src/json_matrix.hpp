@@ -45,24 +45,6 @@ inline void pairs(JsonWriter& w, const std::vector<std::complex<double>>& zs) {
   w.end_array();
 }
 
-/// The number, or null when absent (JsonWriter::number writes infinities and NaN as null).
-inline void optional_number(JsonWriter& w, const std::optional<double>& x) {
-  if (x) {
-    w.number(*x);
-  } else {
-    w.null();
-  }
-}
-
-/// A gain factor in dB; null for 0 (-inf dB) and +inf.
-inline void decibels(JsonWriter& w, double factor) {
-  if (factor > 0.0) {
-    w.number(20.0 * std::log10(factor));
-  } else {
-    w.null();
-  }
-}
-
 // One member of an object: its key and its value.
 inline void matrix(JsonWriter& w, const char* key, const Eigen::MatrixXd& m) {
   w.key(key);
@@ -80,14 +62,20 @@ inline void number(JsonWriter& w, const char* key, double x) {
   w.key(key);
   w.number(x);
 }
+/// The number, or null when absent (JsonWriter::number writes infinities and NaN as null).
 inline void optional_number(JsonWriter& w, const char* key, const std::optional<double>& x) {
   w.key(key);
-  optional_number(w, x);
+  if (x) {
+    w.number(*x);
+  } else {
+    w.null();
+  }
 }
+/// A gain factor in dB; null when absent, for 0 (-inf dB) and for +inf.
 inline void decibels(JsonWriter& w, const char* key, const std::optional<double>& factor) {
   w.key(key);
-  if (factor) {
-    decibels(w, *factor);
+  if (factor && *factor > 0.0) {
+    w.number(20.0 * std::log10(*factor));
   } else {
     w.null();
   }

@@ -68,14 +68,6 @@ TemporaryFile create_temporary_next_to(const std::filesystem::path& path) {
   throw_errno(EEXIST, "cannot create a temporary file for " + path.string() + ": 100 names taken");
 }
 
-}  // namespace
-
-void write_file_atomically(const std::filesystem::path& path, std::string_view bytes) {
-  write_file_atomically(path, [bytes](const ByteSink& sink) { sink(bytes); });
-}
-
-namespace {
-
 // A temporary next to `path` with the produced bytes written, neither synced nor closed.
 TemporaryFile stage_next_to(const std::filesystem::path& path, const std::function<void(const ByteSink&)>& produce) {
   if (path.empty() || !path.has_filename())
@@ -104,6 +96,10 @@ void make_durable(TemporaryFile& temporary) {
 }
 
 }  // namespace
+
+void write_file_atomically(const std::filesystem::path& path, std::string_view bytes) {
+  write_file_atomically(path, [bytes](const ByteSink& sink) { sink(bytes); });
+}
 
 std::filesystem::path write_temporary_next_to(const std::filesystem::path& path,
                                               const std::function<void(const ByteSink&)>& produce) {
