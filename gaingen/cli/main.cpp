@@ -196,16 +196,13 @@ int main(int argc, char** argv) {
     in.stem = stem;
     in.identifier = id;
     // Everything rendered before anything is written: a failure leaves the directory as it was.
-    std::string header = gg::emit_header(in);
-    std::string c_header = gg::emit_c_header(in);
-    std::string c_source = gg::emit_c_source(in);
-    std::string json = gg::emit_json(in);
+    gg::GeneratedFiles generated = gg::emit_all(in);
     // The four files appear together: all staged before any is renamed into place.
     ms::OutputFiles files;
-    files.emplace_back(stem + ".hpp", std::move(header));
-    files.emplace_back(stem + ".h", std::move(c_header));
-    files.emplace_back(stem + ".cpp", std::move(c_source));
-    files.emplace_back("design.json", std::move(json));
+    files.emplace_back(stem + ".hpp", std::move(generated.header));
+    files.emplace_back(stem + ".h", std::move(generated.c_header));
+    files.emplace_back(stem + ".cpp", std::move(generated.c_source));
+    files.emplace_back("design.json", std::move(generated.json));
     ms::write_files_atomically(out_dir, files);
     if (!quiet) print_summary(r, std::cout);
   });

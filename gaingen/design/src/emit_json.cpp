@@ -1,4 +1,5 @@
 // design.json (emit.hpp; keys of design.md section 2.3, plus the analysis behind them).
+#include "emit_parts.hpp"
 #include "json_matrix.hpp"
 #include "loop_report_json.hpp"
 #include "srpctl/analysis/modes.hpp"
@@ -150,7 +151,9 @@ void quantization(JsonWriter& w, const QuantizedDesign& q) {
 
 }  // namespace
 
-std::string emit_json(const EmitInput& in) {
+std::string emit_json(const EmitInput& in) { return emit_json(in, tables_sha256(in)); }
+
+std::string emit_json(const EmitInput& in, const std::string& tables_sha) {
   const Design& d = in.design;
   JsonWriter w(std::size_t{1} << 20);  // design.json of the shipped missions: 0.2 to 2 MB
   w.begin_object();
@@ -176,7 +179,7 @@ std::string emit_json(const EmitInput& in) {
   text(w, "file", in.mission_file_name);
   text(w, "sha256", in.mission_sha256);
   w.end_object();
-  text(w, "tables_sha256", tables_sha256(in));  // what the firmware flies (emit.hpp)
+  text(w, "tables_sha256", tables_sha);  // what the firmware flies (emit.hpp)
   w.key("plant");
   plant(w, in);
   w.key("rank");

@@ -88,3 +88,19 @@ TEST_CASE("emit_header refuses quantized C with a nonzero disturbance column", "
   p.quantized->c.raw(0, p.n + 1) = 7.0;
   CHECK_THROWS_WITH(emit(p), Contains("gains.hpp: quantized c: entry (0, 5) is 7;"));
 }
+
+TEST_CASE("emit_all renders what the four emitters render one by one, the tables SHA-256 in each", "[gaingen][emit]") {
+  const PaperTables& p = paper_tables();
+  gg::EmitInput in{p.mission, p.design, p.quantized, "paper.toml", "0"};
+  in.identifier = "other_name";
+  in.stem = "flight_gains";
+  const gg::GeneratedFiles all = gg::emit_all(in);
+  CHECK(all.header == gg::emit_header(in));
+  CHECK(all.c_header == gg::emit_c_header(in));
+  CHECK(all.c_source == gg::emit_c_source(in));
+  CHECK(all.json == gg::emit_json(in));
+  const std::string sha = gg::tables_sha256(in);
+  REQUIRE(sha.size() == 64);
+  for (const std::string* text : {&all.header, &all.c_header, &all.c_source, &all.json})
+    CHECK_THAT(*text, Contains(sha));
+}

@@ -47,6 +47,16 @@ std::string emit_c_source(const EmitInput& in);
 std::string c_string(const std::string& text);
 std::string emit_json(const EmitInput& in);
 
+/// What `gaingen design` writes, rendered together: the tables section and its SHA-256 computed once for
+/// the four (each function above computes them itself).
+struct GeneratedFiles {
+  std::string header;    // <stem>.hpp
+  std::string c_header;  // <stem>.h
+  std::string c_source;  // <stem>.cpp
+  std::string json;      // design.json
+};
+GeneratedFiles emit_all(const EmitInput& in);
+
 /// The C++ identifier for a mission name: [A-Za-z0-9_], not starting with a digit.
 std::string identifier(const std::string& name);
 
