@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "complex_solve.hpp"
 #include "srpctl/control/errors.hpp"
@@ -24,7 +25,14 @@ FrequencyResponse::Factor::Factor(const StateSpace& s)
 std::optional<Eigen::MatrixXcd> FrequencyResponse::Factor::at(cd point) const {
   const Index n = minus_A.rows();
   if (n == 0) return D;
-  Eigen::MatrixXcd M = minus_A;
+  // pI - A and the solution in scratch memory reused from point to point: two heap allocations per point
+  // cost a quarter of a four-state solve. One buffer per thread, so that the response stays const-safe.
+  thread_local std::vector<cd> scratch;
+  const auto needed = static_cast<std::size_t>(n * (n + B.cols()));
+  if (scratch.size() < needed) scratch.resize(needed);
+  Eigen::Map<Eigen::MatrixXcd> M(scratch.data(), n, n);
+  Eigen::Map<Eigen::MatrixXcd> X(scratch.data() + n * n, n, B.cols());
+  M = minus_A;
   M.diagonal().array() += point;
   double norm1 = 0.0;
   for (Index c = 0; c < n; ++c) {
@@ -32,7 +40,7 @@ std::optional<Eigen::MatrixXcd> FrequencyResponse::Factor::at(cd point) const {
     for (Index r = 0; r < n; ++r) column += abs1(M(r, c));
     norm1 = std::max(norm1, column);
   }
-  Eigen::MatrixXcd X = B;
+  X = B;
   if (!solve_in_place(M, X, 1e-14 * norm1)) return std::nullopt;
   // out = D + C X (real C: two real products per term), summed in index order.
   Eigen::MatrixXcd out = D;

@@ -264,30 +264,49 @@ DiskMargin disk_from_alpha(double alpha, double sigma) {
   return d;
 }
 
-DiskMargin disk_margin(const FrequencyResponse& loop, double sigma, const LoopSamples& samples) {
-  if (!closed_loop_stable(loop.system())) return disk_from_alpha(0.0, sigma);
+std::vector<DiskMargin> disk_margins(const FrequencyResponse& loop, const std::vector<double>& sigmas,
+                                     const LoopSamples& samples) {
+  std::vector<DiskMargin> out;
+  if (!closed_loop_stable(loop.system())) {
+    for (const double sigma : sigmas) out.push_back(disk_from_alpha(0.0, sigma));
+    return out;
+  }
   const Index m = loop.system().inputs();
-  const double shift = 0.5 * (sigma - 1.0);
-  const auto peak_of = [&](const MatrixXcd& L) {
-    return with_square(L, [&](const auto& Ls) {
+  // sigma_max(S + (sigma - 1)/2 I) for each skew at one point: S formed once for all of them.
+  const auto peaks_of = [&](const MatrixXcd& L, double* peaks, std::size_t first, std::size_t count) {
+    with_square(L, [&](const auto& Ls) {
       using Square = std::decay_t<decltype(Ls)>;
-      return max_singular_value(Square(sensitivity(Ls) + shift * Square::Identity(m, m)));
+      const Square S = sensitivity(Ls);
+      for (std::size_t i = first; i < first + count; ++i)
+        peaks[i - first] = max_singular_value(Square(S + 0.5 * (sigmas[i] - 1.0) * Square::Identity(m, m)));
+      return 0;
     });
   };
   const std::vector<double>& w = samples.w_rad_s;
-  std::size_t best = 0;
-  std::vector<double> v(w.size());
-  for (std::size_t k = 0; k < w.size(); ++k) {
-    v[k] = peak_of(samples.L[k]);
-    if (v[k] > v[best]) best = k;
+  const std::size_t skews = sigmas.size();
+  std::vector<double> v(w.size() * skews);  // v[k * skews + i]: skew i at sample k
+  for (std::size_t k = 0; k < w.size(); ++k) peaks_of(samples.L[k], &v[k * skews], 0, skews);
+  for (std::size_t i = 0; i < skews; ++i) {
+    std::size_t best = 0;
+    for (std::size_t k = 0; k < w.size(); ++k)
+      if (v[k * skews + i] > v[best * skews + i]) best = k;
+    double w_peak = w[best];
+    double value = v[best * skews + i];
+    const auto peak = [&](double x) {
+      double p = 0.0;
+      peaks_of(loop.at(x), &p, i, 1);
+      return p;
+    };
+    if (best > 0 && best + 1 < w.size()) value = std::max(value, golden_max(peak, w[best - 1], w[best + 1], &w_peak));
+    DiskMargin d = disk_from_alpha(1.0 / value, sigmas[i]);
+    d.peak_frequency_rad_s = w_peak;
+    out.push_back(d);
   }
-  double w_peak = w[best];
-  double value = v[best];
-  const auto peak = [&](double x) { return peak_of(loop.at(x)); };
-  if (best > 0 && best + 1 < w.size()) value = std::max(value, golden_max(peak, w[best - 1], w[best + 1], &w_peak));
-  DiskMargin d = disk_from_alpha(1.0 / value, sigma);
-  d.peak_frequency_rad_s = w_peak;
-  return d;
+  return out;
+}
+
+DiskMargin disk_margin(const FrequencyResponse& loop, double sigma, const LoopSamples& samples) {
+  return disk_margins(loop, {sigma}, samples).front();
 }
 
 DiskMargin disk_margin(const StateSpace& loop, double sigma, const FrequencyGrid& grid) {
@@ -301,12 +320,16 @@ SingularValueCurves sensitivity_singular_values(const LoopSamples& samples) {
   out.sensitivity.reserve(samples.L.size());
   out.complementary_sensitivity.reserve(samples.L.size());
   for (const MatrixXcd& L : samples.L) {
-    const MatrixXcd S = sensitivity(L);  // the curves: every singular value, by a Jacobi SVD
-    // T = L (I + L)^-1 = L S, not I - S: where |L| is small (above the bandwidth) I - S cancels, and its
-    // relative error grows as eps / |T| (1e-10 at |T| = 1e-6).
-    const MatrixXcd T = L * S;
-    out.sensitivity.push_back(Eigen::JacobiSVD<MatrixXcd>(S).singularValues());
-    out.complementary_sensitivity.push_back(Eigen::JacobiSVD<MatrixXcd>(T).singularValues());
+    with_square(L, [&](const auto& Ls) {
+      using Square = std::decay_t<decltype(Ls)>;
+      const Square S = sensitivity(Ls);  // the curves: every singular value, by a Jacobi SVD
+      // T = L (I + L)^-1 = L S, not I - S: where |L| is small (above the bandwidth) I - S cancels, and its
+      // relative error grows as eps / |T| (1e-10 at |T| = 1e-6).
+      const Square T = Ls * S;
+      out.sensitivity.push_back(Eigen::JacobiSVD<Square>(S).singularValues());
+      out.complementary_sensitivity.push_back(Eigen::JacobiSVD<Square>(T).singularValues());
+      return 0;
+    });
   }
   return out;
 }

@@ -43,8 +43,9 @@ LoopReport analyse(const std::string& method, const analysis::FrequencyResponse&
   const analysis::FrequencyGrid grid = analysis::default_grid(loop);
   const analysis::LoopSamples samples = analysis::sample(response, grid);
   r.channels = analysis::channel_margins(response, samples);
-  r.balanced = analysis::disk_margin(response, 0.0, samples);
-  r.return_difference = analysis::disk_margin(response, 1.0, samples);
+  const std::vector<analysis::DiskMargin> disks = analysis::disk_margins(response, {0.0, 1.0}, samples);
+  r.balanced = disks[0];
+  r.return_difference = disks[1];
   const analysis::LoopSamples data =
       analysis::sample(response, {grid.w_min_rad_s, grid.w_max_rad_s, kDataPointsPerDecade});
   r.sigma = analysis::sensitivity_singular_values(data);

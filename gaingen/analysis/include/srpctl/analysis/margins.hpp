@@ -90,6 +90,9 @@ std::vector<ChannelMargins> channel_margins(const StateSpace& loop, const Freque
 /// Multivariable disk margin of skew sigma (0: balanced, 1: return difference) over the samples.
 /// Precondition: the closed loop (I + L) is stable; an unstable closed loop gives alpha = 0.
 DiskMargin disk_margin(const FrequencyResponse& loop, double sigma, const LoopSamples& samples);
+/// The disk margins of several skews over the same samples: each point's S = (I + L)^-1 formed once for all.
+std::vector<DiskMargin> disk_margins(const FrequencyResponse& loop, const std::vector<double>& sigmas,
+                                     const LoopSamples& samples);
 DiskMargin disk_margin(const StateSpace& loop, double sigma, const FrequencyGrid& grid);
 
 /// Gains and phase tolerated by a disk of size alpha and skew sigma (Seiler et al., eq. 13).
