@@ -39,6 +39,7 @@ endfunction()
 # instantiated and optimised once per batch instead of once per file. CMake's UNITY_BUILD would include the
 # files by absolute path, and the sanitizers' diagnostics would carry those paths into the installed tools
 # (tests/install checks that none does); these batches include them relative to the target's directory.
+# A source with SKIP_UNITY_BUILD_INCLUSION (set before srpctl_host_target) stays a unit of its own.
 function(srpctl_unity target)
   if(NOT SRPCTL_UNITY_BUILD)
     return()
@@ -52,7 +53,8 @@ function(srpctl_unity target)
     if(IS_ABSOLUTE "${path}")
       file(RELATIVE_PATH path "${dir}" "${path}")
     endif()
-    if(path MATCHES "\\.cpp$" AND NOT path MATCHES "^\\.\\./" AND EXISTS "${dir}/${path}")
+    get_source_file_property(skip "${dir}/${path}" SKIP_UNITY_BUILD_INCLUSION)
+    if(path MATCHES "\\.cpp$" AND NOT path MATCHES "^\\.\\./" AND EXISTS "${dir}/${path}" AND NOT skip)
       list(APPEND members "${path}")
     else()
       list(APPEND others "${source}")

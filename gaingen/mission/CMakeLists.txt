@@ -18,9 +18,16 @@ add_library(srpctl_mission
   src/sections/montecarlo.cpp
   src/load_mission.cpp
   src/plant.cpp
-  src/atomic_file.cpp)
+  src/atomic_file.cpp
+  src/toml_implementation.cpp)
 add_library(srpctl::mission ALIAS srpctl_mission)
 target_include_directories(srpctl_mission PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include"
                            PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")  # the internal headers, not installed
-target_link_libraries(srpctl_mission PUBLIC Eigen3::Eigen PRIVATE tomlplusplus::tomlplusplus srpctl::firmware srpctl::link)
+# toml++ as headers with its implementation compiled here (src/toml_implementation.cpp), not its shared
+# library: the imported target would link libtomlplusplus.so and define TOML_SHARED_LIB.
+target_include_directories(srpctl_mission SYSTEM PRIVATE
+                           $<TARGET_PROPERTY:tomlplusplus::tomlplusplus,INTERFACE_INCLUDE_DIRECTORIES>)
+target_compile_definitions(srpctl_mission PRIVATE TOML_HEADER_ONLY=0)
+target_link_libraries(srpctl_mission PUBLIC Eigen3::Eigen PRIVATE srpctl::firmware srpctl::link)
+set_source_files_properties(src/toml_implementation.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 srpctl_host_target(srpctl_mission)
