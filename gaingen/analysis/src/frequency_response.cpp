@@ -20,7 +20,15 @@ using detail::solve_in_place;
 }  // namespace
 
 FrequencyResponse::Factor::Factor(const StateSpace& s)
-    : minus_A(-s.A.cast<cd>()), B(s.B.cast<cd>()), C(s.C), D(s.D.cast<cd>()) {}
+    : minus_A(-s.A.cast<cd>()),
+      B(s.B.cast<cd>()),
+      C(s.C),
+      D(s.D.cast<cd>()),
+      off_diagonal_abs1(Eigen::VectorXd::Zero(s.A.cols())) {
+  for (Index c = 0; c < s.A.cols(); ++c)
+    for (Index r = 0; r < s.A.rows(); ++r)
+      if (r != c) off_diagonal_abs1(c) += std::abs(s.A(r, c));
+}
 
 std::optional<Eigen::MatrixXcd> FrequencyResponse::Factor::at(cd point) const {
   const Index n = minus_A.rows();
@@ -34,12 +42,9 @@ std::optional<Eigen::MatrixXcd> FrequencyResponse::Factor::at(cd point) const {
   Eigen::Map<Eigen::MatrixXcd> X(scratch.data() + n * n, n, B.cols());
   M = minus_A;
   M.diagonal().array() += point;
+  // ||pI - A||_1: only the diagonal moves with p.
   double norm1 = 0.0;
-  for (Index c = 0; c < n; ++c) {
-    double column = 0.0;
-    for (Index r = 0; r < n; ++r) column += abs1(M(r, c));
-    norm1 = std::max(norm1, column);
-  }
+  for (Index c = 0; c < n; ++c) norm1 = std::max(norm1, off_diagonal_abs1(c) + abs1(M(c, c)));
   X = B;
   if (!solve_in_place(M, X, 1e-14 * norm1)) return std::nullopt;
   // out = D + C X (real C: two real products per term), summed in index order.

@@ -86,7 +86,19 @@ void append_quoted(std::string& out, std::string_view s) {
 
 }  // namespace
 
-void JsonWriter::indent(std::size_t depth) { out_.append(2 * depth, ' '); }
+void JsonWriter::new_line(bool comma, std::size_t depth) {
+  // One append of a prefix of ",\n" and spaces, not three: a number's line break was as costly as its digits.
+  static constexpr std::string_view kBreak =
+      ",\n                                                                                                ";
+  const std::size_t width = 2 * depth;
+  if (width + 2 <= kBreak.size()) {
+    out_.append(kBreak.data() + (comma ? 0 : 1), width + (comma ? 2 : 1));
+    return;
+  }
+  if (comma) out_ += ',';
+  out_ += '\n';
+  out_.append(width, ' ');
+}
 
 void JsonWriter::before_value() {
   if (open_.empty()) {
@@ -100,19 +112,16 @@ void JsonWriter::before_value() {
     top.key_pending = false;
     return;
   }
-  if (top.count++ > 0) out_ += ',';
-  out_ += '\n';
-  indent(open_.size());
+  new_line(top.count++ > 0, open_.size());
 }
 
 void JsonWriter::key(std::string_view k) {
   if (open_.empty() || !open_.back().object) misuse("a key outside an object");
   Container& top = open_.back();
   if (top.key_pending) misuse("a key where a value is due");
-  if (top.count++ > 0) out_ += ',';
-  out_ += '\n';
-  top.members.push_back({std::string(k), out_.size()});
-  indent(open_.size());
+  const bool comma = top.count++ > 0;
+  top.members.push_back({std::string(k), out_.size() + (comma ? 2 : 1)});  // after ",\n"
+  new_line(comma, open_.size());
   append_quoted(out_, k);
   out_ += ": ";
   top.key_pending = true;
@@ -157,8 +166,7 @@ void JsonWriter::end_object() {
   if (open_.back().key_pending) misuse("an object closed after a key without its value");
   if (open_.back().count > 0) {
     sort_members(open_.back());
-    out_ += '\n';
-    indent(open_.size() - 1);
+    new_line(false, open_.size() - 1);
   }
   out_ += '}';
   open_.pop_back();
@@ -173,8 +181,7 @@ void JsonWriter::begin_array() {
 void JsonWriter::end_array() {
   if (open_.empty() || open_.back().object) misuse("end_array without an open array");
   if (open_.back().count > 0) {
-    out_ += '\n';
-    indent(open_.size() - 1);
+    new_line(false, open_.size() - 1);
   }
   out_ += ']';
   open_.pop_back();

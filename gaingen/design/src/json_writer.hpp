@@ -58,7 +58,7 @@ class JsonWriter {
   };
 
   void before_value();  // separator, newline and indentation, or the pending key's value position
-  void indent(std::size_t depth);
+  void new_line(bool comma, std::size_t depth);  // [","] "\n" and the indentation of depth, in one append
   void sort_members(const Container& c);
 
   std::string out_;

@@ -52,6 +52,7 @@ class FrequencyResponse {
     Eigen::MatrixXcd B;
     Eigen::MatrixXd C;
     Eigen::MatrixXcd D;
+    Eigen::VectorXd off_diagonal_abs1;  // per column of A: the sum of |a_rc| over r != c
   };
   StateSpace system_;
   std::vector<Factor> factors_;  // H = factors_[k-1] ... factors_[0], negated when negated_
