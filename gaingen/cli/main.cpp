@@ -17,6 +17,11 @@
 
 #if defined(__GLIBC__)
 #include <malloc.h>
+#include <sys/mman.h>
+#include <unistd.h>
+
+#include <cstdint>
+#include <cstdlib>
 #endif
 
 #include "srpctl/control/errors.hpp"
@@ -134,6 +139,24 @@ int guarded(const std::string& file, Action&& action) {
   }
 }
 
+#if defined(__GLIBC__)
+// Fresh heap for a design, its pages populated in one call and handed back to glibc, which keeps them (the
+// trim threshold in main): on a virtual machine a page fault costs about 10 us and a populated page about
+// 1 us, and a paper design faulted in some 270 pages of heap one at a time (3 ms of its 25). A hint only:
+// a kernel without MADV_POPULATE_WRITE (before Linux 5.14) refuses it, and the pages fault in as before.
+void populate_heap(std::size_t bytes) {
+  void* block = std::malloc(bytes);
+  if (block == nullptr) return;
+#if defined(MADV_POPULATE_WRITE)
+  const auto page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
+  const auto start = reinterpret_cast<std::uintptr_t>(block);
+  const std::uintptr_t first = (start + page - 1) / page * page, last = (start + bytes) / page * page;
+  if (last > first) (void)::madvise(reinterpret_cast<void*>(first), last - first, MADV_POPULATE_WRITE);
+#endif
+  std::free(block);
+}
+#endif
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -187,6 +210,9 @@ int main(int argc, char** argv) {
     return ms::exit_code(status == 0 ? ms::ExitStatus::ok : ms::ExitStatus::bad_input);
   }
 
+#if defined(__GLIBC__)
+  populate_heap(std::size_t{2} << 20);  // a paper H-infinity design peaks at 1.5 MB of heap (valgrind massif)
+#endif
   if (*check) {
     return guarded(mission_file, [&] { print_summary(run_design(mission_file), std::cout); });
   }
