@@ -211,7 +211,7 @@ int main(int argc, char** argv) {
   }
 
 #if defined(__GLIBC__)
-  populate_heap(std::size_t{2} << 20);  // a paper H-infinity design peaks at 1.5 MB of heap (valgrind massif)
+  populate_heap(std::size_t{1} << 20);  // a paper H-infinity design peaks at 0.65 MB of heap (valgrind massif)
 #endif
   if (*check) {
     return guarded(mission_file, [&] { print_summary(run_design(mission_file), std::cout); });
@@ -221,14 +221,14 @@ int main(int argc, char** argv) {
     gg::EmitInput in{r.mission, r.design, r.quantized, mission_file, r.sha256};
     in.stem = stem;
     in.identifier = id;
-    // Everything rendered before anything is written: a failure leaves the directory as it was.
     gg::GeneratedFiles generated = gg::emit_all(in);
-    // The four files appear together: all staged before any is renamed into place.
+    // The four files appear together: all staged before any is renamed into place, design.json written
+    // into its temporary as it is made; a failure on the way leaves the directory as it was.
     ms::OutputFiles files;
     files.emplace_back(stem + ".hpp", std::move(generated.header));
     files.emplace_back(stem + ".h", std::move(generated.c_header));
     files.emplace_back(stem + ".cpp", std::move(generated.c_source));
-    files.emplace_back("design.json", std::move(generated.json));
+    files.emplace_back("design.json", ms::OutputFile::Produce(std::move(generated.json)));
     ms::write_files_atomically(out_dir, files);
     if (!quiet) print_summary(r, std::cout);
   });

@@ -151,45 +151,49 @@ void quantization(JsonWriter& w, const QuantizedDesign& q) {
 
 }  // namespace
 
-std::string emit_json(const EmitInput& in) { return emit_json(in, tables_sha256(in)); }
+std::string emit_json(const EmitInput& in) {
+  std::string text;
+  text.reserve(std::size_t{1} << 20);  // design.json of the shipped missions: 0.2 to 2 MB
+  emit_json(in, tables_sha256(in), [&text](std::string_view chunk) { text += chunk; });
+  return text;
+}
 
-std::string emit_json(const EmitInput& in, const std::string& tables_sha) {
+void emit_json(const EmitInput& in, const std::string& tables_sha, const std::function<void(std::string_view)>& sink) {
   const Design& d = in.design;
-  JsonWriter w(std::size_t{1} << 20);  // design.json of the shipped missions: 0.2 to 2 MB
-  w.begin_object();
-  // The analysis is nine tenths of the text and its key sorts first: written first, it never moves
-  // (JsonWriter puts the members in key order).
+  JsonWriter w(sink);
+  // The top level in key order (JsonWriter::Keys::in_order): nothing in it moves, so each loop's text,
+  // nine tenths of the document, goes to the sink as soon as it is written.
+  w.begin_object(JsonWriter::Keys::in_order);
   const std::optional<Design> without_disturbance =
       d.observer.disturbance ? std::optional<Design>(redesign_observer(d, without_disturbance_states(in.mission)))
                              : std::nullopt;
   w.key("analysis");
-  w.begin_object();
+  w.begin_object(JsonWriter::Keys::in_order);
   w.key("loops");
   write_loop_reports(w, loop_reports(d, without_disturbance));
   w.end_object();
-  integer(w, "schema", 1);
-  w.key("generator");
-  w.begin_object();
-  text(w, "name", "gaingen");
-  text(w, "version", kGeneratorVersion);
-  w.end_object();
-  w.key("mission");
-  w.begin_object();
-  text(w, "name", in.mission.mission.name);
-  text(w, "file", in.mission_file_name);
-  text(w, "sha256", in.mission_sha256);
-  w.end_object();
-  text(w, "tables_sha256", tables_sha);  // what the firmware flies (emit.hpp)
-  w.key("plant");
-  plant(w, in);
-  w.key("rank");
-  rank(w, d.rank);
+  w.key("controller");
+  controller(w, d);
   w.key("discrete");
   w.begin_object();
   number(w, "sample_time", d.sample_time_s);
   matrix(w, "A", d.Ad);
   matrix(w, "B", d.Bd);
   matrix(w, "G", d.Gd);
+  w.end_object();
+  w.key("generator");
+  w.begin_object();
+  text(w, "name", "gaingen");
+  text(w, "version", kGeneratorVersion);
+  w.end_object();
+  if (d.hinf) {
+    w.key("hinf");
+    hinf(w, *d.hinf, in.mission.controller.gamma_backoff);
+  }
+  w.key("loop");
+  w.begin_object();
+  complex_list(w, "eigenvalues", d.loop_eigenvalues);
+  number(w, "spectral_radius", d.loop_spectral_radius);
   w.end_object();
   w.key("lqr");
   w.begin_object();
@@ -198,25 +202,26 @@ std::string emit_json(const EmitInput& in, const std::string& tables_sha) {
   w.key("discrete");
   lqr(w, d.lqr_discrete);
   w.end_object();
-  w.key("controller");
-  controller(w, d);
+  w.key("mission");
+  w.begin_object();
+  text(w, "name", in.mission.mission.name);
+  text(w, "file", in.mission_file_name);
+  text(w, "sha256", in.mission_sha256);
+  w.end_object();
   w.key("observer");
   observer(w, in);
-  w.key("loop");
-  w.begin_object();
-  complex_list(w, "eigenvalues", d.loop_eigenvalues);
-  number(w, "spectral_radius", d.loop_spectral_radius);
-  w.end_object();
-  if (d.hinf) {
-    w.key("hinf");
-    hinf(w, *d.hinf, in.mission.controller.gamma_backoff);
-  }
+  w.key("plant");
+  plant(w, in);
   if (in.quantized) {
     w.key("quantization");
     quantization(w, *in.quantized);
   }
+  w.key("rank");
+  rank(w, d.rank);
+  integer(w, "schema", 1);
+  text(w, "tables_sha256", tables_sha);  // what the firmware flies (emit.hpp)
   w.end_object();
-  return w.finish();
+  (void)w.finish();  // the rest of the text, to the sink
 }
 
 }  // namespace srpctl::gaingen

@@ -2,7 +2,9 @@
 // four files of one `gaingen design` share one tables section and one SHA-256 (emit_all).
 #pragma once
 
+#include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "srpctl/gaingen/emit.hpp"
@@ -21,6 +23,6 @@ TablesSection tables_section(const EmitInput& in);
 std::string emit_header(const EmitInput& in, const TablesSection& tables);
 std::string emit_c_header(const EmitInput& in, const std::string& tables_sha);
 std::string emit_c_source(const EmitInput& in, const std::string& tables_sha);
-std::string emit_json(const EmitInput& in, const std::string& tables_sha);
+void emit_json(const EmitInput& in, const std::string& tables_sha, const std::function<void(std::string_view)>& sink);
 
 }  // namespace srpctl::gaingen

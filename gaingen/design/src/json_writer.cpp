@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <nlohmann/detail/conversions/to_chars.hpp>  // the float printing of dump() (Grisu2, round trip)
 #include <stdexcept>
+#include <utility>
 
 namespace srpctl::gaingen {
 namespace {
@@ -86,6 +87,23 @@ void append_quoted(std::string& out, std::string_view s) {
 
 }  // namespace
 
+JsonWriter::JsonWriter(Sink sink, std::size_t chunk_bytes) : sink_(std::move(sink)), chunk_bytes_(chunk_bytes) {
+  out_.reserve(2 * chunk_bytes_);
+}
+
+void JsonWriter::pass_on_settled_text() {
+  // A member of an open object sorted on close may still move, and all that follows it with it.
+  std::size_t settled = out_.size();
+  for (const Container& c : open_)
+    if (c.object && !c.keys_in_order && !c.members.empty()) settled = std::min(settled, c.members.front().begin);
+  if (settled < chunk_bytes_) return;
+  sink_(std::string_view(out_).substr(0, settled));
+  out_.erase(0, settled);
+  for (Container& c : open_)
+    if (c.object && !c.keys_in_order)
+      for (Member& m : c.members) m.begin -= settled;
+}
+
 void JsonWriter::new_line(bool comma, std::size_t depth) {
   // One append of a prefix of ",\n" and spaces, not three: a number's line break was as costly as its digits.
   static constexpr std::string_view kBreak =
@@ -119,6 +137,8 @@ void JsonWriter::key(std::string_view k) {
   if (open_.empty() || !open_.back().object) misuse("a key outside an object");
   Container& top = open_.back();
   if (top.key_pending) misuse("a key where a value is due");
+  if (top.keys_in_order && !top.members.empty() && !(top.members.back().key < k))
+    misuse(("the key \"" + std::string(k) + "\" out of order (after \"" + top.members.back().key + "\")").c_str());
   const bool comma = top.count++ > 0;
   top.members.push_back({std::string(k), out_.size() + (comma ? 2 : 1)});  // after ",\n"
   new_line(comma, open_.size());
@@ -155,27 +175,28 @@ void JsonWriter::sort_members(const Container& c) {
   out_.replace(begin, scratch_.size(), scratch_);
 }
 
-void JsonWriter::begin_object() {
+void JsonWriter::begin_object(Keys keys) {
   before_value();
   out_ += '{';
-  open_.push_back(Container{true, 0, false, {}});
+  open_.push_back(Container{true, keys == Keys::in_order, 0, false, {}});
 }
 
 void JsonWriter::end_object() {
   if (open_.empty() || !open_.back().object) misuse("end_object without an open object");
   if (open_.back().key_pending) misuse("an object closed after a key without its value");
   if (open_.back().count > 0) {
-    sort_members(open_.back());
+    if (!open_.back().keys_in_order) sort_members(open_.back());
     new_line(false, open_.size() - 1);
   }
   out_ += '}';
   open_.pop_back();
+  if (sink_) pass_on_settled_text();
 }
 
 void JsonWriter::begin_array() {
   before_value();
   out_ += '[';
-  open_.push_back(Container{false, 0, false, {}});
+  open_.push_back(Container{false, false, 0, false, {}});
 }
 
 void JsonWriter::end_array() {
@@ -185,6 +206,7 @@ void JsonWriter::end_array() {
   }
   out_ += ']';
   open_.pop_back();
+  if (sink_) pass_on_settled_text();
 }
 
 void JsonWriter::number(double x) {
@@ -227,6 +249,10 @@ std::string JsonWriter::finish() {
   text += '\n';
   out_.clear();
   done_ = false;
+  if (sink_) {
+    sink_(text);
+    return {};
+  }
   return text;
 }
 

@@ -13,6 +13,8 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace {
 
@@ -143,6 +145,70 @@ TEST_CASE("JsonWriter: misuse is an internal error", "[json_writer]") {
     w.integer(1);
     CHECK_THROWS_AS(w.integer(2), std::logic_error);  // a second document
   }
+}
+
+TEST_CASE("JsonWriter streamed: the chunks make the same text, each settled before it is passed on", "[json_writer]") {
+  // An in-order top level over an array of objects whose members arrive out of order, as design.json's
+  // loops do, and a sorted object last: written held whole and streamed in 64-byte chunks.
+  const auto write = [](JsonWriter& w) {
+    w.begin_object(JsonWriter::Keys::in_order);
+    w.key("a_loops");
+    w.begin_array();
+    for (int i = 0; i < 40; ++i) {
+      w.begin_object();
+      w.key("z");
+      w.number(0.1 * i);
+      w.key("m");
+      w.begin_array();
+      for (int k = 0; k < 5; ++k) w.integer(i * k);
+      w.end_array();
+      w.key("b");
+      w.string("loop " + std::to_string(i));
+      w.end_object();
+    }
+    w.end_array();
+    w.key("b_summary");
+    w.begin_object();
+    w.key("y");
+    w.boolean(false);
+    w.key("x");
+    w.null();
+    w.end_object();
+    w.end_object();
+  };
+  json expected = json::object();
+  for (int i = 0; i < 40; ++i)
+    expected["a_loops"].push_back(
+        {{"z", 0.1 * i}, {"m", {0, i, 2 * i, 3 * i, 4 * i}}, {"b", "loop " + std::to_string(i)}});
+  expected["b_summary"] = {{"y", false}, {"x", nullptr}};
+
+  JsonWriter whole;
+  write(whole);
+  const std::string held = whole.finish();
+  CHECK(held == dumped(expected));
+
+  std::vector<std::string> chunks;
+  JsonWriter streamed([&chunks](std::string_view c) { chunks.emplace_back(c); }, 64);
+  write(streamed);
+  CHECK(streamed.finish().empty());
+  std::string joined;
+  for (const std::string& c : chunks) joined += c;
+  CHECK(joined == held);
+  REQUIRE(chunks.size() > 10);  // passed on loop by loop, not at the end
+  for (std::size_t i = 0; i + 1 < chunks.size(); ++i) CHECK(chunks[i].size() >= 64);
+}
+
+TEST_CASE("JsonWriter: an in-order object takes its keys in increasing byte order only", "[json_writer]") {
+  JsonWriter w;
+  w.begin_object(JsonWriter::Keys::in_order);
+  w.key("b");
+  w.integer(1);
+  CHECK_THROWS_AS(w.key("a"), std::logic_error);  // before "b"
+  CHECK_THROWS_AS(w.key("b"), std::logic_error);  // twice
+  w.key("c");
+  w.integer(2);
+  w.end_object();
+  CHECK(w.finish() == dumped({{"b", 1}, {"c", 2}}));
 }
 
 TEST_CASE("design.json of the paper mission is what nlohmann's dump(2) makes of it", "[json_writer]") {

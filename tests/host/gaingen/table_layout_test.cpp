@@ -98,9 +98,12 @@ TEST_CASE("emit_all renders what the four emitters render one by one, the tables
   CHECK(all.header == gg::emit_header(in));
   CHECK(all.c_header == gg::emit_c_header(in));
   CHECK(all.c_source == gg::emit_c_source(in));
-  CHECK(all.json == gg::emit_json(in));
+  std::string json;
+  all.json([&json](std::string_view chunk) { json += chunk; });
+  CHECK(json == gg::emit_json(in));
   const std::string sha = gg::tables_sha256(in);
   REQUIRE(sha.size() == 64);
-  for (const std::string* text : {&all.header, &all.c_header, &all.c_source, &all.json})
+  for (const std::string* text :
+       std::initializer_list<const std::string*>{&all.header, &all.c_header, &all.c_source, &json})
     CHECK_THAT(*text, Contains(sha));
 }

@@ -10,8 +10,10 @@
 // design.json: the contract keys of design.md 2.3 and the rest of the analysis.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "srpctl/gaingen/design.hpp"
 #include "srpctl/gaingen/quantize.hpp"
@@ -47,13 +49,15 @@ std::string emit_c_source(const EmitInput& in);
 std::string c_string(const std::string& text);
 std::string emit_json(const EmitInput& in);
 
-/// What `gaingen design` writes, rendered together: the tables section and its SHA-256 computed once for
-/// the four (each function above computes them itself).
+/// What `gaingen design` writes: the three sources rendered, design.json as a producer that writes it to
+/// a sink as it is made (written straight into its file, it is never held whole: 0.2 to 2 MB of heap
+/// that a short process would fault in page by page). The tables section and its SHA-256 are computed
+/// once for all four.
 struct GeneratedFiles {
-  std::string header;    // <stem>.hpp
-  std::string c_header;  // <stem>.h
-  std::string c_source;  // <stem>.cpp
-  std::string json;      // design.json
+  std::string header;                                                      // <stem>.hpp
+  std::string c_header;                                                    // <stem>.h
+  std::string c_source;                                                    // <stem>.cpp
+  std::function<void(const std::function<void(std::string_view)>&)> json;  // design.json, to the sink given
 };
 GeneratedFiles emit_all(const EmitInput& in);
 
