@@ -12,7 +12,7 @@ packages=(
   cmake make g++ ninja-build pkgconf
   # compiler cache (CMakeLists.txt uses it when present; the cache lives outside the tree)
   ccache
-  # host libraries (design.md section 1, Dependencies)
+  # host libraries (docs/design.md 1.5)
   libeigen3-dev catch2 libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libboost-dev libbenchmark-dev
   # sanitizers and fuzzing runtime
   clang libclang-rt-14-dev

@@ -1,4 +1,4 @@
-// The own Dormand–Prince 5(4) (hostsim/astro/dopri5.hpp) against Boost.Odeint's runge_kutta_dopri5 under
+// The own Dormand–Prince 5(4) (srpctl/astro/dopri5.hpp) against Boost.Odeint's runge_kutta_dopri5 under
 // make_controlled + integrate_adaptive (Boost 1.74), on the same problems, the same right-hand side (an
 // srpctl::astro::OdeRhs, which is what a wrapper keeping dopri5.hpp's API would call) and at equal accuracy.
 //

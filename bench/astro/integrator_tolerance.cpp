@@ -1,4 +1,4 @@
-// Integrator steps and error against tolerance: the adaptive Dormand–Prince 5(4) (hostsim/astro/dopri5.hpp)
+// Integrator steps and error against tolerance: the adaptive Dormand–Prince 5(4) (srpctl/astro/dopri5.hpp)
 // propagating two-body orbits for 10 periods at relative tolerances 1e-6 … 1e-13 (absolute tolerance
 // rtol · 1 m and rtol · 1 mm/s), against the analytic Kepler solution (universal variables,
 // propagate_kepler). Prints accepted and rejected steps, evaluations of f, and the final position error.

@@ -124,7 +124,7 @@ void print_summary(const Result& r, std::ostream& out) {
   }
 }
 
-// Runs the command; what ends it is reported as design.md 2.4 says (srpctl/mission/exit_status.hpp).
+// Runs the command; what ends it is reported as docs/design.md 2.4 says (srpctl/mission/exit_status.hpp).
 template <typename Action>
 int guarded(const std::string& file, Action&& action) {
   try {

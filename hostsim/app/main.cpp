@@ -2,7 +2,7 @@
 //   hostsim run MISSION.toml --out DIR [--method NAME|all] [--arith double|float|q31] [--steps N]
 //               [--sensor-faults SPEC] [--every N] [--golden]
 // flies the methods (srpctl/hostsim/simulate.hpp) and writes DIR/<method>.csv and DIR/metrics.json
-// (design.md 2.4, docs/hostsim.md), a summary table on stdout, progress on stderr when it is a terminal.
+// (docs/design.md 2.4, docs/hostsim.md), a summary table on stdout, progress on stderr when it is a terminal.
 // --steps flies only the first N samples; --sensor-faults injects faults into the delivered measurement;
 // --every N writes only samples 0, N, 2N, ... and the last to the CSVs (the metrics use every sample);
 // --golden also writes DIR/<method>-<arith>.trace and .expected (docs/trace-format.md).
@@ -19,7 +19,7 @@
 // prints {"solutions": [{"revs": N, "branch": "low"|"high"|null, "v1": [...], "v2": [...]}, ...]} for
 // every N = 0..M (N = 0 first, then the low and high branch of each N), in the units of MU (km^3/s^2
 // with km and s, m^3/s^2 with m and s, or canonical units). 2D input (z = 0) gives 2D velocities.
-// Exit status (design.md 2.4): 0; 2 bad input (tof <= 0, |r| = 0, 0 or 180 degree transfer, non-finite
+// Exit status (docs/design.md 2.4): 0; 2 bad input (tof <= 0, |r| = 0, 0 or 180 degree transfer, non-finite
 // or malformed numbers); 3 more revolutions than the time of flight allows; 1 anything else.
 //   hostsim --version   prints "hostsim X.Y.Z" (srpctl/version.hpp)
 #include <signal.h>

@@ -77,3 +77,7 @@ target_compile_definitions(firmware_tests PRIVATE
 foreach(part mission control placement analysis astro gaingen hostsim link)
   add_subdirectory(${part})
 endforeach()
+# Every citation in code and docs leads to something in this repository: docs/design.md's sections, the files
+# and folders named, nothing outside the tree.
+add_test(NAME docs.citations
+  COMMAND /usr/bin/python3 "${PROJECT_SOURCE_DIR}/tests/docs/check_citations.py" "${PROJECT_SOURCE_DIR}")

@@ -1,4 +1,4 @@
-// design.json (emit.hpp; keys of design.md section 2.3, plus the analysis behind them).
+// design.json (emit.hpp; keys of docs/design.md 2.3, plus the analysis behind them).
 #include "emit_parts.hpp"
 #include "json_matrix.hpp"
 #include "loop_report_json.hpp"

@@ -94,7 +94,7 @@ class Section {
   // A number (the same for every component) or a list of exactly `length` numbers.
   std::optional<Value<Eigen::VectorXd>> number_or_vector(std::string_view key, Eigen::Index length,
                                                          const std::string& meaning) const;
-  // A matrix: a list of numbers is its diagonal, a list of lists of numbers its rows (design.md 2.2).
+  // A matrix: a list of numbers is its diagonal, a list of lists of numbers its rows (docs/design.md 2.2).
   std::optional<Value<Eigen::MatrixXd>> matrix(std::string_view key) const;
   // Poles: a number is a real pole, [re, im] a complex one.
   std::optional<Value<std::vector<std::complex<double>>>> poles(std::string_view key) const;

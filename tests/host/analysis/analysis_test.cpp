@@ -24,7 +24,7 @@ using srpctl::analysis::StateSpace;
 using cd = std::complex<double>;
 namespace an = srpctl::analysis;
 
-// The paper's plant (design.md 6.1-6.3): x = [x, y, vx, vy], two inputs, position measured.
+// The paper's plant (docs/design.md 6.1-6.3): x = [x, y, vx, vy], two inputs, position measured.
 struct PaperPlant {
   MatrixXd A = MatrixXd::Zero(4, 4), B = MatrixXd::Zero(4, 2), C = MatrixXd::Zero(2, 4);
   PaperPlant() {

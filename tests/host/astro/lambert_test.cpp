@@ -1,4 +1,4 @@
-// Lambert (Izzo 2015) against the published vectors of design.md §4, the scipy-refined values of
+// Lambert (Izzo 2015) against the published vectors of docs/design.md 4, the scipy-refined values of
 // tests/reference/astro/make_reference.py, 10,000 random problems whose every solution is propagated
 // by Kepler onto r2, branch structure, and the error cases.
 #include "srpctl/astro/lambert.hpp"
@@ -56,7 +56,7 @@ TEST_CASE("Lambert reproduces Vallado Example 7-5", "[lambert]") {
   REQUIRE(sols.size() == 1);
   CHECK(sols[0].revs == 0);
   CHECK(sols[0].branch == LambertBranch::none);
-  // Published with 10 significant digits (design.md §4): 1e-9 relative is their precision.
+  // Published with 10 significant digits (docs/design.md 4): 1e-9 relative is their precision.
   CHECK(rel(sols[0].v1, {2.058913354, 2.915964352, 0}) <= 1e-9);
   CHECK(rel(sols[0].v2, {-3.451564845, 0.910314248, 0}) <= 1e-9);
   // Shooting-refined values (scipy, miss ~1e-11 km): agreement to 1e-12.

@@ -20,7 +20,7 @@ inline double rel_diff(const Eigen::MatrixXd& X, const Eigen::MatrixXd& Y) {
   return s > 0.0 ? d / s : d;
 }
 
-// The paper's orbit (design.md section 6): mu [m^3/s^2], MECO position r0 [m], w^2 = mu / r0^3 [1/s^2].
+// The paper's orbit (docs/design.md 6): mu [m^3/s^2], MECO position r0 [m], w^2 = mu / r0^3 [1/s^2].
 inline constexpr double kMu_m3_s2 = 3.986004418e14;
 inline double paper_w2_1_s2() {
   const double r0_m = Eigen::Vector2d(4292.8714e3, 8924.1676e3).norm();

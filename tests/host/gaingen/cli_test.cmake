@@ -1,4 +1,4 @@
-# gaingen's command line, end to end (design.md 2.4):
+# gaingen's command line, end to end (docs/design.md 2.4):
 #   CASE=reproducible  two runs on the same mission give byte-identical gains.hpp and design.json
 #   CASE=hinf          controller.design = "hinf": design.json's hinf keys, the flown gain, `gaingen check`
 #   CASE=version       `gaingen --version` prints "gaingen VERSION" (the project's) and exits 0, no subcommand needed
@@ -43,7 +43,7 @@ elseif(CASE STREQUAL "version")
     message(FATAL_ERROR "gaingen --version: exit ${status}, stdout \"${out}\", stderr \"${err}\"")
   endif()
 elseif(CASE STREQUAL "hinf")
-  # controller.design = "hinf": design.json carries hinf.* (design.md 2.3) and the flown gain is the
+  # controller.design = "hinf": design.json carries hinf.* (docs/design.md 2.3) and the flown gain is the
   # discrete game's; `gaingen check` prints both designs.
   file(READ "${MISSION}" text)
   string(REPLACE "design = \"lqr\"" "design = \"hinf\"" text "${text}")

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""`hostsim lambert` end to end (design.md 2.4 and 4): the public vectors through the command line, the
+"""`hostsim lambert` end to end (docs/design.md 2.4 and 4): the public vectors through the command line, the
 JSON shape, and the exit status of each kind of bad request.
    lambert_cli_test.py HOSTSIM CASE"""
 import json
@@ -33,7 +33,7 @@ if case == "vallado-7-5":  # km, s; the published 10 significant digits
     assert len(s) == 1 and s[0]["revs"] == 0 and s[0]["branch"] is None
     assert close(s[0]["v1"], [2.058913354, 2.915964352], 1e-9), s
     assert close(s[0]["v2"], [-3.451564845, 0.910314248], 1e-9), s
-elif case == "curtis-5-2":  # refined values of design.md section 4
+elif case == "curtis-5-2":  # refined values of docs/design.md 4
     s = solutions("--mu", "398600.4418", "--r1", "5000,10000,2100", "--r2", "-14600,2500,7000", "--tof", "3600")
     assert close(s[0]["v1"], [-5.992495020, 1.925366714, 3.245638050], 1e-9), s
     assert close(s[0]["v2"], [-3.312458503, -4.196619008, -0.385289060], 1e-9), s

@@ -33,7 +33,7 @@ std::pair<int, std::string> report(const E& thrown) {
   }
 }
 
-TEST_CASE("exit statuses are those of design.md 2.4", "[mission]") {
+TEST_CASE("exit statuses are those of docs/design.md 2.4", "[mission]") {
   CHECK(exit_code(ExitStatus::ok) == 0);
   CHECK(exit_code(ExitStatus::other) == 1);
   CHECK(exit_code(ExitStatus::bad_input) == 2);

@@ -499,7 +499,7 @@ TEST_CASE("a singular positive semidefinite Q is accepted", "[mission]") {
   CHECK(m.controller.Q(0, 1) == 1.0);
 }
 
-TEST_CASE("the plant states' poles alone derive the disturbance poles (design.md 2.2 example)", "[mission]") {
+TEST_CASE("the plant states' poles alone derive the disturbance poles (docs/design.md 2.2 example)", "[mission]") {
   const std::string text =
       replace(M, "poles = [-1.0, -1.1, -1.2, -1.3, -1.4, -1.5]", "poles = [-1.0, -1.1, -1.2, -1.3]");
   const Mission m = load_text(text);

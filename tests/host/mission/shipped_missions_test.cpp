@@ -36,11 +36,11 @@ TEST_CASE("paper.toml loads and is the paper's Section V scenario in SI units", 
   CHECK(*m.srp->constant_magnitude_m_s2 * 1e-3 == Approx(1e-9).epsilon(1e-15));
   CHECK(m.srp->constant_acceleration_m_s2.norm() == Approx(1e-6 * std::cos(0.043)).epsilon(1e-15));
   CHECK(m.srp->shadow == ShadowModel::none);
-  // design.md 6.2: omega^2 = mu / r0^3 ~ 4.1e-7 s^-2, not 0.004865.
+  // docs/design.md 6.2: omega^2 = mu / r0^3 ~ 4.1e-7 s^-2, not 0.004865.
   const LinearPlant plant = build_plant(m);
   CHECK(plant.A(2, 0) == Approx(kPaperOmegaSquared_s2).epsilon(1e-14));
   CHECK(plant.A(2, 0) == Approx(4.1e-7).epsilon(0.01));
-  CHECK_FALSE(m.actuators.max_acceleration_m_s2.has_value());  // design.md 6.6: no saturation
+  CHECK_FALSE(m.actuators.max_acceleration_m_s2.has_value());  // docs/design.md 6.6: no saturation
   REQUIRE(m.firmware.state_error_range.has_value());
 }
 

@@ -5,7 +5,7 @@ Writes astro_reference.inc next to this script (run: /usr/bin/python3 make_refer
   1. Kepler: the classical conic solution via orbital elements (Kepler's equation E - e sin E = M,
      its hyperbolic form e sinh H - H = M, and Barker's equation for the parabola), a different
      algorithm from the library's universal variables.
-  2. Lambert: the published vectors of design.md section 4 refined by shooting on v1 with that
+  2. Lambert: the published vectors of docs/design.md 4 refined by shooting on v1 with that
      elements propagator (scipy.optimize.least_squares, residual |r(tof) - r2|).
   3. Encke resolution: the linearized deviation  dd'' = G(rho(t)) dd + a,  G = mu/rho^3 (3 rr^T - I),
      along an analytic circular orbit, integrated by scipy's DOP853 at rtol 1e-13: what a 1e-6 m/s^2

@@ -38,7 +38,7 @@ emit(fid, 'scalar stable a=-1 b=1 g=1 q=1 r=1', false, -1, 1, 1, 1, 1);
 emit(fid, 'scalar stable a=-2 b=1 g=3 q=4 r=0.25', false, -2, 1, 3, 4, 0.25);
 emit(fid, 'scalar unstable a=0.5 b=2 g=1 q=1 r=1', false, 0.5, 2, 1, 1, 1);
 
-% missions/paper.toml: the paper's A (design.md 6.1), B = G = [0; I], Q = I, R = I, T = 0.1 s.
+% missions/paper.toml: the paper's A (docs/design.md 6.1), B = G = [0; I], Q = I, R = I, T = 0.1 s.
 mu = 3.986004418e14;
 r0 = norm([4292.87e3; 8924.17e3]);
 w2 = mu / r0^3;

@@ -32,7 +32,7 @@ function s = ifelse_str(b)
   if b, s = 'true'; else, s = 'false'; end
 end
 
-% The paper's model (design.md section 6.1: +w^2 on both axes) and the gravity-gradient model.
+% The paper's model (docs/design.md 6.1: +w^2 on both axes) and the gravity-gradient model.
 mu = 3.986004418e14;                 % m^3/s^2
 r_N = [4292.8714e3; 8924.1676e3];    % m, MECO position
 r0 = norm(r_N);

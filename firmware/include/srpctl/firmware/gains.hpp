@@ -15,7 +15,7 @@
 // no command moves) and C's disturbance columns are zero (the sensors see the plant states only). Storing
 // them would cost flash (80 B per arithmetic for the 4 + 2 state paper loop) and let a table contradict
 // the model; with this layout the structure holds by construction. gaingen and hostsim check it on the
-// full matrices before they drop those parts (gaingen/table_layout.hpp).
+// full matrices before they drop those parts (srpctl/gaingen/table_layout.hpp).
 //
 // C and K are stored negated, -C_x and -K, so that every sum of the step adds its products:
 // e = y + (-C_x) zbar, u = (-K) z. A 32-bit core multiply-accumulates into 64 bits (SMLAL) but has no
@@ -99,7 +99,7 @@ struct Gains {
 
 /// Every member of Gains in declaration order with its name, of one or more tables at once:
 /// f("phi_minus_i", a.phi_minus_i, b.phi_minus_i, ...), and so on. The one list of the members: hosts
-/// fill and compare tables through it (gaingen/to_gains.hpp), which checks that it names every member.
+/// fill and compare tables through it (srpctl/gaingen/to_gains.hpp), which checks that it names every member.
 template <typename F, typename... G>
 constexpr void for_each_field(F&& f, G&... g) {
   f("phi_minus_i", g.phi_minus_i...);

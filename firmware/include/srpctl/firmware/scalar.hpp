@@ -132,7 +132,7 @@ template <typename Out, typename... Products>
 using Accumulation = detail::SumOfProductsImpl<detail::ExactAccumulator, Out, is_q_v<Out>, Products...>;
 
 /// The same sums in int64 for Q (QHeadroomAccumulator: one SMLAL per product), for operands that meet
-/// its headroom precondition: the step's sums, whose tables are checked (headroom.hpp). IEEE: Accumulation.
+/// its headroom precondition: the step's sums, whose tables are checked (table_checks.hpp). IEEE: Accumulation.
 template <typename Out, typename... Products>
 using HeadroomAccumulation = detail::SumOfProductsImpl<QHeadroomAccumulator, Out, is_q_v<Out>, Products...>;
 

@@ -98,7 +98,7 @@ constexpr bool status_layout_is_status_word() {
 static_assert(sizeof(StepStatus) == 4, "StepStatus: one 32-bit word");
 #if !defined(__clang__)
 // Clang (to 18 at least) cannot evaluate a bit_cast involving bit-fields in a constant expression; a
-// Clang build runs the same check in tests/host/firmware (make test's host build is Clang's).
+// Clang build runs the same check in tests/host/controller_test.cpp (make test's host build is Clang's).
 static_assert(detail::status_layout_is_status_word(),
               "StepStatus: the bit-field layout differs from status_word's encoding on this target");
 #endif

@@ -41,7 +41,7 @@ ObserverSection read_observer_section(const TomlDocument& toml, const PlantDimen
                                               " disturbance states, as disturbance = true"
                                         : "one per plant state, as disturbance = false";
   if (const auto poles = s.poles("poles")) {
-    // With disturbance states, n poles are accepted too (design.md 2.2's own example): the q disturbance
+    // With disturbance states, n poles are accepted too (docs/design.md 2.2's own example): the q disturbance
     // poles are then derived, see derive_disturbance_poles.
     const bool plant_only = o.disturbance && poles->value.size() == static_cast<std::size_t>(n);
     check_poles(s, "poles", *poles, plant_only ? static_cast<std::size_t>(n) : static_cast<std::size_t>(count),

@@ -1,8 +1,8 @@
 #pragma once
-// H-infinity state feedback (the paper's section IV; design.md 2.3), continuous and discrete time.
+// H-infinity state feedback (the paper's section IV; docs/design.md 2.3), continuous and discrete time.
 //
 // Continuous plant x' = A x + B u + G w, performance output z = [Q^1/2 x; R^1/2 u] (the paper's eq. 18
-// writes the sum Q^1/2 x + R^1/2 u; stacked as design.md 2.3 says, so that ||z||^2 = x'Qx + u'Ru), state
+// writes the sum Q^1/2 x + R^1/2 u; stacked as docs/design.md 2.3 says, so that ||z||^2 = x'Qx + u'Ru), state
 // feedback u = -K x. ||T_zw||_inf < gamma is achievable by state feedback iff the game Riccati equation
 //   A^T X + X A + X (gamma^-2 G G^T - B R^-1 B^T) X + Q = 0                        (H-CARE)
 // has a stabilizing solution (A - (B R^-1 B^T - gamma^-2 G G^T) X Hurwitz) with X >= 0, i.e. iff the
@@ -47,7 +47,7 @@
 namespace srpctl::control {
 
 struct HinfOptions {
-  double relative_tolerance = 1e-6;  // of the gamma_min bisection (design.md asks for 1e-4 or better)
+  double relative_tolerance = 1e-6;  // of the gamma_min bisection (docs/design.md 2.3 asks for 1e-4 or better)
   int max_doublings = 128;           // of gamma_0 before "no gamma is attainable"
   // Of gamma_0 before "gamma_min indistinguishable from 0". Below 2^-20 gamma_0 ~ 1e-6 gamma_0 the
   // gamma^-2 G G^T term outweighs B R^-1 B^T by 1e12 and ||H|| grows like gamma^-2: at 2^-25 gamma_0 the

@@ -7,7 +7,7 @@
 // and on the closed-loop spectral radius. Of Phi - I, Gamma and C it emits the parts the tables store
 // (table_layout.hpp); a design whose dropped parts are not zero is an internal error
 // (std::invalid_argument), never silently dropped.
-// design.json: the contract keys of design.md 2.3 and the rest of the analysis.
+// design.json: the contract keys of docs/design.md 2.3 and the rest of the analysis.
 #pragma once
 
 #include <functional>

@@ -1,4 +1,4 @@
-// The exit statuses of gaingen and hostsim (design.md 2.4), and how the exception that ends a command
+// The exit statuses of gaingen and hostsim (docs/design.md 2.4), and how the exception that ends a command
 // becomes one of them and a one-line message on stderr: each command lists the exceptions it knows in one
 // table of ErrorKinds and reports from a single catch (...), instead of a catch ladder of its own.
 #pragma once

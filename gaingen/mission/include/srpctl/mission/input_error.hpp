@@ -1,4 +1,4 @@
-// The one error type for bad input to the host tools (design.md section 2.4: the CLI maps it to exit status 2).
+// The one error type for bad input to the host tools (docs/design.md 2.4: the CLI maps it to exit status 2).
 #pragma once
 
 #include <cstdint>

@@ -1,5 +1,5 @@
 // A mission file, loaded and validated: every section of docs/mission-format.md as plain data in SI units
-// (m, s, m/s, m/s^2, kg, m^2, W/m^2, rad). The contract keys are design.md section 2.2.
+// (m, s, m/s, m/s^2, kg, m^2, W/m^2, rad). The contract keys are docs/design.md 2.2.
 //
 // Every key is checked when the file is loaded: an unknown key, a wrong type, a value out of range, NaN or
 // infinity, matrices of the wrong shape, Q not symmetric positive semidefinite, R not symmetric positive

@@ -17,7 +17,7 @@
 namespace srpctl::mission {
 
 enum class PlantModel {
-  paper,             // the paper's A (+omega^2 on both position axes); reproduced, not physical (design.md 6.1)
+  paper,             // the paper's A (+omega^2 on both position axes); reproduced, not physical (docs/design.md 6.1)
   gravity_gradient,  // two-body gravity linearized about the MECO position (the physical default)
   explicit_matrices  // A, B, C, G given in the file
 };

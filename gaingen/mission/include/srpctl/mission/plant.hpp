@@ -2,7 +2,7 @@
 //   x' = A x + B u + G w,   y = C x,
 // with, for the physical models, x = deviation from the reference arc [x, y, (z), vx, vy, (vz)] in [m, m/s],
 // u = commanded acceleration [m/s^2], w = disturbance (SRP) acceleration [m/s^2], y = position [m]:
-//   A = [0 I; A_21 0],  B = G = [0; I],  C = [I 0]   (two inputs and position measurements, design.md 6.3).
+//   A = [0 I; A_21 0],  B = G = [0; I],  C = [I 0]   (two inputs and position measurements, docs/design.md 6.3).
 #pragma once
 
 #include <Eigen/Core>
@@ -27,7 +27,7 @@ Eigen::MatrixXd gravity_gradient(double mu_m3_s2, const Eigen::VectorXd& r_m);
 // The model the mission asks for (plant.model):
 //  - paper: the paper's Section V A_21 = omega^2 I with omega^2 = mu / r0^3, r0 = |MECO position| (2D only).
 //    Not the linearization of gravity (a saddle on both axes instead of +2w^2 radial, -w^2 along-track):
-//    kept to reproduce the paper (design.md 6.1, 6.2).
+//    kept to reproduce the paper (docs/design.md 6.1, 6.2).
 //  - gravity-gradient: A_21 = gravity_gradient(mu, MECO position), 2D or 3D.
 //  - explicit: A, B, C, G as given.
 LinearPlant build_plant(const Mission& mission);

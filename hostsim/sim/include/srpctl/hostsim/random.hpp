@@ -1,4 +1,4 @@
-// Random numbers that are the same bits on every platform and standard library (design.md 4):
+// Random numbers that are the same bits on every platform and standard library (docs/design.md 4):
 // std::normal_distribution's algorithm is unspecified and libm's log differs by an ulp between
 // libraries, so both the generator and the normal transform are written out here, using only
 // IEEE-exact operations (+, -, *, /, sqrt, frexp/ldexp) under -ffp-contract=off.

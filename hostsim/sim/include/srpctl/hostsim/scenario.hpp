@@ -1,13 +1,13 @@
 // The truth model of one mission run: initial state, reference arc, plant, SRP, sensors and thrusters.
 //
-// State: the deviation from the reference (design.md 2.2's x), carried as a 6-vector `y`:
+// State: the deviation from the reference (docs/design.md 2.2's x), carried as a 6-vector `y`:
 //   physical plants  y = [δr; δv] in 3D [m, m/s] (z = 0 for planar missions), δ = true − reference arc;
 //   paper/explicit   y = [x; 0] with x the model's n ≤ 6 states.
-// Truth dynamics between two samples, the command u held constant (zero-order hold, design.md 4):
+// Truth dynamics between two samples, the command u held constant (zero-order hold, docs/design.md 4):
 //   plant.model = "gravity-gradient": the nonlinear two-body orbit + SRP, integrated in Encke form about
 //       the reference Lambert arc (astro::integrate_encke, Dormand–Prince 5(4) with error control);
 //   plant.model = "paper" or "explicit": the linear model x' = A x + B u + G w the paper simulates
-//       (design.md 6.6). With a constant w (the paper's constant SRP, no SRP, explicit plants' vector) the
+//       (docs/design.md 6.6). With a constant w (the paper's constant SRP, no SRP, explicit plants' vector) the
 //       step over one sample is the exact zero-order-hold transition, in increment form
 //         x_{k+1} = x_k + ((Φ − I) x_k + Γ u_k + Γ_w w),  Φ − I = A Ψ,  Γ = Ψ B,  Γ_w = Ψ G,
 //         Ψ = ∫_0^T e^{As} ds  (the input block of the exponential of the augmented matrix [[A, I], [0, 0]] T:

@@ -2,7 +2,7 @@
 // every controlled one through the real firmware step (srpctl::fw::ObserverController, linked in:
 // software in the loop) at the mission's sample time, in the chosen arithmetic.
 //
-// Methods (design.md 2.4, docs/hostsim.md):
+// Methods (docs/design.md 2.4, docs/hostsim.md):
 //   open-loop         no control; the sensor is still sampled (its readings are in the trace)
 //   lqr               A: the firmware step with full-state tables (C = I, L = I, Init = I: the estimate is
 //                     the measured state) measuring the true state exactly: u = -K x
