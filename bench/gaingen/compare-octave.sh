@@ -10,7 +10,7 @@ set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
 build="${1:-$root/build/host}"
-reps="${2:-9}"
+reps="${2:-11}"
 gaingen="$build/bin/gaingen"
 [[ -x "$gaingen" ]] || { echo "compare-octave.sh: $gaingen not built" >&2; exit 1; }
 command -v octave-cli > /dev/null || { echo "compare-octave.sh: octave-cli not installed" >&2; exit 1; }
