@@ -16,7 +16,7 @@ CROSS_PRESETS := cortex-m4f cortex-m7 aarch64-linux riscv64-linux
 CROSS_TOOLS = -DSRPCTL_GAINGEN=$(CURDIR)/build/$(HOST_TEST_PRESET)/bin/gaingen \
               -DSRPCTL_HOSTSIM=$(CURDIR)/build/$(HOST_TEST_PRESET)/bin/hostsim
 DEMO_OUT := out/demo
-# HIL on the emulated Cortex-M4F runs at about 125 steps/s (bench/hil): 2000 samples (200 s) take ~20 s.
+# HIL on the emulated Cortex-M4F: 2000 samples (200 s); its rate (bench/hil/link_bench.py) is in README.md, "HIL link".
 DEMO_HIL_STEPS := 2000
 FORMATTED = git ls-files '*.cpp' '*.hpp' '*.h' '*.c'
 

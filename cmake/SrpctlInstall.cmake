@@ -23,6 +23,7 @@ install(DIRECTORY "${PROJECT_SOURCE_DIR}/firmware/include/srpctl/" DESTINATION "
 install(FILES "${CMAKE_BINARY_DIR}/include/srpctl/version.hpp" DESTINATION "${SRPCTL_INSTALL_INCLUDEDIR}/srpctl")
 
 install(FILES "${PROJECT_SOURCE_DIR}/hostsim/report/make_report.py" DESTINATION "${SRPCTL_INSTALL_DATADIR}/report")
+install(FILES "${PROJECT_SOURCE_DIR}/LICENSE" DESTINATION "${SRPCTL_INSTALL_DATADIR}")  # the headers users fly ship with it
 # The mission-generic programs srpctl_add_mission builds for each mission (replay, HIL peer).
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/firmware/programs/" DESTINATION "${SRPCTL_INSTALL_DATADIR}/programs")
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/firmware/platform/" DESTINATION "${SRPCTL_INSTALL_PLATFORMDIR}")

@@ -56,7 +56,7 @@ def main():
     a = ap.parse_args()
     hostsim = os.path.join(a.root, "build/host/bin/hostsim")
     mission = os.path.join(a.root, "missions/paper.toml")
-    print("HIL link, paper mission (4 + 2 states, 2 inputs, 2 outputs; MEASUREMENT 34 B, COMMAND 164 B payloads), double")
+    print("HIL link, paper mission (4 + 2 states, 2 inputs, 2 outputs; MEASUREMENT 28 B, COMMAND 164 B payloads), double")
     print(f"{'target':<11} {'boot+HELLO':>11} {'median RTT':>11} {'p99 RTT':>9} {'steps/s':>8}   hostsim hil --steps {a.hostsim_steps} (whole process)")
     for t in a.targets.split(","):
         preset, suffix, emulator = EMULATORS[t]

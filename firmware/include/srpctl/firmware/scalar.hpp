@@ -156,7 +156,7 @@ constexpr double to_double(T v) {
 }
 
 /// A double as T: IEEE rounding to nearest even for float (exact for double); for Q, fixed_point.hpp's
-/// round-half-away, saturating, NaN to zero.
+/// Q::from_double: to nearest, ties toward +infinity (floor(v 2^F + 1/2)), saturating, NaN to zero.
 template <typename T>
 constexpr T from_double(double v) {
   if constexpr (is_q_v<T>) {
