@@ -4,7 +4,8 @@
 # through apt-get from the machine's configured Debian mirrors.
 #
 #   toolchains/install-debian-packages.sh            build + test packages
-#   toolchains/install-debian-packages.sh reference  also Octave + octave-control (tests/reference/)
+#   toolchains/install-debian-packages.sh reference  the same: kept for callers (make bench; tests/reference/),
+#                                                    Octave + octave-control now being in the default list
 set -euo pipefail
 
 packages=(
@@ -29,10 +30,14 @@ packages=(
   chromium
   # Monte Carlo shards under GNU parallel (docs/montecarlo.md, tests/host/hostsim/montecarlo_cli_test.py)
   parallel
+  # Octave + octave-control: the tests docs.example.reproduce_design.* (docs/examples/reproduce_design.m),
+  # the reference scripts (tests/reference/) and make bench's comparison
+  octave octave-control
 )
-if [[ "${1:-}" == "reference" ]]; then
-  packages+=(octave octave-control)
-fi
+case "${1:-}" in
+  "" | reference) ;;  # reference: what it installed (Octave) is now installed by default
+  *) echo "install-debian-packages: unknown argument '$1' (none, or reference)" >&2; exit 2 ;;
+esac
 
 missing=()
 for p in "${packages[@]}"; do

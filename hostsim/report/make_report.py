@@ -48,10 +48,11 @@ class Report:
         self.out_dir = out_dir
         self.fig_dir = os.path.join(out_dir, "figures")
         os.makedirs(self.fig_dir, exist_ok=True)
-        self.figures = []  # (name, caption, svg text)
+        self.figures = []  # (name, caption, svg text, row)
 
-    def save(self, fig, name, caption):
-        """Writes name.png and name.svg atomically and keeps the SVG for the page."""
+    def save(self, fig, name, caption, row=None):
+        """Writes name.png and name.svg atomically and keeps the SVG for the page; consecutive figures of
+        the same row (not None) sit side by side there."""
         for ext in ("png", "svg"):
             path = os.path.join(self.fig_dir, f"{name}.{ext}")
             buf = io.BytesIO()
@@ -62,7 +63,22 @@ class Report:
         plt.close(fig)
         text = svg.getvalue()
         text = text[text.index("<svg"):]  # drop the XML prolog and doctype: inlined in HTML
-        self.figures.append((name, caption, text))
+        self.figures.append((name, caption, text, row))
+
+    def html(self):
+        """Every figure inlined, each row of figures in one flex box."""
+        out = []
+        for k, (name, caption, svg, row) in enumerate(self.figures):
+            figure = (f'<figure data-figure="{name}">{svg}<figcaption>{html.escape(caption)} '
+                      f'(<a href="figures/{name}.png">PNG</a>, <a href="figures/{name}.svg">SVG</a>)</figcaption></figure>')
+            previous = self.figures[k - 1][3] if k else None
+            following = self.figures[k + 1][3] if k + 1 < len(self.figures) else None
+            if row is not None and row != previous:
+                figure = '<div class="row">' + figure
+            if row is not None and row != following:
+                figure += "</div>"
+            out.append(figure)
+        return "\n".join(out)
 
 
 def write_atomically(path, data):
@@ -112,26 +128,125 @@ def disturbance_steps(report, design):
                 "the disturbance states take the steady-state error to zero; state feedback and the 4-state observer keep one.")
 
 
-def nyquist(report, design):
+def channel_loops(report, design):
+    """Each loop's loop-at-a-time channel responses l_i(jw) (`nyquist`), as a Nyquist plot and beside it a
+    Bode plot; the disturbance-observer loops are left out."""
     for loop in loops_of(design):
         if loop["method"].endswith("-dob"):
             continue
-        fig, ax = plt.subplots(figsize=(5, 5))
-        for ch, curve in enumerate(loop["nyquist"]):
-            re = [p[0] for p in curve]
-            im = [p[1] for p in curve]
-            ax.plot(re, im, label=f"channel {ch + 1}, w > 0")
-            ax.plot(re, [-v for v in im], ls="--", lw=0.8, label=f"channel {ch + 1}, w < 0")
-        ax.plot([-1], [0], "r+", ms=12)
-        ax.set_xlim(-3, 1.5)
-        ax.set_ylim(-2.5, 2.5)
-        ax.set_aspect("equal")
-        ax.set_xlabel("Re l(jw)")
-        ax.set_ylabel("Im l(jw)")
-        ax.set_title(f"Nyquist, loop broken at the plant input: {loop['method']}")
-        ax.legend(fontsize=7)
-        report.save(fig, f"nyquist_{loop['method']}", f"Loop-at-a-time Nyquist plot of {loop['method']} "
-                    "(each channel with the other closed), near the critical point −1 (the paper's figures 14 and 15).")
+        row = f"channel_loops_{loop['method']}"  # the two side by side on the page
+        nyquist(report, loop, row)
+        bode(report, loop, row)
+
+
+def nyquist(report, loop, row=None):
+    fig, ax = plt.subplots(figsize=(5, 5))
+    for ch, curve in enumerate(loop["nyquist"]):
+        re = [p[0] for p in curve]
+        im = [p[1] for p in curve]
+        ax.plot(re, im, label=f"channel {ch + 1}, w > 0")
+        ax.plot(re, [-v for v in im], ls="--", lw=0.8, label=f"channel {ch + 1}, w < 0")
+    ax.plot([-1], [0], "r+", ms=12)
+    ax.set_xlim(-3, 1.5)
+    ax.set_ylim(-2.5, 2.5)
+    ax.set_aspect("equal")
+    ax.set_xlabel("Re l(jw)")
+    ax.set_ylabel("Im l(jw)")
+    ax.set_title(f"Nyquist, loop broken at the plant input: {loop['method']}")
+    ax.legend(fontsize=7)
+    report.save(fig, f"nyquist_{loop['method']}", f"Loop-at-a-time Nyquist plot of {loop['method']} "
+                "(each channel with the other closed), near the critical point −1 (the paper's figures 14 and 15).",
+                row=row)
+
+
+def bode_curves(loop):
+    """Per channel, (magnitude [dB], phase [deg]) of the `nyquist` points on the grid `frequency_rad_s`: the
+    phase unwrapped along the grid, its low-frequency end taken in (−315°, 45°] (−180° for a double
+    integrator, −270° for a triple). A point where l is zero up to rounding (below 1e-12 of the channel's
+    largest |l|, as a discrete loop's zero at z = −1 makes it at the Nyquist frequency) has neither: NaN."""
+    curves = []
+    for curve in loop["nyquist"]:
+        mags = [math.hypot(re, im) for re, im in curve]
+        floor = 1e-12 * max(mags, default=0.0)
+        mag_db = [20.0 * math.log10(a) if a > floor else math.nan for a in mags]
+        phase = [math.degrees(math.atan2(im, re)) if a > floor else math.nan for (re, im), a in zip(curve, mags)]
+        last = None
+        for k, p in enumerate(phase):
+            if math.isnan(p):
+                continue
+            if last is not None:
+                phase[k] -= 360.0 * round((p - last) / 360.0)
+            last = phase[k]
+        first = next((p for p in phase if not math.isnan(p)), 45.0)
+        shift = 360.0 * math.ceil((first - 45.0) / 360.0)
+        curves.append((mag_db, [p - shift for p in phase]))
+    return curves
+
+
+def at_frequency(w, values, wq):
+    """values on the grid w, interpolated linearly in log w at wq (None outside the grid)."""
+    if not w or not (w[0] <= wq <= w[-1]):
+        return None
+    k = max(1, next(i for i, x in enumerate(w) if x >= wq))
+    f = (math.log(wq) - math.log(w[k - 1])) / (math.log(w[k]) - math.log(w[k - 1])) if w[k] > w[k - 1] else 0.0
+    return values[k - 1] + f * (values[k] - values[k - 1])
+
+
+def bode(report, loop, row=None):
+    """The Bode plot of the channels of the Nyquist plot, with the margins of `margins.channels`: the phase
+    margin at the gain crossover (from the nearest odd multiple of −180°) and the upper gain margin at its
+    phase crossover (from 0 dB); the lower gain margin has no frequency in design.json and is in the legend."""
+    w = loop["frequency_rad_s"]
+    fig, (ax_mag, ax_ph) = plt.subplots(2, 1, figsize=(5, 5), sharex=True)
+    margins = {c["channel"]: c for c in loop.get("margins", {}).get("channels", [])}
+    criticals = {-180.0}
+    labelled = set()
+
+    def once(label):  # channels with the same margins: one legend entry
+        if label in labelled:
+            return "_nolegend_"
+        labelled.add(label)
+        return label
+    for ch, (mag_db, phase) in enumerate(bode_curves(loop)):
+        color = f"C{ch}"
+        ax_mag.semilogx(w, mag_db, color=color, label=f"channel {ch + 1}")
+        ax_ph.semilogx(w, phase, color=color, label=f"channel {ch + 1}")
+        m = margins.get(ch)
+        if not m:
+            continue
+        wc, pm = m.get("gain_crossover_rad_s"), m.get("phase_margin_deg")
+        at = at_frequency(w, phase, wc) if wc and pm is not None else None
+        if at is not None:
+            critical = 360.0 * round((at - pm + 180.0) / 360.0) - 180.0
+            criticals.add(critical)
+            for ax in (ax_mag, ax_ph):
+                ax.axvline(wc, color=color, ls=":", lw=0.8)
+            ax_ph.plot([wc, wc], [critical, critical + pm], color=color, lw=2.5, alpha=0.6,
+                       label=once(f"PM {fmt(pm, 3)}° at {fmt(wc, 3)} rad/s"))
+        wp, gm = m.get("phase_crossover_rad_s"), m.get("gain_margin_upper_db")
+        gm_text = f"GM {gain_margin_interval(m)}"
+        if wp and gm is not None and w and w[0] <= wp <= w[-1]:
+            for ax in (ax_mag, ax_ph):
+                ax.axvline(wp, color=color, ls="-.", lw=0.8)
+            ax_mag.plot([wp, wp], [-gm, 0.0], color=color, lw=2.5, alpha=0.6, label=once(f"{gm_text}, upper at {fmt(wp, 3)} rad/s"))
+        else:
+            ax_mag.plot([], [], color=color, lw=2.5, alpha=0.6, label=once(gm_text))
+    ax_mag.axhline(0.0, color="k", lw=0.8)
+    for c in sorted(criticals):
+        ax_ph.axhline(c, color="k", lw=0.8)
+    ax_ph.yaxis.set_major_locator(matplotlib.ticker.MaxNLocator(nbins=6, steps=[1, 1.5, 3, 4.5, 9, 10]))
+    ax_mag.set_ylabel("|l(jw)| [dB]")
+    ax_ph.set_ylabel("arg l(jw) [deg], unwrapped")
+    ax_ph.set_xlabel("w [rad/s]")
+    ax_mag.set_title(f"Bode, loop broken at the plant input: {loop['method']}")
+    ax_mag.legend(fontsize=6)
+    ax_ph.legend(fontsize=6)
+    report.save(fig, f"bode_{loop['method']}", f"Bode plot of the channels of the Nyquist plot of {loop['method']} "
+                "(each channel with the other closed): magnitude and unwrapped phase, the 0 dB and −180° lines, "
+                "the phase margin at the gain crossover (dotted) and the upper gain margin at its phase crossover "
+                "(dash-dotted), from design.json's margins; where l is zero up to rounding (a discrete loop's zero "
+                "at the Nyquist frequency) the curves stop.",
+                row=row)
 
 
 def sigma(report, design):
@@ -161,12 +276,17 @@ def fmt(x, digits=4):
     return f"{x:.{digits}g}"
 
 
+def gain_margin_interval(channel):
+    """A channel's gain margins (`margins.channels[]`) as the interval of gains tolerated, in dB."""
+    lower = channel.get("gain_margin_lower_db")
+    return f"[{fmt(lower, 3) if lower is not None else '−∞'}, {fmt(channel.get('gain_margin_upper_db'), 3)}] dB"
+
+
 def margins_table(design):
     rows = []
     for loop in loops_of(design):
         m = loop["margins"]
-        gm = ", ".join(f"[{fmt(c['gain_margin_lower_db'], 3) if c['gain_margin_lower_db'] is not None else '−∞'}, "
-                       f"{fmt(c['gain_margin_upper_db'], 3)}] dB" for c in m["channels"])
+        gm = ", ".join(gain_margin_interval(c) for c in m["channels"])
         pm = ", ".join(f"{fmt(c['phase_margin_deg'], 3)}°" for c in m["channels"])
         d0, d1 = m["disk_balanced"], m["disk_return_difference"]
         rows.append(f"<tr><td>{html.escape(loop['method'])}</td><td>{loop['domain']}</td><td>{gm}</td><td>{pm}</td>"
@@ -237,6 +357,7 @@ table {{ border-collapse: collapse; margin: 1em 0; font-size: 0.85em; }}
 td, th {{ border: 1px solid #bbb; padding: 0.25em 0.5em; text-align: left; vertical-align: top; }}
 figure {{ margin: 1.5em 0; }} figure svg {{ max-width: 100%; height: auto; }}
 figcaption {{ font-size: 0.85em; color: #444; }}
+.row {{ display: flex; gap: 1.5em; }} .row figure {{ flex: 1 1 0; min-width: 0; }}
 </style></head>
 <body>
 <h1>srpctl report: {title}</h1>
@@ -287,7 +408,7 @@ def main(argv):
     report = Report(out_dir)
     pole_map(report, design)
     disturbance_steps(report, design)
-    nyquist(report, design)
+    channel_loops(report, design)
     sigma(report, design)
     runs = read_csvs(out_dir, metrics)
     simulation_figures(report, runs)
@@ -318,10 +439,7 @@ def main(argv):
     if k:
         summary += "<p>Discrete gain flown K = [" + "; ".join(", ".join(f"{v:.6g}" for v in row) for row in k) + "]</p>"
     tables = modes_table(design) + margins_table(design) + metrics_table(metrics) + campaign_table
-    figures = "\n".join(f'<figure data-figure="{n}">{svg}<figcaption>{html.escape(c)} '
-                        f'(<a href="figures/{n}.png">PNG</a>, <a href="figures/{n}.svg">SVG</a>)</figcaption></figure>'
-                        for n, c, svg in report.figures)
-    page = PAGE.format(title=html.escape(name), summary=summary, tables=tables, figures=figures)
+    page = PAGE.format(title=html.escape(name), summary=summary, tables=tables, figures=report.html())
     write_atomically(os.path.join(out_dir, "report.html"), page)
     print(f"report: {os.path.join(out_dir, 'report.html')} ({len(report.figures)} figures)")
     return 0

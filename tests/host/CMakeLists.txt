@@ -81,3 +81,27 @@ endforeach()
 # and folders named, nothing outside the tree.
 add_test(NAME docs.citations
   COMMAND /usr/bin/python3 "${PROJECT_SOURCE_DIR}/tests/docs/check_citations.py" "${PROJECT_SOURCE_DIR}")
+
+# docs/examples/reproduce_design.m (docs/from-matlab.md): Octave's control package (SLICOT) redoes each
+# declared mission's zero-order hold, LQR gains and closed-loop and observer eigenvalues from its design.json.
+# make test installs Octave (toolchains/install-debian-packages.sh), so a missing octave-cli fails these tests
+# rather than skipping them.
+find_program(OCTAVE_CLI octave-cli)
+if(NOT OCTAVE_CLI)
+  message(WARNING "octave-cli not found: the tests docs.example.reproduce_design.* will fail "
+                  "(toolchains/install-debian-packages.sh installs octave and octave-control)")
+endif()
+get_property(srpctl_missions GLOBAL PROPERTY SRPCTL_MISSIONS)
+foreach(mission IN LISTS srpctl_missions)
+  set(name docs.example.reproduce_design.${mission})
+  get_property(mission_file TARGET srpctl_${mission}_generate PROPERTY SRPCTL_MISSION_FILE)
+  set(design_json "${CMAKE_BINARY_DIR}/srpctl-missions/${mission}/include/srpctl/gains/design.json")
+  if(OCTAVE_CLI)
+    add_test(NAME ${name}
+      COMMAND "${OCTAVE_CLI}" --no-gui --norc "${PROJECT_SOURCE_DIR}/docs/examples/reproduce_design.m" "${design_json}"
+              "${mission_file}")
+  else()
+    add_test(NAME ${name}
+      COMMAND /bin/sh -c "echo 'octave-cli was not found when this build was configured: run toolchains/install-debian-packages.sh (octave, octave-control) and configure again' >&2; exit 1")
+  endif()
+endforeach()

@@ -1,8 +1,11 @@
 #!/usr/bin/python3
 """hostsim report end to end: the paper mission (200 s horizon, the paper's short run) designed, flown by
 every method and reported with the 24 h SRP drift of missions/srp-drift-24h.toml and a small campaign; the page is self-contained (no external reference) and, opened in headless
-Chromium, shows every figure with a size and every table. Usage:
+Chromium, shows every figure with a size and every table. Each Nyquist plot has its Bode plot beside it, drawn
+from the same points (the magnitude 20 log10 |l| and the phase arg l of each, unwrapped) and agreeing with
+design.json's margins at their crossovers. Usage:
     report_test.py GAINGEN HOSTSIM SOURCE_DIR WORKDIR"""
+import math
 import os
 import re
 import shutil
@@ -18,6 +21,53 @@ def check(cond, what):
     if not cond:
         print(f"FAIL: {what}", file=sys.stderr)
         sys.exit(1)
+
+
+def check_bode(page, figures, design_path):
+    """Every Nyquist plot has its Bode plot beside it (the same row of the page), and the Bode curves are the
+    Nyquist points in dB and degrees, consistent with the margins design.json states."""
+    sys.path.insert(0, os.path.join(SOURCE, "hostsim", "report"))
+    import make_report
+    import json
+    with open(design_path) as f:
+        design = json.load(f)
+    loops = [l for l in make_report.loops_of(design) if not l["method"].endswith("-dob")]
+    check(len(loops) >= 3, f"design.json has the Nyquist loops ({len(loops)})")
+    for loop in loops:
+        m = loop["method"]
+        check(f"nyquist_{m}" in figures and f"bode_{m}" in figures, f"Nyquist and Bode figures of {m}")
+        check(figures.index(f"bode_{m}") == figures.index(f"nyquist_{m}") + 1, f"bode_{m} follows nyquist_{m}")
+        check(re.search(rf'<div class="row"><figure data-figure="nyquist_{re.escape(m)}">(?:(?!</div>).)*'
+                        rf'<figure data-figure="bode_{re.escape(m)}">', page, re.S) is not None,
+              f"bode_{m} beside nyquist_{m} in one row")
+        w = loop["frequency_rad_s"]
+        curves = make_report.bode_curves(loop)
+        check(len(curves) == len(loop["nyquist"]), f"{m}: one Bode curve per channel")
+        for ch, ((mag_db, phase), points) in enumerate(zip(curves, loop["nyquist"])):
+            check(len(mag_db) == len(phase) == len(points) == len(w), f"{m} channel {ch}: the grid's length")
+            shown = [k for k in range(len(w)) if not math.isnan(mag_db[k])]
+            check(len(shown) >= len(w) - 1, f"{m} channel {ch}: at most the Nyquist frequency's point left out")
+            for k in shown:
+                re_, im = points[k]
+                # The identity: the Bode magnitude is 20 log10 |l| of the Nyquist point, its phase arg l.
+                check(abs(mag_db[k] - 20.0 * math.log10(math.hypot(re_, im))) <= 1e-9,
+                      f"{m} channel {ch}: magnitude at w = {w[k]:.4g} is 20 log10 |l|")
+                turns = (phase[k] - math.degrees(math.atan2(im, re_))) / 360.0
+                check(abs(turns - round(turns)) <= 1e-9, f"{m} channel {ch}: phase at w = {w[k]:.4g} is arg l")
+            check(all(abs(phase[b] - phase[a]) < 180.0 for a, b in zip(shown, shown[1:])),
+                  f"{m} channel {ch}: phase unwrapped")
+            c = loop["margins"]["channels"][ch]
+            wc, pm = c["gain_crossover_rad_s"], c["phase_margin_deg"]
+            check(wc is not None and pm is not None, f"{m} channel {ch}: a gain crossover")
+            at_db = make_report.at_frequency(w, mag_db, wc)
+            check(at_db is not None and abs(at_db) < 0.5, f"{m} channel {ch}: 0 dB at the gain crossover ({at_db})")
+            turns = (make_report.at_frequency(w, phase, wc) - pm + 180.0) / 360.0
+            check(abs(turns - round(turns)) * 360.0 < 2.0,
+                  f"{m} channel {ch}: the phase at the gain crossover is the phase margin above -180 + k 360")
+            wp, gm = c["phase_crossover_rad_s"], c["gain_margin_upper_db"]
+            if wp is not None and gm is not None and w[0] <= wp <= w[-1]:
+                at_db = make_report.at_frequency(w, mag_db, wp)
+                check(abs(at_db + gm) < 0.5, f"{m} channel {ch}: -GM ({-gm:.4g} dB) at the phase crossover ({at_db})")
 
 
 def main():
@@ -44,14 +94,17 @@ def main():
     with open(page_path) as f:
         page = f.read()
     figures = re.findall(r'<figure data-figure="([^"]+)">', page)
-    # Design figures (poles, disturbance step, three Nyquist, sigma), run figures (trajectory, error,
-    # estimation error, commands) and the paper's figure 1 (24 h of SRP drift).
-    for name in ("pole_map", "disturbance_step", "nyquist_lqr-continuous", "nyquist_observer-lqr", "sigma",
+    # Design figures (poles, disturbance step, three Nyquist and their Bode plots, sigma), run figures
+    # (trajectory, error, estimation error, commands) and the paper's figure 1 (24 h of SRP drift).
+    for name in ("pole_map", "disturbance_step", "nyquist_lqr-continuous", "nyquist_lqr", "nyquist_observer-lqr",
+                 "bode_lqr-continuous", "bode_lqr", "bode_observer-lqr", "sigma",
                  "trajectory", "position_error", "estimation_error", "control_inputs", "srp_drift_24h", "orbital_plane",
                  "states_observer-lqr", "montecarlo_dispersion"):
         check(name in figures, f"figure {name} in the page")
         for ext in ("png", "svg"):
             check(os.path.getsize(os.path.join(out, "figures", f"{name}.{ext}")) > 1000, f"{name}.{ext} written")
+            check(f'href="figures/{name}.{ext}"' in page, f"report.html links figures/{name}.{ext}")
+    check_bode(page, figures, os.path.join(out, "gains", "design.json"))
     for heading in ("Closed-loop eigenvalues", "Stability margins", "Metrics", "Monte Carlo campaign"):
         check(heading in page, f"table '{heading}' in the page")
     for method in ("open-loop", "lqr", "observer-lqr", "observer-lqr-dob", "hinf"):
