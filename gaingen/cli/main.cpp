@@ -2,6 +2,7 @@
 //   gaingen design MISSION.toml --out DIR [--stem S] [--quiet]   writes DIR/S.hpp, S.h, S.cpp (S = gains) and
 //                                                   DIR/design.json
 //   gaingen check MISSION.toml              validates and prints the analysis, writes nothing
+//   gaingen init [--template T] [--force] FILE   writes a commented mission file to start from (init.hpp)
 //   gaingen --version                       prints "gaingen X.Y.Z" (srpctl/version.hpp)
 // Exit status (srpctl/mission/exit_status.hpp): 0 success, 2 bad input, 3 infeasible design, 1 anything else.
 // Nothing is written unless everything succeeded; each file is written to a temporary and renamed.
@@ -24,6 +25,7 @@
 #include <cstdlib>
 #endif
 
+#include "init.hpp"
 #include "srpctl/control/errors.hpp"
 #include "srpctl/gaingen/design.hpp"
 #include "srpctl/gaingen/emit.hpp"
@@ -202,6 +204,18 @@ int main(int argc, char** argv) {
   design->add_flag("--quiet", quiet, "print nothing but errors");
   CLI::App* check = app.add_subcommand("check", "validate the mission and print the analysis; writes nothing");
   check->add_option("mission", mission_file, "mission file (TOML)")->required();
+  std::string init_template(gg::cli::kDefaultTemplate);
+  bool force = false;
+  CLI::App* init = app.add_subcommand(
+      "init", "write a commented, valid mission file to start from (docs/mission-format.md, \"Starting a mission\")");
+  init->add_option("file", mission_file, "the mission file to write (TOML); its stem becomes [mission] name")
+      ->required();
+  init->add_option("--template", init_template,
+                   "the mission to start from: paper (the paper's scenario), leo (a CubeSat in low Earth orbit), "
+                   "geo (a geostationary satellite keeping its slot), explicit (a plant given as matrices)")
+      ->check(CLI::IsMember(gg::cli::template_names()))
+      ->capture_default_str();
+  init->add_flag("--force", force, "replace the file if it exists");
 
   try {
     app.parse(argc, argv);
@@ -210,6 +224,7 @@ int main(int argc, char** argv) {
     return ms::exit_code(status == 0 ? ms::ExitStatus::ok : ms::ExitStatus::bad_input);
   }
 
+  if (*init) return gg::cli::init_command(init_template, mission_file, force, std::cout, std::cerr);
 #if defined(__GLIBC__)
   populate_heap(std::size_t{1} << 20);  // a paper H-infinity design peaks at 0.65 MB of heap (valgrind massif)
 #endif

@@ -18,6 +18,7 @@ add_library(srpctl_mission
   src/sections/montecarlo.cpp
   src/load_mission.cpp
   src/plant.cpp
+  src/orbital_elements.cpp
   src/atomic_file.cpp
   src/toml_implementation.cpp)
 add_library(srpctl::mission ALIAS srpctl_mission)

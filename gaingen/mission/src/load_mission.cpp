@@ -80,8 +80,8 @@ Mission parse_mission(std::string_view toml_text, const std::filesystem::path& f
   m.observer = read_observer_section(toml, m.dimensions);
   m.kalman = read_kalman_section(toml, m.dimensions, m.observer);
   m.srp = read_srp_section(toml, m.plant, m.dimensions);
-  m.guidance = read_guidance_section(toml, m.plant);
-  m.scenario = read_scenario_section(toml, m.plant, m.dimensions, m.guidance, m.controller);
+  m.guidance = read_guidance_section(toml, m.mission, m.plant);
+  m.scenario = read_scenario_section(toml, m.mission, m.plant, m.dimensions, m.guidance, m.controller);
   m.sensors = read_sensors_section(toml, m.dimensions);
   m.actuators = read_actuators_section(toml, m.dimensions);
   m.firmware = read_firmware_section(toml, m.plant, m.dimensions, m.observer);

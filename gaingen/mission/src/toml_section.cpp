@@ -51,18 +51,28 @@ std::string type_name(const toml::node& node) {
 
 Section::Section(const TomlDocument& document, std::string name, std::initializer_list<std::string_view> allowed_keys)
     : file_(document.file), name_(std::move(name)) {
-  const toml::node* node = document.root.get(name_);
+  adopt(document.root.get(name_), allowed_keys, "a table [" + name_ + "]");
+}
+
+Section::Section(const Section& parent, std::string_view key, std::initializer_list<std::string_view> allowed_keys,
+                 const std::string& expected)
+    : file_(parent.file_), name_(parent.qualified(key)) {
+  adopt(parent.get(key), allowed_keys, expected);
+}
+
+void Section::adopt(const toml::node* node, std::initializer_list<std::string_view> allowed_keys,
+                    const std::string& expected) {
   if (node == nullptr) return;
   table_ = node->as_table();
   if (table_ == nullptr) {
-    throw InputError(file_, position_of(*node), name_, "is " + type_name(*node) + "; expected a table [" + name_ + "]");
+    throw InputError(file_, position_of(*node), name_, "is " + type_name(*node) + "; expected " + expected);
   }
   for (auto&& [key, value] : *table_) {
     if (std::find(allowed_keys.begin(), allowed_keys.end(), key.str()) == allowed_keys.end()) {
-      std::string expected;
-      for (std::string_view allowed : allowed_keys) expected += (expected.empty() ? "" : ", ") + std::string(allowed);
+      std::string listed;
+      for (std::string_view allowed : allowed_keys) listed += (listed.empty() ? "" : ", ") + std::string(allowed);
       throw InputError(file_, position_of(key.source()), qualified(key.str()),
-                       "unknown key; expected one of: " + expected);
+                       "unknown key; expected one of: " + listed);
     }
   }
 }

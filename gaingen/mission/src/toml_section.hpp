@@ -52,6 +52,10 @@ class Section {
  public:
   // Throws when the table is there but is no table, or has a key outside `allowed_keys`.
   Section(const TomlDocument& document, std::string name, std::initializer_list<std::string_view> allowed_keys);
+  // The table at `parent`'s `key` (`[scenario.meco_elements]` or an inline `meco_elements = {...}`), named
+  // parent.key in messages; throws the same way, saying it expected `expected` ("a table of ...").
+  Section(const Section& parent, std::string_view key, std::initializer_list<std::string_view> allowed_keys,
+          const std::string& expected);
 
   bool present() const { return table_ != nullptr; }
   const std::string& name() const { return name_; }
@@ -102,6 +106,8 @@ class Section {
  private:
   // A finite number at `node` (`which`: the entry, "" for the value itself, else e.g. "entry 2 ").
   double number_at(std::string_view key, const toml::node& node, const std::string& which) const;
+  // Takes `node` as this section's table (nothing when null), or throws: no table, or an unknown key.
+  void adopt(const toml::node* node, std::initializer_list<std::string_view> allowed_keys, const std::string& expected);
 
   const std::filesystem::path& file_;
   std::string name_;

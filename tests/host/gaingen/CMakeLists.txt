@@ -19,6 +19,15 @@ foreach(case reproducible hinf version)
             -P "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.cmake")
 endforeach()
 
+# gaingen init: each template checked and designed, the header and the name, refusals (init_test.cmake).
+foreach(case template-paper template-leo template-geo template-explicit default paper-diff names exists force
+             unknown-template)
+  add_test(NAME gaingen.cli.init.${case}
+    COMMAND "${CMAKE_COMMAND}" "-DGAINGEN=$<TARGET_FILE:gaingen>" "-DMISSIONS=${PROJECT_SOURCE_DIR}/missions"
+            "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-init-${case}" "-DVERSION=${PROJECT_VERSION}" -DCASE=${case}
+            -P "${CMAKE_CURRENT_SOURCE_DIR}/init_test.cmake")
+endforeach()
+
 # issue 3's "Bad input (a test for each)", one process run each (cli_errors_test.cmake).
 foreach(case missing-file unreadable-file file-of-100-MB not-toml unknown-key wrong-type zero-sample-time
              negative-sample-time zero-mass negative-mass zero-area negative-area non-square-A mismatched-dimensions

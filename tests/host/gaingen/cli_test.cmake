@@ -6,11 +6,7 @@
 #   cmake -DGAINGEN=... -DMISSION=... -DWORK=dir -DVERSION=x.y.z -DCASE=... -P cli_test.cmake
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
-function(run_gaingen out_var status_var)
-  execute_process(COMMAND "${GAINGEN}" ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  set(${out_var} "${out}${err}" PARENT_SCOPE)
-  set(${status_var} "${status}" PARENT_SCOPE)
-endfunction()
+include("${CMAKE_CURRENT_LIST_DIR}/run_gaingen.cmake")
 function(require_nothing_written dir)
   if(EXISTS "${dir}")
     file(GLOB left "${dir}/*")

@@ -56,6 +56,34 @@ struct Edit {
   std::string from, to;
 };
 
+// An inline table of orbital elements (scenario.meco_elements, guidance.target_elements) valid for the planar
+// minimal mission, with `changes` applied: {key, value} sets a key (adds it when it is no element), {key, ""}
+// removes it.
+std::string elements(const std::vector<std::pair<std::string, std::string>>& changes = {}) {
+  std::vector<std::pair<std::string, std::string>> table = {{"a", "7.0e6"},  {"e", "0.1"},     {"i", "0.0"},
+                                                            {"raan", "0.0"}, {"argp", "30.0"}, {"nu", "45.0"}};
+  for (const auto& [key, value] : changes) {
+    bool found = false;
+    for (auto& entry : table) {
+      if (entry.first == key) {
+        entry.second = value;
+        found = true;
+      }
+    }
+    if (!found) table.emplace_back(key, value);
+  }
+  std::string text;
+  for (const auto& [key, value] : table) {
+    if (!value.empty()) text += (text.empty() ? "{ " : ", ") + key + " = " + value;
+  }
+  return text + " }";
+}
+const std::string kMecoPosition = "meco_position = [7.0e6, 0.0]";
+// The minimal mission's MECO position replaced by elements.
+Edit meco_elements(const std::vector<std::pair<std::string, std::string>>& changes = {}) {
+  return {kMecoPosition, "meco_elements = " + elements(changes)};
+}
+
 struct ErrorCase {
   std::string description;
   std::string base;
@@ -460,6 +488,128 @@ const std::vector<ErrorCase>& error_cases() {
        {{"time_of_flight = 3000.0", "time_of_flight = 3000.0\nrevolutions = -1"}},
        found_after("revolutions = "),
        "guidance.revolutions"},
+
+      // ---- orbital elements (scenario.meco_elements, guidance.target_elements) ----
+      {"MECO elements together with the MECO position are rejected, naming both",
+       M,
+       {{kMecoPosition, kMecoPosition + "\nmeco_elements = " + elements()}},
+       found_at("{ a = "),
+       "scenario.meco_elements",
+       {"is given together with scenario.meco_position", "meco_position [m] (with meco_velocity [m/s]) or"}},
+      {"MECO elements together with the MECO velocity are rejected, naming both",
+       M,
+       {{kMecoPosition, "meco_velocity = [0.0, 7.5e3]\nmeco_elements = " + elements()}},
+       found_at("{ a = "),
+       "scenario.meco_elements",
+       {"is given together with scenario.meco_velocity"}},
+      {"target elements together with the target position are rejected, naming both",
+       M,
+       {{"target_position = [-7.0e6, 1.0e6]", "target_position = [-7.0e6, 1.0e6]\ntarget_elements = " + elements()}},
+       found_at("{ a = "),
+       "guidance.target_elements",
+       {"is given together with guidance.target_position"}},
+      {"neither the MECO position nor its elements is rejected at the [scenario] header",
+       M,
+       {{kMecoPosition + "\n", ""}},
+       found_at("[scenario]"),
+       "scenario.meco_position",
+       {"missing", "or meco_elements"}},
+      {"an eccentricity of 1 (a parabola) is rejected",
+       M,
+       {meco_elements({{"e", "1.0"}})},
+       found_after(", e = "),
+       "scenario.meco_elements.e",
+       {"is 1; expected an eccentricity [-] in [0, 1)", "parabola"}},
+      {"a hyperbolic eccentricity is rejected",
+       M,
+       {meco_elements({{"e", "1.5"}})},
+       found_after(", e = "),
+       "scenario.meco_elements.e",
+       {"hyperbola"}},
+      {"a negative eccentricity is rejected",
+       M,
+       {meco_elements({{"e", "-0.1"}})},
+       found_after(", e = "),
+       "scenario.meco_elements.e",
+       {"is -0.1; expected an eccentricity [-] in [0, 1)"}},
+      {"a zero semi-major axis is rejected",
+       M,
+       {meco_elements({{"a", "0.0"}})},
+       found_after("{ a = "),
+       "scenario.meco_elements.a",
+       {"is 0; expected a semi-major axis [m] (an ellipse or a circle) > 0"}},
+      {"a negative semi-major axis of the target's orbit is rejected",
+       M,
+       {{"target_position = [-7.0e6, 1.0e6]", "target_elements = " + elements({{"a", "-7.0e6"}})}},
+       found_after("{ a = "),
+       "guidance.target_elements.a",
+       {"> 0"}},
+      {"a true anomaly of nan is rejected",
+       M,
+       {meco_elements({{"nu", "nan"}})},
+       found_after("nu = "),
+       "scenario.meco_elements.nu",
+       {"expected a finite number"}},
+      {"an infinite node angle is rejected",
+       M,
+       {{"target_position = [-7.0e6, 1.0e6]", "target_elements = " + elements({{"raan", "-inf"}})}},
+       found_after("raan = "),
+       "guidance.target_elements.raan",
+       {"expected a finite number"}},
+      {"an inclination above 180 degrees is rejected",
+       M,
+       {meco_elements({{"i", "190.0"}})},
+       found_after(", i = "),
+       "scenario.meco_elements.i",
+       {"expected an inclination [deg] in [0, 180]"}},
+      {"an argument of periapsis beyond one turn is rejected",
+       M,
+       {meco_elements({{"argp", "400.0"}})},
+       found_after("argp = "),
+       "scenario.meco_elements.argp",
+       {"within one turn in [-360, 360]"}},
+      {"an inclined orbit for a planar plant is rejected",
+       M,
+       {meco_elements({{"i", "30.0"}})},
+       found_after(", i = "),
+       "scenario.meco_elements.i",
+       {"plant.dimension = 2", "expected 0", "or 180"}},
+      {"a node angle for a planar plant is rejected",
+       M,
+       {meco_elements({{"raan", "10.0"}})},
+       found_after("raan = "),
+       "scenario.meco_elements.raan",
+       {"has no node; expected 0"}},
+      {"a missing element is rejected at the elements table",
+       M,
+       {meco_elements({{"nu", ""}})},
+       found_at("{ a = "),
+       "scenario.meco_elements.nu",
+       {"missing; expected the true anomaly nu [deg]"}},
+      {"an unknown element is rejected with the valid ones",
+       M,
+       {meco_elements({{"ecc", "0.1"}})},
+       found_at("ecc"),
+       "scenario.meco_elements.ecc",
+       {"unknown key; expected one of: a, e, i, raan, argp, nu"}},
+      {"elements that are not a table are rejected",
+       M,
+       {{kMecoPosition, "meco_elements = [7.0e6, 0.1, 0.0, 0.0, 30.0, 45.0]"}},
+       found_at("[7.0e6, 0.1"),
+       "scenario.meco_elements",
+       {"is an array; expected a table of the orbital elements a [m], e [-], i, raan, argp, nu [deg]"}},
+      {"elements whose state overflows are rejected at the semi-major axis",
+       M,
+       {meco_elements({{"a", "1e308"}, {"e", "0.9"}, {"nu", "180.0"}})},
+       found_after("{ a = "),
+       "scenario.meco_elements.a",
+       {"the state overflows"}},
+      {"MECO elements with an explicit plant are rejected",
+       kExplicit,
+       {{"horizon = 10.0", "horizon = 10.0\nmeco_elements = " + elements()}},
+       found_at("{ a = "),
+       "scenario.meco_elements",
+       {"is for physical plants"}},
   };
   return cases;
 }

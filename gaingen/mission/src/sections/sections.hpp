@@ -30,10 +30,13 @@ std::optional<KalmanSection> read_kalman_section(const TomlDocument& toml, const
 std::optional<SrpSection> read_srp_section(const TomlDocument& toml, const PlantSection& plant,
                                            const PlantDimensions& dims);
 
-// Present iff the plant is physical.
-std::optional<GuidanceSection> read_guidance_section(const TomlDocument& toml, const PlantSection& plant);
-// `guidance` is present for a physical plant (its time of flight is the default horizon).
-ScenarioSection read_scenario_section(const TomlDocument& toml, const PlantSection& plant, const PlantDimensions& dims,
+// Present iff the plant is physical. mission.mu converts target_elements (orbital_elements.hpp).
+std::optional<GuidanceSection> read_guidance_section(const TomlDocument& toml, const MissionSection& mission,
+                                                     const PlantSection& plant);
+// `guidance` is present for a physical plant (its time of flight is the default horizon); mission.mu converts
+// meco_elements.
+ScenarioSection read_scenario_section(const TomlDocument& toml, const MissionSection& mission,
+                                      const PlantSection& plant, const PlantDimensions& dims,
                                       const std::optional<GuidanceSection>& guidance,
                                       const ControllerSection& controller);
 

@@ -1,5 +1,6 @@
 // A mission file, loaded and validated: every section of docs/mission-format.md as plain data in SI units
-// (m, s, m/s, m/s^2, kg, m^2, W/m^2, rad). The contract keys are docs/design.md 2.2.
+// (m, s, m/s, m/s^2, kg, m^2, W/m^2, rad; orbital elements, given in degrees, are converted to Cartesian
+// states). The contract keys are docs/design.md 2.2.
 //
 // Every key is checked when the file is loaded: an unknown key, a wrong type, a value out of range, NaN or
 // infinity, matrices of the wrong shape, Q not symmetric positive semidefinite, R not symmetric positive
@@ -95,7 +96,7 @@ struct SrpSection {
 };
 
 struct GuidanceSection {
-  Eigen::VectorXd target_position_m;  // end of the Lambert arc, inertial frame
+  Eigen::VectorXd target_position_m;  // end of the Lambert arc, inertial frame (or from target_elements)
   double time_of_flight_s = 0.0;
   int revolutions = 0;
   bool retrograde = false;
@@ -104,6 +105,7 @@ struct GuidanceSection {
 
 struct ScenarioSection {
   // Physical plants: state at MECO; the linearization point of the plant and the start of the Lambert arc.
+  // Given as meco_position (and meco_velocity), or as meco_elements, which sets both (orbital_elements.hpp).
   Eigen::VectorXd meco_position_m;
   std::optional<Eigen::VectorXd> meco_velocity_m_s;  // absent: exactly the Lambert arc's initial velocity
   Eigen::VectorXd injection_position_error_m;        // added to the MECO state (default zero)
