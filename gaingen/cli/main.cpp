@@ -2,6 +2,7 @@
 //   gaingen design MISSION.toml --out DIR [--stem S] [--quiet]   writes DIR/S.hpp, S.h, S.cpp (S = gains) and
 //                                                   DIR/design.json
 //   gaingen check MISSION.toml              validates and prints the analysis, writes nothing
+//   (design and check: --set KEY=VALUE, repeatable, overrides a key of the mission; docs/mission-format.md)
 //   gaingen init [--template T] [--force] FILE   writes a commented mission file to start from (init.hpp)
 //   gaingen --version                       prints "gaingen X.Y.Z" (srpctl/version.hpp)
 // Exit status (srpctl/mission/exit_status.hpp): 0 success, 2 bad input, 3 infeasible design, 1 anything else.
@@ -15,6 +16,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <utility>
+#include <vector>
 
 #if defined(__GLIBC__)
 #include <malloc.h>
@@ -55,9 +57,9 @@ class LocatedInfeasible : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-Result run_design(const std::string& file) {
+Result run_design(const std::string& file, const std::vector<std::string>& overrides) {
   const std::string bytes = ms::read_mission_file(file);
-  Result r{ms::parse_mission(bytes, file), {}, std::nullopt, gg::sha256_hex(bytes)};
+  Result r{ms::parse_mission(bytes, file, overrides), {}, std::nullopt, gg::sha256_hex(bytes)};
   try {
     r.design = gg::design(r.mission);
     for (const ms::Arithmetic a : r.mission.firmware.arithmetics) {
@@ -84,12 +86,13 @@ std::string eigen_line(const gg::ComplexList& zs, double sample_time_s) {
   return out.str();
 }
 
-void print_summary(const Result& r, std::ostream& out) {
+void print_summary(const Result& r, const std::vector<std::string>& overrides, std::ostream& out) {
   const gg::Design& d = r.design;
   const Eigen::IOFormat fmt(Eigen::StreamPrecision, 0, ", ", "\n      ", "[", "]");
   out.precision(10);
-  out << "mission " << r.mission.mission.name << " (sha256 " << r.sha256 << ")\n"
-      << "  plant " << ms::to_string(r.mission.plant.model) << ": " << d.plant.A.rows() << " states, "
+  out << "mission " << r.mission.mission.name << " (sha256 " << r.sha256 << ")\n";
+  for (const std::string& o : overrides) out << "  --set " << o << "\n";
+  out << "  plant " << ms::to_string(r.mission.plant.model) << ": " << d.plant.A.rows() << " states, "
       << d.plant.B.cols() << " inputs, " << d.plant.C.rows() << " outputs, sample time " << d.sample_time_s << " s\n"
       << "  rank: controllability " << d.rank.controllability << "/" << d.rank.states << ", observability "
       << d.rank.observability << "/" << d.rank.states << ", with disturbance states " << d.rank.augmented_observability
@@ -177,6 +180,10 @@ int main(int argc, char** argv) {
   std::string stem = "gains";
   std::string id;
   bool quiet = false;
+  std::vector<std::string> overrides;
+  const std::string set_help =
+      "override one key of the mission: KEY a dotted path (controller.sample_time), VALUE a TOML value; "
+      "repeatable, applied in order (docs/mission-format.md, \"Overriding keys\")";
 
   CLI::App* design = app.add_subcommand(
       "design",
@@ -202,8 +209,10 @@ int main(int argc, char** argv) {
         return ok ? std::string() : "expected a C identifier: letters, digits and '_', not starting with a digit";
       });
   design->add_flag("--quiet", quiet, "print nothing but errors");
+  design->add_option("--set", overrides, set_help)->type_name("KEY=VALUE")->take_all()->allow_extra_args(false);
   CLI::App* check = app.add_subcommand("check", "validate the mission and print the analysis; writes nothing");
   check->add_option("mission", mission_file, "mission file (TOML)")->required();
+  check->add_option("--set", overrides, set_help)->type_name("KEY=VALUE")->take_all()->allow_extra_args(false);
   std::string init_template(gg::cli::kDefaultTemplate);
   bool force = false;
   CLI::App* init = app.add_subcommand(
@@ -229,11 +238,12 @@ int main(int argc, char** argv) {
   populate_heap(std::size_t{1} << 20);  // a paper H-infinity design peaks at 0.65 MB of heap (valgrind massif)
 #endif
   if (*check) {
-    return guarded(mission_file, [&] { print_summary(run_design(mission_file), std::cout); });
+    return guarded(mission_file, [&] { print_summary(run_design(mission_file, overrides), overrides, std::cout); });
   }
   return guarded(mission_file, [&] {
-    const Result r = run_design(mission_file);
+    const Result r = run_design(mission_file, overrides);
     gg::EmitInput in{r.mission, r.design, r.quantized, mission_file, r.sha256};
+    in.mission_overrides = overrides;
     in.stem = stem;
     in.identifier = id;
     gg::GeneratedFiles generated = gg::emit_all(in);
@@ -245,6 +255,6 @@ int main(int argc, char** argv) {
     files.emplace_back(stem + ".cpp", std::move(generated.c_source));
     files.emplace_back("design.json", ms::OutputFile::Produce(std::move(generated.json)));
     ms::write_files_atomically(out_dir, files);
-    if (!quiet) print_summary(r, std::cout);
+    if (!quiet) print_summary(r, overrides, std::cout);
   });
 }

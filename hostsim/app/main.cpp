@@ -138,9 +138,22 @@ struct RunOptions {
   std::string sensor_faults;                        // --sensor-faults (empty: none)
   std::string every = "1";                          // --every N (parsed here: "" and "x" are bad input too)
   bool golden = false;
-  std::string firmware;       // --firmware: a module built in the user's project (srpctl_<name>_sil)
-  std::string firmware_name;  // --firmware-name: its srpctl_add_mission NAME
+  std::string firmware;                // --firmware: a module built in the user's project (srpctl_<name>_sil)
+  std::string firmware_name;           // --firmware-name: its srpctl_add_mission NAME
+  std::vector<std::string> overrides;  // --set KEY=VALUE, in order (ms::parse_mission)
 };
+
+constexpr const char* kSetHelp =
+    "override one key of the mission: KEY a dotted path (controller.sample_time), VALUE a TOML value; "
+    "repeatable, applied in order (docs/mission-format.md, \"Overriding keys\")";
+
+// The mission's SHA-256 as recorded: of the file's bytes, or with --set, of those bytes followed by one line
+// "# --set KEY=VALUE" per override, so that an overridden mission is never labelled as the file's.
+std::string mission_sha256(const std::string& bytes, const std::vector<std::string>& overrides) {
+  std::string text = bytes;
+  for (const std::string& o : overrides) text += "\n# --set " + o;
+  return srpctl::gaingen::sha256_hex(text);
+}
 
 // Compiling the firmware step is worth saying (it takes a second or two, once per design): where, and how long.
 srpctl::hostsim::ModuleOptions module_options(const std::string& firmware, const std::string& firmware_name) {
@@ -194,8 +207,8 @@ int run(const RunOptions& o) {
   const bool progress_shown = isatty(STDERR_FILENO) == 1;
   try {
     const std::string bytes = ms::read_mission_file(o.mission_file);
-    const ms::Mission mission = ms::parse_mission(bytes, o.mission_file);
-    const std::string sha = srpctl::gaingen::sha256_hex(bytes);
+    const ms::Mission mission = ms::parse_mission(bytes, o.mission_file, o.overrides);
+    const std::string sha = mission_sha256(bytes, o.overrides);
     if (own) methods = {hs::own_method(mission)};
     if (arith == ms::Arithmetic::q31 &&
         std::find(mission.firmware.arithmetics.begin(), mission.firmware.arithmetics.end(), ms::Arithmetic::q31) ==
@@ -278,10 +291,12 @@ int run(const RunOptions& o) {
                               " --method " + hs::to_string(r.method) + " --arith " + std::string(ms::to_string(arith));
         if (o.steps != hs::kWholeHorizon) command += " --steps " + std::to_string(o.steps);
         if (!o.sensor_faults.empty()) command += " --sensor-faults " + o.sensor_faults;
+        for (const std::string& set : o.overrides) command += " --set '" + set + "'";
         hs::GoldenTrace g = hs::golden_trace(
             r, {"golden trace: " + command,
-                "mission " + mission.mission.name + ", file sha256 " + sha + ", " +
-                    std::to_string(scenario.samples + 1) + " steps of " + sample_time + " s, tables " + r.gains_source,
+                "mission " + mission.mission.name + (o.overrides.empty() ? ", file sha256 " : ", overridden sha256 ") +
+                    sha + ", " + std::to_string(scenario.samples + 1) + " steps of " + sample_time + " s, tables " +
+                    r.gains_source,
                 "replayed by: replay_<mission> TRACE " + std::string(ms::to_string(arith)) + " (prints " + stem +
                     ".expected)"});
         files.emplace_back(stem + ".trace", std::move(g.trace));
@@ -320,6 +335,7 @@ struct MonteCarloOptions {
   std::optional<double> diverged_above_m;
   HilLinkCli link;  // --hil TARGET and the link's options; target empty: the firmware linked in (SIL)
   std::string firmware, firmware_name;  // as RunOptions
+  std::vector<std::string> overrides;   // as RunOptions
 };
 
 // "K/M" with 0 <= K < M; throws BadInput.
@@ -364,9 +380,9 @@ int montecarlo(const MonteCarloOptions& o) {
     if (!parsed_arith) throw BadInput("--arith: " + ms::unknown_keyword<ms::Arithmetic>(o.arith));
     const ms::Arithmetic arith = *parsed_arith;
     const std::string bytes = ms::read_mission_file(o.mission_file);
-    const ms::Mission mission = ms::parse_mission(bytes, o.mission_file);
+    const ms::Mission mission = ms::parse_mission(bytes, o.mission_file, o.overrides);
     hs::CampaignOptions co;
-    co.campaign.mission_sha256 = srpctl::gaingen::sha256_hex(bytes);
+    co.campaign.mission_sha256 = mission_sha256(bytes, o.overrides);
     co.campaign.seed = seed;
     co.campaign.runs = o.runs;
     co.campaign.arithmetic = arith;
@@ -536,6 +552,10 @@ int main(int argc, char** argv) {
       "of compiling its generated tables");
   run_cmd->add_option("--firmware-name", run_options.firmware_name,
                       "the NAME the firmware was declared with (default: the mission name as an identifier)");
+  run_cmd->add_option("--set", run_options.overrides, kSetHelp)
+      ->type_name("KEY=VALUE")
+      ->take_all()
+      ->allow_extra_args(false);
   HilCliOptions hil_options;
   CLI::App* hil_cmd = app.add_subcommand(
       "hil",
@@ -579,6 +599,7 @@ int main(int argc, char** argv) {
   add_link_options(*mc_cmd, mc.link, "--hil");
   mc_cmd->add_option("--firmware", mc.firmware, "fly this build of the mission's firmware (as hostsim run --firmware)");
   mc_cmd->add_option("--firmware-name", mc.firmware_name, "the NAME the firmware was declared with");
+  mc_cmd->add_option("--set", mc.overrides, kSetHelp)->type_name("KEY=VALUE")->take_all()->allow_extra_args(false);
   std::vector<std::string> merge_dirs;
   std::string merge_out;
   CLI::App* merge_cmd =

@@ -207,6 +207,12 @@ void emit_json(const EmitInput& in, const std::string& tables_sha, const std::fu
   text(w, "name", in.mission.mission.name);
   text(w, "file", in.mission_file_name);
   text(w, "sha256", in.mission_sha256);
+  if (!in.mission_overrides.empty()) {
+    w.key("overrides");
+    w.begin_array();
+    for (const std::string& o : in.mission_overrides) w.string(o);
+    w.end_array();
+  }
   w.end_object();
   w.key("observer");
   observer(w, in);

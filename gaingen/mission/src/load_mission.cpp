@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <fstream>
 #include <iterator>
+#include <string>
 #include <system_error>
+#include <vector>
 
 #include "sections/sections.hpp"
 #include "srpctl/mission/input_error.hpp"
@@ -50,7 +52,91 @@ std::string read_mission_file(const std::filesystem::path& file) {
   return bytes;
 }
 
+namespace {
+
+struct Override {
+  std::string key;  // dotted, as given
+  std::vector<std::string> path;
+  toml::table document;  // the one-line document KEY=VALUE
+};
+
+Override parse_override(const std::string& argument) {
+  const std::filesystem::path where = "--set '" + argument + "'";
+  const auto fail = [&](std::uint32_t column, const std::string& reason) {
+    throw InputError(where, SourcePosition{1, column}, "<--set>", reason);
+  };
+  const std::size_t equals = argument.find('=');
+  if (equals == std::string::npos) fail(1, "no '='; expected KEY=VALUE, e.g. controller.sample_time=0.05");
+  Override o;
+  const std::size_t first = argument.find_first_not_of(" \t");
+  const std::size_t last = argument.find_last_not_of(" \t", equals == 0 ? 0 : equals - 1);
+  if (first >= equals || last == std::string::npos) fail(1, "empty KEY; expected KEY=VALUE");
+  o.key = argument.substr(first, last + 1 - first);
+  static constexpr std::string_view kBare = "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-";
+  for (std::size_t begin = 0;;) {
+    const std::size_t dot = o.key.find('.', begin);
+    const std::string part = o.key.substr(begin, dot == std::string::npos ? std::string::npos : dot - begin);
+    if (part.empty() || part.find_first_not_of(kBare) != std::string::npos) {
+      fail(static_cast<std::uint32_t>(first + begin + 1),
+           "KEY '" + o.key + "' is not a dotted path of bare keys; expected e.g. controller.sample_time");
+    }
+    o.path.push_back(part);
+    if (dot == std::string::npos) break;
+    begin = dot + 1;
+  }
+  if (argument.find_first_not_of(" \t", equals + 1) == std::string::npos)
+    fail(static_cast<std::uint32_t>(equals + 2), "empty VALUE; expected a TOML value");
+  try {
+    o.document = toml::parse(argument, "<--set " + o.key + ">");
+  } catch (const toml::parse_error& error) {
+    const SourcePosition at = position_of(error.source());
+    fail(at.column == 0 ? 1 : at.column, "VALUE is not a TOML value (" + std::string(error.description()) +
+                                             "); expected e.g. 0.05, true, \"text\", [1.0, 2.0]");
+  }
+  return o;
+}
+
+// Replaces or adds the override's key in root (creating the tables on its path that are absent).
+void apply_override(toml::table& root, Override& o) {
+  toml::table* target = &root;
+  toml::table* source = &o.document;
+  for (std::size_t i = 0; i + 1 < o.path.size(); ++i) {
+    toml::table* next = source->get_as<toml::table>(o.path[i]);
+    if (next == nullptr) break;  // unreachable: the document was parsed from this path
+    toml::node* existing = target->get(o.path[i]);
+    if (existing == nullptr) {
+      target->insert_or_assign(o.path[i], toml::table{});
+      existing = target->get(o.path[i]);
+    }
+    if (!existing->is_table()) {
+      throw InputError("<--set " + o.key + ">", SourcePosition{1, 1}, o.key,
+                       "the mission's " + o.path[i] + " is not a table; expected KEY to name a key of a table");
+    }
+    target = existing->as_table();
+    source = next;
+  }
+  toml::node* value = source->get(o.path.back());
+  if (value == nullptr) return;  // unreachable, as above
+  target->insert_or_assign(o.path.back(), std::move(*value));
+}
+
+bool names_override(const std::string& error_key, const std::string& key) {
+  return error_key == key || error_key.rfind(key + ".", 0) == 0 || error_key.rfind(key + "[", 0) == 0;
+}
+
+Mission read_sections(const toml::table& root, const std::filesystem::path& file);
+
+}  // namespace
+
 Mission parse_mission(std::string_view toml_text, const std::filesystem::path& file) {
+  return parse_mission(toml_text, file, {});
+}
+
+Mission parse_mission(std::string_view toml_text, const std::filesystem::path& file,
+                      const std::vector<std::string>& overrides) {
+  std::vector<Override> parsed;
+  parsed.reserve(overrides.size());
+  for (const std::string& argument : overrides) parsed.push_back(parse_override(argument));
   toml::table root;
   try {
     root = toml::parse(toml_text, file.string());
@@ -58,6 +144,24 @@ Mission parse_mission(std::string_view toml_text, const std::filesystem::path& f
     throw InputError(file, position_of(error.source()), "<toml>",
                      std::string(error.description()) + "; expected valid TOML");
   }
+  for (Override& o : parsed) apply_override(root, o);
+  try {
+    return read_sections(root, file);
+  } catch (const InputError& e) {
+    // The last override of the key the error is about is what the reader saw.
+    for (auto o = parsed.rbegin(); o != parsed.rend(); ++o) {
+      if (names_override(e.key(), o->key)) {
+        const SourcePosition at = e.position().line == 0 ? SourcePosition{1, 1} : e.position();
+        throw InputError("<--set " + o->key + ">", at, e.key(), e.reason());
+      }
+    }
+    throw;
+  }
+}
+
+namespace {
+
+Mission read_sections(const toml::table& root, const std::filesystem::path& file) {
   static constexpr std::string_view kSections[] = {"mission", "plant",     "controller", "observer",
                                                    "kalman",  "srp",       "guidance",   "scenario",
                                                    "sensors", "actuators", "firmware",   "montecarlo"};
@@ -88,6 +192,8 @@ Mission parse_mission(std::string_view toml_text, const std::filesystem::path& f
   m.montecarlo = read_montecarlo_section(toml, m.srp);
   return m;
 }
+
+}  // namespace
 
 Mission load_mission(const std::filesystem::path& file) { return parse_mission(read_mission_file(file), file); }
 

@@ -19,6 +19,14 @@ foreach(case reproducible hinf version)
             -P "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.cmake")
 endforeach()
 
+# gaingen --set KEY=VALUE: the same as editing the file, in order, bad and rejected overrides (set_test.cmake).
+foreach(case same-as-edit last-wins bad-value rejected)
+  add_test(NAME gaingen.cli.set.${case}
+    COMMAND "${CMAKE_COMMAND}" "-DGAINGEN=$<TARGET_FILE:gaingen>" "-DMISSION=${PROJECT_SOURCE_DIR}/missions/paper.toml"
+            "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-set-${case}" -DCASE=${case}
+            -P "${CMAKE_CURRENT_SOURCE_DIR}/set_test.cmake")
+endforeach()
+
 # gaingen init: each template checked and designed, the header and the name, refusals (init_test.cmake).
 foreach(case template-paper template-leo template-geo template-explicit default paper-diff names exists force
              unknown-template)

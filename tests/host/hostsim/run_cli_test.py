@@ -368,5 +368,24 @@ elif CASE == "firmware":
     expect_nothing_written(c)
     r = run("--out", c, "--firmware", paper_module, "--method", "lqr", PAPER)
     expect(r, 2, r"--firmware flies the mission's own design \(method observer-lqr-dob\), not lqr")
+elif CASE == "set":
+    # --set KEY=VALUE overrides a key as editing the file does (docs/mission-format.md, "Overriding keys"):
+    # the same outputs; a VALUE that is not TOML and a value the loader rejects exit 2 naming the override.
+    base = mission("set-base.toml")
+    edited = mission("set-edited.toml", [("sample_time = 0.1 ", "sample_time = 0.05 ")])
+    a, b, c = fresh("set-a"), fresh("set-b"), fresh("set-c")
+    common = ["--method", "observer-lqr-dob"]
+    expect(run(base, "--out", a, *common, "--set", "controller.sample_time=0.2", "--set", "controller.sample_time=0.05"), 0)
+    expect(run(edited, "--out", b, *common), 0)
+    expect(run(base, "--out", c, *common), 0)
+    fa, fb, fc = files(a), files(b), files(c)
+    assert fa == fb, "--set differs from the edited file: %s" % [n for n in fa if fa[n] != fb.get(n)]
+    assert fa != fc, "--set controller.sample_time=0.05 changed nothing"
+    d = fresh("set-bad")
+    expect(run(base, "--out", d, "--set", "controller.sample_time=abc"),
+           2, r"^--set 'controller\.sample_time=abc':1:24: error: <--set>: VALUE is not a TOML value")
+    expect(run(base, "--out", d, "--set", "controller.sample_time=-1"),
+           2, r"^<--set controller\.sample_time>:1:24: error: controller\.sample_time: is -1")
+    expect_nothing_written(d)
 else:
     sys.exit("unknown case " + CASE)

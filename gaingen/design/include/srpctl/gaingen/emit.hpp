@@ -14,6 +14,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "srpctl/gaingen/design.hpp"
 #include "srpctl/gaingen/quantize.hpp"
@@ -28,9 +29,10 @@ struct EmitInput {
   const Design& design;
   const std::optional<QuantizedDesign>& quantized;  // present iff q31 is requested
   std::string mission_file_name;                    // as given on the command line, for the banner
-  std::string mission_sha256;
-  std::string identifier = "";  // the namespace and C prefix; empty: identifier(mission.name)
-  std::string stem = "gains";   // file names: <stem>.hpp, <stem>.h (C entry point), <stem>.cpp
+  std::string mission_sha256;                       // of the file's bytes
+  std::string identifier = "";                      // the namespace and C prefix; empty: identifier(mission.name)
+  std::string stem = "gains";                       // file names: <stem>.hpp, <stem>.h (C entry point), <stem>.cpp
+  std::vector<std::string> mission_overrides = {};  // --set KEY=VALUE in order (design.json mission.overrides)
 };
 
 std::string emit_header(const EmitInput& in);

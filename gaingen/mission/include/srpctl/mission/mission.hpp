@@ -184,6 +184,16 @@ std::string read_mission_file(const std::filesystem::path& file);
 // Parses and validates a mission from its TOML text; `file` names it in error messages.
 Mission parse_mission(std::string_view toml_text, const std::filesystem::path& file);
 
+// parse_mission with command-line overrides (`--set KEY=VALUE`, docs/mission-format.md "Overriding keys"):
+// each entry of `overrides` is KEY=VALUE, KEY a dotted path of bare keys (`controller.sample_time`), VALUE
+// a TOML value. Each is parsed as the one-line TOML document KEY=VALUE and replaces or adds that key in the
+// parsed file before the section readers run, in order (a later one wins), so every check of the file
+// applies to it. A malformed override throws InputError(`--set 'KEY=VALUE'`, {1, COL}, "<--set>", ...); an
+// error the readers find in an overridden key is reported as `<--set KEY>:1:COL: error: KEY: ...`, COL a
+// column of the KEY=VALUE argument.
+Mission parse_mission(std::string_view toml_text, const std::filesystem::path& file,
+                      const std::vector<std::string>& overrides);
+
 // read_mission_file + parse_mission.
 Mission load_mission(const std::filesystem::path& file);
 
