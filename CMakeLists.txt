@@ -9,6 +9,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(SRPCTL_BUILD_TESTS "Build the tests" ON)
 option(SRPCTL_SANITIZE "Build host targets with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SRPCTL_BUILD_BENCH "Build the host benchmarks (make bench; make test's sanitized build leaves them out)" ON)
+option(SRPCTL_BUILD_HOSTSIM "Build hostsim, the truth model (off: gaingen and the firmware only, preset gains)" ON)
 option(SRPCTL_REQUIRE_FP_CONTRACT_OFF "Refuse to configure without -ffp-contract=off (bit-exactness across targets)" ON)
 
 # ccache when installed (toolchains/install-debian-packages.sh installs it), for host and cross compilers
@@ -43,6 +44,11 @@ set(SRPCTL_INSTALL_INCLUDEDIR include)
 set(SRPCTL_INSTALL_DATADIR share/srpctl)
 set(SRPCTL_INSTALL_CMAKEDIR lib/cmake/srpctl)
 
+if(NOT SRPCTL_BUILD_HOSTSIM AND (SRPCTL_BUILD_TESTS OR SRPCTL_BUILD_BENCH))
+  message(FATAL_ERROR "SRPCTL_BUILD_HOSTSIM=OFF needs SRPCTL_BUILD_TESTS=OFF and SRPCTL_BUILD_BENCH=OFF: "
+                      "the tests and benchmarks fly the firmware against hostsim (preset gains sets all three)")
+endif()
+
 # Host tools (gaingen, hostsim) run natively only.
 if(NOT CMAKE_CROSSCOMPILING)
   set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${SRPCTL_INSTALL_BINDIR}")
@@ -51,7 +57,9 @@ endif()
 add_subdirectory(firmware)
 if(NOT CMAKE_CROSSCOMPILING)
   add_subdirectory(gaingen)
-  add_subdirectory(hostsim)
+  if(SRPCTL_BUILD_HOSTSIM)
+    add_subdirectory(hostsim)
+  endif()
 endif()
 if(SRPCTL_BUILD_TESTS)
   enable_testing()  # before the missions: their PIL tests

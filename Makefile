@@ -20,14 +20,22 @@ DEMO_OUT := out/demo
 DEMO_HIL_STEPS := 2000
 FORMATTED = git ls-files '*.cpp' '*.hpp' '*.h' '*.c'
 
-.PHONY: all setup test check demo bench fuzz format format-check clean
+.PHONY: all setup test test-steps check gains gains-steps demo demo-steps bench fuzz format format-check clean
 
 all: test
+
+# `make NAME` runs NAME-steps and then prints its wall time, "make NAME: wall N s" (bench/results reads it).
+define timed
+	@start=$$(date +%s); $(MAKE) --no-print-directory $(1)-steps; echo "make $(1): wall $$(( $$(date +%s) - start )) s"
+endef
 
 setup:
 	toolchains/install-debian-packages.sh
 
-test: setup format-check
+test:
+	$(call timed,test)
+
+test-steps: setup format-check
 	echo "=== $(HOST_TEST_PRESET)"
 	cmake --workflow --preset $(HOST_TEST_PRESET)
 	for preset in $(CROSS_PRESETS); do \
@@ -43,9 +51,25 @@ check:
 	cmake --build --preset host
 	ctest --preset host
 
-demo: setup
-	cmake --workflow --preset host
-	cmake --workflow --preset cortex-m4f
+# Gains only: gaingen and the firmware headers, with only their packages (preset gains; no hostsim, tests or
+# cross compilers). Then: build/gains/bin/gaingen design MISSION.toml --out DIR.
+gains:
+	$(call timed,gains)
+
+gains-steps:
+	toolchains/install-debian-packages.sh gains
+	cmake --workflow --preset gains
+	@echo "gains: build/gains/bin/gaingen (gaingen init my-sat.toml; gaingen design my-sat.toml --out gen)"
+
+demo:
+	$(call timed,demo)
+
+# The demo builds what it runs (the tools, the digest programs, the HIL image) and none of the test suites.
+demo-steps: setup
+	cmake --preset host
+	cmake --build --preset host --target gaingen hostsim srpctl_digest_programs
+	cmake --preset cortex-m4f
+	cmake --build --preset cortex-m4f --target srpctl_digest_programs hil_paper
 	mkdir -p $(DEMO_OUT)
 	build/host/bin/gaingen design missions/paper.toml --out $(DEMO_OUT)/gains > $(DEMO_OUT)/gaingen.txt.tmp
 	mv $(DEMO_OUT)/gaingen.txt.tmp $(DEMO_OUT)/gaingen.txt
@@ -59,6 +83,8 @@ demo: setup
 	build/host/bin/hostsim hil missions/paper.toml --target cortex-m4f --steps $(DEMO_HIL_STEPS) --out $(DEMO_OUT)/hil-cortex-m4f \
 	  | tee $(DEMO_OUT)/hil-cortex-m4f.txt.tmp
 	mv $(DEMO_OUT)/hil-cortex-m4f.txt.tmp $(DEMO_OUT)/hil-cortex-m4f.txt
+	ctest --preset host -L digest
+	ctest --preset cortex-m4f -L digest
 	tests/target/compare-digests.sh build host cortex-m4f > $(DEMO_OUT)/host-vs-cortex-m4f.txt.tmp
 	mv $(DEMO_OUT)/host-vs-cortex-m4f.txt.tmp $(DEMO_OUT)/host-vs-cortex-m4f.txt
 	cat $(DEMO_OUT)/host-vs-cortex-m4f.txt

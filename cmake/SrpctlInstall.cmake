@@ -1,6 +1,6 @@
 # cmake --install of the host build (docs/integration.md): a relocatable prefix,
 #   include/srpctl/{firmware,link,version.hpp}      the header-only firmware and link protocol
-#   bin/{gaingen,hostsim}                            the host tools
+#   bin/{gaingen,hostsim}                            the host tools (hostsim unless preset gains)
 #   share/srpctl/report/make_report.py               hostsim's run-time data (found from its executable)
 #   share/srpctl/platform/                           platform sources, compiled by each consumer for its target
 #   share/srpctl/toolchains/                         the toolchain files
@@ -15,14 +15,18 @@ set(SRPCTL_INSTALL_TOOLCHAINSDIR "${SRPCTL_INSTALL_DATADIR}/toolchains")
 set(SRPCTL_INSTALL_PROGRAMSDIR "${SRPCTL_INSTALL_DATADIR}/programs")
 
 install(TARGETS srpctl_firmware srpctl_link EXPORT srpctl-targets)
-install(TARGETS gaingen hostsim EXPORT srpctl-targets RUNTIME DESTINATION "${SRPCTL_INSTALL_BINDIR}")
+set(tools gaingen)
+if(SRPCTL_BUILD_HOSTSIM)
+  list(APPEND tools hostsim)
+  install(FILES "${PROJECT_SOURCE_DIR}/hostsim/report/make_report.py" DESTINATION "${SRPCTL_INSTALL_DATADIR}/report")
+endif()
+install(TARGETS ${tools} EXPORT srpctl-targets RUNTIME DESTINATION "${SRPCTL_INSTALL_BINDIR}")
 install(EXPORT srpctl-targets NAMESPACE srpctl:: DESTINATION "${SRPCTL_INSTALL_CMAKEDIR}" FILE srpctl-targets.cmake)
 
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/firmware/include/srpctl/" DESTINATION "${SRPCTL_INSTALL_INCLUDEDIR}/srpctl"
         PATTERN "*.in" EXCLUDE)
 install(FILES "${CMAKE_BINARY_DIR}/include/srpctl/version.hpp" DESTINATION "${SRPCTL_INSTALL_INCLUDEDIR}/srpctl")
 
-install(FILES "${PROJECT_SOURCE_DIR}/hostsim/report/make_report.py" DESTINATION "${SRPCTL_INSTALL_DATADIR}/report")
 install(FILES "${PROJECT_SOURCE_DIR}/LICENSE" DESTINATION "${SRPCTL_INSTALL_DATADIR}")  # the headers users fly ship with it
 # The mission-generic programs srpctl_add_mission builds for each mission (replay, HIL peer).
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/firmware/programs/" DESTINATION "${SRPCTL_INSTALL_DATADIR}/programs")

@@ -3,18 +3,22 @@
 # Idempotent: a second run finds nothing to do and touches nothing. Nothing is downloaded except
 # through apt-get from the machine's configured Debian mirrors.
 #
-#   toolchains/install-debian-packages.sh            build + test packages
-#   toolchains/install-debian-packages.sh reference  the same: kept for callers (make bench; tests/reference/),
-#                                                    Octave + octave-control now being in the default list
+#   toolchains/install-debian-packages.sh            everything: make test, make demo, make bench
+#   toolchains/install-debian-packages.sh gains      only what gaingen and the firmware headers need
+#                                                    (make gains, preset gains: no hostsim, tests, targets)
+#   toolchains/install-debian-packages.sh reference  the same as no argument: kept for callers (make bench;
+#                                                    tests/reference/), Octave being in the default list
 set -euo pipefail
 
+# make gains: the host compiler, CMake and gaingen's libraries (docs/design.md 1.5).
+gains_packages=(
+  cmake make g++ ninja-build pkgconf ccache
+  libeigen3-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
+)
 packages=(
-  # host build
-  cmake make g++ ninja-build pkgconf
-  # compiler cache (CMakeLists.txt uses it when present; the cache lives outside the tree)
-  ccache
-  # host libraries (docs/design.md 1.5)
-  libeigen3-dev catch2 libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libboost-dev libbenchmark-dev
+  "${gains_packages[@]}"
+  # hostsim's, the tests' and the benchmarks' libraries (docs/design.md 1.5)
+  catch2 libboost-dev libbenchmark-dev
   # sanitizers and fuzzing runtime
   clang libclang-rt-14-dev
   # cross compilers and their C/C++ libraries
@@ -36,7 +40,8 @@ packages=(
 )
 case "${1:-}" in
   "" | reference) ;;  # reference: what it installed (Octave) is now installed by default
-  *) echo "install-debian-packages: unknown argument '$1' (none, or reference)" >&2; exit 2 ;;
+  gains) packages=("${gains_packages[@]}") ;;
+  *) echo "install-debian-packages: unknown argument '$1' (none, gains or reference)" >&2; exit 2 ;;
 esac
 
 missing=()

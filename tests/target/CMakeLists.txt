@@ -10,6 +10,11 @@ string(REPLACE ";" "|" emulator "${CMAKE_CROSSCOMPILING_EMULATOR}")
 add_test(NAME target.arithmetic_digest
   COMMAND "${CMAKE_COMMAND}" "-DEMULATOR=${emulator}" "-DPROGRAM=$<TARGET_FILE:arithmetic_digest>"
           "-DOUTPUT=${SRPCTL_DIGEST_DIR}/arithmetic.txt" -P "${capture}")
+# The digests compare-digests.sh compares: label `digest` and target srpctl_digest_programs, so that make demo
+# builds and runs only these (ctest -L digest) and not the test suites.
+set_tests_properties(target.arithmetic_digest PROPERTIES LABELS digest)
+add_custom_target(srpctl_digest_programs)
+add_dependencies(srpctl_digest_programs arithmetic_digest)
 
 # Proof that -ffp-contract=off is what makes the digests agree: the same cases compiled with
 # contraction allowed must give a different digest on every target that has a fused multiply-add
@@ -67,6 +72,8 @@ foreach(name IN LISTS missions)
   add_test(NAME target.loop_digest.${name}
     COMMAND "${CMAKE_COMMAND}" "-DEMULATOR=${emulator}" "-DPROGRAM=$<TARGET_FILE:loop_digest_${name}>"
             "-DOUTPUT=${SRPCTL_DIGEST_DIR}/loop_${name}.txt" -P "${capture}")
+  set_tests_properties(target.loop_digest.${name} PROPERTIES LABELS digest)
+  add_dependencies(srpctl_digest_programs loop_digest_${name})
 endforeach()
 # The paper loop at -Os, the size-optimised build whose footprint bench/firmware reports next to the
 # preset's: the same bits as the preset's build (and, through compare-digests.sh, on every target).
@@ -76,7 +83,8 @@ add_test(NAME target.loop_digest.paper.os
   COMMAND "${CMAKE_COMMAND}" "-DEMULATOR=${emulator}" "-DPROGRAM=$<TARGET_FILE:loop_digest_paper_os>"
           "-DOUTPUT=${SRPCTL_DIGEST_DIR}/loop_paper_os.txt" "-DMUST_EQUAL=${SRPCTL_DIGEST_DIR}/loop_paper.txt"
           -P "${capture}")
-set_tests_properties(target.loop_digest.paper.os PROPERTIES DEPENDS target.loop_digest.paper)
+set_tests_properties(target.loop_digest.paper.os PROPERTIES DEPENDS target.loop_digest.paper LABELS digest)
+add_dependencies(srpctl_digest_programs loop_digest_paper_os)
 
 # Replay (docs/trace-format.md): the paper mission's loop driven by the committed fault trace on every
 # target (its two measurements per step are the paper's outputs); the digest of every command bit, status
@@ -91,6 +99,8 @@ endif()
 add_test(NAME target.replay.paper
   COMMAND "${CMAKE_COMMAND}" "-DEMULATOR=${emulator}" "-DPROGRAM=$<TARGET_FILE:replay_paper>"
           "-DARGS=${trace_args}" "-DOUTPUT=${SRPCTL_DIGEST_DIR}/replay_paper.txt" -P "${capture}")
+set_tests_properties(target.replay.paper PROPERTIES LABELS digest)
+add_dependencies(srpctl_digest_programs replay_paper)
 
 set(pil_check "${PROJECT_SOURCE_DIR}/cmake/pil_check.py")
 # The comparison sees a change: the q31 closed-loop trace (recorded by its PIL test) replayed through the
