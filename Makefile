@@ -16,7 +16,7 @@ CROSS_PRESETS := cortex-m4f cortex-m7 aarch64-linux riscv64-linux
 CROSS_TOOLS = -DSRPCTL_GAINGEN=$(CURDIR)/build/$(HOST_TEST_PRESET)/bin/gaingen \
               -DSRPCTL_HOSTSIM=$(CURDIR)/build/$(HOST_TEST_PRESET)/bin/hostsim
 DEMO_OUT := out/demo
-# HIL on the emulated Cortex-M4F: 2000 samples (200 s); its rate (bench/hil/link_bench.py) is in README.md, "HIL link".
+# HIL on the emulated Cortex-M4F: 2000 samples (200 s); its rate (bench/hil/link_bench.py) is in docs/results.md.
 DEMO_HIL_STEPS := 2000
 FORMATTED = git ls-files '*.cpp' '*.hpp' '*.h' '*.c'
 
@@ -24,9 +24,10 @@ FORMATTED = git ls-files '*.cpp' '*.hpp' '*.h' '*.c'
 
 all: test
 
-# `make NAME` runs NAME-steps and then prints its wall time, "make NAME: wall N s" (bench/results reads it).
+# `make NAME` runs NAME-steps between two lines giving the commit, the ccache's fill and the wall time
+# (bench/results/timed.sh; docs/results.md reads them from a saved log).
 define timed
-	@start=$$(date +%s); $(MAKE) --no-print-directory $(1)-steps; echo "make $(1): wall $$(( $$(date +%s) - start )) s"
+	@bench/results/timed.sh $(1) $(MAKE) --no-print-directory $(1)-steps
 endef
 
 setup:
@@ -97,26 +98,49 @@ demo-steps: setup
 	@echo "      flew the paper mission in HIL with the firmware on the emulated Cortex-M4F over the framed link"
 	@echo "      and compared it with SIL: $(DEMO_OUT)/hil-cortex-m4f.txt ($(DEMO_OUT)/hil-cortex-m4f/)."
 
+# make bench captures what every benchmark prints into $(BENCH_CAPTURED) (committed; one file each, written
+# atomically by bench/results/capture.sh) and generates docs/results.md from them (bench/results/write_results.py).
+BENCH_CAPTURED := bench/results/captured
+BENCH_WORK := build/bench
+CAPTURE := bench/results/capture.sh
+
 bench: setup
 	toolchains/install-debian-packages.sh reference  # Octave: the whole-process comparisons
 	cmake --preset host
 	cmake --build --preset host
-	build/host/bin/bench_riccati
-	build/host/bin/lambert_bench
-	/usr/bin/python3 bench/lambert/compare_scipy.py build/host/bin/lambert_bench
-	build/host/bin/integrator_tolerance
-	build/host/bin/dopri5_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
-	/usr/bin/python3 bench/hostsim/run_bench.py build/host/bin/hostsim build/host/bin/gaingen --horizon 400
-	/usr/bin/python3 bench/hostsim/montecarlo_bench.py build/host/bin/hostsim --runs 400 --repeat 3
-	/usr/bin/python3 bench/hostsim/module_bench.py build/host/bin/hostsim build/host/bin/seam_bench build/host/lib/libsrpctl_paper_sil.so
-	bench/gaingen/compare-octave.sh build/host
+	$(CAPTURE) header $(BENCH_CAPTURED)/header.json
+	echo "=== the paper mission: design, hostsim run --method all, a 200-run Monte Carlo campaign"
+	rm -rf $(BENCH_WORK) && mkdir -p $(BENCH_WORK)
+	build/host/bin/gaingen design missions/paper.toml --out $(BENCH_WORK)/gains
+	$(CAPTURE) copy $(BENCH_WORK)/gains/design.json $(BENCH_CAPTURED)/paper-design.json
+	build/host/bin/hostsim run missions/paper.toml --out $(BENCH_WORK)/run --method all
+	$(CAPTURE) copy $(BENCH_WORK)/run/metrics.json $(BENCH_CAPTURED)/paper-run-metrics.json
+	build/host/bin/hostsim montecarlo missions/paper.toml --runs 200 --seed 2026 --out $(BENCH_WORK)/montecarlo
+	$(CAPTURE) copy $(BENCH_WORK)/montecarlo/statistics.json $(BENCH_CAPTURED)/paper-montecarlo-statistics.json
+	$(CAPTURE) gbench $(BENCH_CAPTURED)/bench_riccati.json build/host/bin/bench_riccati
+	$(CAPTURE) gbench $(BENCH_CAPTURED)/lambert_bench.json build/host/bin/lambert_bench
+	$(CAPTURE) json $(BENCH_CAPTURED)/lambert_compare_scipy.json \
+	  /usr/bin/python3 bench/lambert/compare_scipy.py build/host/bin/lambert_bench
+	$(CAPTURE) stdout $(BENCH_CAPTURED)/integrator_tolerance.txt build/host/bin/integrator_tolerance
+	$(CAPTURE) gbench $(BENCH_CAPTURED)/dopri5_bench.json \
+	  build/host/bin/dopri5_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+	$(CAPTURE) json $(BENCH_CAPTURED)/hostsim_run_bench.json \
+	  /usr/bin/python3 bench/hostsim/run_bench.py build/host/bin/hostsim build/host/bin/gaingen --horizon 400
+	$(CAPTURE) json $(BENCH_CAPTURED)/montecarlo_bench.json \
+	  /usr/bin/python3 bench/hostsim/montecarlo_bench.py build/host/bin/hostsim --runs 400 --repeat 3
+	$(CAPTURE) json $(BENCH_CAPTURED)/module_bench.json /usr/bin/python3 bench/hostsim/module_bench.py \
+	  build/host/bin/hostsim build/host/bin/seam_bench build/host/lib/libsrpctl_paper_sil.so
+	$(CAPTURE) stdout $(BENCH_CAPTURED)/gaingen_compare_octave.txt bench/gaingen/compare-octave.sh build/host
 	cmake --preset cortex-m4f
 	cmake --build --preset cortex-m4f
 	echo "=== firmware step on Cortex-M4F (exact QEMU count) and the host (callgrind): paper mission, 4 + 2 states, 2 inputs, 2 outputs"
-	bench/firmware/count-instructions.sh build/cortex-m4f mps2-an386 build/host
+	$(CAPTURE) stdout $(BENCH_CAPTURED)/firmware_count_instructions.txt \
+	  bench/firmware/count-instructions.sh build/cortex-m4f mps2-an386 build/host
 	echo "=== HIL link: round trips per target (bench/hil)"
 	for preset in cortex-m7 aarch64-linux riscv64-linux; do cmake --preset $$preset && cmake --build --preset $$preset --target hil_paper; done
-	/usr/bin/python3 bench/hil/link_bench.py --steps 2000
+	$(CAPTURE) json $(BENCH_CAPTURED)/hil_link_bench.json /usr/bin/python3 bench/hil/link_bench.py --steps 2000
+	/usr/bin/python3 bench/results/write_results.py $(BENCH_CAPTURED) docs/results.md
+	echo "bench: captures in $(BENCH_CAPTURED)/, docs/results.md regenerated from them"
 
 # A longer libFuzzer run of the HIL link's frame and message decoders (make test runs 20 s).
 fuzz: setup

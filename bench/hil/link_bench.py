@@ -7,9 +7,11 @@ wait, as hostsim hil does). The frames are built here with zlib's CRC-32 and a C
 paper, independently of srpctl::link. Then the whole `hostsim hil` process on the paper mission is timed
 for the same targets (loop, link, SIL comparison and outputs).
 
-  bench/hil/link_bench.py [--root DIR] [--steps N] [--targets host,aarch64,...]
+  bench/hil/link_bench.py [--root DIR] [--steps N] [--targets host,aarch64,...] [--json FILE]
+
+--json also writes the measurements as JSON (bench/results/write_results.py).
 """
-import argparse, os, statistics, struct, subprocess, sys, tempfile, time
+import argparse, json, os, statistics, struct, subprocess, sys, tempfile, time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tests", "reference", "link"))
 from link_frames import Peer, header  # noqa: E402  (the framing, independent of srpctl::link)
@@ -53,7 +55,9 @@ def main():
     ap.add_argument("--steps", type=int, default=2000)
     ap.add_argument("--hostsim-steps", type=int, default=1000)
     ap.add_argument("--targets", default="host,aarch64,riscv64,cortex-m4f,cortex-m7")
+    ap.add_argument("--json", metavar="FILE", help="also write the measurements as JSON")
     a = ap.parse_args()
+    measured = []
     hostsim = os.path.join(a.root, "build/host/bin/hostsim")
     mission = os.path.join(a.root, "missions/paper.toml")
     print("HIL link, paper mission (4 + 2 states, 2 inputs, 2 outputs; MEASUREMENT 28 B, COMMAND 164 B payloads), double")
@@ -63,12 +67,16 @@ def main():
         image = os.path.join(a.root, "build", preset, "bin", "hil_paper" + suffix)
         if not os.path.exists(image):
             print(f"{t:<11} no image {image}")
+            measured.append({"target": t, "image": None})
             continue
         boot, lat = bench_link(emulator + [image], a.steps)
         lat.sort()
         med = statistics.median(lat)
         p99 = lat[int(0.99 * (len(lat) - 1))]
         whole = ""
+        row = {"target": t, "image": os.path.relpath(image, a.root), "boot_s": boot, "round_trips": len(lat),
+               "round_trip_total_s": sum(lat), "round_trip_median_s": med, "round_trip_p99_s": p99, "hostsim_hil": None}
+        measured.append(row)
         if os.path.exists(hostsim):
             with tempfile.TemporaryDirectory() as d:
                 t0 = time.perf_counter()
@@ -77,7 +85,14 @@ def main():
                 wall = time.perf_counter() - t0
                 agree = r.stdout.strip().splitlines()[-1] if r.stdout.strip() else r.stderr.strip()
                 whole = f"{wall:6.2f} s, {a.hostsim_steps / wall:7.0f} steps/s ({agree})"
+                row["hostsim_hil"] = {"steps": a.hostsim_steps, "wall_s": wall, "exit_status": r.returncode,
+                                      "last_line": agree}
         print(f"{t:<11} {boot * 1e3:8.1f} ms {med * 1e6:8.0f} us {p99 * 1e6:6.0f} us {len(lat) / sum(lat):8.0f}   {whole}")
+    if a.json:
+        with open(a.json, "w") as f:
+            json.dump({"mission": "missions/paper.toml", "arithmetic": "double", "steps": a.steps, "targets": measured},
+                      f, indent=2)
+            f.write("\n")
 
 
 if __name__ == "__main__":

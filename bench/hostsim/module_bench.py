@@ -10,7 +10,8 @@ firmware step compiled into an empty cache) and cached, and what the seam to the
    and compiled in, per arithmetic, and the per-sample time of a whole `hostsim run missions/paper.toml
    --method observer-lqr-dob --arith q31` puts the difference in proportion.
 
-Usage: module_bench.py HOSTSIM SEAM_BENCH PAPER_MODULE [--repeat R]
+Usage: module_bench.py HOSTSIM SEAM_BENCH PAPER_MODULE [--repeat R] [--json FILE]
+--json also writes the measured times as JSON (bench/results/write_results.py).
 """
 import argparse
 import json
@@ -38,6 +39,7 @@ def main():
     ap.add_argument("seam_bench")
     ap.add_argument("paper_module")
     ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--json", metavar="FILE", help="also write the measurements as JSON")
     a = ap.parse_args()
     with tempfile.TemporaryDirectory() as work:
         text = open(os.path.join(SOURCE, "missions", "leo-cubesat.toml")).read()
@@ -75,6 +77,15 @@ def main():
             print("  %-6s through the loaded module %6.1f   compiled in %6.1f   difference %5.1f = %.2f %% of a whole "
                   "hostsim run sample (%.0f ns)" % (arith, module, direct, module - direct,
                                                    100.0 * (module - direct) / per_sample_ns, per_sample_ns))
+        if a.json:
+            with open(a.json, "w") as f:
+                json.dump({"unseen_mission": {"samples": 61, "cold_s": cold, "cached_s": cached},
+                           "seam_median_cpu_ns": {arith: {"module": rows["BM_module_" + arith],
+                                                          "compiled_in": rows["BM_compiled_in_" + arith]}
+                                                  for arith in ("double", "float", "q31")},
+                           "paper_run_q31": {"method": "observer-lqr-dob", "wall_s": t, "samples": samples}},
+                          f, indent=2)
+                f.write("\n")
 
 
 if __name__ == "__main__":

@@ -11,8 +11,11 @@ each line. The runs.csv of every job count must be the same bytes (checked).
 --perf: afterwards, `perf record` one 1-job campaign and print where the time goes, by function (flat
 profile, self time, the top entries).
 
-Usage: montecarlo_bench.py HOSTSIM [--runs N] [--jobs 1,2] [--repeat R] [--method M] [--perf]"""
+--json FILE: also write every repeat's wall and CPU time per job count as JSON (bench/results/write_results.py).
+
+Usage: montecarlo_bench.py HOSTSIM [--runs N] [--jobs 1,2] [--repeat R] [--method M] [--perf] [--json FILE]"""
 import argparse
+import json
 import os
 import resource
 import shutil
@@ -70,6 +73,7 @@ ap.add_argument("--jobs", default="1,2")
 ap.add_argument("--repeat", type=int, default=3)
 ap.add_argument("--method", default=None)
 ap.add_argument("--perf", action="store_true")
+ap.add_argument("--json", metavar="FILE", help="also write the measurements as JSON")
 a = ap.parse_args()
 methods = 1 if a.method else 3
 with tempfile.TemporaryDirectory() as tmp:
@@ -77,13 +81,18 @@ with tempfile.TemporaryDirectory() as tmp:
           f"{os.cpu_count()} CPUs")
     print(f"{'jobs':>4} {'best wall s':>11} {'runs/s':>8} {'method-runs/s':>14} {'CPU s':>7} {'runs/CPU-s':>11} {'load avg':>9}")
     base = None
+    measured = []
     for jobs in [int(j) for j in a.jobs.split(",")]:
         best_wall, best_cpu = float("inf"), float("inf")
         out = os.path.join(tmp, f"out{jobs}")
+        walls, cpus = [], []
         for _ in range(a.repeat):
             wall, cpu = timed(campaign(a.hostsim, a.runs, jobs, out, a.method))
             best_wall, best_cpu = min(best_wall, wall), min(best_cpu, cpu)
+            walls.append(wall)
+            cpus.append(cpu)
         load = os.getloadavg()[0]
+        measured.append({"jobs": jobs, "wall_s": walls, "cpu_s": cpus, "load_average_1min": load})
         print(f"{jobs:>4} {best_wall:11.3f} {a.runs / best_wall:8.1f} {a.runs * methods / best_wall:14.1f} "
               f"{best_cpu:7.3f} {a.runs / best_cpu:11.1f} {load:9.2f}")
         with open(os.path.join(out, "runs.csv"), "rb") as f:
@@ -91,5 +100,12 @@ with tempfile.TemporaryDirectory() as tmp:
         if base is not None and data != base:
             raise SystemExit("runs.csv differs between job counts")
         base = data
+    if a.json:
+        with open(a.json, "w") as f:
+            json.dump({"mission": "missions/paper.toml", "runs": a.runs, "seed": 1,
+                       "methods": [a.method] if a.method else ["lqr", "observer-lqr", "observer-lqr-dob"],
+                       "cpus": os.cpu_count(), "runs_csv_identical_across_jobs": True, "campaigns": measured},
+                      f, indent=2)
+            f.write("\n")
     if a.perf:
         profile(a.hostsim, a.runs, tmp, a.method)

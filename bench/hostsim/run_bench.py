@@ -17,7 +17,9 @@ per-method ratios divide each program's time by the methods it flies (hostsim: t
 the scripts: 5).
 
 Usage: run_bench.py HOSTSIM GAINGEN [--horizon SECONDS] [--repeat R] [--scipy-repeat R] [--every N] [--no-octave]
+                    [--json FILE]
 --horizon shortens the mission's 4000 s for all three alike (the interpreters take minutes at 4000 s).
+--json also writes every measured time and the metric agreement as JSON (bench/results/write_results.py).
 """
 import argparse
 import json
@@ -72,6 +74,7 @@ def main():
     ap.add_argument("--scipy-repeat", type=int, default=3, help="timed scipy runs (default 3)")
     ap.add_argument("--every", type=int, default=10, help="N of the decimated hostsim runs (default 10)")
     ap.add_argument("--no-octave", action="store_true")
+    ap.add_argument("--json", metavar="FILE", help="also write the measurements as JSON")
     a = ap.parse_args()
     if a.repeat < 1 or a.scipy_repeat < 1 or a.every < 1:
         ap.error("--repeat, --scipy-repeat and --every take an integer >= 1")
@@ -166,7 +169,9 @@ def main():
     # Relative to the method's RMS error for the errors (a terminal error at the rounding level, 1e-22 m
     # after the 4.6 km transient, has no relative digits), relative to itself for the energy.
     print("metric agreement with hostsim (max difference over the methods; errors relative to the RMS error):")
+    agreement = {}
     for name in [n for n in results if not n.startswith("hostsim")]:
+        agreement[name] = {}
         for key in ["terminal_error_m", "rms_error_m", "steady_state_error_m", "control_energy"]:
             worst, where = 0.0, ""
             for method in METHODS:
@@ -176,6 +181,17 @@ def main():
                 if d > worst:
                     worst, where = d, method
             print("  %-8s %-20s %.2e %s" % (name, key, worst, where))
+            agreement[name][key] = {"max_difference": worst, "method": where}
+    if a.json:
+        with open(a.json, "w") as f:
+            json.dump({"mission": "missions/paper.toml", "horizon_s": horizon, "samples": params["samples"],
+                       "sample_time_s": T, "rtol": params["rtol"], "atol_m": params["atol"],
+                       "load_average": list(os.getloadavg()), "every": a.every,
+                       "every_metrics_identical": same_metrics,
+                       "programs": {name: {"methods": n, "wall_s": walls, "cpu_s": cpus}
+                                    for name, (walls, cpus, _, n) in results.items()},
+                       "agreement": agreement}, f, indent=2)
+            f.write("\n")
 
 
 if __name__ == "__main__":

@@ -21,6 +21,11 @@
 // with km and s, m^3/s^2 with m and s, or canonical units). 2D input (z = 0) gives 2D velocities.
 // Exit status (docs/design.md 2.4): 0; 2 bad input (tof <= 0, |r| = 0, 0 or 180 degree transfer, non-finite
 // or malformed numbers); 3 more revolutions than the time of flight allows; 1 anything else.
+//   hostsim ranges MISSION.toml [--margin M] [--runs N] [--seed S] [--jobs J] [--out FILE] [--set KEY=VALUE]
+// proposes the [firmware] q31 ranges from double runs of the mission's own design (range_proposal.hpp,
+// docs/hostsim.md "Proposing fixed-point ranges"): the fragment on stdout (and in FILE, written atomically), a
+// warning on stderr for each declared range the nominal run exceeds; exit 0, 2 bad input (mission errors as
+// FILE:LINE:COL: error: KEY: ..., a bad option as `hostsim ranges: error: ...`), 3 infeasible design, 1 other.
 //   hostsim --version   prints "hostsim X.Y.Z" (srpctl/version.hpp)
 #include <signal.h>
 #include <unistd.h>
@@ -54,6 +59,7 @@
 #include "srpctl/hostsim/merge_shards.hpp"
 #include "srpctl/hostsim/montecarlo.hpp"
 #include "srpctl/hostsim/output.hpp"
+#include "srpctl/hostsim/range_proposal.hpp"
 #include "srpctl/hostsim/sample_span.hpp"
 #include "srpctl/hostsim/scenario.hpp"
 #include "srpctl/hostsim/simulate.hpp"
@@ -73,6 +79,16 @@ using ms::ExitStatus;
 struct BadInput : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+// How the commands that fly many runs of a mission (montecarlo, ranges) report a failure: a bad option, no
+// reference arc, a mission hostsim cannot fly, and a design that gaingen refuses (exit 2) or cannot meet (3).
+std::vector<ms::ErrorKind> campaign_errors(const std::string& command, const std::string& mission_file) {
+  return {{ms::is_a<BadInput>, ExitStatus::bad_input, ms::error_prefix(command)},
+          srpctl::hostsim::no_reference_arc_error(mission_file + ":0:0"),
+          srpctl::hostsim::unsupported_error(mission_file),
+          srpctl::gaingen::design_bad_input(mission_file),
+          srpctl::gaingen::design_infeasible(mission_file)};
+}
 
 Eigen::Vector3d position(const std::vector<double>& v, const char* name) {
   if (v.size() != 2 && v.size() != 3) {
@@ -449,12 +465,7 @@ int montecarlo(const MonteCarloOptions& o) {
     return exit_code(ExitStatus::ok);
   } catch (...) {
     const std::string command = "hostsim montecarlo";
-    return ms::report_exception(command, std::cerr,
-                                {{ms::is_a<BadInput>, ExitStatus::bad_input, ms::error_prefix(command)},
-                                 hs::no_reference_arc_error(o.mission_file + ":0:0"),
-                                 hs::unsupported_error(o.mission_file),
-                                 srpctl::gaingen::design_bad_input(o.mission_file),
-                                 srpctl::gaingen::design_infeasible(o.mission_file)});
+    return ms::report_exception(command, std::cerr, campaign_errors(command, o.mission_file));
   }
 }
 
@@ -476,6 +487,71 @@ int merge(const std::vector<std::string>& dirs, const std::string& out_dir) {
     return ms::report_exception(command, std::cerr);
   }
   return exit_code(ExitStatus::ok);
+}
+
+struct RangesOptions {
+  std::string mission_file;
+  std::string out_file;                // --out (empty: stdout only)
+  std::string margin = "2";            // parsed here: "x", "1" and "nan" are bad input with our message
+  std::string runs;                    // empty: [montecarlo]'s runs if the mission has it, else 0
+  std::string seed;                    // empty: [montecarlo]'s seed
+  int jobs = 0;                        // 0: all cores
+  std::vector<std::string> overrides;  // as RunOptions
+};
+
+int ranges(const RangesOptions& o) {
+  namespace hs = srpctl::hostsim;
+  const std::string command = "hostsim ranges";
+  try {
+    hs::RangeOptions ro;
+    {
+      char* end = nullptr;
+      ro.margin = std::strtod(o.margin.c_str(), &end);
+      if (o.margin.empty() || *end != '\0')
+        throw BadInput("--margin: \"" + o.margin + "\": expected a finite factor > 1 (default 2: one bit of headroom)");
+    }
+    std::optional<long> runs;
+    if (!o.runs.empty()) {
+      long n = 0;
+      const auto parsed = std::from_chars(o.runs.data(), o.runs.data() + o.runs.size(), n);
+      if (parsed.ec != std::errc() || parsed.ptr != o.runs.data() + o.runs.size())
+        throw BadInput("--runs: \"" + o.runs + "\": expected a number of runs from 0 to 10^7");
+      runs = n;
+    }
+    std::optional<std::uint64_t> seed;
+    if (!o.seed.empty()) {
+      std::uint64_t v = 0;
+      const auto parsed = std::from_chars(o.seed.data(), o.seed.data() + o.seed.size(), v);
+      if (o.seed[0] == '-' || parsed.ec != std::errc() || parsed.ptr != o.seed.data() + o.seed.size())
+        throw BadInput("--seed: \"" + o.seed + "\": expected a decimal integer from 0 to 2^64-1");
+      seed = v;
+    }
+    if (o.jobs < 0) throw BadInput("--jobs: " + std::to_string(o.jobs) + ": expected >= 1 (0 or absent: all cores)");
+    const std::string bytes = ms::read_mission_file(o.mission_file);
+    const ms::Mission mission = ms::parse_mission(bytes, o.mission_file, o.overrides);
+    ro.runs = runs ? *runs : mission.montecarlo.declared ? mission.montecarlo.runs : 0;
+    ro.seed = seed ? *seed : mission.montecarlo.seed;
+    ro.jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
+    ro.module = module_options("", "");
+    try {
+      hs::check_range_options(mission, ro);
+    } catch (const std::invalid_argument& e) {
+      throw BadInput(e.what());
+    }
+    const hs::RangeProposal p = hs::propose_ranges(mission, ro);
+    std::string title = std::filesystem::path(o.mission_file).filename().string();
+    for (const std::string& set : o.overrides) title += " --set '" + set + "'";
+    const std::string fragment = hs::range_fragment(p, mission, title);
+    if (!o.out_file.empty()) ms::write_file_atomically(o.out_file, fragment);
+    for (const std::string& w : hs::exceeded_ranges(p)) std::cerr << command << ": warning: " << w << "\n";
+    if (!p.proposed_tables_error.empty())
+      std::cerr << command << ": warning: gaingen refuses the proposed ranges for q31: " << p.proposed_tables_error
+                << "\n";
+    std::cout << fragment;
+    return exit_code(ExitStatus::ok);
+  } catch (...) {
+    return ms::report_exception(command, std::cerr, campaign_errors(command, o.mission_file));
+  }
 }
 
 // `hostsim report DIR`: the figures are matplotlib's, so the page is drawn by Debian's Python
@@ -600,6 +676,22 @@ int main(int argc, char** argv) {
   mc_cmd->add_option("--firmware", mc.firmware, "fly this build of the mission's firmware (as hostsim run --firmware)");
   mc_cmd->add_option("--firmware-name", mc.firmware_name, "the NAME the firmware was declared with");
   mc_cmd->add_option("--set", mc.overrides, kSetHelp)->type_name("KEY=VALUE")->take_all()->allow_extra_args(false);
+  RangesOptions ranges_options;
+  CLI::App* ranges_cmd = app.add_subcommand(
+      "ranges",
+      "propose the [firmware] q31 ranges from double runs of the mission's own design; prints a TOML fragment");
+  ranges_cmd->add_option("mission", ranges_options.mission_file, "mission file (TOML)")->required();
+  ranges_cmd->add_option("--margin", ranges_options.margin,
+                         "factor > 1 on the largest magnitude seen (default 2: one bit of headroom)");
+  ranges_cmd->add_option("--runs", ranges_options.runs,
+                         "Monte Carlo runs ([montecarlo] needed; default: its runs, 0 without it)");
+  ranges_cmd->add_option("--seed", ranges_options.seed, "campaign seed (default: [montecarlo]'s seed)");
+  ranges_cmd->add_option("--jobs", ranges_options.jobs, "threads (default: all cores)");
+  ranges_cmd->add_option("--out", ranges_options.out_file, "also write the fragment to this file (atomically)");
+  ranges_cmd->add_option("--set", ranges_options.overrides, kSetHelp)
+      ->type_name("KEY=VALUE")
+      ->take_all()
+      ->allow_extra_args(false);
   std::vector<std::string> merge_dirs;
   std::string merge_out;
   CLI::App* merge_cmd =
@@ -620,5 +712,6 @@ int main(int argc, char** argv) {
     return montecarlo(mc);
   }
   if (*merge_cmd) return merge(merge_dirs, merge_out);
+  if (*ranges_cmd) return ranges(ranges_options);
   return lambert(mu, r1, r2, tof, revs, retrograde);
 }

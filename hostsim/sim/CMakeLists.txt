@@ -18,7 +18,9 @@ add_library(srpctl_hostsim_sim STATIC
   src/link_faults.cpp
   src/sample_span.cpp
   src/peer_process.cpp
-  src/hil.cpp)
+  src/hil.cpp
+  src/range_proposal.cpp
+  src/range_fragment.cpp)
 add_library(srpctl::hostsim_sim ALIAS srpctl_hostsim_sim)
 target_include_directories(srpctl_hostsim_sim PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
 target_link_libraries(srpctl_hostsim_sim PUBLIC srpctl::astro srpctl::gaingen srpctl::control srpctl::firmware srpctl::link Eigen3::Eigen

@@ -38,8 +38,8 @@ OUTSIDE_ROOTS = ("work", "home", "root", "mnt", "media", "srv", "scratch", "shar
 # NAME.hpp), the programs' view of them (srpctl/mission.hpp), hostsim's SIL sources (sil.hpp).
 GENERATED_HEADER_PREFIXES = ("srpctl/gains/",)
 GENERATED_HEADERS = {"srpctl/mission.hpp", "mission.hpp", "sil.hpp"}
-# Folders whose files are data, not text to read for citations.
-SKIPPED_FOLDERS = ("tests/fuzz/corpus/",)
+# Folders whose files are data, not text to read for citations (make bench's captures hold the machine's paths).
+SKIPPED_FOLDERS = ("tests/fuzz/corpus/", "bench/results/captured/")
 
 PATH_CHAR = r"[\w.\-/<>*…+]"
 BRACES = r"\{[^}\s]*\}"

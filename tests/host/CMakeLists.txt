@@ -81,6 +81,12 @@ endforeach()
 # and folders named, nothing outside the tree.
 add_test(NAME docs.citations
   COMMAND /usr/bin/python3 "${PROJECT_SOURCE_DIR}/tests/docs/check_citations.py" "${PROJECT_SOURCE_DIR}")
+# docs/results.md is what bench/results/write_results.py makes of make bench's committed captures
+# (bench/results/captured/): no hand edits, no capture without regeneration; and the parser's unit tests.
+add_test(NAME docs.results_generated
+  COMMAND /usr/bin/python3 "${PROJECT_SOURCE_DIR}/tests/docs/check_results_generated.py" "${PROJECT_SOURCE_DIR}")
+add_test(NAME docs.results_parser
+  COMMAND /usr/bin/python3 "${PROJECT_SOURCE_DIR}/tests/docs/write_results_test.py" "${PROJECT_SOURCE_DIR}")
 
 # docs/examples/reproduce_design.m (docs/from-matlab.md): Octave's control package (SLICOT) redoes each
 # declared mission's zero-order hold, LQR gains and closed-loop and observer eigenvalues from its design.json.

@@ -6,13 +6,14 @@
 namespace srpctl::mission {
 namespace {
 
-LinearPlant second_order_plant(const Eigen::MatrixXd& stiffness) {
+LinearPlant second_order_plant(const Eigen::MatrixXd& stiffness, const Eigen::MatrixXd& damping = Eigen::MatrixXd()) {
   const Eigen::Index d = stiffness.rows();
   const Eigen::MatrixXd identity = Eigen::MatrixXd::Identity(d, d);
   LinearPlant plant;
   plant.A = Eigen::MatrixXd::Zero(2 * d, 2 * d);
   plant.A.topRightCorner(d, d) = identity;
   plant.A.bottomLeftCorner(d, d) = stiffness;
+  if (damping.size() != 0) plant.A.bottomRightCorner(d, d) = damping;
   plant.B = Eigen::MatrixXd::Zero(2 * d, d);
   plant.B.bottomRows(d) = identity;
   plant.C = Eigen::MatrixXd::Zero(d, 2 * d);
@@ -33,6 +34,20 @@ Eigen::MatrixXd gravity_gradient(double mu_m3_s2, const Eigen::VectorXd& r_m) {
   return mu_m3_s2 / (r * r * r) * (3.0 * r_hat * r_hat.transpose() - Eigen::MatrixXd::Identity(d, d));
 }
 
+// Clohessy & Wiltshire 1960 (plant.hpp): x'' = 3n^2 x + 2n y', y'' = -2n x', z'' = -n^2 z.
+LinearPlant clohessy_wiltshire(double n, int dimension) {
+  if (!(n > 0.0) || !std::isfinite(n) || (dimension != 2 && dimension != 3)) {
+    throw std::invalid_argument("clohessy_wiltshire: needs a finite mean motion n > 0 and dimension 2 or 3");
+  }
+  Eigen::MatrixXd stiffness = Eigen::MatrixXd::Zero(dimension, dimension);
+  Eigen::MatrixXd coriolis = Eigen::MatrixXd::Zero(dimension, dimension);
+  stiffness(0, 0) = 3.0 * n * n;
+  if (dimension == 3) stiffness(2, 2) = -n * n;
+  coriolis(0, 1) = 2.0 * n;
+  coriolis(1, 0) = -2.0 * n;
+  return second_order_plant(stiffness, coriolis);
+}
+
 LinearPlant build_plant(const Mission& mission) {
   const double mu = mission.mission.mu_m3_s2;
   const Eigen::VectorXd& r0 = mission.scenario.meco_position_m;
@@ -44,6 +59,10 @@ LinearPlant build_plant(const Mission& mission) {
     }
     case PlantModel::gravity_gradient:
       return second_order_plant(gravity_gradient(mu, r0));
+    case PlantModel::clohessy_wiltshire: {
+      const double r = r0.norm();
+      return clohessy_wiltshire(std::sqrt(mu / (r * r * r)), static_cast<int>(r0.size()));
+    }
     case PlantModel::explicit_matrices:
       return LinearPlant{mission.plant.A, mission.plant.B, mission.plant.C, mission.plant.G};
   }

@@ -76,7 +76,9 @@ void fly(const Scenario& s, bool full_state, Eigen::Index nz, Eigen::Index nd, S
   long next_report = 0;
   for (long k = 0; k <= N; ++k) {
     const double t = static_cast<double>(k) * T;
-    const Vector6d x = model_state(s, y6);
+    // The Hill frame at t (scenario.hpp; clohessy-wiltshire only: a Kepler propagation per sample).
+    const HillFrame frame = s.hill ? hill_frame(reference_at(s, t)) : HillFrame{};
+    const Vector6d x = s.hill ? hill_state(s, frame, y6) : model_state(s, y6);
     const Vector6d e = s.C6 * x;  // tracking error C x (ny entries)
     // Measurement.
     MeasurementVector y = MeasurementVector::Zero(ny);  // (zeroed: GCC cannot see that ny entries are set)
@@ -95,7 +97,11 @@ void fly(const Scenario& s, bool full_state, Eigen::Index nz, Eigen::Index nd, S
         y(i) = draws ? e(i) + m.sensors.bias_m(i) + noise(i) : e(i) + m.sensors.bias_m(i);
       if (q > 0.0) {
         Eigen::Vector3d offset = Eigen::Vector3d::Zero();
-        if (s.physical) offset = reference_at(s, t).r_N;
+        if (s.hill) {
+          offset.x() = frame.radius_m;  // the absolute position in the Hill frame: (|ρ|, 0, 0) + δr_H
+        } else if (s.physical) {
+          offset = reference_at(s, t).r_N;
+        }
         for (Eigen::Index i = 0; i < s.ny; ++i) y(i) = q * std::round((y(i) + offset(i)) / q) - offset(i);
       }
       valid = !dropped;
@@ -142,7 +148,8 @@ void fly(const Scenario& s, bool full_state, Eigen::Index nz, Eigen::Index nd, S
       tr.saturated.push_back(so.saturated);
     }
     if (k == N) break;
-    y6 = advance_sample(s, k, y6, u, &out.integrator);
+    // The truth is inertial: a Hill-frame command is rotated, u_N = R_HNᵀ u_H (held over the sample).
+    y6 = advance_sample(s, k, y6, s.hill ? Eigen::Vector3d(frame.R_HN.transpose() * u) : u, &out.integrator);
     if (progress && k >= next_report) {
       progress(static_cast<double>(k) / static_cast<double>(N));
       next_report = k + std::max(1L, N / 100);

@@ -65,7 +65,7 @@ std::vector<std::string> axis_names(const Scenario& s, Eigen::Index count, const
 
 ReferenceTrack reference_track(const Scenario& s, const std::vector<double>& t_s) {
   ReferenceTrack track;
-  if (!s.physical) return track;
+  if (!s.physical || s.hill) return track;  // the Hill frame's CSVs have no ref_* columns
   track.t_s = t_s;
   track.r_N_m.reserve(t_s.size());
   for (const double t : t_s) track.r_N_m.push_back(reference_at(s, t).r_N);
@@ -89,9 +89,11 @@ void write_trace_csv(const Scenario& s, const MethodResult& r, const mission::By
     for (const auto& c : axis_names(s, tr.ny, "meas_", "_m")) cols.push_back(c);
   }
   for (const char* c : {"valid", "used", "rejection", "degraded", "saturated"}) cols.emplace_back(c);
-  // Physical plants: the reference arc itself (absolute position = reference + deviation).
+  // Physical plants: the reference arc itself (absolute position = reference + deviation). Not in the Hill
+  // frame (clohessy-wiltshire), whose deviation is not along the inertial axes of the arc's position.
+  const bool reference_columns = s.physical && !s.hill;
   const char* ref_axes[] = {"ref_x_m", "ref_y_m", "ref_z_m"};
-  if (s.physical)
+  if (reference_columns)
     for (int i = 0; i < s.dimension; ++i) cols.emplace_back(ref_axes[i]);
   std::string header;
   for (std::size_t i = 0; i < cols.size(); ++i) {
@@ -126,7 +128,7 @@ void write_trace_csv(const Scenario& s, const MethodResult& r, const mission::By
       *p++ = ',';
       p = put(p, v);
     }
-    if (s.physical) {
+    if (reference_columns) {
       const bool tracked = track != nullptr && ku < track->t_s.size() && track->t_s[ku] == tr.t[ku];
       const Eigen::Vector3d ref = tracked ? track->r_N_m[ku] : reference_at(s, tr.t[ku]).r_N;
       for (int i = 0; i < s.dimension; ++i) {

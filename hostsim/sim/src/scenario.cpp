@@ -104,7 +104,8 @@ Scenario build_scenario(const mission::Mission& m) {
     throw Unsupported("plant: " + std::to_string(s.n) + " states, " + std::to_string(s.nu) + " inputs, " +
                       std::to_string(s.nq) + " disturbances; hostsim simulates at most 6 states and 3 of each");
   s.physical = m.plant.model != mission::PlantModel::explicit_matrices;
-  s.truth = m.plant.model == mission::PlantModel::gravity_gradient ? TruthModel::encke : TruthModel::linear;
+  s.hill = m.plant.model == mission::PlantModel::clohessy_wiltshire;
+  s.truth = m.plant.model == mission::PlantModel::gravity_gradient || s.hill ? TruthModel::encke : TruthModel::linear;
   s.dimension = s.physical ? m.plant.dimension : 0;
   s.mu = m.mission.mu_m3_s2;
   s.sample_time_s = m.controller.sample_time_s;
@@ -126,11 +127,18 @@ Scenario build_scenario(const mission::Mission& m) {
     const astro::LambertSolution arc = pick(solutions, g);
     s.reference_t0.r_N = r1;
     s.reference_t0.v_N = arc.v1;
-    const Eigen::Vector3d dv0 =
-        (m.scenario.meco_velocity_m_s ? Eigen::Vector3d(to3(*m.scenario.meco_velocity_m_s) - arc.v1)
-                                      : Eigen::Vector3d::Zero()) +
-        to3(m.scenario.injection_velocity_error_m_s);
-    const Eigen::Vector3d dr0 = to3(m.scenario.injection_position_error_m);
+    const Eigen::Vector3d meco_dv = m.scenario.meco_velocity_m_s
+                                        ? Eigen::Vector3d(to3(*m.scenario.meco_velocity_m_s) - arc.v1)
+                                        : Eigen::Vector3d::Zero();
+    Eigen::Vector3d dv0 = meco_dv + to3(m.scenario.injection_velocity_error_m_s);
+    Eigen::Vector3d dr0 = to3(m.scenario.injection_position_error_m);
+    if (s.hill) {  // the injection errors are Hill-frame vectors at t = 0 (header comment)
+      const Vector6d injection =
+          inertial_deviation(hill_frame(s.reference_t0), to3(m.scenario.injection_position_error_m),
+                             to3(m.scenario.injection_velocity_error_m_s));
+      dr0 = injection.head<3>();
+      dv0 = meco_dv + injection.tail<3>();
+    }
     s.srp = srp_model(m);
     if (s.truth == TruthModel::encke) {
       s.initial << dr0, dv0;
@@ -159,6 +167,46 @@ Scenario build_scenario(const mission::Mission& m) {
 
 astro::CartesianState reference_at(const Scenario& s, double t) {
   return astro::propagate_kepler(s.mu, s.reference_t0, t);
+}
+
+HillFrame hill_frame(const astro::CartesianState& reference) {
+  const Eigen::Vector3d h = reference.r_N.cross(reference.v_N);
+  const double r = reference.r_N.norm();
+  const double h_norm = h.norm();
+  if (!(h_norm > 0.0) || !(r > 0.0))
+    throw astro::AstroError("hill_frame: the reference has no orbital plane (r x v = 0)");
+  const Eigen::Vector3d x_hat = reference.r_N / r;
+  const Eigen::Vector3d z_hat = h / h_norm;
+  const Eigen::Vector3d y_hat = z_hat.cross(x_hat);
+  HillFrame f;
+  f.R_HN.row(0) = x_hat.transpose();
+  f.R_HN.row(1) = y_hat.transpose();
+  f.R_HN.row(2) = z_hat.transpose();
+  f.rate_rad_s = h_norm / (r * r);
+  f.radius_m = r;
+  return f;
+}
+
+Vector6d hill_state(const Scenario& s, const HillFrame& f, const Vector6d& y) {
+  const Eigen::Vector3d dr_H = f.R_HN * y.head<3>();
+  Eigen::Vector3d dv_H = f.R_HN * y.tail<3>();
+  // − ω_H × δr_H with ω_H = (0, 0, w): (+w δy, −w δx, 0).
+  dv_H.x() += f.rate_rad_s * dr_H.y();
+  dv_H.y() -= f.rate_rad_s * dr_H.x();
+  Vector6d x = Vector6d::Zero();
+  const int d = s.dimension;
+  x.head(d) = dr_H.head(d);
+  x.segment(d, d) = dv_H.head(d);
+  return x;
+}
+
+Vector6d inertial_deviation(const HillFrame& f, const Eigen::Vector3d& dr_H, const Eigen::Vector3d& dv_H) {
+  Eigen::Vector3d v = dv_H;  // δv_H + ω_H × δr_H
+  v.x() -= f.rate_rad_s * dr_H.y();
+  v.y() += f.rate_rad_s * dr_H.x();
+  Vector6d y;
+  y << f.R_HN.transpose() * dr_H, f.R_HN.transpose() * v;
+  return y;
 }
 
 Vector6d advance(const Scenario& s, double t0, double t1, const Vector6d& y, const Eigen::Vector3d& u,

@@ -236,7 +236,7 @@ std::string own_tables_sha256(const mission::Mission& m) {
 }
 
 MethodResult fly_method(const Scenario& s, const PreparedMethod& prepared, mission::Arithmetic a,
-                        const Progress& progress) {
+                        const Progress& progress, const StepObserver& observer) {
   MethodResult out;
   out.method = prepared.method;
   out.arithmetic = a;
@@ -260,8 +260,19 @@ MethodResult fly_method(const Scenario& s, const PreparedMethod& prepared, missi
             : std::string("--arith q31: the mission emits no q31 tables (firmware.arithmetics lacks \"q31\")"));
   const Eigen::Index nx = md.design.plant.A.rows();
   const Eigen::Index nz = md.design.observer.A.rows();
-  ModuleStep step(md.module, a, md.design.plant.B.cols(), nz, s.record_trace, s.record_firmware_io);
-  detail::fly(s, md.full_state, nz, nz - nx, step, out, progress);
+  ModuleStep step(md.module, a, md.design.plant.B.cols(), nz, s.record_trace || observer, s.record_firmware_io);
+  if (observer) {
+    long k = 0;
+    const auto watched = [&](const detail::MeasurementVector& y, bool valid) {
+      detail::StepOutput o = step(y, valid);
+      observer(StepSignals{k++, y.data(), y.size(), valid, o.command.data(), o.command.size(), o.estimate.data(),
+                           o.estimate.size(), o.status_word});
+      return o;
+    };
+    detail::fly(s, md.full_state, nz, nz - nx, watched, out, progress);
+  } else {
+    detail::fly(s, md.full_state, nz, nz - nx, step, out, progress);
+  }
   out.gains_source = "firmware step " + md.module->source() + ", tables sha256 " + md.module->info().tables_sha256;
   return out;
 }

@@ -15,7 +15,8 @@ foreach(case bad-input infeasible outputs deterministic every q31 golden cache f
 endforeach()
 
 srpctl_catch_test(hostsim_tests PREFIX "hostsim."
-  SOURCES random_test.cpp sample_span_test.cpp simulate_test.cpp montecarlo_test.cpp LIBRARIES srpctl::hostsim_sim)
+  SOURCES random_test.cpp sample_span_test.cpp simulate_test.cpp montecarlo_test.cpp clohessy_wiltshire_test.cpp
+  range_proposal_test.cpp LIBRARIES srpctl::hostsim_sim)
 target_include_directories(hostsim_tests PRIVATE "${PROJECT_SOURCE_DIR}/tests/reference/hostsim")
 target_compile_definitions(hostsim_tests PRIVATE "SRPCTL_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 
@@ -30,4 +31,12 @@ foreach(case sharded jobs rerun parallel statistics failed-listed bad-input hil 
   add_test(NAME hostsim.montecarlo_cli.${case}
     COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/montecarlo_cli_test.py" "$<TARGET_FILE:hostsim>"
             "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/montecarlo-${case}" ${case} "$<TARGET_FILE:hil_paper>")
+endforeach()
+
+# hostsim ranges: the evidence equals the maxima of hostsim run's CSV, the proposal flies q31 without saturating,
+# declared ranges that are too small are flagged, bad input, Monte Carlo maxima independent of --jobs.
+foreach(case maxima covers flagged bad-input montecarlo)
+  add_test(NAME hostsim.ranges_cli.${case}
+    COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/ranges_cli_test.py" "$<TARGET_FILE:hostsim>"
+            "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/ranges-${case}" ${case})
 endforeach()

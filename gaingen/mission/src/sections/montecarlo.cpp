@@ -13,6 +13,7 @@ MonteCarloSection read_montecarlo_section(const TomlDocument& toml, const std::o
                    "srp_mass_sigma", "srp_reflectivity_sigma", "srp_incidence_sigma", "sensor_noise_sigma",
                    "sensor_bias_sigma", "thrust_scale_sigma", "thrust_misalignment_sigma"});
   MonteCarloSection out;
+  out.declared = s.present();
   if (const auto runs = s.integer("runs")) {
     out.runs = static_cast<int>(integer_in(s, "runs", *runs, 1, 10000000, "a run count"));
   }

@@ -13,7 +13,7 @@
 
 namespace srpctl::mission {
 
-// Physical plants (paper, gravity-gradient) have a geometry: positions, a Sun, a reference arc.
+// Physical plants (paper, gravity-gradient, clohessy-wiltshire) have a geometry: positions, a Sun, a reference arc.
 inline bool is_physical(PlantModel model) { return model != PlantModel::explicit_matrices; }
 
 MissionSection read_mission_section(const TomlDocument& toml);

@@ -146,6 +146,7 @@ struct FirmwareSection {
 
 // 1-sigma dispersions of a Monte Carlo campaign; relative ones are fractions of the nominal value.
 struct MonteCarloSection {
+  bool declared = false;  // the file has a [montecarlo] section (hostsim ranges flies a campaign then)
   int runs = 100;
   std::uint64_t seed = 1;
   double injection_position_sigma_m = 0.0;    // per axis

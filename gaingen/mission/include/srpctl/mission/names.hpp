@@ -17,9 +17,12 @@
 namespace srpctl::mission {
 
 enum class PlantModel {
-  paper,             // the paper's A (+omega^2 on both position axes); reproduced, not physical (docs/design.md 6.1)
-  gravity_gradient,  // two-body gravity linearized about the MECO position (the physical default)
-  explicit_matrices  // A, B, C, G given in the file
+  paper,              // the paper's A (+omega^2 on both position axes); reproduced, not physical (docs/design.md 6.1)
+  gravity_gradient,   // two-body gravity linearized about the MECO position (the physical default)
+  explicit_matrices,  // A, B, C, G given in the file
+  // Clohessy-Wiltshire: the linearized relative motion about a circular orbit of radius |MECO position|, in
+  // the Hill (LVLH) frame of the reference arc (states, measurements and commands; docs/design.md 7.1)
+  clohessy_wiltshire
 };
 enum class ControllerDesign { lqr, place, hinf };
 enum class ObserverDesign { place, kalman };
@@ -44,7 +47,8 @@ struct Keywords<PlantModel> {
   static constexpr std::string_view kWhat = "plant model";
   static constexpr Keyword<PlantModel> kAll[] = {{"paper", PlantModel::paper},
                                                  {"gravity-gradient", PlantModel::gravity_gradient},
-                                                 {"explicit", PlantModel::explicit_matrices}};
+                                                 {"explicit", PlantModel::explicit_matrices},
+                                                 {"clohessy-wiltshire", PlantModel::clohessy_wiltshire}};
 };
 template <>
 struct Keywords<ControllerDesign> {

@@ -9,6 +9,9 @@
 //   ux_m_s2, ...                                             applied (after delay and saturation)
 //   meas_x_m, ...                                            measurement given to the firmware (nan: dropped)
 //   valid, used, rejection, degraded, saturated              sensor/firmware status (fw::Rejection codes)
+//   ref_x_m, ref_y_m[, ref_z_m]                              the reference arc's position (frame N)
+// plant.model = "clohessy-wiltshire": x, y, z of the state, estimate, command, applied and measurement columns
+// are the Hill frame's axes (radial, along-track, orbit normal; scenario.hpp), and there are no ref_* columns.
 #pragma once
 
 #include <Eigen/Dense>
@@ -28,7 +31,7 @@ std::string trace_csv(const Scenario& s, const MethodResult& r);
 
 /// The reference arc's position [m] (frame N) at each time of `t_s` [s]: the ref_* columns of a physical
 /// plant's CSVs, propagated once for all the methods of a run instead of once per method and row (a
-/// universal-variable Kepler solve each). Empty for an explicit plant.
+/// universal-variable Kepler solve each). Empty for an explicit plant and for the Hill frame (no ref_* columns).
 struct ReferenceTrack {
   std::vector<double> t_s;
   std::vector<Eigen::Vector3d> r_N_m;

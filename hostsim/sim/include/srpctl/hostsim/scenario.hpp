@@ -4,8 +4,9 @@
 //   physical plants  y = [δr; δv] in 3D [m, m/s] (z = 0 for planar missions), δ = true − reference arc;
 //   paper/explicit   y = [x; 0] with x the model's n ≤ 6 states.
 // Truth dynamics between two samples, the command u held constant (zero-order hold, docs/design.md 4):
-//   plant.model = "gravity-gradient": the nonlinear two-body orbit + SRP, integrated in Encke form about
-//       the reference Lambert arc (astro::integrate_encke, Dormand–Prince 5(4) with error control);
+//   plant.model = "gravity-gradient" or "clohessy-wiltshire": the nonlinear two-body orbit + SRP, integrated
+//       in Encke form about the reference Lambert arc (astro::integrate_encke, Dormand–Prince 5(4) with error
+//       control); y stays inertial for both;
 //   plant.model = "paper" or "explicit": the linear model x' = A x + B u + G w the paper simulates
 //       (docs/design.md 6.6). With a constant w (the paper's constant SRP, no SRP, explicit plants' vector) the
 //       step over one sample is the exact zero-order-hold transition, in increment form
@@ -21,6 +22,19 @@
 // in guidance.time_of_flight with the requested revolutions/branch; ρ(t) = propagate_kepler(r1, v1, t).
 // Initial deviation: δr = injection_position_error, δv = (meco_velocity − v1) + injection_velocity_error;
 // explicit plants: scenario.initial_state.
+// The Hill frame (plant.model = "clohessy-wiltshire", Scenario::hill; docs/design.md 7.1): the model state x the
+// firmware sees and the trace records is y in the Hill (LVLH) frame of the reference arc ρ(t), v_ρ(t):
+//   x̂ = ρ̂, ẑ = ĥ = ρ×v_ρ / |ρ×v_ρ|, ŷ = ẑ × x̂;  R_HN = [x̂ ŷ ẑ]ᵀ,  ω_H = (0, 0, |h| / |ρ|²)
+//   δr_H = R_HN δr_N,  δv_H = R_HN δv_N − ω_H × δr_H   (planar: the first two components),
+// the frame's own rotation removed from the velocity (ĥ is fixed on a Keplerian arc, so the frame turns about
+// ẑ alone, at |h|/|ρ|², which is n only on a circular arc). The command is in the Hill frame: delay,
+// saturation and the thrust map act on it there (thrusters fixed in an LVLH-held body), and the truth gets
+// u_N = R_HN(t_k)ᵀ u_H, held over the sample (the frame turns |h|/|ρ|² T in one sample, 1e-4 rad at 0.1 s in LEO).
+// The injection errors are Hill-frame vectors at t = 0, converted by the inverse transform
+//   δr_N = R_HNᵀ δr_H,  δv_N = R_HNᵀ (δv_H + ω_H × δr_H),
+// then added to the MECO-vs-arc velocity difference (inertial). Sensor bias, noise and the actuator limits act
+// on Hill-frame components; the quantization rounds the absolute position in the Hill frame, (|ρ|, 0, 0) + δr_H;
+// the Sun direction stays inertial. Cost: a Kepler propagation of the arc per sample, for this model only.
 #pragma once
 
 #include <Eigen/Core>
@@ -67,8 +81,9 @@ std::vector<SensorFault> parse_sensor_faults(const std::string& spec);
 struct Scenario {
   const mission::Mission* mission = nullptr;  // the mission it was built from (outlives the Scenario)
   TruthModel truth = TruthModel::linear;
-  bool physical = true;                        // positions and velocities in m, m/s (not an explicit plant)
-  int dimension = 2;                           // physical plants: 2 or 3
+  bool hill = false;     // plant.model = "clohessy-wiltshire": x, measurements and commands in the Hill frame (above)
+  bool physical = true;  // positions and velocities in m, m/s (not an explicit plant)
+  int dimension = 2;     // physical plants: 2 or 3
   Eigen::Index n = 0, nu = 0, ny = 0, nq = 0;  // model states, inputs, outputs, disturbances
   mission::LinearPlant plant;                  // the continuous model (linear truth; C for the sensor)
   Eigen::Matrix<double, 6, 6> A6;              // plant.A, B, G padded with zeros (linear truth)
@@ -129,6 +144,21 @@ inline Vector6d model_state(const Scenario& s, const Vector6d& y) {
 
 /// The reference arc at time t (physical plants).
 astro::CartesianState reference_at(const Scenario& s, double t);
+
+/// The Hill (LVLH) frame of a reference state (header comment): R_HN's rows are x̂, ŷ, ẑ in frame N,
+/// rate_rad_s = |h| / |r|², radius_m = |r|. Throws astro::AstroError when r × v = 0 (no orbital plane).
+struct HillFrame {
+  Eigen::Matrix3d R_HN = Eigen::Matrix3d::Identity();
+  double rate_rad_s = 0.0;
+  double radius_m = 0.0;
+};
+HillFrame hill_frame(const astro::CartesianState& reference);
+
+/// The model state x (Hill frame, the layout of model_state) of the inertial deviation y = [δr_N; δv_N].
+Vector6d hill_state(const Scenario& s, const HillFrame& f, const Vector6d& y);
+
+/// The inertial deviation [δr_N; δv_N] of a Hill-frame deviation (δr_H, δv_H): hill_state's inverse.
+Vector6d inertial_deviation(const HillFrame& f, const Eigen::Vector3d& dr_H, const Eigen::Vector3d& dv_H);
 
 /// y(t1) from y(t0) under the command u (the first nu entries, zeros after; held over [t0, t1]), integrated
 /// by Dormand–Prince 5(4) (Encke form for the nonlinear truth). Accumulates integrator stats.

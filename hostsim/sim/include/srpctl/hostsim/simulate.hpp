@@ -142,8 +142,25 @@ struct PreparedMethod {
   std::shared_ptr<const MethodDesign> design;  // empty for open-loop
 };
 PreparedMethod prepare_method(const mission::Mission& mission, Method method, const ModuleOptions& options = {});
+
+/// What the firmware was given and answered at step k (t_k = k T), for a caller that watches the signals of
+/// runs it does not trace (range_proposal.hpp). The pointers are valid during the call only.
+struct StepSignals {
+  long k = 0;
+  const double* y = nullptr;  // ny entries [SI], as delivered (also when `valid` is false)
+  Eigen::Index ny = 0;
+  bool valid = false;               // the sensor's flag delivered with y
+  const double* command = nullptr;  // c_k, nu entries [SI]: after the firmware's limits
+  Eigen::Index nu = 0;
+  const double* estimate = nullptr;  // after the step, nz entries [SI] (plant states, then disturbance states)
+  Eigen::Index nz = 0;
+  std::uint32_t status_word = 0;  // fw::status_word
+};
+using StepObserver = std::function<void(const StepSignals&)>;
+
+/// `observer`, when set, is called after every firmware step (not for open-loop, which has none).
 MethodResult fly_method(const Scenario& scenario, const PreparedMethod& prepared, mission::Arithmetic arithmetic,
-                        const Progress& progress = {});
+                        const Progress& progress = {}, const StepObserver& observer = {});
 
 /// The mission's own design, the one its generated tables (and so its firmware) implement: hinf when
 /// controller.design = "hinf", else observer-lqr-dob with disturbance states, observer-lqr without.

@@ -1,0 +1,146 @@
+#!/usr/bin/python3
+"""Unit tests of bench/results/write_results.py on small synthetic captures with known numbers: each
+section's table row, the derived numbers (ratios, rates) and the goals' met / not met computed from them,
+and the sections of missing captures. Standard library only (unittest).
+
+    write_results_test.py [REPO]
+"""
+import importlib.util
+import json
+import os
+import sys
+import tempfile
+import unittest
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+
+def load_module(root):
+    spec = importlib.util.spec_from_file_location("write_results",
+                                                  os.path.join(root, "bench", "results", "write_results.py"))
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+wr = None
+
+
+def gbench(rows):
+    """A Google Benchmark JSON (--benchmark_out_format=json) with the given (name, cpu_time, unit) rows."""
+    return {"context": {"num_cpus": 2},
+            "benchmarks": [{"name": n, "run_name": n, "run_type": "iteration", "iterations": 100, "real_time": t,
+                            "cpu_time": t, "time_unit": u} for n, t, u in rows]}
+
+
+class WriteResultsTest(unittest.TestCase):
+    def setUp(self):
+        self.work = tempfile.TemporaryDirectory()
+        self.dir = self.work.name
+
+    def tearDown(self):
+        self.work.cleanup()
+
+    def write(self, name, content):
+        with open(os.path.join(self.dir, name), "w") as f:
+            f.write(content if isinstance(content, str) else json.dumps(content))
+
+    def page(self):
+        return wr.render(self.dir)
+
+    def test_number_format(self):
+        self.assertEqual(wr.num(2.9134888355305716e-17, 2), "2.9·10⁻¹⁷")
+        self.assertEqual(wr.num(96358124.7078022), "9.64·10⁷")
+        self.assertEqual(wr.num(-127.7352725991264), "−128")
+        self.assertEqual(wr.seconds(4.4e-5), "44 µs")
+        self.assertEqual(wr.seconds(0.0761), "76.1 ms")
+
+    def test_riccati_rows(self):
+        self.write("bench_riccati.json", gbench([("BM_care/4", 44.0, "us"), ("BM_care/60", 76100.0, "us"),
+                                                 ("BM_dare/4", 52.4, "us"), ("BM_dare/60", 63.0, "ms")]))
+        page = self.page()
+        self.assertIn("| 4 | 44 µs | 52.4 µs |", page)
+        self.assertIn("| 60 | 76.1 ms | 63 ms |", page)
+
+    def test_lambert_ratio_is_computed(self):
+        self.write("lambert_compare_scipy.json", {"unit": "us per solve",
+                                                  "srpctl": {"vallado_7_5": 0.5, "random_single_revolution": 0.64},
+                                                  "scipy": {"vallado_7_5": 50.0, "random_single_revolution": 51.2}})
+        page = self.page()
+        self.assertIn("| Vallado 7-5 | 500 ns | 50 µs | 100× |", page)
+        self.assertIn("| random single-revolution | 640 ns | 51.2 µs | 80× |", page)
+
+    def test_montecarlo_goal(self):
+        self.write("montecarlo_bench.json", {
+            "runs": 400, "methods": ["lqr", "observer-lqr", "observer-lqr-dob"], "cpus": 2,
+            "runs_csv_identical_across_jobs": True,
+            "campaigns": [{"jobs": 1, "wall_s": [4.0, 3.2, 3.3], "cpu_s": [3.1, 3.0, 3.05], "load_average_1min": 1.0},
+                          {"jobs": 2, "wall_s": [5.0, 6.0, 5.5], "cpu_s": [6.0, 6.1, 6.2], "load_average_1min": 2.5}]})
+        page = self.page()
+        self.assertIn("| 1 | 3 | 3.2 s | 125 | 375 | 3 s | 133 | 1.00 |  |", page)
+        self.assertIn("| 2 | 3 | 5 s | 80 | 240 | 6 s | 66.7 | 2.50 | ≥ 100 runs/s: **not met** |", page)
+
+    def test_gaingen_octave_goal(self):
+        self.write("gaingen_compare_octave.txt", "\n".join([
+            "=== gaingen vs Octave, paper mission, whole process, 11 interleaved runs (wall time: min / median / max)",
+            "gaingen design (hinf: c2d, lqr, dlqr, place, H-inf bisection x2, q31, emit)     24.0 /    25.0 /    40.0 ms",
+            "octave-cli bench/gaingen/paper_design.m (same design, no emission)            270.0 /   300.0 /   380.0 ms",
+            "ratio octave / gaingen: of the medians 12.0, of the minima 11.2 (goal: at least 10)",
+            "gaingen design missions/paper.toml (lqr, no H-inf)                              10.0 /    11.0 /    12.0 ms",
+            "octave: gamma_min continuous 1.0000007 discrete 1.04043", ""]))
+        page = self.page()
+        self.assertIn("| of the medians | 12× | ≥ 10×: **met** |", page)
+        self.assertIn("| of the minima | 11.2× |  |", page)
+        self.assertIn("continuous 1.0000007, discrete 1.04043", page)
+
+    def test_firmware_goals(self):
+        row = "%-8s %10d %9d %8d B %8d B %6d B %8d B %6d B  %s"
+        self.write("firmware_count_instructions.txt", "\n".join([
+            "arithmetic instr/step   in step  step code    (check)   tables controller    stack  libraries",
+            row % ("float", 314, 293, 1918, 0, 400, 84, 88, "-"),
+            row % ("q31", 309, 301, 1636, 0, 400, 84, 104, "-"),
+            row % ("float_os", 276, 252, 1610, 172, 400, 84, 88, "-"),
+            row % ("q31_os", 361, 343, 1630, 572, 400, 84, 144, "memcpy"),
+            "lower bound of the paper loop: 64 multiply-accumulates + 64 coefficient loads per step (controller.hpp)",
+            "host (x86-64), valgrind --tool=callgrind, instructions per step:",
+            "  float         295", "  q31           485", ""]))
+        page = self.page()
+        self.assertIn("| float -O3 | 314 | 293 | 1918 B | 400 B | 2318 B | 84 + 88 = 172 B | 0 B | — | "
+                      "instructions met; flash **not met**; RAM met |", page)
+        self.assertIn("| q31 -O3 | 309 | 301 | 1636 B | 400 B | 2036 B | 84 + 104 = 188 B | 0 B | — | "
+                      "instructions **not met**; flash met; RAM met |", page)
+        self.assertIn("- float: all three goals in one build: **met** (float -Os).", page)
+        self.assertIn("- q31: all three goals in one build: **not met**.", page)
+        self.assertIn("instructions per step: float 295, q31 485.", page)
+
+    def test_make_test_log(self):
+        self.write("make-test.log", "\n".join([
+            "=== host-sanitize", "100% tests passed, 0 tests failed out of 549", "=== cortex-m4f",
+            "98% tests passed, 1 tests failed out of 63", "=== cross-target arithmetic digests", "arithmetic.txt",
+            "  host-sanitize    arithmetic digest 89798de61b4bf957 values 40800",
+            "  cortex-m4f       arithmetic digest 89798de61b4bf957 values 40800",
+            "compare-digests: 1 digests identical on 2 targets", "make test: wall 857 s", ""]))
+        self.write("make-gains.log", "make gains: start at commit abc1234, ccache holding 0 files\n[53/53] Linking\n"
+                   "make gains: wall 75 s\n")
+        self.write("make-demo.log", "make demo: start at commit abc1234, ccache holding 3087 files\n")
+        page = self.page()
+        self.assertIn("| `make gains` | `abc1234` | 0 | 1 m 15 s |  |", page)
+        self.assertIn("| `make demo` | `abc1234` | 3087 | not in the log (the run failed?) |  |", page)
+        self.assertIn("| `make test` | `?` | ? | 14 m 17 s | ≤ 15 m 00 s: **met** |", page)
+        self.assertIn("Wall time: 857 s.", page)
+        self.assertIn("| host-sanitize | 549 | 0 | 549 |", page)
+        self.assertIn("| cortex-m4f | 62 | 1 | 63 |", page)
+        self.assertIn("| `arithmetic.txt` | arithmetic | `89798de61b4bf957` | 40800 | host-sanitize, cortex-m4f | "
+                      "identical |", page)
+
+    def test_missing_captures(self):
+        page = self.page()
+        self.assertTrue(page.startswith("# Results\n\nGenerated by bench/results/write_results.py from "
+                                        "bench/results/captured/ (make bench) — do not edit."))
+        self.assertIn("No capture: no `bench_riccati.json` in `%s/` (run `make bench`)." % self.dir, page)
+        self.assertIn("No capture: no `make-test.log` in `%s/` (the output of a `make test` run" % self.dir, page)
+
+
+if __name__ == "__main__":
+    wr = load_module(sys.argv.pop(1) if len(sys.argv) > 1 else ROOT)
+    unittest.main()
