@@ -527,8 +527,8 @@ def section_firmware(c):
             " The paper tables (4 + 2 states, 2 inputs, 2 outputs), arm-none-eabi-g++, the `cortex-m4f` preset's "
             "-O3 and the same step at -Os; instructions counted exactly from a QEMU single-step trace; \"in step\" "
             "is everything executed outside the benchmark loop (method: docs/firmware.md, \"Footprint and speed\"). "
-            "Flash = step code + tables; RAM = controller + step stack. Goals (docs/firmware.md, \"Goals of issue "
-            "4\"): ≤ %d instructions in step, ≤ %d B flash, ≤ %d B RAM." % (
+            "Flash = step code + tables; RAM = controller + step stack. Goals: ≤ %d instructions in step, "
+            "≤ %d B flash, ≤ %d B RAM." % (
                 GOAL_STEP_INSTRUCTIONS, GOAL_FLASH_B, GOAL_RAM_B), ""]
     builds = {}
     host = {}
@@ -638,9 +638,7 @@ def section_make_test(c):
         return out + ["No capture: no `%s` in `%s/` (the output of a `make test` run saved there gives this "
                       "section)." % (file, c.shown)]
     out += ["Command: `make test`; capture: %s." % c.name(file), ""]
-    wall = re.findall(r"^make test: wall ([\d.]+) s", text, re.M)
-    out.append("Wall time: %s." % (seconds(float(wall[-1])) if wall else "not in the log (no `make test: wall` line)"))
-    out.append("")
+    out += ["Its wall time: \"How long the commands take\" above.", ""]
     rows = []
     preset = None
     digests = []

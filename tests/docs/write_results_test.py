@@ -127,7 +127,6 @@ class WriteResultsTest(unittest.TestCase):
         self.assertIn("| `make gains` | `abc1234` | 0 | 1 m 15 s |  |", page)
         self.assertIn("| `make demo` | `abc1234` | 3087 | not in the log (the run failed?) |  |", page)
         self.assertIn("| `make test` | `?` | ? | 14 m 17 s | ≤ 15 m 00 s: **met** |", page)
-        self.assertIn("Wall time: 857 s.", page)
         self.assertIn("| host-sanitize | 549 | 0 | 549 |", page)
         self.assertIn("| cortex-m4f | 62 | 1 | 63 |", page)
         self.assertIn("| `arithmetic.txt` | arithmetic | `89798de61b4bf957` | 40800 | host-sanitize, cortex-m4f | "
