@@ -1,7 +1,9 @@
 // gaingen: mission file -> verified gains, generated constexpr tables and a design report.
 //   gaingen design MISSION.toml --out DIR [--stem S] [--quiet]   writes DIR/S.hpp, S.h, S.cpp (S = gains) and
 //                                                   DIR/design.json
-//   gaingen check MISSION.toml              validates and prints the analysis, writes nothing
+//   gaingen check MISSION.toml              validates and prints the analysis, writes nothing; with it the
+//                                           design model's nominal run against the [firmware] ranges
+//                                           (design_model_run.hpp), a warning on stderr per range exceeded
 //   (design and check: --set KEY=VALUE, repeatable, overrides a key of the mission; docs/mission-format.md)
 //   gaingen init [--template T] [--force] FILE   writes a commented mission file to start from (init.hpp)
 //   gaingen --version                       prints "gaingen X.Y.Z" (srpctl/version.hpp)
@@ -30,6 +32,7 @@
 #include "init.hpp"
 #include "srpctl/control/errors.hpp"
 #include "srpctl/gaingen/design.hpp"
+#include "srpctl/gaingen/design_model_run.hpp"
 #include "srpctl/gaingen/emit.hpp"
 #include "srpctl/gaingen/quantize.hpp"
 #include "srpctl/gaingen/sha256.hpp"
@@ -126,6 +129,46 @@ void print_summary(const Result& r, const std::vector<std::string>& overrides, s
         << q.rounding_bound_state.transpose().format(fmt) << " [m, m/s], command "
         << q.rounding_bound_command.transpose().format(fmt) << " [m/s^2]"
         << (q.rounding_bound_converged ? "" : " (sum not converged: a lower bound)") << "\n";
+  }
+}
+
+// The design model's nominal run against the declared [firmware] ranges (design_model_run.hpp): one line
+// per range axis on `out`, and a warning on `err` for each declared range the run exceeds.
+void print_range_check(const Result& r, const std::string& file, std::ostream& out, std::ostream& err) {
+  const gg::DesignModelRun run = gg::design_model_run(r.design, r.mission);
+  char buf[4096];
+  std::snprintf(buf, sizeof buf,
+                "  design model's nominal run (no noise; %ld samples of %.6g s; disturbance: %s):\n"
+                "      initial deviation: %s\n",
+                run.loop.samples + 1, run.loop.sample_time_s, run.disturbance_source.c_str(),
+                r.mission.plant.model == ms::PlantModel::explicit_matrices
+                    ? "scenario.initial_state"
+                    : (run.meco_velocity_omitted
+                           ? "the injection errors only: the MECO-vs-arc velocity difference of scenario.meco_velocity "
+                             "is left out (gaingen has no Lambert solver; hostsim ranges flies it)"
+                           : "the injection errors (MECO on the arc)"));
+  out << buf;
+  if (!run.peaks.finite) out << "      the run's signals are not finite\n";
+  for (const gg::RangeCheck& c : gg::check_ranges(run, r.mission)) {
+    const std::string unit = c.unit.empty() ? "" : " " + c.unit;
+    std::string declared = "not declared";
+    if (c.declared) {
+      char v[64];
+      std::snprintf(v, sizeof v, "%.6g", *c.declared);
+      declared = v + unit;
+    }
+    std::snprintf(buf, sizeof buf, "      firmware.%s (axis %s): declared %s, reached %.3e%s (%s at t = %.6g s)%s\n",
+                  c.key.c_str(), c.axis.c_str(), declared.c_str(), c.reached.value, unit.c_str(), c.signal.c_str(),
+                  c.reached.t_s, c.declared ? (c.holds() ? ": holds" : ": EXCEEDED") : "");
+    out << buf;
+    if (c.declared && !c.holds()) {
+      std::snprintf(buf, sizeof buf,
+                    "gaingen check: warning: firmware.%s (axis %s): declared %.6g%s, the design model's nominal run "
+                    "reaches %.3e%s at t = %.6g s; hostsim ranges %s proposes ranges from the truth\n",
+                    c.key.c_str(), c.axis.c_str(), *c.declared, unit.c_str(), c.reached.value, unit.c_str(),
+                    c.reached.t_s, file.c_str());
+      err << buf;
+    }
   }
 }
 
@@ -238,7 +281,11 @@ int main(int argc, char** argv) {
   populate_heap(std::size_t{1} << 20);  // a paper H-infinity design peaks at 0.65 MB of heap (valgrind massif)
 #endif
   if (*check) {
-    return guarded(mission_file, [&] { print_summary(run_design(mission_file, overrides), overrides, std::cout); });
+    return guarded(mission_file, [&] {
+      const Result r = run_design(mission_file, overrides);
+      print_summary(r, overrides, std::cout);
+      print_range_check(r, mission_file, std::cout, std::cerr);
+    });
   }
   return guarded(mission_file, [&] {
     const Result r = run_design(mission_file, overrides);

@@ -55,6 +55,7 @@
 #include "srpctl/control/errors.hpp"
 #include "srpctl/gaingen/design.hpp"
 #include "srpctl/gaingen/sha256.hpp"
+#include "srpctl/hostsim/fixed_point.hpp"
 #include "srpctl/hostsim/golden.hpp"
 #include "srpctl/hostsim/merge_shards.hpp"
 #include "srpctl/hostsim/montecarlo.hpp"
@@ -257,8 +258,12 @@ int run(const RunOptions& o) {
                             "\" names the golden files; expected letters, digits, '-', '_' and '.' only");
     }
     std::vector<hs::MethodResult> results;
+    std::vector<std::optional<hs::FixedPointReport>> fixed_point;  // per result (docs/hostsim.md)
     std::vector<hs::Unavailable> unavailable;
     const bool all = o.method == "all";
+    // float and q31 runs are compared with the double run of the same method, flown alongside (no CSV of
+    // its own); both are traced at every sample for that, and the run's trace is thinned to --every after.
+    const bool compare = arith != ms::Arithmetic::float64;
     for (const hs::Method m : methods) {
       hs::Progress progress;
       if (progress_shown) {
@@ -267,7 +272,30 @@ int run(const RunOptions& o) {
         };
       }
       try {
-        results.push_back(hs::run_method(scenario, mission, m, arith, progress, module));
+        if (!compare || m == hs::Method::open_loop) {
+          results.push_back(hs::run_method(scenario, mission, m, arith, progress, module));
+          fixed_point.emplace_back();
+        } else {
+          const hs::PreparedMethod prepared = hs::prepare_method(mission, m, module);
+          hs::Scenario every_sample = scenario;
+          every_sample.trace_every = 1;
+          std::optional<hs::FixedPointWatch> watch;
+          hs::StepObserver observer;
+          if (arith == ms::Arithmetic::q31) {
+            watch.emplace(every_sample, mission.firmware);
+            observer = [&watch](const hs::StepSignals& signals) { (*watch)(signals); };
+          }
+          hs::MethodResult r = hs::fly_method(every_sample, prepared, arith, progress, observer);
+          hs::Scenario reference = every_sample;
+          reference.record_firmware_io = false;
+          const hs::MethodResult d = hs::fly_method(reference, prepared, ms::Arithmetic::float64);
+          hs::FixedPointReport report;
+          report.difference = hs::reference_difference(r.trace, d.trace, mission);
+          if (watch) report.check = watch->result();
+          hs::thin_trace(r.trace, *every);
+          results.push_back(std::move(r));
+          fixed_point.emplace_back(std::move(report));
+        }
       } catch (const srpctl::control::InfeasibleError& e) {
         if (!all)
           return fail(std::string("method ") + hs::to_string(m) + ": design infeasible: " + e.what(),
@@ -319,11 +347,16 @@ int run(const RunOptions& o) {
         files.emplace_back(stem + ".expected", std::move(g.expected));
       }
     }
-    files.emplace_back("metrics.json", hs::metrics_json(scenario, results, unavailable));
+    files.emplace_back("metrics.json", hs::metrics_json(scenario, results, unavailable, fixed_point));
     const std::string table = hs::summary_table(scenario, results, unavailable);
     // Each file is staged whole under a hidden name, and only when every one is staged are they renamed
     // into place: a failure while writing (disk full) leaves none of them.
     ms::write_files_atomically(o.out_dir, files);
+    for (std::size_t i = 0; i < results.size(); ++i)
+      if (fixed_point[i] && fixed_point[i]->check)
+        for (const std::string& w : hs::exceeded_range_warnings(*fixed_point[i]->check, o.mission_file))
+          std::cerr << "hostsim run: warning: " << hs::to_string(results[i].method) << " " << ms::to_string(arith)
+                    << ": " << w << "\n";
     std::cout << "mission " << mission.mission.name << " (" << ms::to_string(mission.plant.model) << " plant, "
               << scenario.samples << " samples of " << scenario.sample_time_s << " s, arithmetic " << o.arith << ")\n"
               << table;
@@ -455,13 +488,23 @@ int montecarlo(const MonteCarloOptions& o) {
     co.progress = isatty(STDERR_FILENO) == 1;
     const std::vector<hs::RunRow> rows = hs::run_campaign(mission, co);
     ms::write_files_atomically(o.out_dir, hs::campaign_files(co.campaign, shard, rows));
-    long bad = 0;
-    for (const auto& r : rows)
+    long bad = 0, not_held = 0;
+    for (const auto& r : rows) {
       bad += r.status == hs::RunStatus::failed || r.status == hs::RunStatus::diverged ||
              r.status == hs::RunStatus::link_lost;
+      not_held += r.ranges_hold && !*r.ranges_hold;
+    }
     std::cout << "hostsim montecarlo: " << rows.size() / co.campaign.methods.size() << " runs (shard " << shard.index
               << "/" << shard.count << ") x " << co.campaign.methods.size() << " methods, " << bad
-              << " failed, diverged or link-lost rows; " << o.out_dir << "/runs.csv, statistics.json, campaign.json\n";
+              << " failed, diverged or link-lost rows";
+    if (arith == ms::Arithmetic::q31 && o.link.target.empty())
+      std::cout << ", " << not_held << " rows whose q31 signals left a declared [firmware] range";
+    std::cout << "; " << o.out_dir << "/runs.csv, statistics.json, campaign.json\n";
+    if (not_held > 0)
+      std::cerr << "hostsim montecarlo: warning: " << not_held
+                << " rows whose q31 signals left a declared [firmware] range (runs.csv ranges_hold = 0; run hostsim "
+                   "ranges "
+                << o.mission_file << " for a proposal)\n";
     return exit_code(ExitStatus::ok);
   } catch (...) {
     const std::string command = "hostsim montecarlo";

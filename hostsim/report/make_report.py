@@ -333,6 +333,40 @@ def metrics_table(metrics):
             + head + "<th>paper: settling, steady-state error, control energy</th></tr>" + "".join(rows) + "</table>")
 
 
+def fixed_point_tables(metrics):
+    """Per method of a float or q31 run (metrics.json "fixed_point", docs/hostsim.md): the differences to the
+    double run of the same method and, for q31, each signal's largest magnitude against its declared range."""
+    out = []
+    for method, m in (metrics or {}).items():
+        f = m.get("fixed_point") if isinstance(m, dict) else None
+        if not f:
+            continue
+        of_limit = f.get("max_command_difference_of_limit")
+        diff = (f"largest command difference {fmt(f.get('max_command_difference_m_s2'))} m/s²"
+                + (f" ({fmt(of_limit * 100.0, 3)} % of the thrusters' limit)" if of_limit is not None else ""))
+        for name, key in (("true state", "max_state_difference"), ("estimate", "max_estimate_difference")):
+            d = f.get(key) or {}
+            if d:
+                diff += f"; {name}: " + ", ".join(f"{html.escape(c)} {fmt(v)}" for c, v in d.items())
+        arith = html.escape(str(m.get("arithmetic", "")))
+        text = (f"<h2>Fixed point against its design: {html.escape(method)} ({arith} against "
+                f"{html.escape(str(f.get('reference', 'double')))})</h2><p>{diff}.</p>")
+        signals = f.get("signals") or []
+        if signals:
+            rows = "".join(
+                f"<tr><td>{html.escape(s['key'])}</td><td>{html.escape(s['axis'])}</td>"
+                f"<td>{html.escape(s['signal'])}</td><td>{fmt(s.get('max_abs'))}</td><td>{fmt(s.get('declared'))}</td>"
+                f"<td>{fmt(s.get('limit'))}</td><td>{'yes' if s.get('holds') else '<b>no</b>'}</td>"
+                f"<td>{s.get('samples_at_limit', 0)}</td></tr>" for s in signals)
+            hold = f.get("ranges_hold")
+            text += (f"<p>Declared [firmware] ranges {'hold' if hold else '<b>exceeded</b>'} "
+                     "(run <code>hostsim ranges</code> for a proposal).</p>"
+                     "<table><tr><th>range</th><th>axis</th><th>signal</th><th>largest |value|</th><th>declared</th>"
+                     "<th>q31 limit</th><th>holds</th><th>samples at the limit</th></tr>" + rows + "</table>")
+        out.append(text)
+    return "".join(out)
+
+
 def read_csvs(out_dir, metrics):
     runs = {}
     for method in metrics or {}:
@@ -438,7 +472,8 @@ def main(argv):
     k = design.get("controller", {}).get("K")
     if k:
         summary += "<p>Discrete gain flown K = [" + "; ".join(", ".join(f"{v:.6g}" for v in row) for row in k) + "]</p>"
-    tables = modes_table(design) + margins_table(design) + metrics_table(metrics) + campaign_table
+    tables = (modes_table(design) + margins_table(design) + metrics_table(metrics) + fixed_point_tables(metrics)
+              + campaign_table)
     page = PAGE.format(title=html.escape(name), summary=summary, tables=tables, figures=report.html())
     write_atomically(os.path.join(out_dir, "report.html"), page)
     print(f"report: {os.path.join(out_dir, 'report.html')} ({len(report.figures)} figures)")

@@ -20,7 +20,8 @@ add_library(srpctl_hostsim_sim STATIC
   src/peer_process.cpp
   src/hil.cpp
   src/range_proposal.cpp
-  src/range_fragment.cpp)
+  src/range_fragment.cpp
+  src/fixed_point.cpp)
 add_library(srpctl::hostsim_sim ALIAS srpctl_hostsim_sim)
 target_include_directories(srpctl_hostsim_sim PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
 target_link_libraries(srpctl_hostsim_sim PUBLIC srpctl::astro srpctl::gaingen srpctl::control srpctl::firmware srpctl::link Eigen3::Eigen

@@ -98,6 +98,14 @@ if(NOT OCTAVE_CLI)
                   "(toolchains/install-debian-packages.sh installs octave and octave-control)")
 endif()
 get_property(srpctl_missions GLOBAL PROPERTY SRPCTL_MISSIONS)
+# Every declared mission's [firmware] q31 ranges hold: neither hostsim ranges (the truth's nominal run) nor
+# gaingen check (the design model's) warns that a declared range is exceeded (mission/ranges_hold_test.cmake).
+foreach(mission IN LISTS srpctl_missions)
+  get_property(mission_file TARGET srpctl_${mission}_generate PROPERTY SRPCTL_MISSION_FILE)
+  add_test(NAME mission.ranges_hold.${mission}
+    COMMAND "${CMAKE_COMMAND}" "-DHOSTSIM=$<TARGET_FILE:hostsim>" "-DGAINGEN=$<TARGET_FILE:gaingen>"
+            "-DMISSION=${mission_file}" -P "${CMAKE_CURRENT_SOURCE_DIR}/mission/ranges_hold_test.cmake")
+endforeach()
 foreach(mission IN LISTS srpctl_missions)
   set(name docs.example.reproduce_design.${mission})
   get_property(mission_file TARGET srpctl_${mission}_generate PROPERTY SRPCTL_MISSION_FILE)

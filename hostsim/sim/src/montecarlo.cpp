@@ -14,6 +14,7 @@
 
 #include "campaign_json.hpp"
 #include "runs_csv.hpp"
+#include "srpctl/hostsim/fixed_point.hpp"
 #include "srpctl/hostsim/simulate.hpp"
 #include "statistics.hpp"
 #include "worker_pool.hpp"
@@ -85,8 +86,16 @@ std::vector<RunRow> run_campaign(const mission::Mission& mission, const Campaign
         continue;
       }
       try {
+        // q31 in process: the signals against the declared ranges (fixed_point.hpp), maxima only, no trace.
+        std::optional<FixedPointWatch> watch;
+        StepObserver observer;
+        if (!o.hil && c.arithmetic == mission::Arithmetic::q31 && c.methods[k] != Method::open_loop) {
+          watch.emplace(*sc, mission.firmware);
+          observer = [&watch](const StepSignals& signals) { (*watch)(signals); };
+        }
         const MethodResult res = o.hil ? fly_hil(*sc, mission, c.methods[k], c.arithmetic, tables_sha256, *o.hil).result
-                                       : fly_method(*sc, prepared[k], c.arithmetic);
+                                       : fly_method(*sc, prepared[k], c.arithmetic, {}, observer);
+        if (watch) r.ranges_hold = watch->result().ranges_hold();
         r.metrics = res.metrics;
         r.saturated_steps = res.saturated_steps;
         r.status = classify(res, c, r.reason);

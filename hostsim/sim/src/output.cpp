@@ -151,10 +151,55 @@ std::string trace_csv(const Scenario& s, const MethodResult& r) {
   return out;
 }
 
-std::string metrics_json(const Scenario& s, const std::vector<MethodResult>& results,
-                         const std::vector<Unavailable>& unavailable) {
+namespace {
+
+// metrics.json "fixed_point" (fixed_point.hpp), the differences keyed by the CSV's column names.
+nlohmann::ordered_json fixed_point_json(const Scenario& s, const Trace& tr, const FixedPointReport& f) {
   nlohmann::ordered_json j;
-  for (const MethodResult& r : results) {
+  const auto number = [](double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(); };
+  const auto keyed = [&](const std::vector<std::string>& names, const std::vector<double>& values) {
+    nlohmann::ordered_json o = nlohmann::ordered_json::object();
+    for (std::size_t i = 0; i < names.size() && i < values.size(); ++i) o[names[i]] = number(values[i]);
+    return o;
+  };
+  const ReferenceDifference& d = f.difference;
+  j["reference"] = std::string(mission::to_string(f.reference));
+  j["max_command_difference_m_s2"] = number(d.max_command);
+  j["max_command_difference_of_limit"] =
+      d.max_command_of_limit ? number(*d.max_command_of_limit) : nlohmann::ordered_json();
+  j["command_difference"] = keyed(axis_names(s, tr.nu, "cmd_", "_m_s2"), d.command);
+  j["max_state_difference"] = keyed(state_names(s, "", ""), d.state);
+  std::vector<std::string> estimate = state_names(s, "", "hat");
+  for (const auto& c : axis_names(s, tr.nd, "dhat_", "_m_s2")) estimate.push_back(c);
+  j["max_estimate_difference"] = keyed(estimate, d.estimate);
+  nlohmann::ordered_json signals = nlohmann::ordered_json::array();
+  if (f.check) {
+    for (const FixedPointSignal& x : f.check->signals) {
+      signals.push_back({{"key", x.key},
+                         {"axis", x.axis},
+                         {"signal", x.signal},
+                         {"unit", x.unit},
+                         {"max_abs", number(x.max_abs)},
+                         {"t_s", number(x.t_s)},
+                         {"declared", x.declared ? number(*x.declared) : nlohmann::ordered_json()},
+                         {"limit", x.declared ? number(x.limit) : nlohmann::ordered_json()},
+                         {"holds", x.holds()},
+                         {"samples_at_limit", x.samples_at_limit}});
+    }
+  }
+  j["signals"] = signals;
+  j["ranges_hold"] = f.check ? nlohmann::ordered_json(f.check->ranges_hold()) : nlohmann::ordered_json();
+  return j;
+}
+
+}  // namespace
+
+std::string metrics_json(const Scenario& s, const std::vector<MethodResult>& results,
+                         const std::vector<Unavailable>& unavailable,
+                         const std::vector<std::optional<FixedPointReport>>& fixed_point) {
+  nlohmann::ordered_json j;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const MethodResult& r = results[i];
     const Metrics& m = r.metrics;
     nlohmann::ordered_json e;
     for (const detail::RunMetric& metric : detail::kRunMetrics) {
@@ -171,6 +216,7 @@ std::string metrics_json(const Scenario& s, const std::vector<MethodResult>& res
                        {"evaluations", r.integrator.evaluations}};
     e["firmware"] = {
         {"measurements_used", r.measurements_used}, {"rejected", r.rejected}, {"saturated_steps", r.saturated_steps}};
+    if (i < fixed_point.size() && fixed_point[i]) e["fixed_point"] = fixed_point_json(s, r.trace, *fixed_point[i]);
     j[to_string(r.method)] = e;
   }
   if (!unavailable.empty()) {

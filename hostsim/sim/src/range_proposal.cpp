@@ -21,49 +21,6 @@ namespace srpctl::hostsim {
 
 namespace {
 
-// One run's maxima, watched step by step (fly_method's StepObserver).
-class MaximaRecorder {
- public:
-  MaximaRecorder(Eigen::Index nx, long run, double sample_time_s) : nx_(nx), run_(run), T_(sample_time_s) {}
-
-  void operator()(const StepSignals& s) {
-    if (!sized_) {
-      maxima_.estimate.resize(static_cast<std::size_t>(nx_));
-      maxima_.disturbance.resize(static_cast<std::size_t>(s.nz - nx_));
-      maxima_.measurement.resize(static_cast<std::size_t>(s.ny));
-      maxima_.command.resize(static_cast<std::size_t>(s.nu));
-      sized_ = true;
-    }
-    const double t = static_cast<double>(s.k) * T_;  // as the trace's t (fly.hpp)
-    for (Eigen::Index i = 0; i < s.nz; ++i) {
-      SignalMaximum& m = i < nx_ ? maxima_.estimate[static_cast<std::size_t>(i)]
-                                 : maxima_.disturbance[static_cast<std::size_t>(i - nx_)];
-      update(m, s.estimate[i], t);
-    }
-    if (s.valid)
-      for (Eigen::Index i = 0; i < s.ny; ++i) update(maxima_.measurement[static_cast<std::size_t>(i)], s.y[i], t);
-    for (Eigen::Index j = 0; j < s.nu; ++j) update(maxima_.command[static_cast<std::size_t>(j)], s.command[j], t);
-  }
-
-  const SignalMaxima& maxima() const { return maxima_; }
-
- private:
-  void update(SignalMaximum& m, double v, double t) {
-    const double a = std::fabs(v);
-    if (!std::isfinite(a)) {
-      maxima_.finite = false;
-      return;
-    }
-    if (a > m.value) m = SignalMaximum{a, run_, t};
-  }
-
-  Eigen::Index nx_;
-  long run_;
-  double T_;
-  bool sized_ = false;
-  SignalMaxima maxima_;
-};
-
 void fold(std::vector<SignalMaximum>& into, const std::vector<SignalMaximum>& other) {
   if (into.size() < other.size()) into.resize(other.size());
   for (std::size_t i = 0; i < other.size(); ++i)
@@ -79,18 +36,11 @@ mission::Mission evidence_mission(const mission::Mission& m) {
 }
 
 SignalMaxima fly_watched(const Scenario& s, const PreparedMethod& prepared, long run) {
-  MaximaRecorder recorder(s.n, run, s.sample_time_s);
+  MaximaWatch watch(s.n, run, s.sample_time_s);
   (void)fly_method(s, prepared, mission::Arithmetic::float64, {},
-                   [&recorder](const StepSignals& signals) { recorder(signals); });
-  return recorder.maxima();
+                   [&watch](const StepSignals& signals) { watch(signals); });
+  return watch.maxima();
 }
-
-// One signal component that a range axis bounds: a component of one of SignalMaxima's vectors.
-struct Source {
-  const char* signal;
-  std::vector<SignalMaximum> SignalMaxima::*of;
-  std::size_t index;
-};
 
 std::optional<double> entry(const std::optional<Eigen::VectorXd>& v, Eigen::Index i) {
   if (!v || i >= v->size()) return std::nullopt;
@@ -98,6 +48,154 @@ std::optional<double> entry(const std::optional<Eigen::VectorXd>& v, Eigen::Inde
 }
 
 }  // namespace
+
+void MaximaWatch::operator()(const StepSignals& s) {
+  if (!sized_) {
+    maxima_.estimate.resize(static_cast<std::size_t>(nx_));
+    maxima_.disturbance.resize(static_cast<std::size_t>(s.nz - nx_));
+    maxima_.measurement.resize(static_cast<std::size_t>(s.ny));
+    maxima_.command.resize(static_cast<std::size_t>(s.nu));
+    sized_ = true;
+  }
+  const double t = static_cast<double>(s.k) * T_;  // as the trace's t (fly.hpp)
+  for (Eigen::Index i = 0; i < s.nz; ++i) {
+    SignalMaximum& m = i < nx_ ? maxima_.estimate[static_cast<std::size_t>(i)]
+                               : maxima_.disturbance[static_cast<std::size_t>(i - nx_)];
+    update(m, s.estimate[i], t);
+  }
+  if (s.valid)
+    for (Eigen::Index i = 0; i < s.ny; ++i) update(maxima_.measurement[static_cast<std::size_t>(i)], s.y[i], t);
+  for (Eigen::Index j = 0; j < s.nu; ++j) update(maxima_.command[static_cast<std::size_t>(j)], s.command[j], t);
+}
+
+void MaximaWatch::update(SignalMaximum& m, double v, double t) {
+  const double a = std::fabs(v);
+  if (!std::isfinite(a)) {
+    maxima_.finite = false;
+    return;
+  }
+  if (a > m.value) m = SignalMaximum{a, run_, t};
+}
+
+const char* to_string(FirmwareSignal signal) {
+  switch (signal) {
+    case FirmwareSignal::estimate:
+      return "estimate";
+    case FirmwareSignal::disturbance:
+      return "disturbance estimate";
+    case FirmwareSignal::measurement:
+      return "measurement";
+    case FirmwareSignal::command:
+      return "command";
+  }
+  return "?";
+}
+
+int q31_frac_bits(FirmwareSignal signal) {
+  switch (signal) {
+    case FirmwareSignal::estimate:
+    case FirmwareSignal::disturbance:
+      return gaingen::kStateFracBits;
+    case FirmwareSignal::measurement:
+      return gaingen::kMeasurementFracBits;
+    case FirmwareSignal::command:
+      return gaingen::kCommandFracBits;
+  }
+  return gaingen::kStateFracBits;
+}
+
+const std::vector<SignalMaximum>& components(const SignalMaxima& m, FirmwareSignal signal) {
+  switch (signal) {
+    case FirmwareSignal::estimate:
+      return m.estimate;
+    case FirmwareSignal::disturbance:
+      return m.disturbance;
+    case FirmwareSignal::measurement:
+      return m.measurement;
+    case FirmwareSignal::command:
+      return m.command;
+  }
+  return m.estimate;
+}
+
+std::vector<RangeBinding> range_bindings(const Scenario& s, const mission::FirmwareSection& fw, std::size_t nd_size,
+                                         std::size_t ny_size, std::size_t nu_size) {
+  const char* xyz[] = {"x", "y", "z"};
+  const auto axis_name = [&](Eigen::Index i) {
+    return s.physical && i < 3 ? std::string(xyz[i]) : std::to_string(i + 1);
+  };
+  std::vector<RangeBinding> plans;
+  const auto source = [](FirmwareSignal signal, std::size_t i) { return RangeSource{signal, i}; };
+  // An axis bounding these sources, declared d.
+  const auto axis = [](RangeBinding& b, std::string name, std::vector<RangeSource> sources, std::optional<double> d) {
+    RangeAxis ax;
+    ax.name = std::move(name);
+    for (const RangeSource& src : sources) ax.signals.emplace_back(to_string(src.signal));
+    ax.declared = d;
+    b.key.axes.push_back(std::move(ax));
+    b.sources.push_back(std::move(sources));
+  };
+  const auto nu = static_cast<Eigen::Index>(nu_size);
+  const auto nd = static_cast<Eigen::Index>(nd_size);
+  const auto ny = static_cast<Eigen::Index>(ny_size);
+  const std::string q29 = "Q" + std::to_string(gaingen::kStateFracBits);
+  const std::string q30y = "Q" + std::to_string(gaingen::kMeasurementFracBits);
+  const std::string q30u = "Q" + std::to_string(gaingen::kCommandFracBits);
+  if (s.physical) {
+    const int d = s.dimension;
+    RangeBinding pos{{"position_error_range",
+                      "m",
+                      "the position estimate (" + q29 + " of the range) and the measurement (" + q30y +
+                          "; beyond the range the firmware rejects it)",
+                      {}},
+                     {}};
+    RangeBinding vel{{"velocity_error_range", "m/s", "the velocity estimate (" + q29 + " of the range)", {}}, {}};
+    for (int i = 0; i < d; ++i) {
+      const auto u = static_cast<std::size_t>(i);
+      axis(pos, axis_name(i), {source(FirmwareSignal::estimate, u), source(FirmwareSignal::measurement, u)},
+           entry(fw.state_error_range, i));
+      axis(vel, "v" + axis_name(i), {source(FirmwareSignal::estimate, static_cast<std::size_t>(d + i))},
+           entry(fw.state_error_range, d + i));
+    }
+    plans.push_back(std::move(pos));
+    plans.push_back(std::move(vel));
+  } else {
+    RangeBinding st{{"state_error_range", "model units", "the state estimate (" + q29 + " of the range)", {}}, {}};
+    RangeBinding out{{"output_error_range",
+                      "model units",
+                      "the measurement (" + q30y + " of the range; beyond it the firmware rejects it)",
+                      {}},
+                     {}};
+    for (Eigen::Index i = 0; i < s.n; ++i)
+      axis(st, axis_name(i), {source(FirmwareSignal::estimate, static_cast<std::size_t>(i))},
+           entry(fw.state_error_range, i));
+    for (Eigen::Index i = 0; i < ny; ++i)
+      axis(out, axis_name(i), {source(FirmwareSignal::measurement, static_cast<std::size_t>(i))},
+           entry(fw.output_error_range, i));
+    plans.push_back(std::move(st));
+    plans.push_back(std::move(out));
+  }
+  {
+    RangeBinding cmd{
+        {"command_range",
+         "m/s^2",
+         "the command after the firmware's limits (" + q30u + " of the range; the limits are stored in it)",
+         {}},
+        {}};
+    for (Eigen::Index j = 0; j < nu; ++j)
+      axis(cmd, axis_name(j), {source(FirmwareSignal::command, static_cast<std::size_t>(j))},
+           entry(fw.command_range, j));
+    plans.push_back(std::move(cmd));
+  }
+  if (nd > 0) {
+    RangeBinding dist{{"disturbance_range", "m/s^2", "the disturbance estimate (" + q29 + " of the range)", {}}, {}};
+    for (Eigen::Index j = 0; j < nd; ++j)
+      axis(dist, axis_name(j), {source(FirmwareSignal::disturbance, static_cast<std::size_t>(j))},
+           entry(fw.disturbance_range, j));
+    plans.push_back(std::move(dist));
+  }
+  return plans;
+}
 
 void fold_maxima(SignalMaxima& into, const SignalMaxima& other) {
   fold(into.estimate, other.estimate);
@@ -200,99 +298,11 @@ RangeProposal propose_ranges(const mission::Mission& m, const RangeOptions& o) {
     }
   }
 
-  // The keys and what each axis bounds.
+  // The keys and what each axis bounds (range_bindings).
   const Scenario& s = nominal;
   const mission::FirmwareSection& fw = m.firmware;
-  const char* xyz[] = {"x", "y", "z"};
-  const auto axis_name = [&](Eigen::Index i) {
-    return s.physical && i < 3 ? std::string(xyz[i]) : std::to_string(i + 1);
-  };
-  struct Plan {
-    RangeKey key;
-    std::vector<std::vector<Source>> sources;     // per axis
-    std::vector<std::optional<double>> declared;  // per axis
-  };
-  std::vector<Plan> plans;
-  const auto source = [](const char* signal, std::vector<SignalMaximum> SignalMaxima::*of, std::size_t i) {
-    return Source{signal, of, i};
-  };
-  const auto add = [&](RangeKey key, std::vector<std::vector<Source>> axes, std::vector<std::optional<double>> d) {
-    plans.push_back(Plan{std::move(key), std::move(axes), std::move(d)});
-  };
-  const Eigen::Index nu = static_cast<Eigen::Index>(p.nominal.command.size());
-  const Eigen::Index nd = static_cast<Eigen::Index>(p.nominal.disturbance.size());
-  const Eigen::Index ny = static_cast<Eigen::Index>(p.nominal.measurement.size());
-  const std::string q29 = "Q" + std::to_string(gaingen::kStateFracBits);
-  const std::string q30y = "Q" + std::to_string(gaingen::kMeasurementFracBits);
-  const std::string q30u = "Q" + std::to_string(gaingen::kCommandFracBits);
-  if (s.physical) {
-    const int d = s.dimension;
-    RangeKey pos{"position_error_range",
-                 "m",
-                 "the position estimate (" + q29 + " of the range) and the measurement (" + q30y +
-                     "; beyond the range the firmware rejects it)",
-                 {}};
-    RangeKey vel{"velocity_error_range", "m/s", "the velocity estimate (" + q29 + " of the range)", {}};
-    std::vector<std::vector<Source>> pa, va;
-    std::vector<std::optional<double>> pd, vd;
-    for (int i = 0; i < d; ++i) {
-      const auto u = static_cast<std::size_t>(i);
-      pos.axes.push_back(RangeAxis{axis_name(i), {"estimate", "measurement"}, {}, {}, {}, {}, {}, 0.0, {}});
-      pa.push_back(
-          {source("estimate", &SignalMaxima::estimate, u), source("measurement", &SignalMaxima::measurement, u)});
-      pd.push_back(entry(fw.state_error_range, i));
-      vel.axes.push_back(RangeAxis{"v" + axis_name(i), {"estimate"}, {}, {}, {}, {}, {}, 0.0, {}});
-      va.push_back({source("estimate", &SignalMaxima::estimate, static_cast<std::size_t>(d + i))});
-      vd.push_back(entry(fw.state_error_range, d + i));
-    }
-    add(std::move(pos), std::move(pa), std::move(pd));
-    add(std::move(vel), std::move(va), std::move(vd));
-  } else {
-    RangeKey st{"state_error_range", "model units", "the state estimate (" + q29 + " of the range)", {}};
-    RangeKey out{"output_error_range",
-                 "model units",
-                 "the measurement (" + q30y + " of the range; beyond it the firmware rejects it)",
-                 {}};
-    std::vector<std::vector<Source>> sa, oa;
-    std::vector<std::optional<double>> sd, od;
-    for (Eigen::Index i = 0; i < s.n; ++i) {
-      st.axes.push_back(RangeAxis{axis_name(i), {"estimate"}, {}, {}, {}, {}, {}, 0.0, {}});
-      sa.push_back({source("estimate", &SignalMaxima::estimate, static_cast<std::size_t>(i))});
-      sd.push_back(entry(fw.state_error_range, i));
-    }
-    for (Eigen::Index i = 0; i < ny; ++i) {
-      out.axes.push_back(RangeAxis{axis_name(i), {"measurement"}, {}, {}, {}, {}, {}, 0.0, {}});
-      oa.push_back({source("measurement", &SignalMaxima::measurement, static_cast<std::size_t>(i))});
-      od.push_back(entry(fw.output_error_range, i));
-    }
-    add(std::move(st), std::move(sa), std::move(sd));
-    add(std::move(out), std::move(oa), std::move(od));
-  }
-  {
-    RangeKey cmd{"command_range",
-                 "m/s^2",
-                 "the command after the firmware's limits (" + q30u + " of the range; the limits are stored in it)",
-                 {}};
-    std::vector<std::vector<Source>> ca;
-    std::vector<std::optional<double>> cd;
-    for (Eigen::Index j = 0; j < nu; ++j) {
-      cmd.axes.push_back(RangeAxis{axis_name(j), {"command"}, {}, {}, {}, {}, {}, 0.0, {}});
-      ca.push_back({source("command", &SignalMaxima::command, static_cast<std::size_t>(j))});
-      cd.push_back(entry(fw.command_range, j));
-    }
-    add(std::move(cmd), std::move(ca), std::move(cd));
-  }
-  if (nd > 0) {
-    RangeKey dist{"disturbance_range", "m/s^2", "the disturbance estimate (" + q29 + " of the range)", {}};
-    std::vector<std::vector<Source>> da;
-    std::vector<std::optional<double>> dd;
-    for (Eigen::Index j = 0; j < nd; ++j) {
-      dist.axes.push_back(RangeAxis{axis_name(j), {"disturbance estimate"}, {}, {}, {}, {}, {}, 0.0, {}});
-      da.push_back({source("disturbance estimate", &SignalMaxima::disturbance, static_cast<std::size_t>(j))});
-      dd.push_back(entry(fw.disturbance_range, j));
-    }
-    add(std::move(dist), std::move(da), std::move(dd));
-  }
+  const std::size_t nd = p.nominal.disturbance.size();
+  std::vector<RangeBinding> plans = range_bindings(s, fw, nd, p.nominal.measurement.size(), p.nominal.command.size());
 
   // Evidence and proposal per axis.
   for (std::size_t k = 0; k < plans.size(); ++k) {
@@ -301,17 +311,16 @@ RangeProposal propose_ranges(const mission::Mission& m, const RangeOptions& o) {
     std::vector<std::size_t> zero_axes;
     for (std::size_t a = 0; a < key.axes.size(); ++a) {
       RangeAxis& ax = key.axes[a];
-      ax.declared = plans[k].declared[a];
-      for (const Source& sp : plans[k].sources[a]) {
-        const SignalMaximum& all = (p.all.*sp.of)[sp.index];
-        const SignalMaximum& nom = (p.nominal.*sp.of)[sp.index];
+      for (const RangeSource& sp : plans[k].sources[a]) {
+        const SignalMaximum& all = components(p.all, sp.signal)[sp.index];
+        const SignalMaximum& nom = components(p.nominal, sp.signal)[sp.index];
         if (ax.seen_signal.empty() || all.value > ax.seen.value) {
           ax.seen = all;
-          ax.seen_signal = sp.signal;
+          ax.seen_signal = to_string(sp.signal);
         }
         if (ax.nominal_signal.empty() || nom.value > ax.nominal.value) {
           ax.nominal = nom;
-          ax.nominal_signal = sp.signal;
+          ax.nominal_signal = to_string(sp.signal);
         }
       }
       if (ax.seen.value > 0.0) {

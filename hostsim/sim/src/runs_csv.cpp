@@ -34,7 +34,7 @@ struct DispersionColumn {
   double Dispersion::*scalar = nullptr;
 };
 
-// The columns: run, method, status, reason, these, sensor_seed, kRunMetrics, saturated_steps.
+// The columns: run, method, status, reason, these, sensor_seed, kRunMetrics, saturated_steps, ranges_hold.
 constexpr DispersionColumn kDispersionColumns[] = {
     {"dr_x_m", &Dispersion::dr_m, 0},
     {"dr_y_m", &Dispersion::dr_m, 1},
@@ -53,7 +53,7 @@ constexpr DispersionColumn kDispersionColumns[] = {
     {"thrust_scale", &Dispersion::thrust_scale},
     {"thrust_misalignment_rad", &Dispersion::thrust_misalignment_rad},
 };
-constexpr std::size_t kFields = 4 + std::size(kDispersionColumns) + 1 + std::size(kRunMetrics) + 1;
+constexpr std::size_t kFields = 4 + std::size(kDispersionColumns) + 1 + std::size(kRunMetrics) + 2;
 
 const std::string& header() {
   static const std::string text = [] {
@@ -61,7 +61,7 @@ const std::string& header() {
     for (const DispersionColumn& c : kDispersionColumns) h += std::string(",") + c.name;
     h += ",sensor_seed";
     for (const RunMetric& m : kRunMetrics) h += std::string(",") + m.name;
-    return h + ",saturated_steps\n";
+    return h + ",saturated_steps,ranges_hold\n";
   }();
   return text;
 }
@@ -143,6 +143,8 @@ std::string runs_csv(const std::vector<RunRow>& rows) {
     }
     out += ',';
     put_int(out, r.saturated_steps);
+    out += ',';
+    if (r.ranges_hold) out += *r.ranges_hold ? '1' : '0';  // empty: not checked (not q31, failed, over the link)
     out += '\n';
   }
   return out;
@@ -190,6 +192,12 @@ std::vector<RunRow> parse_runs_csv(const std::string& text, const std::filesyste
       at += std::size(kRunMetrics);
     }
     r.saturated_steps = parse_int<std::uint32_t>(next(), where);
+    const std::string& hold = next();
+    if (hold == "1" || hold == "0") {
+      r.ranges_hold = hold == "1";
+    } else if (!hold.empty()) {
+      throw std::invalid_argument(where + ": ranges_hold: expected 1, 0 or empty, got \"" + hold + "\"");
+    }
     rows.push_back(r);
   }
   return rows;

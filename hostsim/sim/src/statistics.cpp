@@ -39,6 +39,8 @@ std::string statistics_json(const Campaign& c, const std::vector<RunRow>& rows) 
     Json jm;
     std::map<RunStatus, long> counts;
     Json failed = Json::array(), diverged = Json::array(), saturated = Json::array(), link_lost = Json::array();
+    Json ranges_not_held = Json::array();
+    long ranges_checked = 0;
     std::vector<const RunRow*> mine;
     for (const RunRow& r : rows) {
       if (r.method != m) continue;
@@ -48,6 +50,10 @@ std::string statistics_json(const Campaign& c, const std::vector<RunRow>& rows) 
       if (r.status == RunStatus::diverged) diverged.push_back(Json{{"run", r.run}, {"reason", r.reason}});
       if (r.status == RunStatus::saturated) saturated.push_back(r.run);
       if (r.status == RunStatus::link_lost) link_lost.push_back(Json{{"run", r.run}, {"reason", r.reason}});
+      if (r.ranges_hold) {
+        ++ranges_checked;
+        if (!*r.ranges_hold) ranges_not_held.push_back(r.run);
+      }
     }
     jm["runs"] = mine.size();
     Json jc;
@@ -57,6 +63,9 @@ std::string statistics_json(const Campaign& c, const std::vector<RunRow>& rows) 
     jm["link_lost"] = link_lost;
     jm["diverged"] = diverged;
     jm["saturated"] = saturated;
+    // q31 in process: the runs whose signals left a declared [firmware] range (runs.csv ranges_hold = 0).
+    jm["ranges"] =
+        Json{{"checked", ranges_checked}, {"not_held", ranges_not_held.size()}, {"runs_not_held", ranges_not_held}};
     Json jmetrics;
     for (const RunMetric& metric : kRunMetrics) {
       std::vector<double> v;

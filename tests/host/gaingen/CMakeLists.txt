@@ -2,7 +2,7 @@ find_package(nlohmann_json 3 REQUIRED)
 
 srpctl_catch_test(gaingen_tests PREFIX "gaingen."
   SOURCES sha256_test.cpp emitted_tables_test.cpp hinf_design_test.cpp table_layout_test.cpp to_gains_test.cpp
-          json_writer_test.cpp
+          json_writer_test.cpp design_model_run_test.cpp
   LIBRARIES srpctl::gaingen srpctl::firmware nlohmann_json::nlohmann_json srpctl_paper_gains srpctl_leo_cubesat_gains
             srpctl_explicit_example_gains)
 target_compile_definitions(gaingen_tests PRIVATE "SRPCTL_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"" "SRPCTL_MISSIONS_DIR=\"${PROJECT_SOURCE_DIR}/missions\""
@@ -47,6 +47,14 @@ foreach(case missing-file unreadable-file file-of-100-MB not-toml unknown-key wr
     COMMAND "${CMAKE_COMMAND}" "-DGAINGEN=$<TARGET_FILE:gaingen>" "-DMISSIONS=${PROJECT_SOURCE_DIR}/missions"
             "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-error-${case}" -DCASE=${case}
             -P "${CMAKE_CURRENT_SOURCE_DIR}/cli_errors_test.cmake")
+endforeach()
+
+# gaingen check's design-model run against the [firmware] ranges: a range made too small is flagged (range_check_test.cmake).
+foreach(case leo-disturbance explicit-state)
+  add_test(NAME gaingen.cli.range_check.${case}
+    COMMAND "${CMAKE_COMMAND}" "-DGAINGEN=$<TARGET_FILE:gaingen>" "-DMISSIONS=${PROJECT_SOURCE_DIR}/missions"
+            "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-range-check-${case}" -DCASE=${case}
+            -P "${CMAKE_CURRENT_SOURCE_DIR}/range_check_test.cmake")
 endforeach()
 
 # The generated header refuses another major version of srpctl.

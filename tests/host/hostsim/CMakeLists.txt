@@ -7,7 +7,7 @@ endforeach()
 add_test(NAME hostsim.version_cli
   COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/version_cli_test.py" "$<TARGET_FILE:hostsim>" "${PROJECT_VERSION}")
 
-foreach(case bad-input infeasible outputs deterministic every q31 golden cache firmware set)
+foreach(case bad-input infeasible outputs deterministic every q31 golden cache firmware set fixed-point)
   add_test(NAME hostsim.run_cli.${case}
     COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/run_cli_test.py" "$<TARGET_FILE:hostsim>" "${PROJECT_SOURCE_DIR}"
             "${CMAKE_CURRENT_BINARY_DIR}/run-${case}" ${case} "$<TARGET_FILE:srpctl_paper_sil>"

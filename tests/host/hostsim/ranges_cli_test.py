@@ -218,8 +218,10 @@ elif CASE == "covers":
     check_covers(LEO, limit=1.0e-3)
     # The declared ranges do not cover the disturbance estimate: its q31 value clamps near 4 x 1e-5 m/s^2
     # (Q29 of the range), far from the double's (the check above would fail with them).
-    double = own_run(LEO, "double", fresh("declared-double"))
-    q31 = own_run(LEO, "q31", fresh("declared-q31"))
+    # (pinned: another change may widen the shipped mission's range)
+    small = ("firmware.disturbance_range=1.0e-5",)
+    double = own_run(LEO, "double", fresh("declared-double"), sets=small)
+    q31 = own_run(LEO, "q31", fresh("declared-q31"), sets=small)
     dq = max(abs(float(r["dhat_x_m_s2"])) for r in q31)
     dd = max(abs(float(r["dhat_x_m_s2"])) for r in double)
     if not (dq <= 4.0e-5 < dd):
@@ -237,6 +239,7 @@ elif CASE == "flagged":
     out = os.path.join(fresh("flagged"), "firmware.toml")
     os.makedirs(os.path.dirname(out), exist_ok=True)
     r = expect(hostsim("ranges", LEO, "--runs", "0", "--set", "firmware.command_range=1.0e-5",
+                       "--set", "firmware.disturbance_range=1.0e-5",
                        "--set", "firmware.velocity_error_range=[1.0, 1.0e-4, 1.0]", "--out", out), 0)
     with open(out) as f:
         if f.read() != r.stdout:

@@ -70,7 +70,28 @@ def check_bode(page, figures, design_path):
                 check(abs(at_db + gm) < 0.5, f"{m} channel {ch}: -GM ({-gm:.4g} dB) at the phase crossover ({at_db})")
 
 
+def check_fixed_point_table():
+    """metrics.json's "fixed_point" (docs/hostsim.md) shown as a table per method, an exceeded range marked."""
+    sys.path.insert(0, os.path.join(SOURCE, "hostsim", "report"))
+    import make_report
+    signal = {"key": "disturbance_range", "axis": "x", "signal": "disturbance estimate", "unit": "m/s^2",
+              "max_abs": 3.99e-5, "t_s": 12.0, "declared": 1e-5, "limit": 3.99e-5, "holds": False,
+              "samples_at_limit": 17}
+    metrics = {"observer-lqr-dob": {"arithmetic": "q31", "fixed_point": {
+        "reference": "double", "max_command_difference_m_s2": 2.5e-6, "max_command_difference_of_limit": 2.5e-3,
+        "command_difference": {"cmd_x_m_s2": 2.5e-6}, "max_state_difference": {"x_m": 0.25},
+        "max_estimate_difference": {"xhat_m": 0.5}, "signals": [signal], "ranges_hold": False}},
+        "lqr": {"arithmetic": "q31"}}
+    page = make_report.fixed_point_tables(metrics)
+    check("Fixed point against its design: observer-lqr-dob (q31 against double)" in page, "fixed-point heading")
+    check("<td>disturbance_range</td><td>x</td><td>disturbance estimate</td>" in page, "fixed-point signal row")
+    check("<b>exceeded</b>" in page and "<td>17</td>" in page, "exceeded range and samples at the limit shown")
+    check("lqr" not in page.replace("observer-lqr-dob", ""), "no table for a method without fixed_point")
+    check(make_report.fixed_point_tables({"lqr": {"arithmetic": "double"}}) == "", "no table for double runs")
+
+
 def main():
+    check_fixed_point_table()
     shutil.rmtree(WORK, ignore_errors=True)
     os.makedirs(WORK)
     with open(os.path.join(SOURCE, "missions", "paper.toml")) as f:

@@ -202,6 +202,112 @@ elif CASE == "q31":
     expect(r, 0)
     rows = open(os.path.join(d, "runs.csv")).read().splitlines()
     assert len(rows) == 5 and all(row.split(",")[2] in ("ok", "saturated") for row in rows[1:]), rows  # flown, none failed
+elif CASE == "fixed-point":
+    # q31 (and float) runs compared with their design (docs/hostsim.md, "Fixed point against its design").
+    import csv
+
+    def columns(path):
+        with open(path, newline="") as f:
+            rows = list(csv.reader(f))
+        return {h: [float(r[i]) for r in rows[1:]] for i, h in enumerate(rows[0])}
+
+    def largest(a, b, name):
+        return max(abs(x - y) for x, y in zip(a[name], b[name]))
+
+    # The paper mission (20 s): its declared ranges hold, no warning; the command difference to the double run
+    # is the one computed from the two CSVs, exactly, and so are the state and estimate differences.
+    path = mission("fp.toml")
+    runs = {}
+    for arith in ("double", "float", "q31"):
+        d = fresh("fp-" + arith)
+        r = run(path, "--out", d, "--method", "own", "--arith", arith)
+        expect(r, 0)
+        assert "warning" not in r.stderr, r.stderr
+        runs[arith] = (d, json.load(open(os.path.join(d, "metrics.json")))["observer-lqr-dob"])
+    assert "fixed_point" not in runs["double"][1], runs["double"][1]
+    ref = columns(os.path.join(runs["double"][0], "observer-lqr-dob.csv"))
+    for arith in ("float", "q31"):
+        d, m = runs[arith]
+        f = m["fixed_point"]
+        assert f["reference"] == "double", f
+        mine = columns(os.path.join(d, "observer-lqr-dob.csv"))
+        cmd = [c for c in mine if c.startswith("cmd_")]
+        assert cmd and f["max_command_difference_m_s2"] == max(largest(mine, ref, c) for c in cmd), (arith, f)
+        assert f["max_command_difference_m_s2"] > 0.0, f  # another arithmetic differs somewhere
+        for c in cmd:
+            assert f["command_difference"][c] == largest(mine, ref, c), (arith, c, f)
+        for key in ("max_state_difference", "max_estimate_difference"):
+            assert f[key], (key, f)
+            for c, v in f[key].items():
+                assert v == largest(mine, ref, c), (arith, key, c, v, largest(mine, ref, c))
+        if arith == "float":
+            assert f["signals"] == [] and f["ranges_hold"] is None, f
+    q = runs["q31"][1]["fixed_point"]
+    assert q["ranges_hold"] is True and q["signals"], q
+    keys = {(s["key"], s["axis"], s["signal"]) for s in q["signals"]}
+    for k in (("position_error_range", "x", "estimate"), ("position_error_range", "y", "measurement"),
+              ("velocity_error_range", "vx", "estimate"), ("command_range", "y", "command"),
+              ("disturbance_range", "x", "disturbance estimate")):
+        assert k in keys, (k, keys)
+    for s in q["signals"]:
+        assert s["holds"] and s["max_abs"] <= s["declared"] and s["samples_at_limit"] == 0, s
+        frac = 30 if s["signal"] in ("measurement", "command") else 29
+        assert s["limit"] == (2**31 - 1) * 2.0**-frac * s["declared"], s
+    # --every: the same metrics.json, the CSV's rows those of the full run.
+    d = fresh("fp-q31-every")
+    expect(run(path, "--out", d, "--method", "own", "--arith", "q31", "--every", "7"), 0)
+    assert files(d)["metrics.json"] == files(runs["q31"][0])["metrics.json"], "--every 7 changes metrics.json"
+    full = open(os.path.join(runs["q31"][0], "observer-lqr-dob.csv")).read().splitlines()
+    thin = open(os.path.join(d, "observer-lqr-dob.csv")).read().splitlines()
+    assert thin == [full[0]] + [full[1 + k] for k in range(len(full) - 1) if k % 7 == 0 or k == len(full) - 2], \
+        "--every 7 rows"
+
+    # A copy of leo-cubesat with a deliberately small disturbance range: the q31 disturbance estimate clamps at
+    # its Q29 limit, metrics.json says so, and a warning on stderr names it; the exit status stays 0.
+    with open(os.path.join(SOURCE, "missions", "leo-cubesat.toml")) as f:
+        text = f.read()
+    text, count = re.subn(r"(?m)^disturbance_range = [^#\n]*", "disturbance_range = 1.0e-6 ", text)
+    assert count == 1, "leo-cubesat.toml declares disturbance_range"
+    text = re.sub(r"(?m)^horizon = [^#\n]*", "horizon = 300.0 ", text, count=1)
+    small = os.path.join(WORK, "leo-small-range.toml")
+    with open(small, "w") as f:
+        f.write(text)
+    d = fresh("leo-small-q31")
+    r = run(small, "--out", d, "--method", "own", "--arith", "q31")
+    expect(r, 0, r"hostsim run: warning: observer-lqr-dob q31: firmware\.disturbance_range \(axis [xyz]\) declared 1e-06 "
+                 r"m/s\^2, reached [0-9.e-]+ .*: the q31 disturbance estimate saturates \(run hostsim ranges "
+                 + re.escape(small) + r" for a proposal\)")
+    f = json.load(open(os.path.join(d, "metrics.json")))["observer-lqr-dob"]["fixed_point"]
+    assert f["ranges_hold"] is False, f
+    bad = [s for s in f["signals"] if not s["holds"]]
+    assert bad and all(s["key"] == "disturbance_range" for s in bad), bad
+    assert all(s["samples_at_limit"] > 0 and s["max_abs"] >= s["limit"] - s["declared"] * 2.0**-29 for s in bad), bad
+    assert f["max_command_difference_of_limit"] == f["max_command_difference_m_s2"] / 1.0e-3, f  # 1e-3 m/s^2 thrusters
+    print("leo small range: command difference %.6g m/s^2 (%.3g of the limit), dhat max %s"
+          % (f["max_command_difference_m_s2"], f["max_command_difference_of_limit"], [s["max_abs"] for s in bad]))
+    # The same check per Monte Carlo run: runs.csv's ranges_hold, statistics.json's count; --jobs 1 = --jobs 2.
+    outs = []
+    for jobs in ("1", "2"):
+        d = fresh("leo-small-mc-" + jobs)
+        r = run(small, "--runs", "4", "--seed", "3", "--arith", "q31", "--method", "observer-lqr-dob", "--jobs", jobs,
+                "--out", d, command="montecarlo")
+        expect(r, 0, r"hostsim montecarlo: warning: 4 rows whose q31 signals left a declared \[firmware\] range")
+        outs.append(files(d))
+    assert outs[0] == outs[1], "--jobs 1 and 2 differ"
+    rows = outs[0]["runs.csv"].decode().splitlines()
+    header = rows[0].split(",")
+    assert header[-1] == "ranges_hold", header
+    assert [row.split(",")[-1] for row in rows[1:]] == ["0"] * 4, rows
+    st = json.loads(outs[0]["statistics.json"])["methods"]["observer-lqr-dob"]["ranges"]
+    assert st == {"checked": 4, "not_held": 4, "runs_not_held": [0, 1, 2, 3]}, st
+    # The paper mission's campaign in q31: every run's ranges hold; a double campaign checks none.
+    d = fresh("fp-mc-q31")
+    r = run(path, "--runs", "3", "--seed", "1", "--arith", "q31", "--method", "observer-lqr-dob", "--out", d,
+            command="montecarlo")
+    expect(r, 0)
+    assert "warning" not in r.stderr, r.stderr
+    st = json.loads(files(d)["statistics.json"])["methods"]["observer-lqr-dob"]["ranges"]
+    assert st == {"checked": 3, "not_held": 0, "runs_not_held": []}, st
 elif CASE == "every":
     # --every N: the CSVs hold rows k = 0, N, 2N, ... and the last, byte for byte those of the full CSV; the
     # metrics (metrics.json, the summary table) are those of every sample.

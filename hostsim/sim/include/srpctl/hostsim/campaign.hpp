@@ -41,6 +41,9 @@ struct RunRow {
   Dispersion dispersion;
   std::optional<Metrics> metrics;  // absent when failed
   std::uint32_t saturated_steps = 0;
+  // q31 runs in process (not over the link): whether every signal stayed within its declared [firmware]
+  // range (fixed_point.hpp); absent for other arithmetics, failed runs and runs over the link.
+  std::optional<bool> ranges_hold;
 };
 
 /// What identifies a campaign: shards of one campaign agree on all of it.

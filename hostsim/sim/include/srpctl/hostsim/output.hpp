@@ -15,9 +15,11 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "srpctl/hostsim/fixed_point.hpp"
 #include "srpctl/hostsim/simulate.hpp"
 #include "srpctl/mission/atomic_file.hpp"
 
@@ -51,8 +53,12 @@ struct Unavailable {
 /// {"<method>": {terminal_error_m, rms_error_m, control_energy, settling_time_s (null: never),
 ///   steady_state_error_m, peak_error_m, arithmetic, gains, integrator: {...}, firmware: {...}}, ...,
 ///  "unavailable": {"<method>": reason}} (the last only when some method of --method all has no design).
+/// `fixed_point[i]`, when given, adds results[i]'s "fixed_point" object (docs/hostsim.md): reference,
+/// max_command_difference_m_s2, max_command_difference_of_limit, command_difference, max_state_difference,
+/// max_estimate_difference (keyed by the CSV's columns), signals and ranges_hold (q31; [] and null else).
 std::string metrics_json(const Scenario& s, const std::vector<MethodResult>& results,
-                         const std::vector<Unavailable>& unavailable);
+                         const std::vector<Unavailable>& unavailable,
+                         const std::vector<std::optional<FixedPointReport>>& fixed_point = {});
 
 std::string summary_table(const Scenario& s, const std::vector<MethodResult>& results,
                           const std::vector<Unavailable>& unavailable);

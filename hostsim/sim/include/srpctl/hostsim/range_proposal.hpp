@@ -38,6 +38,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -69,6 +70,33 @@ struct SignalMaxima {
 /// `into` takes each component of `other` that is strictly larger.
 void fold_maxima(SignalMaxima& into, const SignalMaxima& other);
 
+/// The firmware signals a range bounds, as SignalMaxima groups them.
+enum class FirmwareSignal { estimate, disturbance, measurement, command };
+/// "estimate", "disturbance estimate", "measurement", "command".
+const char* to_string(FirmwareSignal signal);
+/// The fractional bits of the signal's q31 format in units of its range (quantize.hpp): Q29 for the
+/// estimate and the disturbance estimate, Q30 for the measurement and the command.
+int q31_frac_bits(FirmwareSignal signal);
+/// The group of `maxima` that holds the signal.
+const std::vector<SignalMaximum>& components(const SignalMaxima& maxima, FirmwareSignal signal);
+
+/// One run's maxima, watched step by step (a fly_method StepObserver): the estimate's first nx components
+/// are the plant states, the rest the disturbance states; the measurement counts only when valid.
+class MaximaWatch {
+ public:
+  MaximaWatch(Eigen::Index nx, long run, double sample_time_s) : nx_(nx), run_(run), T_(sample_time_s) {}
+  void operator()(const StepSignals& signals);
+  const SignalMaxima& maxima() const { return maxima_; }
+
+ private:
+  void update(SignalMaximum& m, double v, double t);
+  Eigen::Index nx_;
+  long run_;
+  double T_;
+  bool sized_ = false;
+  SignalMaxima maxima_;
+};
+
 /// One axis of a [firmware] range key.
 struct RangeAxis {
   std::string name;                  // "x", "vx", "1", ...
@@ -88,6 +116,26 @@ struct RangeKey {
   std::string meaning;  // what it bounds and the stored format (header comment)
   std::vector<RangeAxis> axes;
 };
+
+/// One component of the firmware's signals that a range axis bounds.
+struct RangeSource {
+  FirmwareSignal signal = FirmwareSignal::estimate;
+  std::size_t index = 0;  // in its group (components)
+};
+
+/// A [firmware] range key of a mission and, per axis, the signal components it bounds: the one mapping
+/// (header) that propose_ranges and the fixed-point check of q31 runs (fixed_point.hpp) share. The key's axes
+/// carry their name, signals and declared value; nothing seen or proposed.
+struct RangeBinding {
+  RangeKey key;
+  std::vector<std::vector<RangeSource>> sources;  // per axis
+};
+
+/// The range keys of the scenario's plant (position/velocity for physical plants, state/output for explicit
+/// ones), command_range, and disturbance_range when nd > 0, with the declared values of `firmware`; ny
+/// measured outputs, nu inputs, nd disturbance states.
+std::vector<RangeBinding> range_bindings(const Scenario& scenario, const mission::FirmwareSection& firmware,
+                                         std::size_t nd, std::size_t ny, std::size_t nu);
 
 struct RangeOptions {
   double margin = 2.0;  // > 1
