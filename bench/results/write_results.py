@@ -603,7 +603,14 @@ def section_hil(c):
     return out
 
 
-MAKE_LOGS = (("test", "make-test.log"), ("demo", "make-demo.log"), ("gains", "make-gains.log"))
+MAKE_COMMANDS = ("test", "demo", "gains")
+
+
+def make_logs(c, name):
+    """The saved logs of `make NAME`: make-NAME.log and make-NAME-VARIANT.log (e.g. a second run), by name."""
+    pattern = re.compile(r"^make-%s(-[a-z0-9-]+)?\.log$" % name)
+    files = sorted(f for f in os.listdir(c.directory) if pattern.match(f)) if os.path.isdir(c.directory) else []
+    return files or ["make-%s.log" % name]
 
 
 def section_make_times(c):
@@ -613,20 +620,21 @@ def section_make_times(c):
            "(bench/results/timed.sh); the logs of runs on fresh clones, with the Debian packages present, are "
            "saved as the captures named below. A ccache holding 0 files is a cold build.", ""]
     rows = []
-    for name, file in MAKE_LOGS:
-        text = c.text(file)
-        if text is None:
-            rows.append(("`make %s`" % name, "—", "—", "no capture (no `%s`)" % file, ""))
-            continue
-        start = re.findall(r"^make %s: start at commit (\S+), ccache holding (.+) files$" % name, text, re.M)
-        wall = re.findall(r"^make %s: wall ([\d.]+) s" % name, text, re.M)
-        commit, files = start[-1] if start else ("?", "?")
-        goal = ""
-        if name == "test" and wall:
-            goal = "≤ %s: %s" % (minutes(GOAL_MAKE_TEST_S), met(float(wall[-1]) <= GOAL_MAKE_TEST_S))
-        rows.append(("`make %s`" % name, "`%s`" % commit, files,
-                     minutes(float(wall[-1])) if wall else "not in the log (the run failed?)", goal))
-    out.append(table(["command", "commit", "ccache files at the start", "wall time", "goal"], rows))
+    for name in MAKE_COMMANDS:
+        for file in make_logs(c, name):
+            text = c.text(file)
+            if text is None:
+                rows.append(("`make %s`" % name, "—", "—", "—", "no capture (no `%s`)" % file, ""))
+                continue
+            start = re.findall(r"^make %s: start at commit (\S+), ccache holding (.+) files$" % name, text, re.M)
+            wall = re.findall(r"^make %s: wall ([\d.]+) s" % name, text, re.M)
+            commit, files = start[-1] if start else ("?", "?")
+            goal = ""
+            if name == "test" and wall:
+                goal = "≤ %s: %s" % (minutes(GOAL_MAKE_TEST_S), met(float(wall[-1]) <= GOAL_MAKE_TEST_S))
+            rows.append(("`make %s`" % name, c.name(file), "`%s`" % commit, files,
+                         minutes(float(wall[-1])) if wall else "not in the log (the run failed?)", goal))
+    out.append(table(["command", "log", "commit", "ccache files at the start", "wall time", "goal"], rows))
     return out
 
 

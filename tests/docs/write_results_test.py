@@ -124,9 +124,16 @@ class WriteResultsTest(unittest.TestCase):
                    "make gains: wall 75 s\n")
         self.write("make-demo.log", "make demo: start at commit abc1234, ccache holding 3087 files\n")
         page = self.page()
-        self.assertIn("| `make gains` | `abc1234` | 0 | 1 m 15 s |  |", page)
-        self.assertIn("| `make demo` | `abc1234` | 3087 | not in the log (the run failed?) |  |", page)
-        self.assertIn("| `make test` | `?` | ? | 14 m 17 s | ≤ 15 m 00 s: **met** |", page)
+        self.write("make-test-cold.log", "make test: start at commit abc1234, ccache holding 0 files\n"
+                   "make test: wall 960 s\n")
+        page = self.page()
+        shown = self.dir.rstrip("/")
+        self.assertIn("| `make gains` | `%s/make-gains.log` | `abc1234` | 0 | 1 m 15 s |  |" % shown, page)
+        self.assertIn("| `make demo` | `%s/make-demo.log` | `abc1234` | 3087 | not in the log (the run failed?) |  |"
+                      % shown, page)
+        self.assertIn("| `make test` | `%s/make-test-cold.log` | `abc1234` | 0 | 16 m 00 s | ≤ 15 m 00 s: **not met** |"
+                      % shown, page)
+        self.assertIn("| `make test` | `%s/make-test.log` | `?` | ? | 14 m 17 s | ≤ 15 m 00 s: **met** |" % shown, page)
         self.assertIn("| host-sanitize | 549 | 0 | 549 |", page)
         self.assertIn("| cortex-m4f | 62 | 1 | 63 |", page)
         self.assertIn("| `arithmetic.txt` | arithmetic | `89798de61b4bf957` | 40800 | host-sanitize, cortex-m4f | "
