@@ -20,9 +20,11 @@ import decimal
 import math
 import os
 import re
-import shutil
 import subprocess
 import sys
+
+import cli_support
+from cli_support import expect
 
 HOSTSIM, SOURCE, WORK, CASE = sys.argv[1:5]
 LEO = os.path.join(SOURCE, "missions", "leo-cubesat.toml")
@@ -36,33 +38,12 @@ def hostsim(*args):
     return subprocess.run([HOSTSIM, *args], capture_output=True, text=True, timeout=600)
 
 
-def expect(result, status, pattern=None):
-    if result.returncode != status:
-        sys.exit("expected exit %d, got %d\nstdout: %s\nstderr: %s" % (status, result.returncode, result.stdout,
-                                                                     result.stderr))
-    if pattern and not re.search(pattern, result.stderr):
-        sys.exit("stderr does not match %r:\n%s" % (pattern, result.stderr))
-    return result
-
-
 def fresh(name):
-    path = os.path.join(WORK, name)
-    shutil.rmtree(path, ignore_errors=True)
-    os.makedirs(WORK, exist_ok=True)
-    return path
+    return cli_support.fresh(WORK, name)
 
 
 def variant(source, name, replace):
-    with open(source) as f:
-        text = f.read()
-    for old, new in replace:
-        assert old in text, old
-        text = text.replace(old, new)
-    os.makedirs(WORK, exist_ok=True)
-    path = os.path.join(WORK, name)
-    with open(path, "w") as f:
-        f.write(text)
-    return path
+    return cli_support.edited_copy(source, WORK, name, replace)
 
 
 AXIS = re.compile(r"^#   (\S+): seen (\S+) \(([a-z ]+), (nominal run|Monte Carlo run \d+), t = (\S+) s\)")

@@ -6,9 +6,11 @@ import json
 import math
 import os
 import re
-import shutil
 import subprocess
 import sys
+
+import cli_support
+from cli_support import expect
 
 HOSTSIM, SOURCE, WORK, CASE = sys.argv[1:5]
 EXTRA = sys.argv[5:]  # case "firmware": the paper mission's module built by srpctl_add_mission, then another one
@@ -20,30 +22,12 @@ def run(*args, env=None, command="run"):
 
 
 def fresh(name):
-    path = os.path.join(WORK, name)
-    shutil.rmtree(path, ignore_errors=True)
-    return path
+    return cli_support.fresh(WORK, name)
 
 
 def mission(name, replace=None):
-    with open(PAPER) as f:
-        text = f.read()
-    text = text.replace("horizon = 4000.0", "horizon = 20.0")
-    for old, new in (replace or []):
-        assert old in text, old
-        text = text.replace(old, new)
-    os.makedirs(WORK, exist_ok=True)
-    path = os.path.join(WORK, name)
-    with open(path, "w") as f:
-        f.write(text)
-    return path
-
-
-def expect(result, status, pattern=None):
-    if result.returncode != status:
-        sys.exit("expected exit %d, got %d\nstdout: %s\nstderr: %s" % (status, result.returncode, result.stdout, result.stderr))
-    if pattern and not re.search(pattern, result.stderr):
-        sys.exit("stderr does not match %r:\n%s" % (pattern, result.stderr))
+    """The paper mission at a 20 s horizon, with `replace` applied."""
+    return cli_support.edited_copy(PAPER, WORK, name, [("horizon = 4000.0", "horizon = 20.0")] + list(replace or []))
 
 
 def expect_nothing_written(out):
