@@ -117,6 +117,10 @@ bench: setup
 	$(CAPTURE) copy $(BENCH_WORK)/run/metrics.json $(BENCH_CAPTURED)/paper-run-metrics.json
 	build/host/bin/hostsim montecarlo missions/paper.toml --runs 200 --seed 2026 --out $(BENCH_WORK)/montecarlo
 	$(CAPTURE) copy $(BENCH_WORK)/montecarlo/statistics.json $(BENCH_CAPTURED)/paper-montecarlo-statistics.json
+	build/host/bin/hostsim run missions/paper.toml --method own --arith q31 --out $(BENCH_WORK)/paper-q31
+	$(CAPTURE) copy $(BENCH_WORK)/paper-q31/metrics.json $(BENCH_CAPTURED)/paper-q31-run-metrics.json
+	build/host/bin/hostsim run missions/leo-cubesat.toml --method own --arith q31 --out $(BENCH_WORK)/leo-q31
+	$(CAPTURE) copy $(BENCH_WORK)/leo-q31/metrics.json $(BENCH_CAPTURED)/leo-q31-run-metrics.json
 	$(CAPTURE) gbench $(BENCH_CAPTURED)/bench_riccati.json build/host/bin/bench_riccati
 	$(CAPTURE) gbench $(BENCH_CAPTURED)/lambert_bench.json build/host/bin/lambert_bench
 	$(CAPTURE) json $(BENCH_CAPTURED)/lambert_compare_scipy.json \

@@ -613,6 +613,37 @@ def make_logs(c, name):
     return files or ["make-%s.log" % name]
 
 
+FIXED_POINT_RUNS = (("paper", "paper-q31-run-metrics.json"), ("leo-cubesat", "leo-q31-run-metrics.json"))
+
+
+def section_fixed_point(c):
+    """hostsim run --arith q31's comparison with the double design (metrics.json fixed_point)."""
+    out = ["## q31 against its double design", "",
+           "Command: `hostsim run missions/MISSION.toml --method own --arith q31 --out DIR` (in `make bench`); "
+           "metrics.json's `fixed_point`: the same design flown in double in the same run (docs/hostsim.md, "
+           "\"Fixed point against its design\").", ""]
+    rows = []
+    for mission, file in FIXED_POINT_RUNS:
+        m = c.json(file)
+        if m is None:
+            out += [missing(c, file), ""]
+            continue
+        for method, r in m.items():
+            fp = r.get("fixed_point") if isinstance(r, dict) else None
+            if not fp:
+                continue
+            used = max((s["max_abs"] / s["declared"] for s in fp["signals"]), default=None)
+            at_limit = sum(s["samples_at_limit"] for s in fp["signals"])
+            of_limit = fp.get("max_command_difference_of_limit")
+            rows.append((mission, "`%s`" % method, c.name(file), "%s m/s²" % num(fp["max_command_difference_m_s2"]),
+                         "—" if of_limit is None else "%s %%" % num(100.0 * of_limit, 2),
+                         "—" if used is None else "%s %%" % num(100.0 * used, 3), str(at_limit),
+                         "yes" if fp["ranges_hold"] else "**no**"))
+    out.append(table(["mission", "method", "capture", "largest command difference", "of the thruster limit",
+                      "largest range use", "samples at a limit", "ranges hold"], rows))
+    return out
+
+
 def section_make_times(c):
     """The lines bench/results/timed.sh prints around `make NAME`, from each saved log."""
     out = ["## How long the commands take", "",
@@ -700,7 +731,8 @@ def section_make_test(c):
 
 SECTIONS = [section_design, section_run, section_montecarlo, section_riccati, section_lambert, section_lambert_scipy,
             section_integrator_tolerance, section_dopri5, section_hostsim_run_bench, section_montecarlo_bench,
-            section_module_bench, section_gaingen_octave, section_firmware, section_hil, section_make_times,
+            section_module_bench, section_gaingen_octave, section_firmware, section_hil, section_fixed_point,
+            section_make_times,
             section_make_test]
 
 

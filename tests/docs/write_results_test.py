@@ -113,6 +113,15 @@ class WriteResultsTest(unittest.TestCase):
         self.assertIn("- q31: all three goals in one build: **not met**.", page)
         self.assertIn("instructions per step: float 295, q31 485.", page)
 
+    def test_fixed_point(self):
+        self.write("leo-q31-run-metrics.json", json.dumps({"observer-lqr-dob": {"fixed_point": {
+            "max_command_difference_m_s2": 2e-6, "max_command_difference_of_limit": 0.002, "ranges_hold": False,
+            "signals": [{"max_abs": 3.0, "declared": 4.0, "samples_at_limit": 0},
+                        {"max_abs": 5.0, "declared": 4.0, "samples_at_limit": 7}]}}}))
+        page = self.page()
+        self.assertIn("| leo-cubesat | `observer-lqr-dob` | `%s/leo-q31-run-metrics.json` | 2.00·10⁻⁶ m/s² | 0.2 %% | "
+                      "125 %% | 7 | **no** |" % self.dir.rstrip("/"), page)
+
     def test_make_test_log(self):
         self.write("make-test.log", "\n".join([
             "=== host-sanitize", "100% tests passed, 0 tests failed out of 549", "=== cortex-m4f",
