@@ -56,6 +56,7 @@ endif()
 
 add_subdirectory(firmware)
 if(NOT CMAKE_CROSSCOMPILING)
+  add_subdirectory(hostsim/astro)  # orbital mechanics and time: the mission loader checks epochs with it
   add_subdirectory(gaingen)
   if(SRPCTL_BUILD_HOSTSIM)
     add_subdirectory(hostsim)

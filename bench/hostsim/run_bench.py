@@ -126,7 +126,7 @@ def main():
     timed(host)  # warm-up, not timed: compiles the firmware modules into the cache if they are not there
     walls, cpus, _ = repeated(host, a.repeat)
     metrics = json.load(open(os.path.join(out_dir, "metrics.json")))
-    flown = len([k for k in metrics if k != "unavailable"])
+    flown = len([k for k in metrics if k not in ("unavailable", "truth")])
     results["hostsim"] = (walls, cpus, metrics, flown)
     every_dir = os.path.join(work, "every")
     walls, cpus, _ = repeated([a.hostsim, "run", mission_copy, "--out", every_dir, "--method", "all",

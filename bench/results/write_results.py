@@ -231,7 +231,7 @@ def section_run(c):
             " From its metrics.json (definitions: docs/hostsim.md).", ""]
     rows = []
     for method, r in m.items():
-        if method == "unavailable":
+        if method in ("unavailable", "truth"):
             continue
         settling = "never" if r["settling_time_s"] is None else "%s s" % num(r["settling_time_s"])
         rows.append(("`%s`" % method, "%s m" % num(r["terminal_error_m"]), "%s m" % num(r["rms_error_m"]),

@@ -12,6 +12,7 @@ add_library(srpctl_mission
   src/sections/controller.cpp
   src/sections/observer.cpp
   src/sections/srp.cpp
+  src/sections/forces.cpp
   src/sections/trajectory.cpp
   src/sections/devices.cpp
   src/sections/firmware.cpp
@@ -29,6 +30,6 @@ target_include_directories(srpctl_mission PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/in
 target_include_directories(srpctl_mission SYSTEM PRIVATE
                            $<TARGET_PROPERTY:tomlplusplus::tomlplusplus,INTERFACE_INCLUDE_DIRECTORIES>)
 target_compile_definitions(srpctl_mission PRIVATE TOML_HEADER_ONLY=0)
-target_link_libraries(srpctl_mission PUBLIC Eigen3::Eigen PRIVATE srpctl::firmware srpctl::link)
+target_link_libraries(srpctl_mission PUBLIC Eigen3::Eigen PRIVATE srpctl::firmware srpctl::link srpctl::astro)
 set_source_files_properties(src/toml_implementation.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 srpctl_host_target(srpctl_mission)

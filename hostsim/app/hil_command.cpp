@@ -133,7 +133,7 @@ int hil_command(const HilCliOptions& o) {
   ::signal(SIGPIPE, SIG_IGN);  // a peer that exits turns writes into EPIPE, reported as such
   try {
     const std::string bytes = ms::read_mission_file(o.mission_file);
-    const ms::Mission mission = ms::parse_mission(bytes, o.mission_file);
+    const ms::Mission mission = parse_mission_with_shipped_data(bytes, o.mission_file);
     const hs::Method own = hs::hil_method(mission);
     hs::Method method = own;
     if (!o.method.empty() && o.method != "own") {
@@ -187,6 +187,8 @@ int hil_command(const HilCliOptions& o) {
     return ms::report_exception(o.mission_file, std::cerr,
                                 {hs::no_reference_arc_error(o.mission_file),
                                  hs::unsupported_error(o.mission_file),
+                                 hs::forces_error(o.mission_file),
+                                 hs::reentry_error(o.mission_file),
                                  srpctl::gaingen::design_bad_input(o.mission_file),
                                  srpctl::gaingen::design_infeasible(o.mission_file),
                                  {ms::is_a<hs::HilLinkError>, ExitStatus::other, ms::error_prefix(command, "link: ")}});

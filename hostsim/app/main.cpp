@@ -100,6 +100,8 @@ std::vector<ms::ErrorKind> campaign_errors(const std::string& command, const std
   return {{ms::is_a<BadInput>, ExitStatus::bad_input, ms::error_prefix(command)},
           srpctl::hostsim::no_reference_arc_error(mission_file + ":0:0"),
           srpctl::hostsim::unsupported_error(mission_file),
+          srpctl::hostsim::forces_error(mission_file),
+          srpctl::hostsim::reentry_error(mission_file),
           srpctl::gaingen::design_bad_input(mission_file),
           srpctl::gaingen::design_infeasible(mission_file)};
 }
@@ -237,7 +239,7 @@ int run(const RunOptions& o) {
   const bool progress_shown = isatty(STDERR_FILENO) == 1;
   try {
     const std::string bytes = ms::read_mission_file(o.mission_file);
-    const ms::Mission mission = ms::parse_mission(bytes, o.mission_file, o.overrides);
+    const ms::Mission mission = parse_mission_with_shipped_data(bytes, o.mission_file, o.overrides);
     const std::string sha = mission_sha256(bytes, o.overrides);
     if (own) methods = {hs::own_method(mission)};
     if (arith == ms::Arithmetic::q31 &&
@@ -385,8 +387,8 @@ int run(const RunOptions& o) {
         {hs::no_reference_arc_error(
              o.mission_file + ":0:0",
              "; expected a target, time of flight and revolution count that a Lambert arc can meet"),
-         hs::unsupported_error(o.mission_file), srpctl::gaingen::design_bad_input(o.mission_file),
-         srpctl::gaingen::design_infeasible(o.mission_file)});
+         hs::unsupported_error(o.mission_file), hs::forces_error(o.mission_file), hs::reentry_error(o.mission_file),
+         srpctl::gaingen::design_bad_input(o.mission_file), srpctl::gaingen::design_infeasible(o.mission_file)});
   }
 }
 
@@ -447,7 +449,7 @@ int montecarlo(const MonteCarloOptions& o) {
     if (!parsed_arith) throw BadInput("--arith: " + ms::unknown_keyword<ms::Arithmetic>(o.arith));
     const ms::Arithmetic arith = *parsed_arith;
     const std::string bytes = ms::read_mission_file(o.mission_file);
-    const ms::Mission mission = ms::parse_mission(bytes, o.mission_file, o.overrides);
+    const ms::Mission mission = parse_mission_with_shipped_data(bytes, o.mission_file, o.overrides);
     hs::CampaignOptions co;
     co.campaign.mission_sha256 = mission_sha256(bytes, o.overrides);
     co.campaign.seed = seed;
@@ -591,7 +593,7 @@ int ranges(const RangesOptions& o) {
     }
     if (o.jobs < 0) throw BadInput("--jobs: " + std::to_string(o.jobs) + ": expected >= 1 (0 or absent: all cores)");
     const std::string bytes = ms::read_mission_file(o.mission_file);
-    const ms::Mission mission = ms::parse_mission(bytes, o.mission_file, o.overrides);
+    const ms::Mission mission = parse_mission_with_shipped_data(bytes, o.mission_file, o.overrides);
     ro.runs = runs ? *runs : mission.montecarlo.declared ? mission.montecarlo.runs : 0;
     ro.seed = seed ? *seed : mission.montecarlo.seed;
     ro.jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));

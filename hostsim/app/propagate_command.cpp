@@ -112,8 +112,7 @@ int propagate_command(const PropagateCliOptions& o) {
     only_with("--mass", o.mass, drag || srp, "drag or srp");
     only_with("--cr", o.cr, srp, "srp");
     only_with("--shadow", o.shadow, srp, "srp");
-    c.gravity_file =
-        o.gravity_file.empty() ? (data_dir() / "gravity" / "GGM03S-degree20.txt").string() : o.gravity_file;
+    c.gravity_file = o.gravity_file.empty() ? shipped_gravity_file().string() : o.gravity_file;
     if (!o.degree.empty()) c.degree = integer_option("--degree", o.degree, "the field's degree, 2..20");
     c.order = o.order.empty() ? c.degree : integer_option("--order", o.order, "the field's order, 0..degree");
     if (drag || srp) {

@@ -6,3 +6,16 @@ std::filesystem::path executable_dir() { return std::filesystem::read_symlink("/
 // SRPCTL_DATA_DIR_FROM_BIN: the data directory relative to the executable's, one definition in
 // hostsim/app/CMakeLists.txt for the install rules, the staged build tree and this.
 std::filesystem::path data_dir() { return (executable_dir() / SRPCTL_DATA_DIR_FROM_BIN).lexically_normal(); }
+
+std::filesystem::path shipped_gravity_file() { return data_dir() / "gravity" / "GGM03S-degree20.txt"; }
+
+srpctl::mission::Mission parse_mission_with_shipped_data(const std::string& bytes, const std::string& file,
+                                                         const std::vector<std::string>& overrides) {
+  namespace ms = srpctl::mission;
+  ms::Mission m = ms::parse_mission(bytes, file, overrides);
+  if (m.forces && m.forces->gravity_file.empty() &&
+      (m.forces->uses(ms::ForceName::j2) || m.forces->uses(ms::ForceName::zonal) ||
+       m.forces->uses(ms::ForceName::field)))
+    m.forces->gravity_file = shipped_gravity_file();
+  return m;
+}

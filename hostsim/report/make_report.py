@@ -459,7 +459,8 @@ def main(argv):
     mpath = os.path.join(out_dir, "metrics.json")
     if os.path.exists(mpath):
         with open(mpath) as f:
-            metrics = json.load(f)
+            # Per method, beside the two keys that are not methods (docs/hostsim.md).
+            metrics = {k: v for k, v in json.load(f).items() if k not in ("unavailable", "truth")}
     report = Report(out_dir)
     pole_map(report, design)
     disturbance_steps(report, design)

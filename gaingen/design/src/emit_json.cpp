@@ -213,6 +213,15 @@ void emit_json(const EmitInput& in, const std::string& tables_sha, const std::fu
     for (const std::string& o : in.mission_overrides) w.string(o);
     w.end_array();
   }
+  // What the truth adds to the design's linear model ([forces]; hostsim's metrics.json `truth` has their
+  // parameters): none of it is in the gains but the disturbance states' estimate.
+  if (in.mission.mission.epoch_utc) text(w, "epoch", *in.mission.mission.epoch_utc);
+  w.key("truth_forces");
+  w.begin_array();
+  if (in.mission.forces)
+    for (const mission::ForceName f : in.mission.forces->models) w.string(mission::to_string(f));
+  w.end_array();
+  if (in.mission.guidance) text(w, "guidance_reference", mission::to_string(in.mission.guidance->reference));
   w.end_object();
   w.key("observer");
   observer(w, in);

@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "sections/sections.hpp"
+#include "srpctl/astro/sun_moon.hpp"
+#include "srpctl/astro/time.hpp"
 #include "srpctl/mission/input_error.hpp"
 #include "srpctl/mission/mission.hpp"
 #include "toml.hpp"
@@ -161,9 +163,9 @@ Mission parse_mission(std::string_view toml_text, const std::filesystem::path& f
 namespace {
 
 Mission read_sections(const toml::table& root, const std::filesystem::path& file) {
-  static constexpr std::string_view kSections[] = {"mission", "plant",     "controller", "observer",
-                                                   "kalman",  "srp",       "guidance",   "scenario",
-                                                   "sensors", "actuators", "firmware",   "montecarlo"};
+  static constexpr std::string_view kSections[] = {"mission",   "plant",    "controller", "observer", "kalman",
+                                                   "srp",       "forces",   "guidance",   "scenario", "sensors",
+                                                   "actuators", "firmware", "montecarlo"};
   for (auto&& [key, value] : root) {
     if (std::find(std::begin(kSections), std::end(kSections), key.str()) == std::end(kSections)) {
       std::string expected;
@@ -183,12 +185,17 @@ Mission read_sections(const toml::table& root, const std::filesystem::path& file
   m.observer = read_observer_section(toml, m.dimensions);
   m.kalman = read_kalman_section(toml, m.dimensions, m.observer);
   m.srp = read_srp_section(toml, m.plant, m.dimensions);
-  m.guidance = read_guidance_section(toml, m.mission, m.plant);
+  m.forces = read_forces_section(toml, m.mission, m.plant, m.srp);
+  if (m.forces && m.srp) {  // the Sun at MECO (the truth moves it; mission.hpp)
+    const astro::Epoch epoch = astro::Epoch::parse(*m.mission.epoch_utc);
+    m.srp->sun_direction = astro::sun_position_N(epoch).normalized();
+  }
+  m.guidance = read_guidance_section(toml, m.mission, m.plant, m.forces);
   m.scenario = read_scenario_section(toml, m.mission, m.plant, m.dimensions, m.guidance, m.controller);
   m.sensors = read_sensors_section(toml, m.dimensions);
   m.actuators = read_actuators_section(toml, m.dimensions);
   m.firmware = read_firmware_section(toml, m.plant, m.dimensions, m.observer);
-  m.montecarlo = read_montecarlo_section(toml, m.srp);
+  m.montecarlo = read_montecarlo_section(toml, m.srp, m.forces);
   return m;
 }
 

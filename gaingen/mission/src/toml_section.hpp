@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <complex>
 #include <cstdint>
 #include <filesystem>
@@ -88,6 +89,37 @@ class Section {
     if (!text) return std::nullopt;
     if (const std::optional<Enum> value = from_string<Enum>(text->value)) return Value<Enum>{*value, text->node};
     fail(key, *text, "is \"" + text->value + "\"; expected one of " + keyword_list<Enum>("\""));
+  }
+  // A list of Enum's keywords, each at most once (`what`: the plural in messages, "arithmetics"); empty allowed
+  // only with allow_empty.
+  template <typename Enum>
+  std::optional<Value<std::vector<Enum>>> keywords(std::string_view key, std::string_view what,
+                                                   bool allow_empty = false) const {
+    const toml::node* node = get(key);
+    if (node == nullptr) return std::nullopt;
+    const toml::array* array = node->as_array();
+    if (array == nullptr || (array->empty() && !allow_empty)) {
+      fail(key, position_of(*node),
+           "is " + (array == nullptr ? type_name(*node) : std::string("an empty array")) + "; expected a " +
+               (allow_empty ? "" : "non-empty ") + "list of " + keyword_list<Enum>("\""));
+    }
+    Value<std::vector<Enum>> out{{}, node};
+    for (const toml::node& entry : *array) {
+      const auto* text = entry.as_string();
+      const std::optional<Enum> kind = text != nullptr ? from_string<Enum>(text->get()) : std::nullopt;
+      if (!kind) {
+        fail(key, position_of(entry),
+             "entry is " + (text ? "\"" + text->get() + "\"" : type_name(entry)) + "; expected " +
+                 keyword_list<Enum>("\"", " or "));
+      }
+      if (std::find(out.value.begin(), out.value.end(), *kind) != out.value.end()) {
+        fail(key, position_of(entry),
+             "lists \"" + text->get() + "\" twice; expected each of the " + std::string(what) + " once");
+      }
+      out.value.push_back(*kind);
+      out.entries.push_back(position_of(entry));
+    }
+    return out;
   }
   // A non-empty list of numbers.
   std::optional<Value<Eigen::VectorXd>> vector(std::string_view key) const;

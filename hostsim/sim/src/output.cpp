@@ -190,6 +190,36 @@ nlohmann::ordered_json fixed_point_json(const Scenario& s, const Trace& tr, cons
   return j;
 }
 
+// The truth model (scenario.hpp): the integration, and with [forces] the epoch and each model's parameters.
+nlohmann::ordered_json truth_json(const Scenario& s) {
+  nlohmann::ordered_json t;
+  t["model"] = s.truth == TruthModel::encke ? "encke" : "linear";
+  const mission::Mission& m = *s.mission;
+  if (m.mission.epoch_utc) t["epoch"] = *m.mission.epoch_utc;
+  nlohmann::ordered_json forces = nlohmann::ordered_json::array();
+  if (s.forces) {
+    for (const astro::ForceDescription& d : s.forces->describe()) {
+      nlohmann::ordered_json f;
+      f["name"] = d.name;
+      for (const astro::ForceParameter& p : d.parameters) {
+        if (!p.text.empty())
+          f[p.key] = p.text;
+        else if (p.integer)
+          f[p.key] = static_cast<long>(p.number);
+        else
+          f[p.key] = p.number;
+      }
+      forces.push_back(f);
+    }
+    t["central_gm_difference_m3_s2"] = s.central_gm_difference_m3_s2;
+  } else if (s.physical && s.srp.kind != astro::SrpKind::none) {
+    forces.push_back({{"name", "srp"}, {"sun", "fixed direction"}});
+  }
+  t["forces"] = forces;
+  if (m.guidance) t["guidance_reference"] = std::string(mission::to_string(m.guidance->reference));
+  return t;
+}
+
 }  // namespace
 
 std::string metrics_json(const Scenario& s, const std::vector<MethodResult>& results,
@@ -217,6 +247,7 @@ std::string metrics_json(const Scenario& s, const std::vector<MethodResult>& res
     if (i < fixed_point.size() && fixed_point[i]) e["fixed_point"] = fixed_point_json(s, r.trace, *fixed_point[i]);
     j[to_string(r.method)] = e;
   }
+  j["truth"] = truth_json(s);
   if (!unavailable.empty()) {
     nlohmann::ordered_json u;
     for (const Unavailable& x : unavailable) u[to_string(x.method)] = x.reason;

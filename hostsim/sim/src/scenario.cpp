@@ -60,6 +60,46 @@ astro::LambertSolution pick(const std::vector<astro::LambertSolution>& all, cons
   throw astro::LambertError("no Lambert solution with " + std::to_string(g.revolutions) + " revolutions");
 }
 
+astro::ShadowModel shadow_model(mission::ShadowModel m) {
+  switch (m) {
+    case mission::ShadowModel::none:
+      return astro::ShadowModel::none;
+    case mission::ShadowModel::cylindrical:
+      return astro::ShadowModel::cylindrical;
+    case mission::ShadowModel::conical:
+      return astro::ShadowModel::conical;
+  }
+  return astro::ShadowModel::none;
+}
+
+// The truth's [forces] as an astro::ForceModel (names converted by astro_force, checked by the tests).
+std::shared_ptr<const astro::ForceModel> force_model(const mission::Mission& m) {
+  const mission::ForcesSection& f = *m.forces;
+  astro::ForceModelConfig c;
+  for (const mission::ForceName name : f.models) c.forces.push_back(astro_force(name));
+  c.gm_m3_s2 = m.mission.mu_m3_s2;
+  c.gravity_file = f.gravity_file.string();
+  c.degree = f.degree;
+  c.order = f.order;
+  c.drag = {f.drag_coefficient, f.drag_area_m2, f.mass_kg};
+  c.atmosphere = f.atmosphere == mission::AtmosphereName::exponential ? astro::AtmosphereModel::exponential
+                                                                      : astro::AtmosphereModel::harris_priester;
+  c.harris_priester_exponent = f.harris_priester_exponent;
+  if (m.srp) {
+    c.srp = {m.srp->cr, m.srp->area_m2, m.srp->mass_kg};
+    c.shadow = shadow_model(m.srp->shadow);
+  }
+  const bool gravity =
+      f.uses(mission::ForceName::j2) || f.uses(mission::ForceName::zonal) || f.uses(mission::ForceName::field);
+  if (gravity && f.gravity_file.empty())
+    throw ForcesError("gravity_file: none given (hostsim uses its shipped GGM03S when the key is absent)");
+  try {
+    return std::make_shared<const astro::ForceModel>(astro::Epoch::parse(*m.mission.epoch_utc), c);
+  } catch (const astro::AstroError& e) {
+    throw ForcesError(e.what());
+  }
+}
+
 // The linear truth's SRP depends on the position (integrated, not the exact step).
 bool srp_varies(const Scenario& s) {
   return s.physical && s.srp.kind != astro::SrpKind::none && (s.srp.kind != astro::SrpKind::constant || s.srp.shadow);
@@ -74,6 +114,26 @@ Eigen::Vector3d constant_disturbance(const Scenario& s) {
 }
 
 }  // namespace
+
+astro::ForceKind astro_force(mission::ForceName name) {
+  switch (name) {
+    case mission::ForceName::j2:
+      return astro::ForceKind::j2;
+    case mission::ForceName::zonal:
+      return astro::ForceKind::zonal;
+    case mission::ForceName::field:
+      return astro::ForceKind::field;
+    case mission::ForceName::drag:
+      return astro::ForceKind::drag;
+    case mission::ForceName::sun:
+      return astro::ForceKind::sun;
+    case mission::ForceName::moon:
+      return astro::ForceKind::moon;
+    case mission::ForceName::srp:
+      break;
+  }
+  return astro::ForceKind::srp;
+}
 
 void limit_samples(Scenario& s, long n) {
   if (n == kWholeHorizon) return;
@@ -90,6 +150,14 @@ mission::ErrorKind unsupported_error(std::string_view file) {
 mission::ErrorKind no_reference_arc_error(std::string_view where, std::string suffix) {
   return {mission::is_a<astro::LambertError>, mission::ExitStatus::bad_input,
           mission::error_prefix(where, "guidance: no reference arc: "), std::move(suffix)};
+}
+
+mission::ErrorKind forces_error(std::string_view file) {
+  return {mission::is_a<ForcesError>, mission::ExitStatus::bad_input, mission::error_prefix(file, "forces: ")};
+}
+
+mission::ErrorKind reentry_error(std::string_view file) {
+  return {mission::is_a<astro::ReentryError>, mission::ExitStatus::other, mission::error_prefix(file, "truth: ")};
 }
 
 Scenario build_scenario(const mission::Mission& m) {
@@ -140,6 +208,10 @@ Scenario build_scenario(const mission::Mission& m) {
       dv0 = meco_dv + injection.tail<3>();
     }
     s.srp = srp_model(m);
+    if (m.forces) {
+      s.forces = force_model(m);
+      s.central_gm_difference_m3_s2 = s.forces->central_gm_m3_s2() - s.mu;
+    }
     if (s.truth == TruthModel::encke) {
       s.initial << dr0, dv0;
     } else {
@@ -216,7 +288,13 @@ Vector6d advance(const Scenario& s, double t0, double t1, const Vector6d& y, con
   astro::Dopri5Stats stats;
   Vector6d out;
   if (s.truth == TruthModel::encke) {
-    const astro::PerturbingAcceleration a_p = [&](double, const astro::CartesianState& x_N) {
+    const astro::PerturbingAcceleration a_p = [&](double t, const astro::CartesianState& x_N) {
+      if (s.forces) {  // header comment: a_forces − ΔGM r/r³ (3D only)
+        const Eigen::Vector3d& r = x_N.r_N;
+        const double r2 = r.squaredNorm();
+        return Eigen::Vector3d(u + s.forces->acceleration_N(t, x_N) -
+                               (s.central_gm_difference_m3_s2 / (r2 * std::sqrt(r2))) * r);
+      }
       Eigen::Vector3d a = u + astro::srp_acceleration(s.srp, x_N.r_N);
       if (s.dimension == 2) a.z() = 0.0;
       return a;

@@ -17,27 +17,8 @@ FirmwareSection read_firmware_section(const TomlDocument& toml, const PlantSecti
       {"arithmetics", "position_error_range", "velocity_error_range", "state_error_range", "output_error_range",
        "command_range", "disturbance_range", "innovation_gate", "max_consecutive_rejections"});
   FirmwareSection out;
-  if (const toml::node* node = s.get("arithmetics")) {
-    const toml::array* array = node->as_array();
-    if (array == nullptr || array->empty()) {
-      s.fail("arithmetics", position_of(*node),
-             "is " + (array == nullptr ? type_name(*node) : "an empty array") + "; expected a non-empty list of " +
-                 keyword_list<Arithmetic>("\""));
-    }
-    out.arithmetics.clear();
-    for (const toml::node& entry : *array) {
-      const auto* text = entry.as_string();
-      const std::optional<Arithmetic> kind = text != nullptr ? from_string<Arithmetic>(text->get()) : std::nullopt;
-      if (!kind) {
-        s.fail("arithmetics", position_of(entry),
-               "entry is " + (text ? "\"" + text->get() + "\"" : type_name(entry)) + "; expected " +
-                   keyword_list<Arithmetic>("\"", " or "));
-      }
-      if (std::find(out.arithmetics.begin(), out.arithmetics.end(), *kind) != out.arithmetics.end()) {
-        s.fail("arithmetics", position_of(entry), "lists \"" + text->get() + "\" twice; expected each arithmetic once");
-      }
-      out.arithmetics.push_back(*kind);
-    }
+  if (const auto arithmetics = s.keywords<Arithmetic>("arithmetics", "arithmetics")) {
+    out.arithmetics = arithmetics->value;
     // double is always emitted: the design the other arithmetics are judged against, and the model the
     // firmware's own tests and examples fly (docs/mission-format.md).
     if (std::find(out.arithmetics.begin(), out.arithmetics.end(), Arithmetic::float64) == out.arithmetics.end())

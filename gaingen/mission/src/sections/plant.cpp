@@ -2,6 +2,7 @@
 #include <string>
 
 #include "sections/sections.hpp"
+#include "srpctl/astro/time.hpp"
 #include "srpctl/firmware/controller.hpp"
 #include "srpctl/link/messages.hpp"
 #include "validate.hpp"
@@ -9,7 +10,7 @@
 namespace srpctl::mission {
 
 MissionSection read_mission_section(const TomlDocument& toml) {
-  const Section s(toml, "mission", {"name", "mu"});
+  const Section s(toml, "mission", {"name", "mu", "epoch"});
   if (!s.present()) s.fail_missing_table("at least name");
   MissionSection out;
   const auto name = s.string("name");
@@ -17,6 +18,14 @@ MissionSection read_mission_section(const TomlDocument& toml) {
   if (name->value.empty()) s.fail("name", *name, "is empty; expected a non-empty name");
   out.name = name->value;
   if (const auto mu = s.number("mu")) out.mu_m3_s2 = positive(s, "mu", *mu, "a gravitational parameter [m^3/s^2]");
+  if (const auto epoch = s.string("epoch")) {
+    try {
+      (void)astro::Epoch::parse(epoch->value);
+      out.epoch_utc = epoch->value;
+    } catch (const astro::EpochError& e) {
+      s.fail("epoch", *epoch, "is \"" + epoch->value + "\": " + e.detail());
+    }
+  }
   return out;
 }
 

@@ -1,7 +1,7 @@
 // One reader per section of a mission file (docs/mission-format.md), each returning its section from the
 // TOML document and the sections it depends on, passed in const. The dependencies fix the order in which
 // parse_mission calls them, and so which error of a file with several is reported:
-//   mission, plant (-> dimensions), controller, observer, kalman, srp, guidance, scenario, sensors,
+//   mission, plant (-> dimensions), controller, observer, kalman, srp, forces, guidance, scenario, sensors,
 //   actuators, firmware, montecarlo.
 // Each throws InputError (toml_section.hpp) for the first bad key it finds. Internal to srpctl::mission.
 #pragma once
@@ -30,9 +30,16 @@ std::optional<KalmanSection> read_kalman_section(const TomlDocument& toml, const
 std::optional<SrpSection> read_srp_section(const TomlDocument& toml, const PlantSection& plant,
                                            const PlantDimensions& dims);
 
+// Absent without [forces]; needs a 3D gravity-gradient or clohessy-wiltshire plant and mission.epoch, and "srp" in
+// its models exactly when [srp] is there (docs/mission-format.md).
+std::optional<ForcesSection> read_forces_section(const TomlDocument& toml, const MissionSection& mission,
+                                                 const PlantSection& plant, const std::optional<SrpSection>& srp);
+
 // Present iff the plant is physical. mission.mu converts target_elements (orbital_elements.hpp).
+// reference = "corrected" needs [forces].
 std::optional<GuidanceSection> read_guidance_section(const TomlDocument& toml, const MissionSection& mission,
-                                                     const PlantSection& plant);
+                                                     const PlantSection& plant,
+                                                     const std::optional<ForcesSection>& forces);
 // `guidance` is present for a physical plant (its time of flight is the default horizon); mission.mu converts
 // meco_elements.
 ScenarioSection read_scenario_section(const TomlDocument& toml, const MissionSection& mission,
@@ -45,6 +52,7 @@ ActuatorsSection read_actuators_section(const TomlDocument& toml, const PlantDim
 FirmwareSection read_firmware_section(const TomlDocument& toml, const PlantSection& plant, const PlantDimensions& dims,
                                       const ObserverSection& observer);
 
-MonteCarloSection read_montecarlo_section(const TomlDocument& toml, const std::optional<SrpSection>& srp);
+MonteCarloSection read_montecarlo_section(const TomlDocument& toml, const std::optional<SrpSection>& srp,
+                                          const std::optional<ForcesSection>& forces);
 
 }  // namespace srpctl::mission

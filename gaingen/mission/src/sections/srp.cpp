@@ -116,8 +116,16 @@ std::optional<SrpSection> read_srp_section(const TomlDocument& toml, const Plant
       const double norm = sun->value.norm();
       if (!(norm > 0.0)) s.fail("sun_direction", *sun, "is the zero vector; expected a direction (it is normalized)");
       srp.sun_direction = sun->value / norm;
+      srp.sun_direction_given = true;
     }
-    if (const auto shadow = s.keyword<ShadowModel>("shadow")) srp.shadow = shadow->value;
+    if (const auto shadow = s.keyword<ShadowModel>("shadow")) {
+      if (shadow->value == ShadowModel::conical && !toml.root.contains("forces")) {
+        s.fail("shadow", *shadow,
+               "is \"conical\" without [forces]; expected \"none\" or \"cylindrical\" (the cone needs the Sun's "
+               "position, which [forces] takes from the ephemeris at mission.epoch)");
+      }
+      srp.shadow = shadow->value;
+    }
   }
   return srp;
 }

@@ -80,9 +80,11 @@ void reject_both_forms(const Section& s, std::string_view elements, std::string_
 }  // namespace
 
 std::optional<GuidanceSection> read_guidance_section(const TomlDocument& toml, const MissionSection& mission,
-                                                     const PlantSection& plant) {
-  const Section s(toml, "guidance",
-                  {"target_position", "target_elements", "time_of_flight", "revolutions", "retrograde", "branch"});
+                                                     const PlantSection& plant,
+                                                     const std::optional<ForcesSection>& forces) {
+  const Section s(
+      toml, "guidance",
+      {"target_position", "target_elements", "time_of_flight", "revolutions", "retrograde", "branch", "reference"});
   if (!is_physical(plant.model)) {
     if (s.present()) {
       throw InputError(s.file(), s.header(), "guidance",
@@ -117,6 +119,14 @@ std::optional<GuidanceSection> read_guidance_section(const TomlDocument& toml, c
       s.fail("branch", *branch, "is given but revolutions = 0 has a single solution; expected revolutions > 0");
     }
     g.branch = branch->value;
+  }
+  if (const auto reference = s.keyword<GuidanceReference>("reference")) {
+    if (reference->value == GuidanceReference::corrected && !forces) {
+      s.fail("reference", *reference,
+             "is \"corrected\" without [forces]; expected \"kepler\" (without [forces] the truth's orbit is the "
+             "Kepler arc itself)");
+    }
+    g.reference = reference->value;
   }
   return g;
 }

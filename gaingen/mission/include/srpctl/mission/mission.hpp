@@ -37,6 +37,9 @@ struct PlantDimensions {
 struct MissionSection {
   std::string name;
   double mu_m3_s2 = 3.986004418e14;  // gravitational parameter of the central body [m^3/s^2]
+  // UTC at MECO (t = 0), ISO 8601 "YYYY-MM-DDThh:mm:ss[.f]Z" inside the leap-second table (srpctl::astro's
+  // Epoch::parse checks it); required by [forces].
+  std::optional<std::string> epoch_utc;
 };
 
 struct PlantSection {
@@ -91,8 +94,26 @@ struct SrpSection {
   double reflectivity = 0.0;        // flat-plate specular reflectivity eps_s, [0, 1]
   double diffuse = 0.0;             // flat-plate diffuse reflectivity eps_d, eps_s + eps_d <= 1
   double solar_flux_W_m2 = 1361.0;  // at 1 AU
-  Eigen::VectorXd sun_direction;    // unit vector Earth -> Sun, inertial frame (physical plants)
+  // Unit vector Earth -> Sun, inertial frame (physical plants): as given, or with [forces] the ephemeris' Sun at
+  // the epoch (the truth then moves it along the arc; the design's model holds it).
+  Eigen::VectorXd sun_direction;
+  bool sun_direction_given = false;  // the file gave sun_direction
   ShadowModel shadow = ShadowModel::none;
+};
+
+// [forces]: what the truth adds to two-body gravity (docs/force-models.md), physical 3D plants with an epoch
+// only. Without the section the truth is two-body gravity plus [srp] as before (a fixed Sun, no epoch).
+struct ForcesSection {
+  std::vector<ForceName> models;       // in the file's order; "srp" iff there is an [srp] section
+  std::filesystem::path gravity_file;  // j2, zonal, field; empty: the shipped GGM03S to degree 20 (hostsim's data)
+  int degree = 20;                     // field: N <= 20
+  int order = 20;                      // field: M <= N
+  AtmosphereName atmosphere = AtmosphereName::harris_priester;  // drag
+  double harris_priester_exponent = 2.0;                        // drag, Harris-Priester: n in [2, 6]
+  double drag_coefficient = 2.2;                                // drag: C_D
+  double drag_area_m2 = 0.0;                                    // drag: A normal to the relative wind
+  double mass_kg = 0.0;  // drag: m, [srp] mass when the SRP model has one (one spacecraft, one mass)
+  bool uses(ForceName name) const;
 };
 
 struct GuidanceSection {
@@ -100,7 +121,8 @@ struct GuidanceSection {
   double time_of_flight_s = 0.0;
   int revolutions = 0;
   bool retrograde = false;
-  LambertBranch branch = LambertBranch::low;  // which multi-revolution solution (revolutions > 0)
+  LambertBranch branch = LambertBranch::low;                // which multi-revolution solution (revolutions > 0)
+  GuidanceReference reference = GuidanceReference::kepler;  // corrected: needs [forces]
 };
 
 struct ScenarioSection {
@@ -159,6 +181,8 @@ struct MonteCarloSection {
   double sensor_bias_sigma_m = 0.0;  // per axis, added to sensors.bias
   double thrust_scale_sigma = 0.0;   // relative
   double thrust_misalignment_sigma_rad = 0.0;
+  double drag_coefficient_sigma = 0.0;  // relative, of forces.drag_coefficient
+  double drag_area_sigma = 0.0;         // relative, of forces.drag_area
 };
 
 struct Mission {
@@ -169,6 +193,7 @@ struct Mission {
   ObserverSection observer;
   std::optional<KalmanSection> kalman;      // present iff the file has [kalman]; required for observer kalman
   std::optional<SrpSection> srp;            // absent: no SRP
+  std::optional<ForcesSection> forces;      // absent: two-body gravity (+ [srp])
   std::optional<GuidanceSection> guidance;  // present iff the plant is physical
   ScenarioSection scenario;
   SensorsSection sensors;

@@ -27,7 +27,14 @@ enum class PlantModel {
 enum class ControllerDesign { lqr, place, hinf };
 enum class ObserverDesign { place, kalman };
 enum class SrpModel { constant, cannonball, flat_plate };
-enum class ShadowModel { none, cylindrical };
+enum class ShadowModel { none, cylindrical, conical };  // conical: needs [forces] (the Sun's position)
+// The truth model's forces of [forces] models (docs/force-models.md); spelled as srpctl::astro's ForceKind
+// (hostsim converts them and its tests check that every name agrees).
+enum class ForceName { j2, zonal, field, drag, sun, moon, srp };
+enum class AtmosphereName { exponential, harris_priester };
+// The reference arc the controller follows under [forces]: the Keplerian Lambert arc, or the arc corrected by
+// differential correction to reach the target under the truth's forces.
+enum class GuidanceReference { kepler, corrected };
 enum class LambertBranch { low, high };
 // Numbered as the firmware's fw::Arithmetic, the HIL link's Arith and the C entry point's lanes (checked
 // by the mission tests), so that a lane index is the enumerator's value.
@@ -71,8 +78,27 @@ struct Keywords<SrpModel> {
 template <>
 struct Keywords<ShadowModel> {
   static constexpr std::string_view kWhat = "shadow model";
-  static constexpr Keyword<ShadowModel> kAll[] = {{"none", ShadowModel::none},
-                                                  {"cylindrical", ShadowModel::cylindrical}};
+  static constexpr Keyword<ShadowModel> kAll[] = {
+      {"none", ShadowModel::none}, {"cylindrical", ShadowModel::cylindrical}, {"conical", ShadowModel::conical}};
+};
+template <>
+struct Keywords<ForceName> {
+  static constexpr std::string_view kWhat = "force model";
+  static constexpr Keyword<ForceName> kAll[] = {
+      {"j2", ForceName::j2},   {"zonal", ForceName::zonal}, {"field", ForceName::field}, {"drag", ForceName::drag},
+      {"sun", ForceName::sun}, {"moon", ForceName::moon},   {"srp", ForceName::srp}};
+};
+template <>
+struct Keywords<AtmosphereName> {
+  static constexpr std::string_view kWhat = "atmosphere model";
+  static constexpr Keyword<AtmosphereName> kAll[] = {{"exponential", AtmosphereName::exponential},
+                                                     {"harris-priester", AtmosphereName::harris_priester}};
+};
+template <>
+struct Keywords<GuidanceReference> {
+  static constexpr std::string_view kWhat = "guidance reference";
+  static constexpr Keyword<GuidanceReference> kAll[] = {{"kepler", GuidanceReference::kepler},
+                                                        {"corrected", GuidanceReference::corrected}};
 };
 template <>
 struct Keywords<LambertBranch> {

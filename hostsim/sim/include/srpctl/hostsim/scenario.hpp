@@ -18,6 +18,11 @@
 //       direction every sample (40 000 samples: 2e-12 relative on the paper's saddle), Φ − I = A Ψ does not.
 //       With an SRP model that varies along the arc (cannonball, flat plate, shadow), w = SRP at the true
 //       position ρ(t) + δr, integrated by Dormand–Prince 5(4).
+// Forces ([forces], docs/force-models.md): with the section the nonlinear truth's perturbing acceleration is
+//   a_p(t, x) = u + a_forces(t, x) − ΔGM r/r³,   ΔGM = GM_file − mission.mu,
+// a_forces the astro::ForceModel of the listed models (its SRP: the Sun from the ephemeris at epoch + t, the mission's
+// shadow model) and ΔGM the central term's difference when a gravity file is used (the Encke reference and the
+// Lambert arc keep mission.mu); t is TT seconds since mission.epoch (MECO). Without it, u + the SRP above.
 // Reference arc: the Lambert arc (astro::solve_lambert) from scenario.meco_position to guidance.target_position
 // in guidance.time_of_flight with the requested revolutions/branch; ρ(t) = propagate_kepler(r1, v1, t).
 // Initial deviation: δr = injection_position_error, δv = (meco_velocity − v1) + injection_velocity_error;
@@ -39,6 +44,7 @@
 
 #include <Eigen/Core>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -46,6 +52,7 @@
 #include <vector>
 
 #include "srpctl/astro/dopri5.hpp"
+#include "srpctl/astro/force_model.hpp"
 #include "srpctl/astro/srp.hpp"
 #include "srpctl/astro/state.hpp"
 #include "srpctl/mission/exit_status.hpp"
@@ -90,9 +97,12 @@ struct Scenario {
   Eigen::Matrix<double, 6, 3> B6, G6;
   double mu = 0.0;
   astro::CartesianState reference_t0;  // the arc at t = 0 (physical plants)
-  astro::SrpModel srp;                 // physical plants
-  Eigen::VectorXd disturbance;         // explicit plants: the constant w (nq entries)
-  Vector6d initial;                    // y(0)
+  astro::SrpModel srp;                 // physical plants without [forces]
+  // [forces] (header comment): the model (shared by the copies of a scenario) and ΔGM [m³/s²]; null without.
+  std::shared_ptr<const astro::ForceModel> forces;
+  double central_gm_difference_m3_s2 = 0.0;
+  Eigen::VectorXd disturbance;  // explicit plants: the constant w (nq entries)
+  Vector6d initial;             // y(0)
   double sample_time_s = 0.0;
   long samples = 0;  // horizon / sample time, rounded to the nearest integer
   astro::Dopri5Options integrator;
@@ -116,8 +126,18 @@ struct Scenario {
   bool record_firmware_io = false;         // Trace::io (golden traces)
 };
 
+/// A [forces] section the truth cannot build: the gravity file unreadable, truncated or not as declared, or no
+/// gravity file given (forces.gravity_file is filled with the shipped one by hostsim before; exit status 2).
+class ForcesError : public std::runtime_error {
+ public:
+  explicit ForcesError(const std::string& what) : std::runtime_error(what) {}
+};
+
+/// The astro model of a mission's force name (the two spell every name alike: tested).
+astro::ForceKind astro_force(mission::ForceName name);
+
 /// Builds the scenario of a validated mission. Throws astro::LambertError / AstroError (bad geometry),
-/// Unsupported for explicit plants beyond 6 states or 3 inputs/disturbances.
+/// Unsupported for explicit plants beyond 6 states or 3 inputs/disturbances, ForcesError (above).
 Scenario build_scenario(const mission::Mission& mission);
 
 /// How the CLIs report the two errors above (exit status 2): Unsupported as `FILE: error: WHAT`, and no
@@ -125,6 +145,10 @@ Scenario build_scenario(const mission::Mission& mission);
 /// the arc depends on several keys together (positions, time of flight, revolutions), so on no one position.
 mission::ErrorKind unsupported_error(std::string_view file);
 mission::ErrorKind no_reference_arc_error(std::string_view where, std::string suffix = {});
+/// ForcesError as `FILE: error: forces: WHAT` (exit status 2), and a re-entry of the truth's orbit
+/// (astro::ReentryError) as `FILE: error: truth: WHAT` (exit status 1: the mission flies into the Earth).
+mission::ErrorKind forces_error(std::string_view file);
+mission::ErrorKind reentry_error(std::string_view file);
 
 /// `--steps N` of hostsim run and hil: fly only the first N samples (k = 0 .. N-1, the horizon (N-1) T).
 /// Throws std::invalid_argument (the message says what is expected) unless 1 <= N <= samples + 1.
