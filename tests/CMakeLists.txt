@@ -8,6 +8,7 @@ target_link_libraries(srpctl_test_support INTERFACE srpctl::firmware)
 if(NOT CMAKE_CROSSCOMPILING)
   add_subdirectory(host)
   add_subdirectory(install)  # the installed package, built against natively and cross
+  add_subdirectory(cluster)  # a one-node Slurm cluster runs a Monte Carlo job array
 endif()
 add_subdirectory(target)
 add_subdirectory(link)

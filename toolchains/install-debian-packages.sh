@@ -34,6 +34,10 @@ packages=(
   chromium
   # Monte Carlo shards under GNU parallel (docs/montecarlo.md, tests/host/hostsim/montecarlo_cli_test.py)
   parallel
+  # ... and as a Slurm job array: the test cluster.slurm (tests/cluster/slurm_test.sh) starts its own munged,
+  # slurmctld and slurmd. Without systemd or init the packages' own services are not started: invoke-rc.d
+  # finds no runlevel and skips them (as does a container's policy-rc.d), and the install goes on.
+  slurm-wlm munge
   # Octave + octave-control: the tests docs.example.reproduce_design.* (docs/examples/reproduce_design.m),
   # the reference scripts (tests/reference/) and make bench's comparison
   octave octave-control
