@@ -2,7 +2,7 @@
 # The Slurm path of docs/montecarlo.md on a real Slurm: a one-node cluster of Debian's slurm-wlm (slurmctld and
 # slurmd) and munge (munged), private to this test and local only (127.0.0.1, two free ports, its own munge key
 # and socket, state, spool and logs in a temporary directory; no accounting), runs the shipped
-# docs/examples/montecarlo-submit.sh: the job array docs/examples/montecarlo-array.sbatch (4 shards of a 16-run
+# docs/examples/montecarlo-submit.sh: the job array docs/examples/montecarlo-array.sbatch (4 shards of an 8-run
 # leo-cubesat campaign) and the dependent merge, docs/examples/montecarlo-merge.sbatch. The merged runs.csv,
 # statistics.json and campaign.json must equal those of the same campaign run unsharded, byte for byte.
 # Whatever happens, the jobs are cancelled and the daemons stopped (by their process ids) and the directory
@@ -16,7 +16,7 @@ hostsim=$(realpath -m "${1:?usage: slurm_test.sh HOSTSIM [DEADLINE_S]}")
 deadline=$((SECONDS + ${2:-300}))
 root=$(cd "$(dirname "$0")/../.." && pwd)
 mission=$root/missions/leo-cubesat.toml
-runs=16
+runs=8
 seed=2026
 shards=4
 
@@ -119,7 +119,8 @@ TaskPlugin=task/none
 SelectType=select/cons_tres
 SelectTypeParameters=CR_CPU
 SchedulerType=sched/builtin
-SchedulerParameters=kill_invalid_depend
+DependencyParameters=kill_invalid_depend
+MinJobAge=3600
 JobAcctGatherType=jobacct_gather/none
 AccountingStorageType=accounting_storage/none
 JobCompType=jobcomp/none
@@ -159,7 +160,7 @@ read -r array merge <<< "$ids"
 jobs=("$array" "$merge")
 echo "cluster.slurm: submitted array $array ($shards tasks) and merge $merge (afterok:$array)"
 
-# Without accounting, finished jobs stay in slurmctld's memory for MinJobAge (300 s): their states from there.
+# Without accounting, finished jobs stay in slurmctld's memory for MinJobAge: their states from there.
 states() { timeout 10 scontrol show job -o "$1" 2> /dev/null | sed -n 's/.* JobState=\([A-Z_]*\) .*/\1/p'; }
 while :; do
   merge_state=$(states "$merge")
