@@ -80,7 +80,8 @@ chmod 755 "$work"
 mkdir -p "$work"/{run,state,spool,log,campaign} "$work/key"
 chmod 700 "$work/key"
 mungekey --create --keyfile="$work/key/munge.key" || fail "mungekey --create failed"
-# Each daemon in the foreground (logging to stderr, log/NAME.out), our child, and sent SIGTERM if this script dies without its clean-up (SIGKILL).
+# Each daemon in the foreground (logging to stderr, log/NAME.out) as our child, sent SIGTERM should this script
+# die without its clean-up (SIGKILL).
 daemon() { setpriv --pdeathsig TERM "$@" & }
 daemon munged --foreground --socket="$work/run/munge.sock" --key-file="$work/key/munge.key" \
   --pid-file="$work/run/munged.pid" --log-file="$work/log/munged.log" --seed-file="$work/key/munged.seed" \
@@ -96,7 +97,8 @@ for x in s:
 print(*[x.getsockname()[1] for x in s])')
 # The node as slurmd sees it (NodeName from the host name, CPUs, sockets, cores, threads), without its memory.
 node_line=$(slurmd -C | sed -n 's/ RealMemory=[0-9]*//; /^NodeName=/p')
-node=$(sed 's/^NodeName=\([^ ]*\).*/\1/' <<< "$node_line")
+node=${node_line%% *}
+node=${node#NodeName=}
 [[ -n "$node" ]] || fail "slurmd -C gave no NodeName line"
 export SLURM_CONF=$work/slurm.conf
 cat > "$SLURM_CONF" << EOF
@@ -181,7 +183,8 @@ echo "cluster.slurm: array and merge COMPLETED after $SECONDS s"
 "$hostsim" montecarlo "$mission" --runs "$runs" --seed "$seed" --out "$work/whole" > /dev/null ||
   fail "the unsharded campaign failed"
 for f in runs.csv statistics.json campaign.json; do
-  cmp "$work/whole/$f" "$work/campaign/mc/all/$f" || fail "$f of the merged shards differs from the unsharded campaign's"
+  cmp "$work/whole/$f" "$work/campaign/mc/all/$f" ||
+    fail "$f of the merged shards differs from the unsharded campaign's"
 done
 rows=$(($(wc -l < "$work/whole/runs.csv") - 1))
 echo "cluster.slurm: PASS: $shards array tasks merged == unsharded ($rows rows; runs.csv, statistics.json," \
