@@ -15,16 +15,15 @@
 #include "srpctl/astro/sun_moon.hpp"
 #include "srpctl/astro/third_body.hpp"
 #include "srpctl/mission/orbital_elements.hpp"
+#include "force_model_util.hpp"
 #include "test_util.hpp"
 
 namespace srpctl::astro::force_model_test {
 
 using test::kDeg;
 
-const std::string kGravityFile = std::string(SRPCTL_SOURCE_DIR) + "/data/gravity/GGM03S-degree20.txt";
-
-// 2024-03-20T00:00:00Z: no leap second within the days propagated here.
-Epoch epoch0() { return Epoch::parse("2024-03-20T00:00:00Z"); }
+const std::string kGravityFile = test::gravity_file();
+Epoch epoch0() { return test::force_model_epoch0(); }
 
 ForceModel model_of(const std::string& list) {
   ForceModelConfig c;

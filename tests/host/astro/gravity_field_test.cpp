@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "force_model_util.hpp"
 #include "gravity_reference.inc"
 #include "srpctl/astro/state.hpp"
 #include "test_util.hpp"
@@ -22,7 +23,7 @@ using namespace srpctl::astro;
 using srpctl::astro::test::rel;
 using srpctl::astro::test::vec;
 
-const std::string kFile = std::string(SRPCTL_SOURCE_DIR) + "/data/gravity/GGM03S-degree20.txt";
+const std::string kFile = srpctl::astro::test::gravity_file();
 
 const GravityField& ggm03s() {
   static const GravityField f = read_gravity_field(kFile, 20, 20);
