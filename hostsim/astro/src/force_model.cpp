@@ -139,9 +139,8 @@ bool ForceModel::uses(ForceKind kind) const {
   return std::find(config_.forces.begin(), config_.forces.end(), kind) != config_.forces.end();
 }
 
-Eigen::Vector3d ForceModel::acceleration_N(double t_s, const CartesianState& x) const {
-  const Eigen::Vector3d& r = x.r_N;
-  const double h = geodetic_height(r);
+double ForceModel::check_reentry(double t_s, const Eigen::Vector3d& r_N) const {
+  const double h = geodetic_height(r_N);
   if (h < 0.0) {
     std::ostringstream os;
     os << "re-entry: the orbit reaches the Earth's surface (geodetic height " << h / 1e3 << " km) at t = " << t_s
@@ -154,6 +153,12 @@ Eigen::Vector3d ForceModel::acceleration_N(double t_s, const CartesianState& x) 
        << " atmosphere's floor of " << drag_floor_m_ / 1e3 << " km, at t = " << t_s << " s";
     throw ReentryError(os.str(), t_s, h);
   }
+  return h;
+}
+
+Eigen::Vector3d ForceModel::acceleration_N(double t_s, const CartesianState& x) const {
+  const Eigen::Vector3d& r = x.r_N;
+  const double h = check_reentry(t_s, r);
   Eigen::Vector3d a = Eigen::Vector3d::Zero();
   bool have_epoch = false;
   Epoch epoch;
@@ -287,7 +292,7 @@ CartesianState propagate_force_model(const ForceModel& model, const CartesianSta
   const PerturbingAcceleration a_p = model.perturbing_acceleration();
   PropagationStats s;
   CartesianState x = x_t0;
-  model.acceleration_N(t0, x);  // the re-entry checks on the initial state
+  model.check_reentry(t0, x.r_N);  // the initial state
   double t = t0;
   while (t < t1) {
     const double scale = time_scale(mu, x);

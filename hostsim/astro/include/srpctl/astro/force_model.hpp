@@ -98,6 +98,9 @@ class ForceModel {
 
   // a_p [m/s²] at epoch0 + t_s (TT seconds) and the state x_N. Throws ReentryError (above).
   Eigen::Vector3d acceleration_N(double t_s, const CartesianState& x_N) const;
+  // The re-entry checks of acceleration_N alone (the same ReentryError for the same state and time; none of the
+  // forces evaluated): the geodetic height [m] of r_N.
+  double check_reentry(double t_s, const Eigen::Vector3d& r_N) const;
   // The same as a PerturbingAcceleration for integrate_encke (holds a reference to this model).
   PerturbingAcceleration perturbing_acceleration() const;
 
