@@ -128,6 +128,8 @@ bench: setup
 	$(CAPTURE) stdout $(BENCH_CAPTURED)/integrator_tolerance.txt build/host/bin/integrator_tolerance
 	$(CAPTURE) gbench $(BENCH_CAPTURED)/dopri5_bench.json \
 	  build/host/bin/dopri5_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+	$(CAPTURE) gbench $(BENCH_CAPTURED)/force_model_bench.json \
+	  build/host/bin/force_model_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 	$(CAPTURE) json $(BENCH_CAPTURED)/hostsim_run_bench.json \
 	  /usr/bin/python3 bench/hostsim/run_bench.py build/host/bin/hostsim build/host/bin/gaingen --horizon 400
 	$(CAPTURE) json $(BENCH_CAPTURED)/montecarlo_bench.json \

@@ -380,6 +380,57 @@ def section_dopri5(c):
     return out
 
 
+FORCE_MODELS = (("none", "none (two-body)"), ("j2", "`j2`"), ("zonal", "`zonal` (J2..J6)"),
+                ("field", "`field` (20 × 20)"), ("drag", "`drag` (Harris–Priester)"), ("sun", "`sun`"),
+                ("moon", "`moon`"), ("srp", "`srp` (conical shadow)"), ("all", "all: `field,drag,sun,moon,srp`"))
+FORCE_MODEL_PARTS = (("rotation_N_to_F", "`rotation_N_to_F` (precession, nutation, GAST): j2, zonal, field"),
+                     ("sun_position_N", "`sun_position_N`: drag, sun, srp"), ("moon_position_N", "`moon_position_N`: moon"),
+                     ("geodetic_height", "`geodetic_height`: every evaluation's re-entry check"))
+
+
+def section_force_model(c):
+    file = "force_model_bench.json"
+    out = ["## The truth model's forces: cost per evaluation and per truth step", ""]
+    data = c.json(file)
+    if data is None:
+        return out + [missing(c, file)]
+    rows = gbench_rows(data)
+    medians = {run: row for (run, agg), row in rows.items() if agg == "median"}
+    reps = sorted({row.get("repetitions") for row in medians.values() if row.get("repetitions") is not None})
+    out += [provenance(c, "build/host/bin/force_model_bench --benchmark_repetitions=5 "
+                          "--benchmark_report_aggregates_only=true", file) +
+            " Median CPU time of %s repetitions (bench/astro/force_model_bench.cpp: the leo-cubesat orbit, 500 km, "
+            "51.6°; docs/force-models.md). An evaluation is `ForceModel::acceleration_N`; a truth step is "
+            "`propagate_force_model` over 1 s, the state carried on (one Dormand–Prince step)."
+            % ", ".join(str(r) for r in reps) + gbench_load(data), ""]
+    two_body = medians.get("truth_step_1s/none")
+    table_rows = []
+    for key, label in FORCE_MODELS:
+        a, step = medians.get("acceleration/" + key), medians.get("truth_step_1s/" + key)
+        if a is None or step is None:
+            continue
+        ratio = "%s×" % num(cpu_seconds(step) / cpu_seconds(two_body)) if two_body else "—"
+        table_rows.append((label, seconds(cpu_seconds(a)), seconds(cpu_seconds(step)), num(step["evals"]), ratio))
+    out.append(table(["model", "per evaluation", "per 1 s truth step", "evaluations per step",
+                      "truth step over two-body"], table_rows))
+    parts = [(label, seconds(cpu_seconds(medians["part/" + key]))) for key, label in FORCE_MODEL_PARTS
+             if "part/" + key in medians]
+    if parts:
+        out += ["", "The parts the models share, per call:", "", table(["part: used by", "CPU time"], parts)]
+    corrections = []
+    for key, label in (("j2", "`j2`"), ("all", "`field,drag,sun,moon,srp`")):
+        r = medians.get("correction/" + key)
+        if r is not None:
+            corrections.append((label, seconds(cpu_seconds(r)), int(r["iterations"]), int(r["propagations"]),
+                                "%s km" % num(r["open_loop_miss_m"] / 1e3), "%s m" % num(r["miss_m"], 2)))
+    if corrections:
+        out += ["", "The differential correction of the leo-cubesat arc (1800 s; `correct_transfer_velocity`, "
+                    "docs/force-models.md) from Lambert's velocity:", "",
+                table(["forces", "CPU time", "iterations", "propagations", "open-loop miss", "final miss"],
+                      corrections)]
+    return out
+
+
 def section_hostsim_run_bench(c):
     file = "hostsim_run_bench.json"
     out = ["## hostsim run against scipy and Octave, whole process", ""]
@@ -745,7 +796,7 @@ def section_make_test(c):
 
 
 SECTIONS = [section_design, section_run, section_montecarlo, section_riccati, section_lambert, section_lambert_scipy,
-            section_integrator_tolerance, section_dopri5, section_hostsim_run_bench, section_montecarlo_bench,
+            section_integrator_tolerance, section_dopri5, section_force_model, section_hostsim_run_bench, section_montecarlo_bench,
             section_module_bench, section_gaingen_octave, section_firmware, section_hil, section_fixed_point,
             section_make_times,
             section_make_test]

@@ -70,6 +70,24 @@ class WriteResultsTest(unittest.TestCase):
         self.assertIn("| Vallado 7-5 | 500 ns | 50 µs | 100× |", page)
         self.assertIn("| random single-revolution | 640 ns | 51.2 µs | 80× |", page)
 
+    def test_force_model_rows(self):
+        def median(name, cpu_ns, **counters):
+            row = {"name": name + "_median", "run_name": name, "run_type": "aggregate", "aggregate_name": "median",
+                   "repetitions": 5, "iterations": 5, "real_time": cpu_ns, "cpu_time": cpu_ns, "time_unit": "ns"}
+            row.update(counters)
+            return row
+        self.write("force_model_bench.json", {"context": {}, "benchmarks": [
+            median("acceleration/none", 150.0), median("truth_step_1s/none", 2000.0, evals=7.0),
+            median("acceleration/all", 5000.0), median("truth_step_1s/all", 40000.0, evals=7.01),
+            median("part/rotation_N_to_F", 550.0),
+            median("correction/j2", 3.5e7, iterations=3.0, propagations=22.0, open_loop_miss_m=16009.7,
+                   miss_m=1.3e-9)]})
+        page = self.page()
+        self.assertIn("| none (two-body) | 150 ns | 2 µs | 7 | 1× |", page)
+        self.assertIn("| all: `field,drag,sun,moon,srp` | 5 µs | 40 µs | 7.01 | 20× |", page)
+        self.assertIn("| `rotation_N_to_F` (precession, nutation, GAST): j2, zonal, field | 550 ns |", page)
+        self.assertIn("| `j2` | 35 ms | 3 | 22 | 16 km | 1.3·10⁻⁹ m |", page)
+
     def test_montecarlo_goal(self):
         self.write("montecarlo_bench.json", {
             "runs": 400, "methods": ["lqr", "observer-lqr", "observer-lqr-dob"], "cpus": 2,
