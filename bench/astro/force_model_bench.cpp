@@ -43,9 +43,9 @@ struct Case {
   const char* name;
   const char* forces;
 };
-constexpr Case kCases[] = {{"none", ""},   {"j2", "j2"},     {"zonal", "zonal"}, {"field", "field"},
-                           {"drag", "drag"}, {"sun", "sun"}, {"moon", "moon"},   {"srp", "srp"},
-                           {"all", "field,drag,sun,moon,srp"}};
+constexpr Case kCases[] = {{"none", ""},       {"j2", "j2"},     {"zonal", "zonal"},
+                           {"field", "field"}, {"drag", "drag"}, {"sun", "sun"},
+                           {"moon", "moon"},   {"srp", "srp"},   {"all", "field,drag,sun,moon,srp"}};
 
 ForceModel model_of(const char* forces) {
   ForceModelConfig c;

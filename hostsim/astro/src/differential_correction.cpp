@@ -20,8 +20,9 @@ constexpr double kMinReciprocalCondition = 1e-12;
 
 std::string not_converged(const std::string& why, int iterations, double miss_m, double tolerance_m) {
   std::ostringstream os;
-  os << "differential correction: " << why << " after " << iterations << (iterations == 1 ? " iteration" : " iterations")
-     << ": miss " << miss_m << " m, tolerance " << tolerance_m << " m";
+  os << "differential correction: " << why << " after " << iterations
+     << (iterations == 1 ? " iteration" : " iterations") << ": miss " << miss_m << " m, tolerance " << tolerance_m
+     << " m";
   return os.str();
 }
 
@@ -59,8 +60,8 @@ DifferentialCorrectionResult correct_transfer_velocity(const ForceModel& model, 
   int iterations = 0;
   while (miss.norm() > tolerance) {
     if (iterations == options.max_iterations)
-      throw DifferentialCorrectionError(not_converged("not converged", iterations, miss.norm(), tolerance),
-                                        iterations, miss.norm());
+      throw DifferentialCorrectionError(not_converged("not converged", iterations, miss.norm(), tolerance), iterations,
+                                        miss.norm());
     // S = ∂r(t1)/∂v1 by central differences.
     const double h = options.fd_step_fraction * v1.norm();
     Eigen::Matrix3d S;

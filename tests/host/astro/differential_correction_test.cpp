@@ -170,9 +170,9 @@ TEST_CASE("differential correction: no convergence, a re-entry and bad input thr
   }
   // A target 3000 km from the centre: the Lambert arc (and every trial) dives below the surface.
   const Eigen::Vector3d inside(0.0, 3000e3, 0.0);
-  CHECK_THROWS_AS(correct_transfer_velocity(m, kR1, solve_lambert(test::kMu, kR1, inside, kTof)[0].v1, inside, 0.0,
-                                            kTof),
-                  ReentryError);
+  CHECK_THROWS_AS(
+      correct_transfer_velocity(m, kR1, solve_lambert(test::kMu, kR1, inside, kTof)[0].v1, inside, 0.0, kTof),
+      ReentryError);
   CHECK_THROWS_WITH(correct_transfer_velocity(m, kR1, guess, kR2, 0.0, 0.0),
                     Contains("the time of flight must be positive"));
   CHECK_THROWS_WITH(correct_transfer_velocity(m, kR1, guess, Eigen::Vector3d(NAN, 0.0, 0.0), 0.0, kTof),

@@ -11,11 +11,11 @@
 #include <string>
 #include <vector>
 
+#include "force_model_util.hpp"
 #include "srpctl/astro/kepler.hpp"
 #include "srpctl/astro/sun_moon.hpp"
 #include "srpctl/astro/third_body.hpp"
 #include "srpctl/mission/orbital_elements.hpp"
-#include "force_model_util.hpp"
 #include "test_util.hpp"
 
 namespace srpctl::astro::force_model_test {

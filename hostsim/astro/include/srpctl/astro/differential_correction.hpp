@@ -18,8 +18,8 @@
 // dependence, the conical shadow, the Harris–Priester bulge, the 20 × 20 field) with no second set of partials to
 // derive and keep in step with force_model.cpp, and (2) it reuses the one propagation routine,
 // propagate_force_model, where the variational equations would need a 42-state integration of their own. The
-// cost is six propagations per iteration (the variational equations would integrate the 18 partials ∂x/∂v1 alongside one).
-// The step: central differences leave a truncation error of O((h/v)²) relative (the arc bends on the scale of the
+// cost is six propagations per iteration (the variational equations would integrate the 18 partials ∂x/∂v1 alongside
+// one). The step: central differences leave a truncation error of O((h/v)²) relative (the arc bends on the scale of the
 // speed v itself; measured on the leo-cubesat arc under field,drag,sun,moon,srp: 1.1e-6 at h = 1e-3 |v|, 1.1e-4 at
 // 1e-2) plus the propagation's noise ε (rounding, a few 1e-9 m, and the tolerance-controlled step sequence, which
 // moves with v1) over 2h|S| (|S| ≈ tof): 1.1e-7 relative at h = 1e-9 |v|. The default h = 1e-5 |v| (0.08 m/s in
@@ -49,12 +49,12 @@
 namespace srpctl::astro {
 
 struct DifferentialCorrectionOptions {
-  double miss_tolerance_m = 1e-6;         // converged when |r(t0 + tof) − r2| ≤ this [m]
-  int max_iterations = 10;                // Newton corrections at most (≥ 1)
-  double fd_step_fraction = 1e-5;         // h = fraction · |v1| [m/s] for the central differences
-  double max_correction_fraction = 0.1;   // |λΔv| ≤ fraction · |v1 guess| per iteration
-  int max_halvings = 10;                  // halvings of a correction that does not decrease the miss
-  PropagationOptions propagation;         // every propagation, the trials and the sensitivity's
+  double miss_tolerance_m = 1e-6;        // converged when |r(t0 + tof) − r2| ≤ this [m]
+  int max_iterations = 10;               // Newton corrections at most (≥ 1)
+  double fd_step_fraction = 1e-5;        // h = fraction · |v1| [m/s] for the central differences
+  double max_correction_fraction = 0.1;  // |λΔv| ≤ fraction · |v1 guess| per iteration
+  int max_halvings = 10;                 // halvings of a correction that does not decrease the miss
+  PropagationOptions propagation;        // every propagation, the trials and the sensitivity's
 };
 
 struct DifferentialCorrectionResult {
