@@ -138,6 +138,16 @@ def gbench_rows(data):
     return rows
 
 
+def gbench_medians(c, program, file, data, what):
+    """A Google Benchmark program run by make bench with 5 repetitions, aggregates only: its medians (run name ->
+    row) and the sentence of its provenance, the repetitions and `what` (text after them) and the load."""
+    medians = {run: row for (run, agg), row in gbench_rows(data).items() if agg == "median"}
+    reps = sorted({row.get("repetitions") for row in medians.values() if row.get("repetitions") is not None})
+    text = provenance(c, program + " --benchmark_repetitions=5 --benchmark_report_aggregates_only=true", file)
+    return medians, text + " Median CPU time of %s repetitions%s" % (", ".join(str(r) for r in reps), what) + \
+        gbench_load(data)
+
+
 def gbench_load(data):
     """The load average Google Benchmark recorded at the program's start, as a sentence."""
     load = data.get("context", {}).get("load_avg")
@@ -354,14 +364,10 @@ def section_dopri5(c):
     data = c.json(file)
     if data is None:
         return out + [missing(c, file)]
-    rows = gbench_rows(data)
-    medians = {run: row for (run, agg), row in rows.items() if agg == "median"}
-    reps = {row.get("repetitions") for row in medians.values()}
-    out += [provenance(c, "build/host/bin/dopri5_bench --benchmark_repetitions=5 "
-                          "--benchmark_report_aggregates_only=true", file) +
-            " Median CPU time of %s repetitions; odeint at the tolerance (rel) that gives at least the own "
-            "integrator's accuracy (cowell), at the same tolerances (encke: hostsim's chained per-sample arcs)."
-            % ", ".join(str(r) for r in sorted(x for x in reps if x is not None)) + gbench_load(data), ""]
+    medians, text = gbench_medians(c, "build/host/bin/dopri5_bench", file, data,
+                                   "; odeint at the tolerance (rel) that gives at least the own integrator's accuracy "
+                                   "(cowell), at the same tolerances (encke: hostsim's chained per-sample arcs).")
+    out += [text, ""]
     table_rows = []
     problems = []
     for run in medians:
@@ -394,15 +400,12 @@ def section_force_model(c):
     data = c.json(file)
     if data is None:
         return out + [missing(c, file)]
-    rows = gbench_rows(data)
-    medians = {run: row for (run, agg), row in rows.items() if agg == "median"}
-    reps = sorted({row.get("repetitions") for row in medians.values() if row.get("repetitions") is not None})
-    out += [provenance(c, "build/host/bin/force_model_bench --benchmark_repetitions=5 "
-                          "--benchmark_report_aggregates_only=true", file) +
-            " Median CPU time of %s repetitions (bench/astro/force_model_bench.cpp: the leo-cubesat orbit, 500 km, "
-            "51.6°; docs/force-models.md). An evaluation is `ForceModel::acceleration_N`; a truth step is "
-            "`propagate_force_model` over 1 s, the state carried on (one Dormand–Prince step)."
-            % ", ".join(str(r) for r in reps) + gbench_load(data), ""]
+    medians, text = gbench_medians(c, "build/host/bin/force_model_bench", file, data,
+                                   " (bench/astro/force_model_bench.cpp: the leo-cubesat orbit, 500 km, 51.6°; "
+                                   "docs/force-models.md). An evaluation is `ForceModel::acceleration_N`; a truth step "
+                                   "is `propagate_force_model` over 1 s, the state carried on (one Dormand–Prince "
+                                   "step).")
+    out += [text, ""]
     two_body = medians.get("truth_step_1s/none")
     table_rows = []
     for key, label in FORCE_MODELS:
