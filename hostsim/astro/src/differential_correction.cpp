@@ -9,11 +9,9 @@ namespace srpctl::astro {
 
 namespace {
 
-void require(bool ok, const std::string& what) {
+void check_argument(bool ok, const std::string& what) {
   if (!ok) throw AstroError("differential correction: " + what);
 }
-
-bool finite(const Eigen::Vector3d& v) { return v.allFinite(); }
 
 // The smallest reciprocal condition number of S accepted (σ_min/σ_max).
 constexpr double kMinReciprocalCondition = 1e-12;
@@ -32,17 +30,18 @@ DifferentialCorrectionResult correct_transfer_velocity(const ForceModel& model, 
                                                        const Eigen::Vector3d& v1_guess_N, const Eigen::Vector3d& r2_N,
                                                        double t0_s, double tof_s,
                                                        const DifferentialCorrectionOptions& options) {
-  require(finite(r1_N) && finite(v1_guess_N) && finite(r2_N), "r1, v1 and r2 must be finite");
-  require(std::isfinite(t0_s), "t0 must be finite");
-  require(std::isfinite(tof_s) && tof_s > 0.0, "the time of flight must be positive and finite");
-  require(v1_guess_N.norm() > 0.0, "the first guess of v1 must not be zero");
-  require(std::isfinite(options.miss_tolerance_m) && options.miss_tolerance_m > 0.0,
-          "miss_tolerance_m must be positive");
-  require(options.max_iterations >= 1, "max_iterations must be at least 1");
-  require(options.fd_step_fraction > 0.0 && options.fd_step_fraction < 1.0, "fd_step_fraction must be in (0, 1)");
-  require(options.max_correction_fraction > 0.0 && options.max_correction_fraction < 1.0,
-          "max_correction_fraction must be in (0, 1)");
-  require(options.max_halvings >= 0, "max_halvings must be at least 0");
+  check_argument(r1_N.allFinite() && v1_guess_N.allFinite() && r2_N.allFinite(), "r1, v1 and r2 must be finite");
+  check_argument(std::isfinite(t0_s), "t0 must be finite");
+  check_argument(std::isfinite(tof_s) && tof_s > 0.0, "the time of flight must be positive and finite");
+  check_argument(v1_guess_N.norm() > 0.0, "the first guess of v1 must not be zero");
+  check_argument(std::isfinite(options.miss_tolerance_m) && options.miss_tolerance_m > 0.0,
+                 "miss_tolerance_m must be positive");
+  check_argument(options.max_iterations >= 1, "max_iterations must be at least 1");
+  check_argument(options.fd_step_fraction > 0.0 && options.fd_step_fraction < 1.0,
+                 "fd_step_fraction must be in (0, 1)");
+  check_argument(options.max_correction_fraction > 0.0 && options.max_correction_fraction < 1.0,
+                 "max_correction_fraction must be in (0, 1)");
+  check_argument(options.max_halvings >= 0, "max_halvings must be at least 0");
 
   DifferentialCorrectionResult out;
   const double t1 = t0_s + tof_s;
