@@ -17,14 +17,14 @@
 // chosen over the variational equations because (1) it is exact for whatever the model holds (the drag's velocity
 // dependence, the conical shadow, the Harris–Priester bulge, the 20 × 20 field) with no second set of partials to
 // derive and keep in step with force_model.cpp, and (2) it reuses the one propagation routine,
-// propagate_force_model, where the variational equations would need a 42-state integration of their own. The
-// cost is six propagations per iteration (the variational equations would integrate the 18 partials ∂x/∂v1 alongside
-// one). The step: central differences leave a truncation error of O((h/v)²) relative (the arc bends on the scale of the
-// speed v itself; measured on the leo-cubesat arc under field,drag,sun,moon,srp: 1.1e-6 at h = 1e-3 |v|, 1.1e-4 at
-// 1e-2) plus the propagation's noise ε (rounding, a few 1e-9 m, and the tolerance-controlled step sequence, which
-// moves with v1) over 2h|S| (|S| ≈ tof): 1.1e-7 relative at h = 1e-9 |v|. The default h = 1e-5 |v| (0.08 m/s in
-// LEO) leaves both near 1e-10. A Jacobian error only slows Newton (linear rate of its relative size);
-// it cannot move the solution: convergence is judged on the miss, propagated at the caller's options.
+// propagate_force_model, where the variational equations would need an integration of their own (the state with
+// its 18 partials ∂x/∂v1, each model's ∂a/∂r and ∂a/∂v). The cost is six more propagations per iteration. The step:
+// central differences leave a truncation error of O((h/v)²) relative (the arc bends on the scale of the speed v itself;
+// measured on the leo-cubesat arc under field,drag,sun,moon,srp: 1.1e-6 at h = 1e-3 |v|, 1.1e-4 at 1e-2) plus the
+// propagation's noise ε (rounding, a few 1e-9 m, and the tolerance-controlled step sequence, which moves with v1) over
+// 2h|S| (|S| ≈ tof): 1.1e-7 relative at h = 1e-9 |v|. The default h = 1e-5 |v| (0.08 m/s in LEO) leaves both near
+// 1e-10. A Jacobian error only slows Newton (linear rate of its relative size); it cannot move the solution:
+// convergence is judged on the miss, propagated at the caller's options.
 //
 // Safeguards: the step λΔv is limited to max_correction_fraction · |v1 guess| (so a bad guess or an ill-conditioned
 // S cannot throw the orbit away in one step), and halved (at most max_halvings times) until the miss decreases.
