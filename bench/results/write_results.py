@@ -138,6 +138,16 @@ def gbench_rows(data):
     return rows
 
 
+def gbench_medians(c, program, file, data, what):
+    """A Google Benchmark program run by make bench with 5 repetitions, aggregates only: its medians (run name ->
+    row) and the sentence of its provenance, the repetitions and `what` (text after them) and the load."""
+    medians = {run: row for (run, agg), row in gbench_rows(data).items() if agg == "median"}
+    reps = sorted({row.get("repetitions") for row in medians.values() if row.get("repetitions") is not None})
+    text = provenance(c, program + " --benchmark_repetitions=5 --benchmark_report_aggregates_only=true", file)
+    return medians, text + " Median CPU time of %s repetitions%s" % (", ".join(str(r) for r in reps), what) + \
+        gbench_load(data)
+
+
 def gbench_load(data):
     """The load average Google Benchmark recorded at the program's start, as a sentence."""
     load = data.get("context", {}).get("load_avg")
@@ -354,14 +364,10 @@ def section_dopri5(c):
     data = c.json(file)
     if data is None:
         return out + [missing(c, file)]
-    rows = gbench_rows(data)
-    medians = {run: row for (run, agg), row in rows.items() if agg == "median"}
-    reps = {row.get("repetitions") for row in medians.values()}
-    out += [provenance(c, "build/host/bin/dopri5_bench --benchmark_repetitions=5 "
-                          "--benchmark_report_aggregates_only=true", file) +
-            " Median CPU time of %s repetitions; odeint at the tolerance (rel) that gives at least the own "
-            "integrator's accuracy (cowell), at the same tolerances (encke: hostsim's chained per-sample arcs)."
-            % ", ".join(str(r) for r in sorted(x for x in reps if x is not None)) + gbench_load(data), ""]
+    medians, text = gbench_medians(c, "build/host/bin/dopri5_bench", file, data,
+                                   "; odeint at the tolerance (rel) that gives at least the own integrator's accuracy "
+                                   "(cowell), at the same tolerances (encke: hostsim's chained per-sample arcs).")
+    out += [text, ""]
     table_rows = []
     problems = []
     for run in medians:
@@ -377,6 +383,54 @@ def section_dopri5(c):
                            seconds(cpu_seconds(od)), "%s×" % num(cpu_seconds(od) / cpu_seconds(own))))
     out.append(table(["problem", "own: evaluations", "own: error", "own: time", "odeint: rel", "odeint: evaluations",
                       "odeint: error", "odeint: time", "odeint / own time"], table_rows))
+    return out
+
+
+FORCE_MODELS = (("none", "none (two-body)"), ("j2", "`j2`"), ("zonal", "`zonal` (J2..J6)"),
+                ("field", "`field` (20 × 20)"), ("drag", "`drag` (Harris–Priester)"), ("sun", "`sun`"),
+                ("moon", "`moon`"), ("srp", "`srp` (conical shadow)"), ("all", "all: `field,drag,sun,moon,srp`"))
+FORCE_MODEL_PARTS = (("rotation_N_to_F", "`rotation_N_to_F` (precession, nutation, GAST): j2, zonal, field"),
+                     ("sun_position_N", "`sun_position_N`: drag, sun, srp"), ("moon_position_N", "`moon_position_N`: moon"),
+                     ("geodetic_height", "`geodetic_height`: every evaluation's re-entry check"))
+
+
+def section_force_model(c):
+    file = "force_model_bench.json"
+    out = ["## The truth model's forces: cost per evaluation and per truth step", ""]
+    data = c.json(file)
+    if data is None:
+        return out + [missing(c, file)]
+    medians, text = gbench_medians(c, "build/host/bin/force_model_bench", file, data,
+                                   " (bench/astro/force_model_bench.cpp: the leo-cubesat orbit, 500 km, 51.6°; "
+                                   "docs/force-models.md). An evaluation is `ForceModel::acceleration_N`; a truth step "
+                                   "is `propagate_force_model` over 1 s, the state carried on (one Dormand–Prince "
+                                   "step).")
+    out += [text, ""]
+    two_body = medians.get("truth_step_1s/none")
+    table_rows = []
+    for key, label in FORCE_MODELS:
+        a, step = medians.get("acceleration/" + key), medians.get("truth_step_1s/" + key)
+        if a is None or step is None:
+            continue
+        ratio = "%s×" % num(cpu_seconds(step) / cpu_seconds(two_body)) if two_body else "—"
+        table_rows.append((label, seconds(cpu_seconds(a)), seconds(cpu_seconds(step)), num(step["evals"]), ratio))
+    out.append(table(["model", "per evaluation", "per 1 s truth step", "evaluations per step",
+                      "truth step over two-body"], table_rows))
+    parts = [(label, seconds(cpu_seconds(medians["part/" + key]))) for key, label in FORCE_MODEL_PARTS
+             if "part/" + key in medians]
+    if parts:
+        out += ["", "The parts the models share, per call:", "", table(["part: used by", "CPU time"], parts)]
+    corrections = []
+    for key, label in (("j2", "`j2`"), ("all", "`field,drag,sun,moon,srp`")):
+        r = medians.get("correction/" + key)
+        if r is not None:
+            corrections.append((label, seconds(cpu_seconds(r)), int(r["iterations"]), int(r["propagations"]),
+                                "%s km" % num(r["open_loop_miss_m"] / 1e3), "%s m" % num(r["miss_m"], 2)))
+    if corrections:
+        out += ["", "The differential correction of the leo-cubesat arc (1800 s; `correct_transfer_velocity`, "
+                    "docs/force-models.md) from Lambert's velocity:", "",
+                table(["forces", "CPU time", "iterations", "propagations", "open-loop miss", "final miss"],
+                      corrections)]
     return out
 
 
@@ -745,7 +799,7 @@ def section_make_test(c):
 
 
 SECTIONS = [section_design, section_run, section_montecarlo, section_riccati, section_lambert, section_lambert_scipy,
-            section_integrator_tolerance, section_dopri5, section_hostsim_run_bench, section_montecarlo_bench,
+            section_integrator_tolerance, section_dopri5, section_force_model, section_hostsim_run_bench, section_montecarlo_bench,
             section_module_bench, section_gaingen_octave, section_firmware, section_hil, section_fixed_point,
             section_make_times,
             section_make_test]
