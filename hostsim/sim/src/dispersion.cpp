@@ -31,6 +31,9 @@ Dispersion draw_dispersion(const mission::MonteCarloSection& mc, int dimension, 
   d.thrust_scale = 1.0 + mc.thrust_scale_sigma * rng.normal();
   d.thrust_misalignment_rad = mc.thrust_misalignment_sigma_rad * rng.normal();
   d.sensor_seed = rng.next_u64();
+  // Drawn last, so that the draws above stay those of the campaigns before drag existed.
+  d.drag_coefficient_factor = 1.0 + mc.drag_coefficient_sigma * rng.normal();
+  d.drag_area_factor = 1.0 + mc.drag_area_sigma * rng.normal();
   if (dimension == 2) d.dr_m[2] = d.dv_m_s[2] = d.bias_m[2] = 0.0;
   // -0.0 from 0 * negative normal prints as "-0": write the nominal zero.
   for (auto* a : {&d.dr_m, &d.dv_m_s, &d.bias_m})
@@ -91,6 +94,14 @@ mission::Mission dispersed_mission(const mission::Mission& nominal, const Disper
         break;
     }
   }
+  if (m.forces && m.forces->uses(mission::ForceName::drag)) {
+    // One spacecraft: the drag's mass is the SRP's (dispersed above) when [srp] has one.
+    positive(d.drag_area_factor, "drag area");
+    if (!(d.drag_coefficient_factor >= 0.0)) throw std::invalid_argument("dispersed drag coefficient is negative");
+    m.forces->drag_coefficient *= d.drag_coefficient_factor;
+    m.forces->drag_area_m2 *= d.drag_area_factor;
+    m.forces->mass_kg = m.srp && m.srp->mass_kg > 0.0 ? m.srp->mass_kg : m.forces->mass_kg * d.mass_factor;
+  }
   if (!(d.noise_factor >= 0.0)) throw std::invalid_argument("dispersed sensor noise factor is negative");
   m.sensors.position_noise_m *= d.noise_factor;
   for (Eigen::Index i = 0; i < m.sensors.bias_m.size() && i < 3; ++i)
@@ -99,8 +110,8 @@ mission::Mission dispersed_mission(const mission::Mission& nominal, const Disper
   return m;
 }
 
-Scenario dispersed_scenario(const mission::Mission& dispersed, const Dispersion& d) {
-  Scenario sc = build_scenario(dispersed);
+Scenario dispersed_scenario(const mission::Mission& dispersed, const Dispersion& d, const Scenario& nominal) {
+  Scenario sc = build_scenario(dispersed, &nominal);
   sc.record_trace = false;  // metrics only
   if (d.thrust_scale != 1.0 || d.thrust_misalignment_rad != 0.0) {
     const double ct = std::cos(d.thrust_misalignment_rad), st = std::sin(d.thrust_misalignment_rad);

@@ -73,12 +73,18 @@ void fly(const Scenario& s, bool full_state, Eigen::Index nz, Eigen::Index nd, S
   std::vector<Eigen::Vector3d> pipeline(static_cast<std::size_t>(m.actuators.delay_samples), Eigen::Vector3d::Zero());
   std::size_t oldest = 0;
   Vector6d y6 = s.initial;
+  // Physical Encke truths: the true position's miss of guidance.target_position at the time of flight (a sample).
+  const long landing_k =
+      s.truth == TruthModel::encke && m.guidance ? std::lround(m.guidance->time_of_flight_s / T) : -1;
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();
+  if (landing_k >= 0) target.head(s.dimension) = m.guidance->target_position_m;
   long next_report = 0;
   for (long k = 0; k <= N; ++k) {
     const double t = static_cast<double>(k) * T;
     // The Hill frame at t (scenario.hpp; clohessy-wiltshire only: a Kepler propagation per sample).
-    const HillFrame frame = s.hill ? hill_frame(reference_at(s, t)) : HillFrame{};
-    const Vector6d x = s.hill ? hill_state(s, frame, y6) : model_state(s, y6);
+    const HillFrame frame = s.hill ? hill_frame(guidance_at(s, k)) : HillFrame{};
+    const Vector6d y_guided = tracking_deviation(s, k, y6);  // from the arc the controller follows
+    const Vector6d x = s.hill ? hill_state(s, frame, y_guided) : model_state(s, y_guided);
     const Vector6d e = s.C6 * x;  // tracking error C x (ny entries)
     // Measurement.
     MeasurementVector y = MeasurementVector::Zero(ny);  // (zeroed: GCC cannot see that ny entries are set)
@@ -100,7 +106,7 @@ void fly(const Scenario& s, bool full_state, Eigen::Index nz, Eigen::Index nd, S
         if (s.hill) {
           offset.x() = frame.radius_m;  // the absolute position in the Hill frame: (|ρ|, 0, 0) + δr_H
         } else if (s.physical) {
-          offset = reference_at(s, t).r_N;
+          offset = guidance_at(s, k).r_N;
         }
         for (Eigen::Index i = 0; i < s.ny; ++i) y(i) = q * std::round((y(i) + offset(i)) / q) - offset(i);
       }
@@ -127,6 +133,7 @@ void fly(const Scenario& s, bool full_state, Eigen::Index nz, Eigen::Index nd, S
       u.tail(3 - s.nu).setZero();
     }
     if (k == N) u.setZero();
+    if (k == landing_k) out.landing_miss_m = (reference_at(s, t).r_N + y6.head<3>() - target).norm();
     // Record.
     metrics.add(t, e.data(), static_cast<std::size_t>(s.ny), u.data(), static_cast<std::size_t>(s.nu));
     if (so.used) ++out.measurements_used;

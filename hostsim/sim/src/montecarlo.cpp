@@ -59,6 +59,8 @@ std::vector<RunRow> run_campaign(const mission::Mission& mission, const Campaign
   for (long i = o.shard.index; i < c.runs; i += o.shard.count) runs.push_back(i);
   const std::size_t nm = c.methods.size();
   const int dimension = mission.plant.model == mission::PlantModel::explicit_matrices ? 0 : mission.plant.dimension;
+  // The guidance every run follows (dispersed_scenario): solved once, on the nominal mission.
+  const Scenario nominal = build_scenario(mission);
   std::atomic<std::size_t> done{0};
   std::mutex progress_mutex;
   // Run j of the shard, one row a method.
@@ -70,7 +72,7 @@ std::vector<RunRow> run_campaign(const mission::Mission& mission, const Campaign
     std::string setup_error;
     try {
       dm.emplace(dispersed_mission(mission, d));
-      sc.emplace(dispersed_scenario(*dm, d));
+      sc.emplace(dispersed_scenario(*dm, d, nominal));
     } catch (const std::exception& e) {
       setup_error = e.what();
     }

@@ -48,7 +48,7 @@ ReferenceTrack reference_track(const Scenario& s, const std::vector<double>& t_s
   if (!s.physical || s.hill) return track;  // the Hill frame's CSVs have no ref_* columns
   track.t_s = t_s;
   track.r_N_m.reserve(t_s.size());
-  for (const double t : t_s) track.r_N_m.push_back(reference_at(s, t).r_N);
+  for (const double t : t_s) track.r_N_m.push_back(guidance_at(s, std::lround(t / s.sample_time_s)).r_N);
   return track;
 }
 
@@ -110,7 +110,8 @@ void write_trace_csv(const Scenario& s, const MethodResult& r, const mission::By
     }
     if (reference_columns) {
       const bool tracked = track != nullptr && ku < track->t_s.size() && track->t_s[ku] == tr.t[ku];
-      const Eigen::Vector3d ref = tracked ? track->r_N_m[ku] : reference_at(s, tr.t[ku]).r_N;
+      const Eigen::Vector3d ref =
+          tracked ? track->r_N_m[ku] : guidance_at(s, std::lround(tr.t[ku] / s.sample_time_s)).r_N;
       for (int i = 0; i < s.dimension; ++i) {
         *p++ = ',';
         p = put(p, ref(i));
@@ -217,6 +218,12 @@ nlohmann::ordered_json truth_json(const Scenario& s) {
   }
   t["forces"] = forces;
   if (m.guidance) t["guidance_reference"] = std::string(mission::to_string(m.guidance->reference));
+  if (s.guidance.checked) {
+    t["guidance"] = {{"lambert_open_loop_miss_m", s.guidance.open_loop_miss_m},
+                     {"reference_miss_m", s.guidance.reference_miss_m},
+                     {"correction_m_s", s.guidance.correction_m_s},
+                     {"iterations", s.guidance.iterations}};
+  }
   return t;
 }
 
@@ -242,6 +249,7 @@ std::string metrics_json(const Scenario& s, const std::vector<MethodResult>& res
                        {"accepted_steps", r.integrator.accepted},
                        {"rejected_steps", r.integrator.rejected},
                        {"evaluations", r.integrator.evaluations}};
+    if (r.landing_miss_m) e["landing_miss_m"] = *r.landing_miss_m;
     e["firmware"] = {
         {"measurements_used", r.measurements_used}, {"rejected", r.rejected}, {"saturated_steps", r.saturated_steps}};
     if (i < fixed_point.size() && fixed_point[i]) e["fixed_point"] = fixed_point_json(s, r.trace, *fixed_point[i]);

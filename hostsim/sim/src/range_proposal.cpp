@@ -281,7 +281,7 @@ RangeProposal propose_ranges(const mission::Mission& m, const RangeOptions& o) {
       const Dispersion d = draw_dispersion(ev.montecarlo, dimension, o.seed, static_cast<std::uint64_t>(i));
       try {
         const mission::Mission dm = dispersed_mission(ev, d);
-        Scenario sc = dispersed_scenario(dm, d);
+        Scenario sc = dispersed_scenario(dm, d, nominal);
         SignalMaxima r = fly_watched(sc, prepared, static_cast<long>(i));
         if (r.finite) return r;
       } catch (const std::exception&) {

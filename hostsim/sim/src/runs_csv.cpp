@@ -52,6 +52,8 @@ constexpr DispersionColumn kDispersionColumns[] = {
     {"sensor_bias_z_m", &Dispersion::bias_m, 2},
     {"thrust_scale", &Dispersion::thrust_scale},
     {"thrust_misalignment_rad", &Dispersion::thrust_misalignment_rad},
+    {"drag_coefficient_factor", &Dispersion::drag_coefficient_factor},
+    {"drag_area_factor", &Dispersion::drag_area_factor},
 };
 constexpr std::size_t kFields = 4 + std::size(kDispersionColumns) + 1 + std::size(kRunMetrics) + 2;
 

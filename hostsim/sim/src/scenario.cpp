@@ -6,6 +6,7 @@
 #include <string>
 #include <utility>
 
+#include "srpctl/astro/differential_correction.hpp"
 #include "srpctl/astro/encke.hpp"
 #include "srpctl/astro/kepler.hpp"
 #include "srpctl/astro/lambert.hpp"
@@ -100,6 +101,42 @@ std::shared_ptr<const astro::ForceModel> force_model(const mission::Mission& m) 
   }
 }
 
+// [forces]: the Lambert arc's own miss under the forces, and for guidance.reference = "corrected" the corrected
+// arc as the reference (scenario.hpp). Errors of the correction are the forces' (ForcesError, exit status 2), a
+// re-entry stays a ReentryError.
+void guide_under_forces(Scenario& s, const mission::Mission& m, const Eigen::Vector3d& r2) {
+  const mission::GuidanceSection& g = *m.guidance;
+  const Eigen::Vector3d lambert_v1 = s.reference_t0.v_N;
+  astro::DifferentialCorrectionOptions options;
+  s.guidance.checked = true;
+  if (g.reference == mission::GuidanceReference::kepler) {
+    const astro::CartesianState end =
+        astro::propagate_force_model(*s.forces, s.reference_t0, 0.0, g.time_of_flight_s, options.propagation);
+    s.guidance.open_loop_miss_m = s.guidance.reference_miss_m = (end.r_N - r2).norm();
+    return;
+  }
+  astro::DifferentialCorrectionResult c;
+  try {
+    c = astro::correct_transfer_velocity(*s.forces, s.reference_t0.r_N, lambert_v1, r2, 0.0, g.time_of_flight_s,
+                                         options);
+  } catch (const astro::DifferentialCorrectionError& e) {
+    throw ForcesError(std::string("guidance.reference = \"corrected\": ") + e.what());
+  }
+  s.guidance.open_loop_miss_m = c.open_loop_miss_m;
+  s.guidance.reference_miss_m = c.miss_m;
+  s.guidance.correction_m_s = (c.v1_N - lambert_v1).norm();
+  s.guidance.iterations = c.iterations;
+  s.reference_t0.v_N = c.v1_N;
+  const std::vector<astro::CartesianState> arc = astro::sample_reference_arc(
+      *s.forces, s.reference_t0, 0.0, s.sample_time_s, static_cast<int>(s.samples), options.propagation);
+  auto offset = std::make_shared<std::vector<Vector6d>>(arc.size());
+  for (std::size_t k = 0; k < arc.size(); ++k) {
+    const astro::CartesianState kepler = reference_at(s, static_cast<double>(k) * s.sample_time_s);
+    (*offset)[k] << arc[k].r_N - kepler.r_N, arc[k].v_N - kepler.v_N;
+  }
+  s.guidance_offset = std::move(offset);
+}
+
 // The linear truth's SRP depends on the position (integrated, not the exact step).
 bool srp_varies(const Scenario& s) {
   return s.physical && s.srp.kind != astro::SrpKind::none && (s.srp.kind != astro::SrpKind::constant || s.srp.shadow);
@@ -160,7 +197,7 @@ mission::ErrorKind reentry_error(std::string_view file) {
   return {mission::is_a<astro::ReentryError>, mission::ExitStatus::other, mission::error_prefix(file, "truth: ")};
 }
 
-Scenario build_scenario(const mission::Mission& m) {
+Scenario build_scenario(const mission::Mission& m, const Scenario* guidance) {
   Scenario s;
   s.mission = &m;
   s.plant = mission::build_plant(m);
@@ -191,12 +228,23 @@ Scenario build_scenario(const mission::Mission& m) {
     const mission::GuidanceSection& g = *m.guidance;
     const Eigen::Vector3d r1 = to3(m.scenario.meco_position_m);
     const Eigen::Vector3d r2 = to3(g.target_position_m);
-    const auto solutions = astro::solve_lambert(s.mu, r1, r2, g.time_of_flight_s, g.revolutions, g.retrograde);
-    const astro::LambertSolution arc = pick(solutions, g);
-    s.reference_t0.r_N = r1;
-    s.reference_t0.v_N = arc.v1;
+    s.srp = srp_model(m);
+    if (m.forces) {
+      s.forces = force_model(m);
+      s.central_gm_difference_m3_s2 = s.forces->central_gm_m3_s2() - s.mu;
+    }
+    if (guidance != nullptr) {  // the nominal mission's guidance (scenario.hpp)
+      s.reference_t0 = guidance->reference_t0;
+      s.guidance_offset = guidance->guidance_offset;
+      s.guidance = guidance->guidance;
+    } else {
+      const auto solutions = astro::solve_lambert(s.mu, r1, r2, g.time_of_flight_s, g.revolutions, g.retrograde);
+      s.reference_t0.r_N = r1;
+      s.reference_t0.v_N = pick(solutions, g).v1;
+      if (m.forces) guide_under_forces(s, m, r2);
+    }
     const Eigen::Vector3d meco_dv = m.scenario.meco_velocity_m_s
-                                        ? Eigen::Vector3d(to3(*m.scenario.meco_velocity_m_s) - arc.v1)
+                                        ? Eigen::Vector3d(to3(*m.scenario.meco_velocity_m_s) - s.reference_t0.v_N)
                                         : Eigen::Vector3d::Zero();
     Eigen::Vector3d dv0 = meco_dv + to3(m.scenario.injection_velocity_error_m_s);
     Eigen::Vector3d dr0 = to3(m.scenario.injection_position_error_m);
@@ -206,11 +254,6 @@ Scenario build_scenario(const mission::Mission& m) {
                              to3(m.scenario.injection_velocity_error_m_s));
       dr0 = injection.head<3>();
       dv0 = meco_dv + injection.tail<3>();
-    }
-    s.srp = srp_model(m);
-    if (m.forces) {
-      s.forces = force_model(m);
-      s.central_gm_difference_m3_s2 = s.forces->central_gm_m3_s2() - s.mu;
     }
     if (s.truth == TruthModel::encke) {
       s.initial << dr0, dv0;
@@ -239,6 +282,16 @@ Scenario build_scenario(const mission::Mission& m) {
 
 astro::CartesianState reference_at(const Scenario& s, double t) {
   return astro::propagate_kepler(s.mu, s.reference_t0, t);
+}
+
+astro::CartesianState guidance_at(const Scenario& s, long k) {
+  astro::CartesianState x = reference_at(s, static_cast<double>(k) * s.sample_time_s);
+  if (s.guidance_offset) {
+    const Vector6d& d = (*s.guidance_offset)[static_cast<std::size_t>(k)];
+    x.r_N += d.head<3>();
+    x.v_N += d.tail<3>();
+  }
+  return x;
 }
 
 HillFrame hill_frame(const astro::CartesianState& reference) {

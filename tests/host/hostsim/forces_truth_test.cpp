@@ -6,6 +6,7 @@
 #include <string>
 
 #include "srpctl/astro/force_model.hpp"
+#include "srpctl/hostsim/dispersion.hpp"
 #include "srpctl/hostsim/scenario.hpp"
 #include "srpctl/hostsim/simulate.hpp"
 #include "srpctl/mission/mission.hpp"
@@ -84,7 +85,7 @@ TEST_CASE("forces: an empty list is two-body gravity, the same truth as without 
   text = replaced(text, "horizon = 1800.0", "horizon = 300.0");
   const std::string no_srp_begin = "[srp]";
   const auto b = text.find(no_srp_begin), e = text.find("[guidance]");
-  text.erase(b, e - b);                    // no SRP: two-body gravity alone
+  text.erase(b, e - b);                   // no SRP: two-body gravity alone
   text.erase(text.find("[montecarlo]"));  // (and so no SRP dispersions)
   const ms::Mission plain = ms::parse_mission(text, "leo-two-body.toml");
   const ms::Mission forced = ms::parse_mission(
@@ -106,6 +107,64 @@ TEST_CASE("forces: an orbit below the atmosphere's floor is a re-entry, never a 
   text = replaced(text, "sun_direction = [1.0, 0.0, 0.0]", "");
   text += "\n[forces]\nmodels = [\"drag\", \"srp\"]\ndrag_area = 0.05\n";
   const ms::Mission m = ms::parse_mission(text, "low.toml");
+  // Found when the scenario flies its reference arc under the forces (its miss of the target), before any run.
+  CHECK_THROWS_AS(hs::build_scenario(m), astro::ReentryError);
+}
+
+TEST_CASE("forces: the corrected reference is the orbit the truth flies without errors, and lands on the target",
+          "[hostsim][forces]") {
+  // 1800 s, the whole arc, with no injection error and no command: the Encke truth sample by sample about the
+  // corrected Kepler arc, against the guidance arc sampled once by astro::sample_reference_arc. Both under the same
+  // forces: the tracking deviation stays at the integrators' tolerances, the landing at the correction's 1e-6 m.
+  std::string extra = "drag_area = 0.05\n";
+  ms::Mission m = leo_with_forces(R"(["zonal", "drag", "sun", "moon", "srp"])", "1800.0", extra);
+  m.guidance->reference = ms::GuidanceReference::corrected;
+  m.scenario.injection_position_error_m.setZero();
+  m.scenario.injection_velocity_error_m_s.setZero();
   const hs::Scenario s = hs::build_scenario(m);
-  CHECK_THROWS_AS(hs::run_method(s, m, hs::Method::open_loop, ms::Arithmetic::float64), astro::ReentryError);
+  REQUIRE(s.guidance_offset);
+  REQUIRE(s.guidance_offset->size() == static_cast<std::size_t>(s.samples + 1));
+  CHECK((*s.guidance_offset)[0] == hs::Vector6d::Zero());
+  CHECK(s.guidance.open_loop_miss_m > 1e3);  // the Lambert arc misses by kilometres under J2..J6
+  CHECK(s.guidance.reference_miss_m < 1e-6);
+  CHECK(s.guidance.iterations >= 1);
+  const hs::MethodResult r = hs::run_method(s, m, hs::Method::open_loop, ms::Arithmetic::float64);
+  const auto last = static_cast<std::size_t>(r.trace.rows - 1);
+  const Eigen::Map<const Eigen::Matrix<double, 6, 1>> x_end(r.trace.x.data() + 6 * last);
+  INFO("tracking deviation at the end " << x_end.head<3>().norm() << " m");
+  CHECK(x_end.head<3>().norm() < 1e-3);
+  CHECK(x_end.tail<3>().norm() < 1e-6);
+  REQUIRE(r.landing_miss_m);
+  CHECK(*r.landing_miss_m < 1e-3);
+
+  // The Kepler reference: the same orbit misses the target by the Lambert arc's open-loop miss.
+  m.guidance->reference = ms::GuidanceReference::kepler;
+  const hs::Scenario k = hs::build_scenario(m);
+  CHECK_FALSE(k.guidance_offset);
+  const hs::MethodResult rk = hs::run_method(k, m, hs::Method::open_loop, ms::Arithmetic::float64);
+  REQUIRE(rk.landing_miss_m);
+  CHECK(*rk.landing_miss_m == Approx(k.guidance.open_loop_miss_m).margin(1e-3));
+  CHECK(k.guidance.open_loop_miss_m == Approx(s.guidance.open_loop_miss_m).margin(1e-6));
+}
+
+TEST_CASE("forces: a Monte Carlo run disperses the drag and follows the nominal guidance", "[hostsim][forces]") {
+  ms::Mission m = leo_with_forces(R"(["j2", "drag", "srp"])", "300.0", "drag_area = 0.05\n");
+  m.guidance->reference = ms::GuidanceReference::corrected;
+  m.montecarlo.drag_coefficient_sigma = 0.1;
+  m.montecarlo.drag_area_sigma = 0.2;
+  const hs::Scenario nominal = hs::build_scenario(m);
+  const hs::Dispersion d = hs::draw_dispersion(m.montecarlo, 3, 2026, 5);
+  CHECK(d.drag_coefficient_factor != 1.0);
+  CHECK(d.drag_area_factor != 1.0);
+  const ms::Mission dm = hs::dispersed_mission(m, d);
+  CHECK(dm.forces->drag_coefficient == m.forces->drag_coefficient * d.drag_coefficient_factor);
+  CHECK(dm.forces->drag_area_m2 == m.forces->drag_area_m2 * d.drag_area_factor);
+  CHECK(dm.forces->mass_kg == dm.srp->mass_kg);
+  const hs::Scenario s = hs::dispersed_scenario(dm, d, nominal);
+  CHECK(s.reference_t0.v_N == nominal.reference_t0.v_N);
+  CHECK(s.guidance_offset == nominal.guidance_offset);  // shared, not solved again
+  for (const astro::ForceDescription& f : s.forces->describe())
+    if (f.name == "drag")
+      for (const astro::ForceParameter& p : f.parameters)
+        if (p.key == "cd") CHECK(p.number == dm.forces->drag_coefficient);
 }

@@ -124,10 +124,11 @@ TEST_CASE("montecarlo a run's metrics equal hostsim run's on its dispersed scena
   o.campaign.methods = {hs::Method::lqr, hs::Method::observer_lqr_dob};
   const std::vector<hs::RunRow> rows = hs::run_campaign(m, o);
   REQUIRE(rows.size() == 4);
+  const hs::Scenario nominal = hs::build_scenario(m);
   for (const hs::RunRow& row : rows) {
     REQUIRE(row.status == hs::RunStatus::ok);
     const ms::Mission dm = hs::dispersed_mission(m, row.dispersion);
-    hs::Scenario s = hs::dispersed_scenario(dm, row.dispersion);
+    hs::Scenario s = hs::dispersed_scenario(dm, row.dispersion, nominal);
     CHECK(s.thrust_map != Eigen::Matrix3d::Identity());  // the thrust dispersion acts
     s.record_trace = true;
     const hs::MethodResult r = hs::run_method(s, m, row.method, ms::Arithmetic::float64);

@@ -28,8 +28,8 @@ TEST_CASE("forces: the models in the file's order, the drag body, the Sun at the
   const Mission m = load_text(forces_mission(R"(["field", "drag", "sun", "moon", "srp"])",
                                              "degree = 8\norder = 4\ndrag_area = 0.05\ndrag_coefficient = 2.3\n"));
   REQUIRE(m.forces);
-  CHECK(m.forces->models == std::vector<ForceName>{ForceName::field, ForceName::drag, ForceName::sun,
-                                                   ForceName::moon, ForceName::srp});
+  CHECK(m.forces->models ==
+        std::vector<ForceName>{ForceName::field, ForceName::drag, ForceName::sun, ForceName::moon, ForceName::srp});
   CHECK(m.forces->degree == 8);
   CHECK(m.forces->order == 4);
   CHECK(m.forces->drag_area_m2 == 0.05);
@@ -66,10 +66,11 @@ TEST_CASE("forces: drag without an SRP mass takes forces.mass", "[mission]") {
 
 TEST_CASE("guidance.reference: kepler by default, corrected with [forces] only", "[mission]") {
   CHECK(load_text(M).guidance->reference == GuidanceReference::kepler);
-  const std::string corrected =
-      replace(forces_mission(R"(["j2", "srp"])"), "time_of_flight = 3000.0", "time_of_flight = 3000.0\nreference = \"corrected\"");
+  const std::string corrected = replace(forces_mission(R"(["j2", "srp"])"), "time_of_flight = 3000.0",
+                                        "time_of_flight = 3000.0\nreference = \"corrected\"");
   CHECK(load_text(corrected).guidance->reference == GuidanceReference::corrected);
-  const std::string without = replace(M, "time_of_flight = 3000.0", "time_of_flight = 3000.0\nreference = \"corrected\"");
+  const std::string without =
+      replace(M, "time_of_flight = 3000.0", "time_of_flight = 3000.0\nreference = \"corrected\"");
   expect_error(without, at(without, "\"corrected\""), "guidance.reference");
 }
 
@@ -82,10 +83,11 @@ TEST_CASE("montecarlo: the drag dispersions", "[mission]") {
 }
 
 TEST_CASE("epoch: ISO 8601 UTC inside the leap-second table", "[mission]") {
-  for (const char* bad : {"2026-03-20 12:00:00", "2026-13-01T00:00:00Z", "1969-07-20T20:17:00Z",
-                          "2031-01-01T00:00:00Z", "2026-03-20T12:00:00+01:00"}) {
+  for (const char* bad : {"2026-03-20 12:00:00", "2026-13-01T00:00:00Z", "1969-07-20T20:17:00Z", "2031-01-01T00:00:00Z",
+                          "2026-03-20T12:00:00+01:00"}) {
     INFO(bad);
-    const std::string text = replace(M, "name = \"minimal\"", "name = \"minimal\"\nepoch = \"" + std::string(bad) + "\"");
+    const std::string text =
+        replace(M, "name = \"minimal\"", "name = \"minimal\"\nepoch = \"" + std::string(bad) + "\"");
     const std::string reason = expect_error(text, after(text, "epoch = "), "mission.epoch");
     CHECK(reason.find(bad) != std::string::npos);
   }
@@ -124,8 +126,8 @@ TEST_CASE("forces: rejected inputs", "[mission]") {
   expect_error(no_area, at(no_area, "[forces]"), "forces.drag_area");
   const std::string two_masses = forces_mission(R"(["drag", "srp"])", "drag_area = 1.0\nmass = 5.0\n");
   expect_error(two_masses, at(two_masses, "5.0\n"), "forces.mass");
-  const std::string exponent =
-      forces_mission(R"(["drag", "srp"])", "drag_area = 1.0\natmosphere = \"exponential\"\nharris_priester_exponent = 4\n");
+  const std::string exponent = forces_mission(
+      R"(["drag", "srp"])", "drag_area = 1.0\natmosphere = \"exponential\"\nharris_priester_exponent = 4\n");
   expect_error(exponent, after(exponent, "harris_priester_exponent = "), "forces.harris_priester_exponent");
   const std::string n7 = forces_mission(R"(["drag", "srp"])", "drag_area = 1.0\nharris_priester_exponent = 7\n");
   expect_error(n7, after(n7, "harris_priester_exponent = "), "forces.harris_priester_exponent");
@@ -141,15 +143,15 @@ TEST_CASE("forces: the plant, the epoch and the SRP they need", "[mission]") {
   CHECK(expect_error(paper, at(paper, "[forces]"), "forces").find("linear truth") != std::string::npos);
   const std::string no_epoch = replace(text, "epoch = \"2026-03-20T12:00:00Z\"\n", "");
   expect_error(no_epoch, at(no_epoch, "[forces]"), "forces");
-  const std::string plate =
-      replace(text, "model = \"cannonball\"\narea = 0.09\nmass = 4.0\ncr = 1.3",
-              "model = \"flat-plate\"\narea = 0.09\nmass = 4.0\nreflectivity = 0.3");
+  const std::string plate = replace(text, "model = \"cannonball\"\narea = 0.09\nmass = 4.0\ncr = 1.3",
+                                    "model = \"flat-plate\"\narea = 0.09\nmass = 4.0\nreflectivity = 0.3");
   expect_error(plate, at(plate, "[forces]"), "forces");
   const std::string fixed_sun = forces_mission(R"(["j2", "srp"])", "", "sun_direction = [1.0, 0.0, 0.0]\n");
   expect_error(fixed_sun, at(fixed_sun, "[forces]"), "forces");
   // A conical shadow needs the Sun's position: only with [forces].
-  const std::string conical = replace(M, "[guidance]", "[srp]\nmodel = \"cannonball\"\narea = 0.09\nmass = 4.0\n"
-                                                         "cr = 1.3\nshadow = \"conical\"\n\n[guidance]");
+  const std::string conical = replace(M, "[guidance]",
+                                      "[srp]\nmodel = \"cannonball\"\narea = 0.09\nmass = 4.0\n"
+                                      "cr = 1.3\nshadow = \"conical\"\n\n[guidance]");
   expect_error(conical, at(conical, "\"conical\""), "srp.shadow");
   CHECK(load_text(forces_mission(R"(["srp"])", "", "shadow = \"conical\"\n")).srp->shadow == ShadowModel::conical);
 }

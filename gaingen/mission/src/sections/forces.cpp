@@ -16,9 +16,7 @@ bool is_gravity(ForceName f) { return f == ForceName::j2 || f == ForceName::zona
 
 }  // namespace
 
-bool ForcesSection::uses(ForceName name) const {
-  return std::find(models.begin(), models.end(), name) != models.end();
-}
+bool ForcesSection::uses(ForceName name) const { return std::find(models.begin(), models.end(), name) != models.end(); }
 
 std::optional<ForcesSection> read_forces_section(const TomlDocument& toml, const MissionSection& mission,
                                                  const PlantSection& plant, const std::optional<SrpSection>& srp) {
@@ -28,9 +26,10 @@ std::optional<ForcesSection> read_forces_section(const TomlDocument& toml, const
   if (!s.present()) return std::nullopt;
   // The forces act on the nonlinear orbit in 3D: the Encke truth of the physical models (docs/design.md 6.6).
   if (plant.model != PlantModel::gravity_gradient && plant.model != PlantModel::clohessy_wiltshire) {
-    throw InputError(s.file(), s.header(), "forces",
-                     "is given but plant.model = \"" + std::string(to_string(plant.model)) +
-                         "\" has a linear truth; expected plant.model = \"gravity-gradient\" or \"clohessy-wiltshire\"");
+    throw InputError(
+        s.file(), s.header(), "forces",
+        "is given but plant.model = \"" + std::string(to_string(plant.model)) +
+            "\" has a linear truth; expected plant.model = \"gravity-gradient\" or \"clohessy-wiltshire\"");
   }
   if (plant.dimension != 3) {
     throw InputError(s.file(), s.header(), "forces",
@@ -98,11 +97,12 @@ std::optional<ForcesSection> read_forces_section(const TomlDocument& toml, const
   if (const auto atmosphere = s.keyword<AtmosphereName>("atmosphere")) f.atmosphere = atmosphere->value;
   if (const auto n = s.number("harris_priester_exponent")) {
     if (f.atmosphere != AtmosphereName::harris_priester) {
-      s.fail("harris_priester_exponent", *n, "is given with atmosphere = \"exponential\"; expected it only with "
-                                             "\"harris-priester\"");
+      s.fail("harris_priester_exponent", *n,
+             "is given with atmosphere = \"exponential\"; expected it only with "
+             "\"harris-priester\"");
     }
-    f.harris_priester_exponent = in_range(s, "harris_priester_exponent", *n, 2.0, 6.0, true,
-                                          "a cos^n exponent (2 low inclination, 6 polar)");
+    f.harris_priester_exponent =
+        in_range(s, "harris_priester_exponent", *n, 2.0, 6.0, true, "a cos^n exponent (2 low inclination, 6 polar)");
   }
   if (const auto cd = s.number("drag_coefficient")) {
     f.drag_coefficient = nonnegative(s, "drag_coefficient", *cd, "a drag coefficient C_D");

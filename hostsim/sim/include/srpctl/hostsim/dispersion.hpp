@@ -30,7 +30,8 @@ struct Dispersion {
   double noise_factor = 1.0;       // multiplies sensors.position_noise
   std::array<double, 3> bias_m{};  // added to sensors.bias
   double thrust_scale = 1.0, thrust_misalignment_rad = 0.0;
-  std::uint64_t sensor_seed = 0;  // replaces sensors.seed
+  std::uint64_t sensor_seed = 0;                                 // replaces sensors.seed
+  double drag_coefficient_factor = 1.0, drag_area_factor = 1.0;  // multiply forces.drag_coefficient, drag_area
 };
 
 /// The draws of run i (fixed order, header comment); `dimension` 2 zeroes the z components.
@@ -44,7 +45,8 @@ mission::Mission dispersed_mission(const mission::Mission& nominal, const Disper
 
 /// The truth scenario of a run: build_scenario(dispersed) with the thrusters' dispersion (thrust_map =
 /// thrust_scale · R_z(misalignment); explicit plants: the scale only) and no trace (record_trace = false:
-/// the metrics only). `dispersed` (dispersed_mission's) must outlive it. Throws what build_scenario throws.
-Scenario dispersed_scenario(const mission::Mission& dispersed, const Dispersion& d);
+/// the metrics only), following `nominal`'s guidance (build_scenario). `dispersed` (dispersed_mission's) must outlive
+/// it. Throws what build_scenario throws.
+Scenario dispersed_scenario(const mission::Mission& dispersed, const Dispersion& d, const Scenario& nominal);
 
 }  // namespace srpctl::hostsim

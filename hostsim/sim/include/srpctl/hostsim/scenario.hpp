@@ -23,6 +23,14 @@
 // a_forces the astro::ForceModel of the listed models (its SRP: the Sun from the ephemeris at epoch + t, the mission's
 // shadow model) and ΔGM the central term's difference when a gravity file is used (the Encke reference and the
 // Lambert arc keep mission.mu); t is TT seconds since mission.epoch (MECO). Without it, u + the SRP above.
+// Guidance under [forces] (guidance.reference): "kepler" keeps the Lambert arc as the reference the controller
+// follows, so it fights every force the arc does not have (the disturbance states estimate them); "corrected"
+// replaces the arc's initial velocity by astro::correct_transfer_velocity's (single shooting under the truth's forces,
+// u = 0, to the target at the time of flight) and the reference by that perturbed arc, sampled once
+// (astro::sample_reference_arc). The Encke reference is then the Kepler arc through the corrected initial state, and
+// the guidance arc's deviation from it at each sample, Scenario::guidance_offset, is subtracted from y to give what
+// the firmware sees: x = y − guidance_offset[k] (tracking_deviation). Both report the miss of the reference itself,
+// flown without errors or commands under the forces (Scenario::guidance).
 // Reference arc: the Lambert arc (astro::solve_lambert) from scenario.meco_position to guidance.target_position
 // in guidance.time_of_flight with the requested revolutions/branch; ρ(t) = propagate_kepler(r1, v1, t).
 // Initial deviation: δr = injection_position_error, δv = (meco_velocity − v1) + injection_velocity_error;
@@ -101,6 +109,17 @@ struct Scenario {
   // [forces] (header comment): the model (shared by the copies of a scenario) and ΔGM [m³/s²]; null without.
   std::shared_ptr<const astro::ForceModel> forces;
   double central_gm_difference_m3_s2 = 0.0;
+  // guidance.reference = "corrected" (header comment): the guidance arc − the Kepler arc through reference_t0 at
+  // t = kT, k = 0 .. samples (shared by a scenario's copies); empty for the Kepler reference, whose arcs coincide.
+  std::shared_ptr<const std::vector<Vector6d>> guidance_offset;
+  // [forces]: the reference arc flown under the forces from MECO, without errors or commands.
+  struct GuidanceCheck {
+    bool checked = false;           // [forces] present
+    double open_loop_miss_m = 0.0;  // the Lambert arc's miss of the target at the time of flight [m]
+    double reference_miss_m = 0.0;  // the followed reference's (the Lambert arc's, or the corrected arc's) [m]
+    double correction_m_s = 0.0;    // |corrected v1 − Lambert v1| [m/s]
+    int iterations = 0;             // Newton corrections (corrected)
+  } guidance;
   Eigen::VectorXd disturbance;  // explicit plants: the constant w (nq entries)
   Vector6d initial;             // y(0)
   double sample_time_s = 0.0;
@@ -138,7 +157,10 @@ astro::ForceKind astro_force(mission::ForceName name);
 
 /// Builds the scenario of a validated mission. Throws astro::LambertError / AstroError (bad geometry),
 /// Unsupported for explicit plants beyond 6 states or 3 inputs/disturbances, ForcesError (above).
-Scenario build_scenario(const mission::Mission& mission);
+/// `guidance`: a scenario of the nominal mission whose guidance (reference arc, corrected offsets, their check) is
+/// taken instead of being solved again: a Monte Carlo run follows the nominal guidance, not one designed for its
+/// dispersed forces (and the correction is not paid per run). Its samples must cover this scenario's.
+Scenario build_scenario(const mission::Mission& mission, const Scenario* guidance = nullptr);
 
 /// How the CLIs report the two errors above (exit status 2): Unsupported as `FILE: error: WHAT`, and no
 /// Lambert arc as `WHERE: error: guidance: no reference arc: WHAT` + `suffix`, WHERE the file or FILE:0:0:
@@ -166,8 +188,17 @@ inline Vector6d model_state(const Scenario& s, const Vector6d& y) {
   return x;
 }
 
-/// The reference arc at time t (physical plants).
+/// The reference arc at time t (physical plants): the Kepler arc the Encke truth's y is a deviation from.
 astro::CartesianState reference_at(const Scenario& s, double t);
+
+/// The guidance arc the controller follows at sample k (t = kT): reference_at, plus guidance_offset[k] (corrected).
+astro::CartesianState guidance_at(const Scenario& s, long k);
+
+/// y's deviation from the guidance arc at sample k (header comment): y − guidance_offset[k], or y.
+inline Vector6d tracking_deviation(const Scenario& s, long k, const Vector6d& y) {
+  if (!s.guidance_offset) return y;
+  return y - (*s.guidance_offset)[static_cast<std::size_t>(k)];
+}
 
 /// The Hill (LVLH) frame of a reference state (header comment): R_HN's rows are x̂, ŷ, ẑ in frame N,
 /// rate_rad_s = |h| / |r|², radius_m = |r|. Throws astro::AstroError when r × v = 0 (no orbital plane).

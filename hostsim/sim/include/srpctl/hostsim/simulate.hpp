@@ -120,7 +120,9 @@ struct MethodResult {
   std::uint32_t measurements_used = 0, rejected = 0, saturated_steps = 0;
   fw::StepCounters firmware_counters{};  // the firmware's own after the last step (all 0 for open-loop)
   long samples = 0;                      // flown (the trace holds fewer rows with Scenario::trace_every > 1)
-  std::string gains_source;              // where the firmware step came from, and its tables' SHA-256
+  // Physical Encke truths flown to guidance.time_of_flight: |r_true − target| there [m] (the landing miss).
+  std::optional<double> landing_miss_m;
+  std::string gains_source;  // where the firmware step came from, and its tables' SHA-256
 };
 
 /// Progress callback: fraction done in [0, 1].
