@@ -12,6 +12,10 @@ srpctl_add_mission(NAME leo_cubesat MISSION leo-cubesat.toml
   PIL_FAULTS "100:nan@2,120:inf@0,121:-inf@1,150-162:drop,200:set=1e12@0,230:offset=70@1,260:set=4.9e-324@2"
   PIL_REQUIRE saturated norm_limited
   PIL_FAULTS_REQUIRE rejection=1 rejection=2 rejection=3 rejection=4 degraded saturated)
+srpctl_add_mission(NAME leo_orbit_raise MISSION leo-orbit-raise.toml
+  PIL_STEPS 300  # 300 s at 1 s: the transient against the full force model's residual
+  PIL_FAULTS "60:nan@1,80:inf@2,81:-inf@0,120-131:drop,180:set=1e12@1,220:offset=70@0"
+  PIL_FAULTS_REQUIRE rejection=1 rejection=2 rejection=3 rejection=4 degraded)
 srpctl_add_mission(NAME explicit_example MISSION explicit-example.toml
   PIL_STEPS 300  # 15 s at 0.05 s
   PIL_FAULTS "40:nan,60:inf,61:-inf,80-95:drop,120:set=100,140:offset=1.5,160:set=-0"
