@@ -121,6 +121,15 @@ bench: setup
 	$(CAPTURE) copy $(BENCH_WORK)/paper-q31/metrics.json $(BENCH_CAPTURED)/paper-q31-run-metrics.json
 	build/host/bin/hostsim run missions/leo-cubesat.toml --method own --arith q31 --out $(BENCH_WORK)/leo-q31
 	$(CAPTURE) copy $(BENCH_WORK)/leo-q31/metrics.json $(BENCH_CAPTURED)/leo-q31-run-metrics.json
+	echo "=== leo-orbit-raise under the full force model, the Kepler reference, and SRP alone"
+	build/host/bin/hostsim run missions/leo-orbit-raise.toml --method all --out $(BENCH_WORK)/orbit-raise-full
+	$(CAPTURE) copy $(BENCH_WORK)/orbit-raise-full/metrics.json $(BENCH_CAPTURED)/orbit-raise-full-metrics.json
+	build/host/bin/hostsim run missions/leo-orbit-raise.toml --method all --set guidance.reference=\"kepler\" \
+	  --out $(BENCH_WORK)/orbit-raise-kepler
+	$(CAPTURE) copy $(BENCH_WORK)/orbit-raise-kepler/metrics.json $(BENCH_CAPTURED)/orbit-raise-kepler-metrics.json
+	build/host/bin/hostsim run missions/leo-orbit-raise.toml --method all --set 'forces.models=["srp"]' \
+	  --out $(BENCH_WORK)/orbit-raise-srp
+	$(CAPTURE) copy $(BENCH_WORK)/orbit-raise-srp/metrics.json $(BENCH_CAPTURED)/orbit-raise-srp-metrics.json
 	$(CAPTURE) gbench $(BENCH_CAPTURED)/bench_riccati.json build/host/bin/bench_riccati
 	$(CAPTURE) gbench $(BENCH_CAPTURED)/lambert_bench.json build/host/bin/lambert_bench
 	$(CAPTURE) json $(BENCH_CAPTURED)/lambert_compare_scipy.json \
@@ -134,6 +143,8 @@ bench: setup
 	  /usr/bin/python3 bench/hostsim/run_bench.py build/host/bin/hostsim build/host/bin/gaingen --horizon 400
 	$(CAPTURE) json $(BENCH_CAPTURED)/montecarlo_bench.json \
 	  /usr/bin/python3 bench/hostsim/montecarlo_bench.py build/host/bin/hostsim --runs 400 --repeat 3
+	$(CAPTURE) json $(BENCH_CAPTURED)/montecarlo_bench_orbit_raise.json /usr/bin/python3 bench/hostsim/montecarlo_bench.py \
+	  build/host/bin/hostsim --mission missions/leo-orbit-raise.toml --runs 40 --repeat 1
 	$(CAPTURE) json $(BENCH_CAPTURED)/module_bench.json /usr/bin/python3 bench/hostsim/module_bench.py \
 	  build/host/bin/hostsim build/host/bin/seam_bench build/host/lib/libsrpctl_paper_sil.so
 	$(CAPTURE) stdout $(BENCH_CAPTURED)/gaingen_compare_octave.txt bench/gaingen/compare-octave.sh build/host

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
-"""Runs per second of `hostsim montecarlo` against --jobs for the paper mission (4000 s horizon, 0.1 s
-sample: 40 001 samples per run and method; its three controlled methods per run), whole process, best of
---repeat, with the paper mission's own [montecarlo] dispersions.
+"""Runs per second of `hostsim montecarlo` against --jobs for a mission (by default the paper's: 4000 s horizon,
+0.1 s sample, 40 001 samples per run and method; --mission another, e.g. missions/leo-orbit-raise.toml under the full
+force model), its controlled methods per run, whole process, best of --repeat, with the mission's own [montecarlo]
+dispersions.
 
 Per job count it prints the wall-clock rate and the CPU rate (runs per CPU second, user + system of the
 process): on a shared machine the wall clock measures the other jobs too, the CPU time does not; on an idle
@@ -13,7 +14,8 @@ profile, self time, the top entries).
 
 --json FILE: also write every repeat's wall and CPU time per job count as JSON (bench/results/write_results.py).
 
-Usage: montecarlo_bench.py HOSTSIM [--runs N] [--jobs 1,2] [--repeat R] [--method M] [--perf] [--json FILE]"""
+Usage: montecarlo_bench.py HOSTSIM [--mission FILE] [--runs N] [--jobs 1,2] [--repeat R] [--method M] [--perf]
+       [--json FILE]"""
 import argparse
 import json
 import os
@@ -27,8 +29,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 PAPER = os.path.join(HERE, "..", "..", "missions", "paper.toml")
 
 
-def campaign(hostsim, runs, jobs, out, method):
-    cmd = [hostsim, "montecarlo", PAPER, "--runs", str(runs), "--seed", "1", "--jobs", str(jobs), "--out", out]
+def campaign(hostsim, runs, jobs, out, method, mission=PAPER):
+    cmd = [hostsim, "montecarlo", mission, "--runs", str(runs), "--seed", "1", "--jobs", str(jobs), "--out", out]
     if method:
         cmd += ["--method", method]
     return cmd
@@ -50,7 +52,7 @@ def profile(hostsim, runs, tmp, method):
         return
     data = os.path.join(tmp, "perf.data")
     subprocess.run(["perf", "record", "-q", "-F", "2000", "-o", data, "--",
-                    *campaign(hostsim, runs, 1, os.path.join(tmp, "perf-out"), method)],
+                    *campaign(hostsim, runs, 1, os.path.join(tmp, "perf-out"), method, a.mission)],
                    check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     report = subprocess.run(["perf", "report", "-i", data, "--no-children", "--sort", "symbol", "--stdio"],
                             check=True, capture_output=True, text=True).stdout
@@ -68,6 +70,7 @@ def profile(hostsim, runs, tmp, method):
 
 ap = argparse.ArgumentParser()
 ap.add_argument("hostsim")
+ap.add_argument("--mission", default=PAPER)
 ap.add_argument("--runs", type=int, default=200)
 ap.add_argument("--jobs", default="1,2")
 ap.add_argument("--repeat", type=int, default=3)
@@ -75,10 +78,10 @@ ap.add_argument("--method", default=None)
 ap.add_argument("--perf", action="store_true")
 ap.add_argument("--json", metavar="FILE", help="also write the measurements as JSON")
 a = ap.parse_args()
-methods = 1 if a.method else 3
+mission = os.path.relpath(os.path.realpath(a.mission), os.path.realpath(os.path.join(HERE, "..", "..")))
 with tempfile.TemporaryDirectory() as tmp:
-    print(f"paper mission, 4000 s / 0.1 s, {a.runs} runs, methods: {a.method or 'lqr, observer-lqr, observer-lqr-dob'}, "
-          f"{os.cpu_count()} CPUs")
+    label = a.method or "the mission's controlled ones"
+    print(f"{mission}, {a.runs} runs, methods: {label}, {os.cpu_count()} CPUs")
     print(f"{'jobs':>4} {'best wall s':>11} {'runs/s':>8} {'method-runs/s':>14} {'CPU s':>7} {'runs/CPU-s':>11} {'load avg':>9}")
     base = None
     measured = []
@@ -87,13 +90,15 @@ with tempfile.TemporaryDirectory() as tmp:
         out = os.path.join(tmp, f"out{jobs}")
         walls, cpus = [], []
         for _ in range(a.repeat):
-            wall, cpu = timed(campaign(a.hostsim, a.runs, jobs, out, a.method))
+            wall, cpu = timed(campaign(a.hostsim, a.runs, jobs, out, a.method, a.mission))
             best_wall, best_cpu = min(best_wall, wall), min(best_cpu, cpu)
             walls.append(wall)
             cpus.append(cpu)
         load = os.getloadavg()[0]
+        with open(os.path.join(out, "runs.csv")) as f:
+            methods = list(dict.fromkeys(line.split(",")[1] for line in f.read().splitlines()[1:]))
         measured.append({"jobs": jobs, "wall_s": walls, "cpu_s": cpus, "load_average_1min": load})
-        print(f"{jobs:>4} {best_wall:11.3f} {a.runs / best_wall:8.1f} {a.runs * methods / best_wall:14.1f} "
+        print(f"{jobs:>4} {best_wall:11.3f} {a.runs / best_wall:8.1f} {a.runs * len(methods) / best_wall:14.1f} "
               f"{best_cpu:7.3f} {a.runs / best_cpu:11.1f} {load:9.2f}")
         with open(os.path.join(out, "runs.csv"), "rb") as f:
             data = f.read()
@@ -102,8 +107,7 @@ with tempfile.TemporaryDirectory() as tmp:
         base = data
     if a.json:
         with open(a.json, "w") as f:
-            json.dump({"mission": "missions/paper.toml", "runs": a.runs, "seed": 1,
-                       "methods": [a.method] if a.method else ["lqr", "observer-lqr", "observer-lqr-dob"],
+            json.dump({"mission": mission, "runs": a.runs, "seed": 1, "methods": methods,
                        "cpus": os.cpu_count(), "runs_csv_identical_across_jobs": True, "campaigns": measured},
                       f, indent=2)
             f.write("\n")

@@ -489,30 +489,80 @@ def section_hostsim_run_bench(c):
     return out
 
 
+MONTECARLO_BENCHES = (("montecarlo_bench.json", "--runs 400 --repeat 3"),
+                      ("montecarlo_bench_orbit_raise.json",
+                       "--mission missions/leo-orbit-raise.toml --runs 40 --repeat 1"))
+
+
 def section_montecarlo_bench(c):
-    file = "montecarlo_bench.json"
     out = ["## Monte Carlo throughput", ""]
-    b = c.json(file)
-    if b is None:
-        return out + [missing(c, file)]
-    out += [provenance(c, "/usr/bin/python3 bench/hostsim/montecarlo_bench.py build/host/bin/hostsim --runs %d "
-                          "--repeat 3 --json FILE" % b["runs"], file) +
-            " Whole `hostsim montecarlo` campaigns of the paper mission (4000 s at 0.1 s, methods %s), best of "
-            "the repeats; runs.csv the same bytes for every job count: %s. The goal, %s runs/s on 2 cores, is "
-            "judged on the wall clock with 2 jobs." % (", ".join(b["methods"]), "yes" if b["runs_csv_identical_across_jobs"]
-                                                       else "**no**", num(GOAL_MONTECARLO_RUNS_S)), ""]
-    rows = []
-    for camp in b["campaigns"]:
-        wall, cpu = min(camp["wall_s"]), min(camp["cpu_s"])
-        rate = b["runs"] / wall
-        goal = ""
-        if camp["jobs"] == 2:
-            goal = "≥ %s runs/s: %s" % (num(GOAL_MONTECARLO_RUNS_S), met(rate >= GOAL_MONTECARLO_RUNS_S))
-        rows.append((camp["jobs"], len(camp["wall_s"]), seconds(wall), num(rate), num(rate * len(b["methods"])),
-                     seconds(cpu), num(b["runs"] / cpu), "%.2f" % camp["load_average_1min"], goal))
-    out.append(table(["jobs", "repeats", "best wall", "runs/s", "method-runs/s", "best CPU", "runs per CPU second",
-                      "load average", "goal"], rows))
-    return out
+    for file, options in MONTECARLO_BENCHES:
+        b = c.json(file)
+        if b is None:
+            out += [missing(c, file), ""]
+            continue
+        paper = b["mission"] == "missions/paper.toml"
+        what = ("the paper mission (4000 s at 0.1 s)" if paper else
+                "`%s` (its truth under `[forces]`, docs/force-models.md)" % b["mission"])
+        goal_text = (" The goal, %s runs/s on 2 cores, is judged on the wall clock with 2 jobs." %
+                     num(GOAL_MONTECARLO_RUNS_S) if paper else "")
+        out += [provenance(c, "/usr/bin/python3 bench/hostsim/montecarlo_bench.py build/host/bin/hostsim %s "
+                              "--json FILE" % options, file) +
+                " Whole `hostsim montecarlo` campaigns of %s, %d runs, methods %s, best of the repeats; runs.csv the "
+                "same bytes for every job count: %s.%s" % (what, b["runs"], ", ".join(b["methods"]),
+                                                           "yes" if b["runs_csv_identical_across_jobs"] else "**no**",
+                                                           goal_text), ""]
+        rows = []
+        for camp in b["campaigns"]:
+            wall, cpu = min(camp["wall_s"]), min(camp["cpu_s"])
+            rate = b["runs"] / wall
+            goal = ""
+            if paper and camp["jobs"] == 2:
+                goal = "≥ %s runs/s: %s" % (num(GOAL_MONTECARLO_RUNS_S), met(rate >= GOAL_MONTECARLO_RUNS_S))
+            rows.append((camp["jobs"], len(camp["wall_s"]), seconds(wall), num(rate), num(rate * len(b["methods"])),
+                         seconds(cpu), num(b["runs"] / cpu), "%.2f" % camp["load_average_1min"], goal))
+        out += [table(["jobs", "repeats", "best wall", "runs/s", "method-runs/s", "best CPU", "runs per CPU second",
+                       "load average", "goal"], rows), ""]
+    return out[:-1]
+
+
+# The shipped mission under the full force model, as shipped and in two variants (make bench; docs/force-models.md).
+FORCES_RUNS = (("orbit-raise-full-metrics.json", "as shipped: every force, the corrected reference", ""),
+               ("orbit-raise-kepler-metrics.json", "every force, the Kepler reference",
+                " --set guidance.reference=\"kepler\""),
+               ("orbit-raise-srp-metrics.json", "without the unmodelled forces: SRP alone",
+                " --set 'forces.models=[\"srp\"]'"))
+
+
+def section_forces(c):
+    out = ["## Controllers under the full force model", ""]
+    out += ["`missions/leo-orbit-raise.toml` flown by every method (`hostsim run ... --method all`) with its truth as "
+            "shipped (the GGM03S field to 20 × 20, Harris–Priester drag, the Sun, the Moon, SRP with the conical "
+            "shadow, on the arc corrected for them), with the Lambert arc as the reference instead, and with SRP alone "
+            "(what the design models). The design and the gains are the same in all three; the landing miss is the "
+            "true position's distance from the target at the time of flight (docs/hostsim.md).", ""]
+    for file, label, options in FORCES_RUNS:
+        m = c.json(file)
+        out += ["### %s" % label[0].upper() + label[1:], ""]
+        if m is None:
+            out += [missing(c, file), ""]
+            continue
+        g = m.get("truth", {}).get("guidance", {})
+        out += [provenance(c, "hostsim run missions/leo-orbit-raise.toml --method all%s --out DIR" % options, file) +
+                " The Lambert arc flown under these forces misses the target by %s m; the reference followed misses by "
+                "%s m (%d corrections, %s m/s)." % (num(g.get("lambert_open_loop_miss_m", float("nan"))),
+                                                    num(g.get("reference_miss_m", float("nan")), 2),
+                                                    g.get("iterations", 0), num(g.get("correction_m_s", 0.0))), ""]
+        rows = []
+        for method, r in m.items():
+            if method in ("unavailable", "truth"):
+                continue
+            rows.append(("`%s`" % method, "%s m" % num(r["terminal_error_m"]), "%s m" % num(r["rms_error_m"]),
+                         "%s m²/s³" % num(r["control_energy"]), "%s m" % num(r.get("landing_miss_m", float("nan"))),
+                         r["firmware"]["saturated_steps"]))
+        out += [table(["method", "terminal error", "RMS error", "control energy", "landing miss",
+                       "saturated steps"], rows), ""]
+    return out[:-1]
 
 
 def section_module_bench(c):
@@ -798,7 +848,7 @@ def section_make_test(c):
     return out
 
 
-SECTIONS = [section_design, section_run, section_montecarlo, section_riccati, section_lambert, section_lambert_scipy,
+SECTIONS = [section_design, section_run, section_montecarlo, section_forces, section_riccati, section_lambert, section_lambert_scipy,
             section_integrator_tolerance, section_dopri5, section_force_model, section_hostsim_run_bench, section_montecarlo_bench,
             section_module_bench, section_gaingen_octave, section_firmware, section_hil, section_fixed_point,
             section_make_times,
