@@ -127,8 +127,9 @@ bench: setup
 	build/host/bin/hostsim run missions/leo-orbit-raise.toml --method all --set guidance.reference=\"kepler\" \
 	  --out $(BENCH_WORK)/orbit-raise-kepler
 	$(CAPTURE) copy $(BENCH_WORK)/orbit-raise-kepler/metrics.json $(BENCH_CAPTURED)/orbit-raise-kepler-metrics.json
-	build/host/bin/hostsim run missions/leo-orbit-raise.toml --method all --set 'forces.models=["srp"]' \
-	  --out $(BENCH_WORK)/orbit-raise-srp
+	sed -e '/^\[forces\]/,/^$$/{/^\[forces\]/!{/^$$/!d}}' -e 's/^\[forces\]/[forces]\nmodels = ["srp"]/' \
+	  -e '/^drag_[a-z_]*_sigma/d' missions/leo-orbit-raise.toml > $(BENCH_WORK)/leo-orbit-raise-srp.toml
+	build/host/bin/hostsim run $(BENCH_WORK)/leo-orbit-raise-srp.toml --method all --out $(BENCH_WORK)/orbit-raise-srp
 	$(CAPTURE) copy $(BENCH_WORK)/orbit-raise-srp/metrics.json $(BENCH_CAPTURED)/orbit-raise-srp-metrics.json
 	$(CAPTURE) gbench $(BENCH_CAPTURED)/bench_riccati.json build/host/bin/bench_riccati
 	$(CAPTURE) gbench $(BENCH_CAPTURED)/lambert_bench.json build/host/bin/lambert_bench

@@ -531,7 +531,7 @@ FORCES_RUNS = (("orbit-raise-full-metrics.json", "as shipped: every force, the c
                ("orbit-raise-kepler-metrics.json", "every force, the Kepler reference",
                 " --set guidance.reference=\"kepler\""),
                ("orbit-raise-srp-metrics.json", "without the unmodelled forces: SRP alone",
-                " --set 'forces.models=[\"srp\"]'"))
+                " with `[forces]` cut to `models = [\"srp\"]` (the Makefile's bench recipe)"))
 
 
 def section_forces(c):
@@ -548,7 +548,7 @@ def section_forces(c):
             out += [missing(c, file), ""]
             continue
         g = m.get("truth", {}).get("guidance", {})
-        out += [provenance(c, "hostsim run missions/leo-orbit-raise.toml --method all%s --out DIR" % options, file) +
+        out += [provenance(c, "hostsim run missions/leo-orbit-raise.toml --method all --out DIR" + options, file) +
                 " The Lambert arc flown under these forces misses the target by %s m; the reference followed misses by "
                 "%s m (%d corrections, %s m/s)." % (num(g.get("lambert_open_loop_miss_m", float("nan"))),
                                                     num(g.get("reference_miss_m", float("nan")), 2),
