@@ -527,11 +527,13 @@ def section_montecarlo_bench(c):
 
 
 # The shipped mission under the full force model, as shipped and in two variants (make bench; docs/force-models.md).
-FORCES_RUNS = (("orbit-raise-full-metrics.json", "as shipped: every force, the corrected reference", ""),
+FORCES_RUNS = (("orbit-raise-full-metrics.json", "as shipped: every force, the corrected reference",
+                "missions/leo-orbit-raise.toml", ""),
                ("orbit-raise-kepler-metrics.json", "every force, the Kepler reference",
-                " --set guidance.reference=\"kepler\""),
+                "missions/leo-orbit-raise.toml --set guidance.reference=\"kepler\"", ""),
                ("orbit-raise-srp-metrics.json", "without the unmodelled forces: SRP alone",
-                " with `[forces]` cut to `models = [\"srp\"]` (the Makefile's bench recipe)"))
+                "leo-orbit-raise-srp.toml", " (the mission with its `[forces]` cut to `models = [\"srp\"]` by the "
+                "Makefile's bench recipe)"))
 
 
 def section_forces(c):
@@ -541,14 +543,14 @@ def section_forces(c):
             "shadow, on the arc corrected for them), with the Lambert arc as the reference instead, and with SRP alone "
             "(what the design models). The design and the gains are the same in all three; the landing miss is the "
             "true position's distance from the target at the time of flight (docs/hostsim.md).", ""]
-    for file, label, options in FORCES_RUNS:
+    for file, label, mission, note in FORCES_RUNS:
         m = c.json(file)
         out += ["### %s" % label[0].upper() + label[1:], ""]
         if m is None:
             out += [missing(c, file), ""]
             continue
         g = m.get("truth", {}).get("guidance", {})
-        out += [provenance(c, "hostsim run missions/leo-orbit-raise.toml --method all --out DIR" + options, file) +
+        out += [provenance(c, "hostsim run %s --method all --out DIR" % mission, file) + note +
                 " The Lambert arc flown under these forces misses the target by %s m; the reference followed misses by "
                 "%s m (%d corrections, %s m/s)." % (num(g.get("lambert_open_loop_miss_m", float("nan"))),
                                                     num(g.get("reference_miss_m", float("nan")), 2),

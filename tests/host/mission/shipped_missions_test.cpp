@@ -76,6 +76,30 @@ TEST_CASE("leo-cubesat.toml loads: 500 km LEO, cannonball SRP, bounded thrust", 
   CHECK(*m.firmware.innovation_gate_m > 10.0 * m.sensors.position_noise_m.maxCoeff());
 }
 
+TEST_CASE("leo-orbit-raise.toml loads: 420 to 430 km at 97.4 deg under the full force model", "[mission]") {
+  const Mission m = load_mission(kMissions / "leo-orbit-raise.toml");
+  CHECK(m.plant.model == PlantModel::gravity_gradient);
+  CHECK(m.plant.dimension == 3);
+  REQUIRE(m.forces.has_value());
+  CHECK(m.forces->models ==
+        std::vector<ForceName>{ForceName::field, ForceName::drag, ForceName::sun, ForceName::moon, ForceName::srp});
+  CHECK(m.forces->degree == 20);
+  CHECK(m.forces->order == 20);
+  CHECK(m.forces->mass_kg == m.srp->mass_kg);
+  CHECK(m.srp->shadow == ShadowModel::conical);
+  CHECK(m.guidance->reference == GuidanceReference::corrected);
+  CHECK(m.guidance->retrograde);  // i > 90 deg: the orbit turns clockwise about +z
+  const double earth_radius_m = 6378137.0;
+  CHECK(m.scenario.meco_position_m.norm() - earth_radius_m == Approx(420e3).margin(1e-6));
+  CHECK(m.guidance->target_position_m.norm() - earth_radius_m == Approx(430e3).margin(1e-6));
+  // The orbit normal of MECO and target (the motion goes 154.7 deg from one to the other): inclination 97.4 deg.
+  const Eigen::Vector3d r1 = m.scenario.meco_position_m, r2 = m.guidance->target_position_m;
+  const Eigen::Vector3d h = r1.cross(r2).normalized();
+  CHECK(std::acos(h.z()) * 180.0 / std::acos(-1.0) == Approx(97.4).epsilon(1e-12));
+  CHECK(*m.mission.epoch_utc == "2026-06-21T06:00:00Z");
+  CHECK(m.montecarlo.drag_coefficient_sigma > 0.0);
+}
+
 TEST_CASE("explicit-example.toml loads: explicit matrices, G = B, Kalman observer", "[mission]") {
   const Mission m = load_mission(kMissions / "explicit-example.toml");
   CHECK(m.plant.model == PlantModel::explicit_matrices);
