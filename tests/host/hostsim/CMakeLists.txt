@@ -63,3 +63,10 @@ foreach(case kepler j2 bad-input reentry)
   add_test(NAME hostsim.propagate_cli.${case}
     COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/propagate_cli_test.py" "$<TARGET_FILE:hostsim>" ${case})
 endforeach()
+
+# hostsim run under [forces]: the full-force mission by every method, and its bad input (forces_cli_test.py).
+foreach(case every-method bad-input)
+  add_test(NAME hostsim.forces_cli.${case}
+    COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/forces_cli_test.py" "$<TARGET_FILE:hostsim>"
+            "$<TARGET_FILE:gaingen>" "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/forces-${case}" ${case})
+endforeach()
