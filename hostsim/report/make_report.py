@@ -333,6 +333,34 @@ def metrics_table(metrics):
             + head + "<th>paper: settling, steady-state error, control energy</th></tr>" + "".join(rows) + "</table>")
 
 
+def truth_table(truth, metrics):
+    """The truth model the run flew (metrics.json "truth", docs/hostsim.md): each force with its parameters, the
+    guidance under them, and each method's landing miss."""
+    if not truth:
+        return ""
+    rows = []
+    for f in truth.get("forces", []):
+        params = ", ".join(f"{html.escape(k)} {html.escape(fmt(v) if isinstance(v, float) else str(v))}"
+                           for k, v in f.items() if k != "name")
+        rows.append(f"<tr><td>{html.escape(f['name'])}</td><td>{params}</td></tr>")
+    text = (f"<h2>Truth model</h2><p>{html.escape(truth.get('model', ''))} integration"
+            + (f", epoch {html.escape(truth['epoch'])}" if "epoch" in truth else "")
+            + (f", guidance reference {html.escape(truth['guidance_reference'])}" if "guidance_reference" in truth
+               else "") + ".</p>")
+    if rows:
+        text += "<table><tr><th>force</th><th>parameters</th></tr>" + "".join(rows) + "</table>"
+    g = truth.get("guidance")
+    if g:
+        text += (f"<p>The Lambert arc flown under these forces misses the target by {fmt(g['lambert_open_loop_miss_m'])}"
+                 f" m; the reference followed misses by {fmt(g['reference_miss_m'])} m ({g['iterations']} corrections,"
+                 f" {fmt(g['correction_m_s'])} m/s).</p>")
+    misses = [(m, r["landing_miss_m"]) for m, r in (metrics or {}).items() if "landing_miss_m" in r]
+    if misses:
+        text += ("<table><tr><th>method</th><th>landing miss [m]</th></tr>"
+                 + "".join(f"<tr><td>{html.escape(m)}</td><td>{fmt(v)}</td></tr>" for m, v in misses) + "</table>")
+    return text
+
+
 def fixed_point_tables(metrics):
     """Per method of a float or q31 run (metrics.json "fixed_point", docs/hostsim.md): the differences to the
     double run of the same method, closed loop and same input, and, for q31, each signal's largest magnitude
@@ -456,11 +484,14 @@ def main(argv):
     with open(design_path) as f:
         design = json.load(f)
     metrics = None
+    truth = None
     mpath = os.path.join(out_dir, "metrics.json")
     if os.path.exists(mpath):
         with open(mpath) as f:
-            # Per method, beside the two keys that are not methods (docs/hostsim.md).
-            metrics = {k: v for k, v in json.load(f).items() if k not in ("unavailable", "truth")}
+            everything = json.load(f)
+        # Per method, beside the two keys that are not methods (docs/hostsim.md).
+        metrics = {k: v for k, v in everything.items() if k not in ("unavailable", "truth")}
+        truth = everything.get("truth")
     report = Report(out_dir)
     pole_map(report, design)
     disturbance_steps(report, design)
@@ -494,8 +525,8 @@ def main(argv):
     k = design.get("controller", {}).get("K")
     if k:
         summary += "<p>Discrete gain flown K = [" + "; ".join(", ".join(f"{v:.6g}" for v in row) for row in k) + "]</p>"
-    tables = (modes_table(design) + margins_table(design) + metrics_table(metrics) + fixed_point_tables(metrics)
-              + campaign_table)
+    tables = (modes_table(design) + margins_table(design) + truth_table(truth, metrics) + metrics_table(metrics)
+              + fixed_point_tables(metrics) + campaign_table)
     page = PAGE.format(title=html.escape(name), summary=summary, tables=tables, figures=report.html())
     write_atomically(os.path.join(out_dir, "report.html"), page)
     print(f"report: {os.path.join(out_dir, 'report.html')} ({len(report.figures)} figures)")

@@ -132,6 +132,8 @@ ForceModel::ForceModel(const Epoch& epoch0, const ForceModelConfig& config)
             "srp: area = " + number_text(s.area_m2) + " m^2; expected A >= 0");
     require(std::isfinite(s.mass_kg) && s.mass_kg > 0.0,
             "srp: mass = " + number_text(s.mass_kg) + " kg; expected m > 0");
+    require(std::isfinite(config.solar_flux_W_m2) && config.solar_flux_W_m2 > 0.0,
+            "srp: solar flux = " + number_text(config.solar_flux_W_m2) + " W/m^2; expected > 0");
   }
 }
 
@@ -212,11 +214,14 @@ Eigen::Vector3d ForceModel::acceleration_N(double t_s, const CartesianState& x) 
         a += third_body_acceleration(kMuMoon, r, moon_position_N(at()));
         break;
       case ForceKind::srp: {
-        const double nu = illumination(config_.shadow, r, sun_N());
+        double nu = illumination(config_.shadow, r, sun_N());
+        if (nu > 0.0 && config_.moon_shadow)
+          nu *= illumination(config_.shadow, r, sun_N(), Occultor{moon_position_N(at()), kMoonRadius});
         if (nu > 0.0) {
           const Eigen::Vector3d to_sun = sun_N() - r;
           const double d = to_sun.norm();
-          a += nu * cannonball_acceleration(config_.srp, to_sun / d, solar_radiation_pressure(d));
+          a += nu * cannonball_acceleration(config_.srp, to_sun / d,
+                                            solar_radiation_pressure(d) * (config_.solar_flux_W_m2 / kSolarFlux1AU));
         }
         break;
       }
@@ -262,9 +267,13 @@ std::vector<ForceDescription> ForceModel::describe() const {
         d.parameters = {number("mu_m3_s2", kMuMoon), text("ephemeris", "Montenbruck & Gill 3.3.2")};
         break;
       case ForceKind::srp:
-        d.parameters = {text("model", "cannonball"), number("cr", config_.srp.cr),
-                        number("area_m2", config_.srp.area_m2), number("mass_kg", config_.srp.mass_kg),
-                        text("shadow", to_string(config_.shadow))};
+        d.parameters = {text("model", "cannonball"),
+                        number("cr", config_.srp.cr),
+                        number("area_m2", config_.srp.area_m2),
+                        number("mass_kg", config_.srp.mass_kg),
+                        number("solar_flux_W_m2", config_.solar_flux_W_m2),
+                        text("shadow", to_string(config_.shadow)),
+                        text("occulting", config_.moon_shadow ? "earth, moon" : "earth")};
         break;
     }
     out.push_back(d);

@@ -89,6 +89,8 @@ std::shared_ptr<const astro::ForceModel> force_model(const mission::Mission& m) 
   if (m.srp) {
     c.srp = {m.srp->cr, m.srp->area_m2, m.srp->mass_kg};
     c.shadow = shadow_model(m.srp->shadow);
+    c.solar_flux_W_m2 = m.srp->solar_flux_W_m2;
+    c.moon_shadow = f.moon_shadow;
   }
   const bool gravity =
       f.uses(mission::ForceName::j2) || f.uses(mission::ForceName::zonal) || f.uses(mission::ForceName::field);

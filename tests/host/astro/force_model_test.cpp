@@ -110,7 +110,9 @@ TEST_CASE("force model: the description names every model with its parameters; b
   CHECK(std::abs(d[0].parameters[1].number - 1.0826354e-3) < 1e-10);  // GGM03S J2 (gravity_field.hpp)
   CHECK(d[1].name == "drag");
   CHECK(d[1].parameters[0].text == "harris-priester");
-  CHECK(d[2].parameters.back().text == "conical");
+  CHECK(d[2].parameters[5].key == "shadow");
+  CHECK(d[2].parameters[5].text == "conical");
+  CHECK(d[2].parameters.back().text == "earth");  // the occulting bodies
   CHECK(m.central_gm_m3_s2() == 3.986004415e14);
   ForceModelConfig c;
   c.forces = parse_force_list("drag");
@@ -299,6 +301,32 @@ TEST_CASE("force model: sun, moon and srp are the library's terms; magnitudes at
   CHECK(a_srp.dot(s) < 0.0);
   const CartesianState behind{-towards_sun, x.v_N};
   CHECK(model_of("srp").acceleration_N(600.0, behind).norm() == 0.0);
+}
+
+TEST_CASE("force model srp: the solar flux scales it, the Moon occults it when asked", "[force_model]") {
+  const double t = 600.0;
+  const Eigen::Vector3d s = sun_position_N(epoch0().plus_seconds(t));
+  const Eigen::Vector3d mo = moon_position_N(epoch0().plus_seconds(t));
+  ForceModelConfig c;
+  c.forces = parse_force_list("srp");
+  c.srp = CannonballSrp{1.5, 0.01, 1.0};
+  // Sunlit, away from both bodies' shadows: P scales with Φ (twice the flux, twice the acceleration, exactly).
+  const CartesianState lit{(kEarthEquatorialRadius + 500e3) * s.normalized(), Eigen::Vector3d(0.0, 7600.0, 0.0)};
+  const Eigen::Vector3d a1 = ForceModel(epoch0(), c).acceleration_N(t, lit);
+  c.solar_flux_W_m2 = 2.0 * kSolarFlux1AU;
+  CHECK(ForceModel(epoch0(), c).acceleration_N(t, lit) == 2.0 * a1);
+  c.solar_flux_W_m2 = kSolarFlux1AU;
+  // 20 000 km behind the Moon on the line from the Sun: inside its umbra (the umbra is ~370 000 km long), far from
+  // the Earth's shadow. Lit without moon_shadow, dark with it; the illumination is conical_illumination's.
+  const Eigen::Vector3d anti_sun_at_moon = (mo - s).normalized();
+  const CartesianState behind_moon{mo + 20000e3 * anti_sun_at_moon, Eigen::Vector3d(0.0, 1000.0, 0.0)};
+  CHECK(conical_illumination(behind_moon.r_N, s, Occultor{mo, kMoonRadius}) == 0.0);
+  CHECK(ForceModel(epoch0(), c).acceleration_N(t, behind_moon).norm() > 0.0);
+  c.moon_shadow = true;
+  CHECK(ForceModel(epoch0(), c).acceleration_N(t, behind_moon).norm() == 0.0);
+  CHECK(ForceModel(epoch0(), c).acceleration_N(t, lit) == a1);  // the Moon is nowhere near this line of sight
+  c.solar_flux_W_m2 = 0.0;
+  CHECK_THROWS_WITH(ForceModel(epoch0(), c), Catch::Contains("solar flux"));
 }
 
 TEST_CASE("force model: j2 and drag at 500 km on the equator are their closed forms", "[force_model]") {

@@ -5,7 +5,7 @@
                  `truth` lists the epoch and each force with its parameters in the file's order, the corrected
                  reference lands within 1e-6 m of the target while the Lambert arc flown under the forces misses by
                  kilometres, every closed loop lands within 5 m (the truth's 2 m GNSS noise, 5e-4 m/s^2 thrusters)
-                 and design.json names the truth's forces
+                 and design.json names the truth's forces; the report's truth table shows them
   bad-input      a truncated gravity file exits 2 with `FILE: error: forces: ...`, a MECO below the atmosphere's
                  floor exits 1 with `FILE: error: truth: re-entry: ...`, and neither writes anything
 
@@ -57,6 +57,12 @@ if case == "every-method":
         mission = json.load(f)["mission"]
     assert mission["truth_forces"] == FORCES and mission["guidance_reference"] == "corrected", mission
     assert mission["epoch"] == "2026-06-21T06:00:00Z", mission
+    # The report shows the truth the run flew and each method's landing miss.
+    expect(subprocess.run([hostsim, "report", out, "--design", os.path.join(design_out, "design.json")],
+                          capture_output=True, text=True), 0)
+    with open(os.path.join(out, "report.html")) as f:
+        page = f.read()
+    assert "<h2>Truth model</h2>" in page and "harris-priester" in page and "landing miss" in page, "no truth table"
 elif case == "bad-input":
     # A gravity file cut in the middle of its coefficient table.
     with open(os.path.join(source, "data", "gravity", "GGM03S-degree20.txt")) as f:

@@ -46,6 +46,14 @@ TEST_CASE("forces: the models in the file's order, the drag body, the Sun at the
   CHECK_FALSE(m.srp->sun_direction_given);
 }
 
+TEST_CASE("forces: the Moon as an occulting body, with srp only", "[mission]") {
+  CHECK(load_text(forces_mission(R"(["srp"])", "moon_shadow = true\n")).forces->moon_shadow);
+  CHECK_FALSE(load_text(forces_mission(R"(["srp"])")).forces->moon_shadow);
+  std::string text = forces_mission(R"(["sun"])", "moon_shadow = true\n");
+  text = replace(text, "\n[srp]\nmodel = \"cannonball\"\narea = 0.09\nmass = 4.0\ncr = 1.3\n", "\n");
+  expect_error(text, after(text, "moon_shadow = "), "forces.moon_shadow");
+}
+
 TEST_CASE("forces: [] is two-body gravity, the degree is the order's default", "[mission]") {
   std::string text = forces_mission("[]");
   text = replace(text, "\n[srp]\nmodel = \"cannonball\"\narea = 0.09\nmass = 4.0\ncr = 1.3\n", "\n");

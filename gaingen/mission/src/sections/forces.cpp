@@ -22,7 +22,7 @@ std::optional<ForcesSection> read_forces_section(const TomlDocument& toml, const
                                                  const PlantSection& plant, const std::optional<SrpSection>& srp) {
   const Section s(toml, "forces",
                   {"models", "gravity_file", "degree", "order", "atmosphere", "harris_priester_exponent",
-                   "drag_coefficient", "drag_area", "mass"});
+                   "drag_coefficient", "drag_area", "mass", "moon_shadow"});
   if (!s.present()) return std::nullopt;
   // The forces act on the nonlinear orbit in 3D: the Encke truth of the physical models (docs/design.md 6.6).
   if (plant.model != PlantModel::gravity_gradient && plant.model != PlantModel::clohessy_wiltshire) {
@@ -77,6 +77,8 @@ std::optional<ForcesSection> read_forces_section(const TomlDocument& toml, const
   for (std::string_view key : {"atmosphere", "harris_priester_exponent", "drag_coefficient", "drag_area", "mass"}) {
     s.reject_unless(drag, key, "is not used without \"drag\" in models");
   }
+  s.reject_unless(srp_listed, "moon_shadow", "is not used without \"srp\" in models");
+  if (const auto moon = s.boolean("moon_shadow")) f.moon_shadow = moon->value;
   if (const auto file = s.string("gravity_file")) {
     if (file->value.empty()) s.fail("gravity_file", *file, "is empty; expected the path of a coefficient file");
     // Relative to the mission file, as a user's other paths are.

@@ -112,7 +112,8 @@ struct ForcesSection {
   double harris_priester_exponent = 2.0;                        // drag, Harris-Priester: n in [2, 6]
   double drag_coefficient = 2.2;                                // drag: C_D
   double drag_area_m2 = 0.0;                                    // drag: A normal to the relative wind
-  double mass_kg = 0.0;  // drag: m, [srp] mass when the SRP model has one (one spacecraft, one mass)
+  double mass_kg = 0.0;      // drag: m, [srp] mass when the SRP model has one (one spacecraft, one mass)
+  bool moon_shadow = false;  // srp: the Moon occults the Sun too
   bool uses(ForceName name) const;
 };
 

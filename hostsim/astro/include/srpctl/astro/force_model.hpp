@@ -15,7 +15,8 @@
 //   moon   third_body_acceleration(kMuMoon, r, moon_position_N(epoch0 + t)).
 //   srp    cannonball SRP, a = −ν C_r (A/m) P(d) ŝ with ŝ = (s − r)/d, d = |s − r| (the Sun seen from the
 //          spacecraft), P(d) = (Φ/c)(AU/d)² (srp.hpp), ν the conical (default) or cylindrical illumination
-//          (shadow.hpp).
+//          (shadow.hpp); with moon_shadow ν is the product of the Earth's and the Moon's (an eclipse by both at
+//          once, which the product overstates, needs the Moon within a few Earth radii of the line of sight).
 // j2, zonal and field are mutually exclusive (each contains the J2 of the others). With a gravity model the central
 // GM is the file's (3.986004415e14 m³/s² for GGM03S), otherwise ForceModelConfig::gm_m3_s2 (the same by default).
 //
@@ -75,6 +76,8 @@ struct ForceModelConfig {
   double harris_priester_exponent = 2.0;  // n ∈ [2, 6] (atmosphere.hpp)
   CannonballSrp srp{1.5, 0.0, 1.0};       // srp: C_r, A, m
   ShadowModel shadow = ShadowModel::conical;
+  double solar_flux_W_m2 = kSolarFlux1AU;  // srp: Φ at 1 AU, P(d) = (Φ/c)(AU/d)²
+  bool moon_shadow = false;  // srp: the Moon occults too, ν = ν_Earth · ν_Moon (the same shadow model)
 };
 
 // One model and its parameters as reported in JSON: a number (text empty; `integer` for a count such as the degree)
