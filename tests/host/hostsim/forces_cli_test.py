@@ -57,12 +57,12 @@ if case == "every-method":
         mission = json.load(f)["mission"]
     assert mission["truth_forces"] == FORCES and mission["guidance_reference"] == "corrected", mission
     assert mission["epoch"] == "2026-06-21T06:00:00Z", mission
-    # The report shows the truth the run flew and each method's landing miss.
-    expect(subprocess.run([hostsim, "report", out, "--design", os.path.join(design_out, "design.json")],
-                          capture_output=True, text=True), 0)
-    with open(os.path.join(out, "report.html")) as f:
-        page = f.read()
-    assert "<h2>Truth model</h2>" in page and "harris-priester" in page and "landing miss" in page, "no truth table"
+    # The report's truth table (its figures are hostsim.report.renders_in_chromium's) shows the truth the run flew
+    # and each method's landing miss.
+    sys.path.insert(0, os.path.join(source, "hostsim", "report"))
+    import make_report
+    page = make_report.truth_table(truth, {k: v for k, v in metrics.items() if k not in ("unavailable", "truth")})
+    assert "<h2>Truth model</h2>" in page and "harris-priester" in page and "landing miss" in page, page
 elif case == "bad-input":
     # A gravity file cut in the middle of its coefficient table.
     with open(os.path.join(source, "data", "gravity", "GGM03S-degree20.txt")) as f:
