@@ -8,6 +8,7 @@
                  and design.json names the truth's forces; the report's truth table shows them
   bad-input      a truncated gravity file exits 2 with `FILE: error: forces: ...`, a MECO below the atmosphere's
                  floor exits 1 with `FILE: error: truth: re-entry: ...`, and neither writes anything
+  campaign-reentry  a Monte Carlo run whose dispersed orbit re-enters fails with the re-entry as its reason
 
    forces_cli_test.py HOSTSIM GAINGEN SOURCE_DIR WORK CASE"""
 import json
@@ -83,6 +84,22 @@ elif case == "bad-input":
     out = fresh(work, "out-low")
     expect(run(low, out, "--method", "lqr"), 1, r"^" + low.replace(".", r"\.") + r": error: truth: re-entry: ")
     assert not os.path.exists(out), os.listdir(out)
+elif case == "campaign-reentry":
+    # Injection velocity errors of 1.5 km/s (1 sigma) over 400 s: run 0 of seed 3 dives below 100 km and fails
+    # with the re-entry as its reason; the campaign goes on and says so in statistics.json.
+    out = fresh(work, "mc")
+    expect(subprocess.run([hostsim, "montecarlo", MISSION, "--runs", "6", "--seed", "3", "--method", "lqr",
+                           "--set", "scenario.horizon=400.0", "--set", "montecarlo.injection_velocity_sigma=1500.0",
+                           "--out", out], capture_output=True, text=True), 0)
+    with open(os.path.join(out, "runs.csv")) as f:
+        rows = [line.split(",") for line in f.read().splitlines()[1:]]
+    failed = [r for r in rows if r[2] == "failed"]
+    assert failed and all(r[3].startswith("re-entry: ") for r in failed), failed
+    assert any(r[2] == "ok" for r in rows), rows
+    with open(os.path.join(out, "statistics.json")) as f:
+        stats = json.load(f)["methods"]["lqr"]
+    assert stats["status"]["failed"] == len(failed), stats["status"]
+    assert all(f["reason"].startswith("re-entry: ") for f in stats["failed"]), stats["failed"]
 else:
     sys.exit("unknown case " + case)
 print("ok", case)
