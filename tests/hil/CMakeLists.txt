@@ -121,6 +121,20 @@ if(NOT CMAKE_CROSSCOMPILING)
   add_test(NAME hil.host.peer_dies_with_hostsim
     COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/peer_dies_with_hostsim.py" "${hostsim}" "${paper}"
             "${CMAKE_CURRENT_SOURCE_DIR}/silent-peer.sh" "${work}/killed")
+  # More samples than the 32-bit sequence numbers carry (they do not wrap, docs/protocol.md): refused before the
+  # peer starts. The leo-cubesat mission over 2^32 - 1 s at 1 s samples: 2^32 samples, k = 0 ... 2^32 - 1.
+  file(READ "${PROJECT_SOURCE_DIR}/missions/leo-cubesat.toml" text)
+  string(REGEX REPLACE "\nhorizon = [^\n]*" "\nhorizon = 4294967295.0" endless "${text}")
+  if(endless STREQUAL text)
+    message(FATAL_ERROR "tests/hil: the leo-cubesat mission's scenario.horizon was not found to change")
+  endif()
+  file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/leo-cubesat-2p32-samples.toml" "${endless}")
+  add_test(NAME hil.host.more_samples_than_sequence_numbers_is_bad_input
+    COMMAND "${CMAKE_COMMAND}" "-DHOSTSIM=${hostsim}" "-DMISSION=${CMAKE_CURRENT_BINARY_DIR}/leo-cubesat-2p32-samples.toml"
+            -DMETHOD=observer-lqr-dob -DARITH=double -DTARGET=host "-DIMAGE=$<TARGET_FILE:hil_leo_cubesat>"
+            "-DWORK=${work}/2p32-samples" -DEXPECT_STATUS=2
+            "-DEXPECT_OUTPUT=the horizon has 4294967296 samples; a HIL session carries at most 4294967294 \\(32-bit sequence numbers"
+            -P "${check}")
   # A bad --link-faults is bad input.
   add_test(NAME hil.host.bad_link_fault_spec_is_bad_input
     COMMAND "${CMAKE_COMMAND}" "-DHOSTSIM=${hostsim}" "-DMISSION=${paper}" -DMETHOD=observer-lqr-dob -DARITH=double

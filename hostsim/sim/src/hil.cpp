@@ -194,6 +194,12 @@ HilRun fly_hil(const Scenario& s, const mission::Mission& m, Method method, miss
     throw Unsupported(std::string("--method ") + to_string(method) +
                       ": the peer's tables are the mission's own design, method " + to_string(own) +
                       " (docs/hostsim.md); run other methods with hostsim run");
+  // HELLO is request 1, sample k request k + 2: the u32 sequence numbers do not wrap (docs/protocol.md).
+  constexpr long kMostSamples = 4294967294L;  // k = 0 ... 2^32 - 3
+  if (s.samples + 1 > kMostSamples)
+    throw Unsupported("the horizon has " + std::to_string(s.samples + 1) + " samples; a HIL session carries at most " +
+                      std::to_string(kMostSamples) +
+                      " (32-bit sequence numbers, which do not wrap: docs/protocol.md): fly fewer with --steps");
   const ln::Arith arith = a == mission::Arithmetic::float64   ? ln::Arith::kDouble
                           : a == mission::Arithmetic::float32 ? ln::Arith::kFloat
                                                               : ln::Arith::kQ31;

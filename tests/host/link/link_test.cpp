@@ -220,6 +220,19 @@ TEST_CASE("the sequence rule drops a reordered frame as stale") {
   CHECK(s.check(1) == ln::SequenceFilter::Verdict::kNew);
 }
 
+TEST_CASE("sequence numbers do not wrap: after 4294967295 the wrapped 0 is stale") {
+  // docs/protocol.md: a session carries at most 2^32 - 1 requests (hostsim hil refuses longer horizons).
+  ln::SequenceFilter s;
+  s.accept(4294967294u);
+  CHECK(s.check(4294967295u) == ln::SequenceFilter::Verdict::kNew);
+  s.accept(4294967295u);
+  CHECK(s.check(4294967295u) == ln::SequenceFilter::Verdict::kRepeat);
+  CHECK(s.check(0u) == ln::SequenceFilter::Verdict::kStale);
+  CHECK(s.check(1u) == ln::SequenceFilter::Verdict::kStale);
+  s.clear();  // a new session (HELLO): numbering starts again
+  CHECK(s.check(1u) == ln::SequenceFilter::Verdict::kNew);
+}
+
 TEST_CASE("a dropped frame leaves a gap in k that the next measurement shows") {
   ln::FrameDecoder d;
   // k = 4 never arrives: the decoder sees k = 3, then k = 5 (the peer steps k = 4 without a measurement).

@@ -123,6 +123,10 @@ class ObserverController {
   }
   const Vec<Command, NU>& applied_command() const { return u_applied_; }
   const StepCounters& counters() const { return counters_; }
+  /// Continues counting from `c` (counters() of an earlier run, kept across a restart, e.g. in retained
+  /// RAM): every later step and reset() counts on from these values, wrapping as StepCounters says. The
+  /// estimate, the mode and the degraded state are not touched.
+  void resume_counters(const StepCounters& c) { counters_ = c; }
   bool initialized() const { return mode_ == Mode::kRunning; }
   bool degraded() const { return degraded_; }
 

@@ -112,6 +112,14 @@ static_assert(detail::status_layout_is_status_word(),
 #endif
 
 /// Counts since construction (reset() keeps them; it counts itself).
+///
+/// At the top of their range every counter but one wraps: each is a uint32 counted modulo 2^32, so after
+/// 4294967295 the next event reads 0, and the events between two readings r0, r1 are r1 - r0 in uint32
+/// arithmetic (exact while fewer than 2^32 happened in between: 2^32 steps are 13.6 years at 10 Hz, 136 at
+/// 1 Hz). Wrapping costs nothing on the step's path, where saturating would cost a comparison per counter,
+/// and a saturated count would stop telling rates. The exception, consecutive_rejections, is a run length,
+/// not a count of events: it saturates at 4294967295 ("at least that many"), so that a run of rejections
+/// never reads as a short one (tests/host/controller_counter_wrap_test.cpp, docs/firmware.md).
 struct StepCounters {
   std::uint32_t steps = 0;
   std::uint32_t measurements_used = 0;

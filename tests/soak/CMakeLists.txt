@@ -1,0 +1,10 @@
+# The soak test (docs/soak.md, tests/soak/soak.py): the leo-cubesat mission in HIL over the host link with the
+# random link-fault mix, then in SIL; identical, nothing lost, the counters consistent, memory flat. make test
+# flies this short version (half an hour of mission time, 1801 samples, a few seconds); make soak flies 24 h.
+if(NOT CMAKE_CROSSCOMPILING)
+  add_test(NAME soak.host.leo_cubesat_short
+    COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/soak.py" --hostsim "$<TARGET_FILE:hostsim>"
+            --peer "$<TARGET_FILE:hil_leo_cubesat>" --mission "${PROJECT_SOURCE_DIR}/missions/leo-cubesat.toml"
+            --hours 0.5 --interval 0.05 --work "${CMAKE_CURRENT_BINARY_DIR}/out/short")
+  set_tests_properties(soak.host.leo_cubesat_short PROPERTIES TIMEOUT 300)
+endif()
