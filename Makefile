@@ -20,7 +20,7 @@ DEMO_OUT := out/demo
 DEMO_HIL_STEPS := 2000
 FORMATTED = git ls-files '*.cpp' '*.hpp' '*.h' '*.c'
 
-.PHONY: all setup test test-steps check gains gains-steps demo demo-steps bench fuzz format format-check clean
+.PHONY: all setup test test-steps check gains gains-steps demo demo-steps bench soak soak-steps fuzz format format-check clean
 
 all: test
 
@@ -145,6 +145,23 @@ bench: setup
 	$(CAPTURE) json $(BENCH_CAPTURED)/hil_link_bench.json /usr/bin/python3 bench/hil/link_bench.py --steps 2000
 	/usr/bin/python3 bench/results/write_results.py $(BENCH_CAPTURED) docs/results.md
 	echo "bench: captures in $(BENCH_CAPTURED)/, docs/results.md regenerated from them"
+
+# The soak (docs/soak.md): the leo-cubesat mission for SOAK_HOURS of mission time in HIL over the host link with
+# the random link-fault mix, then in SIL (tests/soak/soak.py; make test flies half an hour of it,
+# soak.host.leo_cubesat_short). Its summary is captured like a benchmark's and docs/results.md regenerated.
+SOAK_HOURS := 24
+
+soak:
+	$(call timed,soak)
+
+soak-steps: setup
+	cmake --preset host
+	cmake --build --preset host --target hostsim hil_leo_cubesat
+	rm -rf build/soak
+	$(CAPTURE) json $(BENCH_CAPTURED)/soak.json /usr/bin/python3 tests/soak/soak.py --hostsim build/host/bin/hostsim \
+	  --peer build/host/bin/hil_leo_cubesat --mission missions/leo-cubesat.toml --hours $(SOAK_HOURS) --work build/soak
+	/usr/bin/python3 bench/results/write_results.py $(BENCH_CAPTURED) docs/results.md
+	echo "soak: $(BENCH_CAPTURED)/soak.json captured, docs/results.md regenerated from the captures"
 
 # A longer libFuzzer run of the HIL link's frame and message decoders (make test runs 20 s).
 # Every libFuzzer target 300 s (docs/fuzzing.md); the replay target reads the paper mission's tables from

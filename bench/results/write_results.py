@@ -111,10 +111,10 @@ class Captures:
             return f.read()
 
 
-def provenance(captures, command, file):
-    """The command and the capture; its commit when provenance.json says it was taken at another commit than
-    the page's header (some captures taken again since)."""
-    text = "Command: `%s` (in `make bench`); capture: %s" % (command, captures.name(file))
+def provenance(captures, command, file, make="bench"):
+    """The command (in `make MAKE`) and the capture; its commit when provenance.json says it was taken at another
+    commit than the page's header (some captures taken again since)."""
+    text = "Command: `%s` (in `make %s`); capture: %s" % (command, make, captures.name(file))
     own = (captures.json("provenance.json") or {}).get(file)
     header = captures.json("header.json") or {}
     if own and own["commit"] != header.get("commit"):
@@ -611,6 +611,45 @@ def section_hil(c):
     return out
 
 
+def section_soak(c):
+    """tests/soak/soak.py's summary (make soak): the figures of the 24 h soak."""
+    file = "soak.json"
+    out = ["## Soak: a day of mission time in HIL with link faults", ""]
+    s = c.json(file)
+    if s is None:
+        return out + ["No capture: no `%s` in `%s/` (run `make soak`)." % (file, c.shown)]
+    out += [provenance(c, "/usr/bin/python3 tests/soak/soak.py --mission missions/%s.toml --hours %s ... --json FILE"
+                       % (s["mission"], num(s["hours"])), file, make="soak") +
+            " The %s mission (`%s`, %s) for %s h of mission time in HIL, the firmware in the host peer over the link "
+            "with the random fault mix `%s` (%d ms per attempt, %d attempts), then in SIL (docs/soak.md)." %
+            (s["mission"], s["method"], s["arith"], num(s["hours"]), s["link_faults"], s["timeout_ms"], s["attempts"]),
+            ""]
+    kinds = list(s["injected"]["tx"])
+    fw, host, m = s["firmware"], s["host"], s["memory"]
+    failed = s["checks_failed"]
+    out.append(table(["samples", "HIL = SIL", "faults injected", "survived", "samples lost", "retries (timeouts)",
+                      "firmware steps", "checks"],
+                     [(s["samples"], "bit for bit" if s["identical"] else "**no**", s["injected_total"],
+                       s["survived"] if s["survived"] is not None else "**no**", host["lost_samples"],
+                       "%d (%d)" % (host["retries"], host["timeouts"]), fw["steps"],
+                       "all passed" if not failed else "**failed**: " + "; ".join(failed))]))
+    out += ["", table(["direction"] + kinds + ["damaged frames detected"],
+                      [(d, *[s["injected"][d][k] for k in kinds], s["detected_damaged_frames"][d])
+                       for d in ("tx", "rx")])]
+    mib = lambda kib: "%s MiB" % num(kib / 1024.0)
+    out += ["", table(["process", "VmRSS at the start", "VmRSS at the end", "growth", "peak"],
+                      [("hostsim hil", mib(m["hostsim_rss_start_kib"]), mib(m["hostsim_rss_end_kib"]),
+                        "%s (its trace: %s)" % (mib(m["hostsim_rss_end_kib"] - m["hostsim_rss_start_kib"]),
+                                                mib(m["hostsim_trace_kib"])), mib(m["hostsim_peak_rss_kib"])),
+                       ("peer (firmware)", mib(m["peer_rss_start_kib"]), mib(m["peer_rss_end_kib"]),
+                        "%d KiB" % (m["peer_rss_end_kib"] - m["peer_rss_start_kib"]), mib(m["peer_hwm_kib"])),
+                       ("hostsim run (SIL)", "", "", "", mib(m["sil_peak_rss_kib"]))])]
+    out += ["", "Wall time: %s for the HIL flight (with hostsim's own SIL comparison and its outputs), %s for "
+            "`hostsim run`. VmRSS sampled %d times while the peer ran, from its first COMMAND to its end." %
+            (minutes(s["hil_wall_s"]), seconds(s["sil_wall_s"]), m["rss_samples"])]
+    return out
+
+
 MAKE_COMMANDS = ("test", "demo", "gains")
 
 
@@ -746,7 +785,7 @@ def section_make_test(c):
 
 SECTIONS = [section_design, section_run, section_montecarlo, section_riccati, section_lambert, section_lambert_scipy,
             section_integrator_tolerance, section_dopri5, section_hostsim_run_bench, section_montecarlo_bench,
-            section_module_bench, section_gaingen_octave, section_firmware, section_hil, section_fixed_point,
+            section_module_bench, section_gaingen_octave, section_firmware, section_hil, section_soak, section_fixed_point,
             section_make_times,
             section_make_test]
 

@@ -6,5 +6,10 @@ if(NOT CMAKE_CROSSCOMPILING)
     COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/soak.py" --hostsim "$<TARGET_FILE:hostsim>"
             --peer "$<TARGET_FILE:hil_leo_cubesat>" --mission "${PROJECT_SOURCE_DIR}/missions/leo-cubesat.toml"
             --hours 0.5 --interval 0.05 --work "${CMAKE_CURRENT_BINARY_DIR}/out/short")
-  set_tests_properties(soak.host.leo_cubesat_short PROPERTIES TIMEOUT 300)
+  # AddressSanitizer's quarantine keeps freed blocks (each sample's frames and replies) out of reuse, up to
+  # 256 MiB: hostsim's memory would grow with the samples flown under make test's sanitizer build though it
+  # frees them. Without the quarantine ASan reuses them as the ordinary allocator does (no effect on other
+  # builds).
+  set_tests_properties(soak.host.leo_cubesat_short PROPERTIES TIMEOUT 300
+    ENVIRONMENT "ASAN_OPTIONS=quarantine_size_mb=0:thread_local_quarantine_size_kb=0")
 endif()
