@@ -9,6 +9,8 @@ srpctl_hil_target(target steps)
 set(check "${PROJECT_SOURCE_DIR}/cmake/hil_check.cmake")
 set(work "${CMAKE_CURRENT_BINARY_DIR}/out")
 
+include("${PROJECT_SOURCE_DIR}/cmake/copy_with.cmake")
+
 # Link faults, both directions, each detected (counted in metrics.json "link"), survived (the trajectory
 # stays identical to SIL: every one is recovered by a retry) and not hanging (short timeouts).
 set(paper "${PROJECT_SOURCE_DIR}/missions/paper.toml")
@@ -98,11 +100,7 @@ if(NOT CMAKE_CROSSCOMPILING)
     COMMAND "${CMAKE_COMMAND}" "-DHOSTSIM=${hostsim}" "-DMISSION=${CMAKE_CURRENT_BINARY_DIR}/paper-other-seed.toml"
             -DMETHOD=observer-lqr-dob -DARITH=q31 -DTARGET=host "-DIMAGE=$<TARGET_FILE:hil_paper>"
             "-DWORK=${work}/other-seed" -DSTEPS=500 "-DEXPECT_OUTPUT=identical over 500 steps" -P "${check}")
-  string(REGEX REPLACE "\nR = \\[[^]]*\\]" "\nR = [2.0, 2.0]" other_gains "${text}")
-  if(other_gains STREQUAL text)
-    message(FATAL_ERROR "tests/hil: the paper mission's R weight was not found to change")
-  endif()
-  file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/paper-other-gains.toml" "${other_gains}")
+  copy_with("${paper}" R "[2.0, 2.0]" "${CMAKE_CURRENT_BINARY_DIR}/paper-other-gains.toml")
   add_test(NAME hil.host.other_gains_are_bad_input
     COMMAND "${CMAKE_COMMAND}" "-DHOSTSIM=${hostsim}" "-DMISSION=${CMAKE_CURRENT_BINARY_DIR}/paper-other-gains.toml"
             -DMETHOD=observer-lqr-dob -DARITH=double -DTARGET=host "-DIMAGE=$<TARGET_FILE:hil_paper>"
@@ -123,12 +121,8 @@ if(NOT CMAKE_CROSSCOMPILING)
             "${CMAKE_CURRENT_SOURCE_DIR}/silent-peer.sh" "${work}/killed")
   # More samples than the 32-bit sequence numbers carry (they do not wrap, docs/protocol.md): refused before the
   # peer starts. The leo-cubesat mission over 2^32 - 1 s at 1 s samples: 2^32 samples, k = 0 ... 2^32 - 1.
-  file(READ "${PROJECT_SOURCE_DIR}/missions/leo-cubesat.toml" text)
-  string(REGEX REPLACE "\nhorizon = [^\n]*" "\nhorizon = 4294967295.0" endless "${text}")
-  if(endless STREQUAL text)
-    message(FATAL_ERROR "tests/hil: the leo-cubesat mission's scenario.horizon was not found to change")
-  endif()
-  file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/leo-cubesat-2p32-samples.toml" "${endless}")
+  copy_with("${PROJECT_SOURCE_DIR}/missions/leo-cubesat.toml" horizon 4294967295.0
+            "${CMAKE_CURRENT_BINARY_DIR}/leo-cubesat-2p32-samples.toml")
   add_test(NAME hil.host.more_samples_than_sequence_numbers_is_bad_input
     COMMAND "${CMAKE_COMMAND}" "-DHOSTSIM=${hostsim}" "-DMISSION=${CMAKE_CURRENT_BINARY_DIR}/leo-cubesat-2p32-samples.toml"
             -DMETHOD=observer-lqr-dob -DARITH=double -DTARGET=host "-DIMAGE=$<TARGET_FILE:hil_leo_cubesat>"

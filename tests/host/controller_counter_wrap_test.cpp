@@ -15,25 +15,16 @@ using srpctl::fw::StepStatus;
 constexpr std::uint32_t kTop = 4294967295u;  // 2^32 - 1
 static_assert(kTop == std::numeric_limits<std::uint32_t>::max());
 
-// A controller that has an estimate (three good measurements of a plant off the arc) and steps on demand.
+// A controller with an estimate (Running, three good measurements) stepped with the plant's measurement plus
+// `offset_m` on both axes; counts the steps whose status says saturated.
 template <typename Formats>
-struct CountingLoop {
-  Gains<Formats, NX, ND, NU, NY> gains = make_gains<Formats>(loop_design());
-  ObserverController<Formats, NX, ND, NU, NY> fw{gains};
-  Plant plant{loop_design(), (Eigen::VectorXd(4) << 100.0, 50.0, 0.1, 0.0).finished()};
-  Vec<double, NU> u{};
-  std::uint32_t saturated_steps = 0;  // the steps whose status says saturated, from the status words
-
-  CountingLoop() {
-    for (int k = 0; k < 3; ++k) REQUIRE(step().measurement_used);
-  }
-  // One step with the plant's measurement plus `offset_m` on both axes.
+struct CountingLoop : Running<Formats> {
+  std::uint32_t saturated_steps = 0;
+  CountingLoop() : Running<Formats>(3) {}
   StepStatus step(double offset_m = 0.0, bool valid = true) {
-    const Eigen::VectorXd y = plant.measure();
-    const StepStatus status = fw.step_si(Vec<double, NY>{y(0) + offset_m, y(1) + offset_m}, valid, u);
+    const StepStatus status = this->step_with(this->plant.measure() + Eigen::Vector2d::Constant(offset_m), valid);
     REQUIRE_FALSE(status.range_exceeded);  // the range counters are not stepped here: they stay where set
     if (status.saturated != 0) ++saturated_steps;
-    plant.advance(Eigen::Vector2d(u[0], u[1]));
     return status;
   }
 };

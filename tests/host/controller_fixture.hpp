@@ -135,6 +135,36 @@ struct Plant {
   Eigen::VectorXd measure() const { return x.head(2); }
 };
 
+// A controller that has seen `steps` good measurements of a plant starting off the arc.
+template <typename Formats>
+struct Running {
+  Gains<Formats, NX, ND, NU, NY> gains = make_gains<Formats>(loop_design());
+  ObserverController<Formats, NX, ND, NU, NY> fw{gains};
+  Plant plant{loop_design(), (Eigen::VectorXd(4) << 100.0, 50.0, 0.1, 0.0).finished()};
+  Vec<double, NU> u{};
+
+  explicit Running(int steps) {
+    for (int k = 0; k < steps; ++k) REQUIRE(step_with(plant.measure()).measurement_used);
+  }
+  srpctl::fw::StepStatus step_with(const Eigen::VectorXd& y, bool valid = true) {
+    const auto status = fw.step_si(Vec<double, NY>{y(0), y(1)}, valid, u);
+    plant.advance(Eigen::Vector2d(u[0], u[1]));
+    return status;
+  }
+  // What the estimate becomes when the step only propagates: zbar = Phi z + Gamma u_applied.
+  Eigen::VectorXd prediction() const {
+    Eigen::VectorXd z(N), ua(NU);
+    for (std::size_t i = 0; i < N; ++i) z(static_cast<Eigen::Index>(i)) = fw.estimate()[i];
+    for (std::size_t j = 0; j < NU; ++j) ua(static_cast<Eigen::Index>(j)) = fw.applied_command()[j];
+    return loop_design().phi * z + loop_design().gamma * ua;
+  }
+  Eigen::VectorXd estimate() const {
+    Eigen::VectorXd z(N);
+    for (std::size_t i = 0; i < N; ++i) z(static_cast<Eigen::Index>(i)) = fw.estimate()[i];
+    return z;
+  }
+};
+
 struct Tracking {
   double max_command_error = 0;            // [m/s^2]
   double max_position_estimate_error = 0;  // [m]

@@ -8,6 +8,7 @@
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
 include("${CMAKE_CURRENT_LIST_DIR}/run_gaingen.cmake")
+include("${CMAKE_CURRENT_LIST_DIR}/../../../cmake/copy_with.cmake")
 
 # design.json of DIR without its "mission" object, and that object's "overrides" (or "" when absent).
 function(design_without_mission dir json_var overrides_var)
@@ -22,12 +23,7 @@ function(design_without_mission dir json_var overrides_var)
 endfunction()
 
 if(CASE STREQUAL "same-as-edit")
-  file(READ "${MISSION}" text)
-  string(REGEX REPLACE "\nsample_time = 0\\.1 " "\nsample_time = 0.05 " edited "${text}")
-  if(edited STREQUAL text)
-    message(FATAL_ERROR "the mission has no 'sample_time = 0.1' line to edit")
-  endif()
-  file(WRITE "${WORK}/edited.toml" "${edited}")
+  copy_with("${MISSION}" sample_time 0.05 "${WORK}/edited.toml")
   run_gaingen(out1 s1 design "${MISSION}" --set controller.sample_time=0.05 --out "${WORK}/set" --quiet)
   run_gaingen(out2 s2 design "${WORK}/edited.toml" --out "${WORK}/edit" --quiet)
   run_gaingen(out3 s3 design "${MISSION}" --out "${WORK}/plain" --quiet)
