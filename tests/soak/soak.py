@@ -26,8 +26,9 @@ Checks (each failure is printed, naming the check; exit status 1):
                  heap); hostsim's grew by no more than the trace it stores (the rows flown times the bytes of
                  a row, docs/soak.md) plus MEMORY_SLACK_KIB
 It prints one JSON summary (also to --json FILE, written atomically): the figures docs/results.md shows.
-Exit status: 0 every check passed, 1 a check failed, 2 bad input (a missing file, a mission without
-[scenario]).
+Exit status: 0 every check passed, 1 a check failed or hostsim failed, 2 bad input (a missing file, a mission
+without [scenario] or of no physical plant, hours not positive, or hostsim's exit status 2: a peer of other
+tables, a bad --link-faults).
 """
 import argparse
 import json
@@ -206,6 +207,8 @@ def main():
             bad_input(f"{what}: no file {path}")
 
     mission_path, mission = soak_mission(a.mission, a.hours, a.work)
+    if "dimension" not in mission.get("plant", {}):
+        bad_input(f"{a.mission}: plant.dimension: the soak flies physical plants (the trace's size is theirs)")
     sample_time = float(mission["controller"]["sample_time"])
     samples = round(a.hours * 3600.0 / sample_time) + 1  # k = 0 ... N
     hil_dir, sil_dir = os.path.join(a.work, "hil"), os.path.join(a.work, "sil")
@@ -231,7 +234,7 @@ def main():
     sys.stderr.write(hil_out)
     if hil_rc != 0:
         print(f"soak.py: hostsim hil exited {hil_rc}", file=sys.stderr)
-        sys.exit(1)
+        sys.exit(2 if hil_rc == 2 else 1)  # hostsim's bad input (a peer of other tables, ...) is the soak's
     check("identical", f"identical over {samples} steps" in hil_out,
           f"hostsim hil did not print 'identical over {samples} steps'")
 
@@ -240,7 +243,7 @@ def main():
     if sil_rc != 0:
         sys.stderr.write(sil_out)
         print(f"soak.py: hostsim run exited {sil_rc}", file=sys.stderr)
-        sys.exit(1)
+        sys.exit(2 if sil_rc == 2 else 1)
     with open(os.path.join(hil_dir, "metrics.json"), encoding="utf-8") as f:
         hil_metrics = json.load(f)
     with open(os.path.join(sil_dir, "metrics.json"), encoding="utf-8") as f:
@@ -251,7 +254,6 @@ def main():
         hil_csv = f.read()
     with open(os.path.join(sil_dir, csv_name), "rb") as f:
         check("identical", f.read() == hil_csv, f"the CSVs of hostsim hil and hostsim run ({csv_name}) differ")
-    del hil_csv
     check("identical", hil_metrics["sil"] == "identical", f"metrics.json sil: {hil_metrics['sil']}")
 
     link = hil_metrics["link"]
