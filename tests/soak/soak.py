@@ -19,9 +19,9 @@ Checks (each failure is printed, naming the check; exit status 1):
   counters       firmware steps = samples; steps = measurements used + the rejections by reason; the used and
                  invalid flags of the CSV rows add up to measurements_used and flagged_invalid; SIL's firmware
                  counters (hostsim run's metrics.json) equal HIL's; messages sent = 1 (HELLO) + samples +
-                 retries; timeouts <= retries <= timeouts + malformed replies; every good frame the host
-                 decoded was received or counted malformed; a fault kind injected into a direction is detected
-                 there (decoder errors for corrupt/truncate/oversize)
+                 retries; timeouts <= retries <= timeouts + malformed replies; the good frames the host
+                 decoded = received + malformed + those still queued at the end (at most --attempts); damaged
+                 frames injected into a direction (corrupt, truncate, oversize) are counted by its decoder
   memory         the peer's VmRSS at the end of the flight equals its VmRSS at the start (the firmware has no
                  heap); hostsim's grew by no more than the trace it stores (the rows flown times the bytes of
                  a row, docs/soak.md) plus MEMORY_SLACK_KIB
@@ -282,9 +282,10 @@ def main():
           f"sent {host['sent']} != 1 HELLO + {samples} samples + {host['retries']} retries")
     check("counters", host["timeouts"] <= host["retries"] <= host["timeouts"] + host["malformed"],
           f"retries {host['retries']} outside timeouts {host['timeouts']} + malformed {host['malformed']}")
-    check("counters", host["frames"] >= host["received"] and
-          host["frames"] - host["received"] <= host["malformed"] + host["duplicates"] + host["stale"],
-          f"host frames {host['frames']}, received {host['received']}")
+    queued = host["frames"] - host["received"] - host["malformed"]  # decoded, still queued when the flight ended
+    check("counters", 0 <= queued <= a.attempts,
+          f"host frames {host['frames']} != received {host['received']} + malformed {host['malformed']} + at most "
+          f"{a.attempts} queued at the end")
     detected = {}
     for direction, decoder in (("tx", peer), ("rx", host)):
         damaged = sum(injected[direction][k] for k in ("corrupt", "truncate", "oversize"))
