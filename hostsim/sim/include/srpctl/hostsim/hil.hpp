@@ -69,8 +69,9 @@ struct HilRun {
 Method hil_method(const mission::Mission& mission);
 
 /// Flies `method` of the mission with the peer in the loop. Throws Unsupported (exit 2) for another
-/// method than hil_method, a peer that flies other tables (`tables_sha256`: own_tables_sha256) or other dimensions, or
-/// an arithmetic the image lacks; HilLinkError (exit 1) when the link fails for good.
+/// method than hil_method, a peer that flies other tables (`tables_sha256`: own_tables_sha256) or other dimensions,
+/// an arithmetic the image lacks, or more than 4294967294 samples (scenario.samples + 1: the link's 32-bit sequence
+/// numbers, HELLO 1 and sample k k + 2, do not wrap); HilLinkError (exit 1) when the link fails for good.
 HilRun fly_hil(const Scenario& scenario, const mission::Mission& mission, Method method, mission::Arithmetic arithmetic,
                const std::string& tables_sha256, const HilOptions& options);
 
