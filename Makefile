@@ -157,7 +157,7 @@ bench: setup
 	echo "=== HIL link: round trips per target (bench/hil)"
 	for preset in cortex-m7 aarch64-linux riscv64-linux; do cmake --preset $$preset && cmake --build --preset $$preset --target hil_paper; done
 	$(CAPTURE) json $(BENCH_CAPTURED)/hil_link_bench.json /usr/bin/python3 bench/hil/link_bench.py --steps 2000
-	/usr/bin/python3 bench/results/write_results.py $(BENCH_CAPTURED) docs/results.md
+	/usr/bin/python3 bench/results/write_results.py $(BENCH_CAPTURED) docs/results.md README.md
 	echo "bench: captures in $(BENCH_CAPTURED)/, docs/results.md regenerated from them"
 
 # The soak (docs/soak.md): the leo-cubesat mission for SOAK_HOURS of mission time in HIL over the host link with
@@ -174,7 +174,7 @@ soak-steps: setup
 	rm -rf build/soak
 	$(CAPTURE) json $(BENCH_CAPTURED)/soak.json /usr/bin/python3 tests/soak/soak.py --hostsim build/host/bin/hostsim \
 	  --peer build/host/bin/hil_leo_cubesat --mission missions/leo-cubesat.toml --hours $(SOAK_HOURS) --work build/soak
-	/usr/bin/python3 bench/results/write_results.py $(BENCH_CAPTURED) docs/results.md
+	/usr/bin/python3 bench/results/write_results.py $(BENCH_CAPTURED) docs/results.md README.md
 	echo "soak: $(BENCH_CAPTURED)/soak.json captured, docs/results.md regenerated from the captures"
 
 # A longer libFuzzer run of the HIL link's frame and message decoders (make test runs 20 s).
