@@ -74,6 +74,12 @@ srpctl_catch_test(firmware_tests PREFIX "firmware."
 # The committed fault trace that every target replays (docs/trace-format.md).
 target_compile_definitions(firmware_tests PRIVATE
   "SRPCTL_FAULT_TRACE=\"${PROJECT_SOURCE_DIR}/tests/target/traces/faults.trace\"")
+# The reference arc (reference_arc.hpp) against hostsim's Kepler and the Stumpff reference of
+# tests/reference/firmware/make_stumpff_reference.py.
+srpctl_catch_test(reference_arc_tests PREFIX "firmware.reference_arc."
+  SOURCES reference_arc_test.cpp
+  LIBRARIES srpctl_test_support srpctl::astro)
+target_include_directories(reference_arc_tests PRIVATE "${PROJECT_SOURCE_DIR}/tests/reference/firmware")
 # Host tests of gaingen and hostsim parts, one folder each.
 foreach(part mission control placement analysis astro gaingen hostsim link)
   add_subdirectory(${part})
