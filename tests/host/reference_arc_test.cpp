@@ -198,17 +198,16 @@ TEST_CASE("sqrt_positive: within 1 ulp of the correctly rounded std::sqrt, no li
     const double got = fw::detail::sqrt_positive(x);
     const double want = std::sqrt(x);
     worst_ulp_d = std::max(worst_ulp_d, static_cast<int>(std::fabs(got - want) / (std::nextafter(want, 2 * want) - want)));
-    const float xf = static_cast<float>(std::ldexp(static_cast<double>(x), 0)) ;
-    if (xf > 0 && std::isfinite(xf)) {
-      const float gf = fw::detail::sqrt_positive(xf);
-      const float wf = std::sqrt(xf);
-      worst_ulp_f = std::max(worst_ulp_f, static_cast<int>(std::fabs(gf - wf) / (std::nextafter(wf, 2 * wf) - wf)));
-    }
+    const float xf = std::ldexp(1.0f + static_cast<float>(state >> 40) * 0x1p-24f, static_cast<int>(state % 250) - 125);
+    const float gf = fw::detail::sqrt_positive(xf);
+    const float wf = std::sqrt(xf);
+    worst_ulp_f = std::max(worst_ulp_f, static_cast<int>(std::fabs(gf - wf) / (std::nextafter(wf, 2 * wf) - wf)));
   }
   CHECK(worst_ulp_d <= 1);
   CHECK(worst_ulp_f <= 1);
   CHECK(fw::detail::sqrt_positive(4.0) == 2.0);
-  CHECK(fw::detail::sqrt_positive(0x1p-1074) == std::sqrt(0x1p-1074));
+  CHECK(fw::detail::sqrt_positive(0x1p-1074) == std::sqrt(0x1p-1074));  // subnormal
+  CHECK(fw::detail::sqrt_positive(0x1p-149f) == std::sqrt(0x1p-149f));
   CHECK(fw::detail::sqrt_positive(0.0) == 0.0);
   CHECK(fw::detail::sqrt_positive(-1.0) == 0.0);
   CHECK(fw::detail::sqrt_positive(std::numeric_limits<double>::quiet_NaN()) == 0.0);

@@ -16,6 +16,16 @@ set_tests_properties(target.arithmetic_digest PROPERTIES LABELS digest)
 add_custom_target(srpctl_digest_programs)
 add_dependencies(srpctl_digest_programs arithmetic_digest)
 
+# The reference arc (reference_arc.hpp): its samples' bits in double and float, compared like the others.
+add_executable(reference_arc_digest reference_arc_digest.cpp)
+target_link_libraries(reference_arc_digest PRIVATE srpctl_test_support)
+srpctl_target_program(reference_arc_digest)
+add_test(NAME target.reference_arc_digest
+  COMMAND "${CMAKE_COMMAND}" "-DEMULATOR=${emulator}" "-DPROGRAM=$<TARGET_FILE:reference_arc_digest>"
+          "-DOUTPUT=${SRPCTL_DIGEST_DIR}/reference_arc.txt" -P "${capture}")
+set_tests_properties(target.reference_arc_digest PROPERTIES LABELS digest)
+add_dependencies(srpctl_digest_programs reference_arc_digest)
+
 # Proof that -ffp-contract=off is what makes the digests agree: the same cases compiled with
 # contraction allowed must give a different digest on every target that has a fused multiply-add
 # (all four cross targets; plain x86-64 has none, so the host is not asked).
