@@ -2,9 +2,10 @@
 // Kepler (srpctl::astro::propagate_kepler, itself tested against orbital elements in tests/host/astro),
 // its Stumpff functions against the 160-digit series of tests/reference/firmware/make_stumpff_reference.py,
 // its square root against the correctly rounded std::sqrt, and its statuses on input it cannot serve.
-#include <catch2/catch.hpp>
+#include "srpctl/firmware/reference_arc.hpp"
 
 #include <Eigen/Dense>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -12,7 +13,6 @@
 
 #include "srpctl/astro/kepler.hpp"
 #include "srpctl/astro/lambert.hpp"
-#include "srpctl/firmware/reference_arc.hpp"
 
 namespace {
 
@@ -54,10 +54,10 @@ astro::CartesianState to_astro(const fw::ArcState<T>& x) {
 
 // The largest errors over an arc sampled every 10 s, against propagate_kepler.
 struct ArcErrors {
-  double double_r_m = 0, double_v_mps = 0;            // double, from the arc's start
-  double float_r_m = 0, float_v_mps = 0;              // float, from the arc's start
-  double epoch_r_m = 0, epoch_v_mps = 0;              // float from the latest 60 s epoch, the state
-  double deviation_r_m = 0, deviation_v_mps = 0;      // the same, the deviation from the float epoch alone
+  double double_r_m = 0, double_v_mps = 0;        // double, from the arc's start
+  double float_r_m = 0, float_v_mps = 0;          // float, from the arc's start
+  double epoch_r_m = 0, epoch_v_mps = 0;          // float from the latest 60 s epoch, the state
+  double deviation_r_m = 0, deviation_v_mps = 0;  // the same, the deviation from the float epoch alone
   int most_iterations = 0;
 };
 
@@ -110,8 +110,8 @@ ArcErrors arc_errors(const astro::CartesianState& x0, double duration_s) {
   }
   UNSCOPED_INFO("double " << e.double_r_m << " m " << e.double_v_mps << " m/s; float " << e.float_r_m << " m "
                           << e.float_v_mps << " m/s; float from epochs " << e.epoch_r_m << " m " << e.epoch_v_mps
-                          << " m/s, deviation " << e.deviation_r_m << " m " << e.deviation_v_mps
-                          << " m/s; iterations " << e.most_iterations);
+                          << " m/s, deviation " << e.deviation_r_m << " m " << e.deviation_v_mps << " m/s; iterations "
+                          << e.most_iterations);
   return e;
 }
 
@@ -165,7 +165,8 @@ TEST_CASE("stumpff: double within the stated accuracy of the 160-digit series") 
       continue;
     }
     const double rel = static_cast<double>(std::max(ec / std::fabs(ref.c), es / ref.s));
-    (ref.z >= -50.0 && ref.z <= 30.0 ? worst_near : worst_far) = std::max(ref.z >= -50.0 && ref.z <= 30.0 ? worst_near : worst_far, rel);
+    double& worst = ref.z >= -50.0 && ref.z <= 30.0 ? worst_near : worst_far;
+    worst = std::max(worst, rel);
   }
   INFO("relative on [-50, 30] " << worst_near << ", on [-1e4, -50) and (30, 40] " << worst_far
                                 << ", absolute near C's zeros " << worst_abs);
@@ -194,10 +195,12 @@ TEST_CASE("sqrt_positive: within 1 ulp of the correctly rounded std::sqrt, no li
   int worst_ulp_f = 0;
   for (int k = 0; k < 20000; ++k) {
     state = state * 6364136223846793005ull + 1442695040888963407ull;
-    const double x = std::ldexp(1.0 + static_cast<double>(state >> 11) * 0x1p-53, static_cast<int>(state % 2000) - 1000);
+    const double x =
+        std::ldexp(1.0 + static_cast<double>(state >> 11) * 0x1p-53, static_cast<int>(state % 2000) - 1000);
     const double got = fw::detail::sqrt_positive(x);
     const double want = std::sqrt(x);
-    worst_ulp_d = std::max(worst_ulp_d, static_cast<int>(std::fabs(got - want) / (std::nextafter(want, 2 * want) - want)));
+    worst_ulp_d =
+        std::max(worst_ulp_d, static_cast<int>(std::fabs(got - want) / (std::nextafter(want, 2 * want) - want)));
     const float xf = std::ldexp(1.0f + static_cast<float>(state >> 40) * 0x1p-24f, static_cast<int>(state % 250) - 125);
     const float gf = fw::detail::sqrt_positive(xf);
     const float wf = std::sqrt(xf);
@@ -215,15 +218,15 @@ TEST_CASE("sqrt_positive: within 1 ulp of the correctly rounded std::sqrt, no li
 
 TEST_CASE("arc: leo-cubesat's Lambert arc, 0..1800 s") {
   // missions/leo-cubesat.toml: MECO (6878137, 0, 0) m to (-2813918, 3899126, 4919472) m in 1800 s.
-  const auto x0 = lambert_start(Eigen::Vector3d(6878137.0, 0, 0), Eigen::Vector3d(-2813918.0, 3899126.0, 4919472.0),
-                                1800.0);
+  const auto x0 =
+      lambert_start(Eigen::Vector3d(6878137.0, 0, 0), Eigen::Vector3d(-2813918.0, 3899126.0, 4919472.0), 1800.0);
   check_stated_accuracy(arc_errors(x0, 1800.0), {5e-8, 20.0, 1.0});
 }
 
 TEST_CASE("arc: the paper's Lambert arc, 0..4000 s") {
   // missions/paper.toml: MECO (4292.87, 8924.17) km to (-2000, 8878) km in 4000 s, in the plane z = 0.
-  const auto x0 = lambert_start(Eigen::Vector3d(4292.87e3, 8924.17e3, 0), Eigen::Vector3d(-2000.0e3, 8878.0e3, 0),
-                                4000.0);
+  const auto x0 =
+      lambert_start(Eigen::Vector3d(4292.87e3, 8924.17e3, 0), Eigen::Vector3d(-2000.0e3, 8878.0e3, 0), 4000.0);
   check_stated_accuracy(arc_errors(x0, 4000.0), {5e-8, 50.0, 1.0});
 }
 

@@ -160,7 +160,7 @@ T sqrt_positive(T x) {
   std::memcpy(&b, &x, sizeof b);
   const int m = static_cast<int>((b >> kMantissa) & kExponentMask) - kBias;
   const int k = (m >= 0 ? m : m - 1) / 2;  // ⌊m / 2⌋
-  const T y = x * power_of_2(-2 * k);        // in [1, 4), exact
+  const T y = x * power_of_2(-2 * k);      // in [1, 4), exact
   return sqrt_1_to_4(y) * power_of_2(k - half_shift);
 }
 
@@ -177,8 +177,9 @@ T sqrt_positive(T x) {
 /// cancellation). Accuracy against a 60-digit reference (tests/reference/firmware/stumpff_reference.py):
 /// in double, C and S within 2e-15 relative for −50 ≤ z ≤ 30 [measured 1.7e-15, 8 ulp] and 2e-14 for
 /// −1e4 ≤ z < −50 and 30 < z ≤ 40 [1.2e-14]; near C's zeros (z = (2πn)², n ≤ 3) C's error is absolute,
-/// 2e-17 [1.4e-17]; in float, 1e-6 relative on −50 ≤ z ≤ 30 [8.4e-7, 7 ulp] (the bounds the tests enforce). |z| > 0.1·4^kStumpffMaxHalvings is not reduced fully and loses
-/// accuracy; large negative z overflows to +∞ (float beyond z ≈ −7800, double beyond z ≈ −5e5).
+/// 2e-17 [1.4e-17]; in float, 1e-6 relative on −50 ≤ z ≤ 30 [8.4e-7, 7 ulp] (the bounds the tests enforce). |z| >
+/// 0.1·4^kStumpffMaxHalvings is not reduced fully and loses accuracy; large negative z overflows to +∞ (float beyond z
+/// ≈ −7800, double beyond z ≈ −5e5).
 template <typename T>
 constexpr Stumpff<T> stumpff(T z) {
   int quarterings = 0;
@@ -238,7 +239,7 @@ template <typename T>
   const T sqrt_mu = detail::sqrt_positive(arc.mu);
   const T sigma0 = dot3(r0_N, v0_N) / sqrt_mu;
   const T alpha = T{2} / r0 - dot3(v0_N, v0_N) / arc.mu;
-  const T p = h_sq / arc.mu;             // semi-latus rectum [m]
+  const T p = h_sq / arc.mu;  // semi-latus rectum [m]
   constexpr T kTol = T{4} * std::numeric_limits<T>::epsilon();
   // e² = 1 − p/a carries an absolute rounding error of a few ε (p α is near 1 for a near-circular arc),
   // so √(e² + 2 kTol) bounds e from above by up to 2√ε too much, and r_p below is a lower bound of the
@@ -246,7 +247,7 @@ template <typename T>
   const T e_sq = T{1} - p * alpha + T{2} * kTol;
   const T e_hi = e_sq > T{0} ? detail::sqrt_positive(e_sq) : T{0};
   const T r_p = p / (T{1} + e_hi) * (T{1} - kTol);  // at most the periapsis radius [m]: r ≥ r_p
-  const T tau = sqrt_mu * t_s;                       // √μ t
+  const T tau = sqrt_mu * t_s;                      // √μ t
   const T one_minus_alpha_r0 = T{1} - alpha * r0;
   T lo = T{0};
   T hi = tau / r_p * (T{1} + kTol);
