@@ -8,6 +8,7 @@
 
 #include "srpctl/firmware/controller.hpp"
 #include "srpctl/firmware/linalg.hpp"
+#include "srpctl/firmware/reference_arc.hpp"
 
 namespace {
 
@@ -43,6 +44,18 @@ std::uint32_t exercise_step(const Table& table, const volatile std::uint8_t* see
   return status.saturated + static_cast<std::uint32_t>(u[0] > 0.0) + controller.counters().steps;
 }
 
+// A reference-arc sample (reference_arc.hpp) in one scalar.
+template <typename T>
+std::uint32_t exercise_arc(const volatile std::uint8_t* seed) {
+  srpctl::fw::ReferenceArc<T> arc{};
+  arc.mu = static_cast<T>(seed[0]);
+  arc.x0.r_N[0] = static_cast<T>(seed[1]);
+  arc.x0.v_N[1] = static_cast<T>(seed[2]);
+  arc.duration_s = static_cast<T>(seed[3]);
+  const auto s = srpctl::fw::arc_state(arc, static_cast<T>(seed[4]));
+  return static_cast<std::uint32_t>(s.status) + static_cast<std::uint32_t>(s.x.r_N[0] > T{0});
+}
+
 volatile std::uint8_t g_seed[64];
 volatile std::uint32_t g_sink;
 
@@ -52,7 +65,8 @@ extern "C" [[noreturn]] void srpctl_link_check_entry() {
   g_sink = exercise<float, float, float>(g_seed) + exercise<double, double, double>(g_seed) +
            exercise<Q<31>, Q<31>, Q<31>>(g_seed) + exercise<Q<28>, Q<20>, Q<20>>(g_seed) +
            exercise_step(srpctl::gains::paper::kFloat, g_seed) + exercise_step(srpctl::gains::paper::kDouble, g_seed) +
-           exercise_step(srpctl::gains::paper::kQ31, g_seed);
+           exercise_step(srpctl::gains::paper::kQ31, g_seed) + exercise_arc<float>(g_seed) +
+           exercise_arc<double>(g_seed);
   for (;;) {
   }
 }

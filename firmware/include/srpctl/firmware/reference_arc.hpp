@@ -51,6 +51,7 @@
 // Newton iterations: at most 12 on these arcs [3 LEO, 6 paper, 8 ellipse, 11 hyperbola].
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -218,7 +219,7 @@ template <typename T>
   const Vec<T, 3>& r0_N = arc.x0.r_N;
   const Vec<T, 3>& v0_N = arc.x0.v_N;
   bool finite = is_finite_ieee(arc.mu) && is_finite_ieee(arc.duration_s);
-  for (int i = 0; i < 3; ++i) finite = finite && is_finite_ieee(r0_N[i]) && is_finite_ieee(v0_N[i]);
+  for (std::size_t i = 0; i < 3; ++i) finite = finite && is_finite_ieee(r0_N[i]) && is_finite_ieee(v0_N[i]);
   if (!finite || !(arc.mu > T{0}) || !(arc.duration_s >= T{0})) return out;  // kInvalidArc
   const T r0_sq = dot3(r0_N, r0_N);
   const Vec<T, 3> h_N{r0_N[1] * v0_N[2] - r0_N[2] * v0_N[1], r0_N[2] * v0_N[0] - r0_N[0] * v0_N[2],
@@ -303,7 +304,7 @@ template <typename T>
   const T gdot_minus_1 = -chi2 * cs.c / r;
   ArcState<T> d{};
   bool ok = true;
-  for (int i = 0; i < 3; ++i) {
+  for (std::size_t i = 0; i < 3; ++i) {
     d.r_N[i] = f_minus_1 * r0_N[i] + g * v0_N[i];
     d.v_N[i] = fdot * r0_N[i] + gdot_minus_1 * v0_N[i];
     ok = ok && is_finite_ieee(d.r_N[i]) && is_finite_ieee(d.v_N[i]);
@@ -320,7 +321,7 @@ template <typename T>
 [[nodiscard]] ArcSample<T> arc_state(const ReferenceArc<T>& arc, T t_s, int max_iterations = kArcMaxIterations) {
   ArcSample<T> s = arc_deviation(arc, t_s, max_iterations);
   if (s.status != ArcStatus::kOk) return s;
-  for (int i = 0; i < 3; ++i) {
+  for (std::size_t i = 0; i < 3; ++i) {
     s.x.r_N[i] = arc.x0.r_N[i] + s.x.r_N[i];
     s.x.v_N[i] = arc.x0.v_N[i] + s.x.v_N[i];
   }
