@@ -4,8 +4,9 @@
 // ch. 3.7, Algorithms 3.3 and 3.4; Battin, "An Introduction to the Mathematics and Methods of
 // Astrodynamics", ch. 4.5, for the Stumpff functions' double-angle relations). The same equations as
 // hostsim's propagate_kepler (hostsim/astro/include/srpctl/astro/kepler.hpp), written for the firmware:
-// no heap, no exceptions, no library elementary function but the square root (IEEE 754 correctly rounded
-// on every target, so the same bits everywhere), a fixed iteration bound, a status for every input.
+// no heap, no exceptions, no library function at all (the square root too is computed here, from IEEE
+// +, / only: detail::sqrt_positive), so the same bits on every target (target.reference_arc_digest); a
+// fixed iteration bound; a status for every input.
 //
 // Equations (α = 1/a = 2/r0 − v0²/μ, σ0 = r0·v0/√μ, z = α χ²):
 //   F(χ) = σ0 χ² C(z) + (1 − α r0) χ³ S(z) + r0 χ − √μ t = 0,   F'(χ) = r(χ)
@@ -27,7 +28,10 @@
 // Worst-case time: at most max_iterations evaluations of F (each one stumpff, below: at most
 // kStumpffMaxHalvings quarterings, kStumpffTerms<T> series terms and as many doublings, plus 20
 // multiplications, additions and one division), then the f and g functions. kArcMaxIterations (32) is
-// what the tests and the digest use; every tested arc converged in at most 11 (below).
+// what the tests and the digest use; every tested arc converged in at most 11 (below). Measured
+// (bench/firmware/count-arc-instructions.sh, exact QEMU count, every instruction of the call): a double
+// arc_state at 900 s of leo-cubesat's arc (3 iterations) executes 33577 instructions on Cortex-M4F (double
+// in software) and 872 on Cortex-M7; a float arc_deviation 10 s after an epoch, 532 and 521.
 //
 // Preconditions are checked, never assumed; a sample that cannot be given is a status with zero outputs
 // (never a NaN): kInvalidArc for μ ≤ 0 or not finite, a state not finite, r0 = 0 (the centre), a
@@ -175,12 +179,12 @@ T sqrt_positive(T x) {
 /// sin x / x = 1 − zS)
 ///   C(4z) = C (2 − z C) / 2,   S(4z) = (S + C − z S C) / 4,
 /// which are algebraic in z and so hold on both branches (for z < 0 every term is positive: no
-/// cancellation). Accuracy against a 60-digit reference (tests/reference/firmware/stumpff_reference.py):
-/// in double, C and S within 2e-15 relative for −50 ≤ z ≤ 30 [measured 1.7e-15, 8 ulp] and 2e-14 for
-/// −1e4 ≤ z < −50 and 30 < z ≤ 40 [1.2e-14]; near C's zeros (z = (2πn)², n ≤ 3) C's error is absolute,
-/// 2e-17 [1.4e-17]; in float, 1e-6 relative on −50 ≤ z ≤ 30 [8.4e-7, 7 ulp] (the bounds the tests enforce). |z| >
-/// 0.1·4^kStumpffMaxHalvings is not reduced fully and loses accuracy; large negative z overflows to +∞ (float beyond z
-/// ≈ −7800, double beyond z ≈ −5e5).
+/// cancellation). Accuracy against the 160-digit series of tests/reference/firmware/make_stumpff_reference.py
+/// (the bounds the tests enforce, measured in brackets): in double, C and S within 2e-15 relative for
+/// −50 ≤ z ≤ 30 [1.7e-15, 8 ulp] and 2e-14 for −1e4 ≤ z < −50 and 30 < z ≤ 40 [1.2e-14]; near C's zeros
+/// (z = (2πn)², n ≤ 3) C's error is absolute, 2e-17 [1.4e-17]; in float, 1e-6 relative on −50 ≤ z ≤ 30
+/// [8.4e-7, 7 ulp]. |z| > 0.1·4^kStumpffMaxHalvings is not reduced fully and loses accuracy; large negative
+/// z overflows to +∞ (float beyond z ≈ −7800, double beyond z ≈ −5e5), which arc_deviation reports.
 template <typename T>
 constexpr Stumpff<T> stumpff(T z) {
   int quarterings = 0;
