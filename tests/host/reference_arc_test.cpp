@@ -293,3 +293,49 @@ TEST_CASE("arc: input it cannot serve gives a status and zero outputs, never a N
   CHECK(start.x.r_N == good.x0.r_N);
   CHECK(fw::arc_state(good, 3000.0).status == fw::ArcStatus::kOk);
 }
+
+TEST_CASE("arc: random arcs give a finite sample or a status, and agree with hostsim where both give one") {
+  std::uint64_t state = 0x2026121719ull;
+  const auto uniform = [&state] {  // in [0, 1)
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(state >> 11) * 0x1p-53;
+  };
+  int ok_double = 0;
+  int ok_float = 0;
+  double worst_relative = 0;
+  for (int k = 0; k < 3000; ++k) {
+    astro::CartesianState x0;
+    const double r = std::ldexp(1.0, 20 + static_cast<int>(uniform() * 12));  // 1e6 .. 2e9 m
+    const double v = std::sqrt(2.0 * kMu / r) * 2.0 * uniform();              // up to twice escape
+    for (int i = 0; i < 3; ++i) {
+      x0.r_N[i] = r * (2.0 * uniform() - 1.0);
+      x0.v_N[i] = v * (2.0 * uniform() - 1.0);
+    }
+    const double t = 1e5 * uniform();
+    const auto d = fw::arc_state(make_arc<double>(x0, 1e5), t);
+    const auto f = fw::arc_state(make_arc<float>(x0, 1e5), static_cast<float>(t));
+    for (std::size_t i = 0; i < 3; ++i) {
+      REQUIRE(std::isfinite(d.x.r_N[i]));
+      REQUIRE(std::isfinite(d.x.v_N[i]));
+      REQUIRE(std::isfinite(f.x.r_N[i]));
+      REQUIRE(std::isfinite(f.x.v_N[i]));
+    }
+    ok_float += f.status == fw::ArcStatus::kOk ? 1 : 0;
+    if (d.status != fw::ArcStatus::kOk) continue;
+    ++ok_double;
+    astro::CartesianState truth;
+    try {
+      truth = astro::propagate_kepler(kMu, x0, t);
+    } catch (const astro::AstroError&) {
+      continue;
+    }
+    const auto xd = to_astro(d.x);
+    // Relative to the scale of the conditioning of r = f r0 + g v0 (kepler.hpp).
+    const double scale = x0.r_N.norm() + t * x0.v_N.norm() + truth.r_N.norm();
+    worst_relative = std::max(worst_relative, (xd.r_N - truth.r_N).norm() / scale);
+  }
+  INFO("double samples given " << ok_double << " of 3000, float " << ok_float << ", worst relative " << worst_relative);
+  CHECK(ok_double == 3000);
+  CHECK(ok_float >= 2990);
+  CHECK(worst_relative < 2e-12);
+}

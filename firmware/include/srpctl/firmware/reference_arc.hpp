@@ -27,8 +27,8 @@
 //
 // Worst-case time: at most max_iterations evaluations of F (each one stumpff, below: at most
 // kStumpffMaxHalvings quarterings, kStumpffTerms<T> series terms and as many doublings, plus 20
-// multiplications, additions and one division), then the f and g functions. kArcMaxIterations (32) is
-// what the tests and the digest use; every tested arc converged in at most 11 (below). Measured
+// multiplications, additions and one division), then the f and g functions. kArcMaxIterations (40) is
+// what the tests and the digest use (below, the iterations the tests needed). Measured
 // (bench/firmware/count-arc-instructions.sh, exact QEMU count, every instruction of the call): a double
 // arc_state at 900 s of leo-cubesat's arc (3 iterations) executes 33577 instructions on Cortex-M4F (double
 // in software) and 872 on Cortex-M7; a float arc_deviation 10 s after an epoch, 532 and 521.
@@ -52,7 +52,11 @@
 //     1 m at 1.6e7 m) is most of it; 2 ulp of |r| beyond (8 m at 4e7 m [3.9], 16 m at 1.2e8 m [9.4]);
 //     velocity within 1e-3 m/s [6.2e-4]. The deviation alone, against the exact propagation of the same
 //     float epoch: within 0.05 m [0.037] and 5e-4 m/s [3.8e-4] on all four.
-// Newton iterations: at most 12 on these arcs [3 LEO, 6 paper, 8 ellipse, 11 hyperbola].
+// Newton iterations: at most 12 on these arcs [3 LEO, 6 paper, 8 ellipse, 11 hyperbola] in double.
+// Random arcs (3000 of them: |r0| 1e6..2e9 m, speeds up to twice the escape speed, t up to 1e5 s): every
+// double sample given within kArcMaxIterations [the most 37, on strong hyperbolas whose first guess
+// overflows], within 2e-12 of |r0| + t |v0| + |r| of hostsim's; 2990 of the float ones at least [2998;
+// the other two kNotConverged, r ≤ 0 in float near the centre of near-rectilinear ellipses]; no NaN.
 #pragma once
 
 #include <cstddef>
@@ -98,7 +102,7 @@ struct ArcSample {
 };
 
 /// The Newton iteration bound the tests and the digests use (see "Worst-case time" above).
-inline constexpr int kArcMaxIterations = 32;
+inline constexpr int kArcMaxIterations = 40;
 
 /// The most quarterings of z in stumpff: |z| ≤ 0.1·4^24 ≈ 2.8e13 is reduced to the series' range.
 inline constexpr int kStumpffMaxHalvings = 24;
@@ -276,7 +280,16 @@ template <typename T>
     const T term1 = sigma0 * chi2 * cs.c;
     const T term2 = one_minus_alpha_r0 * chi2 * chi * cs.s;
     const T f = term1 + term2 + r0 * chi - tau;
-    if (!is_finite_ieee(f) || !is_finite_ieee(r) || !(r > T{0})) break;  // kNotConverged
+    if (!is_finite_ieee(f) || !is_finite_ieee(r)) {
+      // Overflow (cosh of a large √−z on a hyperbola): χ lies beyond the root, where F is large and
+      // positive (below the root r and so every term of F stay within r's range); bisect towards lo.
+      hi = chi;
+      step_old = step;
+      step = T(0.5) * (lo + hi) - chi;
+      chi = chi + step;
+      continue;
+    }
+    if (!(r > T{0})) break;  // kNotConverged (r > 0 in exact arithmetic)
     // F is zero within its own rounding: a further step would only move χ by that noise.
     if (abs_ieee(f) <= kTol * (abs_ieee(term1) + abs_ieee(term2) + r0 * chi + tau)) {
       converged = true;
