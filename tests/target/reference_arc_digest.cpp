@@ -23,12 +23,14 @@ struct ArcCase {
 };
 
 // leo-cubesat's and the paper's Lambert arcs (v1 from srpctl::astro::solve_lambert, as bits), and two
-// conics through periapsis 7000 km (e = 0.7 and e = 1.5, in the plane z = 0).
+// conics through periapsis 7000 km (e = 0.7 and e = 1.5, in the plane z = 0), and a strong hyperbola
+// (periapsis 1000 km at 40 km/s) whose first guess overflows at late times (the bisection after overflow).
 constexpr ArcCase kArcs[] = {
     {{6878137.0, 0.0, 0.0}, {-0x1.c50648739081fp-2, 0x1.278e35021f74ap+12, 0x1.74e5ef1ea046ap+12}, 1800.0},
     {{4292870.0, 8924170.0, 0.0}, {-0x1.55278a4fe5044p+8, 0x1.3b308cc196ed3p+12, 0.0}, 4000.0},
     {{7000e3, 0.0, 0.0}, {0.0, 9838.8497, 0.0}, 20000.0},
     {{7000e3, 0.0, 0.0}, {0.0, 11931.358, 0.0}, 20000.0},
+    {{1000e3, 0.0, 0.0}, {0.0, 40000.0, 0.0}, 100000.0},
 };
 
 template <typename T>
