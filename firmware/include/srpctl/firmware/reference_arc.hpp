@@ -30,14 +30,15 @@
 // multiplications, additions and one division), then the f and g functions. kArcMaxIterations (40) is
 // what the tests and the digest use (below, the iterations the tests needed). Measured
 // (bench/firmware/count-arc-instructions.sh, exact QEMU count, every instruction of the call): a double
-// arc_state at 900 s of leo-cubesat's arc (3 iterations) executes 33577 instructions on Cortex-M4F (double
-// in software) and 872 on Cortex-M7; a float arc_deviation 10 s after an epoch, 532 and 521.
+// arc_state at 900 s of leo-cubesat's arc (3 iterations) executes 33607 instructions on Cortex-M4F (double
+// in software) and 891 on Cortex-M7; a float arc_deviation 10 s after an epoch, 533 and 521.
 //
 // Preconditions are checked, never assumed; a sample that cannot be given is a status with zero outputs
 // (never a NaN): kInvalidArc for μ ≤ 0 or not finite, a state not finite, r0 = 0 (the centre), a
 // rectilinear arc (r0 × v0 = 0, which this bracket does not cover) or a duration < 0 or not finite;
-// kTimeOutsideArc for t not in [0, duration] (NaN included); kNotConverged for the iteration bound reached
-// or an intermediate result not finite (an arc that the type cannot hold, e.g. float overflow).
+// kTimeOutsideArc for t not in [0, duration] (NaN included); kNotConverged for the iteration bound reached,
+// r(χ) ≤ 0 by rounding (near the centre of a near-rectilinear arc) or a result the type cannot hold. An
+// overflowing F (a strong hyperbola's large χ) is not an error: χ lies beyond the root, so it bisects.
 //
 // Accuracy against hostsim's propagate_kepler, sampled every 10 s (tests/host/reference_arc_test.cpp
 // enforces each bound; measured in brackets):
@@ -75,7 +76,7 @@ enum class ArcStatus : std::uint8_t {
   kOk = 0,
   kInvalidArc = 1,      // μ ≤ 0, a non-finite state, r0 = 0, r0 × v0 = 0, or a bad duration
   kTimeOutsideArc = 2,  // t outside [0, duration], or not finite
-  kNotConverged = 3,    // the iteration bound was reached, or an intermediate result is not finite
+  kNotConverged = 3,    // the iteration bound was reached, r ≤ 0 by rounding, or the result is not finite
 };
 
 /// A position [m] and velocity [m/s] in the inertial frame N (or a deviation of them).
