@@ -38,6 +38,9 @@ packages=(
   # slurmctld and slurmd. Without systemd or init the packages' own services are not started: invoke-rc.d
   # finds no runlevel and skips them (as does a container's policy-rc.d), and the install goes on.
   slurm-wlm munge
+  # a SIGKILL delivered exactly while a campaign renames its outputs (strace's syscall fault injection) and
+  # prlimit's RLIMIT_FSIZE: tests/host/hostsim/montecarlo_cli_test.py's killed and disk-full
+  strace util-linux
   # Octave + octave-control: the tests docs.example.reproduce_design.* (docs/examples/reproduce_design.m),
   # the reference scripts (tests/reference/) and make bench's comparison
   octave octave-control

@@ -42,6 +42,7 @@
 #include <CLI/CLI.hpp>
 #include <Eigen/Dense>
 #include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <cerrno>
 #include <charconv>
@@ -54,6 +55,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <system_error>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -98,6 +100,7 @@ struct BadInput : std::runtime_error {
 // reference arc, a mission hostsim cannot fly, and a design that gaingen refuses (exit 2) or cannot meet (3).
 std::vector<ms::ErrorKind> campaign_errors(const std::string& command, const std::string& mission_file) {
   return {{ms::is_a<BadInput>, ExitStatus::bad_input, ms::error_prefix(command)},
+          {ms::is_a<srpctl::hostsim::OutputDirectoryRefused>, ExitStatus::bad_input, ms::error_prefix(command, "--out ")},
           srpctl::hostsim::no_reference_arc_error(mission_file + ":0:0"),
           srpctl::hostsim::unsupported_error(mission_file),
           srpctl::hostsim::forces_error(mission_file),
@@ -407,6 +410,36 @@ struct MonteCarloOptions {
   std::vector<std::string> overrides;   // as RunOptions
 };
 
+// The signal that asked a campaign to stop (0: none), stored by on_stop_signal; lock-free, so safe in a handler.
+std::atomic<int> g_stop_signal{0};
+static_assert(std::atomic<int>::is_always_lock_free);
+
+extern "C" void on_stop_signal(int signal_number) { g_stop_signal.store(signal_number); }
+
+// How montecarlo and merge meet the limits of the machine (docs/montecarlo.md, "Killed, interrupted, out of
+// space"): SIGXFSZ ignored, so that a file over RLIMIT_FSIZE fails its write with EFBIG, reported as such and
+// leaving no temporary, instead of killing the process; with `stop`, SIGTERM and SIGINT store their number in
+// g_stop_signal, once (SA_RESETHAND: a second one ends the process as by default).
+void prepare_for_limits(bool stop) {
+  ::signal(SIGXFSZ, SIG_IGN);
+  if (!stop) return;
+  struct sigaction action {};
+  action.sa_handler = on_stop_signal;
+  action.sa_flags = SA_RESETHAND;
+  sigemptyset(&action.sa_mask);
+  for (const int signal_number : {SIGTERM, SIGINT}) ::sigaction(signal_number, &action, nullptr);
+}
+
+// Writes a campaign's files into dir (write_files_atomically); a failure (a full disk, RLIMIT_FSIZE, ...) says
+// that nothing was written, the errno's text included.
+void write_campaign(const std::string& dir, const ms::OutputFiles& files) {
+  try {
+    ms::write_files_atomically(dir, files);
+  } catch (const std::system_error& e) {
+    throw std::runtime_error(std::string(e.what()) + "; nothing written to " + dir + " (no output, no temporary)");
+  }
+}
+
 // "K/M" with 0 <= K < M; throws BadInput.
 srpctl::hostsim::Shard parse_shard(const std::string& text, const char* what) {
   const auto slash = text.find('/');
@@ -427,6 +460,7 @@ srpctl::hostsim::Shard parse_shard(const std::string& text, const char* what) {
 
 int montecarlo(const MonteCarloOptions& o) {
   namespace hs = srpctl::hostsim;
+  prepare_for_limits(true);
   try {
     if (o.runs <= 0 || o.runs > 10000000)
       throw BadInput("--runs: " + std::to_string(o.runs) + ": expected a number of runs from 1 to 10^7");
@@ -508,8 +542,17 @@ int montecarlo(const MonteCarloOptions& o) {
     co.shard = shard;
     co.jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
     co.progress = isatty(STDERR_FILENO) == 1;
-    const std::vector<hs::RunRow> rows = hs::run_campaign(mission, co);
-    ms::write_files_atomically(o.out_dir, hs::campaign_files(co.campaign, shard, rows));
+    co.stop = &g_stop_signal;
+    hs::check_output_directory(o.out_dir, hs::campaign_json(co.campaign, shard));  // before hours of runs
+    std::vector<hs::RunRow> rows;
+    try {
+      rows = hs::run_campaign(mission, co);
+    } catch (const hs::CampaignInterrupted& e) {
+      std::cerr << "hostsim montecarlo: interrupted by " << (e.signal_number == SIGINT ? "SIGINT" : "SIGTERM") << " after " << e.runs_done
+                << " of " << e.runs_in_shard << " runs; nothing written to " << o.out_dir << "\n";
+      return 128 + e.signal_number;
+    }
+    write_campaign(o.out_dir, hs::campaign_files(co.campaign, shard, rows));
     long bad = 0, not_held = 0;
     for (const auto& r : rows) {
       bad += r.status == hs::RunStatus::failed || r.status == hs::RunStatus::diverged ||
@@ -538,16 +581,20 @@ int merge(const std::vector<std::string>& dirs, const std::string& out_dir) {
   namespace hs = srpctl::hostsim;
   ms::OutputFiles files;
   const std::string command = "hostsim merge";
+  prepare_for_limits(false);
   try {
     std::vector<std::filesystem::path> paths(dirs.begin(), dirs.end());
     files = hs::merge_shards(paths);
+    const auto campaign = std::find_if(files.begin(), files.end(),
+                                       [](const ms::OutputFile& f) { return f.name == hs::kCampaignFileNames[2]; });
+    hs::check_output_directory(out_dir, campaign->bytes);
   } catch (...) {
     // merge_shards says what is wrong with the shards as std::invalid_argument.
     return ms::report_exception(command, std::cerr,
                                 {{ms::is_a<std::invalid_argument>, ExitStatus::bad_input, ms::error_prefix(command)}});
   }
   try {
-    ms::write_files_atomically(out_dir, files);
+    write_campaign(out_dir, files);
   } catch (...) {
     return ms::report_exception(command, std::cerr);
   }

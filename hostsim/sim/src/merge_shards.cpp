@@ -109,4 +109,42 @@ mission::OutputFiles merge_shards(const std::vector<std::filesystem::path>& dirs
   return campaign_files(c, Shard{0, 1}, rows);
 }
 
+void check_output_directory(const std::filesystem::path& dir, const std::string& expected_campaign_json) {
+  std::error_code error;
+  if (!std::filesystem::is_directory(dir, error)) return;  // created by the writer (or it names the failure)
+  const std::string how = "; remove " + dir.string() + " (or choose another --out) and run again";
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    for (const char* file : kCampaignFileNames)
+      if (name.rfind("." + std::string(file) + ".tmp.", 0) == 0)
+        throw OutputDirectoryRefused(entry.path().string() +
+                                     ": a temporary file left by a writer that was killed while writing its "
+                                     "outputs (or one still writing there): the directory is incomplete" +
+                                     how);
+  }
+  const std::filesystem::path cf = dir / "campaign.json";
+  if (!std::filesystem::exists(cf)) {
+    for (const char* file : kCampaignFileNames)
+      if (std::filesystem::exists(dir / file))
+        throw OutputDirectoryRefused((dir / file).string() + " without a campaign.json: not a complete campaign" +
+                                     how);
+    return;
+  }
+  nlohmann::json found;
+  try {
+    found = nlohmann::json::parse(read_text(cf));
+  } catch (const nlohmann::json::exception& e) {
+    throw OutputDirectoryRefused(cf.string() + ": not JSON (" + e.what() + "): not a campaign" + how);
+  }
+  const nlohmann::json expected = nlohmann::json::parse(expected_campaign_json);
+  if (found == expected) return;
+  std::string differs;
+  for (const auto& item : expected.items())
+    if (!found.is_object() || !found.contains(item.key()) || found[item.key()] != item.value())
+      differs += (differs.empty() ? "" : ", ") + item.key();
+  throw OutputDirectoryRefused(cf.string() + ": holds another campaign (" +
+                               (differs.empty() ? std::string("other fields") : differs) + " differ: " +
+                               found.dump() + " here, " + expected.dump() + " now)" + how);
+}
+
 }  // namespace srpctl::hostsim

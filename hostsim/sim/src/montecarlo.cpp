@@ -46,6 +46,13 @@ RunStatus classify(const MethodResult& r, const Campaign& c, std::string& reason
 
 }  // namespace
 
+CampaignInterrupted::CampaignInterrupted(int signal_number_in, std::size_t runs_done_in, std::size_t runs_in_shard_in)
+    : std::runtime_error("interrupted by signal " + std::to_string(signal_number_in) + " after " +
+                         std::to_string(runs_done_in) + " of " + std::to_string(runs_in_shard_in) + " runs"),
+      signal_number(signal_number_in),
+      runs_done(runs_done_in),
+      runs_in_shard(runs_in_shard_in) {}
+
 std::vector<RunRow> run_campaign(const mission::Mission& mission, const CampaignOptions& o) {
   const Campaign& c = o.campaign;
   std::vector<PreparedMethod> prepared;
@@ -63,8 +70,16 @@ std::vector<RunRow> run_campaign(const mission::Mission& mission, const Campaign
   const Scenario nominal = build_scenario(mission);
   std::atomic<std::size_t> done{0};
   std::mutex progress_mutex;
+  const auto stop_requested = [&o, &done, &runs] {
+    const int signal_number = o.stop != nullptr ? o.stop->load() : 0;
+    if (signal_number != 0) {
+      if (o.progress) std::fprintf(stderr, "\n");
+      throw CampaignInterrupted(signal_number, done.load(), runs.size());
+    }
+  };
   // Run j of the shard, one row a method.
   const auto fly_run = [&](std::size_t j) {
+    stop_requested();
     const long run = runs[j];
     const Dispersion d = draw_dispersion(mission.montecarlo, dimension, c.seed, static_cast<std::uint64_t>(run));
     std::optional<mission::Mission> dm;
@@ -126,15 +141,20 @@ std::vector<RunRow> run_campaign(const mission::Mission& mission, const Campaign
       rows.push_back(std::move(r));
     }
   }
+  stop_requested();  // a signal during the last runs: still interrupted, nothing written
   return rows;
 }
 
-mission::OutputFiles campaign_files(const Campaign& c, const Shard& shard, const std::vector<RunRow>& rows) {
+std::string campaign_json(const Campaign& c, const Shard& shard) {
   nlohmann::ordered_json j = c;
   j["shard"] = shard;
-  return {{"runs.csv", detail::runs_csv(rows)},
-          {"statistics.json", detail::statistics_json(c, rows)},
-          {"campaign.json", j.dump(2) + "\n"}};
+  return j.dump(2) + "\n";
+}
+
+mission::OutputFiles campaign_files(const Campaign& c, const Shard& shard, const std::vector<RunRow>& rows) {
+  return {{kCampaignFileNames[0], detail::runs_csv(rows)},
+          {kCampaignFileNames[1], detail::statistics_json(c, rows)},
+          {kCampaignFileNames[2], campaign_json(c, shard)}};
 }
 
 }  // namespace srpctl::hostsim

@@ -32,8 +32,10 @@ add_test(NAME hostsim.report.renders_in_chromium
           "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/report")
 
 # hostsim montecarlo / merge: split-independence (shards, jobs, GNU parallel, single re-runs), statistics
-# against numpy, failed runs listed, bad input.
-foreach(case sharded jobs rerun parallel statistics failed-listed bad-input hil link-lost)
+# against numpy, failed runs listed, bad input; at the limits: out of space, interrupted, killed and restarted, an
+# output directory holding another campaign.
+foreach(case sharded jobs rerun parallel statistics failed-listed bad-input hil link-lost disk-full interrupted killed
+        out-refused)
   add_test(NAME hostsim.montecarlo_cli.${case}
     COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/montecarlo_cli_test.py" "$<TARGET_FILE:hostsim>"
             "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/montecarlo-${case}" ${case} "$<TARGET_FILE:hil_paper>")

@@ -6,14 +6,21 @@ the GNU parallel path gives the same bytes, statistics.json agrees with numpy on
 counted and listed, bad input exits 2 and writes nothing; over the HIL link (--hil host, the shipped paper
 mission: the peer image's tables are generated from that file) the rows are those of software in the loop,
 byte for byte, and a link that fails for good makes every run link_lost, counted and listed.
+At the limits (docs/montecarlo.md, "Killed, interrupted, out of space"): a file over RLIMIT_FSIZE fails with its
+name and errno and leaves nothing; SIGTERM/SIGINT stop between runs with exit 128+N and nothing written; a SIGKILL
+while the outputs are renamed (strace's fault injection) leaves hidden temporaries that a restart refuses, naming
+them, until they are removed; --out holding another campaign is refused, the same campaign rewritten.
 Usage: montecarlo_cli_test.py HOSTSIM SOURCE_DIR WORKDIR CASE [HIL_PAPER_IMAGE]"""
 import csv
 import json
 import math
 import os
+import resource
 import shutil
+import signal
 import subprocess
 import sys
+import time
 
 HOSTSIM, SOURCE, WORK, CASE = sys.argv[1:5]
 HIL_IMAGE = sys.argv[5] if len(sys.argv) > 5 else None
@@ -289,7 +296,121 @@ def check_link_lost():
     same(out, merged, "link lost, merged shards")
 
 
+def listing(d):
+    return sorted(os.listdir(d)) if os.path.isdir(d) else None
+
+
+def check_disk_full():
+    # RLIMIT_FSIZE (the limit a quota or a full disk imposes, without a mount): the first file over it fails its
+    # write with EFBIG, named with its errno; exit 1, and the directory holds none of the files, nor temporaries.
+    m = mission()
+    want = campaign(fresh("full-want"), m=m)
+    sizes = sorted(len(read(want, f)) for f in FILES)
+    for limit in (100, sizes[1] - 1, sizes[2] - 1):  # the first file to be staged fails, or a later one
+        out = fresh("full")
+        r = subprocess.run([HOSTSIM, "montecarlo", m, "--runs", str(RUNS), "--seed", str(SEED), "--out", out],
+                           capture_output=True, text=True, timeout=120,
+                           preexec_fn=lambda: resource.setrlimit(resource.RLIMIT_FSIZE, (limit, limit)))
+        if r.returncode != 1 or "File too large; nothing written to " + out not in r.stderr or listing(out) not in ([],
+                                                                                                             None):
+            sys.exit(f"RLIMIT_FSIZE {limit}: exit {r.returncode}, {r.stderr!r}, left {listing(out)}")
+    # hostsim merge likewise.
+    out = fresh("full-merge")
+    r = subprocess.run([HOSTSIM, "merge", want, "--out", out], capture_output=True, text=True, timeout=120,
+                       preexec_fn=lambda: resource.setrlimit(resource.RLIMIT_FSIZE, (100, 100)))
+    if r.returncode != 1 or "File too large" not in r.stderr or listing(out) not in ([], None):
+        sys.exit(f"merge under RLIMIT_FSIZE: exit {r.returncode}, {r.stderr!r}, left {listing(out)}")
+
+
+def check_interrupted():
+    # A campaign far too long to finish, stopped by SIGTERM (Slurm's scancel and time limit) or SIGINT (Ctrl-C)
+    # once it is under way: it stops between runs within seconds, says so, exits 128 + the signal, writes nothing.
+    m = mission()
+    for sig, jobs in ((signal.SIGTERM, "1"), (signal.SIGINT, "2")):
+        out = fresh("interrupted")
+        p = subprocess.Popen([HOSTSIM, "montecarlo", m, "--runs", "1000000", "--seed", "1", "--jobs", jobs,
+                              "--out", out], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        time.sleep(1.5)
+        sent = time.monotonic()
+        p.send_signal(sig)
+        _, err = p.communicate(timeout=60)
+        took = time.monotonic() - sent
+        name = signal.Signals(sig).name
+        if p.returncode != 128 + sig or f"interrupted by {name} after " not in err or "of 1000000 runs; nothing " \
+                "written to " + out not in err or listing(out) is not None or took > 10:
+            sys.exit(f"{name}: exit {p.returncode} after {took:.1f} s, {err!r}, left {listing(out)}")
+
+
+def check_killed():
+    m = mission()
+    want = campaign(fresh("killed-want"), m=m)
+    # SIGKILL while the runs are flown: nothing is on the disk yet; the restart completes, the same bytes.
+    out = fresh("killed")
+    args = ["montecarlo", m, "--runs", str(RUNS), "--seed", str(SEED), "--jobs", "1", "--out", out]
+    p = subprocess.Popen([HOSTSIM, *args[:3], "1000000", *args[4:]])
+    time.sleep(1.0)
+    p.kill()
+    p.wait()
+    if listing(out) is not None:
+        sys.exit(f"SIGKILL during the runs left {listing(out)}")
+    same(want, campaign(out, "--jobs", "1", m=m), "restart after SIGKILL during the runs")
+    # SIGKILL at the first and at the second rename of the outputs (all staged and fsynced; none or one in place):
+    # only hidden temporaries of the missing files are left, and runs.csv at the second. A restart refuses (exit 2),
+    # naming a leftover and saying to remove the directory; once removed, the campaign completes, the same bytes.
+    for when, renamed in ((1, []), (2, ["runs.csv"])):
+        out = fresh("killed")
+        subprocess.run(["strace", "-f", "-qq", "-o", "/dev/null", "-e", "trace=rename,renameat,renameat2", "-e",
+                        f"inject=rename,renameat,renameat2:signal=SIGKILL:when={when}", HOSTSIM, *args],
+                       capture_output=True, timeout=120)
+        left = listing(out)
+        temporaries = [f for f in left if f.startswith(".")]
+        if [f for f in left if not f.startswith(".")] != renamed or sorted(t.split(".tmp.")[0][1:] for t in
+                                                                         temporaries) != sorted(
+                                                                             set(FILES) - set(renamed)):
+            sys.exit(f"SIGKILL at rename {when}: left {left}")
+        r = mc(*args)
+        if r.returncode != 2 or "a temporary file left by a writer that was killed" not in r.stderr or not any(
+                os.path.join(out, t) in r.stderr for t in temporaries) or f"remove {out} " not in r.stderr \
+                or listing(out) != left:
+            sys.exit(f"restart after SIGKILL at rename {when}: exit {r.returncode}, {r.stderr!r}, now {listing(out)}")
+        shutil.rmtree(out)
+        same(want, campaign(out, "--jobs", "1", m=m), f"restart after SIGKILL at rename {when}, leftovers removed")
+
+
+def check_out_refused():
+    m = mission()
+    a = campaign(fresh("refused"), m=m)
+    before = {f: read(a, f) for f in FILES}
+    # The same campaign again: rewritten, the same bytes.
+    campaign(a, "--jobs", "2", m=m)
+    if {f: read(a, f) for f in FILES} != before:
+        sys.exit("the same campaign rewritten into its directory changed it")
+    # Another campaign, another shard: refused, naming campaign.json and what differs; nothing changed.
+    for extra, differs in ((("--runs", str(RUNS + 1)), "runs"), (("--runs", str(RUNS), "--shard", "1/2"), "shard"),
+                           (("--runs", str(RUNS), "--method", "lqr"), "methods")):
+        r = mc("montecarlo", m, "--seed", str(SEED), "--out", a, *extra)
+        if r.returncode != 2 or os.path.join(a, "campaign.json") + ": holds another campaign (" + differs \
+                not in r.stderr or {f: read(a, f) for f in FILES} != before:
+            sys.exit(f"{extra} into a complete campaign: exit {r.returncode}, {r.stderr!r}")
+    # runs.csv without a campaign.json is not a complete campaign: refused.
+    partial = fresh("refused-partial")
+    os.makedirs(partial)
+    shutil.copy(os.path.join(a, "runs.csv"), partial)
+    r = mc("montecarlo", m, "--runs", str(RUNS), "--seed", str(SEED), "--out", partial)
+    if r.returncode != 2 or "runs.csv without a campaign.json" not in r.stderr:
+        sys.exit(f"runs.csv alone: exit {r.returncode}, {r.stderr!r}")
+    # hostsim merge follows the same rule.
+    other = campaign(fresh("refused-other"), runs=RUNS + 1, m=m)
+    r = mc("merge", other, "--out", a)
+    if r.returncode != 2 or "holds another campaign (runs" not in r.stderr or {f: read(a, f) for f in FILES} != before:
+        sys.exit(f"merge into another campaign: exit {r.returncode}, {r.stderr!r}")
+    r = mc("merge", a, "--out", a)
+    if r.returncode != 0 or {f: read(a, f) for f in FILES} != before:
+        sys.exit(f"merge of a campaign into its own directory: exit {r.returncode}, {r.stderr!r}")
+
+
 {"sharded": check_sharded, "jobs": check_jobs, "rerun": check_rerun, "parallel": check_parallel,
  "statistics": check_statistics, "failed-listed": check_failed_listed, "bad-input": check_bad_input,
- "hil": check_hil, "link-lost": check_link_lost}[CASE]()
+ "hil": check_hil, "link-lost": check_link_lost, "disk-full": check_disk_full, "interrupted": check_interrupted,
+ "killed": check_killed, "out-refused": check_out_refused}[CASE]()
 print(f"montecarlo_cli_test {CASE}: ok")

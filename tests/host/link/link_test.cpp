@@ -264,6 +264,52 @@ TEST_CASE("frame decoder ignores empty frames") {
   CHECK(d.counters().empty >= 3);
 }
 
+// docs/firmware.md, "The counters at the top of their range": each counter is a uint32 counted modulo 2^32, so
+// 4294967295 is followed by 0, and the events between two readings are their difference in uint32 arithmetic.
+TEST_CASE("every frame decoder counter wraps from 4294967295 to 0, the difference of two readings still exact") {
+  constexpr std::uint32_t top = 0xFFFFFFFFu;
+  ln::FrameDecoder d;
+  d.resume_counters({top, top, top, top, top});
+  const ln::FrameCounters before = d.counters();
+  Bytes good = frame_of(measurement_payload(1, 0));
+  good.erase(good.begin());  // the leading delimiter: the decoder sits after one already
+  Bytes corrupted = good;
+  corrupted[3] ^= 0x40;
+  const Bytes oversized = concat({Bytes(ln::kMaxEncoded + 1, 0x11), {0x00}});
+  const Bytes truncated = {0x05, 0x01, 0x00};  // the code announces 4 bytes, 1 follows
+  CHECK(feed(d, concat({{0x00}, good, corrupted, oversized, truncated})).size() == 1);
+  const ln::FrameCounters after = d.counters();
+  CHECK(after.frames == 0u);
+  CHECK(after.empty == 0u);
+  CHECK(after.crc_errors == 0u);
+  CHECK(after.oversized == 0u);
+  CHECK(after.truncated == 0u);
+  CHECK(static_cast<std::uint32_t>(after.errors() - before.errors()) == 3u);  // errors() is a uint32 sum too
+  feed(d, good);
+  CHECK(static_cast<std::uint32_t>(d.counters().frames - before.frames) == 2u);
+}
+
+TEST_CASE("the peer's counters at the top of their range and at 0 cross the wire exactly, in wire order") {
+  ln::PeerCounters c;
+  c.frame = {0xFFFFFFFFu, 0u, 0xFFFFFFFEu, 1u, 0x80000000u};
+  c.malformed = 0xFFFFFFFFu;
+  c.duplicates = 0u;
+  c.stale = 0x7FFFFFFFu;
+  c.gap_steps = 0xFFFFFFFFu;
+  c.unexpected = 0u;
+  ln::Command cmd;
+  cmd.nu = 1;
+  cmd.n = 1;
+  ln::pack_peer_counters(c, cmd.peer_counters);
+  Bytes p(ln::kMaxPayload);
+  p.resize(ln::encode_command(4294967295u, cmd, p.data(), p.size()));
+  ln::Command got;
+  REQUIRE(ln::decode_command(p.data(), p.size(), got));
+  const std::uint32_t want[ln::kPeerCounterCount] = {0xFFFFFFFFu, 0u,          0xFFFFFFFEu, 1u,          0x80000000u,
+                                                      0xFFFFFFFFu, 0u,          0x7FFFFFFFu, 0xFFFFFFFFu, 0u};
+  for (std::size_t i = 0; i < ln::kPeerCounterCount; ++i) CHECK(got.peer_counters[i] == want[i]);
+}
+
 TEST_CASE("messages have the byte layout of docs/protocol.md") {
   // MEASUREMENT seq 0x01020304, k 0x0A0B0C0D, valid, y = [1.5, -0.0].
   ln::Measurement m;

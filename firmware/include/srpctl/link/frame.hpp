@@ -103,6 +103,9 @@ class FrameDecoder {
   const std::uint8_t* payload() const { return decoded_; }
   std::size_t size() const { return size_; }
   const FrameCounters& counters() const { return counters_; }
+  /// Continues counting from `kept` (counters kept across a restart, as the firmware's resume_counters). Each
+  /// counter is a uint32 counted modulo 2^32 (docs/firmware.md, "The counters at the top of their range").
+  void resume_counters(const FrameCounters& kept) { counters_ = kept; }
 
  private:
   std::uint8_t encoded_[kMaxEncoded] = {};
