@@ -14,7 +14,9 @@
 //                      [--arith A] [--diverged-above M] --out DIR
 //   hostsim merge DIR1 DIR2 ... --out DIR
 // a dispersed campaign and the merge of its shards (docs/montecarlo.md); exit 2 for bad input (runs <= 0,
-// bad shard spec, shards of different campaigns), 3 infeasible design, 1 other; nothing written on failure.
+// bad shard spec, shards of different campaigns, --out holding another campaign or a killed writer's
+// temporaries), 3 infeasible design, 1 other (a full disk), 128+N stopped by signal N (SIGTERM, SIGINT);
+// nothing written on failure.
 //   hostsim lambert --mu MU --r1 X,Y[,Z] --r2 X,Y[,Z] --tof T [--revs M] [--retrograde]
 // prints {"solutions": [{"revs": N, "branch": "low"|"high"|null, "v1": [...], "v2": [...]}, ...]} for
 // every N = 0..M (N = 0 first, then the low and high branch of each N), in the units of MU (km^3/s^2
@@ -99,14 +101,15 @@ struct BadInput : std::runtime_error {
 // How the commands that fly many runs of a mission (montecarlo, ranges) report a failure: a bad option, no
 // reference arc, a mission hostsim cannot fly, and a design that gaingen refuses (exit 2) or cannot meet (3).
 std::vector<ms::ErrorKind> campaign_errors(const std::string& command, const std::string& mission_file) {
-  return {{ms::is_a<BadInput>, ExitStatus::bad_input, ms::error_prefix(command)},
-          {ms::is_a<srpctl::hostsim::OutputDirectoryRefused>, ExitStatus::bad_input, ms::error_prefix(command, "--out ")},
-          srpctl::hostsim::no_reference_arc_error(mission_file + ":0:0"),
-          srpctl::hostsim::unsupported_error(mission_file),
-          srpctl::hostsim::forces_error(mission_file),
-          srpctl::hostsim::reentry_error(mission_file),
-          srpctl::gaingen::design_bad_input(mission_file),
-          srpctl::gaingen::design_infeasible(mission_file)};
+  return {
+      {ms::is_a<BadInput>, ExitStatus::bad_input, ms::error_prefix(command)},
+      {ms::is_a<srpctl::hostsim::OutputDirectoryRefused>, ExitStatus::bad_input, ms::error_prefix(command, "--out ")},
+      srpctl::hostsim::no_reference_arc_error(mission_file + ":0:0"),
+      srpctl::hostsim::unsupported_error(mission_file),
+      srpctl::hostsim::forces_error(mission_file),
+      srpctl::hostsim::reentry_error(mission_file),
+      srpctl::gaingen::design_bad_input(mission_file),
+      srpctl::gaingen::design_infeasible(mission_file)};
 }
 
 Eigen::Vector3d position(const std::vector<double>& v, const char* name) {
@@ -548,8 +551,9 @@ int montecarlo(const MonteCarloOptions& o) {
     try {
       rows = hs::run_campaign(mission, co);
     } catch (const hs::CampaignInterrupted& e) {
-      std::cerr << "hostsim montecarlo: interrupted by " << (e.signal_number == SIGINT ? "SIGINT" : "SIGTERM") << " after " << e.runs_done
-                << " of " << e.runs_in_shard << " runs; nothing written to " << o.out_dir << "\n";
+      std::cerr << "hostsim montecarlo: interrupted by " << (e.signal_number == SIGINT ? "SIGINT" : "SIGTERM")
+                << " after " << e.runs_done << " of " << e.runs_in_shard << " runs; nothing written to " << o.out_dir
+                << "\n";
       return 128 + e.signal_number;
     }
     write_campaign(o.out_dir, hs::campaign_files(co.campaign, shard, rows));

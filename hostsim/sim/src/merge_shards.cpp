@@ -126,8 +126,7 @@ void check_output_directory(const std::filesystem::path& dir, const std::string&
   if (!std::filesystem::exists(cf)) {
     for (const char* file : kCampaignFileNames)
       if (std::filesystem::exists(dir / file))
-        throw OutputDirectoryRefused((dir / file).string() + " without a campaign.json: not a complete campaign" +
-                                     how);
+        throw OutputDirectoryRefused((dir / file).string() + " without a campaign.json: not a complete campaign" + how);
     return;
   }
   nlohmann::json found;
@@ -143,8 +142,8 @@ void check_output_directory(const std::filesystem::path& dir, const std::string&
     if (!found.is_object() || !found.contains(item.key()) || found[item.key()] != item.value())
       differs += (differs.empty() ? "" : ", ") + item.key();
   throw OutputDirectoryRefused(cf.string() + ": holds another campaign (" +
-                               (differs.empty() ? std::string("other fields") : differs) + " differ: " +
-                               found.dump() + " here, " + expected.dump() + " now)" + how);
+                               (differs.empty() ? std::string("other fields") : differs) + " differ: " + found.dump() +
+                               " here, " + expected.dump() + " now)" + how);
 }
 
 }  // namespace srpctl::hostsim

@@ -311,8 +311,8 @@ def check_disk_full():
         r = subprocess.run([HOSTSIM, "montecarlo", m, "--runs", str(RUNS), "--seed", str(SEED), "--out", out],
                            capture_output=True, text=True, timeout=120,
                            preexec_fn=lambda: resource.setrlimit(resource.RLIMIT_FSIZE, (limit, limit)))
-        if r.returncode != 1 or "File too large; nothing written to " + out not in r.stderr or listing(out) not in ([],
-                                                                                                             None):
+        if (r.returncode != 1 or "File too large; nothing written to " + out not in r.stderr
+                or listing(out) not in ([], None)):
             sys.exit(f"RLIMIT_FSIZE {limit}: exit {r.returncode}, {r.stderr!r}, left {listing(out)}")
     # hostsim merge likewise.
     out = fresh("full-merge")
@@ -336,8 +336,8 @@ def check_interrupted():
         _, err = p.communicate(timeout=60)
         took = time.monotonic() - sent
         name = signal.Signals(sig).name
-        if p.returncode != 128 + sig or f"interrupted by {name} after " not in err or "of 1000000 runs; nothing " \
-                "written to " + out not in err or listing(out) is not None or took > 10:
+        said = f"interrupted by {name} after " in err and "of 1000000 runs; nothing written to " + out in err
+        if p.returncode != 128 + sig or not said or listing(out) is not None or took > 10:
             sys.exit(f"{name}: exit {p.returncode} after {took:.1f} s, {err!r}, left {listing(out)}")
 
 
@@ -364,14 +364,13 @@ def check_killed():
                        capture_output=True, timeout=120)
         left = listing(out)
         temporaries = [f for f in left if f.startswith(".")]
-        if [f for f in left if not f.startswith(".")] != renamed or sorted(t.split(".tmp.")[0][1:] for t in
-                                                                         temporaries) != sorted(
-                                                                             set(FILES) - set(renamed)):
+        staged = sorted(t.split(".tmp.")[0][1:] for t in temporaries)  # ".runs.csv.tmp.0123..." -> "runs.csv"
+        if [f for f in left if not f.startswith(".")] != renamed or staged != sorted(set(FILES) - set(renamed)):
             sys.exit(f"SIGKILL at rename {when}: left {left}")
         r = mc(*args)
-        if r.returncode != 2 or "a temporary file left by a writer that was killed" not in r.stderr or not any(
-                os.path.join(out, t) in r.stderr for t in temporaries) or f"remove {out} " not in r.stderr \
-                or listing(out) != left:
+        named = any(os.path.join(out, t) in r.stderr for t in temporaries)
+        if (r.returncode != 2 or "a temporary file left by a writer that was killed" not in r.stderr or not named
+                or f"remove {out} " not in r.stderr or listing(out) != left):
             sys.exit(f"restart after SIGKILL at rename {when}: exit {r.returncode}, {r.stderr!r}, now {listing(out)}")
         shutil.rmtree(out)
         same(want, campaign(out, "--jobs", "1", m=m), f"restart after SIGKILL at rename {when}, leftovers removed")
@@ -389,8 +388,8 @@ def check_out_refused():
     for extra, differs in ((("--runs", str(RUNS + 1)), "runs"), (("--runs", str(RUNS), "--shard", "1/2"), "shard"),
                            (("--runs", str(RUNS), "--method", "lqr"), "methods")):
         r = mc("montecarlo", m, "--seed", str(SEED), "--out", a, *extra)
-        if r.returncode != 2 or os.path.join(a, "campaign.json") + ": holds another campaign (" + differs \
-                not in r.stderr or {f: read(a, f) for f in FILES} != before:
+        said = os.path.join(a, "campaign.json") + ": holds another campaign (" + differs in r.stderr
+        if r.returncode != 2 or not said or {f: read(a, f) for f in FILES} != before:
             sys.exit(f"{extra} into a complete campaign: exit {r.returncode}, {r.stderr!r}")
     # runs.csv without a campaign.json is not a complete campaign: refused.
     partial = fresh("refused-partial")

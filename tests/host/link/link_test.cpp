@@ -305,8 +305,8 @@ TEST_CASE("the peer's counters at the top of their range and at 0 cross the wire
   p.resize(ln::encode_command(4294967295u, cmd, p.data(), p.size()));
   ln::Command got;
   REQUIRE(ln::decode_command(p.data(), p.size(), got));
-  const std::uint32_t want[ln::kPeerCounterCount] = {0xFFFFFFFFu, 0u,          0xFFFFFFFEu, 1u,          0x80000000u,
-                                                      0xFFFFFFFFu, 0u,          0x7FFFFFFFu, 0xFFFFFFFFu, 0u};
+  const std::uint32_t want[ln::kPeerCounterCount] = {0xFFFFFFFFu, 0u, 0xFFFFFFFEu, 1u,          0x80000000u,
+                                                     0xFFFFFFFFu, 0u, 0x7FFFFFFFu, 0xFFFFFFFFu, 0u};
   for (std::size_t i = 0; i < ln::kPeerCounterCount; ++i) CHECK(got.peer_counters[i] == want[i]);
 }
 

@@ -54,5 +54,4 @@ std::string campaign_json(const Campaign& campaign, const Shard& shard);
 /// runs.csv, statistics.json, campaign.json. `rows` ordered by (run, method order).
 mission::OutputFiles campaign_files(const Campaign& campaign, const Shard& shard, const std::vector<RunRow>& rows);
 
-
 }  // namespace srpctl::hostsim
