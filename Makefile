@@ -77,6 +77,7 @@ demo-steps: setup
 	cat $(DEMO_OUT)/gaingen.txt
 	build/host/bin/hostsim run missions/paper.toml --out $(DEMO_OUT)/run --method all
 	build/host/bin/hostsim run missions/srp-drift-24h.toml --out $(DEMO_OUT)/srp-drift-24h --method open-loop
+	rm -rf $(DEMO_OUT)/montecarlo  # an --out holding another campaign is refused (docs/montecarlo.md)
 	build/host/bin/hostsim montecarlo missions/paper.toml --runs 200 --seed 2026 --out $(DEMO_OUT)/montecarlo
 	build/host/bin/hostsim report $(DEMO_OUT)/run --design $(DEMO_OUT)/gains/design.json --drift $(DEMO_OUT)/srp-drift-24h \
 	  --montecarlo $(DEMO_OUT)/montecarlo

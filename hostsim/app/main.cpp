@@ -417,20 +417,20 @@ struct MonteCarloOptions {
 std::atomic<int> g_stop_signal{0};
 static_assert(std::atomic<int>::is_always_lock_free);
 
-extern "C" void on_stop_signal(int signal_number) { g_stop_signal.store(signal_number); }
+// Stores the signal and restores the default action (signal(2) is async-signal-safe): a second one ends the process.
+extern "C" void on_stop_signal(int signal_number) {
+  g_stop_signal.store(signal_number);
+  ::signal(signal_number, SIG_DFL);
+}
 
 // How montecarlo and merge meet the limits of the machine (docs/montecarlo.md, "Killed, interrupted, out of
 // space"): SIGXFSZ ignored, so that a file over RLIMIT_FSIZE fails its write with EFBIG, reported as such and
 // leaving no temporary, instead of killing the process; with `stop`, SIGTERM and SIGINT store their number in
-// g_stop_signal, once (SA_RESETHAND: a second one ends the process as by default).
+// g_stop_signal, once (on_stop_signal).
 void prepare_for_limits(bool stop) {
   ::signal(SIGXFSZ, SIG_IGN);
   if (!stop) return;
-  struct sigaction action {};
-  action.sa_handler = on_stop_signal;
-  action.sa_flags = SA_RESETHAND;
-  sigemptyset(&action.sa_mask);
-  for (const int signal_number : {SIGTERM, SIGINT}) ::sigaction(signal_number, &action, nullptr);
+  for (const int signal_number : {SIGTERM, SIGINT}) ::signal(signal_number, on_stop_signal);
 }
 
 // Writes a campaign's files into dir (write_files_atomically); a failure (a full disk, RLIMIT_FSIZE, ...) says

@@ -9,9 +9,14 @@ if(SRPCTL_CLANGXX AND CMAKE_BUILD_TYPE STREQUAL "Release")
   add_test(NAME protocol.fuzz_frame_decoder_bounded
     COMMAND "${PROJECT_SOURCE_DIR}/tests/fuzz/run-fuzz.sh" 20 "${CMAKE_BINARY_DIR}/fuzz")
   set_tests_properties(protocol.fuzz_frame_decoder_bounded PROPERTIES TIMEOUT 300 ENVIRONMENT "CXX_FUZZ=${SRPCTL_CLANGXX}")
-  # The mission loader's, the replay trace reader's and the merge inputs' targets run in `make fuzz` only: the
-  # first build of the mission loader's compiles srpctl::mission and toml++ with clang (about 100 s of CPU), more
-  # than make test's time allows (docs/fuzzing.md).
+  # The replay program's trace reader (the paper mission's tables, generated in this build): its first build is
+  # about 8 s of CPU. The mission loader's and the merge inputs' targets run in `make fuzz` only: their first
+  # builds compile srpctl::mission and toml++, and the merge's sources with nlohmann's JSON, with clang (about
+  # 100 s and 70 s of CPU), more than make test's time allows (docs/fuzzing.md).
+  add_test(NAME protocol.fuzz_replay_trace_bounded
+    COMMAND "${PROJECT_SOURCE_DIR}/tests/fuzz/run-fuzz.sh" 10 "${CMAKE_BINARY_DIR}/fuzz" replay)
+  set_tests_properties(protocol.fuzz_replay_trace_bounded PROPERTIES TIMEOUT 300
+    ENVIRONMENT "CXX_FUZZ=${SRPCTL_CLANGXX};SRPCTL_FUZZ_BUILD=${CMAKE_BINARY_DIR}")
 elseif(NOT SRPCTL_CLANGXX)
   message(WARNING "clang++ not found: the bounded fuzz runs are not tests (toolchains/install-debian-packages.sh installs clang)")
 endif()
