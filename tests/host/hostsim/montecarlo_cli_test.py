@@ -339,6 +339,17 @@ def check_interrupted():
         said = f"interrupted by {name} after " in err and "of 1000000 runs; nothing written to " + out in err
         if p.returncode != 128 + sig or not said or listing(out) is not None or took > 10:
             sys.exit(f"{name}: exit {p.returncode} after {took:.1f} s, {err!r}, left {listing(out)}")
+    # A second SIGTERM while a long run (4*10^7 samples, seconds) is flown to its end ends the process at once.
+    out = fresh("interrupted-twice")
+    p = subprocess.Popen([HOSTSIM, "montecarlo", PAPER, "--runs", "4", "--seed", "1", "--jobs", "1", "--method", "lqr",
+                          "--set", "scenario.horizon=4000000.0", "--out", out], stderr=subprocess.DEVNULL)
+    time.sleep(1.0)
+    p.send_signal(signal.SIGTERM)
+    time.sleep(0.3)
+    p.send_signal(signal.SIGTERM)
+    p.wait(timeout=60)
+    if p.returncode != -signal.SIGTERM or listing(out) is not None:
+        sys.exit(f"two SIGTERMs: exit {p.returncode}, left {listing(out)}")
 
 
 def check_killed():
