@@ -594,8 +594,10 @@ int merge(const std::vector<std::string>& dirs, const std::string& out_dir) {
     hs::check_output_directory(out_dir, campaign->bytes);
   } catch (...) {
     // merge_shards says what is wrong with the shards as std::invalid_argument.
-    return ms::report_exception(command, std::cerr,
-                                {{ms::is_a<std::invalid_argument>, ExitStatus::bad_input, ms::error_prefix(command)}});
+    return ms::report_exception(
+        command, std::cerr,
+        {{ms::is_a<hs::OutputDirectoryRefused>, ExitStatus::bad_input, ms::error_prefix(command, "--out ")},
+         {ms::is_a<std::invalid_argument>, ExitStatus::bad_input, ms::error_prefix(command)}});
   }
   try {
     write_campaign(out_dir, files);

@@ -412,7 +412,8 @@ def check_out_refused():
     # hostsim merge follows the same rule.
     other = campaign(fresh("refused-other"), runs=RUNS + 1, m=m)
     r = mc("merge", other, "--out", a)
-    if r.returncode != 2 or "holds another campaign (runs" not in r.stderr or {f: read(a, f) for f in FILES} != before:
+    said = "hostsim merge: error: --out " + os.path.join(a, "campaign.json") + ": holds another campaign (runs"
+    if r.returncode != 2 or said not in r.stderr or {f: read(a, f) for f in FILES} != before:
         sys.exit(f"merge into another campaign: exit {r.returncode}, {r.stderr!r}")
     r = mc("merge", a, "--out", a)
     if r.returncode != 0 or {f: read(a, f) for f in FILES} != before:
