@@ -9,6 +9,7 @@ if(NOT CMAKE_CROSSCOMPILING)
   add_subdirectory(host)
   add_subdirectory(install)  # the installed package, built against natively and cross
   add_subdirectory(cluster)  # a one-node Slurm cluster runs a Monte Carlo job array
+  add_subdirectory(fuzz)     # the mission loader's and hostsim merge's inputs, fuzzed for a bounded time
 endif()
 add_subdirectory(target)
 add_subdirectory(link)

@@ -33,3 +33,8 @@ target_compile_definitions(srpctl_mission PRIVATE TOML_HEADER_ONLY=0)
 target_link_libraries(srpctl_mission PUBLIC Eigen3::Eigen PRIVATE srpctl::firmware srpctl::link srpctl::astro)
 set_source_files_properties(src/toml_implementation.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 srpctl_host_target(srpctl_mission)
+# make test's mission fuzzer links this library (tests/fuzz/CMakeLists.txt): in the sanitized clang build it carries
+# libFuzzer's coverage instrumentation (the callbacks are the sanitizer runtime's: other programs link it unchanged).
+if(SRPCTL_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang" AND NOT CMAKE_CROSSCOMPILING)
+  target_compile_options(srpctl_mission PRIVATE -fsanitize=fuzzer-no-link)
+endif()

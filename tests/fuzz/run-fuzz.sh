@@ -4,6 +4,7 @@
 # (docs/fuzzing.md). A crash, a sanitizer finding, an uncaught exception or a failed property fails the run;
 # the reproducer is left in WORKDIR/TARGET.
 #   tests/fuzz/run-fuzz.sh SECONDS [WORKDIR [TARGET]]     (WORKDIR default build/fuzz, TARGET default link)
+#   SRPCTL_FUZZ_BINARY=PATH tests/fuzz/run-fuzz.sh ...      runs PATH instead of building the target
 # TARGET: link (link_fuzz.cpp), mission (mission_fuzz.cpp), replay (replay_fuzz.cpp), merge (merge_fuzz.cpp).
 # The replay target is the replay program of the paper mission: it needs that mission's generated tables
 # from a host build, SRPCTL_FUZZ_BUILD (default build/host; srpctl-missions/paper and include/); the merge
@@ -31,10 +32,12 @@ case "$target" in
     options=(-max_len=1024)
     ;;
   mission)
-    sources=("$here/mission_fuzz.cpp" "${mission_src[@]}" "$root/gaingen/mission/src/toml_implementation.cpp")
-    deps=("$here/mission_fuzz.cpp" "$root/gaingen/mission" "$root/firmware/include")
+    # The loader checks epochs and takes the Sun's direction with srpctl::astro's time and ephemeris.
+    sources=("$here/mission_fuzz.cpp" "${mission_src[@]}" "$root/gaingen/mission/src/toml_implementation.cpp"
+             "$root"/hostsim/astro/src/{time,sun_moon}.cpp)
+    deps=("$here/mission_fuzz.cpp" "$root/gaingen/mission" "$root/firmware/include" "$root/hostsim/astro")
     includes=(-I "$root/gaingen/mission/include" -I "$root/gaingen/mission/src" -I "$root/firmware/include"
-              -isystem /usr/include/eigen3 -DTOML_HEADER_ONLY=0)
+              -I "$root/hostsim/astro/include" -isystem /usr/include/eigen3 -DTOML_HEADER_ONLY=0)
     options=(-max_len=8192)
     ;;
   replay)
@@ -62,9 +65,10 @@ case "$target" in
 esac
 
 dir="$work/$target"
-binary="$dir/${target}_fuzz"
+binary="${SRPCTL_FUZZ_BINARY:-$dir/${target}_fuzz}"
 mkdir -p "$dir/corpus" "$dir/obj"
-if [[ ! -x "$binary" || -n "$(find "${deps[@]}" -newer "$binary" -print -quit)" ]]; then
+# SRPCTL_FUZZ_BINARY: a target built elsewhere (make test's, tests/fuzz/CMakeLists.txt), run as it is.
+if [[ -z ${SRPCTL_FUZZ_BINARY:-} && ( ! -x "$binary" || -n "$(find "${deps[@]}" -newer "$binary" -print -quit)" ) ]]; then
   objects=()
   for source in "${sources[@]}"; do
     name=${source#"$root"/}
