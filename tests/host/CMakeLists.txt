@@ -110,8 +110,13 @@ get_property(srpctl_missions GLOBAL PROPERTY SRPCTL_MISSIONS)
 # exceeded (mission/ranges_hold_test.cmake).
 foreach(mission IN LISTS srpctl_missions)
   get_property(mission_file TARGET srpctl_${mission}_generate PROPERTY SRPCTL_MISSION_FILE)
+  file(STRINGS "${mission_file}" forces REGEX "^\\[forces\\]")  # a campaign of 50 runs then (ranges_hold_test.cmake)
+  set(runs 200)
+  if(forces)
+    set(runs 50)
+  endif()
   add_test(NAME mission.ranges_hold.${mission}
-    COMMAND "${CMAKE_COMMAND}" "-DHOSTSIM=$<TARGET_FILE:hostsim>" "-DGAINGEN=$<TARGET_FILE:gaingen>"
+    COMMAND "${CMAKE_COMMAND}" "-DHOSTSIM=$<TARGET_FILE:hostsim>" "-DGAINGEN=$<TARGET_FILE:gaingen>" "-DRUNS=${runs}"
             "-DMISSION=${mission_file}" "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/ranges_hold/${mission}"
             -P "${CMAKE_CURRENT_SOURCE_DIR}/mission/ranges_hold_test.cmake")
 endforeach()

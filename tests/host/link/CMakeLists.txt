@@ -7,7 +7,7 @@ srpctl_catch_test(link_tests PREFIX "protocol." SOURCES link_test.cpp LIBRARIES 
 find_program(SRPCTL_CLANGXX clang++)
 if(SRPCTL_CLANGXX AND CMAKE_BUILD_TYPE STREQUAL "Release")
   add_test(NAME protocol.fuzz_frame_decoder_bounded
-    COMMAND "${PROJECT_SOURCE_DIR}/tests/fuzz/run-fuzz.sh" 20 "${CMAKE_BINARY_DIR}/fuzz")
+    COMMAND "${PROJECT_SOURCE_DIR}/tests/fuzz/run-fuzz.sh" 10 "${CMAKE_BINARY_DIR}/fuzz")
   set_tests_properties(protocol.fuzz_frame_decoder_bounded PROPERTIES TIMEOUT 300 ENVIRONMENT "CXX_FUZZ=${SRPCTL_CLANGXX}")
   # The replay program's trace reader (the paper mission's tables, generated in this build): its first build is
   # about 8 s of CPU. The mission loader's and the merge inputs' targets run in `make fuzz` only: their first

@@ -9,11 +9,16 @@
 #                                      signal beyond its declared range and `... the firmware reported
 #                                      range_exceeded ...` for the firmware's own report (a mission without q31
 #                                      tables skips it), and
-#   `hostsim montecarlo MISSION --arith q31 --runs 200 --seed 1`  the same per run of a campaign of the mission's
+#   `hostsim montecarlo MISSION --arith q31 --runs RUNS --seed 1`  the same per run of a campaign of the mission's
 #                                      [montecarlo] dispersions, which warns `hostsim montecarlo: warning: N rows
 #                                      whose q31 signals left a declared [firmware] range`,
 # must exit 0 without such a warning. Registered per declared mission (SRPCTL_MISSIONS) in tests/host/CMakeLists.txt.
-#   cmake -DHOSTSIM=... -DGAINGEN=... -DMISSION=file.toml -DWORK=dir -P ranges_hold_test.cmake
+# RUNS is 200, or 50 for a mission whose truth has [forces] (tests/host/CMakeLists.txt: under the sanitizers a run
+# of leo-orbit-raise's 20x20 field, drag and third bodies costs 30 times a two-body run; 200 took 82 s of make test).
+#   cmake -DHOSTSIM=... -DGAINGEN=... -DMISSION=file.toml -DWORK=dir [-DRUNS=n] -P ranges_hold_test.cmake
+if(NOT DEFINED RUNS)
+  set(RUNS 200)
+endif()
 foreach(tool hostsim gaingen q31 montecarlo)
   if(tool STREQUAL "hostsim")
     set(command "${HOSTSIM}" ranges "${MISSION}" --runs 0 --jobs 1)
@@ -24,7 +29,7 @@ foreach(tool hostsim gaingen q31 montecarlo)
     set(command "${HOSTSIM}" run "${MISSION}" --arith q31 --method own --out "${WORK}")
   else()
     file(REMOVE_RECURSE "${WORK}")
-    set(command "${HOSTSIM}" montecarlo "${MISSION}" --arith q31 --method own --runs 200 --seed 1 --jobs 2
+    set(command "${HOSTSIM}" montecarlo "${MISSION}" --arith q31 --method own --runs ${RUNS} --seed 1 --jobs 2
                 --out "${WORK}")
   endif()
   execute_process(COMMAND ${command} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
