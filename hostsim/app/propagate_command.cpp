@@ -142,7 +142,7 @@ int propagate_command(const PropagateCliOptions& o) {
       }
     }();
     try {
-      model.acceleration_N(0.0, x0);  // the initial state itself: bad input if below the surface or the floor
+      (void)model.check_reentry(0.0, x0.r_N);  // the initial state itself: bad input if below the surface or the floor
     } catch (const astro::ReentryError& e) {
       throw CliBadInput("--r \"" + o.r + "\": the initial position is below " +
                         (e.height_m() < 0.0 ? std::string("the Earth's surface") : "the atmosphere's floor") +
