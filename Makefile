@@ -155,8 +155,14 @@ bench: setup
 	echo "=== firmware step on Cortex-M4F (exact QEMU count) and the host (callgrind): paper mission, 4 + 2 states, 2 inputs, 2 outputs"
 	$(CAPTURE) stdout $(BENCH_CAPTURED)/firmware_count_instructions.txt \
 	  bench/firmware/count-instructions.sh build/cortex-m4f mps2-an386 build/host
+	echo "=== the reference arc onboard: instructions per sample on Cortex-M4F (software double) and Cortex-M7"
+	$(CAPTURE) stdout $(BENCH_CAPTURED)/arc_count_instructions_m4f.txt \
+	  bench/firmware/count-arc-instructions.sh build/cortex-m4f mps2-an386
 	echo "=== HIL link: round trips per target (bench/hil)"
 	for preset in cortex-m7 aarch64-linux riscv64-linux; do cmake --preset $$preset && cmake --build --preset $$preset --target hil_paper; done
+	cmake --build --preset cortex-m7 --target arc_cost_double_0 arc_cost_double_100 arc_cost_float_0 arc_cost_float_100
+	$(CAPTURE) stdout $(BENCH_CAPTURED)/arc_count_instructions_m7.txt \
+	  bench/firmware/count-arc-instructions.sh build/cortex-m7 mps2-an500
 	$(CAPTURE) json $(BENCH_CAPTURED)/hil_link_bench.json /usr/bin/python3 bench/hil/link_bench.py --steps 2000
 	/usr/bin/python3 bench/results/write_results.py $(BENCH_CAPTURED) docs/results.md README.md
 	echo "bench: captures in $(BENCH_CAPTURED)/, docs/results.md regenerated from them"

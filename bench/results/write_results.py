@@ -756,6 +756,47 @@ def section_soak(c):
     return out
 
 
+ARC_COUNTS = (("Cortex-M4F (software double)", "arc_count_instructions_m4f.txt", "build/cortex-m4f mps2-an386"),
+              ("Cortex-M7 (hardware double)", "arc_count_instructions_m7.txt", "build/cortex-m7 mps2-an500"))
+
+
+def arc_instructions(c):
+    """{core: {scalar: instructions per sample}} from count-arc-instructions.sh's captures, and the missing ones."""
+    counts, absent = {}, []
+    for core, file, _ in ARC_COUNTS:
+        text = c.text(file)
+        if text is None:
+            absent.append(missing(c, file))
+            continue
+        rows = [line.split() for line in text.splitlines()[1:] if line.strip()]
+        counts[core] = {scalar: int(n) for scalar, n in rows}
+    return counts, absent
+
+
+def section_reference_arc(c):
+    out = ["## The reference arc onboard: instructions per sample", ""]
+    counts, absent = arc_instructions(c)
+    for core, file, args in ARC_COUNTS:
+        if core in counts:
+            out += [provenance(c, "bench/firmware/count-arc-instructions.sh " + args, file), ""]
+    out += ["One sample of `srpctl/firmware/reference_arc.hpp` (bench/firmware/arc_cost.cpp, exact QEMU counts, every "
+            "instruction with the library's): double, `arc_state` on leo-cubesat's Lambert arc 900 s after MECO (3 "
+            "Newton iterations); float, `arc_deviation` 10 s after an epoch of that arc (docs/firmware.md).", ""]
+    out += absent
+    if counts:
+        out.append(table(["core", "double", "float"],
+                         [(core, counts[core].get("double", "—"), counts[core].get("float", "—")) for core in counts]))
+    return out
+
+
+def readme_reference_arc(c):
+    counts, absent = arc_instructions(c)
+    if absent:
+        return absent
+    return [table(["reference arc, instructions per sample", "double", "float (from an epoch)"],
+                  [(core, counts[core]["double"], counts[core]["float"]) for core in counts])]
+
+
 MAKE_COMMANDS = ("test", "demo", "gains")
 
 
@@ -892,7 +933,7 @@ def section_make_test(c):
 SECTIONS = [section_design, section_run, section_montecarlo, section_forces, section_riccati, section_lambert,
             section_lambert_scipy, section_integrator_tolerance, section_dopri5, section_force_model,
             section_hostsim_run_bench, section_montecarlo_bench, section_module_bench, section_gaingen_octave,
-            section_firmware, section_hil, section_soak, section_fixed_point,
+            section_firmware, section_reference_arc, section_hil, section_soak, section_fixed_point,
             section_make_times,
             section_make_test]
 
@@ -941,7 +982,7 @@ def readme_soak(c):
                                       mib(m["hostsim_trace_kib"])))])]
 
 
-README_BLOCKS = {"forces": readme_forces, "soak": readme_soak}
+README_BLOCKS = {"forces": readme_forces, "soak": readme_soak, "reference-arc": readme_reference_arc}
 
 
 def render_readme(directory, text):

@@ -28,10 +28,10 @@
 // Worst-case time: at most max_iterations evaluations of F (each one stumpff, below: at most
 // kStumpffMaxHalvings quarterings, kStumpffTerms<T> series terms and as many doublings, plus 20
 // multiplications, additions and one division), then the f and g functions. kArcMaxIterations (40) is
-// what the tests and the digest use (below, the iterations the tests needed). Measured
-// (bench/firmware/count-arc-instructions.sh, exact QEMU count, every instruction of the call): a double
-// arc_state at 900 s of leo-cubesat's arc (3 iterations) executes 33607 instructions on Cortex-M4F (double
-// in software) and 891 on Cortex-M7; a float arc_deviation 10 s after an epoch, 533 and 521.
+// what the tests and the digest use (below, the iterations the tests needed). The instructions of one sample
+// on Cortex-M4F (double in software) and Cortex-M7, a double arc_state at 900 s of leo-cubesat's arc (3
+// iterations) and a float arc_deviation 10 s after an epoch, are counted exactly by make bench
+// (bench/firmware/count-arc-instructions.sh) into docs/results.md and the README.
 //
 // Preconditions are checked, never assumed; a sample that cannot be given is a status with zero outputs
 // (never a NaN): kInvalidArc for μ ≤ 0 or not finite, a state not finite, r0 = 0 (the centre), a
