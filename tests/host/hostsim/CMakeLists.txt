@@ -67,7 +67,7 @@ foreach(case kepler j2 bad-input reentry)
 endforeach()
 
 # hostsim run under [forces]: the full-force mission by every method, and its bad input (forces_cli_test.py).
-foreach(case every-method bad-input campaign-reentry)
+foreach(case every-method bad-input campaign-reentry user-mission)
   add_test(NAME hostsim.forces_cli.${case}
     COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/forces_cli_test.py" "$<TARGET_FILE:hostsim>"
             "$<TARGET_FILE:gaingen>" "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/forces-${case}" ${case})

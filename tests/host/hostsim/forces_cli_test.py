@@ -9,6 +9,8 @@
   bad-input      a truncated gravity file exits 2 with `FILE: error: forces: ...`, a MECO below the atmosphere's
                  floor exits 1 with `FILE: error: truth: re-entry: ...`, and neither writes anything
   campaign-reentry  a Monte Carlo run whose dispersed orbit re-enters fails with the re-entry as its reason
+  user-mission   a mission srpctl does not ship (gaingen init's GEO template with [forces]) on the corrected and the
+                 Kepler reference
 
    forces_cli_test.py HOSTSIM GAINGEN SOURCE_DIR WORK CASE"""
 import json
@@ -100,6 +102,40 @@ elif case == "campaign-reentry":
         stats = json.load(f)["methods"]["lqr"]
     assert stats["status"]["failed"] == len(failed), stats["status"]
     assert all(f["reason"].startswith("re-entry: ") for f in stats["failed"]), stats["failed"]
+elif case == "user-mission":
+    # A mission srpctl does not ship: `gaingen init --template geo` given an epoch and [forces] (an 8 x 8 field, the
+    # Sun and the Moon, SRP with the conical shadow of the Earth and the Moon). On the corrected reference its own
+    # design lands within 10 m; on the Lambert arc, which misses by kilometres under these forces, it lands worse.
+    mission = os.path.join(work, "my-geo.toml")
+    os.makedirs(work, exist_ok=True)
+    if os.path.exists(mission):
+        os.remove(mission)
+    expect(subprocess.run([gaingen, "init", mission, "--template", "geo"], capture_output=True, text=True), 0)
+    with open(mission) as f:
+        text = f.read()
+    lines = [line for line in text.splitlines(True) if not line.startswith("sun_direction = ")]
+    text = "".join(lines)
+    for old, new in (('name = "my-geo"', 'name = "my-geo"\nepoch = "2027-03-01T00:00:00Z"'),
+                     ('shadow = "cylindrical"', 'shadow = "conical"'),
+                     ("time_of_flight = 21600.0", 'time_of_flight = 21600.0\nreference = "corrected"')):
+        assert old in text, old
+        text = text.replace(old, new, 1)
+    text += '\n[forces]\nmodels = ["field", "sun", "moon", "srp"]\ndegree = 8\nmoon_shadow = true\n'
+    with open(mission, "w") as f:
+        f.write(text)
+    misses = {}
+    for reference in ("corrected", "kepler"):
+        out = fresh(work, "run-" + reference)
+        expect(run(mission, out, "--method", "own", "--set", 'guidance.reference="%s"' % reference), 0)
+        with open(os.path.join(out, "metrics.json")) as f:
+            metrics = json.load(f)
+        g = metrics["truth"]["guidance"]
+        assert g["lambert_open_loop_miss_m"] > 1e3, g
+        (method,) = [k for k in metrics if k not in ("unavailable", "truth")]
+        misses[reference] = metrics[method]["landing_miss_m"]
+        if reference == "corrected":
+            assert g["reference_miss_m"] < 1e-6 and g["iterations"] >= 1, g
+    assert misses["corrected"] < 10.0 and misses["kepler"] > 2.0 * misses["corrected"], misses
 else:
     sys.exit("unknown case " + case)
 print("ok", case)
