@@ -13,9 +13,7 @@ srpctl::mission::Mission parse_mission_with_shipped_data(const std::string& byte
                                                          const std::vector<std::string>& overrides) {
   namespace ms = srpctl::mission;
   ms::Mission m = ms::parse_mission(bytes, file, overrides);
-  if (m.forces && m.forces->gravity_file.empty() &&
-      (m.forces->uses(ms::ForceName::j2) || m.forces->uses(ms::ForceName::zonal) ||
-       m.forces->uses(ms::ForceName::field)))
+  if (m.forces && m.forces->gravity_file.empty() && m.forces->uses_gravity_file())
     m.forces->gravity_file = shipped_gravity_file();
   return m;
 }

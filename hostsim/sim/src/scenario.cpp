@@ -92,9 +92,7 @@ std::shared_ptr<const astro::ForceModel> force_model(const mission::Mission& m) 
     c.solar_flux_W_m2 = m.srp->solar_flux_W_m2;
     c.moon_shadow = f.moon_shadow;
   }
-  const bool gravity =
-      f.uses(mission::ForceName::j2) || f.uses(mission::ForceName::zonal) || f.uses(mission::ForceName::field);
-  if (gravity && f.gravity_file.empty())
+  if (f.uses_gravity_file() && f.gravity_file.empty())
     throw ForcesError("gravity_file: none given (hostsim uses its shipped GGM03S when the key is absent)");
   try {
     return std::make_shared<const astro::ForceModel>(astro::Epoch::parse(*m.mission.epoch_utc), c);

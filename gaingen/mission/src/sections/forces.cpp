@@ -18,6 +18,8 @@ bool is_gravity(ForceName f) { return f == ForceName::j2 || f == ForceName::zona
 
 bool ForcesSection::uses(ForceName name) const { return std::find(models.begin(), models.end(), name) != models.end(); }
 
+bool ForcesSection::uses_gravity_file() const { return std::any_of(models.begin(), models.end(), is_gravity); }
+
 std::optional<ForcesSection> read_forces_section(const TomlDocument& toml, const MissionSection& mission,
                                                  const PlantSection& plant, const std::optional<SrpSection>& srp) {
   const Section s(toml, "forces",
@@ -68,7 +70,7 @@ std::optional<ForcesSection> read_forces_section(const TomlDocument& toml, const
     }
   }
 
-  const bool gravity = gravity_count == 1;
+  const bool gravity = f.uses_gravity_file();
   const bool field = f.uses(ForceName::field);
   const bool drag = f.uses(ForceName::drag);
   s.reject_unless(gravity, "gravity_file", "is not used without \"j2\", \"zonal\" or \"field\" in models");

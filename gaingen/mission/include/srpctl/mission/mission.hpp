@@ -115,6 +115,7 @@ struct ForcesSection {
   double mass_kg = 0.0;      // drag: m, [srp] mass when the SRP model has one (one spacecraft, one mass)
   bool moon_shadow = false;  // srp: the Moon occults the Sun too
   bool uses(ForceName name) const;
+  bool uses_gravity_file() const;  // j2, zonal or field
 };
 
 struct GuidanceSection {
