@@ -20,8 +20,9 @@ set(tools gaingen)
 if(SRPCTL_BUILD_HOSTSIM)
   list(APPEND tools hostsim)
   install(FILES "${PROJECT_SOURCE_DIR}/hostsim/report/make_report.py" DESTINATION "${SRPCTL_INSTALL_DATADIR}/report")
-  install(FILES "${PROJECT_SOURCE_DIR}/data/gravity/GGM03S-degree20.txt" DESTINATION "${SRPCTL_INSTALL_DATADIR}/gravity")
 endif()
+# gaingen's corrected guidance arcs and hostsim's truth read it (docs/gravity.md).
+install(FILES "${PROJECT_SOURCE_DIR}/data/gravity/GGM03S-degree20.txt" DESTINATION "${SRPCTL_INSTALL_DATADIR}/gravity")
 install(TARGETS ${tools} EXPORT srpctl-targets RUNTIME DESTINATION "${SRPCTL_INSTALL_BINDIR}")
 install(EXPORT srpctl-targets NAMESPACE srpctl:: DESTINATION "${SRPCTL_INSTALL_CMAKEDIR}" FILE srpctl-targets.cmake)
 

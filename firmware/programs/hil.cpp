@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <utility>
 
+#include "mission_step.hpp"
 #include "srpctl/firmware/controller.hpp"
 #include "srpctl/firmware/lanes.hpp"
 #include "srpctl/link/messages.hpp"
@@ -31,6 +32,7 @@ namespace gains = srpctl::mission;
 namespace link = srpctl::link;
 namespace platform = srpctl::platform;
 using srpctl::fw::Vec;
+using srpctl::mission_step::step_measured;
 
 constexpr std::size_t NX = gains::kPlantStates;
 constexpr std::size_t ND = gains::kDisturbanceStates;
@@ -55,9 +57,10 @@ constexpr Sha256 kSha{gains::kTablesSha256};
 
 // One step of a lane's controller, its command, estimate (stored units) and counters into `out`.
 template <typename Controller>
-std::uint32_t step_lane(Controller& controller, const Vec<double, NY>& y, bool valid, link::Command& out) {
+std::uint32_t step_lane(Controller& controller, std::uint32_t k, const Vec<double, NY>& y, bool valid,
+                        link::Command& out) {
   Vec<double, NU> u{};
-  const srpctl::fw::StepStatus status = controller.step_si(y, valid, u);
+  const srpctl::fw::StepStatus status = step_measured(controller, k, y, valid, u);
   for (std::size_t j = 0; j < NU; ++j) out.u[j] = u[j];
   const auto& z = controller.estimate();
   for (std::size_t i = 0; i < NX + ND; ++i) out.z[i] = srpctl::fw::to_double(z[i]);  // stored units
@@ -194,12 +197,12 @@ class Peer {
     link::Command c;
     Vec<double, NY> y{};
     while (expected_k_ < m.k) {  // the measurements that never arrived: propagate without correction
-      step(y, false, c);
+      step(expected_k_, y, false, c);
       ++counters_.gap_steps;
       ++expected_k_;
     }
     for (std::size_t i = 0; i < NY; ++i) y[i] = m.y[i];
-    c.status = step(y, m.valid, c);
+    c.status = step(m.k, y, m.valid, c);
     c.k = m.k;
     c.nu = static_cast<std::uint8_t>(NU);
     c.n = static_cast<std::uint8_t>(NX + ND);
@@ -229,10 +232,10 @@ class Peer {
   }
 
   // The session's arithmetic is one the peer serves (hello() refuses the others).
-  std::uint32_t step(const Vec<double, NY>& y, bool valid, link::Command& c) {
+  std::uint32_t step(std::uint32_t k, const Vec<double, NY>& y, bool valid, link::Command& c) {
     std::uint32_t status = 0;
     (void)Lanes::with(arithmetic(arith_), controllers_,
-                      [&](auto& controller) { status = step_lane(controller, y, valid, c); });
+                      [&](auto& controller) { status = step_lane(controller, k, y, valid, c); });
     return status;
   }
 

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <utility>
 
+#include "mission_step.hpp"
 #include "srpctl/firmware/controller.hpp"
 #include "srpctl/firmware/digest.hpp"
 #include "srpctl/firmware/lanes.hpp"
@@ -22,6 +23,7 @@ namespace gains = srpctl::mission;
 using Lanes = gains::Lanes;
 using srpctl::fw::Arithmetic;
 using srpctl::fw::Vec;
+using srpctl::mission_step::step_measured;
 namespace platform = srpctl::platform;
 
 constexpr std::size_t NU = gains::kInputs;
@@ -103,7 +105,7 @@ template <typename Controller>
 void step_lane(Arithmetic a, Controller& controller, std::uint32_t k, const Vec<double, NY>& y, bool valid,
                srpctl::fw::Digest& digest) {
   Vec<double, NU> u{};
-  const srpctl::fw::StepStatus status = controller.step_si(y, valid, u);
+  const srpctl::fw::StepStatus status = step_measured(controller, k, y, valid, u);
   platform::console_print("u ");
   platform::console_print_u64(k);
   platform::console_print(" ");

@@ -39,6 +39,7 @@
 #include "srpctl/mission/atomic_file.hpp"
 #include "srpctl/mission/exit_status.hpp"
 #include "srpctl/mission/mission.hpp"
+#include "srpctl/mission/shipped_data.hpp"
 #include "srpctl/version.hpp"
 
 namespace {
@@ -62,7 +63,7 @@ class LocatedInfeasible : public std::runtime_error {
 
 Result run_design(const std::string& file, const std::vector<std::string>& overrides) {
   const std::string bytes = ms::read_mission_file(file);
-  Result r{ms::parse_mission(bytes, file, overrides), {}, std::nullopt, gg::sha256_hex(bytes)};
+  Result r{ms::parse_mission_with_shipped_data(bytes, file, overrides), {}, std::nullopt, gg::sha256_hex(bytes)};
   try {
     r.design = gg::design(r.mission);
     for (const ms::Arithmetic a : r.mission.firmware.arithmetics) {

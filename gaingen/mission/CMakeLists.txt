@@ -17,6 +17,8 @@ add_library(srpctl_mission
   src/sections/devices.cpp
   src/sections/firmware.cpp
   src/sections/montecarlo.cpp
+  src/guidance_arc.cpp
+  src/shipped_data.cpp
   src/load_mission.cpp
   src/plant.cpp
   src/orbital_elements.cpp
@@ -30,7 +32,22 @@ target_include_directories(srpctl_mission PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/in
 target_include_directories(srpctl_mission SYSTEM PRIVATE
                            $<TARGET_PROPERTY:tomlplusplus::tomlplusplus,INTERFACE_INCLUDE_DIRECTORIES>)
 target_compile_definitions(srpctl_mission PRIVATE TOML_HEADER_ONLY=0)
-target_link_libraries(srpctl_mission PUBLIC Eigen3::Eigen PRIVATE srpctl::firmware srpctl::link srpctl::astro)
+target_link_libraries(srpctl_mission PUBLIC Eigen3::Eigen srpctl::astro PRIVATE srpctl::firmware srpctl::link)
+# The tools find their data relative to their executable (shipped_data.hpp): <bin>/../share/srpctl, installed and in
+# the build tree alike, so neither tree's path is compiled in.
+file(RELATIVE_PATH data_from_bin "/${SRPCTL_INSTALL_BINDIR}" "/${SRPCTL_INSTALL_DATADIR}")
+target_compile_definitions(srpctl_mission PRIVATE "SRPCTL_DATA_DIR_FROM_BIN=\"${data_from_bin}\"")
+# The gravity field (docs/gravity.md: gaingen's corrected guidance arcs, hostsim's truth and propagate), staged where
+# the install rules put it.
+set(gravity_file "${PROJECT_SOURCE_DIR}/data/gravity/GGM03S-degree20.txt")
+set(staged_gravity_file "${CMAKE_BINARY_DIR}/${SRPCTL_INSTALL_DATADIR}/gravity/GGM03S-degree20.txt")
+add_custom_command(OUTPUT "${staged_gravity_file}"
+  COMMAND "${CMAKE_COMMAND}" -E copy "${gravity_file}" "${staged_gravity_file}"
+  DEPENDS "${gravity_file}"
+  COMMENT "staging ${SRPCTL_INSTALL_DATADIR}/gravity/GGM03S-degree20.txt"
+  VERBATIM)
+add_custom_target(srpctl_gravity_data DEPENDS "${staged_gravity_file}")
+add_dependencies(srpctl_mission srpctl_gravity_data)
 set_source_files_properties(src/toml_implementation.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 srpctl_host_target(srpctl_mission)
 # make test's mission fuzzer links this library (tests/fuzz/CMakeLists.txt): in the sanitized clang build it carries

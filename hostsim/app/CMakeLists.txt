@@ -2,17 +2,13 @@
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(hostsim main.cpp hil_command.cpp ephemeris_command.cpp atmosphere_command.cpp shadow_command.cpp
-               propagate_command.cpp cli_input.cpp runtime_paths.cpp)
+               propagate_command.cpp cli_input.cpp)
 target_link_libraries(hostsim PRIVATE srpctl::astro srpctl::hostsim_sim srpctl::firmware CLI11::CLI11
                       nlohmann_json::nlohmann_json)
 srpctl_host_target(hostsim)
 # `hostsim report` runs the matplotlib report script with Debian's Python (numpy, matplotlib).
 set(SRPCTL_PYTHON "/usr/bin/python3" CACHE FILEPATH "Python with matplotlib, for hostsim report")
-# hostsim finds its data relative to its executable (runtime_paths.hpp): <bin>/../share/srpctl, installed
-# and in the build tree alike, so neither tree's path is compiled in.
-file(RELATIVE_PATH data_from_bin "/${SRPCTL_INSTALL_BINDIR}" "/${SRPCTL_INSTALL_DATADIR}")
-target_compile_definitions(hostsim PRIVATE "SRPCTL_PYTHON=\"${SRPCTL_PYTHON}\""
-                           "SRPCTL_DATA_DIR_FROM_BIN=\"${data_from_bin}\"")
+target_compile_definitions(hostsim PRIVATE "SRPCTL_PYTHON=\"${SRPCTL_PYTHON}\"")
 
 # The build tree's share/srpctl, staged at build time (edits to the script are copied on the next build).
 set(report_script "${PROJECT_SOURCE_DIR}/hostsim/report/make_report.py")
@@ -22,13 +18,5 @@ add_custom_command(OUTPUT "${staged_report_script}"
   DEPENDS "${report_script}"
   COMMENT "staging ${SRPCTL_INSTALL_DATADIR}/report/make_report.py"
   VERBATIM)
-# The gravity field of hostsim propagate (docs/force-models.md), staged where the install rules put it.
-set(gravity_file "${PROJECT_SOURCE_DIR}/data/gravity/GGM03S-degree20.txt")
-set(staged_gravity_file "${CMAKE_BINARY_DIR}/${SRPCTL_INSTALL_DATADIR}/gravity/GGM03S-degree20.txt")
-add_custom_command(OUTPUT "${staged_gravity_file}"
-  COMMAND "${CMAKE_COMMAND}" -E copy "${gravity_file}" "${staged_gravity_file}"
-  DEPENDS "${gravity_file}"
-  COMMENT "staging ${SRPCTL_INSTALL_DATADIR}/gravity/GGM03S-degree20.txt"
-  VERBATIM)
-add_custom_target(hostsim_data DEPENDS "${staged_report_script}" "${staged_gravity_file}")
+add_custom_target(hostsim_data DEPENDS "${staged_report_script}")
 add_dependencies(hostsim hostsim_data)

@@ -102,7 +102,8 @@ hs::HilOptions hil_options(const HilLinkCli& link, const std::string& target_opt
     for (char& c : stem)
       if (c == '-') c = '_';
     // The preset build directories are siblings of the one this hostsim was built in (build/<preset>).
-    image = (executable_dir().parent_path().parent_path() / target->preset / "bin" / ("hil_" + stem + target->suffix))
+    image = (srpctl::mission::executable_dir().parent_path().parent_path() / target->preset / "bin" /
+             ("hil_" + stem + target->suffix))
                 .string();
   }
   if (!std::filesystem::exists(image))

@@ -39,6 +39,11 @@ def main():
     text = open(header).read()
     start = text.index("\n", text.index("inline constexpr char kTablesSha256[]")) + 1
     sha = hashlib.sha256(text[start:text.index("\n// The emitted arithmetics", start)].encode()).hexdigest()
+    # The peer subtracts its guidance arc from the raw position (srpctl/firmware/guidance.hpp): at k = 0 the arc is
+    # its first epoch's position (the MECO point), read from the header's kGuidance; 100 m and -50 m off it.
+    epoch = text[text.index("{{{", text.index("/*epochs", text.index("kGuidance{"))) + 3:]
+    r0 = [float.fromhex(v.strip()) for v in epoch[:epoch.index("}")].split(",")]
+    at_k0 = [r0[0] + 100.0, r0[1] - 50.0]
     p = Peer([peer_path])
     failures = []
 
@@ -62,11 +67,11 @@ def main():
     p.send(3, 3, measurement(0, True, [1.0, 2.0, 3.0]))
     r = p.receive()
     check(r is not None and r[1] == 7 and r[6] == 4, "MEASUREMENT with NY = 3: ERROR 4 (dimensions)")
-    p.send(3, 4, measurement(0, True, [100.0, -50.0]))
+    p.send(3, 4, measurement(0, True, at_k0))
     first = p.receive()
     k, status, fw, link = command(first)
     check(k == 0 and fw[0] == 1 and (status >> 17) & 1 == 1, "MEASUREMENT k = 0: COMMAND k = 0, one step, measurement used")
-    p.send(3, 4, measurement(0, True, [100.0, -50.0]))
+    p.send(3, 4, measurement(0, True, at_k0))
     again = p.receive()
     check(again == first and p.raw[-1] == p.raw[-2], "repeated sequence number: the same COMMAND bytes again")
     p.send(3, 5, measurement(1, True, [99.0, -49.0]))
@@ -81,7 +86,7 @@ def main():
     p.send(5, 7)
     r = p.receive()
     check(r is not None and r[1] == 6 and struct.unpack("<I", r[2:6])[0] == 7, "RESET: RESET_ACK")
-    p.send(3, 8, measurement(0, True, [100.0, -50.0]))
+    p.send(3, 8, measurement(0, True, at_k0))
     k, status, fw, link = command(p.receive())
     check(k == 0 and fw[10] == 1 and (status >> 17) & 1 == 1, "after RESET: k = 0 again, resets counted, re-initialised")
     p.send(1, 2, bytes([0]))
@@ -91,7 +96,7 @@ def main():
     check(r[1] == 2 and k == 1 and fw[0] == 7, "the session's HELLO repeated: HELLO_ACK again, no new session (steps go on)")
     p.send(1, 10, bytes([2]))
     p.receive()
-    p.send(3, 11, measurement(0, True, [100.0, -50.0]))
+    p.send(3, 11, measurement(0, True, at_k0))
     k, status, fw, link = command(p.receive())
     check(k == 0 and fw[0] == 1, "a new HELLO (q31): a fresh controller, k = 0")
     p.p.stdin.close()

@@ -5,6 +5,8 @@
 //   int      P_create(P*)                   construct (0 ready, 1 tables refused)
 //   uint32_t P_step(P*, y[NY], valid, u[NU])        stored units: double, float, or raw int32 (q31)
 //   uint32_t P_step_si(P*, y[NY], valid, u[NU])     the mission's units [m, m/s^2] as double
+//   uint32_t P_step_guided(P*, k, r[NY], valid, u[NU])  the raw measurement at sample k [m (, m/s)], the guidance
+//                                                    arc subtracted onboard (fw::guided_step); no arc: no reference
 //   void     P_reset(P*)                    forget the estimate (counters kept; resets counted)
 //   void     P_counters(const P*, srpctl_step_counters*)
 //   void     P_estimate(const P*, z[N])     stored units; P_estimate_si: the mission's units
@@ -117,6 +119,8 @@ std::string emit_c_header(const EmitInput& in, const std::string& tables_sha) {
       << "], int valid, " << l.raw << " u[" << k.nu << "]);\n"
       << "SRPCTL_API uint32_t " << p << "_step_si(" << p << "* controller, const double y_m[" << k.ny
       << "], int valid, double u_m_s2[" << k.nu << "]);\n"
+      << "SRPCTL_API uint32_t " << p << "_step_guided(" << p << "* controller, uint32_t k, const double measured["
+      << k.ny << "], int valid, double u_m_s2[" << k.nu << "]);\n"
       << "SRPCTL_API void " << p << "_reset(" << p << "* controller);\n"
       << "SRPCTL_API void " << p << "_counters(const " << p << "* controller, srpctl_step_counters* counters);\n"
       << "SRPCTL_API void " << p << "_estimate(const " << p << "* controller, " << l.raw << " z[" << nz << "]);\n"
@@ -155,6 +159,11 @@ std::string emit_c_source(const EmitInput& in, const std::string& tables_sha) {
       << "* u) {\n  return entry::step<" << c << ">(controller->storage.bytes, y, valid, u);\n}\n"
       << "uint32_t " << p << "_step_si(" << p << "* controller, const double* y_m, int valid, double* u_m_s2) {\n"
       << "  return entry::step_si<" << c << ">(controller->storage.bytes, y_m, valid, u_m_s2);\n}\n"
+      << "uint32_t " << p << "_step_guided(" << p
+      << "* controller, uint32_t k, const double* measured, int valid, double* u_m_s2) {\n"
+      << "  return entry::step_guided<" << c
+      << ", gains::kGuidance>(controller->storage.bytes, k, measured, valid, "
+         "u_m_s2);\n}\n"
       << "void " << p << "_reset(" << p << "* controller) { entry::reset<" << c << ">(controller->storage.bytes); }\n"
       << "void " << p << "_counters(const " << p << "* controller, srpctl_step_counters* counters) {\n"
       << "  entry::counters<" << c << ">(controller->storage.bytes, counters);\n}\n"

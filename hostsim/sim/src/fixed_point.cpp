@@ -72,7 +72,7 @@ void FixedPointWatch::operator()(const StepSignals& s) {
             break;
           case FirmwareSignal::measurement:
             if (!s.valid) continue;
-            v = s.y[static_cast<Eigen::Index>(b.source.index)];
+            v = s.deviation[static_cast<Eigen::Index>(b.source.index)];
             break;
           case FirmwareSignal::command:
             v = s.command[static_cast<Eigen::Index>(b.source.index)];

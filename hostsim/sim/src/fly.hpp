@@ -43,14 +43,23 @@ inline double norm_of(const Eigen::Vector3d& v, Eigen::Index n) {
   return std::sqrt(s2);
 }
 
-/// Scenario::sensor_faults at step k, applied to the measurement delivered to the firmware.
+/// Scenario::sensor_faults at step k, applied to the measured deviation (physical plants: from the guidance arc)
+/// before the firmware is given it.
 void apply_sensor_faults(const Scenario& s, long k, MeasurementVector& y, bool& valid);
+
+/// The raw measurement a physical plant's sensor gives for the deviation measurement y (ny entries, the model
+/// frame: δr, and δv for a full-state measurement), at sample k: the guidance arc's absolute position (and velocity) in
+/// frame N plus y, y rotated out of the Hill frame first (`frame`, clohessy-wiltshire; inertial_deviation).
+MeasurementVector raw_measurement(const Scenario& s, long k, const HillFrame& frame, const MeasurementVector& y,
+                                  bool full_state);
 
 /// Scenario::record_firmware_io: the exact measurement, flag, command, status word and counters of a step.
 void record_firmware_io(Trace& tr, const MeasurementVector& y, bool valid, const StepOutput& so);
 
-/// The loop. `step(y, valid) -> StepOutput`, y a MeasurementVector; `full_state`: y = x exactly (method lqr),
-/// else the sensor. Sets out.trace (when s.record_trace), out.metrics and the counters.
+/// The loop. `step(y, deviation, valid) -> StepOutput`: y the MeasurementVector given to the firmware (raw_measurement
+/// for a physical plant), `deviation` the same measurement as the deviation from the guidance arc in the model frame;
+/// `full_state`: y = x exactly (method lqr), else the sensor. Sets out.trace (when s.record_trace), out.metrics and the
+/// counters.
 template <typename StepFn>
 void fly(const Scenario& s, bool full_state, Eigen::Index nz, Eigen::Index nd, StepFn&& step, MethodResult& out,
          const Progress& progress) {
@@ -113,8 +122,10 @@ void fly(const Scenario& s, bool full_state, Eigen::Index nz, Eigen::Index nd, S
       valid = !dropped;
     }
     if (!s.sensor_faults.empty()) apply_sensor_faults(s, k, y, valid);
-    const StepOutput so = step(y, valid);
-    if (s.record_firmware_io) record_firmware_io(tr, y, valid, so);
+    // Physical plants: the firmware is given the raw measurement and subtracts its own reference (guidance.hpp).
+    const MeasurementVector delivered = s.physical ? raw_measurement(s, k, frame, y, full_state) : y;
+    const StepOutput so = step(delivered, y, valid);
+    if (s.record_firmware_io) record_firmware_io(tr, delivered, valid, so);
     // Thrusters: delay, then per-axis and norm saturation, then the thrust map.
     Eigen::Vector3d u = Eigen::Vector3d::Zero();
     u.head(s.nu) = so.command;

@@ -185,6 +185,25 @@ void apply_sensor_faults(const Scenario& s, long k, MeasurementVector& y, bool& 
   }
 }
 
+MeasurementVector raw_measurement(const Scenario& s, long k, const HillFrame& frame, const MeasurementVector& y,
+                                  bool full_state) {
+  const astro::CartesianState rho = guidance_at(s, k);
+  const Eigen::Index d = s.dimension;
+  Eigen::Vector3d dr = Eigen::Vector3d::Zero();
+  Eigen::Vector3d dv = Eigen::Vector3d::Zero();
+  dr.head(d) = y.head(d);
+  if (full_state) dv.head(d) = y.segment(d, d);
+  if (s.hill) {
+    const Vector6d inertial = inertial_deviation(frame, dr, dv);
+    dr = inertial.head<3>();
+    dv = inertial.tail<3>();
+  }
+  MeasurementVector out(y.size());
+  out.head(d) = rho.r_N.head(d) + dr.head(d);
+  if (full_state) out.segment(d, d) = rho.v_N.head(d) + dv.head(d);
+  return out;
+}
+
 void record_firmware_io(Trace& tr, const MeasurementVector& y, bool valid, const StepOutput& so) {
   Trace::FirmwareIo& io = tr.io;
   io.y.insert(io.y.end(), y.data(), y.data() + y.size());

@@ -243,7 +243,8 @@ HilRun fly_hil(const Scenario& s, const mission::Mission& m, Method method, miss
   last.estimate = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(nz));
   long k = 0;
   long lost_in_row = 0;
-  const auto step = [&](const detail::MeasurementVector& y, bool valid) -> detail::StepOutput {
+  const auto step = [&](const detail::MeasurementVector& y, const detail::MeasurementVector&,
+                        bool valid) -> detail::StepOutput {
     ln::Measurement meas;
     meas.k = static_cast<std::uint32_t>(k);
     meas.valid = valid;

@@ -22,7 +22,13 @@ class ModuleStep {
   ModuleStep(const ModuleStep&) = delete;
   ModuleStep& operator=(const ModuleStep&) = delete;
 
+  /// The step of the next sample (k = 0, 1, ... in call order): y the raw measurement for a physical plant (fly.hpp,
+  /// raw_measurement), the deviation for an explicit one.
   StepOutput operator()(const MeasurementVector& y, bool valid);
+  /// fly.hpp's StepFn: the deviation is the firmware's own to form.
+  StepOutput operator()(const MeasurementVector& y, const MeasurementVector& /*deviation*/, bool valid) {
+    return (*this)(y, valid);
+  }
   /// The controller's counters now.
   fw::StepCounters counters() const;
 
@@ -32,6 +38,10 @@ class ModuleStep {
   std::vector<double> storage_;  // the controller (double-aligned)
   Eigen::Index nu_, nz_;
   bool estimate_, counters_;
+  // Physical plants: the measurement is the raw one and the firmware subtracts its guidance arc (step_guided) at
+  // sample k_, the calls' count (one per sample, in order).
+  bool guided_ = false;
+  std::uint32_t k_ = 0;
 };
 
 }  // namespace srpctl::hostsim::detail

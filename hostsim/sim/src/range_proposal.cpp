@@ -64,7 +64,7 @@ void MaximaWatch::operator()(const StepSignals& s) {
     update(m, s.estimate[i], t);
   }
   if (s.valid)
-    for (Eigen::Index i = 0; i < s.ny; ++i) update(maxima_.measurement[static_cast<std::size_t>(i)], s.y[i], t);
+    for (Eigen::Index i = 0; i < s.ny; ++i) update(maxima_.measurement[static_cast<std::size_t>(i)], s.deviation[i], t);
   for (Eigen::Index j = 0; j < s.nu; ++j) update(maxima_.command[static_cast<std::size_t>(j)], s.command[j], t);
 }
 

@@ -6,7 +6,6 @@
 #include <string>
 #include <utility>
 
-#include "srpctl/astro/differential_correction.hpp"
 #include "srpctl/astro/encke.hpp"
 #include "srpctl/astro/kepler.hpp"
 #include "srpctl/astro/lambert.hpp"
@@ -51,92 +50,6 @@ astro::SrpModel srp_model(const mission::Mission& m) {
   return out;
 }
 
-astro::LambertSolution pick(const std::vector<astro::LambertSolution>& all, const mission::GuidanceSection& g) {
-  for (const auto& s : all) {
-    if (s.revs != g.revolutions) continue;
-    if (g.revolutions == 0) return s;
-    const auto want = g.branch == mission::LambertBranch::low ? astro::LambertBranch::low : astro::LambertBranch::high;
-    if (s.branch == want) return s;
-  }
-  throw astro::LambertError("no Lambert solution with " + std::to_string(g.revolutions) + " revolutions");
-}
-
-astro::ShadowModel shadow_model(mission::ShadowModel m) {
-  switch (m) {
-    case mission::ShadowModel::none:
-      return astro::ShadowModel::none;
-    case mission::ShadowModel::cylindrical:
-      return astro::ShadowModel::cylindrical;
-    case mission::ShadowModel::conical:
-      return astro::ShadowModel::conical;
-  }
-  return astro::ShadowModel::none;
-}
-
-// The truth's [forces] as an astro::ForceModel (names converted by astro_force, checked by the tests).
-std::shared_ptr<const astro::ForceModel> force_model(const mission::Mission& m) {
-  const mission::ForcesSection& f = *m.forces;
-  astro::ForceModelConfig c;
-  for (const mission::ForceName name : f.models) c.forces.push_back(astro_force(name));
-  c.gm_m3_s2 = m.mission.mu_m3_s2;
-  c.gravity_file = f.gravity_file.string();
-  c.degree = f.degree;
-  c.order = f.order;
-  c.drag = {f.drag_coefficient, f.drag_area_m2, f.mass_kg};
-  c.atmosphere = f.atmosphere == mission::AtmosphereName::exponential ? astro::AtmosphereModel::exponential
-                                                                      : astro::AtmosphereModel::harris_priester;
-  c.harris_priester_exponent = f.harris_priester_exponent;
-  if (m.srp) {
-    c.srp = {m.srp->cr, m.srp->area_m2, m.srp->mass_kg};
-    c.shadow = shadow_model(m.srp->shadow);
-    c.solar_flux_W_m2 = m.srp->solar_flux_W_m2;
-    c.moon_shadow = f.moon_shadow;
-  }
-  if (f.uses_gravity_file() && f.gravity_file.empty())
-    throw ForcesError("gravity_file: none given (hostsim uses its shipped GGM03S when the key is absent)");
-  try {
-    return std::make_shared<const astro::ForceModel>(astro::Epoch::parse(*m.mission.epoch_utc), c);
-  } catch (const astro::AstroError& e) {
-    throw ForcesError(e.what());
-  }
-}
-
-// [forces]: the Lambert arc's own miss under the forces, and for guidance.reference = "corrected" the corrected
-// arc as the reference (scenario.hpp). Errors of the correction are the forces' (ForcesError, exit status 2), a
-// re-entry stays a ReentryError.
-void guide_under_forces(Scenario& s, const mission::Mission& m, const Eigen::Vector3d& r2) {
-  const mission::GuidanceSection& g = *m.guidance;
-  const Eigen::Vector3d lambert_v1 = s.reference_t0.v_N;
-  astro::DifferentialCorrectionOptions options;
-  s.guidance.checked = true;
-  if (g.reference == mission::GuidanceReference::kepler) {
-    const astro::CartesianState end =
-        astro::propagate_force_model(*s.forces, s.reference_t0, 0.0, g.time_of_flight_s, options.propagation);
-    s.guidance.open_loop_miss_m = s.guidance.reference_miss_m = (end.r_N - r2).norm();
-    return;
-  }
-  astro::DifferentialCorrectionResult c;
-  try {
-    c = astro::correct_transfer_velocity(*s.forces, s.reference_t0.r_N, lambert_v1, r2, 0.0, g.time_of_flight_s,
-                                         options);
-  } catch (const astro::DifferentialCorrectionError& e) {
-    throw ForcesError(std::string("guidance.reference = \"corrected\": ") + e.what());
-  }
-  s.guidance.open_loop_miss_m = c.open_loop_miss_m;
-  s.guidance.reference_miss_m = c.miss_m;
-  s.guidance.correction_m_s = (c.v1_N - lambert_v1).norm();
-  s.guidance.iterations = c.iterations;
-  s.reference_t0.v_N = c.v1_N;
-  const std::vector<astro::CartesianState> arc = astro::sample_reference_arc(
-      *s.forces, s.reference_t0, 0.0, s.sample_time_s, static_cast<int>(s.samples), options.propagation);
-  auto offset = std::make_shared<std::vector<Vector6d>>(arc.size());
-  for (std::size_t k = 0; k < arc.size(); ++k) {
-    const astro::CartesianState kepler = reference_at(s, static_cast<double>(k) * s.sample_time_s);
-    (*offset)[k] << arc[k].r_N - kepler.r_N, arc[k].v_N - kepler.v_N;
-  }
-  s.guidance_offset = std::move(offset);
-}
-
 // The linear truth's SRP depends on the position (integrated, not the exact step).
 bool srp_varies(const Scenario& s) {
   return s.physical && s.srp.kind != astro::SrpKind::none && (s.srp.kind != astro::SrpKind::constant || s.srp.shadow);
@@ -151,26 +64,6 @@ Eigen::Vector3d constant_disturbance(const Scenario& s) {
 }
 
 }  // namespace
-
-astro::ForceKind astro_force(mission::ForceName name) {
-  switch (name) {
-    case mission::ForceName::j2:
-      return astro::ForceKind::j2;
-    case mission::ForceName::zonal:
-      return astro::ForceKind::zonal;
-    case mission::ForceName::field:
-      return astro::ForceKind::field;
-    case mission::ForceName::drag:
-      return astro::ForceKind::drag;
-    case mission::ForceName::sun:
-      return astro::ForceKind::sun;
-    case mission::ForceName::moon:
-      return astro::ForceKind::moon;
-    case mission::ForceName::srp:
-      break;
-  }
-  return astro::ForceKind::srp;
-}
 
 void limit_samples(Scenario& s, long n) {
   if (n == kWholeHorizon) return;
@@ -214,7 +107,7 @@ Scenario build_scenario(const mission::Mission& m, const Scenario* guidance) {
   s.dimension = s.physical ? m.plant.dimension : 0;
   s.mu = m.mission.mu_m3_s2;
   s.sample_time_s = m.controller.sample_time_s;
-  s.samples = std::lround(m.scenario.horizon_s / s.sample_time_s);
+  s.samples = mission::horizon_samples(m);
   s.integrator.rtol = m.scenario.relative_tolerance;
   s.integrator.atol = Vector6d::Constant(m.scenario.absolute_tolerance);
   s.initial.setZero();
@@ -225,12 +118,9 @@ Scenario build_scenario(const mission::Mission& m, const Scenario* guidance) {
   s.B6.topLeftCorner(s.n, s.nu) = s.plant.B;
   s.G6.topLeftCorner(s.n, s.nq) = s.plant.G;
   if (s.physical) {
-    const mission::GuidanceSection& g = *m.guidance;
-    const Eigen::Vector3d r1 = to3(m.scenario.meco_position_m);
-    const Eigen::Vector3d r2 = to3(g.target_position_m);
     s.srp = srp_model(m);
     if (m.forces) {
-      s.forces = force_model(m);
+      s.forces = mission::force_model(m);
       s.central_gm_difference_m3_s2 = s.forces->central_gm_m3_s2() - s.mu;
     }
     if (guidance != nullptr) {  // the nominal mission's guidance (scenario.hpp)
@@ -238,10 +128,10 @@ Scenario build_scenario(const mission::Mission& m, const Scenario* guidance) {
       s.guidance_offset = guidance->guidance_offset;
       s.guidance = guidance->guidance;
     } else {
-      const auto solutions = astro::solve_lambert(s.mu, r1, r2, g.time_of_flight_s, g.revolutions, g.retrograde);
-      s.reference_t0.r_N = r1;
-      s.reference_t0.v_N = pick(solutions, g).v1;
-      if (m.forces) guide_under_forces(s, m, r2);
+      const mission::GuidanceArc arc = mission::guidance_arc(m, s.forces.get(), s.samples);
+      s.reference_t0 = arc.x0_N;
+      s.guidance_offset = arc.offset;
+      s.guidance = arc.check;
     }
     const Eigen::Vector3d meco_dv = m.scenario.meco_velocity_m_s
                                         ? Eigen::Vector3d(to3(*m.scenario.meco_velocity_m_s) - s.reference_t0.v_N)
@@ -285,13 +175,8 @@ astro::CartesianState reference_at(const Scenario& s, double t) {
 }
 
 astro::CartesianState guidance_at(const Scenario& s, long k) {
-  astro::CartesianState x = reference_at(s, static_cast<double>(k) * s.sample_time_s);
-  if (s.guidance_offset) {
-    const Vector6d& d = (*s.guidance_offset)[static_cast<std::size_t>(k)];
-    x.r_N += d.head<3>();
-    x.v_N += d.tail<3>();
-  }
-  return x;
+  return mission::guidance_state(mission::GuidanceArc{s.reference_t0, s.guidance_offset, s.guidance}, s.mu,
+                                 s.sample_time_s, k);
 }
 
 HillFrame hill_frame(const astro::CartesianState& reference) {

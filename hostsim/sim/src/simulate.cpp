@@ -179,6 +179,7 @@ ModuleStep::ModuleStep(const PreparedMethod& prepared, mission::Arithmetic a, bo
   nz_ = md.design.observer.A.rows();
   estimate_ = estimate;
   counters_ = counters;
+  guided_ = md.mission.plant.model != mission::PlantModel::explicit_matrices;
   (void)lane_->create(storage_.data());  // refused tables report tables_rejected on every step
 }
 
@@ -192,7 +193,9 @@ StepOutput ModuleStep::operator()(const MeasurementVector& y, bool valid) {
   // The vectors' own contiguous storage goes to the entry points: no copies on the way.
   StepOutput o;
   o.command.resize(nu_);
-  const std::uint32_t word = lane_->step_si(storage_.data(), y.data(), valid ? 1 : 0, o.command.data());
+  const std::uint32_t word = guided_
+                                 ? lane_->step_guided(storage_.data(), k_++, y.data(), valid ? 1 : 0, o.command.data())
+                                 : lane_->step_si(storage_.data(), y.data(), valid ? 1 : 0, o.command.data());
   if (estimate_) {
     o.estimate.resize(nz_);
     lane_->estimate_si(storage_.data(), o.estimate.data());
@@ -215,7 +218,7 @@ MethodResult fly_method(const Scenario& s, const PreparedMethod& prepared, missi
   out.method = prepared.method;
   out.arithmetic = a;
   if (prepared.method == Method::open_loop) {
-    const auto none = [&s](const detail::MeasurementVector&, bool) {
+    const auto none = [&s](const detail::MeasurementVector&, const detail::MeasurementVector&, bool) {
       detail::StepOutput o;
       o.command = detail::CommandVector::Zero(s.nu);
       return o;
@@ -230,10 +233,11 @@ MethodResult fly_method(const Scenario& s, const PreparedMethod& prepared, missi
   detail::ModuleStep step(prepared, a, s.record_trace || observer, s.record_firmware_io);
   if (observer) {
     long k = 0;
-    const auto watched = [&](const detail::MeasurementVector& y, bool valid) {
+    const auto watched = [&](const detail::MeasurementVector& y, const detail::MeasurementVector& deviation,
+                             bool valid) {
       detail::StepOutput o = step(y, valid);
-      observer(StepSignals{k++, y.data(), y.size(), valid, o.command.data(), o.command.size(), o.estimate.data(),
-                           o.estimate.size(), o.status_word});
+      observer(StepSignals{k++, y.data(), deviation.data(), y.size(), valid, o.command.data(), o.command.size(),
+                           o.estimate.data(), o.estimate.size(), o.status_word});
       return o;
     };
     detail::fly(s, md.full_state, nz, nz - nx, watched, out, progress);

@@ -22,7 +22,7 @@ endforeach()
 
 srpctl_catch_test(hostsim_tests PREFIX "hostsim."
   SOURCES random_test.cpp sample_span_test.cpp simulate_test.cpp montecarlo_test.cpp clohessy_wiltshire_test.cpp
-  range_proposal_test.cpp forces_truth_test.cpp LIBRARIES srpctl::hostsim_sim)
+  range_proposal_test.cpp forces_truth_test.cpp onboard_guidance_test.cpp LIBRARIES srpctl::hostsim_sim)
 target_include_directories(hostsim_tests PRIVATE "${PROJECT_SOURCE_DIR}/tests/reference/hostsim")
 target_compile_definitions(hostsim_tests PRIVATE "SRPCTL_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 

@@ -453,19 +453,27 @@ elif CASE == "golden":
     assert m[10][2] == "7ff8000000000000" and m[10][3] == m0[10][3]
     assert [row[1] for row in m[19:24]] == ["1", "0", "0", "0", "1"]
     assert all(not math.isnan(value(h)) for row in m[20:23] for h in row[2:]), "a dropped sample keeps the sensor's value"
-    assert value(m[30][3]) == 1e12 and m[35][2:] == ["7ff0000000000000"] * 2 and m[36][3] == "fff0000000000000"
-    assert m[45][2] == "8000000000000000"
-    for k, row in enumerate(m):  # the CSV's meas columns: the delivered value, nan when flagged invalid
+    # A physical plant's firmware is given the raw position (the guidance arc's plus the measured deviation, to which
+    # the faults apply: docs/hostsim.md) and subtracts its own reference: the CSV's ref columns are that arc.
+    ref = lambda k, axis: float(csv[k]["ref_%s_m" % axis])
+    assert abs(value(m[30][3]) - ref(30, "y") - 1e12) <= 1e-3 and m[35][2:] == ["7ff0000000000000"] * 2
+    assert m[36][3] == "fff0000000000000" and value(m[45][2]) == ref(45, "x")
+    for k, row in enumerate(m):  # the CSV's meas columns: the measured deviation, nan when flagged invalid
         for i, axis in enumerate("xy"):
             v = value(row[2 + i])
             c = csv[k]["meas_%s_m" % axis]
-            assert (c == "nan") if (row[1] == "0" or math.isnan(v)) else float(c) == v, (k, axis, c, v)
+            if row[1] == "0" or math.isnan(v):
+                assert c == "nan", (k, axis, c, v)
+            elif math.isinf(v):
+                assert float(c) == v, (k, axis, c, v)
+            else:  # v = ref + deviation, rounded once to double (ulp 2e-9 m at 1e7 m)
+                assert abs(v - ref(k, axis) - float(c)) <= 1e-8 * max(1.0, abs(float(c))) + 4e-9, (k, axis, c, v)
     # The offset against a clean run is exact only while the two runs agree: check it in a run with that fault alone.
     only = fresh("golden-offset")
     expect(run(path, "--out", only, "--method", "observer-lqr-dob", "--arith", "float", "--steps", "60",
                "--sensor-faults", "40:offset=5", "--golden"), 0)
     mo = [line.split() for line in load(only)[0] if line.startswith("m ")]
-    assert mo[:40] == m0[:40] and all(value(mo[40][2 + i]) == value(m0[40][2 + i]) + 5.0 for i in range(2))
+    assert mo[:40] == m0[:40] and all(abs(value(mo[40][2 + i]) - value(m0[40][2 + i]) - 5.0) <= 4e-9 for i in range(2))
     status = [int(row[3], 16) for row in u]
     expected_rejection = {10: 2, 20: 1, 21: 1, 22: 1, 30: 3, 35: 2, 36: 2}
     for k, row in enumerate(u):

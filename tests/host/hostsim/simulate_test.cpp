@@ -117,12 +117,14 @@ TEST_CASE("paper model, constant SRP: observer-lqr-dob removes the bias (steady-
   const hs::MethodResult r = fly(m, hs::Method::observer_lqr_dob);
   CHECK(r.metrics.steady_state_error_m < 1e-2);
   // Stronger: the bias is removed to rounding (the 9.6 km/s injection transient is 4.6 km) and the
-  // disturbance estimate equals the SRP acceleration of the mission (paper Section V).
-  CHECK(r.metrics.steady_state_error_m < 1e-9);
+  // disturbance estimate equals the SRP acceleration of the mission (paper Section V). The rounding is that of
+  // the raw position the firmware is given (guidance.hpp: it subtracts its own reference), an ulp of 1.9e-9 m at
+  // the arc's 1e7 m: the bias within a few of them [1.4e-9 m], the estimate within 2e-9 m/s^2 [1.5e-9].
+  CHECK(r.metrics.steady_state_error_m < 1e-8);
   const Eigen::VectorXd& w = m.srp->constant_acceleration_m_s2;
   const double* z = r.trace.z.data() + (r.trace.rows - 1) * r.trace.nz;
-  CHECK(std::abs(z[4] - w(0)) <= 1e-12);
-  CHECK(std::abs(z[5] - w(1)) <= 1e-12);
+  CHECK(std::abs(z[4] - w(0)) <= 2e-9);
+  CHECK(std::abs(z[5] - w(1)) <= 2e-9);
   REQUIRE(r.metrics.settling_time_s.has_value());
   CHECK(*r.metrics.settling_time_s < 20.0);
 }
@@ -134,7 +136,7 @@ TEST_CASE("paper model, constant SRP: lqr and observer-lqr keep the analytic ste
   // Neither has an integrator, so both keep a bias of order |w| / |s_c|^2; by the separation principle
   // C's loop has A's eigenvalues plus the observer's, but its bias adds the observer's steady estimation
   // error e = x - z (a constant disturbance is not in the observer's model): C's bias = A's + the
-  // response of the regulator to K e. Measured in the 200 s paper run, to 1e-9 relative.
+  // response of the regulator to K e. Measured in the 200 s paper run, to 1e-8 m.
   const ms::Mission m = paper_200s();
   const hs::MethodResult ra = fly(m, hs::Method::lqr);
   const hs::MethodResult rc = fly(m, hs::Method::observer_lqr);
@@ -154,11 +156,12 @@ TEST_CASE("paper model, constant SRP: lqr and observer-lqr keep the analytic ste
   rhs.head(4) = d.Gd * w;
   const Eigen::VectorXd xc = M.partialPivLu().solve(rhs).head(4);
   const Eigen::VectorXd sim_a = last_state(ra.trace), sim_c = last_state(rc.trace);
-  CHECK((sim_a - xa).norm() <= 1e-9 * xa.norm());
-  CHECK((sim_c - xc).norm() <= 1e-9 * xc.norm());
+  // To the rounding of the raw position the firmware is given (an ulp of 1.9e-9 m at 1e7 m; the test above).
+  CHECK((sim_a - xa).norm() <= 1e-9 * xa.norm() + 1e-8);
+  CHECK((sim_c - xc).norm() <= 1e-9 * xc.norm() + 1e-8);
   // Steady-state error (max |r| over the last 10 %) is the analytic bias, for both.
-  CHECK(ra.metrics.steady_state_error_m == Approx(xa.head(2).norm()).epsilon(1e-9));
-  CHECK(rc.metrics.steady_state_error_m == Approx(xc.head(2).norm()).epsilon(1e-9));
+  CHECK(std::abs(ra.metrics.steady_state_error_m - xa.head(2).norm()) <= 1e-8);
+  CHECK(std::abs(rc.metrics.steady_state_error_m - xc.head(2).norm()) <= 1e-8);
   // Both are of the same order (w / |s|^2 with |s| ~ 1/s): within a factor 4 of each other, and far
   // from the disturbance observer's zero.
   const double ratio = rc.metrics.steady_state_error_m / ra.metrics.steady_state_error_m;

@@ -2,7 +2,8 @@
  * mission: the step counters and the status word's encoding. C99 and C++; no other dependency.
  *
  * Status word (returned by every *_step and *_step_si; docs/firmware.md):
- *   bits 0-7   rejection: 0 none, 1 flagged invalid, 2 not finite, 3 out of range, 4 innovation gate
+ *   bits 0-7   rejection: 0 none, 1 flagged invalid, 2 not finite, 3 out of range, 4 innovation gate,
+ *              5 no reference (the onboard reference arc gave no sample)
  *   bits 8-15  saturation mask: bit 8 + j set when command axis j was limited this step
  *   bit 16     degraded (Gains::degraded_after or more consecutive rejections)
  *   bit 17     the measurement was used (initialised or corrected the estimate)
@@ -39,6 +40,7 @@
 #define SRPCTL_REJECTION_NOT_FINITE 2u
 #define SRPCTL_REJECTION_OUT_OF_RANGE 3u
 #define SRPCTL_REJECTION_INNOVATION_GATE 4u
+#define SRPCTL_REJECTION_NO_REFERENCE 5u
 
 /* Counts since create (reset keeps them and counts itself): fw::StepCounters, field for field. */
 typedef struct srpctl_step_counters {
@@ -57,6 +59,7 @@ typedef struct srpctl_step_counters {
   uint32_t estimate_range_steps;   /* the estimate (prediction, correction, initialisation) */
   uint32_t innovation_range_steps; /* the innovation y - C zbar */
   uint32_t command_range_steps;    /* the command -K z before the per-axis limits */
+  uint32_t no_reference;           /* measurements not used: the onboard reference gave no sample */
 } srpctl_step_counters;
 
 /* What a mission's firmware carries, for tools that load it (hostsim) and for telemetry. */

@@ -5,7 +5,8 @@
 //
 // Units: `step` takes and returns the stored units of the arithmetic (double, float, or the raw int32 of
 // the Q formats of the generated header); `step_si` the mission's units [m, m/s^2] (the boundary
-// conversion of ObserverController::step_si); `estimate` the stored estimate, `estimate_si` it times the
+// conversion of ObserverController::step_si); `step_guided` the raw measurement with the guidance arc subtracted
+// onboard (guidance.hpp); `estimate` the stored estimate, `estimate_si` it times the
 // generated header's k<Lane>EstimateUnit.
 #pragma once
 
@@ -16,6 +17,7 @@
 
 #include "srpctl/firmware/c_api.h"
 #include "srpctl/firmware/controller.hpp"
+#include "srpctl/firmware/guidance.hpp"
 
 namespace srpctl::fw::c_entry {
 
@@ -85,6 +87,19 @@ std::uint32_t step_si(void* storage, const double* y, int valid, double* u) {
   for (std::size_t i = 0; i < G::kOutputs; ++i) y_si[i] = y[i];
   Vec<double, G::kInputs> u_si{};
   const StepStatus s = object<Controller>(storage).step_si(y_si, valid != 0, u_si);
+  for (std::size_t j = 0; j < G::kInputs; ++j) u[j] = u_si[j];
+  return status_word(s);
+}
+
+/// The raw measurement at sample k (guidance.hpp: the absolute position [m], and velocity [m/s] for a full-state
+/// measurement), the guidance arc Guidance subtracted onboard (guided_step).
+template <typename Controller, const auto& Guidance>
+std::uint32_t step_guided(void* storage, std::uint32_t k, const double* measured, int valid, double* u) {
+  using G = typename Controller::GainsType;
+  Vec<double, G::kOutputs> m{};
+  for (std::size_t i = 0; i < G::kOutputs; ++i) m[i] = measured[i];
+  Vec<double, G::kInputs> u_si{};
+  const StepStatus s = guided_step(object<Controller>(storage), Guidance, k, m, valid != 0, u_si);
   for (std::size_t j = 0; j < G::kInputs; ++j) u[j] = u_si[j];
   return status_word(s);
 }

@@ -105,6 +105,16 @@ class ObserverController {
     return status;
   }
 
+  /// One step without a measurement, for the reason `why` (not kNone): the estimate propagates, the command
+  /// is formed and limited as in step_si, `why` is counted. For the callers that cannot form a measurement
+  /// at all (guided_step, guidance.hpp: no reference sample).
+  [[nodiscard]] StepStatus step_without_measurement(Rejection why, Vec<double, NU>& u_si) {
+    Vec<Command, NU> u{};
+    const StepStatus status = step_checked(Vec<Measurement, NY>{}, why, u);
+    for (std::size_t j = 0; j < NU; ++j) u_si[j] = to_double(u[j]) * gains_->command_unit[j];
+    return status;
+  }
+
   /// Forgets the estimate and the last command; the next valid measurement initialises again.
   void reset() {
     z_ = Vec<State, N>{};
@@ -261,6 +271,7 @@ class ObserverController {
       case Rejection::kNotFinite: ++counters_.not_finite; break;
       case Rejection::kOutOfRange: ++counters_.out_of_range; break;
       case Rejection::kInnovationGate: ++counters_.innovation_gate; break;
+      case Rejection::kNoReference: ++counters_.no_reference; break;
     }
     // clang-format on
     if (counters_.consecutive_rejections < 0xFFFFFFFFu) ++counters_.consecutive_rejections;

@@ -19,6 +19,7 @@ enum class Rejection : std::uint8_t {
   kNotFinite,       // NaN or infinity
   kOutOfRange,      // outside Gains::y_min..y_max (or not representable in the arithmetic)
   kInnovationGate,  // |y - C zbar| beyond Gains::innovation_gate: an outlier
+  kNoReference,     // the onboard reference arc gave no sample (guidance.hpp): nothing to subtract
 };
 
 /// The bit positions of the status word: bits 0-7 rejection, 8-15 saturation mask, 16 degraded,
@@ -138,6 +139,8 @@ struct StepCounters {
   std::uint32_t estimate_range_steps = 0;
   std::uint32_t innovation_range_steps = 0;
   std::uint32_t command_range_steps = 0;
+  // Steps whose measurement was not used because the onboard reference arc gave no sample (guidance.hpp).
+  std::uint32_t no_reference = 0;
 };
 
 /// The counters in their one order, f(counter) for each: StepCounters' declaration order, which is that of
@@ -159,6 +162,7 @@ constexpr void for_each_counter(Counters& c, F&& f) {
   f(c.estimate_range_steps);
   f(c.innovation_range_steps);
   f(c.command_range_steps);
+  f(c.no_reference);
 }
 
 /// How many for_each_counter visits.

@@ -42,6 +42,7 @@ class CacheError : public std::runtime_error {
 struct ModuleLane {
   int (*create)(void*) = nullptr;
   std::uint32_t (*step_si)(void*, const double*, int, double*) = nullptr;
+  std::uint32_t (*step_guided)(void*, std::uint32_t, const double*, int, double*) = nullptr;
   void (*reset)(void*) = nullptr;
   void (*counters)(const void*, srpctl_step_counters*) = nullptr;
   void (*estimate_si)(const void*, double*) = nullptr;

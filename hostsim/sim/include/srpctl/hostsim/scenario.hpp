@@ -64,6 +64,7 @@
 #include "srpctl/astro/srp.hpp"
 #include "srpctl/astro/state.hpp"
 #include "srpctl/mission/exit_status.hpp"
+#include "srpctl/mission/guidance_arc.hpp"
 #include "srpctl/mission/mission.hpp"
 #include "srpctl/mission/plant.hpp"
 
@@ -112,16 +113,9 @@ struct Scenario {
   // guidance.reference = "corrected" (header comment): the guidance arc − the Kepler arc through reference_t0 at
   // t = kT, k = 0 .. samples (shared by a scenario's copies); empty for the Kepler reference, whose arcs coincide.
   std::shared_ptr<const std::vector<Vector6d>> guidance_offset;
-  // [forces]: the reference arc flown under the forces from MECO, without errors or commands.
-  struct GuidanceCheck {
-    bool checked = false;           // [forces] present
-    double open_loop_miss_m = 0.0;  // the Lambert arc's miss of the target at the time of flight [m]
-    double reference_miss_m = 0.0;  // the followed reference's (the Lambert arc's, or the corrected arc's) [m]
-    double correction_m_s = 0.0;    // |corrected v1 − Lambert v1| [m/s]
-    int iterations = 0;             // Newton corrections (corrected)
-  } guidance;
-  Eigen::VectorXd disturbance;  // explicit plants: the constant w (nq entries)
-  Vector6d initial;             // y(0)
+  mission::GuidanceCheck guidance;  // [forces]: the reference arc flown under the forces (guidance_arc.hpp)
+  Eigen::VectorXd disturbance;      // explicit plants: the constant w (nq entries)
+  Vector6d initial;                 // y(0)
   double sample_time_s = 0.0;
   long samples = 0;  // horizon / sample time, rounded to the nearest integer
   astro::Dopri5Options integrator;
@@ -145,15 +139,8 @@ struct Scenario {
   bool record_firmware_io = false;         // Trace::io (golden traces)
 };
 
-/// A [forces] section the truth cannot build: the gravity file unreadable, truncated or not as declared, or no
-/// gravity file given (forces.gravity_file is filled with the shipped one by hostsim before; exit status 2).
-class ForcesError : public std::runtime_error {
- public:
-  explicit ForcesError(const std::string& what) : std::runtime_error(what) {}
-};
-
-/// The astro model of a mission's force name (the two spell every name alike: tested).
-astro::ForceKind astro_force(mission::ForceName name);
+using mission::astro_force;
+using mission::ForcesError;
 
 /// Builds the scenario of a validated mission. Throws astro::LambertError / AstroError (bad geometry),
 /// Unsupported for explicit plants beyond 6 states or 3 inputs/disturbances, ForcesError (above).

@@ -150,7 +150,10 @@ PreparedMethod prepare_method(const mission::Mission& mission, Method method, co
 /// runs it does not trace (range_proposal.hpp). The pointers are valid during the call only.
 struct StepSignals {
   long k = 0;
-  const double* y = nullptr;  // ny entries [SI], as delivered (also when `valid` is false)
+  const double* y = nullptr;  // ny entries [SI], as delivered (also when `valid` is false): physical plants' raw one
+  // The same measurement as the deviation from the guidance arc in the model frame (what the firmware's step scales:
+  // its range); y itself for an explicit plant.
+  const double* deviation = nullptr;
   Eigen::Index ny = 0;
   bool valid = false;               // the sensor's flag delivered with y
   const double* command = nullptr;  // c_k, nu entries [SI]: after the firmware's limits
