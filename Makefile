@@ -158,11 +158,17 @@ bench: setup
 	echo "=== the reference arc onboard: instructions per sample on Cortex-M4F (software double) and Cortex-M7"
 	$(CAPTURE) stdout $(BENCH_CAPTURED)/arc_count_instructions_m4f.txt \
 	  bench/firmware/count-arc-instructions.sh build/cortex-m4f mps2-an386
+	echo "=== Lambert onboard: instructions per solve and flash on Cortex-M4F (software double) and Cortex-M7"
+	$(CAPTURE) stdout $(BENCH_CAPTURED)/lambert_count_instructions_m4f.txt \
+	  bench/firmware/count-lambert-instructions.sh build/cortex-m4f mps2-an386
 	echo "=== HIL link: round trips per target (bench/hil)"
 	for preset in cortex-m7 aarch64-linux riscv64-linux; do cmake --preset $$preset && cmake --build --preset $$preset --target hil_paper; done
-	cmake --build --preset cortex-m7 --target arc_cost_double_0 arc_cost_double_100 arc_cost_float_0 arc_cost_float_100
+	cmake --build --preset cortex-m7 --target arc_cost_double_0 arc_cost_double_100 arc_cost_float_0 arc_cost_float_100 \
+	  lambert_cost_0 lambert_cost_100
 	$(CAPTURE) stdout $(BENCH_CAPTURED)/arc_count_instructions_m7.txt \
 	  bench/firmware/count-arc-instructions.sh build/cortex-m7 mps2-an500
+	$(CAPTURE) stdout $(BENCH_CAPTURED)/lambert_count_instructions_m7.txt \
+	  bench/firmware/count-lambert-instructions.sh build/cortex-m7 mps2-an500
 	$(CAPTURE) json $(BENCH_CAPTURED)/hil_link_bench.json /usr/bin/python3 bench/hil/link_bench.py --steps 2000
 	/usr/bin/python3 bench/results/write_results.py $(BENCH_CAPTURED) docs/results.md README.md
 	echo "bench: captures in $(BENCH_CAPTURED)/, docs/results.md regenerated from them"

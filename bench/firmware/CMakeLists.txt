@@ -37,3 +37,12 @@ foreach(scalar IN ITEMS double float)
     target_compile_definitions(${image} PRIVATE SRPCTL_SAMPLES=${samples} SRPCTL_SCALAR=${scalar})
   endforeach()
 endforeach()
+
+# One Lambert solve (lambert.hpp) of leo-cubesat's transfer, for count-lambert-instructions.sh.
+foreach(solves IN ITEMS 0 100)
+  set(image lambert_cost_${solves})
+  add_executable(${image} lambert_cost.cpp)
+  target_link_libraries(${image} PRIVATE srpctl::firmware)
+  srpctl_target_program(${image})
+  target_compile_definitions(${image} PRIVATE SRPCTL_SOLVES=${solves})
+endforeach()

@@ -789,6 +789,50 @@ def section_reference_arc(c):
     return out
 
 
+LAMBERT_COUNTS = (("Cortex-M4F (software double)", "lambert_count_instructions_m4f.txt", "build/cortex-m4f mps2-an386"),
+                  ("Cortex-M7 (hardware double)", "lambert_count_instructions_m7.txt", "build/cortex-m7 mps2-an500"))
+
+
+def lambert_instructions(c):
+    """{core: (instructions per solve, flash bytes)} from count-lambert-instructions.sh's captures, and the missing
+    ones."""
+    counts, absent = {}, []
+    for core, file, _ in LAMBERT_COUNTS:
+        text = c.text(file)
+        if text is None:
+            absent.append(missing(c, file))
+            continue
+        rows = [line.split() for line in text.splitlines()[1:] if line.strip()]
+        counts[core] = {problem: (int(n), int(flash)) for problem, n, flash in rows}["leo-cubesat"]
+    return counts, absent
+
+
+def section_lambert_onboard(c):
+    out = ["## Lambert onboard: instructions per solve", ""]
+    counts, absent = lambert_instructions(c)
+    for core, file, args in LAMBERT_COUNTS:
+        if core in counts:
+            out += [provenance(c, "bench/firmware/count-lambert-instructions.sh " + args, file), ""]
+    out += ["One solve of `srpctl/firmware/lambert.hpp` (bench/firmware/lambert_cost.cpp, exact QEMU counts, every "
+            "instruction with the library's): leo-cubesat's transfer, (6878137, 0, 0) m to its target in 1800 s, "
+            "single revolution. Flash: the text the solver adds to an image (the 100-solve image's minus the 0-solve "
+            "image's, which has no solver), the software double routines it pulls in on Cortex-M4F included "
+            "(docs/firmware.md).", ""]
+    out += absent
+    if counts:
+        out.append(table(["core", "instructions per solve", "flash [bytes]"],
+                         [(core, n, flash) for core, (n, flash) in counts.items()]))
+    return out
+
+
+def readme_lambert(c):
+    counts, absent = lambert_instructions(c)
+    if absent:
+        return absent
+    return [table(["Lambert solve (leo-cubesat's transfer)", "instructions", "flash [bytes]"],
+                  [(core, n, flash) for core, (n, flash) in counts.items()])]
+
+
 def readme_reference_arc(c):
     counts, absent = arc_instructions(c)
     if absent:
@@ -933,7 +977,7 @@ def section_make_test(c):
 SECTIONS = [section_design, section_run, section_montecarlo, section_forces, section_riccati, section_lambert,
             section_lambert_scipy, section_integrator_tolerance, section_dopri5, section_force_model,
             section_hostsim_run_bench, section_montecarlo_bench, section_module_bench, section_gaingen_octave,
-            section_firmware, section_reference_arc, section_hil, section_soak, section_fixed_point,
+            section_firmware, section_reference_arc, section_lambert_onboard, section_hil, section_soak, section_fixed_point,
             section_make_times,
             section_make_test]
 
@@ -982,7 +1026,8 @@ def readme_soak(c):
                                       mib(m["hostsim_trace_kib"])))])]
 
 
-README_BLOCKS = {"forces": readme_forces, "soak": readme_soak, "reference-arc": readme_reference_arc}
+README_BLOCKS = {"forces": readme_forces, "soak": readme_soak, "reference-arc": readme_reference_arc,
+                 "lambert": readme_lambert}
 
 
 def render_readme(directory, text):

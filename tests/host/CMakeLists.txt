@@ -80,6 +80,12 @@ srpctl_catch_test(reference_arc_tests PREFIX "firmware.reference_arc."
   SOURCES reference_arc_test.cpp
   LIBRARIES srpctl_test_support srpctl::astro)
 target_include_directories(reference_arc_tests PRIVATE "${PROJECT_SOURCE_DIR}/tests/reference/firmware")
+# The firmware's Lambert solver (lambert.hpp) against hostsim's solve_lambert, on the shipped missions' arcs
+# (read through the mission loader) and random problems.
+srpctl_catch_test(firmware_lambert_tests PREFIX "firmware.lambert."
+  SOURCES firmware_lambert_test.cpp
+  LIBRARIES srpctl_test_support srpctl::astro srpctl::mission)
+target_compile_definitions(firmware_lambert_tests PRIVATE "SRPCTL_MISSIONS_DIR=\"${PROJECT_SOURCE_DIR}/missions\"")
 # Host tests of gaingen and hostsim parts, one folder each.
 foreach(part mission control placement analysis astro gaingen hostsim link)
   add_subdirectory(${part})

@@ -26,6 +26,16 @@ add_test(NAME target.reference_arc_digest
 set_tests_properties(target.reference_arc_digest PROPERTIES LABELS digest)
 add_dependencies(srpctl_digest_programs reference_arc_digest)
 
+# The Lambert solver onboard (lambert.hpp): its solutions' bits, compared like the others.
+add_executable(lambert_digest lambert_digest.cpp)
+target_link_libraries(lambert_digest PRIVATE srpctl_test_support)
+srpctl_target_program(lambert_digest)
+add_test(NAME target.lambert_digest
+  COMMAND "${CMAKE_COMMAND}" "-DEMULATOR=${emulator}" "-DPROGRAM=$<TARGET_FILE:lambert_digest>"
+          "-DOUTPUT=${SRPCTL_DIGEST_DIR}/lambert.txt" -P "${capture}")
+set_tests_properties(target.lambert_digest PROPERTIES LABELS digest)
+add_dependencies(srpctl_digest_programs lambert_digest)
+
 # Proof that -ffp-contract=off is what makes the digests agree: the same cases compiled with
 # contraction allowed must give a different digest on every target that has a fused multiply-add
 # (all four cross targets; plain x86-64 has none, so the host is not asked).
