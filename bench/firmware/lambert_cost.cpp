@@ -14,8 +14,9 @@ volatile int g_solves = SRPCTL_SOLVES;
 volatile double g_sink;
 
 // The problem in RAM, hidden from the optimiser so that nothing is folded at compile time.
-fw::LambertProblem g_problem{3.986004418e14, {6878137.0, 0.0, 0.0}, {-2813918.0, 3899126.0, 4919472.0}, 1800.0,
-                             0,             fw::LambertBranch::kNone, false};
+fw::LambertProblem g_problem{
+    3.986004418e14, {6878137.0, 0.0, 0.0}, {-2813918.0, 3899126.0, 4919472.0}, 1800.0, 0, fw::LambertBranch::kNone,
+    false};
 
 #if SRPCTL_SOLVES > 0
 __attribute__((noinline)) fw::LambertSolution solve_once(const fw::LambertProblem& problem, double dt_s) {

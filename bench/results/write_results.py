@@ -760,29 +760,42 @@ ARC_COUNTS = (("Cortex-M4F (software double)", "arc_count_instructions_m4f.txt",
               ("Cortex-M7 (hardware double)", "arc_count_instructions_m7.txt", "build/cortex-m7 mps2-an500"))
 
 
-def arc_instructions(c):
-    """{core: {scalar: instructions per sample}} from count-arc-instructions.sh's captures, and the missing ones."""
+def counted(c, captures, parse):
+    """{core: parse(rows)} from the captured tables of a count script (a header line, then rows of words), one per
+    (core, file, args) of `captures`, and the lines that say which are missing."""
     counts, absent = {}, []
-    for core, file, _ in ARC_COUNTS:
+    for core, file, _ in captures:
         text = c.text(file)
         if text is None:
             absent.append(missing(c, file))
             continue
-        rows = [line.split() for line in text.splitlines()[1:] if line.strip()]
-        counts[core] = {scalar: int(n) for scalar, n in rows}
+        counts[core] = parse([line.split() for line in text.splitlines()[1:] if line.strip()])
     return counts, absent
 
 
-def section_reference_arc(c):
-    out = ["## The reference arc onboard: instructions per sample", ""]
-    counts, absent = arc_instructions(c)
-    for core, file, args in ARC_COUNTS:
+def arc_instructions(c):
+    """{core: {scalar: instructions per sample}} from count-arc-instructions.sh's captures, and the missing ones."""
+    return counted(c, ARC_COUNTS, lambda rows: {scalar: int(n) for scalar, n in rows})
+
+
+def counts_section(c, heading, captures, script, counts, absent, description):
+    """The head of a count script's section: its heading, each present capture's provenance, the description, the
+    lines for the missing captures."""
+    out = [heading, ""]
+    for core, file, args in captures:
         if core in counts:
-            out += [provenance(c, "bench/firmware/count-arc-instructions.sh " + args, file), ""]
-    out += ["One sample of `srpctl/firmware/reference_arc.hpp` (bench/firmware/arc_cost.cpp, exact QEMU counts, every "
-            "instruction with the library's): double, `arc_state` on leo-cubesat's Lambert arc 900 s after MECO (3 "
-            "Newton iterations); float, `arc_deviation` 10 s after an epoch of that arc (docs/firmware.md).", ""]
-    out += absent
+            out += [provenance(c, script + " " + args, file), ""]
+    return out + [description, ""] + absent
+
+
+def section_reference_arc(c):
+    counts, absent = arc_instructions(c)
+    out = counts_section(
+        c, "## The reference arc onboard: instructions per sample", ARC_COUNTS,
+        "bench/firmware/count-arc-instructions.sh", counts, absent,
+        "One sample of `srpctl/firmware/reference_arc.hpp` (bench/firmware/arc_cost.cpp, exact QEMU counts, every "
+        "instruction with the library's): double, `arc_state` on leo-cubesat's Lambert arc 900 s after MECO (3 "
+        "Newton iterations); float, `arc_deviation` 10 s after an epoch of that arc (docs/firmware.md).")
     if counts:
         out.append(table(["core", "double", "float"],
                          [(core, counts[core].get("double", "—"), counts[core].get("float", "—")) for core in counts]))
@@ -796,29 +809,20 @@ LAMBERT_COUNTS = (("Cortex-M4F (software double)", "lambert_count_instructions_m
 def lambert_instructions(c):
     """{core: (instructions per solve, flash bytes)} from count-lambert-instructions.sh's captures, and the missing
     ones."""
-    counts, absent = {}, []
-    for core, file, _ in LAMBERT_COUNTS:
-        text = c.text(file)
-        if text is None:
-            absent.append(missing(c, file))
-            continue
-        rows = [line.split() for line in text.splitlines()[1:] if line.strip()]
-        counts[core] = {problem: (int(n), int(flash)) for problem, n, flash in rows}["leo-cubesat"]
-    return counts, absent
+    return counted(c, LAMBERT_COUNTS,
+                   lambda rows: {problem: (int(n), int(flash)) for problem, n, flash in rows}["leo-cubesat"])
 
 
 def section_lambert_onboard(c):
-    out = ["## Lambert onboard: instructions per solve", ""]
     counts, absent = lambert_instructions(c)
-    for core, file, args in LAMBERT_COUNTS:
-        if core in counts:
-            out += [provenance(c, "bench/firmware/count-lambert-instructions.sh " + args, file), ""]
-    out += ["One solve of `srpctl/firmware/lambert.hpp` (bench/firmware/lambert_cost.cpp, exact QEMU counts, every "
-            "instruction with the library's): leo-cubesat's transfer, (6878137, 0, 0) m to its target in 1800 s, "
-            "single revolution. Flash: the text the solver adds to an image (the 100-solve image's minus the 0-solve "
-            "image's, which has no solver), the software double routines it pulls in on Cortex-M4F included "
-            "(docs/firmware.md).", ""]
-    out += absent
+    out = counts_section(
+        c, "## Lambert onboard: instructions per solve", LAMBERT_COUNTS,
+        "bench/firmware/count-lambert-instructions.sh", counts, absent,
+        "One solve of `srpctl/firmware/lambert.hpp` (bench/firmware/lambert_cost.cpp, exact QEMU counts, every "
+        "instruction with the library's): leo-cubesat's transfer, (6878137, 0, 0) m to its target in 1800 s, "
+        "single revolution. Flash: the text the solver adds to an image (the 100-solve image's minus the 0-solve "
+        "image's, which has no solver), the software double routines it pulls in on Cortex-M4F included "
+        "(docs/firmware.md).")
     if counts:
         out.append(table(["core", "instructions per solve", "flash [bytes]"],
                          [(core, n, flash) for core, (n, flash) in counts.items()]))

@@ -2,8 +2,6 @@
 // astro::solve_lambert (Izzo's method, itself tested against published solutions in tests/host/astro), and
 // the identity that defines a solution: (r1, v1) flown for tof by the firmware's own Kepler propagation
 // (reference_arc.hpp's arc_state) lands on r2. Then its statuses on problems it cannot solve.
-#include "srpctl/firmware/lambert.hpp"
-
 #include <Eigen/Dense>
 #include <algorithm>
 #include <catch2/catch.hpp>
@@ -15,6 +13,7 @@
 #include <vector>
 
 #include "srpctl/astro/lambert.hpp"
+#include "srpctl/firmware/lambert.hpp"
 #include "srpctl/mission/mission.hpp"
 
 namespace {
@@ -69,9 +68,9 @@ struct Agreement {
     v_relative = std::max(v_relative, (to_eigen(fs.v2_N) - hs.v2).norm() / hs.v2.norm());
     fw::ReferenceArc<double> arc{p.mu, {p.r1_N, fs.v1_N}, p.tof_s};
     const fw::ArcSample<double> end = fw::arc_state(arc, p.tof_s);
-    INFO(std::setprecision(17) << "r1 " << to_eigen(p.r1_N).transpose() << " r2 " << to_eigen(p.r2_N).transpose() << " v1 "
-               << to_eigen(fs.v1_N).transpose() << " hostsim " << hs.v1.transpose() << " arc iterations "
-               << end.iterations);
+    INFO(std::setprecision(17) << "r1 " << to_eigen(p.r1_N).transpose() << " r2 " << to_eigen(p.r2_N).transpose()
+                               << " v1 " << to_eigen(fs.v1_N).transpose() << " hostsim " << hs.v1.transpose()
+                               << " arc iterations " << end.iterations);
     REQUIRE(end.status == fw::ArcStatus::kOk);
     const Eigen::Vector3d r2 = to_eigen(p.r2_N);
     landing_relative = std::max(landing_relative, (to_eigen(end.x.r_N) - r2).norm() / r2.norm());
@@ -129,8 +128,8 @@ TEST_CASE("lambert: the shipped missions' arcs agree with hostsim and land on th
 TEST_CASE("lambert: leo-cubesat's arc is the v1 the reference-arc digest holds") {
   // missions/leo-cubesat.toml: MECO (6878137, 0, 0) m to (-2813918, 3899126, 4919472) m in 1800 s; v1 as
   // astro::solve_lambert gave it (tests/target/reference_arc_digest.cpp's first arc).
-  const auto s = fw::solve_lambert(problem(kMu, {6878137.0, 0, 0}, {-2813918.0, 3899126.0, 4919472.0}, 1800.0, 0,
-                                           fw::LambertBranch::kNone, false));
+  const auto s = fw::solve_lambert(
+      problem(kMu, {6878137.0, 0, 0}, {-2813918.0, 3899126.0, 4919472.0}, 1800.0, 0, fw::LambertBranch::kNone, false));
   REQUIRE(s.status == fw::LambertStatus::kOk);
   const Eigen::Vector3d want(-0x1.c50648739081fp-2, 0x1.278e35021f74ap+12, 0x1.74e5ef1ea046ap+12);
   CHECK((to_eigen(s.v1_N) - want).norm() < 1e-12 * want.norm());
@@ -228,8 +227,8 @@ TEST_CASE("lambert: random problems agree with hostsim, land on r2, and are feas
 TEST_CASE("lambert: problems it cannot solve give a status and zero velocities, never a NaN") {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
-  const auto good = problem(kMu, {6878137.0, 0, 0}, {-2813918.0, 3899126.0, 4919472.0}, 1800.0, 0,
-                            fw::LambertBranch::kNone, false);
+  const auto good =
+      problem(kMu, {6878137.0, 0, 0}, {-2813918.0, 3899126.0, 4919472.0}, 1800.0, 0, fw::LambertBranch::kNone, false);
   const auto expect = [](const fw::LambertProblem& p, fw::LambertStatus status, int max_iterations) {
     const fw::LambertSolution s = fw::solve_lambert(p, max_iterations);
     CHECK(s.status == status);

@@ -10,56 +10,68 @@
 // ΔE the change of eccentric anomaly; z < 0 a hyperbola, z = 0 the parabola):
 //   A = ±√(r1 r2 (1 + cos Δθ)),     + for Δθ < 180° (the short way), − for the long way,
 //       1 + cos Δθ = |r̂1 + r̂2|² / 2 (no cancellation near 180°, unlike 1 + r1·r2 / (r1 r2)),
-//   y(z) = r1 + r2 + A (z S(z) − 1) / √C(z),
+//   y(z) = r1 + r2 + A (z S(z) − 1) / √C(z) = r1 + r2 − √2 A cos(√z/2) sgn(sin(√z/2))   (cosh for z < 0),
 //   F(z) = (y/C)^{3/2} S + A √y − √μ tof = 0,   (√μ t(z) = (y/C)^{3/2} S + A √y)
 //   F'(z) = (y/C)^{3/2} (S' − 3 S C' / (2C)) + (A/8) (3 S √y / C + A √(C/y)),      (y' = A √C / 4)
 //     C' = (1 − z S − 2C) / (2z), S' = (C − 3S) / (2z); for |z| < 0.01 their series (no cancellation),
 //   f = 1 − y / r1,  g = A √(y/μ),  ġ = 1 − y / r2,   v1 = (r2 − f r1) / g,   v2 = (ġ r2 − r1) / g.
+// C, S and y are formed from the half angle (stumpff(z/4): C(z) = (1 − w S(w))²/2 with w = z/4, and the
+// second form of y), so that they keep their relative accuracy near C's zeros z = (2πN)², where the
+// multi-revolution roots of eccentric arcs lie (see lambert_point).
 // Direction (as hostsim's astro::solve_lambert, hostsim/astro/include/srpctl/astro/lambert.hpp): a prograde
 // transfer has its angular momentum along +z, so it takes the short way when (r1 × r2)·ẑ ≥ 0 (the short way
 // also when it is exactly 0) and the long way otherwise; a retrograde transfer the other one.
 //
 // Roots. N = 0 (single revolution): t(z) increases from 0 (at y = 0, or as z → −∞) to ∞ at z = (2π)², so
-// there is exactly one root for every tof > 0, in [kLambertLowestZ, (2π)²): y(0) ≥ r1 + r2 − 2√(r1 r2) ≥ 0,
-// y < 0 only below the root (there t is not defined, and the point counts as t < tof). N ≥ 1 complete
-// revolutions: z in ((2πN)², (2π(N + 1))²), where y = r1 + r2 − (−1)^N √2 A cos(√z/2) > 0 and t → ∞ at
-// both ends, with one minimum t_min(N) between: first that minimum is found (F'(z) = 0, safeguarded secant
-// inside the interval), then if tof < t_min(N) the status is kNoSolution, else one root on each side:
-//   branch kLow : z > z_min (the side Izzo's x < x_min maps to: hostsim's branch "low"),
+// there is exactly one root for every tof > 0, in [kLambertLowestZ, (2π)²) unless tof is shorter than
+// t(kLambertLowestZ): y(0) ≥ r1 + r2 − 2√(r1 r2) ≥ 0, y < 0 only below the root (there t is not defined, and
+// the point counts as t < tof). N ≥ 1 complete revolutions: z in ((2πN)², (2π(N + 1))²), where
+// y ≥ r1 + r2 − 2√(r1 r2) > 0 and t → ∞ at both ends, with one minimum t_min(N) between: first that minimum is
+// found (F'(z) = 0 by the secant, bracketed), then if tof < t_min(N) the status is kNoSolution, else there is
+// one root on each side:
+//   branch kLow : z > z_min (where Izzo's x < x_min maps to: hostsim's branch "low"),
 //   branch kHigh: z < z_min (hostsim's "high"); tests/host/firmware_lambert_test.cpp checks both.
 // Each root by Newton's method on F safeguarded by bisection inside its bracket (Numerical Recipes' rtsafe,
-// as reference_arc.hpp's Kepler solver): a Newton step that leaves the bracket or does not halve the step
-// before last is replaced by bisection, so the iteration cannot diverge or cross to the other branch. A root
-// is accepted when F is zero to its own rounding (|F| ≤ 4ε of the sum of its terms' magnitudes), or a
-// Newton step is below 4ε max(|z|, 1), or the bracket, both of its ends evaluated, has collapsed to that
-// width; the minimum when F' is zero to its rounding or the secant step or bracket is below 1e-10 z (the
-// minimum only separates the branches: t(z) − t_min is then ~1e-20 t, and a tof that close to t_min may be
-// called kNoSolution).
+// as reference_arc.hpp's Kepler solver, and LambertBracket): a step that leaves the bracket, does not halve
+// the step before last, or follows a fast step that did not halve |F| (near y = 0, where F' grows without
+// bound, Newton's steps shrink to nothing far from the root) is replaced by bisection, so the iteration cannot
+// diverge or cross to the other branch. A root is accepted when F is zero to its own rounding (|F| ≤ 4ε of
+// the sum of its terms' magnitudes, where they do not cancel by more than kLambertMaxCancellation: at large
+// −z on the long way they cancel by far, F is noise and such a point only moves the bracket), or Newton's
+// step is below 16ε max(|z|, 1) with |F| ≤ 1e-10 of its terms, or the bracket, both of its ends evaluated,
+// has collapsed to 8ε max(|z|, 1). The minimum when its bracket has collapsed to 2e-10 z (a secant step
+// shorter than 1e-10 z is lengthened to that, so that the bracket closes from both sides): it only separates
+// the branches; t(z) − t_min is then ~1e-20 t, and a tof that close above t_min may be called kNoSolution.
 //
-// Worst-case time: at most max_iterations evaluations of F (each: one stumpff, see reference_arc.hpp, two
-// sqrt_positive, four divisions and some 30 multiplications and additions), all searches of one solve
-// sharing the budget; kLambertMaxIterations (120) is what the tests, the digest and the bench use. Pure
-// bisection, the worst the safeguard allows each search, would need about 67 for N = 0 (from
-// [−1e5, (2π)²] to 4ε) and 52 + 52 for N ≥ 1 (the minimum to 1e-10 in fewer); measured in brackets below.
-// The instructions of one solve on Cortex-M4F and M7 are counted by make bench
-// (bench/firmware/count-lambert-instructions.sh) into docs/results.md and the README.
+// Worst-case time: at most max_iterations evaluations of F (each: one stumpff, see reference_arc.hpp, one
+// sqrt_positive, seven divisions and some 40 multiplications and additions), all searches of one solve sharing
+// the budget; kLambertMaxIterations (120) is what the tests, the digest and the bench use. Pure bisection
+// would close the brackets in 66 (N = 0: [−1e5, (2π)²] to 8ε), 24 + 41 (N = 1) and 33 + 51 (N = 2)
+// evaluations; the safeguarded steps need far fewer (measured below). The instructions of one solve on
+// Cortex-M4F and M7 are counted by make bench (bench/firmware/count-lambert-instructions.sh) into
+// docs/results.md and the README.
 //
 // Preconditions are checked, never assumed; a problem that cannot be solved is a status with zero
 // velocities (never a NaN): kInvalidProblem for μ ≤ 0, any input not finite, |r1| or |r2| = 0 (or |r|²
 // not representable), tof ≤ 0, revs outside [0, kLambertMaxRevolutions], a branch other than kNone for
 // revs = 0 or kNone for revs ≥ 1; kDegenerateTransfer for |r̂1 × r̂2| < kLambertMinSinAngle (the transfer
 // angle within 1e-6 rad of 0° or 180°: the plane, as in hostsim, is undefined); kNoSolution for tof below
-// t_min(N); kNotConverged for the iteration bound reached, or a root below kLambertLowestZ (a hyperbola of
-// change of hyperbolic anomaly beyond 316), or a result the double cannot hold.
+// t_min(N); kNotConverged for the budget spent (a root below kLambertLowestZ, a hyperbola whose hyperbolic
+// anomaly changes by more than 316, is never bracketed and ends so too), or a result the double cannot hold.
 //
-// Accuracy against hostsim's astro::solve_lambert (Izzo's method, an independent formulation), relative
-// |Δv| / |v| of v1 and v2 (tests/host/firmware_lambert_test.cpp enforces each bound; measured in brackets):
-//   the shipped missions' arcs (leo-cubesat, paper, srp-drift-24h, leo-orbit-raise): 1e-12 [TBD];
-//   multi-revolution N = 1, 2, both branches, prograde and retrograde: 1e-11 [TBD];
-//   2000 random problems (seeded; |r| 6.6e6..4.2e7 m, any angle outside 1e-3 rad of 0° and 180°, tof 0.05..3
-//   periods of the circle of radius |r1|): 1e-9 [TBD];
-// landing: (r1, v1) propagated with arc_state for tof lands on r2 within 1e-9 |r2| [TBD] on all of them.
-// Evaluations: [TBD] for the missions' arcs, at most [TBD] for the random ones.
+// Accuracy against hostsim's astro::solve_lambert (Izzo's method, an independent formulation): |Δv| / |v| of
+// v1 and v2; landing: (r1, v1) flown for tof by arc_state reaches r2 within that fraction of |r2|, and its
+// velocity there is v2 to the first bound (tests/host/firmware_lambert_test.cpp enforces each bound;
+// measured in brackets):
+//   the shipped missions' arcs (leo-cubesat, paper, srp-drift-24h, leo-orbit-raise, read from missions/):
+//     v within 5e-14 [4.3e-15], landing 5e-14 [4.7e-15], at most 8 evaluations [7];
+//   multi-revolution N = 1, 2, both branches, prograde and retrograde (7000 km to 9000 km, 100°, tof 20000..
+//     50000 s; 30 solutions): v within 5e-12 [5.3e-13], landing 5e-12 [7.0e-13], at most 24 evaluations [19];
+//   random problems (seeded; |r| 6.6e6..4.2e7 m, any directions with |r̂1 × r̂2| ≥ 1e-3, tof 0.05..3
+//     periods of the circle of |r1|, 30% retrograde; N = 0 and every feasible N ≤ 2 on both branches: 5582
+//     solutions): v within 1e-10 [1.1e-11], landing 1e-10 [1.0e-11], at most 60 evaluations [48]; N one above
+//     hostsim's largest feasible count is kNoSolution on all 2000;
+//   1e-5 rad from 180°: v within 2e-10 [2.2e-11], landing 2e-10 [3.8e-11].
 #pragma once
 
 #include <cstdint>
@@ -111,8 +123,8 @@ inline constexpr int kLambertMaxRevolutions = 100;
 /// |r̂1 × r̂2| below this is a degenerate transfer (hostsim: sin(kLambertMinPlaneAngle), 1e-6 rad).
 inline constexpr double kLambertMinSinAngle = 1e-6;
 
-/// The lower end of the N = 0 bracket: z = −1e5, a change of hyperbolic anomaly of 316 (stumpff's C
-/// overflows near z = −5e5).
+/// The lower end of the N = 0 bracket: z = −1e5, a change of hyperbolic anomaly of 316 (cosh 158 ≈ 1e68 in
+/// the terms of F: far from overflow, and far beyond any transfer flown).
 inline constexpr double kLambertLowestZ = -1e5;
 
 namespace detail {
@@ -122,7 +134,7 @@ inline constexpr double kLambertSqrt2 = 1.41421356237309504880;
 inline constexpr double kLambertInvSqrt2 = 0.70710678118654752440;
 inline constexpr double kLambertLooseTol = 1e-10;  // |F| / its scale at which a Newton step of 16ε ends
 inline constexpr double kLambertTol = 4.0 * std::numeric_limits<double>::epsilon();
-inline constexpr double kLambertMinimumTol = 1e-10;  // relative z of the N-revolution minimum
+inline constexpr double kLambertMinimumTol = 1e-10;     // relative z of the N-revolution minimum
 inline constexpr double kLambertMaxCancellation = 1e3;  // F's terms at most this much larger than √μ tof
 
 struct LambertGeometry {
