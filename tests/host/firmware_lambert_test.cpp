@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <iomanip>
 #include <limits>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -174,7 +175,7 @@ TEST_CASE("lambert: random problems agree with hostsim, land on r2, and are feas
   const auto direction = [&uniform] {
     Eigen::Vector3d d;
     do {
-      d = Eigen::Vector3d(2 * uniform() - 1, 2 * uniform() - 1, 2 * uniform() - 1);
+      for (int i = 0; i < 3; ++i) d[i] = 2 * uniform() - 1;
     } while (d.norm() < 0.1 || d.norm() > 1.0);
     return d.normalized();
   };
@@ -183,8 +184,12 @@ TEST_CASE("lambert: random problems agree with hostsim, land on r2, and are feas
   int no_solution = 0;
   int hostsim_refused = 0;
   for (int k = 0; k < 2000; ++k) {
-    const Eigen::Vector3d r1 = (6.6e6 + 3.56e7 * uniform()) * direction();
-    const Eigen::Vector3d r2 = (6.6e6 + 3.56e7 * uniform()) * direction();
+    // One draw a statement: the order of a product's operands or of a call's arguments is unspecified, and
+    // the problems must not depend on the compiler.
+    const double r1_m = 6.6e6 + 3.56e7 * uniform();
+    const Eigen::Vector3d r1 = r1_m * direction();
+    const double r2_m = 6.6e6 + 3.56e7 * uniform();
+    const Eigen::Vector3d r2 = r2_m * direction();
     if (r1.normalized().cross(r2.normalized()).norm() < 1e-3) continue;
     const double period = 2 * M_PI * std::sqrt(std::pow(r1.norm(), 3) / kMu);
     const double tof = period * (0.05 + 2.95 * uniform());

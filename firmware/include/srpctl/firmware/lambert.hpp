@@ -68,8 +68,8 @@
 //   multi-revolution N = 1, 2, both branches, prograde and retrograde (7000 km to 9000 km, 100°, tof 20000..
 //     50000 s; 30 solutions): v within 5e-12 [5.3e-13], landing 5e-12 [7.0e-13], at most 24 evaluations [19];
 //   random problems (seeded; |r| 6.6e6..4.2e7 m, any directions with |r̂1 × r̂2| ≥ 1e-3, tof 0.05..3
-//     periods of the circle of |r1|, 30% retrograde; N = 0 and every feasible N ≤ 2 on both branches: 5582
-//     solutions): v within 1e-10 [1.1e-11], landing 1e-10 [1.0e-11], at most 60 evaluations [48]; N one above
+//     periods of the circle of |r1|, 30% retrograde; N = 0 and every feasible N ≤ 2 on both branches: 5590
+//     solutions): v within 1e-10 [2.0e-11], landing 1e-10 [2.0e-11], at most 60 evaluations [48]; N one above
 //     hostsim's largest feasible count is kNoSolution on all 2000;
 //   1e-5 rad from 180°: v within 2e-10 [2.2e-11], landing 2e-10 [3.8e-11].
 #pragma once
@@ -117,7 +117,8 @@ struct LambertSolution {
 /// The evaluation budget the tests, the digest and the bench use (see "Worst-case time" above).
 inline constexpr int kLambertMaxIterations = 120;
 
-/// The most complete revolutions accepted (z up to (2π·101)² ≈ 4e5, well inside stumpff's range).
+/// The most complete revolutions accepted (z up to (2π·101)² ≈ 4e5, well inside stumpff's range; the tests
+/// and the accuracy above go to N = 2).
 inline constexpr int kLambertMaxRevolutions = 100;
 
 /// |r̂1 × r̂2| below this is a degenerate transfer (hostsim: sin(kLambertMinPlaneAngle), 1e-6 rad).
@@ -135,7 +136,7 @@ inline constexpr double kLambertInvSqrt2 = 0.70710678118654752440;
 inline constexpr double kLambertLooseTol = 1e-10;  // |F| / its scale at which a Newton step of 16ε ends
 inline constexpr double kLambertTol = 4.0 * std::numeric_limits<double>::epsilon();
 inline constexpr double kLambertMinimumTol = 1e-10;     // relative z of the N-revolution minimum
-inline constexpr double kLambertMaxCancellation = 1e3;  // F's terms at most this much larger than √μ tof
+inline constexpr double kLambertMaxCancellation = 1e3;  // F's terms at most this much larger than |F| + √μ tof
 
 struct LambertGeometry {
   double r1 = 0;   // |r1| [m]
