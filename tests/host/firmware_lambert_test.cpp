@@ -229,6 +229,65 @@ TEST_CASE("lambert: random problems agree with hostsim, land on r2, and are feas
   CHECK(a.most_iterations <= 60);
 }
 
+TEST_CASE("lambert: wide random problems give a solution or a status, never a NaN; v as hostsim's where both solve") {
+  // |r| 1e3..1e12 m, tof 1e-3..1e9 s, N 0..4: speeds far beyond escape, arcs through the centre, thousands of
+  // revolutions' worth of time. Where y cancels (fast hyperbolas) the status is kIllConditioned; where hostsim
+  // verifies a solution too, v1 agrees with it (where they differ most, the firmware's lands better).
+  std::uint64_t state = 0x5eed2026;
+  const auto uniform = [&state] {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(state >> 11) * 0x1p-53;
+  };
+  int statuses[6] = {0, 0, 0, 0, 0, 0};
+  int compared = 0;
+  double worst = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const double m1 = std::pow(10.0, 3.0 + 9.0 * uniform());
+    const double m2 = std::pow(10.0, 3.0 + 9.0 * uniform());
+    fw::LambertProblem p{};
+    p.mu = kMu;
+    for (std::size_t i = 0; i < 3; ++i) {
+      p.r1_N[i] = m1 * (2 * uniform() - 1);
+      p.r2_N[i] = m2 * (2 * uniform() - 1);
+    }
+    p.tof_s = std::pow(10.0, -3.0 + 12.0 * uniform());
+    p.revs = uniform() < 0.5 ? 0 : static_cast<int>(5 * uniform());
+    const bool low = uniform() < 0.5;
+    p.branch = p.revs == 0 ? fw::LambertBranch::kNone : (low ? fw::LambertBranch::kLow : fw::LambertBranch::kHigh);
+    p.retrograde = uniform() < 0.5;
+    const fw::LambertSolution s = fw::solve_lambert(p);
+    const int status = static_cast<int>(s.status);
+    REQUIRE(status >= 0);
+    REQUIRE(status <= 5);
+    ++statuses[status];
+    CHECK(s.iterations <= fw::kLambertMaxIterations);
+    for (std::size_t i = 0; i < 3; ++i) {
+      REQUIRE(std::isfinite(s.v1_N[i]));
+      REQUIRE(std::isfinite(s.v2_N[i]));
+    }
+    if (s.status != fw::LambertStatus::kOk) {
+      CHECK(zero_velocities(s));
+      continue;
+    }
+    astro::LambertSolution hs;
+    try {
+      hs = hostsim_solution(p);
+    } catch (const astro::LambertError&) {
+      continue;  // refused, or its landing check failed: nothing to compare with
+    }
+    ++compared;
+    worst = std::max(worst, (to_eigen(s.v1_N) - hs.v1).norm() / hs.v1.norm());
+  }
+  INFO("kOk " << statuses[0] << ", kDegenerateTransfer " << statuses[2] << ", kNoSolution " << statuses[3]
+              << ", kNotConverged " << statuses[4] << ", kIllConditioned " << statuses[5] << "; " << compared
+              << " compared with hostsim, v1 within " << worst);
+  CHECK(statuses[1] == 0);
+  CHECK(statuses[0] >= 7500);
+  CHECK(statuses[5] >= 2000);
+  CHECK(compared >= 5300);
+  CHECK(worst < 1e-6);
+}
+
 TEST_CASE("lambert: problems it cannot solve give a status and zero velocities, never a NaN") {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
@@ -308,6 +367,16 @@ TEST_CASE("lambert: problems it cannot solve give a status and zero velocities, 
   p.branch = fw::LambertBranch::kHigh;
   const auto short_n1 = expect(p, fw::LambertStatus::kNoSolution, fw::kLambertMaxIterations);
   CHECK(short_n1.iterations > 0);
+
+  // 1e9 m in 1000 s (1000 km/s, a hundred times the escape speed): y cancels to 1e-5 of its terms. The same
+  // geometry at 1e8 m (100 km/s) is solved.
+  p = problem(kMu, {7e6, 0, 0}, {0, 1e9, 0}, 1000.0, 0, fw::LambertBranch::kNone, false);
+  expect(p, fw::LambertStatus::kIllConditioned, fw::kLambertMaxIterations);
+  Agreement fast;
+  fast.add(problem(kMu, {7e6, 0, 0}, {0, 1e8, 0}, 1000.0, 0, fw::LambertBranch::kNone, false));
+  INFO("100 km/s: " << fast);
+  CHECK(fast.v_relative < 1e-10);
+  CHECK(fast.landing_relative < 1e-10);
 
   // The iteration budget forced small: kNotConverged after exactly that many evaluations.
   for (const int budget : {1, 2}) {

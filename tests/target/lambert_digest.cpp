@@ -155,6 +155,11 @@ void bad_input_cases(Runner& run) {
   expect(p, fw::LambertStatus::kNoSolution, fw::kLambertMaxIterations,
          "solve_lambert: 1800 s is below the 1-revolution minimum time");
   expect(good, fw::LambertStatus::kNotConverged, 2, "solve_lambert: two evaluations are too few");
+  p = good;
+  p.r2_N = {0.0, 1e9, 0.0};
+  p.tof_s = 1000.0;
+  expect(p, fw::LambertStatus::kIllConditioned, fw::kLambertMaxIterations,
+         "solve_lambert: 1e9 m in 1000 s (1000 km/s) is ill-conditioned");
 }
 
 }  // namespace

@@ -57,7 +57,10 @@
 // revs = 0 or kNone for revs ≥ 1; kDegenerateTransfer for |r̂1 × r̂2| < kLambertMinSinAngle (the transfer
 // angle within 1e-6 rad of 0° or 180°: the plane, as in hostsim, is undefined); kNoSolution for tof below
 // t_min(N); kNotConverged for the budget spent (a root below kLambertLowestZ, a hyperbola whose hyperbolic
-// anomaly changes by more than 316, is never bracketed and ends so too), or a result the double cannot hold.
+// anomaly changes by more than 316, is never bracketed and ends so too), or a result the double cannot hold;
+// kIllConditioned where y at the root is below 1/kLambertMaxYCancellation of its terms r1 + r2 and
+// √2 A cos(√z/2): y, and with it v, would carry more than ~1e-12 of rounding (short-way transfers at about a
+// hundred times the escape speed and beyond: 1e9 m in 1000 s is, 1e8 m in 1000 s is not).
 //
 // Accuracy against hostsim's astro::solve_lambert (Izzo's method, an independent formulation): |Δv| / |v| of
 // v1 and v2; landing: (r1, v1) flown for tof by arc_state reaches r2 within that fraction of |r2|, and its
@@ -71,7 +74,12 @@
 //     periods of the circle of |r1|, 30% retrograde; N = 0 and every feasible N ≤ 2 on both branches: 5590
 //     solutions): v within 1e-10 [2.0e-11], landing 1e-10 [2.0e-11], at most 60 evaluations [48]; N one above
 //     hostsim's largest feasible count is kNoSolution on all 2000;
-//   1e-5 rad from 180°: v within 2e-10 [2.2e-11], landing 2e-10 [3.8e-11].
+//   1e-5 rad from 180°: v within 2e-10 [2.2e-11], landing 2e-10 [3.8e-11];
+//   wide random problems (20000; |r| 1e3..1e12 m, tof 1e-3..1e9 s, N 0..4): never a NaN, a status or a
+//     solution [7648 kOk, 6332 kNoSolution, 3662 kNotConverged, 2358 kIllConditioned]; where hostsim verifies
+//     a solution too [5342], v1 within 1e-6 [1.5e-7, on arcs from 1 km of the centre, where the firmware's
+//     lands on r2 to 4e-13: hostsim's is the less accurate]. Arcs that pass close to the centre are sensitive
+//     in themselves: there v agrees with hostsim's while the landing of either may be off by more.
 #pragma once
 
 #include <cstdint>
@@ -89,6 +97,7 @@ enum class LambertStatus : std::uint8_t {
   kDegenerateTransfer = 2,  // the transfer angle within kLambertMinSinAngle of 0° or 180°
   kNoSolution = 3,          // tof below the N-revolution minimum time
   kNotConverged = 4,        // the iteration bound reached, or a result not finite
+  kIllConditioned = 5,      // y cancels to below kLambertMaxYCancellation of its terms: v would be noise
 };
 
 /// Which of the two N-revolution solutions (N ≥ 1), named as hostsim's astro::LambertBranch: kLow has the
@@ -124,6 +133,10 @@ inline constexpr int kLambertMaxRevolutions = 100;
 /// |r̂1 × r̂2| below this is a degenerate transfer (hostsim: sin(kLambertMinPlaneAngle), 1e-6 rad).
 inline constexpr double kLambertMinSinAngle = 1e-6;
 
+/// y's terms (r1 + r2 and √2 A cos(√z/2)) at most this much larger than y at the root, else kIllConditioned:
+/// y's relative error, and so v's, is a few ε times that ratio (1e-12 at the limit).
+inline constexpr double kLambertMaxYCancellation = 1e4;
+
 /// The lower end of the N = 0 bracket: z = −1e5, a change of hyperbolic anomaly of 316 (cosh 158 ≈ 1e68 in
 /// the terms of F: far from overflow, and far beyond any transfer flown).
 inline constexpr double kLambertLowestZ = -1e5;
@@ -154,6 +167,7 @@ struct LambertPoint {
   double sqrt_y = 0;
   double f = 0;        // F(z) [m^{3/2}]
   double f_scale = 0;  // the sum of its terms' magnitudes (its rounding is a few ε of it)
+  double y_scale = 0;  // the same of y's: y's relative rounding is a few ε of y_scale / y
   double df = 0;       // F'(z)
 };
 
@@ -176,6 +190,7 @@ inline LambertPoint lambert_point(const LambertGeometry& g, double z) {
   const double sqrt_c = abs_ieee(sin_half) * kLambertInvSqrt2;
   const double y = g.r1 + g.r2 - kLambertSqrt2 * g.a * (sin_half < 0.0 ? -cos_half : cos_half);
   if (!(y > 0.0) || !is_finite_ieee(y)) return p;
+  p.y_scale = g.r1 + g.r2 + abs_ieee(kLambertSqrt2 * g.a * cos_half);
   const double sqrt_y = sqrt_positive(y);
   const double u32 = y * sqrt_y / (c * sqrt_c);  // (y/C)^{3/2}
   const double term_s = u32 * s;
@@ -397,6 +412,10 @@ inline LambertPoint lambert_minimum(const LambertGeometry& g, double lo, double 
   }
   out.iterations = iterations;
   if (!root.finite) return out;
+  if (root.y * kLambertMaxYCancellation < root.y_scale) {
+    out.status = LambertStatus::kIllConditioned;
+    return out;
+  }
 
   const double f = 1.0 - root.y / g.r1;
   const double gg = g.a * root.sqrt_y / sqrt_mu;
