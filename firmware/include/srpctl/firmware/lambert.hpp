@@ -46,7 +46,7 @@
 // Worst-case time: at most max_iterations evaluations of F (each: one stumpff, see reference_arc.hpp, one
 // sqrt_positive, seven divisions and some 40 multiplications and additions), all searches of one solve sharing
 // the budget; kLambertMaxIterations (120) is what the tests, the digest and the bench use. Pure bisection
-// would close the brackets in 66 (N = 0: [−1e5, (2π)²] to 8ε), 24 + 41 (N = 1) and 33 + 51 (N = 2)
+// would close the brackets in 66 (N = 0: [−1e5, (2π)²] to 8ε), 34 + 51 (N = 1) and 33 + 50 (N = 2)
 // evaluations; the safeguarded steps need far fewer (measured below). The instructions of one solve on
 // Cortex-M4F and M7 are counted by make bench (bench/firmware/count-lambert-instructions.sh) into
 // docs/results.md and the README.
@@ -77,9 +77,9 @@
 //   1e-5 rad from 180°: v within 2e-10 [2.2e-11], landing 2e-10 [3.8e-11];
 //   wide random problems (20000; |r| 1e3..1e12 m, tof 1e-3..1e9 s, N 0..4): never a NaN, a status or a
 //     solution [7648 kOk, 6332 kNoSolution, 3662 kNotConverged, 2358 kIllConditioned]; where hostsim verifies
-//     a solution too [5342], v1 within 1e-6 [1.5e-7, on arcs from 1 km of the centre, where the firmware's
-//     lands on r2 to 4e-13: hostsim's is the less accurate]. Arcs that pass close to the centre are sensitive
-//     in themselves: there v agrees with hostsim's while the landing of either may be off by more.
+//     a solution too [5342], v1 within 1e-6 [1.5e-7; the largest differences all on arcs from about 1 km of
+//     the centre out to 1e11 m and more, and where arc_state can fly them the firmware's lands on r2 within
+//     2e-12 of |r2|, hostsim's within 4e-8]. Arcs that pass close to the centre are sensitive in themselves.
 #pragma once
 
 #include <cstdint>
