@@ -13,7 +13,8 @@
 //                seq < last: dropped (stale, reordered); new: the steps k_expected .. k-1 that never
 //                arrived run without a measurement (valid = false: propagation, as designed), then
 //                step k, COMMAND;
-//   RESET        controller reset(), expect k = 0, RESET_ACK (cached like a COMMAND);
+//   RESET        controller reset() (and the guidance's, a retargeted arc forgotten), expect k = 0, RESET_ACK (cached
+//                like a COMMAND);
 //   anything else counted and ignored. Bad frames are counted by the decoder and skipped.
 #include <cstddef>
 #include <cstdint>
@@ -57,10 +58,10 @@ constexpr Sha256 kSha{gains::kTablesSha256};
 
 // One step of a lane's controller, its command, estimate (stored units) and counters into `out`.
 template <typename Controller>
-std::uint32_t step_lane(Controller& controller, std::uint32_t k, const Vec<double, NY>& y, bool valid,
-                        link::Command& out) {
+std::uint32_t step_lane(Controller& controller, srpctl::mission_step::Guidance& guidance, std::uint32_t k,
+                        const Vec<double, NY>& y, bool valid, link::Command& out) {
   Vec<double, NU> u{};
-  const srpctl::fw::StepStatus status = step_measured(controller, k, y, valid, u);
+  const srpctl::fw::StepStatus status = step_measured(controller, guidance, k, y, valid, u);
   for (std::size_t j = 0; j < NU; ++j) out.u[j] = u[j];
   const auto& z = controller.estimate();
   for (std::size_t i = 0; i < NX + ND; ++i) out.z[i] = srpctl::fw::to_double(z[i]);  // stored units
@@ -225,6 +226,7 @@ class Peer {
     }
     if (!fresh(seq)) return;
     (void)Lanes::with(arithmetic(arith_), controllers_, [](auto& controller) { controller.reset(); });
+    guidance_.clear();
     expected_k_ = 0;
     sequence_.accept(seq);
     std::uint8_t payload[link::kMaxPayload];
@@ -235,11 +237,14 @@ class Peer {
   std::uint32_t step(std::uint32_t k, const Vec<double, NY>& y, bool valid, link::Command& c) {
     std::uint32_t status = 0;
     (void)Lanes::with(arithmetic(arith_), controllers_,
-                      [&](auto& controller) { status = step_lane(controller, k, y, valid, c); });
+                      [&](auto& controller) { status = step_lane(controller, guidance_, k, y, valid, c); });
     return status;
   }
 
-  void restart() { controllers_ = Lanes::make(); }
+  void restart() {
+    controllers_ = Lanes::make();
+    guidance_.clear();
+  }
 
   void send_error(std::uint32_t seq, link::ErrorCode code, std::uint32_t detail) {
     std::uint8_t payload[link::kMaxPayload];
@@ -261,6 +266,7 @@ class Peer {
   link::FrameDecoder decoder_;
   link::PeerCounters counters_{};  // .frame is filled from the decoder's when a COMMAND is sent
   Lanes::Controllers controllers_ = Lanes::make();
+  srpctl::mission_step::Guidance guidance_;  // the lanes' guidance between samples (a retargeted arc)
   bool session_ = false;
   std::uint32_t hello_seq_ = 0;
   link::Arith arith_ = link::Arith::kDouble;

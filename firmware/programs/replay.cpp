@@ -102,10 +102,10 @@ void print_hex(std::uint64_t v, int digits) {
 
 // One step of a lane: its command bits and status printed and digested.
 template <typename Controller>
-void step_lane(Arithmetic a, Controller& controller, std::uint32_t k, const Vec<double, NY>& y, bool valid,
-               srpctl::fw::Digest& digest) {
+void step_lane(Arithmetic a, Controller& controller, srpctl::mission_step::Guidance& guidance, std::uint32_t k,
+               const Vec<double, NY>& y, bool valid, srpctl::fw::Digest& digest) {
   Vec<double, NU> u{};
-  const srpctl::fw::StepStatus status = step_measured(controller, k, y, valid, u);
+  const srpctl::fw::StepStatus status = step_measured(controller, guidance, k, y, valid, u);
   platform::console_print("u ");
   platform::console_print_u64(k);
   platform::console_print(" ");
@@ -172,6 +172,7 @@ int replay(int argc, char** argv) {
   }
   srpctl::fw::Digest digest;
   Lanes::Controllers controllers = Lanes::make();
+  srpctl::mission_step::Guidance guidance;
   LineReader reader;
   std::uint32_t line_number = 0;
   std::uint32_t k = 0;
@@ -198,7 +199,7 @@ int replay(int argc, char** argv) {
     }
     if (*p != '\0') return fail(line_number, "more measurements than the mission's outputs");
     Lanes::for_each(controllers, [&](Arithmetic a, auto& controller) {
-      if (selected[static_cast<unsigned>(a)]) step_lane(a, controller, k, y, valid, digest);
+      if (selected[static_cast<unsigned>(a)]) step_lane(a, controller, guidance, k, y, valid, digest);
     });
     ++k;
   }

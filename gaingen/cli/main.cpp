@@ -38,6 +38,7 @@
 #include "srpctl/gaingen/sha256.hpp"
 #include "srpctl/mission/atomic_file.hpp"
 #include "srpctl/mission/exit_status.hpp"
+#include "srpctl/mission/guidance_arc.hpp"
 #include "srpctl/mission/mission.hpp"
 #include "srpctl/mission/shipped_data.hpp"
 #include "srpctl/version.hpp"
@@ -184,7 +185,11 @@ int guarded(const std::string& file, Action&& action) {
         file, std::cerr,
         {{ms::is_a<LocatedInfeasible>, ms::ExitStatus::infeasible, ""},  // already FILE:LINE:COL: error: KEY:
          gg::design_bad_input(file),
-         gg::design_infeasible(file)});
+         gg::design_infeasible(file),
+         // The guidance arc the tables carry (kGuidance): solved, and corrected under [forces], here too.
+         ms::no_reference_arc_error(file + ":0:0"),
+         ms::forces_error(file),
+         ms::reentry_error(file)});
   }
 }
 

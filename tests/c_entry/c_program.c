@@ -64,7 +64,7 @@ static void print_step(const char* lane, uint32_t k, uint32_t status, const doub
 }
 
 static void print_counters(const char* lane, const srpctl_step_counters* c) {
-  const uint32_t values[15] = {c->steps,
+  const uint32_t values[17] = {c->steps,
                                c->measurements_used,
                                c->flagged_invalid,
                                c->not_finite,
@@ -78,11 +78,13 @@ static void print_counters(const char* lane, const srpctl_step_counters* c) {
                                c->estimate_range_steps,
                                c->innovation_range_steps,
                                c->command_range_steps,
-                               c->no_reference};
+                               c->no_reference,
+                               c->retargets,
+                               c->retarget_failures};
   int i;
   print("n ");
   print(lane);
-  for (i = 0; i < 15; ++i) {
+  for (i = 0; i < 17; ++i) {
     print(" ");
     print_u32(values[i]);
   }

@@ -103,7 +103,7 @@ std::string emit_c_header(const EmitInput& in, const std::string& tables_sha) {
     << "#define " << k.macro << "_OUTPUTS " << k.ny << "\n"
     << "#define " << k.macro << "_TABLES_SHA256 \"" << tables_sha << "\"\n"
     << "/* Bytes of a controller: an upper bound of every arithmetic's (the source static_asserts it). */\n"
-    << "#define " << k.macro << "_STORAGE_BYTES " << 8 * (nz + k.nu) + 128 << "\n";
+    << "#define " << k.macro << "_STORAGE_BYTES " << 8 * (nz + k.nu) + 256 << "\n";
   for (const Lane& l : lanes_of(in.mission)) o << "#define " << k.macro << "_HAS_" << upper(l.arithmetic) << " 1\n";
   o << "\n"
     << "/* The mission's name, tables, generator, dimensions and arithmetics. */\n"
@@ -161,16 +161,15 @@ std::string emit_c_source(const EmitInput& in, const std::string& tables_sha) {
       << "  return entry::step_si<" << c << ">(controller->storage.bytes, y_m, valid, u_m_s2);\n}\n"
       << "uint32_t " << p << "_step_guided(" << p
       << "* controller, uint32_t k, const double* measured, int valid, double* u_m_s2) {\n"
-      << "  return entry::step_guided<" << c
-      << ", gains::kGuidance>(controller->storage.bytes, k, measured, valid, "
-         "u_m_s2);\n}\n"
+      << "  return entry::step_guided<" << c << ", gains::kGuidance>(controller->storage.bytes, gains::kEstimateUnits["
+      << l.bit << "], k, measured, valid, u_m_s2);\n}\n"
       << "void " << p << "_reset(" << p << "* controller) { entry::reset<" << c << ">(controller->storage.bytes); }\n"
       << "void " << p << "_counters(const " << p << "* controller, srpctl_step_counters* counters) {\n"
       << "  entry::counters<" << c << ">(controller->storage.bytes, counters);\n}\n"
       << "void " << p << "_estimate(const " << p << "* controller, " << l.raw << "* z) {\n"
       << "  entry::estimate<" << c << ">(controller->storage.bytes, z);\n}\n"
       << "void " << p << "_estimate_si(const " << p << "* controller, double* z) {\n"
-      << "  entry::estimate_si<" << c << ">(controller->storage.bytes, gains::" << l.table << "EstimateUnit, z);\n}\n";
+      << "  entry::estimate_si<" << c << ">(controller->storage.bytes, gains::kEstimateUnits[" << l.bit << "], z);\n}\n";
   }
   o << "\n}  // extern \"C\"\n";
   return o.str();

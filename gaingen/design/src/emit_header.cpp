@@ -130,7 +130,13 @@ void emit_guidance(std::ostringstream& out, const std::optional<OnboardGuidance>
       << "    /*epochs: r_N [m], v_N [m/s], a_N [m/s^2]*/ {\n";
   for (const fw::GuidanceEpoch& e : g->epochs)
     out << "        {" << v3(e.r_N) << ", " << v3(e.v_N) << ", " << v3(e.a_N) << "},\n";
-  out << "    }};\n";
+  const fw::GuidanceRetarget& r = g->retarget;
+  const char* branch = r.branch == fw::LambertBranch::kLow    ? "kLow"
+                       : r.branch == fw::LambertBranch::kHigh ? "kHigh"
+                                                              : "kNone";
+  out << "    },\n    /*retarget: at_sample, time_of_flight_s, target_r_N [m], revolutions, branch, retrograde*/ {"
+      << r.at_sample << "u, " << hex_double(r.time_of_flight_s) << ", " << v3(r.target_r_N) << ", " << r.revolutions
+      << ", fw::LambertBranch::" << branch << ", " << (r.retrograde ? "true" : "false") << "}};\n";
 }
 
 }  // namespace
@@ -275,19 +281,20 @@ std::string emit_header(const EmitInput& in, const TablesSection& tables) {
            "Lanes = fw::Lanes<";
   for (std::size_t i = 0; i < tables.lanes.size(); ++i) e.out << (i == 0 ? "" : ", ") << tables.lanes[i];
   e.out << ">;\n";
-  // SI per stored unit of each estimate component, per lane: telemetry of the estimate (the SRP
-  // disturbance among it) in SI, z_SI = to_double(z) * unit. IEEE tables are in SI; q31 stores the
-  // normalised z_s = S^-1 z (a Q29 number), so its unit is the declared range S.
-  const Eigen::VectorXd ones = Eigen::VectorXd::Ones(nz);
-  for (const std::string& lane : tables.lanes) {
-    const bool q = lane == "kQ31";
-    Eigen::VectorXd unit = ones;
-    if (q) unit = in.quantized->state_range;
-    e.out << "inline constexpr fw::Vec<double, " << nz << "> " << lane << "EstimateUnit = ";
-    e.out << "{";
+  // SI per stored unit of each estimate component, per arithmetic (fw::Arithmetic's order; a lane the mission does
+  // not emit has ones): telemetry of the estimate (the SRP disturbance among it) in SI, z_SI = to_double(z) * unit,
+  // and the guidance's retargeting. IEEE tables are in SI; q31 stores the normalised z_s = S^-1 z (a Q29 number), so
+  // its unit is the declared range S.
+  e.out << "// SI per stored unit of each estimate component, by fw::Arithmetic (double, float, q31): z_SI = z * unit.\n"
+        << "inline constexpr fw::Vec<double, " << nz << "> kEstimateUnits[fw::kArithmeticCount] = {";
+  for (const char* lane : {"kDouble", "kFloat", "kQ31"}) {
+    Eigen::VectorXd unit = Eigen::VectorXd::Ones(nz);
+    if (std::string(lane) == "kQ31" && in.quantized) unit = in.quantized->state_range;
+    e.out << (std::string(lane) == "kDouble" ? "" : ", ") << "{";
     for (Eigen::Index i = 0; i < nz; ++i) e.out << (i == 0 ? "" : ", ") << hex_double(unit(i));
-    e.out << "};\n";
+    e.out << "}";
   }
+  e.out << "};\n";
   e.out << "\n}  // namespace srpctl::gains::" << ns << "\n";
   return e.out.str();
 }

@@ -2,6 +2,7 @@
 #include "srpctl/gaingen/guidance_table.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <memory>
 #include <string>
@@ -65,6 +66,22 @@ std::optional<OnboardGuidance> onboard_guidance(const mission::Mission& m) {
   base.dimension = static_cast<std::uint32_t>(m.plant.dimension);
   base.frame = m.plant.model == mission::PlantModel::clohessy_wiltshire ? fw::GuidanceFrame::kHill
                                                                         : fw::GuidanceFrame::kInertial;
+  if (const std::optional<double>& at = m.guidance->retarget_at_s) {
+    const mission::GuidanceSection& gs = *m.guidance;
+    fw::GuidanceRetarget& r = base.retarget;
+    r.at_sample = static_cast<std::uint32_t>(std::max(1L, std::lround(*at / base.sample_time_s)));
+    r.time_of_flight_s = gs.time_of_flight_s;
+    for (Eigen::Index i = 0; i < gs.target_position_m.size(); ++i)
+      r.target_r_N[static_cast<std::size_t>(i)] = gs.target_position_m(i);
+    r.revolutions = gs.revolutions;
+    r.branch = gs.revolutions == 0                          ? fw::LambertBranch::kNone
+               : gs.branch == mission::LambertBranch::low ? fw::LambertBranch::kLow
+                                                          : fw::LambertBranch::kHigh;
+    r.retrograde = gs.retrograde;
+    if (static_cast<double>(r.at_sample) * base.sample_time_s >= gs.time_of_flight_s || r.at_sample > base.last_sample)
+      throw mission::ForcesError("guidance.retarget_at = " + std::to_string(*at) +
+                                 " s: its sample is not before the arrival and within the horizon");
+  }
   if (!a.offset) {  // the two-body arc itself
     OnboardGuidance g = base;
     g.samples_per_epoch = base.last_sample + 1;  // every sample k <= last_sample in epoch 0

@@ -46,6 +46,19 @@ astro::ShadowModel shadow_model(ShadowModel m) {
 
 }  // namespace
 
+ErrorKind no_reference_arc_error(std::string_view where, std::string suffix) {
+  return {is_a<astro::LambertError>, ExitStatus::bad_input, error_prefix(where, "guidance: no reference arc: "),
+          std::move(suffix)};
+}
+
+ErrorKind forces_error(std::string_view file) {
+  return {is_a<ForcesError>, ExitStatus::bad_input, error_prefix(file, "forces: ")};
+}
+
+ErrorKind reentry_error(std::string_view file) {
+  return {is_a<astro::ReentryError>, ExitStatus::other, error_prefix(file, "truth: ")};
+}
+
 astro::ForceKind astro_force(ForceName name) {
   switch (name) {
     case ForceName::j2:

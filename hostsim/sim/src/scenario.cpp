@@ -77,19 +77,6 @@ mission::ErrorKind unsupported_error(std::string_view file) {
   return {mission::is_a<Unsupported>, mission::ExitStatus::bad_input, mission::error_prefix(file)};
 }
 
-mission::ErrorKind no_reference_arc_error(std::string_view where, std::string suffix) {
-  return {mission::is_a<astro::LambertError>, mission::ExitStatus::bad_input,
-          mission::error_prefix(where, "guidance: no reference arc: "), std::move(suffix)};
-}
-
-mission::ErrorKind forces_error(std::string_view file) {
-  return {mission::is_a<ForcesError>, mission::ExitStatus::bad_input, mission::error_prefix(file, "forces: ")};
-}
-
-mission::ErrorKind reentry_error(std::string_view file) {
-  return {mission::is_a<astro::ReentryError>, mission::ExitStatus::other, mission::error_prefix(file, "truth: ")};
-}
-
 Scenario build_scenario(const mission::Mission& m, const Scenario* guidance) {
   Scenario s;
   s.mission = &m;

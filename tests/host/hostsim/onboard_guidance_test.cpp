@@ -162,7 +162,8 @@ TEST_CASE("onboard guidance: the Hill-frame deviation is hostsim's hill_state of
     }
     REQUIRE(d == 3);
     fw::Vec<double, 6> out{};
-    REQUIRE(fw::measured_deviation(*table, static_cast<std::uint32_t>(k), measured, out) == fw::ArcStatus::kOk);
+    REQUIRE(fw::measured_deviation(*table, fw::GuidanceState{}, static_cast<std::uint32_t>(k), measured, out) ==
+            fw::ArcStatus::kOk);
     for (int i = 0; i < 3; ++i) {
       worst_r = std::max(worst_r, std::abs(out[static_cast<std::size_t>(i)] - x(i)));
       worst_v = std::max(worst_v, std::abs(out[static_cast<std::size_t>(3 + i)] - x(3 + i)));
@@ -205,13 +206,16 @@ TEST_CASE("onboard guidance: no reference sample is a status, the estimate propa
   table.epochs[0].r_N = {7e6, 0.0, 0.0};
   table.epochs[0].v_N = {0.0, 7546.0, 0.0};
   fw::ArcStatus arc{};
+  fw::GuidanceState state{};
+  fw::Vec<double, 6> unit{};
+  for (double& v : unit) v = 1.0;
   fw::Vec<double, 2> u{};
   const fw::Vec<double, 2> at_start{7e6 + 10.0, -5.0};
-  fw::StepStatus st = fw::guided_step(controller, table, 0, at_start, true, u, &arc);
+  fw::StepStatus st = fw::guided_step(controller, table, state, unit, 0, at_start, true, u, &arc);
   CHECK(arc == fw::ArcStatus::kOk);
   CHECK(st.measurement_used);
   // Beyond the arc: no reference, the measurement unused, the command finite, counted.
-  st = fw::guided_step(controller, table, 11, at_start, true, u, &arc);
+  st = fw::guided_step(controller, table, state, unit, 11, at_start, true, u, &arc);
   CHECK(arc == fw::ArcStatus::kTimeOutsideArc);
   CHECK(st.rejection == fw::Rejection::kNoReference);
   CHECK_FALSE(st.measurement_used);
@@ -221,23 +225,23 @@ TEST_CASE("onboard guidance: no reference sample is a status, the estimate propa
   CHECK(controller.counters().no_reference == 1);
   // A NaN measurement is the step's own rejection, not the reference's.
   const fw::Vec<double, 2> nan{std::numeric_limits<double>::quiet_NaN(), 7e6};
-  st = fw::guided_step(controller, table, 1, nan, true, u, &arc);
+  st = fw::guided_step(controller, table, state, unit, 1, nan, true, u, &arc);
   CHECK(arc == fw::ArcStatus::kOk);
   CHECK(st.rejection == fw::Rejection::kNotFinite);
   // A table without an arc (a mission without guidance, or a corrupted one), and a wrong dimension.
   fw::GuidanceTable<1> none{};
-  st = fw::guided_step(controller, none, 2, at_start, true, u, &arc);
+  st = fw::guided_step(controller, none, state, unit, 2, at_start, true, u, &arc);
   CHECK(arc == fw::ArcStatus::kInvalidArc);
   CHECK(st.rejection == fw::Rejection::kNoReference);
   fw::GuidanceTable<1> three = table;
   three.dimension = 3;
-  st = fw::guided_step(controller, three, 3, at_start, true, u, &arc);
+  st = fw::guided_step(controller, three, state, unit, 3, at_start, true, u, &arc);
   CHECK(arc == fw::ArcStatus::kInvalidArc);
   // A Hill frame of a reference without a plane (rectilinear: r × v = 0).
   fw::GuidanceTable<1> line = table;
   line.frame = fw::GuidanceFrame::kHill;
   line.epochs[0].v_N = {1000.0, 0.0, 0.0};
-  st = fw::guided_step(controller, line, 4, at_start, true, u, &arc);
+  st = fw::guided_step(controller, line, state, unit, 4, at_start, true, u, &arc);
   CHECK(arc == fw::ArcStatus::kInvalidArc);
   CHECK(st.rejection == fw::Rejection::kNoReference);
   CHECK(controller.counters().no_reference == 4);

@@ -60,6 +60,8 @@ typedef struct srpctl_step_counters {
   uint32_t innovation_range_steps; /* the innovation y - C zbar */
   uint32_t command_range_steps;    /* the command -K z before the per-axis limits */
   uint32_t no_reference;           /* measurements not used: the onboard reference gave no sample */
+  uint32_t retargets;              /* the guidance arc solved again onboard (Lambert) and replaced */
+  uint32_t retarget_failures;      /* a retargeting attempted and not possible: the old arc kept */
 } srpctl_step_counters;
 
 /* What a mission's firmware carries, for tools that load it (hostsim) and for telemetry. */

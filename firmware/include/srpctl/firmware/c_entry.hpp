@@ -7,7 +7,7 @@
 // the Q formats of the generated header); `step_si` the mission's units [m, m/s^2] (the boundary
 // conversion of ObserverController::step_si); `step_guided` the raw measurement with the guidance arc subtracted
 // onboard (guidance.hpp); `estimate` the stored estimate, `estimate_si` it times the
-// generated header's k<Lane>EstimateUnit.
+// generated header's kEstimateUnits of the lane.
 #pragma once
 
 #include <cstddef>
@@ -45,13 +45,24 @@ constexpr T from_raw(Raw<T> r) {
 template <const auto& Table>
 using ControllerOf = decltype(make_controller(Table));
 
+/// What the caller's storage holds: the controller, and the guidance's state between samples (step_guided).
+template <typename Controller>
+struct Flight {
+  Controller controller;
+  GuidanceState guidance;
+};
+
+template <typename Controller>
+Flight<Controller>& flight(void* storage) {
+  return *std::launder(static_cast<Flight<Controller>*>(storage));
+}
 template <typename Controller>
 Controller& object(void* storage) {
-  return *std::launder(static_cast<Controller*>(storage));
+  return flight<Controller>(storage).controller;
 }
 template <typename Controller>
 const Controller& object(const void* storage) {
-  return *std::launder(static_cast<const Controller*>(storage));
+  return std::launder(static_cast<const Flight<Controller>*>(storage))->controller;
 }
 
 /// Constructs the controller of Table in `storage` (Bytes bytes, aligned as double, int64 and pointers).
@@ -59,12 +70,13 @@ const Controller& object(const void* storage) {
 template <const auto& Table, std::size_t Bytes>
 int create(void* storage) {
   using C = ControllerOf<Table>;
-  static_assert(sizeof(C) <= Bytes, "c_entry: the generated storage is smaller than the controller");
+  using F = Flight<C>;
+  static_assert(sizeof(F) <= Bytes, "c_entry: the generated storage is smaller than the controller");
   constexpr std::size_t kStorageAlign =
       alignof(std::int64_t) > alignof(double) ? alignof(std::int64_t) : alignof(double);
-  static_assert(alignof(C) <= kStorageAlign && alignof(C) <= alignof(void*) * 2,
+  static_assert(alignof(F) <= kStorageAlign && alignof(F) <= alignof(void*) * 2,
                 "c_entry: the controller needs more alignment than the generated storage has");
-  ::new (storage) C(Table);
+  ::new (storage) F{C(Table), GuidanceState{}};
   return check_tables(Table) ? 0 : 1;
 }
 
@@ -93,20 +105,25 @@ std::uint32_t step_si(void* storage, const double* y, int valid, double* u) {
 
 /// The raw measurement at sample k (guidance.hpp: the absolute position [m], and velocity [m/s] for a full-state
 /// measurement), the guidance arc Guidance subtracted onboard (guided_step).
-template <typename Controller, const auto& Guidance>
-std::uint32_t step_guided(void* storage, std::uint32_t k, const double* measured, int valid, double* u) {
+template <typename Controller, const auto& Guidance, std::size_t N>
+std::uint32_t step_guided(void* storage, const Vec<double, N>& estimate_unit, std::uint32_t k, const double* measured,
+                          int valid, double* u) {
   using G = typename Controller::GainsType;
   Vec<double, G::kOutputs> m{};
   for (std::size_t i = 0; i < G::kOutputs; ++i) m[i] = measured[i];
   Vec<double, G::kInputs> u_si{};
-  const StepStatus s = guided_step(object<Controller>(storage), Guidance, k, m, valid != 0, u_si);
+  Flight<Controller>& f = flight<Controller>(storage);
+  const StepStatus s = guided_step(f.controller, Guidance, f.guidance, estimate_unit, k, m, valid != 0, u_si);
   for (std::size_t j = 0; j < G::kInputs; ++j) u[j] = u_si[j];
   return status_word(s);
 }
 
+/// Forgets the estimate and the last command, and the arc of a retargeting.
 template <typename Controller>
 void reset(void* storage) {
-  object<Controller>(storage).reset();
+  Flight<Controller>& f = flight<Controller>(storage);
+  f.controller.reset();
+  f.guidance = GuidanceState{};
 }
 
 template <typename Controller>

@@ -115,6 +115,12 @@ class ObserverController {
     return status;
   }
 
+  /// Replaces the plant states of the estimate (stored units; the disturbance states and the last command kept):
+  /// for guidance that replaces the reference the estimate is a deviation from (guidance.hpp, retargeting).
+  void rebase_plant_estimate(const Vec<State, NX>& x) {
+    for (std::size_t i = 0; i < NX; ++i) z_[i] = x[i];
+  }
+
   /// Forgets the estimate and the last command; the next valid measurement initialises again.
   void reset() {
     z_ = Vec<State, N>{};

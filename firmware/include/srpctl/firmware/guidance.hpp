@@ -26,6 +26,16 @@
 // guided_step steps without the measurement (Rejection::kNoReference, counted in StepCounters::no_reference):
 // the estimate propagates and the command is the controller's own, never a NaN.
 //
+// Retargeting (GuidanceTable::retarget, the mission's guidance.retarget_at): once, right after the step of sample
+// k_r, the firmware solves Lambert's problem again (lambert.hpp) from where its estimate says the spacecraft is,
+//   r̂ = ρ(k_r) + δr̂,  v̂ = v_ρ(k_r) + δv̂   (δr̂, δv̂ the plant states of the estimate, in SI),
+// to the target at the arc's time of flight, and follows that arc from then on: the reference after k_r is the
+// two-body arc through (r̂, v1), and the estimate is rebased onto it, δr̂ = 0, δv̂ = v̂ − v1 (the disturbance states and
+// the last command kept), so the controller now flies the velocity change v1 − v̂ and nothing else. A Lambert solve
+// that fails, an estimate not yet formed, a Hill-frame table (the command's frame would change) or a rebased estimate
+// the arithmetic cannot hold keep the old arc; either outcome is counted (StepCounters::retargets,
+// retarget_failures) and the last one kept in GuidanceState. reset() of the flight loop forgets the new arc.
+//
 // Cost: one arc_state per sample (the instructions per sample on Cortex-M4F and M7: docs/results.md) plus the
 // frame's few dozen operations; the table is 72 B per epoch in flash.
 #pragma once
@@ -33,6 +43,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "srpctl/firmware/lambert.hpp"
 #include "srpctl/firmware/linalg.hpp"
 #include "srpctl/firmware/reference_arc.hpp"
 #include "srpctl/firmware/step_status.hpp"
@@ -53,6 +64,16 @@ struct GuidanceEpoch {
   Vec<double, 3> a_N{};
 };
 
+/// Lambert again onboard, once (see above). at_sample = 0: never.
+struct GuidanceRetarget {
+  std::uint32_t at_sample = 0;     // k_r ≥ 1
+  double time_of_flight_s = 0.0;   // the target's time after MECO [s]
+  Vec<double, 3> target_r_N{};     // [m]
+  int revolutions = 0;             // complete revolutions of the new arc
+  LambertBranch branch = LambertBranch::kNone;
+  bool retrograde = false;
+};
+
 /// The arc the firmware follows (see above). Epochs ≥ 1.
 template <std::size_t Epochs>
 struct GuidanceTable {
@@ -63,6 +84,16 @@ struct GuidanceTable {
   std::uint32_t dimension{};          // 2 (planar, z = 0) or 3
   GuidanceFrame frame = GuidanceFrame::kInertial;
   GuidanceEpoch epochs[Epochs]{};
+  GuidanceRetarget retarget{};
+};
+
+/// What the guidance keeps between samples: the arc it follows since a retargeting, and how the last one went.
+struct GuidanceState {
+  bool retargeted = false;
+  std::uint32_t from_sample = 0;   // k_r of the new arc
+  ReferenceArc<double> arc{};      // its state at k_r, flown for the rest of the table's samples
+  Vec<double, 3> delta_v_N{};      // v1 − v̂ [m/s]: the velocity change the retargeting asked for
+  LambertStatus lambert = LambertStatus::kOk;  // of the last attempt
 };
 
 /// The reference at sample k: ρ(k), v_ρ(k) (equations above). Zero state unless kOk.
@@ -94,15 +125,28 @@ template <std::size_t Epochs>
   return out;
 }
 
+/// The reference the flight loop follows at sample k: the table's, or after a retargeting the new arc's.
+template <std::size_t Epochs>
+[[nodiscard]] ArcSample<double> reference_at(const GuidanceTable<Epochs>& g, const GuidanceState& state,
+                                             std::uint32_t k) {
+  if (!state.retargeted || k < state.from_sample) return reference_at(g, k);
+  if (k > g.last_sample) {
+    ArcSample<double> out{};
+    out.status = ArcStatus::kTimeOutsideArc;
+    return out;
+  }
+  return arc_state(state.arc, static_cast<double>(k - state.from_sample) * g.sample_time_s);
+}
+
 /// The deviation of the measurement from the reference at sample k, in the table's frame (equations above).
 /// NY = dimension (position) or 2·dimension (position, then velocity), else kInvalidArc. `y` is zero unless kOk.
 template <std::size_t NY, std::size_t Epochs>
-[[nodiscard]] ArcStatus measured_deviation(const GuidanceTable<Epochs>& g, std::uint32_t k,
-                                           const Vec<double, NY>& measured, Vec<double, NY>& y) {
+[[nodiscard]] ArcStatus measured_deviation(const GuidanceTable<Epochs>& g, const GuidanceState& state,
+                                           std::uint32_t k, const Vec<double, NY>& measured, Vec<double, NY>& y) {
   y = Vec<double, NY>{};
   const std::size_t d = g.dimension;
   if (!(d == 2 || d == 3) || !(NY == d || NY == 2 * d)) return ArcStatus::kInvalidArc;
-  const ArcSample<double> ref = reference_at(g, k);
+  const ArcSample<double> ref = reference_at(g, state, k);
   if (ref.status != ArcStatus::kOk) return ref.status;
   const bool velocity = NY == 2 * d;
   Vec<double, 3> dr{};
@@ -143,18 +187,89 @@ template <std::size_t NY, std::size_t Epochs>
   return ArcStatus::kOk;
 }
 
+namespace detail {
+
+// The retargeting at the table's sample (see above), after that sample's step. Returns whether it replaced the arc.
+template <typename Controller, std::size_t Epochs>
+bool retarget(Controller& controller, const GuidanceTable<Epochs>& g, GuidanceState& state,
+              const Vec<double, Controller::N>& estimate_unit, std::uint32_t k) {
+  using State = typename Controller::State;
+  constexpr std::size_t NX = Controller::GainsType::kPlantStates;
+  const std::size_t d = g.dimension;
+  state.lambert = LambertStatus::kInvalidProblem;
+  const ArcSample<double> ref = reference_at(g, state, k);
+  if (ref.status != ArcStatus::kOk || !controller.initialized() || g.frame != GuidanceFrame::kInertial ||
+      !(d == 2 || d == 3) || NX < 2 * d)
+    return false;
+  const auto& z = controller.estimate();
+  LambertProblem pb{};
+  pb.mu = g.mu_m3_s2;
+  Vec<double, 3> v_hat{};
+  for (std::size_t j = 0; j < 3; ++j) {
+    pb.r1_N[j] = ref.x.r_N[j];
+    v_hat[j] = ref.x.v_N[j];
+  }
+  for (std::size_t j = 0; j < d; ++j) {
+    pb.r1_N[j] = pb.r1_N[j] + to_double(z[j]) * estimate_unit[j];
+    v_hat[j] = v_hat[j] + to_double(z[d + j]) * estimate_unit[d + j];
+  }
+  pb.r2_N = g.retarget.target_r_N;
+  pb.tof_s = g.retarget.time_of_flight_s - static_cast<double>(k) * g.sample_time_s;
+  pb.revs = g.retarget.revolutions;
+  pb.branch = g.retarget.branch;
+  pb.retrograde = g.retarget.retrograde;
+  const LambertSolution sol = solve_lambert(pb);
+  state.lambert = sol.status;
+  if (sol.status != LambertStatus::kOk) return false;
+  // The estimate rebased onto the new arc: no position deviation, the velocity deviation v̂ − v1.
+  Vec<State, NX> x{};
+  for (std::size_t i = 0; i < NX; ++i) x[i] = z[i];
+  for (std::size_t j = 0; j < d; ++j) {
+    const double dv = (v_hat[j] - sol.v1_N[j]) / estimate_unit[d + j];
+    if constexpr (is_q_v<State>) {
+      if (!State::fits(dv)) return false;
+    }
+    x[j] = State{};
+    x[d + j] = from_double<State>(dv);
+  }
+  controller.rebase_plant_estimate(x);
+  state.retargeted = true;
+  state.from_sample = k;
+  state.arc.mu = g.mu_m3_s2;
+  state.arc.x0.r_N = pb.r1_N;
+  state.arc.x0.v_N = sol.v1_N;
+  state.arc.duration_s = static_cast<double>(g.last_sample - k) * g.sample_time_s;
+  for (std::size_t j = 0; j < 3; ++j) state.delta_v_N[j] = sol.v1_N[j] - v_hat[j];
+  return true;
+}
+
+}  // namespace detail
+
 /// The flight loop's step: the raw measurement in, the reference subtracted onboard (measured_deviation),
-/// then the observer/controller step (ObserverController::step_si). Without a reference sample the step runs
-/// without the measurement (Rejection::kNoReference). `reference`, when given, receives the arc's status.
+/// then the observer/controller step (ObserverController::step_si); at the table's retarget sample, after the step,
+/// the retargeting (see above). Without a reference sample the step runs without the measurement
+/// (Rejection::kNoReference). `estimate_unit`: SI per stored unit of each estimate component (the generated
+/// header's kEstimateUnits of the lane). `reference`, when given, receives the arc's status.
 template <typename Controller, std::size_t NY, std::size_t NU, std::size_t Epochs>
-[[nodiscard]] StepStatus guided_step(Controller& controller, const GuidanceTable<Epochs>& g, std::uint32_t k,
+[[nodiscard]] StepStatus guided_step(Controller& controller, const GuidanceTable<Epochs>& g, GuidanceState& state,
+                                     const Vec<double, Controller::N>& estimate_unit, std::uint32_t k,
                                      const Vec<double, NY>& measured, bool valid, Vec<double, NU>& u_si,
                                      ArcStatus* reference = nullptr) {
   Vec<double, NY> y{};
-  const ArcStatus s = measured_deviation(g, k, measured, y);
+  const ArcStatus s = measured_deviation(g, state, k, measured, y);
   if (reference != nullptr) *reference = s;
-  if (s != ArcStatus::kOk) return controller.step_without_measurement(Rejection::kNoReference, u_si);
-  return controller.step_si(y, valid, u_si);
+  const StepStatus status = s == ArcStatus::kOk ? controller.step_si(y, valid, u_si)
+                                                : controller.step_without_measurement(Rejection::kNoReference, u_si);
+  if (g.retarget.at_sample != 0 && k == g.retarget.at_sample && !state.retargeted) {
+    StepCounters c = controller.counters();
+    if (detail::retarget(controller, g, state, estimate_unit, k)) {
+      ++c.retargets;
+    } else {
+      ++c.retarget_failures;
+    }
+    controller.resume_counters(c);
+  }
+  return status;
 }
 
 }  // namespace srpctl::fw

@@ -141,6 +141,10 @@ struct StepCounters {
   std::uint32_t command_range_steps = 0;
   // Steps whose measurement was not used because the onboard reference arc gave no sample (guidance.hpp).
   std::uint32_t no_reference = 0;
+  // The guidance's retargeting (guidance.hpp): Lambert solved again from the estimate and the arc replaced, or
+  // attempted and not possible (the old arc kept).
+  std::uint32_t retargets = 0;
+  std::uint32_t retarget_failures = 0;
 };
 
 /// The counters in their one order, f(counter) for each: StepCounters' declaration order, which is that of
@@ -163,6 +167,8 @@ constexpr void for_each_counter(Counters& c, F&& f) {
   f(c.innovation_range_steps);
   f(c.command_range_steps);
   f(c.no_reference);
+  f(c.retargets);
+  f(c.retarget_failures);
 }
 
 /// How many for_each_counter visits.

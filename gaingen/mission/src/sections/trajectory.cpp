@@ -84,7 +84,8 @@ std::optional<GuidanceSection> read_guidance_section(const TomlDocument& toml, c
                                                      const std::optional<ForcesSection>& forces) {
   const Section s(
       toml, "guidance",
-      {"target_position", "target_elements", "time_of_flight", "revolutions", "retrograde", "branch", "reference"});
+      {"target_position", "target_elements", "time_of_flight", "revolutions", "retrograde", "branch", "reference",
+       "retarget_at"});
   if (!is_physical(plant.model)) {
     if (s.present()) {
       throw InputError(s.file(), s.header(), "guidance",
@@ -127,6 +128,20 @@ std::optional<GuidanceSection> read_guidance_section(const TomlDocument& toml, c
              "Kepler arc itself)");
     }
     g.reference = reference->value;
+  }
+  if (const auto at = s.number("retarget_at")) {
+    const double t = positive(s, "retarget_at", *at, "a time after MECO [s]");
+    if (!(t < g.time_of_flight_s))
+      s.fail("retarget_at", *at, "is not before the arrival; expected 0 < retarget_at < time_of_flight");
+    if (g.reference == GuidanceReference::corrected)
+      s.fail("retarget_at", *at,
+             "is given with reference = \"corrected\": the firmware's Lambert solve is two-body and would discard the "
+             "correction; expected reference = \"kepler\" (or no retarget_at)");
+    if (plant.model == PlantModel::clohessy_wiltshire)
+      s.fail("retarget_at", *at,
+             "is given for a clohessy-wiltshire plant, whose commands are in the reference's Hill frame (a new arc "
+             "would turn it); expected a gravity-gradient or paper plant (or no retarget_at)");
+    g.retarget_at_s = t;
   }
   return g;
 }

@@ -33,6 +33,7 @@ struct OnboardGuidance {
   std::uint32_t dimension = 3;
   fw::GuidanceFrame frame = fw::GuidanceFrame::kInertial;
   std::vector<fw::GuidanceEpoch> epochs;
+  fw::GuidanceRetarget retarget;  // guidance.retarget_at: at the nearest sample (≥ 1); at_sample 0 without
   double max_deviation_m = 0.0;  // |fw::reference_at − ρ| at the worst sample [m]
 };
 
@@ -49,6 +50,7 @@ std::unique_ptr<fw::GuidanceTable<Capacity>> firmware_table(const OnboardGuidanc
   t->dimension = g.dimension;
   t->frame = g.frame;
   std::copy(g.epochs.begin(), g.epochs.end(), t->epochs);
+  t->retarget = g.retarget;
   return t;
 }
 

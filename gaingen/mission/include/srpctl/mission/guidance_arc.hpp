@@ -14,11 +14,13 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "srpctl/astro/dopri5.hpp"
 #include "srpctl/astro/force_model.hpp"
 #include "srpctl/astro/state.hpp"
+#include "srpctl/mission/exit_status.hpp"
 #include "srpctl/mission/mission.hpp"
 
 namespace srpctl::mission {
@@ -30,6 +32,15 @@ class ForcesError : public std::runtime_error {
  public:
   explicit ForcesError(const std::string& what) : std::runtime_error(what) {}
 };
+
+/// How the CLIs report the arc's errors: no Lambert arc (astro::LambertError) as
+/// `WHERE: error: guidance: no reference arc: WHAT` + `suffix` (exit status 2), WHERE the file or FILE:0:0: the arc
+/// depends on several keys together (positions, time of flight, revolutions), so on no one position; ForcesError as
+/// `FILE: error: forces: WHAT` (exit status 2); a re-entry of the orbit under the forces (astro::ReentryError) as
+/// `FILE: error: truth: WHAT` (exit status 1: the mission flies into the Earth).
+ErrorKind no_reference_arc_error(std::string_view where, std::string suffix = {});
+ErrorKind forces_error(std::string_view file);
+ErrorKind reentry_error(std::string_view file);
 
 /// The astro model of a mission's force name (the two spell every name alike: tested).
 astro::ForceKind astro_force(ForceName name);

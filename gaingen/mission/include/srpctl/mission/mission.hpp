@@ -125,6 +125,8 @@ struct GuidanceSection {
   bool retrograde = false;
   LambertBranch branch = LambertBranch::low;                // which multi-revolution solution (revolutions > 0)
   GuidanceReference reference = GuidanceReference::kepler;  // corrected: needs [forces]
+  // The firmware solves Lambert again once, this long after MECO [s], from its estimate to the target (kepler only).
+  std::optional<double> retarget_at_s;
 };
 
 struct ScenarioSection {

@@ -149,15 +149,12 @@ using mission::ForcesError;
 /// dispersed forces (and the correction is not paid per run). Its samples must cover this scenario's.
 Scenario build_scenario(const mission::Mission& mission, const Scenario* guidance = nullptr);
 
-/// How the CLIs report the two errors above (exit status 2): Unsupported as `FILE: error: WHAT`, and no
-/// Lambert arc as `WHERE: error: guidance: no reference arc: WHAT` + `suffix`, WHERE the file or FILE:0:0:
-/// the arc depends on several keys together (positions, time of flight, revolutions), so on no one position.
+/// How the CLIs report Unsupported (exit status 2): `FILE: error: WHAT`; the guidance arc's errors as
+/// srpctl/mission/guidance_arc.hpp says (no_reference_arc_error, forces_error, reentry_error).
 mission::ErrorKind unsupported_error(std::string_view file);
-mission::ErrorKind no_reference_arc_error(std::string_view where, std::string suffix = {});
-/// ForcesError as `FILE: error: forces: WHAT` (exit status 2), and a re-entry of the truth's orbit
-/// (astro::ReentryError) as `FILE: error: truth: WHAT` (exit status 1: the mission flies into the Earth).
-mission::ErrorKind forces_error(std::string_view file);
-mission::ErrorKind reentry_error(std::string_view file);
+using mission::forces_error;
+using mission::no_reference_arc_error;
+using mission::reentry_error;
 
 /// `--steps N` of hostsim run and hil: fly only the first N samples (k = 0 .. N-1, the horizon (N-1) T).
 /// Throws std::invalid_argument (the message says what is expected) unless 1 <= N <= samples + 1.
