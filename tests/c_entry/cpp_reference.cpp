@@ -18,7 +18,9 @@ constexpr std::size_t NY = gains::kOutputs, NU = gains::kInputs, NZ = gains::kPl
 constexpr std::uint32_t kSteps = 240;
 
 // The lane's estimate unit (SI per stored unit), by arithmetic.
-const Vec<double, NZ>& estimate_unit(srpctl::fw::Arithmetic a) { return gains::kEstimateUnits[static_cast<unsigned>(a)]; }
+const Vec<double, NZ>& estimate_unit(srpctl::fw::Arithmetic a) {
+  return gains::kEstimateUnits[static_cast<unsigned>(a)];
+}
 
 template <typename Controller>
 void run_lane(srpctl::fw::Arithmetic a, Controller& controller, double amplitude) {

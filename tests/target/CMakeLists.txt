@@ -67,7 +67,7 @@ if(SRPCTL_PLATFORM_KIND STREQUAL "baremetal")
   endforeach()
 endif()
 
-# The processor-in-the-loop test mission: the paper's plant with thrusters too weak for its gains (its file
+# The processor-in-the-loop test missions: the paper's plant with thrusters too weak for its gains (its file
 # says why), so that saturation and the norm limit act; and a mission of other dimensions (3 states, 1 input,
 # 1 output, explicit), flown through the same declaration as the shipped ones.
 srpctl_add_mission(NAME pil_saturation MISSION missions/pil-saturation.toml
@@ -75,6 +75,11 @@ srpctl_add_mission(NAME pil_saturation MISSION missions/pil-saturation.toml
   PIL_FAULTS "20:nan@1,30:inf@0,31:-inf@1,40-50:drop,60:set=1e6@0,70:offset=30@1,80:set=-0@0,200:nan,220:offset=30@0,240-250:drop"
   PIL_REQUIRE saturated norm_limited
   PIL_FAULTS_REQUIRE rejection=1 rejection=2 rejection=3 rejection=4 degraded saturated norm_limited)
+# Retargeting onboard (guidance.retarget_at): the firmware's own Lambert solve at 60 s, on every target as in SIL.
+srpctl_add_mission(NAME leo_retarget MISSION missions/leo-retarget.toml
+  PIL_STEPS 120  # the transient, the retargeting at k = 60 and the new arc's first minute
+  PIL_FAULTS "20:nan@0,30-33:drop,90:offset=70@1"
+  PIL_FAULTS_REQUIRE rejection=1 rejection=2 rejection=4)
 srpctl_add_mission(NAME lag_axis MISSION missions/lag-axis.toml
   PIL_STEPS 200
   PIL_FAULTS "30:nan,40:inf,60-75:drop,100:set=1e3,120:offset=5"

@@ -169,7 +169,8 @@ std::string emit_c_source(const EmitInput& in, const std::string& tables_sha) {
       << "void " << p << "_estimate(const " << p << "* controller, " << l.raw << "* z) {\n"
       << "  entry::estimate<" << c << ">(controller->storage.bytes, z);\n}\n"
       << "void " << p << "_estimate_si(const " << p << "* controller, double* z) {\n"
-      << "  entry::estimate_si<" << c << ">(controller->storage.bytes, gains::kEstimateUnits[" << l.bit << "], z);\n}\n";
+      << "  entry::estimate_si<" << c << ">(controller->storage.bytes, gains::kEstimateUnits[" << l.bit
+      << "], z);\n}\n";
   }
   o << "\n}  // extern \"C\"\n";
   return o.str();

@@ -285,8 +285,9 @@ std::string emit_header(const EmitInput& in, const TablesSection& tables) {
   // not emit has ones): telemetry of the estimate (the SRP disturbance among it) in SI, z_SI = to_double(z) * unit,
   // and the guidance's retargeting. IEEE tables are in SI; q31 stores the normalised z_s = S^-1 z (a Q29 number), so
   // its unit is the declared range S.
-  e.out << "// SI per stored unit of each estimate component, by fw::Arithmetic (double, float, q31): z_SI = z * unit.\n"
-        << "inline constexpr fw::Vec<double, " << nz << "> kEstimateUnits[fw::kArithmeticCount] = {";
+  e.out
+      << "// SI per stored unit of each estimate component, by fw::Arithmetic (double, float, q31): z_SI = z * unit.\n"
+      << "inline constexpr fw::Vec<double, " << nz << "> kEstimateUnits[fw::kArithmeticCount] = {";
   for (const char* lane : {"kDouble", "kFloat", "kQ31"}) {
     Eigen::VectorXd unit = Eigen::VectorXd::Ones(nz);
     if (std::string(lane) == "kQ31" && in.quantized) unit = in.quantized->state_range;

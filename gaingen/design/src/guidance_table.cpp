@@ -74,7 +74,7 @@ std::optional<OnboardGuidance> onboard_guidance(const mission::Mission& m) {
     for (Eigen::Index i = 0; i < gs.target_position_m.size(); ++i)
       r.target_r_N[static_cast<std::size_t>(i)] = gs.target_position_m(i);
     r.revolutions = gs.revolutions;
-    r.branch = gs.revolutions == 0                          ? fw::LambertBranch::kNone
+    r.branch = gs.revolutions == 0                        ? fw::LambertBranch::kNone
                : gs.branch == mission::LambertBranch::low ? fw::LambertBranch::kLow
                                                           : fw::LambertBranch::kHigh;
     r.retrograde = gs.retrograde;

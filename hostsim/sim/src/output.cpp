@@ -252,6 +252,11 @@ std::string metrics_json(const Scenario& s, const std::vector<MethodResult>& res
     if (r.landing_miss_m) e["landing_miss_m"] = *r.landing_miss_m;
     e["firmware"] = {
         {"measurements_used", r.measurements_used}, {"rejected", r.rejected}, {"saturated_steps", r.saturated_steps}};
+    // guidance.retarget_at: whether the firmware's own Lambert solve replaced the arc (fw::guided_step).
+    if (s.mission->guidance && s.mission->guidance->retarget_at_s && r.method != Method::open_loop) {
+      e["firmware"]["retargets"] = r.firmware_counters.retargets;
+      e["firmware"]["retarget_failures"] = r.firmware_counters.retarget_failures;
+    }
     if (i < fixed_point.size() && fixed_point[i]) e["fixed_point"] = fixed_point_json(s, r.trace, *fixed_point[i]);
     j[to_string(r.method)] = e;
   }

@@ -4,6 +4,9 @@
 //    arc's offsets sampled by astro::sample_reference_arc under the mission's forces) at every sample, on every
 //    shipped physical mission and on missions srpctl does not ship (a corrected J2 arc, the CW test mission);
 //  - fw::measured_deviation's Hill frame against hostsim's hill_state (scenario.cpp);
+//  - retargeting (guidance.retarget_at): the firmware's own Lambert solve from its estimate, once, in every arithmetic,
+//    the new arc landing on the target (the flight lands as the nominal one does) for less control energy; a solve that
+//    cannot succeed keeps the old arc and is counted; the mission's keys that cannot be flown are refused;
 //  - the flight loop's bad input: a sample beyond the arc, a table without an arc, a Hill frame without a plane, a
 //    NaN measurement: a status, the estimate propagated, a finite command, counted.
 #include <Eigen/Dense>
@@ -18,6 +21,8 @@
 #include "srpctl/firmware/guidance.hpp"
 #include "srpctl/gaingen/guidance_table.hpp"
 #include "srpctl/hostsim/scenario.hpp"
+#include "srpctl/hostsim/simulate.hpp"
+#include "srpctl/mission/input_error.hpp"
 #include "srpctl/mission/mission.hpp"
 
 // A named namespace: the sanitized build compiles the test sources as one unity file.
@@ -247,6 +252,99 @@ TEST_CASE("onboard guidance: no reference sample is a status, the estimate propa
   CHECK(controller.counters().no_reference == 4);
   CHECK(controller.counters().not_finite == 1);
   CHECK(std::isfinite(u[0]));
+}
+
+TEST_CASE("retargeting: the firmware solves Lambert once from its estimate, in every arithmetic, and lands",
+          "[guidance][retarget]") {
+  const ms::Mission m = load("tests/target/missions/leo-retarget.toml");
+  REQUIRE(m.guidance->retarget_at_s);
+  ms::Mission nominal = m;
+  nominal.guidance->retarget_at_s.reset();
+  const hs::Scenario s = hs::build_scenario(m);
+  const hs::Scenario s_nominal = hs::build_scenario(nominal);
+  const auto g = gg::onboard_guidance(m);
+  REQUIRE(g);
+  CHECK(g->retarget.at_sample == 60);
+  for (const ms::Arithmetic a : {ms::Arithmetic::float64, ms::Arithmetic::float32, ms::Arithmetic::q31}) {
+    INFO(ms::to_string(a));
+    const hs::MethodResult r = hs::run_method(s, m, hs::Method::observer_lqr_dob, a);
+    const hs::MethodResult n = hs::run_method(s_nominal, nominal, hs::Method::observer_lqr_dob, a);
+    CHECK(r.firmware_counters.retargets == 1);
+    CHECK(r.firmware_counters.retarget_failures == 0);
+    CHECK(n.firmware_counters.retargets == 0);
+    REQUIRE(r.landing_miss_m);
+    REQUIRE(n.landing_miss_m);
+    WARN(ms::to_string(a) << ": retargeted at 60 s: lands " << *r.landing_miss_m << " m off the target with control "
+                          << "energy " << r.metrics.control_energy << " m^2/s^3; without: " << *n.landing_miss_m
+                          << " m, " << n.metrics.control_energy);
+    // The new arc ends at the target, as the nominal one does: both land within the noise's metre
+    // [double 0.46 m and 0.46 m]; retargeting spares the return to the nominal arc [8 % less energy].
+    CHECK(*r.landing_miss_m < 1.0);
+    CHECK(*n.landing_miss_m < 1.0);
+    CHECK(r.metrics.control_energy < n.metrics.control_energy);
+  }
+}
+
+TEST_CASE("retargeting: a Lambert solve that cannot succeed keeps the old arc, counted", "[guidance][retarget]") {
+  Loop loop;
+  auto controller = fw::make_controller(loop.gains);
+  fw::GuidanceTable<1> table{};
+  table.mu_m3_s2 = 3.986004418e14;
+  table.sample_time_s = 1.0;
+  table.samples_per_epoch = 11;
+  table.last_sample = 10;
+  table.dimension = 2;
+  table.epochs[0].r_N = {7e6, 0.0, 0.0};
+  table.epochs[0].v_N = {0.0, 7546.0, 0.0};
+  table.retarget.at_sample = 2;
+  table.retarget.time_of_flight_s = 2.0;  // the arrival is now: no time of flight left
+  table.retarget.target_r_N = {0.0, 8e6, 0.0};
+  fw::GuidanceState state{};
+  fw::Vec<double, 6> unit{};
+  for (double& v : unit) v = 1.0;
+  fw::Vec<double, 2> u{};
+  for (std::uint32_t k = 0; k <= 4; ++k) {
+    const fw::ArcSample<double> ref = fw::reference_at(table, k);
+    REQUIRE(ref.status == fw::ArcStatus::kOk);
+    const fw::Vec<double, 2> at{ref.x.r_N[0] + 3.0, ref.x.r_N[1] - 2.0};
+    (void)fw::guided_step(controller, table, state, unit, k, at, true, u);
+  }
+  CHECK_FALSE(state.retargeted);
+  CHECK(state.lambert == fw::LambertStatus::kInvalidProblem);
+  CHECK(controller.counters().retargets == 0);
+  CHECK(controller.counters().retarget_failures == 1);
+  // The same at a sample before the first estimate: no estimate to solve from, counted, the arc kept.
+  auto fresh = fw::make_controller(loop.gains);
+  fw::GuidanceState fresh_state{};
+  table.retarget.at_sample = 1;
+  table.retarget.time_of_flight_s = 10.0;
+  (void)fw::guided_step(fresh, table, fresh_state, unit, 0, fw::Vec<double, 2>{0.0, 0.0}, false, u);
+  (void)fw::guided_step(fresh, table, fresh_state, unit, 1, fw::Vec<double, 2>{0.0, 0.0}, false, u);
+  CHECK_FALSE(fresh_state.retargeted);
+  CHECK(fresh.counters().retarget_failures == 1);
+  CHECK(std::isfinite(u[0]));
+}
+
+TEST_CASE("retargeting: retarget_at that cannot be flown is refused with the key and what is expected",
+          "[guidance][retarget]") {
+  const std::string leo = ms::read_mission_file(SRPCTL_SOURCE_DIR "/missions/leo-cubesat.toml");
+  const auto refused = [](const std::string& text, const std::string& expected) {
+    try {
+      (void)ms::parse_mission(text, "bad.toml");
+      FAIL("accepted: " << expected);
+    } catch (const ms::InputError& e) {
+      INFO(e.what());
+      CHECK(std::string(e.what()).find("retarget_at") != std::string::npos);
+      CHECK(std::string(e.what()).find(expected) != std::string::npos);
+    }
+  };
+  refused(replaced(leo, "revolutions = 0", "revolutions = 0\nretarget_at = 1800.0"),
+          "expected 0 < retarget_at < time_of_flight");
+  refused(replaced(leo, "revolutions = 0", "revolutions = 0\nretarget_at = -5.0"), "retarget_at");
+  const std::string orbit_raise = ms::read_mission_file(SRPCTL_SOURCE_DIR "/missions/leo-orbit-raise.toml");
+  refused(replaced(orbit_raise, "revolutions = 0", "revolutions = 0\nretarget_at = 60.0"), "reference = \"kepler\"");
+  const std::string cw = ms::read_mission_file(SRPCTL_SOURCE_DIR "/tests/host/missions/cw-station-keeping.toml");
+  refused(replaced(cw, "[guidance]", "[guidance]\nretarget_at = 60.0"), "gravity-gradient or paper plant");
 }
 
 }  // namespace

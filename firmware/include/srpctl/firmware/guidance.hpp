@@ -66,10 +66,10 @@ struct GuidanceEpoch {
 
 /// Lambert again onboard, once (see above). at_sample = 0: never.
 struct GuidanceRetarget {
-  std::uint32_t at_sample = 0;     // k_r ≥ 1
-  double time_of_flight_s = 0.0;   // the target's time after MECO [s]
-  Vec<double, 3> target_r_N{};     // [m]
-  int revolutions = 0;             // complete revolutions of the new arc
+  std::uint32_t at_sample = 0;    // k_r ≥ 1
+  double time_of_flight_s = 0.0;  // the target's time after MECO [s]
+  Vec<double, 3> target_r_N{};    // [m]
+  int revolutions = 0;            // complete revolutions of the new arc
   LambertBranch branch = LambertBranch::kNone;
   bool retrograde = false;
 };
@@ -90,9 +90,9 @@ struct GuidanceTable {
 /// What the guidance keeps between samples: the arc it follows since a retargeting, and how the last one went.
 struct GuidanceState {
   bool retargeted = false;
-  std::uint32_t from_sample = 0;   // k_r of the new arc
-  ReferenceArc<double> arc{};      // its state at k_r, flown for the rest of the table's samples
-  Vec<double, 3> delta_v_N{};      // v1 − v̂ [m/s]: the velocity change the retargeting asked for
+  std::uint32_t from_sample = 0;               // k_r of the new arc
+  ReferenceArc<double> arc{};                  // its state at k_r, flown for the rest of the table's samples
+  Vec<double, 3> delta_v_N{};                  // v1 − v̂ [m/s]: the velocity change the retargeting asked for
   LambertStatus lambert = LambertStatus::kOk;  // of the last attempt
 };
 
@@ -141,8 +141,8 @@ template <std::size_t Epochs>
 /// The deviation of the measurement from the reference at sample k, in the table's frame (equations above).
 /// NY = dimension (position) or 2·dimension (position, then velocity), else kInvalidArc. `y` is zero unless kOk.
 template <std::size_t NY, std::size_t Epochs>
-[[nodiscard]] ArcStatus measured_deviation(const GuidanceTable<Epochs>& g, const GuidanceState& state,
-                                           std::uint32_t k, const Vec<double, NY>& measured, Vec<double, NY>& y) {
+[[nodiscard]] ArcStatus measured_deviation(const GuidanceTable<Epochs>& g, const GuidanceState& state, std::uint32_t k,
+                                           const Vec<double, NY>& measured, Vec<double, NY>& y) {
   y = Vec<double, NY>{};
   const std::size_t d = g.dimension;
   if (!(d == 2 || d == 3) || !(NY == d || NY == 2 * d)) return ArcStatus::kInvalidArc;

@@ -82,10 +82,9 @@ void reject_both_forms(const Section& s, std::string_view elements, std::string_
 std::optional<GuidanceSection> read_guidance_section(const TomlDocument& toml, const MissionSection& mission,
                                                      const PlantSection& plant,
                                                      const std::optional<ForcesSection>& forces) {
-  const Section s(
-      toml, "guidance",
-      {"target_position", "target_elements", "time_of_flight", "revolutions", "retrograde", "branch", "reference",
-       "retarget_at"});
+  const Section s(toml, "guidance",
+                  {"target_position", "target_elements", "time_of_flight", "revolutions", "retrograde", "branch",
+                   "reference", "retarget_at"});
   if (!is_physical(plant.model)) {
     if (s.present()) {
       throw InputError(s.file(), s.header(), "guidance",

@@ -34,7 +34,7 @@ struct OnboardGuidance {
   fw::GuidanceFrame frame = fw::GuidanceFrame::kInertial;
   std::vector<fw::GuidanceEpoch> epochs;
   fw::GuidanceRetarget retarget;  // guidance.retarget_at: at the nearest sample (≥ 1); at_sample 0 without
-  double max_deviation_m = 0.0;  // |fw::reference_at − ρ| at the worst sample [m]
+  double max_deviation_m = 0.0;   // |fw::reference_at − ρ| at the worst sample [m]
 };
 
 /// The table in the firmware's form, in a fw::GuidanceTable of Capacity ≥ g.epochs.size() epochs (the unused ones
