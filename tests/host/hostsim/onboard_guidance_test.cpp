@@ -199,21 +199,31 @@ struct Loop {
   }
 };
 
-TEST_CASE("onboard guidance: no reference sample is a status, the estimate propagated, counted", "[guidance]") {
-  Loop loop;
-  auto controller = fw::make_controller(loop.gains);
+// A planar circular LEO arc of samples 0 .. 10 at 1 s, one epoch, and SI estimate units (the Loop's double lane).
+fw::GuidanceTable<1> circular_table() {
   fw::GuidanceTable<1> table{};
   table.mu_m3_s2 = 3.986004418e14;
   table.sample_time_s = 1.0;
-  table.samples_per_epoch = 10;
+  table.samples_per_epoch = 11;
   table.last_sample = 10;
   table.dimension = 2;
   table.epochs[0].r_N = {7e6, 0.0, 0.0};
   table.epochs[0].v_N = {0.0, 7546.0, 0.0};
-  fw::ArcStatus arc{};
-  fw::GuidanceState state{};
+  return table;
+}
+fw::Vec<double, 6> si_units() {
   fw::Vec<double, 6> unit{};
   for (double& v : unit) v = 1.0;
+  return unit;
+}
+
+TEST_CASE("onboard guidance: no reference sample is a status, the estimate propagated, counted", "[guidance]") {
+  Loop loop;
+  auto controller = fw::make_controller(loop.gains);
+  fw::GuidanceTable<1> table = circular_table();
+  fw::ArcStatus arc{};
+  fw::GuidanceState state{};
+  const fw::Vec<double, 6> unit = si_units();
   fw::Vec<double, 2> u{};
   const fw::Vec<double, 2> at_start{7e6 + 10.0, -5.0};
   fw::StepStatus st = fw::guided_step(controller, table, state, unit, 0, at_start, true, u, &arc);
@@ -288,20 +298,12 @@ TEST_CASE("retargeting: the firmware solves Lambert once from its estimate, in e
 TEST_CASE("retargeting: a Lambert solve that cannot succeed keeps the old arc, counted", "[guidance][retarget]") {
   Loop loop;
   auto controller = fw::make_controller(loop.gains);
-  fw::GuidanceTable<1> table{};
-  table.mu_m3_s2 = 3.986004418e14;
-  table.sample_time_s = 1.0;
-  table.samples_per_epoch = 11;
-  table.last_sample = 10;
-  table.dimension = 2;
-  table.epochs[0].r_N = {7e6, 0.0, 0.0};
-  table.epochs[0].v_N = {0.0, 7546.0, 0.0};
+  fw::GuidanceTable<1> table = circular_table();
   table.retarget.at_sample = 2;
   table.retarget.time_of_flight_s = 2.0;  // the arrival is now: no time of flight left
   table.retarget.target_r_N = {0.0, 8e6, 0.0};
   fw::GuidanceState state{};
-  fw::Vec<double, 6> unit{};
-  for (double& v : unit) v = 1.0;
+  const fw::Vec<double, 6> unit = si_units();
   fw::Vec<double, 2> u{};
   for (std::uint32_t k = 0; k <= 4; ++k) {
     const fw::ArcSample<double> ref = fw::reference_at(table, k);
