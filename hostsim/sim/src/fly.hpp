@@ -49,9 +49,10 @@ void apply_sensor_faults(const Scenario& s, long k, MeasurementVector& y, bool& 
 
 /// The raw measurement a physical plant's sensor gives for the deviation measurement y (ny entries, the model
 /// frame: δr, and δv for a full-state measurement), at sample k: the guidance arc's absolute position (and velocity) in
-/// frame N plus y, y rotated out of the Hill frame first (`frame`, clohessy-wiltshire; inertial_deviation).
-MeasurementVector raw_measurement(const Scenario& s, long k, const HillFrame& frame, const MeasurementVector& y,
-                                  bool full_state);
+/// frame N (`rho`, guidance_at) plus y, y rotated out of the Hill frame first (`frame`, clohessy-wiltshire;
+/// inertial_deviation).
+MeasurementVector raw_measurement(const Scenario& s, const astro::CartesianState& rho, const HillFrame& frame,
+                                  const MeasurementVector& y, bool full_state);
 
 /// Scenario::record_firmware_io: the exact measurement, flag, command, status word and counters of a step.
 void record_firmware_io(Trace& tr, const MeasurementVector& y, bool valid, const StepOutput& so);
@@ -90,8 +91,9 @@ void fly(const Scenario& s, bool full_state, Eigen::Index nz, Eigen::Index nd, S
   long next_report = 0;
   for (long k = 0; k <= N; ++k) {
     const double t = static_cast<double>(k) * T;
-    // The Hill frame at t (scenario.hpp; clohessy-wiltshire only: a Kepler propagation per sample).
-    const HillFrame frame = s.hill ? hill_frame(guidance_at(s, k)) : HillFrame{};
+    // The guidance arc at t (physical plants): the sensor's raw measurement, the Hill frame, the quantization.
+    const astro::CartesianState rho = s.physical ? guidance_at(s, k) : astro::CartesianState{};
+    const HillFrame frame = s.hill ? hill_frame(rho) : HillFrame{};
     const Vector6d y_guided = tracking_deviation(s, k, y6);  // from the arc the controller follows
     const Vector6d x = s.hill ? hill_state(s, frame, y_guided) : model_state(s, y_guided);
     const Vector6d e = s.C6 * x;  // tracking error C x (ny entries)
@@ -115,7 +117,7 @@ void fly(const Scenario& s, bool full_state, Eigen::Index nz, Eigen::Index nd, S
         if (s.hill) {
           offset.x() = frame.radius_m;  // the absolute position in the Hill frame: (|ρ|, 0, 0) + δr_H
         } else if (s.physical) {
-          offset = guidance_at(s, k).r_N;
+          offset = rho.r_N;
         }
         for (Eigen::Index i = 0; i < s.ny; ++i) y(i) = q * std::round((y(i) + offset(i)) / q) - offset(i);
       }
@@ -123,7 +125,7 @@ void fly(const Scenario& s, bool full_state, Eigen::Index nz, Eigen::Index nd, S
     }
     if (!s.sensor_faults.empty()) apply_sensor_faults(s, k, y, valid);
     // Physical plants: the firmware is given the raw measurement and subtracts its own reference (guidance.hpp).
-    const MeasurementVector delivered = s.physical ? raw_measurement(s, k, frame, y, full_state) : y;
+    const MeasurementVector delivered = s.physical ? raw_measurement(s, rho, frame, y, full_state) : y;
     const StepOutput so = step(delivered, y, valid);
     if (s.record_firmware_io) record_firmware_io(tr, delivered, valid, so);
     // Thrusters: delay, then per-axis and norm saturation, then the thrust map.

@@ -185,9 +185,8 @@ void apply_sensor_faults(const Scenario& s, long k, MeasurementVector& y, bool& 
   }
 }
 
-MeasurementVector raw_measurement(const Scenario& s, long k, const HillFrame& frame, const MeasurementVector& y,
-                                  bool full_state) {
-  const astro::CartesianState rho = guidance_at(s, k);
+MeasurementVector raw_measurement(const Scenario& s, const astro::CartesianState& rho, const HillFrame& frame,
+                                  const MeasurementVector& y, bool full_state) {
   const Eigen::Index d = s.dimension;
   Eigen::Vector3d dr = Eigen::Vector3d::Zero();
   Eigen::Vector3d dv = Eigen::Vector3d::Zero();

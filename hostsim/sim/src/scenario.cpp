@@ -14,6 +14,9 @@
 namespace srpctl::hostsim {
 namespace {
 
+// The longest arc sampled once per scenario (48 B a sample: 48 MiB at most).
+constexpr long kMostGuidanceSamples = 1L << 20;
+
 Eigen::Vector3d to3(const Eigen::VectorXd& v) {
   Eigen::Vector3d out = Eigen::Vector3d::Zero();
   out.head(v.size()) = v;
@@ -114,11 +117,19 @@ Scenario build_scenario(const mission::Mission& m, const Scenario* guidance) {
       s.reference_t0 = guidance->reference_t0;
       s.guidance_offset = guidance->guidance_offset;
       s.guidance = guidance->guidance;
+      s.guidance_samples = guidance->guidance_samples;
     } else {
       const mission::GuidanceArc arc = mission::guidance_arc(m, s.forces.get(), s.samples);
       s.reference_t0 = arc.x0_N;
       s.guidance_offset = arc.offset;
       s.guidance = arc.check;
+      if (s.samples < kMostGuidanceSamples) {  // longer arcs are propagated at each sample (guidance_at)
+        auto samples = std::make_shared<std::vector<astro::CartesianState>>();
+        samples->reserve(static_cast<std::size_t>(s.samples) + 1);
+        for (long k = 0; k <= s.samples; ++k)
+          samples->push_back(mission::guidance_state(arc, s.mu, s.sample_time_s, k));
+        s.guidance_samples = std::move(samples);
+      }
     }
     const Eigen::Vector3d meco_dv = m.scenario.meco_velocity_m_s
                                         ? Eigen::Vector3d(to3(*m.scenario.meco_velocity_m_s) - s.reference_t0.v_N)
@@ -162,6 +173,8 @@ astro::CartesianState reference_at(const Scenario& s, double t) {
 }
 
 astro::CartesianState guidance_at(const Scenario& s, long k) {
+  if (s.guidance_samples && k >= 0 && static_cast<std::size_t>(k) < s.guidance_samples->size())
+    return (*s.guidance_samples)[static_cast<std::size_t>(k)];
   return mission::guidance_state(mission::GuidanceArc{s.reference_t0, s.guidance_offset, s.guidance}, s.mu,
                                  s.sample_time_s, k);
 }

@@ -47,7 +47,7 @@
 //   δr_N = R_HNᵀ δr_H,  δv_N = R_HNᵀ (δv_H + ω_H × δr_H),
 // then added to the MECO-vs-arc velocity difference (inertial). Sensor bias, noise and the actuator limits act
 // on Hill-frame components; the quantization rounds the absolute position in the Hill frame, (|ρ|, 0, 0) + δr_H;
-// the Sun direction stays inertial. Cost: a Kepler propagation of the arc per sample, for this model only.
+// the Sun direction stays inertial. The arc is sampled once per scenario (Scenario::guidance_samples).
 #pragma once
 
 #include <Eigen/Core>
@@ -114,8 +114,12 @@ struct Scenario {
   // t = kT, k = 0 .. samples (shared by a scenario's copies); empty for the Kepler reference, whose arcs coincide.
   std::shared_ptr<const std::vector<Vector6d>> guidance_offset;
   mission::GuidanceCheck guidance;  // [forces]: the reference arc flown under the forces (guidance_arc.hpp)
-  Eigen::VectorXd disturbance;      // explicit plants: the constant w (nq entries)
-  Vector6d initial;                 // y(0)
+  // Physical plants: the guidance arc at every sample k = 0 .. samples (guidance_at), computed once and shared by a
+  // scenario's copies and a campaign's runs: the sensor's raw measurement needs it at every sample (fly.hpp). Null
+  // for arcs of 2^20 samples or more, which guidance_at propagates at each sample.
+  std::shared_ptr<const std::vector<astro::CartesianState>> guidance_samples;
+  Eigen::VectorXd disturbance;  // explicit plants: the constant w (nq entries)
+  Vector6d initial;             // y(0)
   double sample_time_s = 0.0;
   long samples = 0;  // horizon / sample time, rounded to the nearest integer
   astro::Dopri5Options integrator;
@@ -175,7 +179,8 @@ inline Vector6d model_state(const Scenario& s, const Vector6d& y) {
 /// The reference arc at time t (physical plants): the Kepler arc the Encke truth's y is a deviation from.
 astro::CartesianState reference_at(const Scenario& s, double t);
 
-/// The guidance arc the controller follows at sample k (t = kT): reference_at, plus guidance_offset[k] (corrected).
+/// The guidance arc the controller follows at sample k (t = kT): reference_at, plus guidance_offset[k] (corrected);
+/// from guidance_samples when it holds k (the same bits).
 astro::CartesianState guidance_at(const Scenario& s, long k);
 
 /// y's deviation from the guidance arc at sample k (header comment): y − guidance_offset[k], or y.
