@@ -56,6 +56,8 @@ mission::OutputFiles merge_shards(const std::vector<std::filesystem::path>& dirs
       shard = j["shard"].get<Shard>();
     } catch (const nlohmann::json::exception&) {
       throw std::invalid_argument(cf.string() + ": shard: expected [K, M] integers");
+    } catch (const std::invalid_argument&) {
+      throw std::invalid_argument(cf.string() + ": shard: expected [K, M] integers");
     }
     j.erase("shard");
     const long k = shard.index, count = shard.count;
