@@ -69,7 +69,7 @@ std::optional<OnboardGuidance> onboard_guidance(const mission::Mission& m) {
   if (const std::optional<double>& at = m.guidance->retarget_at_s) {
     const mission::GuidanceSection& gs = *m.guidance;
     fw::GuidanceRetarget& r = base.retarget;
-    r.at_sample = static_cast<std::uint32_t>(std::max(1L, std::lround(*at / base.sample_time_s)));
+    r.at_sample = static_cast<std::uint32_t>(std::max(1.0, std::round(*at / base.sample_time_s)));
     r.time_of_flight_s = gs.time_of_flight_s;
     for (Eigen::Index i = 0; i < gs.target_position_m.size(); ++i)
       r.target_r_N[static_cast<std::size_t>(i)] = gs.target_position_m(i);
@@ -77,10 +77,7 @@ std::optional<OnboardGuidance> onboard_guidance(const mission::Mission& m) {
     r.branch = gs.revolutions == 0                        ? fw::LambertBranch::kNone
                : gs.branch == mission::LambertBranch::low ? fw::LambertBranch::kLow
                                                           : fw::LambertBranch::kHigh;
-    r.retrograde = gs.retrograde;
-    if (static_cast<double>(r.at_sample) * base.sample_time_s >= gs.time_of_flight_s || r.at_sample > base.last_sample)
-      throw mission::ForcesError("guidance.retarget_at = " + std::to_string(*at) +
-                                 " s: its sample is not before the arrival and within the horizon");
+    r.retrograde = gs.retrograde;  // the loader keeps the sample within the horizon and before the arrival
   }
   if (!a.offset) {  // the two-body arc itself
     OnboardGuidance g = base;

@@ -343,6 +343,11 @@ TEST_CASE("retargeting: retarget_at that cannot be flown is refused with the key
   refused(replaced(leo, "revolutions = 0", "revolutions = 0\nretarget_at = 1800.0"),
           "expected 0 < retarget_at < time_of_flight");
   refused(replaced(leo, "revolutions = 0", "revolutions = 0\nretarget_at = -5.0"), "retarget_at");
+  refused(replaced(replaced(leo, "revolutions = 0", "revolutions = 0\nretarget_at = 1000.0"), "horizon = 1800.0",
+                   "horizon = 900.0"),
+          "expected the retargeting within the horizon");
+  refused(replaced(leo, "revolutions = 0", "revolutions = 0\nretarget_at = 1799.6"),
+          "expected retarget_at at least half a sample before the arrival");
   const std::string orbit_raise = ms::read_mission_file(SRPCTL_SOURCE_DIR "/missions/leo-orbit-raise.toml");
   refused(replaced(orbit_raise, "revolutions = 0", "revolutions = 0\nretarget_at = 60.0"), "reference = \"kepler\"");
   const std::string cw = ms::read_mission_file(SRPCTL_SOURCE_DIR "/tests/host/missions/cw-station-keeping.toml");

@@ -1,6 +1,8 @@
 // [guidance] (the Lambert arc a physical plant follows) and [scenario] (where the run starts: the MECO state
 // and injection errors, or an explicit plant's initial state; how long it runs and how exactly). The target and
 // the MECO state are Cartesian or classical orbital elements (target_elements, meco_elements), one form each.
+#include <algorithm>
+#include <cmath>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -200,6 +202,21 @@ ScenarioSection read_scenario_section(const TomlDocument& toml, const MissionSec
     s.fail("horizon", at ? at->position() : s.header(),
            "is " + format_number(sc.horizon_s) + " s, shorter than controller.sample_time = " +
                format_number(controller.sample_time_s) + " s; expected at least one sample");
+  }
+  // guidance.retarget_at happens at its nearest sample (the onboard table's): within the horizon, before the arrival.
+  if (guidance && guidance->retarget_at_s) {
+    const double T = controller.sample_time_s;
+    const double at_s = std::max(1.0, std::round(*guidance->retarget_at_s / T)) * T;
+    const auto at = s.number("horizon");
+    if (at_s > sc.horizon_s)
+      s.fail("horizon", at ? at->position() : s.header(),
+             "is " + format_number(sc.horizon_s) + " s, before guidance.retarget_at's sample at " +
+                 format_number(at_s) + " s; expected the retargeting within the horizon");
+    if (!(at_s < guidance->time_of_flight_s))
+      s.fail("horizon", at ? at->position() : s.header(),
+             "allows guidance.retarget_at, but its nearest sample, " + format_number(at_s) +
+                 " s, is not before guidance.time_of_flight = " + format_number(guidance->time_of_flight_s) +
+                 " s; expected retarget_at at least half a sample before the arrival");
   }
   if (const auto rtol = s.number("relative_tolerance")) {
     sc.relative_tolerance =
