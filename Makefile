@@ -150,11 +150,15 @@ bench: setup
 	$(CAPTURE) json $(BENCH_CAPTURED)/module_bench.json /usr/bin/python3 bench/hostsim/module_bench.py \
 	  build/host/bin/hostsim build/host/bin/seam_bench build/host/lib/libsrpctl_paper_sil.so
 	$(CAPTURE) stdout $(BENCH_CAPTURED)/gaingen_compare_octave.txt bench/gaingen/compare-octave.sh build/host
+	cmake --build --preset host --target srpctl_bench_firmware
 	cmake --preset cortex-m4f
 	cmake --build --preset cortex-m4f
+	cmake --build --preset cortex-m4f --target srpctl_bench_firmware
 	echo "=== firmware step on Cortex-M4F (exact QEMU count) and the host (callgrind): paper mission, 4 + 2 states, 2 inputs, 2 outputs"
 	$(CAPTURE) stdout $(BENCH_CAPTURED)/firmware_count_instructions.txt \
 	  bench/firmware/count-instructions.sh build/cortex-m4f mps2-an386 build/host
+	echo "=== the step on every path, nominal and worst, paper and leo-cubesat loops: Cortex-M4F"
+	$(CAPTURE) stdout $(BENCH_CAPTURED)/step_paths_m4f.txt bench/firmware/count-step-paths.sh build/cortex-m4f mps2-an386
 	echo "=== the reference arc onboard: instructions per sample on Cortex-M4F (software double) and Cortex-M7"
 	$(CAPTURE) stdout $(BENCH_CAPTURED)/arc_count_instructions_m4f.txt \
 	  bench/firmware/count-arc-instructions.sh build/cortex-m4f mps2-an386

@@ -1,8 +1,8 @@
-# Sourced by count-arc-instructions.sh and count-lambert-instructions.sh: the exact executed-instruction
-# count of one bare-metal image, as count-instructions.sh counts the step. QEMU runs the image one
+# Sourced by the count scripts of bench/firmware: the exact executed-instruction count of one bare-metal image. QEMU runs the image one
 # instruction per translation block (-singlestep) and logs every block it executes (-d exec,nochain); the
 # log goes through a pipe into grep -c, not to disk (100 Lambert solves on Cortex-M4F log millions of lines).
-#   count_instructions MACHINE IMAGE     prints the count (MACHINE: mps2-an386 Cortex-M4F, mps2-an500 M7);
+#   count_instructions MACHINE IMAGE     prints the count (MACHINE: mps2-an386 Cortex-M4F, mps2-an500 M7,
+#                                        netduinoplus2 STM32F405);
 #                                        fails if the image does not exit 0
 count_instructions() {
   local fifo
@@ -19,4 +19,21 @@ count_instructions() {
     echo "count_instructions: $2 exited $status on $1" >&2
     return 1
   fi
+}
+
+# The two runs of a step image pair STEM_0.elf / STEM_100.elf (0 and 100 steps) that step_footprint.py reads:
+# their traces (to disk: it attributes every block to a function) and their symbol tables, into LOG_DIR.
+#   trace_step_pair MACHINE STEM LOG_DIR     fails if either image does not exit 0
+trace_step_pair() {
+  local steps status
+  for steps in 0 100; do
+    status=0
+    qemu-system-arm -M "$1" -nographic -monitor none -serial none -semihosting-config enable=on,target=native \
+      -singlestep -d exec,nochain -D "$3/trace_$steps" -kernel "$2_$steps.elf" > /dev/null 2>&1 || status=$?
+    if ((status != 0)); then
+      echo "trace_step_pair: $2_$steps.elf exited $status on $1" >&2
+      return 1
+    fi
+    arm-none-eabi-nm -C -S "$2_$steps.elf" > "$3/nm_$steps"
+  done
 }

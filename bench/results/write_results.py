@@ -829,6 +829,68 @@ def section_lambert_onboard(c):
     return out
 
 
+STEP_PATH_COUNTS = (("Cortex-M4F (mps2-an386)", "step_paths_m4f.txt", "build/cortex-m4f mps2-an386"),
+                    ("STM32F405 (netduinoplus2)", "step_paths_stm32f405.txt", "build/stm32f405 netduinoplus2"))
+STEP_PATHS = ("nominal", "rejected", "gate", "limits")
+STEP_PATH_MISSIONS = {"paper": "paper (4 + 2 states, 2 in, 2 out)", "leo_cubesat": "leo-cubesat (6 + 3, 3 in, 3 out)"}
+
+
+def step_path_counts(c):
+    """{core: {(mission, arithmetic): {path: in-step instructions, "worst": path, "flash": B, "ram": B}}} from
+    count-step-paths.sh's captures (rows: mission arithmetic path instr/step in-step then sizes "N B"), and the
+    missing ones."""
+    def parse(rows):
+        out = {}
+        for fields in rows:
+            mission, arithmetic, path = fields[:3]
+            numbers = [int(x) for x in fields[3:15] if x != "B"]
+            in_step, code, _check, tables, controller, stack = numbers[1:7]
+            entry = out.setdefault((mission, arithmetic), {})
+            if path.startswith("worst:"):
+                entry.update(worst=path[len("worst:"):], flash=code + tables, ram=controller + stack)
+            else:
+                entry[path] = in_step
+        return out
+    return counted(c, STEP_PATH_COUNTS, parse)
+
+
+def step_path_rows(counts):
+    rows = []
+    for core, by_loop in counts.items():
+        for (mission, arithmetic), e in by_loop.items():
+            rows.append((core, STEP_PATH_MISSIONS.get(mission, mission), arithmetic,
+                         *[e.get(p, "—") for p in STEP_PATHS], "%d (%s)" % (e[e["worst"]], e["worst"]),
+                         "%d B" % e["flash"], "%d B" % e["ram"]))
+    return rows
+
+
+STEP_PATH_HEADER = ["core", "loop", "arithmetic"] + list(STEP_PATHS) + ["worst (path)", "flash", "RAM"]
+
+
+def section_step_paths(c):
+    counts, absent = step_path_counts(c)
+    out = counts_section(
+        c, "## Firmware step on every path: the nominal and the worst case", STEP_PATH_COUNTS,
+        "bench/firmware/count-step-paths.sh", counts, absent,
+        "Instructions in step (everything executed outside the benchmark loop, library code included; exact QEMU "
+        "counts, bench/firmware/step_paths.cpp) on each path: `nominal` a measurement corrected, no limit hit; "
+        "`rejected` the measurement flagged invalid; `gate` rejected by the innovation gate after the innovation is "
+        "formed; `limits` corrected with every command axis saturated and the norm limited (q31: with the sums' range "
+        "counted). Every counted step is checked to take its path. The paper's tables have neither a gate nor limits "
+        "(—: no such path). Flash = step code + tables, RAM = controller + step stack, of the worst path's image "
+        "(docs/firmware.md, \"Footprint and speed\").")
+    if counts:
+        out += ([""] if absent else []) + [table(STEP_PATH_HEADER, step_path_rows(counts))]
+    return out
+
+
+def readme_step_paths(c):
+    counts, absent = step_path_counts(c)
+    if absent and not counts:
+        return absent
+    return [table(STEP_PATH_HEADER, step_path_rows(counts))] + ([""] + absent if absent else [])
+
+
 def readme_lambert(c):
     counts, absent = lambert_instructions(c)
     if absent:
@@ -981,7 +1043,7 @@ def section_make_test(c):
 SECTIONS = [section_design, section_run, section_montecarlo, section_forces, section_riccati, section_lambert,
             section_lambert_scipy, section_integrator_tolerance, section_dopri5, section_force_model,
             section_hostsim_run_bench, section_montecarlo_bench, section_module_bench, section_gaingen_octave,
-            section_firmware, section_reference_arc, section_lambert_onboard, section_hil, section_soak, section_fixed_point,
+            section_firmware, section_step_paths, section_reference_arc, section_lambert_onboard, section_hil, section_soak, section_fixed_point,
             section_make_times,
             section_make_test]
 
@@ -1031,7 +1093,7 @@ def readme_soak(c):
 
 
 README_BLOCKS = {"forces": readme_forces, "soak": readme_soak, "reference-arc": readme_reference_arc,
-                 "lambert": readme_lambert}
+                 "lambert": readme_lambert, "step-paths": readme_step_paths}
 
 
 def render_readme(directory, text):
