@@ -42,7 +42,8 @@ const Table& in_flash(const Table& table) {
   return *p;
 }
 
-// The step as one function of its own (its code a symbol of the image), as in step_cost.cpp.
+// The step as one function of its own, so that its code is a symbol of the image (and -O3 cannot spread it over
+// the loop).
 template <typename Controller, typename Y, typename U>
 __attribute__((noinline)) fw::StepStatus step_once(Controller& controller, const Y& y, bool valid, U& u) {
   return controller.step(y, valid, u);
