@@ -80,9 +80,71 @@ void add_link_options(CLI::App& cmd, HilLinkCli& link, const std::string& target
   cmd.add_option("--max-lost", link.max_lost, "lost samples in a row that end the run (default 10)")
       ->check(CLI::Range(1L, 1000000000L));
   cmd.add_option("--link-faults", link.faults, "faults to inject on the link (docs/hostsim.md)");
+  if (target_option == "--target")
+    cmd.add_option("--peer", link.peer,
+                   "the peer's address: exec:PROGRAM [ARGS], serial:DEVICE[,BAUD] or tcp:HOST:PORT "
+                   "(instead of --target/--image; docs/hil.md)");
+  cmd.add_flag("--realtime", link.realtime,
+               "release each sample on the monotonic clock at the mission's sample time; a command later than "
+               "the deadline is a miss (hold the last command)");
+  cmd.add_option("--period-ms", link.period_ms, "with --realtime: release period [ms] (default: the sample time)")
+      ->check(CLI::Range(0.001, 3600000.0));
+  cmd.add_option("--deadline-ms", link.deadline_ms,
+                 "with --realtime: the command's deadline after the release [ms] (default: the period)")
+      ->check(CLI::Range(0.001, 3600000.0));
+  cmd.add_option("--grace-samples", link.grace_samples,
+                 "with --realtime: misses in the first N samples are not overruns (start-up; default 0)")
+      ->check(CLI::Range(0L, 1000000000L));
+  cmd.add_option("--max-overruns", link.max_overruns,
+                 "with --realtime: halt (exit 1) after N overruns (default 0: never)")
+      ->check(CLI::Range(0L, 1000000000L));
 }
 
+namespace {
+
+// An address rather than a target name: a scheme of parse_peer_address (montecarlo's --hil takes both).
+bool is_address(const std::string& text) {
+  for (const char* scheme : {"exec:", "serial:", "tcp:"})
+    if (text.rfind(scheme, 0) == 0) return true;
+  return false;
+}
+
+// The options that do not depend on where the peer is.
+hs::HilOptions common_options(const HilLinkCli& link) {
+  hs::HilOptions options;
+  options.faults = hs::parse_link_faults(link.faults);
+  options.timeout_ms = link.timeout_ms;
+  options.hello_timeout_ms = link.hello_timeout_ms;
+  options.attempts = link.attempts;
+  options.max_lost = link.max_lost;
+  const HilLinkCli defaults;
+  if (!link.realtime && (link.period_ms != defaults.period_ms || link.deadline_ms != defaults.deadline_ms ||
+                         link.grace_samples != defaults.grace_samples || link.max_overruns != defaults.max_overruns))
+    throw std::invalid_argument("--period-ms, --deadline-ms, --grace-samples and --max-overruns need --realtime");
+  options.realtime.enabled = link.realtime;
+  options.realtime.period_s = link.period_ms * 1e-3;
+  options.realtime.deadline_s = link.deadline_ms * 1e-3;
+  options.realtime.grace_samples = link.grace_samples;
+  options.realtime.max_overruns = link.max_overruns;
+  return options;
+}
+
+}  // namespace
+
 hs::HilOptions hil_options(const HilLinkCli& link, const std::string& target_option, const std::string& mission_file) {
+  // --peer ADDRESS (montecarlo: --hil ADDRESS) names the peer itself; --target/--image are the shorthand for
+  // exec: of a built image under its emulator, so the two do not combine.
+  const std::string address = !link.peer.empty() ? link.peer : is_address(link.target) ? link.target : "";
+  if (!address.empty()) {
+    if (!link.peer.empty() && (!link.target.empty() || !link.image.empty()))
+      throw std::invalid_argument("--peer: give the peer either as --peer ADDRESS or as --target/--image, not both");
+    if (link.peer.empty() && !link.image.empty())
+      throw std::invalid_argument("--image: " + target_option + " " + address + " names the peer already");
+    hs::HilOptions options = common_options(link);
+    options.peer = hs::parse_peer_address(address);
+    options.peer_command = options.peer.argv;
+    return options;
+  }
   const std::string name = link.target.empty() ? "host" : link.target;
   const Target* target = nullptr;
   for (const Target& t : targets())
@@ -90,12 +152,7 @@ hs::HilOptions hil_options(const HilLinkCli& link, const std::string& target_opt
   if (target == nullptr)
     throw std::invalid_argument(target_option + ": unknown target \"" + link.target +
                                 "\"; expected host, aarch64, riscv64, cortex-m4f or cortex-m7");
-  hs::HilOptions options;
-  options.faults = hs::parse_link_faults(link.faults);
-  options.timeout_ms = link.timeout_ms;
-  options.hello_timeout_ms = link.hello_timeout_ms;
-  options.attempts = link.attempts;
-  options.max_lost = link.max_lost;
+  hs::HilOptions options = common_options(link);
   std::string image = link.image;
   if (image.empty()) {
     std::string stem = std::filesystem::path(mission_file).stem().string();
@@ -162,7 +219,25 @@ int hil_command(const HilCliOptions& o) {
     hs::ModuleOptions module;
     module.note = [](const std::string& text) { std::cerr << "hostsim: " << text << "\n"; };
     const hs::PreparedMethod prepared = hs::prepare_method(mission, method, module);  // SIL, to compare with
-    hs::HilRun hil = hs::fly_hil(scenario, mission, method, *arith, hs::own_tables_sha256(mission), options);
+    hs::HilRun hil;
+    try {
+      hil = hs::fly_hil(scenario, mission, method, *arith, hs::own_tables_sha256(mission), options);
+    } catch (const hs::HilLinkError& e) {
+      if (e.partial) {  // the samples flown until the link failed, as complete files (not compared with SIL)
+        nlohmann::ordered_json metrics;
+        metrics["error"] = e.what();
+        metrics["samples_flown"] = e.partial->result.trace.rows;
+        metrics["link"] = nlohmann::ordered_json::parse(hs::link_json(e.partial->link));
+        metrics["sil"] = "not compared: the link failed";
+        ms::OutputFiles files;
+        files.emplace_back(std::string(hs::to_string(method)) + ".csv", hs::trace_csv(scenario, e.partial->result));
+        files.emplace_back("metrics.json", metrics.dump(2) + "\n");
+        ms::write_files_atomically(o.out_dir, files);
+        std::cerr << "hostsim hil: wrote the " << e.partial->result.trace.rows << " samples flown to " << o.out_dir
+                  << "\n";
+      }
+      throw;
+    }
     const hs::MethodResult sil = hs::fly_method(scenario, prepared, *arith);
     const std::string difference = hs::first_difference(scenario, hil.result.trace, sil.trace);
     nlohmann::ordered_json metrics = nlohmann::ordered_json::parse(hs::metrics_json(scenario, {hil.result}, {}));
@@ -173,11 +248,24 @@ int hil_command(const HilCliOptions& o) {
     files.emplace_back("metrics.json", metrics.dump(2) + "\n");
     ms::write_files_atomically(o.out_dir, files);
     const hs::HostLinkCounters& c = hil.link.host;
+    const std::string peer = !options.peer.text.empty() ? options.peer.text
+                                                        : (o.link.target.empty() ? "host" : o.link.target) + " (" +
+                                                              options.peer_command.back() + ")";
     std::cout << "hostsim hil: " << mission.mission.name << ", " << hs::to_string(method) << ", " << o.arith
-              << ", peer " << (o.link.target.empty() ? "host" : o.link.target) << " (" << options.peer_command.back()
-              << "): " << c.sent << " messages sent, " << c.received << " received, " << c.timeouts << " timeouts, "
+              << ", peer " << peer << ": " << c.sent << " messages sent, " << c.received << " received, " << c.timeouts << " timeouts, "
               << c.retries << " retries, " << c.lost_samples << " samples lost, " << c.frame.errors()
               << " bad frames\n";
+    const nlohmann::ordered_json& timing = metrics["link"]["timing"];
+    if (timing["round_trip_s"].contains("median"))
+      std::cout << "round trip: median " << timing["round_trip_s"]["median"].get<double>() * 1e6 << " us, p99 "
+                << timing["round_trip_s"]["p99"].get<double>() * 1e6 << " us, max "
+                << timing["round_trip_s"]["max"].get<double>() * 1e6 << " us; " << timing["exchange_bytes"]
+                << " bytes an exchange\n";
+    if (options.realtime.enabled)
+      std::cout << "realtime: period " << timing["period_s"].get<double>() * 1e3 << " ms, deadline "
+                << timing["deadline_s"].get<double>() * 1e3 << " ms: " << timing["deadline_misses"]
+                << " deadline misses (" << timing["grace_misses"] << " in the grace period), " << timing["overruns"]
+                << " overruns, " << c.late << " late replies\n";
     if (difference.empty()) {
       std::cout << "identical over " << hil.result.trace.rows << " steps\n";
       return ms::exit_code(ExitStatus::ok);

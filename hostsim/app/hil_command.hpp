@@ -12,8 +12,9 @@ namespace CLI {
 class App;
 }
 
-/// The peer and the link: --target, --image, --timeout-ms, --hello-timeout-ms, --attempts, --max-lost,
-/// --link-faults (hostsim hil, and hostsim montecarlo --hil).
+/// The peer and the link: --target, --image (or --peer ADDRESS), --timeout-ms, --hello-timeout-ms, --attempts,
+/// --max-lost, --link-faults, --realtime and its --period-ms, --deadline-ms, --grace-samples, --max-overruns
+/// (hostsim hil, and hostsim montecarlo --hil TARGET|ADDRESS).
 struct HilLinkCli {
   std::string target;  // empty: not given (hostsim hil: host; hostsim montecarlo: no link, SIL)
   std::string image;   // empty: build/<preset>/bin/hil_<mission stem>[.elf] beside hostsim's own build/<preset>
@@ -22,6 +23,12 @@ struct HilLinkCli {
   int attempts = 4;
   long max_lost = 10;
   std::string faults;
+  std::string peer;  // --peer exec:...|serial:...|tcp:... (empty: --target/--image, the exec: shorthand)
+  bool realtime = false;
+  double period_ms = 0.0;    // 0: the mission's sample time
+  double deadline_ms = 0.0;  // 0: the period
+  long grace_samples = 0;
+  long max_overruns = 0;
 };
 
 /// Adds the link's options to a subcommand; `target_option` names the target's ("--target" or "--hil").

@@ -529,7 +529,8 @@ int montecarlo(const MonteCarloOptions& o) {
                        hs::to_string(own));
       co.campaign.methods = {own};
       ::signal(SIGPIPE, SIG_IGN);  // a peer that exits turns writes into EPIPE, reported as such
-      co.campaign.firmware = "hil " + o.link.target + (o.link.faults.empty() ? "" : " link-faults " + o.link.faults);
+      co.campaign.firmware = "hil " + o.link.target + (o.link.faults.empty() ? "" : " link-faults " + o.link.faults) +
+                             (o.link.realtime ? " realtime" : "");
       // The peer, its tables and the arithmetic checked once before the campaign: one sample of the nominal run
       // (Unsupported for another mission file's image or a missing arithmetic: bad input).
       hs::limit_samples(nominal, 1);
@@ -544,6 +545,7 @@ int montecarlo(const MonteCarloOptions& o) {
     }
     co.shard = shard;
     co.jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
+    if (co.hil && co.hil->peer.kind != hs::PeerAddress::Kind::exec) co.jobs = 1;  // one board or server: one run at a time
     co.progress = isatty(STDERR_FILENO) == 1;
     co.stop = &g_stop_signal;
     hs::check_output_directory(o.out_dir, hs::campaign_json(co.campaign, shard));  // before hours of runs

@@ -19,6 +19,7 @@ add_library(srpctl_hostsim_sim STATIC
   src/merge_shards.cpp
   src/link_faults.cpp
   src/sample_span.cpp
+  src/peer_link.cpp
   src/peer_process.cpp
   src/hil.cpp
   src/range_proposal.cpp

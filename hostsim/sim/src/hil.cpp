@@ -1,12 +1,19 @@
 // hostsim hil: the loop with the firmware behind the link (hil.hpp, docs/hostsim.md, docs/protocol.md).
 #include "srpctl/hostsim/hil.hpp"
 
+#include <time.h>
+
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <nlohmann/json.hpp>
+#include <random>
+#include <set>
+#include <utility>
 
 #include "fly.hpp"
-#include "peer_process.hpp"
+#include "peer_link.hpp"
 #include "srpctl/gaingen/design.hpp"
 #include "srpctl/gaingen/loop_report.hpp"
 #include "srpctl/gaingen/quantize.hpp"
@@ -41,30 +48,48 @@ std::string arith_list(std::uint8_t mask) {
   return out.empty() ? "none" : out;
 }
 
-// The host's end of the link: frames through the fault injector to and from the peer process, replies
+using Clock = std::chrono::steady_clock;  // CLOCK_MONOTONIC
+
+// The peer's name in messages: the program of an exec: peer (as before addresses), else the address.
+std::string peer_name(const HilOptions& o) {
+  if (o.peer.kind == PeerAddress::Kind::exec) return o.peer_command.empty() ? "?" : o.peer_command.front();
+  return o.peer.text;
+}
+
+// The host's end of the link: frames through the fault injector to and from the peer's channel, replies
 // matched to the request by sequence number and type.
 class LinkClient {
  public:
   LinkClient(const HilOptions& o, HostLinkCounters& counters)
-      : options_(o), peer_(o.peer_command), injector_(o.faults), counters_(counters) {}
+      : options_(o), peer_(detail::open_peer_link(o)), injector_(o.faults), counters_(counters) {}
 
   void set_sample(long k) { injector_.set_sample(k); }
   const LinkFaultInjector& injector() const { return injector_; }
 
-  void send(const std::uint8_t* payload, std::size_t n) {
+  /// Frames and sends a message; returns the frame's length on the wire (before faults).
+  std::size_t send(const std::uint8_t* payload, std::size_t n) {
     std::uint8_t frame[ln::kMaxFrame];
     const std::size_t length = ln::encode_frame(payload, n, frame, sizeof frame);
     if (length == 0) throw std::logic_error("hil: a message does not fit a frame");
     const std::string bytes =
         injector_.apply(LinkDirection::tx, std::string(reinterpret_cast<const char*>(frame), length));
     ++counters_.sent;
-    if (!bytes.empty() && !peer_.write(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size())) peer_gone();
+    counters_.bytes_sent += bytes.size();
+    if (!bytes.empty() &&
+        !peer_->write(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size(), options_.timeout_ms))
+      peer_gone();
+    return length;
   }
 
-  /// Waits up to timeout_ms for the reply of type `want` to sequence number `seq`; false on timeout.
+  /// A real-time sample's request that missed its deadline: a reply to it is late, not stale.
+  void missed(std::uint32_t seq) { missed_.insert(seq); }
+  /// Whether a late reply came since the last call (the peer is slow, not silent).
+  bool late_reply_seen() { return std::exchange(late_seen_, false); }
+
+  /// Waits until `deadline` for the reply of type `want` to sequence number `seq`; false on timeout.
   /// An ERROR reply to `seq` is returned too (type kError).
-  bool await(std::uint32_t seq, ln::Type want, std::vector<std::uint8_t>& reply, ln::Type& type, int timeout_ms) {
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
+  bool await(std::uint32_t seq, ln::Type want, std::vector<std::uint8_t>& reply, ln::Type& type,
+             Clock::time_point deadline) {
     for (;;) {
       while (!ready_.empty()) {
         std::vector<std::uint8_t> p = std::move(ready_.front());
@@ -81,7 +106,12 @@ class LinkClient {
           continue;
         }
         if (v == ln::SequenceFilter::Verdict::kStale || h.seq < seq) {
-          ++counters_.stale;
+          if (missed_.erase(h.seq) != 0) {
+            ++counters_.late;
+            late_seen_ = true;
+          } else {
+            ++counters_.stale;
+          }
           continue;
         }
         if (h.seq != seq || (h.type != want && h.type != ln::Type::kError)) {
@@ -93,12 +123,14 @@ class LinkClient {
         type = h.type;
         return true;
       }
-      const auto left =
-          std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+      const auto left = deadline - Clock::now();
       if (left.count() <= 0) return false;
+      // Rounded up to the next millisecond (poll's unit); a reply after the deadline is the caller's to judge.
+      const auto ms = std::chrono::ceil<std::chrono::milliseconds>(left).count();
       std::uint8_t buffer[512];
-      const long n = peer_.read(buffer, sizeof buffer, static_cast<int>(left.count()));
+      const long n = peer_->read(buffer, sizeof buffer, static_cast<int>(std::min<long long>(ms, 600000)));
       if (n < 0) peer_gone();
+      counters_.bytes_received += static_cast<std::uint64_t>(n);
       for (long i = 0; i < n; ++i) take(buffer[i]);
     }
   }
@@ -128,19 +160,18 @@ class LinkClient {
     counters_.frame = decoder_.counters();
   }
 
-  [[noreturn]] void peer_gone() {
-    const std::string how = peer_.exit_description(1000);
-    throw HilLinkError("the peer (" + options_.peer_command.front() + ") " + (how.empty() ? "closed the link" : how));
-  }
+  [[noreturn]] void peer_gone() { throw HilLinkError("the peer (" + peer_name(options_) + ") " + peer_->gone(1000)); }
 
   const HilOptions& options_;
-  detail::PeerProcess peer_;
+  std::unique_ptr<detail::PeerLink> peer_;
   LinkFaultInjector injector_;
   HostLinkCounters& counters_;
   ln::FrameDecoder decoder_;
   std::string partial_;
   std::vector<std::vector<std::uint8_t>> ready_;
   ln::SequenceFilter answered_;  // the replies accepted
+  std::set<std::uint32_t> missed_;
+  bool late_seen_ = false;
 };
 
 std::uint32_t next_seq(std::uint32_t& seq) { return seq++; }
@@ -156,7 +187,7 @@ ln::HelloAck handshake(LinkClient& client, const HilOptions& o, ln::Arith arith,
   for (int attempt = 0; attempt < o.attempts; ++attempt) {
     if (attempt > 0) ++c.retries;
     client.send(payload, n);
-    if (!client.await(s, ln::Type::kHelloAck, reply, type, o.hello_timeout_ms)) {
+    if (!client.await(s, ln::Type::kHelloAck, reply, type, Clock::now() + std::chrono::milliseconds(o.hello_timeout_ms))) {
       ++c.timeouts;
       continue;
     }
@@ -206,8 +237,17 @@ HilRun fly_hil(const Scenario& s, const mission::Mission& m, Method method, miss
   HilRun run;
   HilLinkReport& report = run.link;
   HostLinkCounters& c = report.host;
+  report.address = o.peer.kind == PeerAddress::Kind::exec ? peer_name(o) : o.peer.text;
   LinkClient client(o, c);
+  // A child process is new: HELLO is request 1. A board or a server lives on across sessions, and the
+  // peer takes a HELLO with its session's sequence number for a repeat (docs/protocol.md): start at a
+  // number of our own, drawn so that the session's numbers still do not wrap.
   std::uint32_t seq = 1;
+  if (o.peer.kind != PeerAddress::Kind::exec) {
+    const std::uint64_t room = 4294967295ULL - static_cast<std::uint64_t>(s.samples + 1);  // >= 1 (checked above)
+    std::random_device entropy;
+    seq = static_cast<std::uint32_t>(1 + (static_cast<std::uint64_t>(entropy()) % room));
+  }
   const ln::HelloAck ack = handshake(client, o, arith, seq, c);
   report.peer_mission.assign(ack.name, ack.name_length);
   report.peer_tables_sha256 = hex(ack.tables_sha256, 32);
@@ -243,6 +283,28 @@ HilRun fly_hil(const Scenario& s, const mission::Mission& m, Method method, miss
   last.estimate = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(nz));
   long k = 0;
   long lost_in_row = 0;
+  // Real time: sample k released at t0 + k period (absolute: no drift), its command accepted until
+  // release + deadline; lock-step: each attempt waits timeout_ms, as long as it takes.
+  const RealtimeOptions& rt = o.realtime;
+  HilTiming& timing = report.timing;
+  timing.realtime = rt.enabled;
+  timing.sample_time_s = s.sample_time_s;
+  timing.period_s = rt.enabled ? (rt.period_s > 0 ? rt.period_s : s.sample_time_s) : 0.0;
+  timing.deadline_s = rt.enabled ? (rt.deadline_s > 0 ? rt.deadline_s : timing.period_s) : 0.0;
+  timing.grace_samples = rt.grace_samples;
+  timing.max_overruns = rt.max_overruns;
+  const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timing.period_s));
+  const auto deadline_after =
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timing.deadline_s));
+  Clock::time_point t0{};
+  const auto seconds = [](Clock::duration d) { return std::chrono::duration<double>(d).count(); };
+  const auto sleep_until = [](Clock::time_point t) {
+    // clock_nanosleep on CLOCK_MONOTONIC with an absolute time (steady_clock is CLOCK_MONOTONIC on Linux)
+    const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(t.time_since_epoch()).count();
+    timespec ts{static_cast<time_t>(ns / 1000000000), static_cast<long>(ns % 1000000000)};
+    while (::clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
+    }
+  };
   const auto step = [&](const detail::MeasurementVector& y, const detail::MeasurementVector&,
                         bool valid) -> detail::StepOutput {
     ln::Measurement meas;
@@ -254,15 +316,27 @@ HilRun fly_hil(const Scenario& s, const mission::Mission& m, Method method, miss
     std::uint8_t payload[ln::kMaxPayload];
     const std::size_t n = ln::encode_measurement(sq, meas, payload, sizeof payload);
     client.set_sample(k);
+    Clock::time_point release = Clock::now(), deadline = Clock::time_point::max();
+    if (rt.enabled) {
+      if (k == 0) t0 = Clock::now();
+      release = t0 + k * period;
+      sleep_until(release);
+      deadline = release + deadline_after;
+      timing.lateness_s.push_back(seconds(Clock::now() - release));
+    }
     std::vector<std::uint8_t> reply;
     ln::Type type{};
-    for (int attempt = 0; attempt < o.attempts; ++attempt) {
+    const Clock::time_point sent = Clock::now();
+    for (int attempt = 0; attempt < o.attempts && Clock::now() < deadline; ++attempt) {
       if (attempt > 0) ++c.retries;
-      client.send(payload, n);
-      if (!client.await(sq, ln::Type::kCommand, reply, type, o.timeout_ms)) {
+      const std::size_t wire = client.send(payload, n);
+      if (timing.measurement_bytes == 0) timing.measurement_bytes = wire;
+      if (!client.await(sq, ln::Type::kCommand, reply, type,
+                        std::min(deadline, Clock::now() + std::chrono::milliseconds(o.timeout_ms)))) {
         ++c.timeouts;
         continue;
       }
+      const Clock::time_point answered = Clock::now();
       ln::Command cmd;
       if (type == ln::Type::kError) {
         ln::Error e;
@@ -274,6 +348,13 @@ HilRun fly_hil(const Scenario& s, const mission::Mission& m, Method method, miss
         ++c.malformed;
         continue;
       }
+      if (answered > deadline) break;  // decoded after the deadline: a miss like no reply at all
+      if (timing.command_bytes == 0) {
+        std::uint8_t frame[ln::kMaxFrame];
+        timing.command_bytes = ln::encode_frame(reply.data(), reply.size(), frame, sizeof frame);
+      }
+      timing.round_trip_s.push_back(seconds(answered - sent));
+      if (rt.enabled) timing.response_s.push_back(seconds(answered - release));
       detail::StepOutput out;
       out.command.resize(static_cast<Eigen::Index>(nu));
       for (std::size_t j = 0; j < nu; ++j) out.command(static_cast<Eigen::Index>(j)) = cmd.u[j];
@@ -292,11 +373,29 @@ HilRun fly_hil(const Scenario& s, const mission::Mission& m, Method method, miss
       ++k;
       return out;
     }
-    ++c.lost_samples;
+    if (rt.enabled) {
+      // Policy as for a lost sample (hold the last command), counted as a deadline miss; a reply that comes
+      // later is dropped as late, and shows the peer is slow rather than silent.
+      client.missed(sq);
+      ++timing.deadline_misses;
+      if (k < rt.grace_samples) {
+        ++timing.grace_misses;
+      } else if (++timing.overruns, rt.max_overruns > 0 && timing.overruns >= rt.max_overruns) {
+        std::string d;
+        append_number(d, timing.deadline_s * 1e3);
+        throw HilLinkError("halted after " + std::to_string(timing.overruns) + " overruns (--max-overruns " +
+                           std::to_string(rt.max_overruns) + "): no command within the deadline of " + d +
+                           " ms at sample " + std::to_string(k) + " (docs/hil.md, \"When a deadline is missed\")");
+      }
+      if (client.late_reply_seen()) lost_in_row = 0;
+    } else {
+      ++c.lost_samples;
+    }
     if (++lost_in_row >= o.max_lost)
       throw HilLinkError("the peer is silent: no COMMAND for " + std::to_string(lost_in_row) +
                          " samples in a row (up to k = " + std::to_string(k) + ", " + std::to_string(o.attempts) +
-                         " attempts of " + std::to_string(o.timeout_ms) + " ms each)");
+                         " attempts of " + std::to_string(o.timeout_ms) + " ms each" +
+                         (rt.enabled ? ", or until the deadline" : "") + ")");
     ++k;
     detail::StepOutput held = last;  // policy: the thrusters hold the last command; nothing was measured
     held.used = false;
@@ -306,9 +405,16 @@ HilRun fly_hil(const Scenario& s, const mission::Mission& m, Method method, miss
   };
   run.result.method = method;
   run.result.arithmetic = a;
-  detail::fly(s, false, static_cast<Eigen::Index>(nz), static_cast<Eigen::Index>(nd), step, run.result, {});
-  run.result.gains_source =
-      "hil peer " + o.peer_command.back() + " (" + report.peer_mission + ", " + arith_name(arith) + ")";
+  run.result.gains_source = "hil peer " + (o.peer.kind == PeerAddress::Kind::exec ? o.peer_command.back() : o.peer.text) +
+                            " (" + report.peer_mission + ", " + arith_name(arith) + ")";
+  try {
+    detail::fly(s, false, static_cast<Eigen::Index>(nz), static_cast<Eigen::Index>(nd), step, run.result, {});
+  } catch (HilLinkError& e) {
+    report.injected = client.injector().injected();
+    report.silenced = client.injector().silenced();
+    e.partial = std::make_shared<const HilRun>(run);  // the rows of the samples flown before (fly appends after a step)
+    throw;
+  }
   report.injected = client.injector().injected();
   report.silenced = client.injector().silenced();
   return run;
@@ -365,6 +471,52 @@ std::string first_difference(const Scenario& s, const Trace& h, const Trace& r) 
   return "";
 }
 
+long lowest_baud(std::size_t bytes, double seconds) {
+  static constexpr long kRates[] = {1200,   2400,   4800,   9600,    19200,   38400,   57600,   115200,  230400,
+                                    460800, 500000, 576000, 921600, 1000000, 1500000, 2000000, 3000000, 4000000};
+  for (const long b : kRates)
+    if (static_cast<double>(bytes) * 10.0 / static_cast<double>(b) <= seconds) return b;
+  return 0;
+}
+
+namespace {
+
+// Nearest-rank percentiles of a sample's values [s], with the mean and a histogram of 10 bins a decade
+// (edges 10^(i/10) s), only the bins that hold values: {count, min, median, p90, p99, max, mean, histogram}.
+nlohmann::ordered_json distribution(std::vector<double> v) {
+  nlohmann::ordered_json j;
+  j["count"] = v.size();
+  if (v.empty()) return j;
+  std::sort(v.begin(), v.end());
+  const auto rank = [&](double p) {
+    const auto i = static_cast<std::size_t>(std::ceil(p / 100.0 * static_cast<double>(v.size())));
+    return v[std::min(v.size(), std::max<std::size_t>(i, 1)) - 1];
+  };
+  double sum = 0.0;
+  for (const double x : v) sum += x;
+  j["min"] = v.front();
+  j["median"] = rank(50);
+  j["p90"] = rank(90);
+  j["p99"] = rank(99);
+  j["max"] = v.back();
+  j["mean"] = sum / static_cast<double>(v.size());
+  nlohmann::ordered_json bins = nlohmann::ordered_json::array();
+  std::size_t at = 0;
+  for (int e = -70; e < 30 && at < v.size(); ++e) {  // 0.1 us ... 1000 s; below and above: the end bins
+    const double hi = std::pow(10.0, (e + 1) / 10.0);
+    std::size_t count = 0;
+    while (at < v.size() && (v[at] < hi || e == 29)) {
+      ++at;
+      ++count;
+    }
+    if (count > 0) bins.push_back({std::pow(10.0, e / 10.0), hi, count});
+  }
+  j["histogram"] = bins;  // [from, to, count] per bin [s]
+  return j;
+}
+
+}  // namespace
+
 std::string link_json(const HilLinkReport& r) {
   nlohmann::ordered_json j;
   const HostLinkCounters& c = r.host;
@@ -383,6 +535,9 @@ std::string link_json(const HilLinkReport& r) {
   host["timeouts"] = c.timeouts;
   host["retries"] = c.retries;
   host["lost_samples"] = c.lost_samples;
+  host["late"] = c.late;
+  host["bytes_sent"] = c.bytes_sent;
+  host["bytes_received"] = c.bytes_received;
   j["host"] = host;
   nlohmann::ordered_json peer;
   for (std::size_t i = 0; i < ln::kPeerCounterCount; ++i) peer[ln::kPeerCounterNames[i]] = r.peer[i];
@@ -405,6 +560,33 @@ std::string link_json(const HilLinkReport& r) {
   j["injected"] = injected;
   j["peer_mission"] = r.peer_mission;
   j["peer_tables_sha256"] = r.peer_tables_sha256;
+  j["address"] = r.address;
+  const HilTiming& t = r.timing;
+  nlohmann::ordered_json timing;
+  timing["mode"] = t.realtime ? "realtime" : "lock-step";
+  timing["sample_time_s"] = t.sample_time_s;
+  // One exchange on the wire (framed MEASUREMENT + COMMAND) and the line it needs: 8N1, 10 bits a byte.
+  const std::size_t exchange = t.measurement_bytes + t.command_bytes;
+  timing["measurement_bytes"] = t.measurement_bytes;
+  timing["command_bytes"] = t.command_bytes;
+  timing["exchange_bytes"] = exchange;
+  timing["line_time_115200_s"] = static_cast<double>(exchange) * 10.0 / 115200.0;
+  timing["lowest_baud"] = lowest_baud(exchange, t.sample_time_s);
+  if (t.realtime) {
+    timing["period_s"] = t.period_s;
+    timing["deadline_s"] = t.deadline_s;
+    timing["grace_samples"] = t.grace_samples;
+    timing["max_overruns"] = t.max_overruns;
+    timing["deadline_misses"] = t.deadline_misses;
+    timing["grace_misses"] = t.grace_misses;
+    timing["overruns"] = t.overruns;
+  }
+  timing["round_trip_s"] = distribution(t.round_trip_s);
+  if (t.realtime) {
+    timing["response_s"] = distribution(t.response_s);
+    timing["release_lateness_s"] = distribution(t.lateness_s);
+  }
+  j["timing"] = timing;
   return j.dump(2);
 }
 

@@ -48,6 +48,8 @@ PeerProcess::PeerProcess(const std::vector<std::string>& argv) {
     ::close(in[1]);
     throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
   }
+  // Our end of the peer's stdin does not block (bounded writes); the peer's end stays blocking.
+  (void)::fcntl(in[1], F_SETFL, ::fcntl(in[1], F_GETFL) | O_NONBLOCK);
   // fork + exec rather than posix_spawn: the child asks to be killed when hostsim dies (PR_SET_PDEATHSIG),
   // so an emulator never outlives a hostsim that was itself killed. Between fork and exec the child makes
   // async-signal-safe calls only (the argv and the program's path are prepared before the fork).
@@ -88,32 +90,25 @@ PeerProcess::~PeerProcess() {
   }
 }
 
-bool PeerProcess::write(const std::uint8_t* data, std::size_t length) {
-  while (length > 0) {
-    const ssize_t n = ::write(to_peer_, data, length);  // SIGPIPE is ignored by hostsim hil: EPIPE here
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return false;
-    data += n;
-    length -= static_cast<std::size_t>(n);
-  }
-  return true;
+bool PeerProcess::write(const std::uint8_t* data, std::size_t length, int timeout_ms) {
+  int error = 0;
+  const WriteResult r = write_all(to_peer_, data, length, timeout_ms, error);  // SIGPIPE ignored: EPIPE here
+  write_timed_out_ = r == WriteResult::timeout;
+  write_timeout_ms_ = timeout_ms;
+  return r == WriteResult::ok;
 }
 
 long PeerProcess::read(std::uint8_t* buffer, std::size_t capacity, int timeout_ms) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
-  for (;;) {
-    const auto left =
-        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
-    pollfd p{from_peer_, POLLIN, 0};
-    const int r = ::poll(&p, 1, left.count() > 0 ? static_cast<int>(left.count()) : 0);
-    if (r < 0 && errno == EINTR) continue;
-    if (r < 0) return -1;
-    if (r == 0) return 0;
-    const ssize_t n = ::read(from_peer_, buffer, capacity);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return -1;
-    return static_cast<long>(n);
-  }
+  int error = 0;
+  return read_some(from_peer_, buffer, capacity, timeout_ms, error);
+}
+
+std::string PeerProcess::gone(int wait_ms) {
+  const std::string how = exit_description(wait_ms);
+  if (!how.empty()) return how;
+  if (write_timed_out_)
+    return "took no input for " + std::to_string(write_timeout_ms_) + " ms (its stdin pipe stayed full)";
+  return "closed the link";
 }
 
 std::string PeerProcess::exit_description(int wait_ms) {

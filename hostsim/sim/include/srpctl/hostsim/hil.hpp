@@ -9,10 +9,16 @@
 // cache without stepping twice), up to `attempts` times. When every attempt fails the sample is lost:
 // the thrusters hold the last command (policy below) and the peer, at the next sample, steps over the
 // lost one without a measurement. `max_lost` lost samples in a row end the run: the peer is silent.
+//
+// The peer is reached over a child process's pipes, a serial line or TCP (PeerAddress). Lock-step (the
+// default) waits for each command as long as the timeouts allow; real time (RealtimeOptions) releases
+// sample k at t0 + k T on the monotonic clock and takes its command only until the deadline, the policy
+// for a late or missing one being the lost sample's (hold the last command). docs/hil.md is the runbook.
 #pragma once
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -23,18 +29,53 @@
 
 namespace srpctl::hostsim {
 
-/// The link failed for good (the peer never answered, exited, or refused): exit status 1.
+struct HilRun;
+
+/// The link failed for good (the peer never answered, exited, refused, the line hung up, a real-time run
+/// halted after its overruns): exit status 1. `partial`: the samples flown before, when there were any.
 struct HilLinkError : std::runtime_error {
   using std::runtime_error::runtime_error;
+  std::shared_ptr<const HilRun> partial;
+};
+
+/// Where the peer is (`hostsim hil --peer`): exec:PROGRAM [ARGS] (a child process over pipes, ARGS split at
+/// blanks), serial:DEVICE[,BAUD] (raw 8N1, no flow control, default 115200 baud) or tcp:HOST:PORT.
+struct PeerAddress {
+  enum class Kind { exec, serial, tcp };
+  Kind kind = Kind::exec;
+  std::vector<std::string> argv;  // exec
+  std::string device;             // serial
+  long baud = 115200;             // serial
+  std::string host;               // tcp
+  int port = 0;                   // tcp
+  std::string text;               // as given
+};
+
+/// Parses an address; throws std::invalid_argument naming --peer (bad input) for another form, a baud rate
+/// that is none of termios' standard rates, or a port out of range.
+PeerAddress parse_peer_address(const std::string& text);
+
+/// Real time (`--realtime`): sample k released at t0 + k period on the monotonic clock (absolute: no drift),
+/// its command accepted until release + deadline; a miss holds the last command. Misses in the first
+/// grace_samples samples are counted apart (start-up), the others are overruns; max_overruns > 0 halts
+/// the run (HilLinkError) at that many.
+struct RealtimeOptions {
+  bool enabled = false;
+  double period_s = 0.0;    // 0: the mission's sample time
+  double deadline_s = 0.0;  // 0: the period
+  long grace_samples = 0;
+  long max_overruns = 0;  // 0: never halt
 };
 
 struct HilOptions {
-  std::vector<std::string> peer_command;  // argv of the peer (program, emulator and its arguments)
+  PeerAddress peer;                       // kind exec: the program is peer_command
+  std::vector<std::string> peer_command;  // argv of an exec: peer (program, emulator and its arguments)
   int timeout_ms = 1000;                  // per attempt, after the handshake
   int hello_timeout_ms = 10000;           // per HELLO attempt (an emulator boots first)
   int attempts = 4;                       // per sample (1 + 3 retries) and for HELLO
   long max_lost = 10;                     // consecutive lost samples that end the run
   LinkFaultSpec faults;
+  RealtimeOptions realtime;
 };
 
 /// What the host's end of the link counted.
@@ -48,6 +89,23 @@ struct HostLinkCounters {
   std::uint32_t timeouts = 0;            // attempts without a reply
   std::uint32_t retries = 0;             // measurements sent again
   std::uint32_t lost_samples = 0;        // samples without a command (policy: hold the last one)
+  std::uint32_t late = 0;                // real time: replies that came after their sample's deadline: dropped
+  std::uint64_t bytes_sent = 0, bytes_received = 0;
+};
+
+/// The link's timing (metrics.json link.timing): per answered sample the round trip (first MEASUREMENT
+/// byte written to the COMMAND decoded) and, in real time, the response (release to command: the task
+/// execution time of Simulink Real-Time, what the deadline bounds) and the release's lateness.
+struct HilTiming {
+  bool realtime = false;
+  double period_s = 0.0, deadline_s = 0.0;
+  long grace_samples = 0, max_overruns = 0;
+  std::vector<double> round_trip_s, response_s, lateness_s;
+  std::uint32_t deadline_misses = 0;  // every sample without its command by the deadline
+  std::uint32_t grace_misses = 0;     // of those, in the start-up grace period
+  std::uint32_t overruns = 0;         // the others
+  std::size_t measurement_bytes = 0, command_bytes = 0;  // one exchange on the wire, framed
+  double sample_time_s = 0.0;
 };
 
 struct HilLinkReport {
@@ -58,6 +116,8 @@ struct HilLinkReport {
   std::uint32_t silenced = 0;
   std::string peer_mission;        // HELLO_ACK's mission name
   std::string peer_tables_sha256;  // HELLO_ACK: the SHA-256 of the tables the peer flies (hex)
+  std::string address;             // the peer's address (exec: the program)
+  HilTiming timing;
 };
 
 struct HilRun {
@@ -78,6 +138,10 @@ HilRun fly_hil(const Scenario& scenario, const mission::Mission& mission, Method
 /// The first difference of two runs' traces ("step K (t = T s): FIELD: A vs B"), empty when every
 /// recorded value has the same bits.
 std::string first_difference(const Scenario& scenario, const Trace& hil, const Trace& sil);
+
+/// The lowest standard baud rate (8N1: 10 bits a byte) that carries one exchange of `bytes` within `seconds`
+/// (0: none up to 4 Mbaud).
+long lowest_baud(std::size_t bytes, double seconds);
 
 /// The `link` object of metrics.json (JSON text).
 std::string link_json(const HilLinkReport& report);
