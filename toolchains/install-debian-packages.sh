@@ -26,6 +26,8 @@ packages=(
   g++-aarch64-linux-gnu g++-riscv64-linux-gnu
   # emulators
   qemu-system-arm qemu-user
+  # hostsim hil --peer serial:/tcp: without hardware: pseudo-terminal pairs and TCP servers (tests/hil, bench/hil)
+  socat
   # figures, reference scripts, instruction counts
   python3 python3-numpy python3-scipy python3-matplotlib valgrind
   # the formatting check of make test (.clang-format)

@@ -135,3 +135,54 @@ if(NOT CMAKE_CROSSCOMPILING)
             -DTARGET=host "-DIMAGE=$<TARGET_FILE:hil_paper>" "-DWORK=${work}/bad-spec" "-DEXTRA=--link-faults|flip@3"
             -DEXPECT_STATUS=2 "-DEXPECT_OUTPUT=--link-faults: \"flip@3\": unknown fault \"flip\"" -P "${check}")
 endif()
+
+# The peer by address (--peer serial:DEVICE / tcp:HOST:PORT, docs/hil.md), tested without hardware
+# (tests/hil/peer_link_test.py): pseudo-terminal pairs and TCP servers made by socat with the host peers,
+# QEMU's -serial pty and -chardev socket with the Cortex-M4F image. Label hil-link.
+find_program(SRPCTL_SOCAT socat)
+set(link_test "${CMAKE_CURRENT_SOURCE_DIR}/peer_link_test.py")
+if(NOT CMAKE_CROSSCOMPILING AND SRPCTL_SOCAT)
+  # Every shipped mission over a serial line and over TCP, lock-step, identical to SIL (cmp), through one
+  # fault of each kind that a retry recovers (100 ms timeouts: the drops cost 2 x 100 ms).
+  set(link_faults "corrupt@10,rx.drop@20,garbage@30,rx.truncate@40,duplicate@50,rx.reorder@60,oversize@70,drop@80")
+  foreach(entry IN ITEMS paper=paper leo_cubesat=leo-cubesat leo_orbit_raise=leo-orbit-raise
+                         explicit_example=explicit-example)
+    string(REPLACE "=" ";" entry "${entry}")
+    list(GET entry 0 name)
+    list(GET entry 1 file)
+    foreach(via IN ITEMS pty tcp)
+      add_test(NAME hil.host.link.${via}.${name}
+        COMMAND /usr/bin/python3 "${link_test}" fly-${via} --hostsim "${hostsim}"
+                --mission "${PROJECT_SOURCE_DIR}/missions/${file}.toml" --peer-image "$<TARGET_FILE:hil_${name}>"
+                --steps 2000 --faults "${link_faults}" --work "${work}/link-${via}-${name}")
+    endforeach()
+  endforeach()
+  # The link's failures: exit 1 within a bounded time, a clear message, the outputs complete files (the
+  # samples flown, a prefix of SIL's CSV, when the link failed mid-run).
+  foreach(case IN ITEMS no-device busy refused peer-killed unplugged)
+    string(REPLACE "-" "_" test_name "${case}")
+    add_test(NAME hil.host.link.${test_name}
+      COMMAND /usr/bin/python3 "${link_test}" ${case} --hostsim "${hostsim}" --mission "${paper}"
+              --peer-image "$<TARGET_FILE:hil_paper>" --steps 200 --work "${work}/link-${case}")
+  endforeach()
+  # Real time at the mission's rate (20 samples of 0.1 s): no deadline miss, the latency statistics sane;
+  # a deadline the peer cannot meet (1 us): 3 misses in the grace period, then the halt after 5 overruns.
+  add_test(NAME hil.host.link.realtime
+    COMMAND /usr/bin/python3 "${link_test}" realtime --hostsim "${hostsim}" --mission "${paper}"
+            --peer-image "$<TARGET_FILE:hil_paper>" --steps 20 --work "${work}/link-realtime")
+  add_test(NAME hil.host.link.realtime_overruns_halt
+    COMMAND /usr/bin/python3 "${link_test}" overruns --hostsim "${hostsim}" --mission "${paper}"
+            --peer-image "$<TARGET_FILE:hil_paper>" --steps 40 --work "${work}/link-overruns")
+elseif(target STREQUAL "cortex-m4f" AND SRPCTL_SOCAT)
+  foreach(via IN ITEMS pty socket)
+    add_test(NAME hil.cortex-m4f.link.qemu_${via}
+      COMMAND /usr/bin/python3 "${link_test}" qemu-${via} --hostsim "${hostsim}" --mission "${paper}"
+              --qemu-image "$<TARGET_FILE:hil_paper>" --steps 100 --faults "corrupt@10,rx.drop@20"
+              --work "${work}/link-qemu-${via}")
+  endforeach()
+endif()
+get_property(link_tests DIRECTORY PROPERTY TESTS)
+list(FILTER link_tests INCLUDE REGEX "\\.link\\.")
+if(link_tests)
+  set_tests_properties(${link_tests} PROPERTIES LABELS hil-link TIMEOUT 120)
+endif()

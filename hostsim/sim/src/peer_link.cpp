@@ -240,7 +240,7 @@ class SerialLink final : public FdLink {
     throw HilLinkError("serial:" + device_ + ": " + what);
   }
   std::string ended(int error) const override {
-    return "hung up (" + device_ + ": " + (error == 0 ? std::string("end of file") : std::strerror(error)) +
+    return "hung up (" + (error == 0 ? std::string("end of file") : std::string(std::strerror(error))) +
            "): the other end closed the line or the adapter was unplugged";
   }
   std::string device_;
@@ -287,8 +287,7 @@ class TcpLink final : public FdLink {
 
  private:
   std::string ended(int error) const override {
-    return error == 0 ? "closed the connection (" + where_ + ")"
-                      : "lost the connection (" + where_ + ": " + std::strerror(error) + ")";
+    return error == 0 ? std::string("closed the connection") : "lost the connection (" + std::string(std::strerror(error)) + ")";
   }
   std::string where_;
 };
