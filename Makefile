@@ -174,6 +174,7 @@ bench: setup
 	$(CAPTURE) stdout $(BENCH_CAPTURED)/lambert_count_instructions_m7.txt \
 	  bench/firmware/count-lambert-instructions.sh build/cortex-m7 mps2-an500
 	$(CAPTURE) json $(BENCH_CAPTURED)/hil_link_bench.json /usr/bin/python3 bench/hil/link_bench.py --steps 2000
+	$(CAPTURE) json $(BENCH_CAPTURED)/hil_transport_bench.json /usr/bin/python3 bench/hil/transport_bench.py
 	/usr/bin/python3 bench/results/write_results.py $(BENCH_CAPTURED) docs/results.md README.md
 	echo "bench: captures in $(BENCH_CAPTURED)/, docs/results.md regenerated from them"
 

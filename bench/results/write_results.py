@@ -717,6 +717,36 @@ def section_hil(c):
     return out
 
 
+def section_hil_transports(c):
+    """bench/hil/transport_bench.py: latency per transport of hostsim hil --peer, the highest rate sustained."""
+    file = "hil_transport_bench.json"
+    out = ["## HIL transports: latency per link and the highest rate sustained", ""]
+    b = c.json(file)
+    if b is None:
+        return out + [missing(c, file)]
+    out += [provenance(c, "/usr/bin/python3 bench/hil/transport_bench.py --samples %d --qemu-samples %d --json FILE"
+                       % (b["samples"], b["qemu_samples"]), file) +
+            " `hostsim hil missions/paper.toml --peer ...` in lock-step over each transport (the round trip from "
+            "`metrics.json` `link.timing`), then `--realtime --period-ms P --grace-samples %d` for P on the ladder %s ms "
+            "from the first period above the lock-step p99: the highest rate is the shortest period with no overrun "
+            "(no deadline miss after the %d start-up samples) over the run (docs/hil.md)." %
+            (b["grace_samples"], ", ".join(num(p) for p in b["ladder_ms"]), b["grace_samples"]), ""]
+    rows = []
+    for t in b["transports"]:
+        if "round_trip_median_s" not in t:
+            rows.append((t["transport"], "no image" if t.get("image", 1) is None else "failed", "", "", "", "", ""))
+            continue
+        s = t["sustained"]
+        tried = ", ".join("%s ms: %s" % (num(x["period_ms"]), x["overruns"]) for x in t["tried"])
+        rows.append((t["transport"], t["samples"], seconds(t["round_trip_median_s"]), seconds(t["round_trip_p99_s"]),
+                     seconds(t["round_trip_max_s"]),
+                     "%s Hz (%s ms)" % (num(s["rate_hz"]), num(s["period_ms"])) if s else "none on the ladder",
+                     tried))
+    out.append(table(["transport", "samples", "median round trip", "p99", "max", "highest rate, no overrun",
+                      "overruns per period tried"], rows))
+    return out
+
+
 def section_soak(c):
     """tests/soak/soak.py's summary (make soak): the figures of the 24 h soak."""
     file = "soak.json"
@@ -1043,7 +1073,7 @@ def section_make_test(c):
 SECTIONS = [section_design, section_run, section_montecarlo, section_forces, section_riccati, section_lambert,
             section_lambert_scipy, section_integrator_tolerance, section_dopri5, section_force_model,
             section_hostsim_run_bench, section_montecarlo_bench, section_module_bench, section_gaingen_octave,
-            section_firmware, section_step_paths, section_reference_arc, section_lambert_onboard, section_hil, section_soak, section_fixed_point,
+            section_firmware, section_step_paths, section_reference_arc, section_lambert_onboard, section_hil, section_hil_transports, section_soak, section_fixed_point,
             section_make_times,
             section_make_test]
 

@@ -252,8 +252,8 @@ int hil_command(const HilCliOptions& o) {
                                                         : (o.link.target.empty() ? "host" : o.link.target) + " (" +
                                                               options.peer_command.back() + ")";
     std::cout << "hostsim hil: " << mission.mission.name << ", " << hs::to_string(method) << ", " << o.arith
-              << ", peer " << peer << ": " << c.sent << " messages sent, " << c.received << " received, " << c.timeouts << " timeouts, "
-              << c.retries << " retries, " << c.lost_samples << " samples lost, " << c.frame.errors()
+              << ", peer " << peer << ": " << c.sent << " messages sent, " << c.received << " received, " << c.timeouts
+              << " timeouts, " << c.retries << " retries, " << c.lost_samples << " samples lost, " << c.frame.errors()
               << " bad frames\n";
     const nlohmann::ordered_json& timing = metrics["link"]["timing"];
     if (timing["round_trip_s"].contains("median"))

@@ -545,7 +545,8 @@ int montecarlo(const MonteCarloOptions& o) {
     }
     co.shard = shard;
     co.jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
-    if (co.hil && co.hil->peer.kind != hs::PeerAddress::Kind::exec) co.jobs = 1;  // one board or server: one run at a time
+    if (co.hil && co.hil->peer.kind != hs::PeerAddress::Kind::exec)
+      co.jobs = 1;  // one board or server: one run at a time
     co.progress = isatty(STDERR_FILENO) == 1;
     co.stop = &g_stop_signal;
     hs::check_output_directory(o.out_dir, hs::campaign_json(co.campaign, shard));  // before hours of runs

@@ -485,13 +485,16 @@ def main(argv):
         design = json.load(f)
     metrics = None
     truth = None
+    link = None
     mpath = os.path.join(out_dir, "metrics.json")
     if os.path.exists(mpath):
         with open(mpath) as f:
             everything = json.load(f)
-        # Per method, beside the two keys that are not methods (docs/hostsim.md).
-        metrics = {k: v for k, v in everything.items() if k not in ("unavailable", "truth")}
+        # Per method, beside the keys that are not methods (docs/hostsim.md; hostsim hil's link, sil, error).
+        metrics = {k: v for k, v in everything.items()
+                   if k not in ("unavailable", "truth", "link", "sil", "error", "samples_flown")}
         truth = everything.get("truth")
+        link = everything.get("link")
     report = Report(out_dir)
     pole_map(report, design)
     disturbance_steps(report, design)
@@ -499,6 +502,7 @@ def main(argv):
     sigma(report, design)
     runs = read_csvs(out_dir, metrics)
     simulation_figures(report, runs)
+    link_table = hil_timing(report, link)
     if args.drift:
         drift = read_csvs(args.drift, {"open-loop": None})
         if "open-loop" not in drift:
@@ -526,11 +530,53 @@ def main(argv):
     if k:
         summary += "<p>Discrete gain flown K = [" + "; ".join(", ".join(f"{v:.6g}" for v in row) for row in k) + "]</p>"
     tables = (modes_table(design) + margins_table(design) + truth_table(truth, metrics) + metrics_table(metrics)
-              + fixed_point_tables(metrics) + campaign_table)
+              + fixed_point_tables(metrics) + link_table + campaign_table)
     page = PAGE.format(title=html.escape(name), summary=summary, tables=tables, figures=report.html())
     write_atomically(os.path.join(out_dir, "report.html"), page)
     print(f"report: {os.path.join(out_dir, 'report.html')} ({len(report.figures)} figures)")
     return 0
+
+
+def hil_timing(report, link):
+    """hostsim hil's link timing (metrics.json link.timing, docs/hil.md): the round trip's (and in real time the
+    response's) histogram against the deadline, and a table of the percentiles and the counters."""
+    timing = (link or {}).get("timing")
+    if not timing or not timing.get("round_trip_s", {}).get("count"):
+        return ""
+    fig, ax = plt.subplots(figsize=(7, 3.5))
+    names = [("round_trip_s", "round trip")] + ([("response_s", "response (release to command)")]
+                                                 if timing.get("mode") == "realtime" else [])
+    for key, label in names:
+        # Only the non-empty bins are stored; bin e spans 10^(e/10) to 10^((e+1)/10) s: the empty ones as zeros.
+        held = {round(10 * math.log10(b[0])): b[2] for b in timing[key]["histogram"]}
+        first, last = min(held), max(held)
+        ax.stairs([held.get(e, 0) for e in range(first, last + 1)],
+                  [10 ** (e / 10) for e in range(first, last + 2)], label=label)
+    if timing.get("deadline_s"):
+        ax.axvline(timing["deadline_s"], color="k", ls="--", label="deadline")
+    ax.set_xscale("log")
+    ax.set_yscale("symlog", linthresh=1)
+    ax.set_xlabel("time [s]")
+    ax.set_ylabel("samples (log above 1)")
+    ax.set_title("HIL link latency (%s)" % timing.get("mode", "?"))
+    ax.legend(fontsize=7)
+    report.save(fig, "hil_latency", "Per-sample latency over the HIL link (metrics.json link.timing, 10 bins a "
+                "decade): the round trip, and in real time the response from the sample's release to its command.")
+    rows = ""
+    for key, label in names + ([("release_lateness_s", "release lateness")] if timing.get("mode") == "realtime"
+                               else []):
+        d = timing[key]
+        rows += "<tr><td>%s</td><td>%d</td>%s</tr>" % (label, d["count"], "".join(
+            "<td>%s µs</td>" % fmt(d[k] * 1e6) for k in ("median", "p99", "max")))
+    counters = "%s B an exchange (lowest baud for the sample time: %s)" % (timing["exchange_bytes"],
+                                                                           timing["lowest_baud"])
+    if timing.get("mode") == "realtime":
+        counters += ("; period %s ms, deadline %s ms: %d deadline misses (%d in the grace period), %d overruns"
+                     % (fmt(timing["period_s"] * 1e3), fmt(timing["deadline_s"] * 1e3), timing["deadline_misses"],
+                        timing["grace_misses"], timing["overruns"]))
+    return ("<h2>HIL link timing</h2><p>%s, peer %s.</p><table><tr><th></th><th>samples</th><th>median</th>"
+            "<th>p99</th><th>max</th></tr>%s</table>" % (html.escape(counters), html.escape(str(link.get("address", ""))),
+                                                           rows))
 
 
 def montecarlo(report, campaign_dir, metric="rms_error_m"):

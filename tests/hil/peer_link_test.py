@@ -42,10 +42,14 @@ def free_port():
         return s.getsockname()[1]
 
 
+STARTED = []  # every helper started, ended by main's finally whatever failed
+
+
 class Background:
     """A helper process (socat, QEMU) in its own process group, ended with it."""
 
     def __init__(self, argv, err):
+        STARTED.append(self)
         self.err = err  # stdout too: QEMU names its pty there
         with open(err, "w") as f:
             self.p = subprocess.Popen(argv, stdin=subprocess.DEVNULL, stdout=f, stderr=subprocess.STDOUT,
@@ -187,7 +191,6 @@ def main():
     os.makedirs(a.work, exist_ok=True)
     work = tempfile.mkdtemp(dir=a.work)
     faults = ["--timeout-ms", "100", "--link-faults", a.faults] if a.faults else []
-    helper = None
     try:
         if a.case in ("fly-pty", "fly-tcp"):
             helper, address = (socat_pty if a.case == "fly-pty" else socat_tcp)(a, work, [a.peer_image])
@@ -273,8 +276,8 @@ def main():
         else:
             fail("unknown case " + a.case)
     finally:
-        if helper is not None:
-            helper.kill()
+        for started in STARTED:
+            started.kill()
     return 0
 
 

@@ -187,7 +187,8 @@ ln::HelloAck handshake(LinkClient& client, const HilOptions& o, ln::Arith arith,
   for (int attempt = 0; attempt < o.attempts; ++attempt) {
     if (attempt > 0) ++c.retries;
     client.send(payload, n);
-    if (!client.await(s, ln::Type::kHelloAck, reply, type, Clock::now() + std::chrono::milliseconds(o.hello_timeout_ms))) {
+    if (!client.await(s, ln::Type::kHelloAck, reply, type,
+                      Clock::now() + std::chrono::milliseconds(o.hello_timeout_ms))) {
       ++c.timeouts;
       continue;
     }
@@ -405,8 +406,9 @@ HilRun fly_hil(const Scenario& s, const mission::Mission& m, Method method, miss
   };
   run.result.method = method;
   run.result.arithmetic = a;
-  run.result.gains_source = "hil peer " + (o.peer.kind == PeerAddress::Kind::exec ? o.peer_command.back() : o.peer.text) +
-                            " (" + report.peer_mission + ", " + arith_name(arith) + ")";
+  run.result.gains_source = "hil peer " +
+                            (o.peer.kind == PeerAddress::Kind::exec ? o.peer_command.back() : o.peer.text) + " (" +
+                            report.peer_mission + ", " + arith_name(arith) + ")";
   try {
     detail::fly(s, false, static_cast<Eigen::Index>(nz), static_cast<Eigen::Index>(nd), step, run.result, {});
   } catch (HilLinkError& e) {
@@ -472,7 +474,7 @@ std::string first_difference(const Scenario& s, const Trace& h, const Trace& r) 
 }
 
 long lowest_baud(std::size_t bytes, double seconds) {
-  static constexpr long kRates[] = {1200,   2400,   4800,   9600,    19200,   38400,   57600,   115200,  230400,
+  static constexpr long kRates[] = {1200,   2400,   4800,   9600,   19200,   38400,   57600,   115200,  230400,
                                     460800, 500000, 576000, 921600, 1000000, 1500000, 2000000, 3000000, 4000000};
   for (const long b : kRates)
     if (static_cast<double>(bytes) * 10.0 / static_cast<double>(b) <= seconds) return b;

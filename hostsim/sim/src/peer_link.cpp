@@ -92,13 +92,15 @@ PeerAddress parse_peer_address(const std::string& text) {
     if (last == std::string::npos || last == 0)
       throw std::invalid_argument("--peer \"" + text + "\": expected tcp:HOST:PORT");
     a.host = rest.substr(0, last);
-    if (a.host.size() > 2 && a.host.front() == '[' && a.host.back() == ']') a.host = a.host.substr(1, a.host.size() - 2);
+    if (a.host.size() > 2 && a.host.front() == '[' && a.host.back() == ']')
+      a.host = a.host.substr(1, a.host.size() - 2);
     const long port = parse_number(rest.substr(last + 1), "port", text);
     if (port > 65535) throw std::invalid_argument("--peer \"" + text + "\": port " + std::to_string(port) + " > 65535");
     a.port = static_cast<int>(port);
     return a;
   }
-  throw std::invalid_argument("--peer \"" + text + "\": expected exec:PROGRAM [ARGS], serial:DEVICE[,BAUD] or tcp:HOST:PORT");
+  throw std::invalid_argument("--peer \"" + text +
+                              "\": expected exec:PROGRAM [ARGS], serial:DEVICE[,BAUD] or tcp:HOST:PORT");
 }
 
 namespace detail {
@@ -287,7 +289,8 @@ class TcpLink final : public FdLink {
 
  private:
   std::string ended(int error) const override {
-    return error == 0 ? std::string("closed the connection") : "lost the connection (" + std::string(std::strerror(error)) + ")";
+    return error == 0 ? std::string("closed the connection")
+                      : "lost the connection (" + std::string(std::strerror(error)) + ")";
   }
   std::string where_;
 };

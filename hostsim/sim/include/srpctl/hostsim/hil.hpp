@@ -101,9 +101,9 @@ struct HilTiming {
   double period_s = 0.0, deadline_s = 0.0;
   long grace_samples = 0, max_overruns = 0;
   std::vector<double> round_trip_s, response_s, lateness_s;
-  std::uint32_t deadline_misses = 0;  // every sample without its command by the deadline
-  std::uint32_t grace_misses = 0;     // of those, in the start-up grace period
-  std::uint32_t overruns = 0;         // the others
+  std::uint32_t deadline_misses = 0;                     // every sample without its command by the deadline
+  std::uint32_t grace_misses = 0;                        // of those, in the start-up grace period
+  std::uint32_t overruns = 0;                            // the others
   std::size_t measurement_bytes = 0, command_bytes = 0;  // one exchange on the wire, framed
   double sample_time_s = 0.0;
 };
