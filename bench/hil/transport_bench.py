@@ -6,8 +6,10 @@ loopback (socat TCP-LISTEN with the host peer: tcp:), QEMU pty (-serial pty, the
 mps2-an386: serial:) and QEMU socket (-chardev socket,server=on,nodelay=on: tcp:); the helpers are
 tests/hil/peer_link_test.py's. For each: `hostsim hil missions/paper.toml` in lock-step over N samples, the
 round trip's median, p99 and max from metrics.json link.timing; then `--realtime --period-ms P` over N
-samples for P on a ladder from the first period above the lock-step p99 upwards, until one has no deadline
+samples for P on a ladder from the first period above the lock-step p99 upwards, until one has no
 overrun (a miss after the first 10 samples, the start-up grace period): the highest rate sustained (1/P).
+A period is abandoned at its first overrun (--max-overruns 1: hostsim halts), so only the sustained one
+runs all N samples.
 
   bench/hil/transport_bench.py [--root DIR] [--samples N] [--qemu-samples N] [--transports pipe,pty,...]
                                [--json FILE]
@@ -46,7 +48,7 @@ def main():
     env = SimpleNamespace(qemu_image=os.path.join(a.root, "build/cortex-m4f/bin/hil_paper.elf"))
     rows = []
     print("hostsim hil --peer, paper mission (206 B an exchange), double", flush=True)
-    print(f"{'transport':<12} {'samples':>7} {'median':>10} {'p99':>10} {'max':>10}   highest rate, no miss")
+    print(f"{'transport':<12} {'samples':>7} {'median':>10} {'p99':>10} {'max':>10}   highest rate, no overrun")
     for t in a.transports.split(","):
         qemu = t.startswith("qemu")
         samples = a.qemu_samples if qemu else a.samples
@@ -78,7 +80,8 @@ def main():
             for period in [p for p in LADDER_MS if p * 1e-3 > rt["p99"]]:
                 helper, address = start()
                 try:
-                    rc, timing = fly(hostsim, mission, address, samples, ["--realtime", "--period-ms", str(period), "--grace-samples", str(GRACE)],
+                    rc, timing = fly(hostsim, mission, address, samples, ["--realtime", "--period-ms", str(period), "--grace-samples", str(GRACE),
+                                      "--max-overruns", "1"],
                                      os.path.join(work, f"rt-{period}"))
                 finally:
                     if helper is not None:
