@@ -4,6 +4,7 @@
 #   share/srpctl/report/make_report.py               hostsim's run-time data (found from its executable)
 #   share/srpctl/gravity/GGM03S-degree20.txt         the gravity field coefficients (docs/gravity.md)
 #   share/srpctl/platform/                           platform sources, compiled by each consumer for its target
+#   share/srpctl/boards/                             the boards' sources and board.cmake (docs/porting.md)
 #   share/srpctl/toolchains/                         the toolchain files
 #   share/srpctl/programs/                           the replay and HIL peer sources srpctl_add_mission builds
 #   lib/cmake/srpctl/                                the package: srpctlConfig.cmake, its version, exported
@@ -12,6 +13,7 @@
 include(CMakePackageConfigHelpers)
 
 set(SRPCTL_INSTALL_PLATFORMDIR "${SRPCTL_INSTALL_DATADIR}/platform")
+set(SRPCTL_INSTALL_BOARDSDIR "${SRPCTL_INSTALL_DATADIR}/boards")
 set(SRPCTL_INSTALL_TOOLCHAINSDIR "${SRPCTL_INSTALL_DATADIR}/toolchains")
 set(SRPCTL_INSTALL_PROGRAMSDIR "${SRPCTL_INSTALL_DATADIR}/programs")
 
@@ -34,13 +36,14 @@ install(FILES "${PROJECT_SOURCE_DIR}/LICENSE" DESTINATION "${SRPCTL_INSTALL_DATA
 # The mission-generic programs srpctl_add_mission builds for each mission (replay, HIL peer).
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/firmware/programs/" DESTINATION "${SRPCTL_INSTALL_DATADIR}/programs")
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/firmware/platform/" DESTINATION "${SRPCTL_INSTALL_PLATFORMDIR}")
+install(DIRECTORY "${PROJECT_SOURCE_DIR}/firmware/boards/" DESTINATION "${SRPCTL_INSTALL_BOARDSDIR}")
 file(GLOB toolchains CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/toolchains/*.cmake")
 install(FILES ${toolchains} DESTINATION "${SRPCTL_INSTALL_TOOLCHAINSDIR}")
 
 configure_package_config_file("${CMAKE_CURRENT_LIST_DIR}/srpctlConfig.cmake.in"
   "${CMAKE_BINARY_DIR}/package/srpctlConfig.cmake"
   INSTALL_DESTINATION "${SRPCTL_INSTALL_CMAKEDIR}"
-  PATH_VARS SRPCTL_INSTALL_PLATFORMDIR SRPCTL_INSTALL_TOOLCHAINSDIR SRPCTL_INSTALL_PROGRAMSDIR
+  PATH_VARS SRPCTL_INSTALL_PLATFORMDIR SRPCTL_INSTALL_BOARDSDIR SRPCTL_INSTALL_TOOLCHAINSDIR SRPCTL_INSTALL_PROGRAMSDIR
   NO_CHECK_REQUIRED_COMPONENTS_MACRO)
 # ARCH_INDEPENDENT: the host prefix serves 32-bit targets too (the firmware is header-only, the tools run
 # on the build host), so the version check must not compare CMAKE_SIZEOF_VOID_P.

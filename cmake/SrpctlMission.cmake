@@ -85,7 +85,11 @@ namespace mission = gains::${name};
   foreach(program IN ITEMS replay hil)
     add_executable(${program}_${name} "${SRPCTL_PROGRAMS_DIR}/${program}.cpp")
     target_link_libraries(${program}_${name} PRIVATE srpctl_${name}_program srpctl::link)
-    srpctl_target_program(${program}_${name})
+    if(program STREQUAL "hil")
+      srpctl_target_program(${program}_${name} FLIGHT)  # the HIL peer is a flight image: no semihosting
+    else()
+      srpctl_target_program(${program}_${name})
+    endif()
     set_target_properties(${program}_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
   endforeach()
   target_compile_definitions(replay_${name} PRIVATE "SRPCTL_REPLAY_BAREMETAL=$<STREQUAL:${SRPCTL_PLATFORM_KIND},baremetal>")
@@ -145,33 +149,13 @@ function(srpctl_add_pil_tests name mission steps faults require faults_require)
   endforeach()
 endfunction()
 
-# hostsim hil's --target for this build's toolchain, and the samples a HIL test flies by default: on the host
-# 10000 (2000 in unoptimised builds), under emulation fewer, where each step is a round trip through an
-# emulated processor (bench/hil): 200 on the MPS2 boards, 600 under qemu-user. SRPCTL_HIL_STEPS overrides it
+# hostsim hil's --target for this build (SRPCTL_TARGET, SrpctlTargets.cmake), and the samples a HIL test flies by
+# default, the board's (SRPCTL_BOARD_HIL_STEPS: on the host 10000, 2000 in unoptimised builds; under emulation
+# fewer, where each step is a round trip through an emulated processor, bench/hil). SRPCTL_HIL_STEPS overrides it
 # (empty: the whole horizon).
 function(srpctl_hil_target target_var steps_var)
-  if(NOT CMAKE_CROSSCOMPILING)
-    set(target host)
-    set(steps 10000)
-    if(NOT CMAKE_BUILD_TYPE STREQUAL "Release")
-      set(steps 2000)
-    endif()
-  elseif(SRPCTL_PLATFORM_KIND STREQUAL "baremetal")
-    if(CMAKE_SYSTEM_PROCESSOR MATCHES "m7" OR CMAKE_CXX_FLAGS MATCHES "cortex-m7")
-      set(target cortex-m7)
-    else()
-      set(target cortex-m4f)
-    endif()
-    set(steps 200)
-  elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "aarch64")
-    set(target aarch64)
-    set(steps 600)
-  else()
-    set(target riscv64)
-    set(steps 600)
-  endif()
-  set(SRPCTL_HIL_STEPS "${steps}" CACHE STRING "the most samples a HIL test flies (empty: the whole horizon)")
-  set(${target_var} ${target} PARENT_SCOPE)
+  set(SRPCTL_HIL_STEPS "${SRPCTL_BOARD_HIL_STEPS}" CACHE STRING "the most samples a HIL test flies (empty: the whole horizon)")
+  set(${target_var} "${SRPCTL_TARGET}" PARENT_SCOPE)
   set(${steps_var} "${SRPCTL_HIL_STEPS}" PARENT_SCOPE)
 endfunction()
 

@@ -4,12 +4,82 @@
 # An installed srpctl sets the global property SRPCTL_PACKAGE before including it.
 get_property(_srpctl_package GLOBAL PROPERTY SRPCTL_PACKAGE)
 
-# The platform of the program being built: "baremetal" (Arm M-profile, semihosting) or "posix" (Linux).
-if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
-  set(SRPCTL_PLATFORM_KIND baremetal)
+# The board the programs of this build run on (docs/porting.md): the folder BOARDS_DIR/<SRPCTL_BOARD> holds its
+# sources and its board.cmake, which sets
+#   SRPCTL_PLATFORM_KIND          baremetal (test images use semihosting: console, files, -append, exit status)
+#                                 or posix (a Linux process: argv, stdout, exit status)
+#   SRPCTL_BOARD_SOURCES          compiled into srpctl::platform: link transport, clocks, sample timer (board.hpp)
+#   SRPCTL_BOARD_TEST_RUNTIME     linked whole into test images (start-up, console, how a run ends)
+#   SRPCTL_BOARD_FLIGHT_RUNTIME   linked whole into flight images (the HIL peer: never a semihosting call)
+#   SRPCTL_BOARD_INCLUDE_DIRS, SRPCTL_BOARD_LINKER_SCRIPT, SRPCTL_BOARD_LINK_DIRS (its INCLUDEs), SRPCTL_BOARD_SUFFIX
+#   SRPCTL_BOARD_PEER_COMMAND     the argv before the image that runs a HIL peer with its link on stdin/stdout
+#   SRPCTL_BOARD_HIL_STEPS        the samples a HIL test flies by default
+#   SRPCTL_BOARD_HELLO_TIMEOUT_MS hostsim's wait per HELLO attempt (optional; default 10000: an emulator boots)
+#   SRPCTL_BOARD_EXPECT_CLOCK     what tests/target's board_check must report ("SOURCE HZ Hz")
+#   SRPCTL_BOARD_TESTS            the board's own test images (optional)
+# SRPCTL_TARGET is hostsim hil's --target name of this build (bin/hil-peer.json). The presets set both; without
+# them a bare-metal toolchain is the mps2 board and any other the linux one, the target named after
+# CMAKE_SYSTEM_PROCESSOR (host when native). BOARDS_DIR is firmware/boards, installed as share/srpctl/boards.
+if(_srpctl_package)
+  get_property(SRPCTL_BOARDS_DIR GLOBAL PROPERTY SRPCTL_PACKAGE_BOARDS_DIR)
 else()
-  set(SRPCTL_PLATFORM_KIND posix)
+  get_filename_component(SRPCTL_BOARDS_DIR "${CMAKE_CURRENT_LIST_DIR}/../firmware/boards" ABSOLUTE)
 endif()
+if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
+  set(_srpctl_default_board mps2)
+else()
+  set(_srpctl_default_board linux)
+endif()
+set(SRPCTL_BOARD "${_srpctl_default_board}" CACHE STRING "the board of the target programs (firmware/boards/<board>)")
+if(CMAKE_CROSSCOMPILING)
+  set(_srpctl_default_target "${CMAKE_SYSTEM_PROCESSOR}")
+else()
+  set(_srpctl_default_target host)
+endif()
+set(SRPCTL_TARGET "${_srpctl_default_target}" CACHE STRING "hostsim hil --target's name for this build")
+if(NOT EXISTS "${SRPCTL_BOARDS_DIR}/${SRPCTL_BOARD}/board.cmake")
+  file(GLOB _srpctl_boards RELATIVE "${SRPCTL_BOARDS_DIR}" "${SRPCTL_BOARDS_DIR}/*/board.cmake")
+  string(REPLACE "/board.cmake" "" _srpctl_boards "${_srpctl_boards}")
+  message(FATAL_ERROR "SRPCTL_BOARD=${SRPCTL_BOARD}: no ${SRPCTL_BOARDS_DIR}/${SRPCTL_BOARD}/board.cmake; boards: "
+                      "${_srpctl_boards}")
+endif()
+
+# The argv that runs a qemu-system image with its first serial port on stdin/stdout (a raw stdio character
+# device: no multiplexer, so no escape character and no signals), no display, no monitor and no semihosting:
+# the machine is the one the toolchain's emulator names (-M). For the bare-metal boards' board.cmake.
+function(srpctl_qemu_system_peer_command out_var)
+  set(emulator ${CMAKE_CROSSCOMPILING_EMULATOR})
+  list(FIND emulator "-M" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "srpctl_qemu_system_peer_command: the emulator \"${emulator}\" names no machine (-M)")
+  endif()
+  math(EXPR at "${at} + 1")
+  list(GET emulator 0 qemu)
+  list(GET emulator ${at} machine)
+  set(${out_var} "${qemu}" -M "${machine}" -display none -monitor none -chardev "stdio,id=link,mux=off,signal=off"
+      -serial chardev:link -kernel PARENT_SCOPE)
+endfunction()
+
+foreach(_srpctl_var SOURCES TEST_RUNTIME FLIGHT_RUNTIME INCLUDE_DIRS LINKER_SCRIPT LINK_DIRS SUFFIX PEER_COMMAND
+                    HIL_STEPS HELLO_TIMEOUT_MS EXPECT_CLOCK TESTS)
+  unset(SRPCTL_BOARD_${_srpctl_var})
+endforeach()
+include("${SRPCTL_BOARDS_DIR}/${SRPCTL_BOARD}/board.cmake")
+
+# bin/hil-peer.json: how hostsim hil runs this build's HIL peers (docs/porting.md). hostsim finds the build of a
+# --target by this file, in the image's directory or in a sibling build directory's bin/.
+set(_srpctl_peer_json "")
+foreach(_srpctl_arg IN LISTS SRPCTL_BOARD_PEER_COMMAND)
+  string(APPEND _srpctl_peer_json "\"${_srpctl_arg}\", ")
+endforeach()
+string(REGEX REPLACE ", $" "" _srpctl_peer_json "${_srpctl_peer_json}")
+if(NOT SRPCTL_BOARD_HELLO_TIMEOUT_MS)
+  set(SRPCTL_BOARD_HELLO_TIMEOUT_MS 10000)
+endif()
+file(CONFIGURE OUTPUT "${CMAKE_BINARY_DIR}/bin/hil-peer.json" CONTENT
+"{\"target\": \"${SRPCTL_TARGET}\", \"board\": \"${SRPCTL_BOARD}\", \"suffix\": \"${SRPCTL_BOARD_SUFFIX}\", \"steps\": ${SRPCTL_BOARD_HIL_STEPS},
+ \"hello_timeout_ms\": ${SRPCTL_BOARD_HELLO_TIMEOUT_MS}, \"command\": [${_srpctl_peer_json}]}
+" @ONLY)
 
 # Warnings every srpctl target is held to.
 function(srpctl_warnings target)
@@ -117,35 +187,37 @@ function(srpctl_forbid_heap target)
   endforeach()
 endfunction()
 
-# srpctl::platform, console and start-up of target programs, compiled for the current target from the
-# platform sources in `dir`: firmware/platform in srpctl's own build (firmware/CMakeLists.txt), the
-# installed share/srpctl/platform in a consumer's, on its first srpctl_target_program. Sources, not a
-# library, are installed so that one host install serves every target and every consumer's toolchain.
+# srpctl::platform, the board under the target programs (console, link, clocks, sample timer), compiled for the
+# current target from the platform sources in `dir` and the board's (SRPCTL_BOARD above): firmware/platform in
+# srpctl's own build (firmware/CMakeLists.txt), the installed share/srpctl/platform in a consumer's, on its first
+# srpctl_target_program. Sources, not a library, are installed so that one host install serves every target and
+# every consumer's toolchain. The two runtimes are object libraries: linked whole, not picked from an archive.
 function(srpctl_add_platform_library dir)
-  add_library(srpctl_platform STATIC "${dir}/console_format.cpp")
+  add_library(srpctl_platform STATIC "${dir}/console_format.cpp" "${dir}/board_common.cpp" ${SRPCTL_BOARD_SOURCES})
   add_library(srpctl::platform ALIAS srpctl_platform)
   target_include_directories(srpctl_platform PUBLIC "${dir}/include")
+  target_include_directories(srpctl_platform PRIVATE ${SRPCTL_BOARD_INCLUDE_DIRS})
   target_compile_features(srpctl_platform PUBLIC cxx_std_17)
   srpctl_firmware_options(srpctl_platform)
-  # Where srpctl_target_program finds the linker script of the same platform.
-  set_target_properties(srpctl_platform PROPERTIES SRPCTL_PLATFORM_DIR "${dir}")
-  if(SRPCTL_PLATFORM_KIND STREQUAL "baremetal")
-    target_sources(srpctl_platform PRIVATE "${dir}/baremetal/console.cpp" "${dir}/baremetal/link_transport.cpp")
-    # The start-up object defines the vector table, reset handler and abort(); it must be linked
-    # whole, not picked from an archive on demand.
-    add_library(srpctl_platform_startup OBJECT "${dir}/baremetal/startup.cpp")
-    target_include_directories(srpctl_platform_startup PRIVATE "${dir}/include")
-    target_compile_features(srpctl_platform_startup PRIVATE cxx_std_17)
-    srpctl_firmware_options(srpctl_platform_startup)
-    target_link_libraries(srpctl_platform PUBLIC "$<TARGET_OBJECTS:srpctl_platform_startup>")
-  else()
-    target_sources(srpctl_platform PRIVATE "${dir}/posix/console.cpp" "${dir}/posix/link_transport.cpp")
-  endif()
+  foreach(kind IN ITEMS test flight)
+    string(TOUPPER "${kind}" upper)
+    add_library(srpctl_platform_${kind} INTERFACE)
+    if(SRPCTL_BOARD_${upper}_RUNTIME)
+      add_library(srpctl_platform_${kind}_objects OBJECT ${SRPCTL_BOARD_${upper}_RUNTIME})
+      target_include_directories(srpctl_platform_${kind}_objects PRIVATE "${dir}/include" ${SRPCTL_BOARD_INCLUDE_DIRS})
+      target_compile_features(srpctl_platform_${kind}_objects PRIVATE cxx_std_17)
+      srpctl_firmware_options(srpctl_platform_${kind}_objects)
+      target_link_libraries(srpctl_platform_${kind} INTERFACE "$<TARGET_OBJECTS:srpctl_platform_${kind}_objects>")
+    endif()
+  endforeach()
 endfunction()
 
-# A program that runs on the target: bare-metal image (startup, semihosting, MPS2 memory map, heap
-# forbidden) or Linux program (stdout), both with the firmware compile options.
+# A program that runs on the target, for SRPCTL_BOARD: a test image (default: digests, replay, PIL; on bare metal
+# semihosting carries its console, files and exit status) or with FLIGHT a flight image (the HIL peer: runs for
+# ever, never a semihosting call), both with the firmware compile options; bare metal with the board's linker
+# script and heap forbidden, Linux checked by the sanitizers in a sanitizing build.
 function(srpctl_target_program target)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "FLIGHT" "" "")
   if(NOT TARGET srpctl::platform)
     get_property(dir GLOBAL PROPERTY SRPCTL_PACKAGE_PLATFORM_DIR)
     if(NOT dir)
@@ -153,15 +225,22 @@ function(srpctl_target_program target)
     endif()
     srpctl_add_platform_library("${dir}")
   endif()
-  get_target_property(platform_dir srpctl_platform SRPCTL_PLATFORM_DIR)
   srpctl_firmware_options(${target})
-  target_link_libraries(${target} PRIVATE srpctl::platform)
+  set(runtime test)
+  if(arg_FLIGHT)
+    set(runtime flight)
+  endif()
+  target_link_libraries(${target} PRIVATE srpctl::platform srpctl_platform_${runtime})
+  set_target_properties(${target} PROPERTIES SUFFIX "${SRPCTL_BOARD_SUFFIX}")
+  if(SRPCTL_BOARD_LINKER_SCRIPT)
+    foreach(link_dir IN LISTS SRPCTL_BOARD_LINK_DIRS)
+      target_link_options(${target} PRIVATE "-L${link_dir}")
+    endforeach()
+    target_link_options(${target} PRIVATE -nostartfiles "-T${SRPCTL_BOARD_LINKER_SCRIPT}")
+    set_target_properties(${target} PROPERTIES LINK_DEPENDS "${SRPCTL_BOARD_LINKER_SCRIPT}")
+  endif()
   if(SRPCTL_PLATFORM_KIND STREQUAL "baremetal")
-    target_link_options(${target} PRIVATE
-      -nostartfiles "-T${platform_dir}/baremetal/mps2.ld"
-      "LINKER:--gc-sections" "LINKER:-Map=$<TARGET_FILE:${target}>.map")
-    set_target_properties(${target} PROPERTIES SUFFIX ".elf"
-      LINK_DEPENDS "${platform_dir}/baremetal/mps2.ld")
+    target_link_options(${target} PRIVATE "LINKER:--gc-sections" "LINKER:-Map=$<TARGET_FILE:${target}>.map")
     srpctl_forbid_heap(${target})
   else()
     target_link_options(${target} PRIVATE "LINKER:--gc-sections")

@@ -2,9 +2,11 @@
 // arithmetic compiled in (the generated header's Lanes), the one to fly chosen by the host's HELLO.
 // Compiled once per mission (srpctl_add_mission): "srpctl/mission.hpp" names the mission's generated
 // header as srpctl::mission. HELLO_ACK reports the mission's name and the SHA-256 of its tables
-// (kTablesSha256), which hostsim matches. The link is platform::link_* (stdin/stdout on Linux, UART0 on the MPS2
-// boards); nothing else is written to it. Runs until the input ends (Linux; exit status 0) or forever (bare metal: the
-// host ends the emulator).
+// (kTablesSha256), which hostsim matches. The link is platform::link_* (the board's: stdin/stdout on Linux, a UART on
+// the bare-metal boards); nothing else is written to it. A flight image (srpctl_target_program FLIGHT): it brings up
+// the board's clocks (board_init), runs the sample timer at the mission's sample period and counts a step that
+// outlasts it (board.hpp; link version 1 has no field for the board's counters, docs/protocol.md). Runs until the
+// input ends (Linux; exit status 0) or forever (bare metal: the host ends the emulator).
 //
 // Per message (docs/protocol.md, "The peer"):
 //   HELLO        a new session (fresh controller, expect k = 0) unless it repeats the session's HELLO;
@@ -25,6 +27,7 @@
 #include "srpctl/firmware/lanes.hpp"
 #include "srpctl/link/messages.hpp"
 #include "srpctl/mission.hpp"
+#include "srpctl/platform/board.hpp"
 #include "srpctl/platform/link_transport.hpp"
 
 namespace {
@@ -76,7 +79,10 @@ std::uint32_t step_lane(Controller& controller, srpctl::mission_step::Guidance& 
 class Peer {
  public:
   void run() {
+    (void)platform::board_init();  // the clock it fell back to, if any, shows in the sample timer's period only
     platform::link_open();
+    static_assert(gains::kSampleTime_s > 0.0 && gains::kSampleTime_s < 4294.0, "the sample timer's period in us");
+    platform::sample_timer_start(static_cast<std::uint32_t>(gains::kSampleTime_s * 1e6));
     std::uint8_t input[64];
     for (;;) {
       const long n = platform::link_read(input, sizeof input);
@@ -203,7 +209,9 @@ class Peer {
       ++expected_k_;
     }
     for (std::size_t i = 0; i < NY; ++i) y[i] = m.y[i];
+    platform::step_begin();
     c.status = step(m.k, y, m.valid, c);
+    (void)platform::step_end();  // counted in board_counters()
     c.k = m.k;
     c.nu = static_cast<std::uint8_t>(NU);
     c.n = static_cast<std::uint8_t>(NX + ND);

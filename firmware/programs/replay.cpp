@@ -15,6 +15,7 @@
 #include "srpctl/firmware/digest.hpp"
 #include "srpctl/firmware/lanes.hpp"
 #include "srpctl/mission.hpp"
+#include "srpctl/platform/board.hpp"
 #include "srpctl/platform/console.hpp"
 
 namespace {
@@ -147,6 +148,7 @@ int fail(std::uint32_t line, const char* what) {
 }
 
 int replay(int argc, char** argv) {
+  (void)platform::board_init();  // the board's clocks, as the flight image has them (the digest does not depend on them)
   if (!platform::input_open(argc, argv)) {
     platform::console_print("replay: error: cannot open the trace\n");
     return 1;

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <utility>
@@ -26,41 +27,46 @@ namespace {
 namespace hs = srpctl::hostsim;
 namespace ms = srpctl::mission;
 
+// A build's HIL peers, as its bin/hil-peer.json describes them (cmake/SrpctlTargets.cmake writes it from the
+// board's board.cmake; docs/porting.md): the target's name, the image suffix, the argv before the image.
 struct Target {
-  const char* name;
-  const char* preset;                 // build/<preset>/bin holds its images
-  const char* suffix;                 // of the image file
+  std::string name;
+  std::filesystem::path bin;          // the build's bin/, which holds its images
+  std::string suffix;                 // of the image file
   std::vector<std::string> emulator;  // argv before the image
+  int hello_timeout_ms = 10000;       // the wait per HELLO attempt: the board's boot, or its first HELLO lost
 };
 
-// qemu-system-arm on an MPS2 board: UART0 is the link (a raw stdio character device: no multiplexer, so
-// no escape character and no signals); semihosting is enabled for the start-up code; no display, no monitor.
-std::vector<std::string> mps2(const char* machine) {
-  return {"qemu-system-arm",
-          "-M",
-          machine,
-          "-display",
-          "none",
-          "-monitor",
-          "none",
-          "-semihosting-config",
-          "enable=on,target=native",
-          "-chardev",
-          "stdio,id=link,mux=off,signal=off",
-          "-serial",
-          "chardev:link",
-          "-kernel"};
+std::optional<Target> read_target(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) return std::nullopt;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(ms::read_mission_file(file.string()));
+    Target t{j.at("target").get<std::string>(), file.parent_path(), j.at("suffix").get<std::string>(),
+             j.at("command").get<std::vector<std::string>>()};
+    if (j.contains("hello_timeout_ms")) t.hello_timeout_ms = j.at("hello_timeout_ms").get<int>();
+    if (t.hello_timeout_ms < 1 || t.hello_timeout_ms > 600000) throw std::out_of_range("hello_timeout_ms: 1 .. 600000");
+    return t;
+  } catch (const std::exception& e) {
+    throw std::invalid_argument(file.string() + ": " + e.what());
+  }
 }
 
-const std::vector<Target>& targets() {
-  static const std::vector<Target> t = {
-      {"host", "host", "", {}},
-      {"aarch64", "aarch64-linux", "", {"qemu-aarch64", "-L", "/usr/aarch64-linux-gnu"}},
-      {"riscv64", "riscv64-linux", "", {"qemu-riscv64", "-L", "/usr/riscv64-linux-gnu"}},
-      {"cortex-m4f", "cortex-m4f", ".elf", mps2("mps2-an386")},
-      {"cortex-m7", "cortex-m7", ".elf", mps2("mps2-an500")},
-  };
-  return t;
+// The build directories to look in: this hostsim's own build first, then its siblings (build/<preset>) in name
+// order, as `make` lays them out.
+std::vector<Target> find_targets() {
+  const std::filesystem::path own = srpctl::mission::executable_dir().parent_path();
+  std::vector<std::filesystem::path> dirs{own};
+  std::error_code ec;
+  std::vector<std::filesystem::path> siblings;
+  for (const auto& entry : std::filesystem::directory_iterator(own.parent_path(), ec))
+    if (entry.path() != own) siblings.push_back(entry.path());
+  std::sort(siblings.begin(), siblings.end());
+  dirs.insert(dirs.end(), siblings.begin(), siblings.end());
+  std::vector<Target> found;
+  for (const auto& dir : dirs)
+    if (auto t = read_target(dir / "bin" / "hil-peer.json")) found.push_back(std::move(*t));
+  return found;
 }
 
 }  // namespace
@@ -68,12 +74,12 @@ const std::vector<Target>& targets() {
 void add_link_options(CLI::App& cmd, HilLinkCli& link, const std::string& target_option) {
   cmd.add_option(target_option, link.target,
                  "peer: host" + std::string(target_option == "--target" ? " (default)" : "") +
-                     ", aarch64, riscv64, cortex-m4f or cortex-m7");
-  cmd.add_option("--image", link.image, "peer image (default: build/<preset>/bin/hil_<mission>[.elf])");
+                     " or the target of a build (its bin/hil-peer.json: cortex-m4f, stm32f405, aarch64, ...)");
+  cmd.add_option("--image", link.image, "peer image (default: hil_<mission>[.elf] in the target's build's bin/)");
   cmd.add_option("--timeout-ms", link.timeout_ms, "wait per attempt for a reply [ms] (default 1000)")
       ->check(CLI::Range(1, 600000));
   cmd.add_option("--hello-timeout-ms", link.hello_timeout_ms,
-                 "wait per HELLO attempt [ms] (default 10000: an emulator boots first)")
+                 "wait per HELLO attempt [ms] (default: the target's, 10000 unless its hil-peer.json says)")
       ->check(CLI::Range(1, 600000));
   cmd.add_option("--attempts", link.attempts, "attempts per sample and for HELLO (default 4)")
       ->check(CLI::Range(1, 100));
@@ -84,16 +90,37 @@ void add_link_options(CLI::App& cmd, HilLinkCli& link, const std::string& target
 
 hs::HilOptions hil_options(const HilLinkCli& link, const std::string& target_option, const std::string& mission_file) {
   const std::string name = link.target.empty() ? "host" : link.target;
-  const Target* target = nullptr;
-  for (const Target& t : targets())
-    if (name == t.name) target = &t;
-  if (target == nullptr)
-    throw std::invalid_argument(target_option + ": unknown target \"" + link.target +
-                                "\"; expected host, aarch64, riscv64, cortex-m4f or cortex-m7");
+  // The target's description: beside the image when one is given (its build's bin/), else in this hostsim's
+  // build or a sibling build directory. The host needs none: no emulator, hostsim's own build.
+  std::optional<Target> target;
+  if (!link.image.empty()) {
+    target = read_target(std::filesystem::path(link.image).parent_path() / "hil-peer.json");
+    if (target && target->name != name)
+      throw std::invalid_argument(target_option + ": the image " + link.image + " is a peer of target \"" +
+                                  target->name + "\" (its hil-peer.json), not \"" + name + "\"");
+  }
+  if (!target) {
+    const std::vector<Target> found = find_targets();
+    for (const Target& t : found)
+      if (t.name == name) {
+        target = t;
+        break;
+      }
+    if (!target && name == "host")
+      target = Target{"host", srpctl::mission::executable_dir(), "", {}};
+    if (!target) {
+      std::string names = "host";
+      for (const Target& t : found)
+        if (t.name != "host") names += ", " + t.name;
+      throw std::invalid_argument(target_option + ": unknown target \"" + name +
+                                  "\"; the builds beside this hostsim's have: " + names +
+                                  " (configure and build its preset, or give --image)");
+    }
+  }
   hs::HilOptions options;
   options.faults = hs::parse_link_faults(link.faults);
   options.timeout_ms = link.timeout_ms;
-  options.hello_timeout_ms = link.hello_timeout_ms;
+  options.hello_timeout_ms = link.hello_timeout_ms != 0 ? link.hello_timeout_ms : target->hello_timeout_ms;
   options.attempts = link.attempts;
   options.max_lost = link.max_lost;
   std::string image = link.image;
@@ -102,13 +129,11 @@ hs::HilOptions hil_options(const HilLinkCli& link, const std::string& target_opt
     for (char& c : stem)
       if (c == '-') c = '_';
     // The preset build directories are siblings of the one this hostsim was built in (build/<preset>).
-    image = (srpctl::mission::executable_dir().parent_path().parent_path() / target->preset / "bin" /
-             ("hil_" + stem + target->suffix))
-                .string();
+    image = (target->bin / ("hil_" + stem + target->suffix)).string();
   }
   if (!std::filesystem::exists(image))
-    throw std::invalid_argument("--image: no peer image " + image + " (build it: cmake --build --preset " +
-                                target->preset + " --target hil_<mission>, or give --image)");
+    throw std::invalid_argument("--image: no peer image " + image + " (build it: cmake --build " +
+                                target->bin.parent_path().string() + " --target hil_<mission>, or give --image)");
   options.peer_command = target->emulator;
   options.peer_command.push_back(image);
   return options;

@@ -18,7 +18,7 @@ struct HilLinkCli {
   std::string target;  // empty: not given (hostsim hil: host; hostsim montecarlo: no link, SIL)
   std::string image;   // empty: build/<preset>/bin/hil_<mission stem>[.elf] beside hostsim's own build/<preset>
   int timeout_ms = 1000;
-  int hello_timeout_ms = 10000;
+  int hello_timeout_ms = 0;  // 0: not given, the target's (hil-peer.json hello_timeout_ms) or 10000
   int attempts = 4;
   long max_lost = 10;
   std::string faults;

@@ -163,3 +163,30 @@ srpctl_replay_exit_test(target.replay.unknown_arithmetic_exits_2 2
 # comment of traces/overlong-line.trace used to end the replay silently before its steps (tests/fuzz).
 srpctl_replay_exit_test(target.replay.overlong_line_exits_2 2
   "replay: trace line 2: error: a line is longer than 511 bytes" "${CMAKE_CURRENT_SOURCE_DIR}/traces/overlong-line.trace")
+
+# The board itself (board.hpp): the clock it reports (on QEMU's netduinoplus2, which has no RCC, the fall-back to
+# the internal oscillator; SRPCTL_BOARD_EXPECT_CLOCK) and the sample timer's overrun count; then the board's own
+# test images (SRPCTL_BOARD_TESTS, in its folder), each exit 0.
+add_executable(board_check board_check.cpp)
+srpctl_target_program(board_check)
+add_test(NAME target.board.${SRPCTL_BOARD}.clock_and_timer
+  COMMAND "${CMAKE_COMMAND}" "-DEMULATOR=${emulator}" "-DPROGRAM=$<TARGET_FILE:board_check>" -DEXPECTED=0
+          "-DOUTPUT_MATCHES=board_check: clock ${SRPCTL_BOARD_EXPECT_CLOCK}, timer overruns 2"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/expect_status.cmake")
+foreach(source IN LISTS SRPCTL_BOARD_TESTS)
+  get_filename_component(stem "${source}" NAME_WE)
+  add_executable(board_${stem} "${source}")
+  target_include_directories(board_${stem} PRIVATE ${SRPCTL_BOARD_INCLUDE_DIRS})
+  srpctl_target_program(board_${stem})
+  add_test(NAME target.board.${SRPCTL_BOARD}.${stem}
+    COMMAND "${CMAKE_COMMAND}" "-DEMULATOR=${emulator}" "-DPROGRAM=$<TARGET_FILE:board_${stem}>" -DEXPECTED=0
+            -P "${CMAKE_CURRENT_SOURCE_DIR}/expect_status.cmake")
+endforeach()
+
+# A flight image never executes a semihosting call (docs/porting.md): the HIL peer, disassembled, holds no BKPT
+# (the semihosting trap; on silicon without a debugger a HardFault). Its HIL tests run it without semihosting.
+if(SRPCTL_PLATFORM_KIND STREQUAL "baremetal")
+  add_test(NAME target.board.${SRPCTL_BOARD}.flight_image_has_no_semihosting
+    COMMAND "${CMAKE_COMMAND}" "-DOBJDUMP=${CMAKE_OBJDUMP}" "-DIMAGE=$<TARGET_FILE:hil_paper>"
+            "-DTEST_IMAGE=$<TARGET_FILE:replay_paper>" -P "${CMAKE_CURRENT_SOURCE_DIR}/no_semihosting.cmake")
+endif()

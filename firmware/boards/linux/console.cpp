@@ -1,4 +1,4 @@
-// Linux targets (host, AArch64, RISC-V under qemu-user): stdout through write(2).
+// Board linux (host, AArch64, RISC-V under qemu-user): the console is stdout through write(2).
 #include "srpctl/platform/console.hpp"
 
 #include <fcntl.h>

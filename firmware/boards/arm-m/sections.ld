@@ -1,12 +1,6 @@
-/* Memory map of the Arm MPS2 FPGA images as QEMU models them (mps2-an386: Cortex-M4F,
- * mps2-an500: Cortex-M7): SSRAM1 at 0x00000000 holds code and constants, SSRAM2/3 at 0x20000000 data
- * and stack. 256 KiB of RAM is far more than any control step needs; overflow is a link error. */
-MEMORY
-{
-  FLASH (rx)  : ORIGIN = 0x00000000, LENGTH = 4M
-  RAM   (rwx) : ORIGIN = 0x20000000, LENGTH = 256K
-}
-
+/* The sections of every Arm M-profile image (included by each board's linker script after its MEMORY, which
+ * names the regions FLASH and RAM): vector table first, code and constants in FLASH, .data copied to RAM by
+ * the reset handler (vectors.cpp), .bss zeroed, the stack at the top of RAM. */
 ENTRY(srpctl_reset_handler)
 
 /* The reset handler calls main through this alias (ISO C++ forbids calling main by name). */
@@ -54,5 +48,5 @@ SECTIONS
 
   __stack_top__ = ORIGIN(RAM) + LENGTH(RAM);
   __stack_size__ = __stack_top__ - __bss_end__;
-  ASSERT(__stack_size__ >= 16K, "mps2.ld: less than 16 KiB left for the stack")
+  ASSERT(__stack_size__ >= 16K, "sections.ld: less than 16 KiB left for the stack")
 }

@@ -1,4 +1,5 @@
-// Bare-metal console: semihosting SYS_WRITE0 in NUL-terminated chunks.
+// Test images on the Arm M-profile boards: the console is semihosting SYS_WRITE0 in NUL-terminated chunks, the
+// input a host file opened through semihosting (flight images: flight_runtime.cpp).
 #include "srpctl/platform/console.hpp"
 
 #include <cstdint>

@@ -1,14 +1,13 @@
-// Reset and fault handling for the Arm M-profile images (Cortex-M4F on mps2-an386, Cortex-M7 on
-// mps2-an500): vector table, .data/.bss initialisation, FPU enable, static constructors, main, and the
-// end of the run through semihosting. Every way out of the program ends the emulator with a status:
-//   main returns n -> n;  abort() -> 134;  any fault -> 135.
+// Reset and exception entry of the Arm M-profile boards (ARMv7-M: mps2, stm32f405), shared: the vector table,
+// .data/.bss initialisation, FPU enable, static constructors and main. How a run ends is the runtime's
+// (runtime.hpp): a test image ends the emulator through semihosting (test_runtime.cpp), a flight image never
+// ends (flight_runtime.cpp).
 #include <cstdint>
 
-#include "semihosting.hpp"
-#include "srpctl/platform/console.hpp"
+#include "runtime.hpp"
 
 extern "C" {
-// Linker-script symbols (mps2.ld).
+// Linker-script symbols (sections.ld).
 extern std::uint32_t __data_load__[];
 extern std::uint32_t __data_start__[];
 extern std::uint32_t __data_end__[];
@@ -18,23 +17,18 @@ extern std::uint32_t __stack_top__[];
 extern void (*__init_array_start[])();
 extern void (*__init_array_end[])();
 
-// The program's main, under the name mps2.ld gives it: C++ forbids a program to call main itself.
+// The program's main, under the name sections.ld gives it: C++ forbids a program to call main itself.
 int srpctl_program_main();
 [[noreturn]] void srpctl_reset_handler() noexcept;
-[[noreturn]] void srpctl_fault_handler() noexcept;
-[[noreturn]] void abort() noexcept;
-[[noreturn]] void _exit(int status) noexcept;
 }
 
 namespace {
 
-constexpr int kAbortStatus = 134;
-constexpr int kFaultStatus = 135;
-
 using Handler = void (*)();
 
 // Exception numbers 0..15 of ARMv7-M: initial SP, reset, NMI, HardFault, MemManage, BusFault,
-// UsageFault, 4 reserved, SVCall, DebugMonitor, reserved, PendSV, SysTick. No interrupts are used.
+// UsageFault, 4 reserved, SVCall, DebugMonitor, reserved, PendSV, SysTick. No interrupts are used: the
+// boards poll their UART and the SysTick's COUNTFLAG, so an exception here is a fault.
 __attribute__((section(".vectors"), used)) const Handler kVectorTable[16] = {
     reinterpret_cast<Handler>(__stack_top__),
     reinterpret_cast<Handler>(srpctl_reset_handler),
@@ -51,7 +45,7 @@ __attribute__((section(".vectors"), used)) const Handler kVectorTable[16] = {
     reinterpret_cast<Handler>(srpctl_fault_handler),  // DebugMonitor
     nullptr,
     reinterpret_cast<Handler>(srpctl_fault_handler),  // PendSV
-    reinterpret_cast<Handler>(srpctl_fault_handler),  // SysTick
+    reinterpret_cast<Handler>(srpctl_fault_handler),  // SysTick (its interrupt is never enabled)
 };
 
 void enable_fpu() noexcept {
@@ -71,17 +65,5 @@ extern "C" [[noreturn]] void srpctl_reset_handler() noexcept {
   for (std::uint32_t *src = __data_load__, *dst = __data_start__; dst < __data_end__;) *dst++ = *src++;
   for (std::uint32_t* dst = __bss_start__; dst < __bss_end__;) *dst++ = 0u;
   for (Handler* ctor = __init_array_start; ctor < __init_array_end; ++ctor) (*ctor)();
-  srpctl::platform::semihosting::exit(srpctl_program_main());
+  srpctl_run_ended(srpctl_program_main());
 }
-
-extern "C" [[noreturn]] void srpctl_fault_handler() noexcept {
-  srpctl::platform::console_print("srpctl: processor fault\n");
-  srpctl::platform::semihosting::exit(kFaultStatus);
-}
-
-extern "C" [[noreturn]] void abort() noexcept {
-  srpctl::platform::console_print("srpctl: abort\n");
-  srpctl::platform::semihosting::exit(kAbortStatus);
-}
-
-extern "C" [[noreturn]] void _exit(int status) noexcept { srpctl::platform::semihosting::exit(status); }

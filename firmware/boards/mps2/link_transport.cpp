@@ -1,17 +1,19 @@
 // MPS2 (AN386 Cortex-M4F, AN500 Cortex-M7): the link is the CMSDK APB UART0 at 0x40004000, polled.
 // Registers (Arm DDI0479C, and QEMU's hw/char/cmsdk-apb-uart.c): DATA +0x0, STATE +0x4 (bit 0 TX
-// buffer full, bit 1 RX buffer full), CTRL +0x8 (bit 0 TX enable, bit 1 RX enable), BAUDDIV +0x10
+// buffer full, bit 1 RX buffer full, bit 3 RX overrun, write 1 to clear), CTRL +0x8 (bit 0 TX enable, bit 1 RX enable), BAUDDIV +0x10
 // (>= 16, else QEMU refuses to set the line parameters). One byte of buffer each way: QEMU's serial
 // back end delivers the next byte only once DATA was read, so nothing is lost while the step runs.
 #include "srpctl/platform/link_transport.hpp"
 
 #include <cstdint>
 
+#include "srpctl/platform/board.hpp"
+
 namespace srpctl::platform {
 namespace {
 
 constexpr std::uintptr_t kUart0 = 0x40004000u;
-constexpr std::uint32_t kTxFull = 1u << 0, kRxFull = 1u << 1;
+constexpr std::uint32_t kTxFull = 1u << 0, kRxFull = 1u << 1, kRxOverrun = 1u << 3;
 constexpr std::uint32_t kTxEnable = 1u << 0, kRxEnable = 1u << 1;
 constexpr std::uint32_t kPclkHz = 25000000u;  // the MPS2 boards' peripheral clock
 constexpr std::uint32_t kBaud = 115200u;
@@ -34,6 +36,10 @@ long link_read(std::uint8_t* buffer, std::size_t capacity) noexcept {
     // exit that competes with the thread delivering the bytes (p99 round trip 32 ms against 156-260 ms
     // when spinning, median unchanged at 8 ms; bench/hil).
     for (int i = 0; i < 200; ++i) __asm volatile("nop");
+  }
+  if ((reg(0x4) & kRxOverrun) != 0) {  // a byte was lost before this one (the board counts it, the link's CRC sees it)
+    reg(0x4) = kRxOverrun;
+    ++detail::counters().uart_overruns;
   }
   std::size_t n = 0;
   do {
