@@ -162,7 +162,7 @@ bench: setup
 	$(CAPTURE) stdout $(BENCH_CAPTURED)/lambert_count_instructions_m4f.txt \
 	  bench/firmware/count-lambert-instructions.sh build/cortex-m4f mps2-an386
 	echo "=== HIL link: round trips per target (bench/hil)"
-	for preset in cortex-m7 aarch64-linux riscv64-linux; do cmake --preset $$preset && cmake --build --preset $$preset --target hil_paper; done
+	for preset in cortex-m7 stm32f405 aarch64-linux riscv64-linux; do cmake --preset $$preset && cmake --build --preset $$preset --target hil_paper; done
 	cmake --build --preset cortex-m7 --target arc_cost_double_0 arc_cost_double_100 arc_cost_float_0 arc_cost_float_100 \
 	  lambert_cost_0 lambert_cost_100
 	$(CAPTURE) stdout $(BENCH_CAPTURED)/arc_count_instructions_m7.txt \

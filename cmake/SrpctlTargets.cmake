@@ -46,8 +46,9 @@ endif()
 
 # The argv that runs a qemu-system image with its first serial port on stdin/stdout (a raw stdio character
 # device: no multiplexer, so no escape character and no signals), no display, no monitor and no semihosting:
-# the machine is the one the toolchain's emulator names (-M). For the bare-metal boards' board.cmake.
-function(srpctl_qemu_system_peer_command out_var)
+# the machine is the one the toolchain's emulator names (-M), which must match `machine_regex` (a board's image
+# on another board's machine would run into unmapped peripherals). For the bare-metal boards' board.cmake.
+function(srpctl_qemu_system_peer_command out_var machine_regex)
   set(emulator ${CMAKE_CROSSCOMPILING_EMULATOR})
   list(FIND emulator "-M" at)
   if(at EQUAL -1)
@@ -56,6 +57,10 @@ function(srpctl_qemu_system_peer_command out_var)
   math(EXPR at "${at} + 1")
   list(GET emulator 0 qemu)
   list(GET emulator ${at} machine)
+  if(NOT machine MATCHES "^(${machine_regex})$")
+    message(FATAL_ERROR "SRPCTL_BOARD=${SRPCTL_BOARD} runs on QEMU -M ${machine_regex}, the toolchain's emulator on "
+                        "-M ${machine}: select the board of that machine (docs/porting.md)")
+  endif()
   set(${out_var} "${qemu}" -M "${machine}" -display none -monitor none -chardev "stdio,id=link,mux=off,signal=off"
       -serial chardev:link -kernel PARENT_SCOPE)
 endfunction()

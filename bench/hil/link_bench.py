@@ -16,26 +16,32 @@ import argparse, json, os, statistics, struct, subprocess, sys, tempfile, time
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tests", "reference", "link"))
 from link_frames import Peer, header  # noqa: E402  (the framing, independent of srpctl::link)
 
-EMULATORS = {
-    "host": ("host", "", []),
-    "aarch64": ("aarch64-linux", "", ["qemu-aarch64", "-L", "/usr/aarch64-linux-gnu"]),
-    "riscv64": ("riscv64-linux", "", ["qemu-riscv64", "-L", "/usr/riscv64-linux-gnu"]),
-    "cortex-m4f": ("cortex-m4f", ".elf", ["qemu-system-arm", "-M", "mps2-an386", "-display", "none", "-monitor", "none",
-                                           "-semihosting-config", "enable=on,target=native", "-chardev",
-                                           "stdio,id=link,mux=off,signal=off", "-serial", "chardev:link", "-kernel"]),
-    "cortex-m7": ("cortex-m7", ".elf", ["qemu-system-arm", "-M", "mps2-an500", "-display", "none", "-monitor", "none",
-                                         "-semihosting-config", "enable=on,target=native", "-chardev",
-                                         "stdio,id=link,mux=off,signal=off", "-serial", "chardev:link", "-kernel"]),
-}
+def find_targets(root):
+    """The HIL targets of the builds under ROOT/build: each build's bin/hil-peer.json (cmake/SrpctlTargets.cmake,
+    from its board), by target name: (bin directory, image suffix, emulator argv, wait per HELLO attempt [s])."""
+    found = {}
+    build = os.path.join(root, "build")
+    for d in sorted(os.listdir(build)) if os.path.isdir(build) else []:
+        path = os.path.join(build, d, "bin", "hil-peer.json")
+        if os.path.exists(path):
+            with open(path) as f:
+                j = json.load(f)
+            found.setdefault(j["target"], (os.path.dirname(path), j["suffix"], j["command"],
+                                           j.get("hello_timeout_ms", 10000) / 1e3))
+    return found
 
 
-def bench_link(argv, steps):
+def bench_link(argv, steps, hello_timeout):
     peer = Peer(argv)
     t0 = time.perf_counter()
-    peer.send(header(1, 1) + bytes([0]))  # HELLO, double
-    ack = peer.receive()
+    ack = None
+    for _ in range(4):  # as hostsim: a board whose UART drops what arrives before it is enabled loses the first
+        peer.send(header(1, 1) + bytes([0]))  # HELLO, double
+        ack = peer.receive(timeout=hello_timeout)
+        if ack is not None:
+            break
     boot = time.perf_counter() - t0
-    assert ack[1] == 2, "no HELLO_ACK"
+    assert ack is not None and ack[1] == 2, "no HELLO_ACK"
     lat = []
     for k in range(steps):
         y = (100.0 * (1 - k / steps), -50.0 * (1 - k / steps))
@@ -54,7 +60,7 @@ def main():
     ap.add_argument("--root", default=os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
     ap.add_argument("--steps", type=int, default=2000)
     ap.add_argument("--hostsim-steps", type=int, default=1000)
-    ap.add_argument("--targets", default="host,aarch64,riscv64,cortex-m4f,cortex-m7")
+    ap.add_argument("--targets", default="host,aarch64,riscv64,cortex-m4f,cortex-m7,stm32f405")
     ap.add_argument("--json", metavar="FILE", help="also write the measurements as JSON")
     a = ap.parse_args()
     measured = []
@@ -62,14 +68,19 @@ def main():
     mission = os.path.join(a.root, "missions/paper.toml")
     print("HIL link, paper mission (4 + 2 states, 2 inputs, 2 outputs; MEASUREMENT 28 B, COMMAND 164 B payloads), double")
     print(f"{'target':<11} {'boot+HELLO':>11} {'median RTT':>11} {'p99 RTT':>9} {'steps/s':>8}   hostsim hil --steps {a.hostsim_steps} (whole process)")
+    targets = find_targets(a.root)
     for t in a.targets.split(","):
-        preset, suffix, emulator = EMULATORS[t]
-        image = os.path.join(a.root, "build", preset, "bin", "hil_paper" + suffix)
+        if t not in targets:
+            print(f"{t:<11} no build names this target (bin/hil-peer.json)")
+            measured.append({"target": t, "image": None})
+            continue
+        bin_dir, suffix, emulator, hello_timeout = targets[t]
+        image = os.path.join(bin_dir, "hil_paper" + suffix)
         if not os.path.exists(image):
             print(f"{t:<11} no image {image}")
             measured.append({"target": t, "image": None})
             continue
-        boot, lat = bench_link(emulator + [image], a.steps)
+        boot, lat = bench_link(emulator + [image], a.steps, hello_timeout)
         lat.sort()
         med = statistics.median(lat)
         p99 = lat[int(0.99 * (len(lat) - 1))]

@@ -685,7 +685,8 @@ def section_firmware(c):
 
 
 HIL_TARGETS = {"host": "host process", "aarch64": "AArch64 (qemu-aarch64)", "riscv64": "RISC-V (qemu-riscv64)",
-               "cortex-m4f": "Cortex-M4F (mps2-an386, UART0)", "cortex-m7": "Cortex-M7 (mps2-an500, UART0)"}
+               "cortex-m4f": "Cortex-M4F (mps2-an386, UART0)", "cortex-m7": "Cortex-M7 (mps2-an500, UART0)",
+               "stm32f405": "STM32F405 (netduinoplus2, USART1)"}
 
 
 def section_hil(c):

@@ -39,7 +39,8 @@ function(build_consumer dir_var toolchain)
     message(FATAL_ERROR "the consumer found another srpctl: ${found}")
   endif()
   file(READ "${dir}/build.ninja" ninja)
-  foreach(used "${prefix}/bin/gaingen" "${prefix}/share/srpctl/platform/console_format.cpp")
+  foreach(used "${prefix}/bin/gaingen" "${prefix}/share/srpctl/platform/console_format.cpp"
+               "${prefix}/share/srpctl/boards/")
     string(FIND "${ninja}" "${used}" at)
     if(at EQUAL -1)
       message(FATAL_ERROR "the consumer's build does not use ${used}")
@@ -55,8 +56,11 @@ if(CASE STREQUAL "relocated_prefix")
 
   foreach(expected bin/gaingen bin/hostsim include/srpctl/version.hpp include/srpctl/firmware/controller.hpp
                    include/srpctl/link/frame.hpp share/srpctl/report/make_report.py
-                   share/srpctl/platform/baremetal/mps2.ld share/srpctl/platform/baremetal/startup.cpp
-                   share/srpctl/platform/posix/console.cpp share/srpctl/toolchains/cortex-m4f.cmake
+                   share/srpctl/platform/console_format.cpp share/srpctl/platform/include/srpctl/platform/board.hpp
+                   share/srpctl/boards/arm-m/vectors.cpp share/srpctl/boards/arm-m/sections.ld
+                   share/srpctl/boards/mps2/board.cmake share/srpctl/boards/mps2/mps2.ld
+                   share/srpctl/boards/stm32f405/board.cmake share/srpctl/boards/linux/console.cpp
+                   share/srpctl/toolchains/cortex-m4f.cmake share/srpctl/toolchains/stm32f405.cmake
                    lib/cmake/srpctl/srpctlConfig.cmake lib/cmake/srpctl/srpctlConfigVersion.cmake
                    lib/cmake/srpctl/srpctl-targets.cmake lib/cmake/srpctl/SrpctlTargets.cmake)
     if(NOT EXISTS "${staged}/${expected}")

@@ -4,6 +4,6 @@
 include("${CMAKE_CURRENT_LIST_DIR}/../arm-m/arm-m.cmake")
 list(APPEND SRPCTL_BOARD_SOURCES "${CMAKE_CURRENT_LIST_DIR}/board.cpp" "${CMAKE_CURRENT_LIST_DIR}/link_transport.cpp")
 set(SRPCTL_BOARD_LINKER_SCRIPT "${CMAKE_CURRENT_LIST_DIR}/mps2.ld")
-srpctl_qemu_system_peer_command(SRPCTL_BOARD_PEER_COMMAND)
+srpctl_qemu_system_peer_command(SRPCTL_BOARD_PEER_COMMAND "mps2-an386|mps2-an500")
 set(SRPCTL_BOARD_HIL_STEPS 200)  # each step a round trip through the emulated processor (bench/hil)
 set(SRPCTL_BOARD_EXPECT_CLOCK "fixed 25000000 Hz")

@@ -6,11 +6,11 @@ include("${CMAKE_CURRENT_LIST_DIR}/../arm-m/arm-m.cmake")
 list(APPEND SRPCTL_BOARD_SOURCES "${CMAKE_CURRENT_LIST_DIR}/clock.cpp" "${CMAKE_CURRENT_LIST_DIR}/link_transport.cpp")
 list(APPEND SRPCTL_BOARD_INCLUDE_DIRS "${CMAKE_CURRENT_LIST_DIR}")
 set(SRPCTL_BOARD_LINKER_SCRIPT "${CMAKE_CURRENT_LIST_DIR}/stm32f405.ld")
-srpctl_qemu_system_peer_command(SRPCTL_BOARD_PEER_COMMAND)
+srpctl_qemu_system_peer_command(SRPCTL_BOARD_PEER_COMMAND "netduinoplus2")
 set(SRPCTL_BOARD_HIL_STEPS 200)
 # QEMU's USART drops the bytes that arrive before the program enables it (as silicon does): the first HELLO,
 # sent while the emulator boots, is lost, and the host's retry after this wait is the one answered.
-set(SRPCTL_BOARD_HELLO_TIMEOUT_MS 2000)
+set(SRPCTL_BOARD_HELLO_TIMEOUT_MS 1000)
 # QEMU has no RCC: the clock set-up must fall back to the internal oscillator (tests/target board_check).
 set(SRPCTL_BOARD_EXPECT_CLOCK "internal 16000000 Hz")
 # The board's own test image (run by tests/target like board_check): its USART error accounting.
