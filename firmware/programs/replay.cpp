@@ -148,7 +148,8 @@ int fail(std::uint32_t line, const char* what) {
 }
 
 int replay(int argc, char** argv) {
-  (void)platform::board_init();  // the board's clocks, as the flight image has them (the digest does not depend on them)
+  (void)
+      platform::board_init();  // the board's clocks, as the flight image has them (the digest does not depend on them)
   if (!platform::input_open(argc, argv)) {
     platform::console_print("replay: error: cannot open the trace\n");
     return 1;

@@ -7,8 +7,8 @@
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -106,8 +106,7 @@ hs::HilOptions hil_options(const HilLinkCli& link, const std::string& target_opt
         target = t;
         break;
       }
-    if (!target && name == "host")
-      target = Target{"host", srpctl::mission::executable_dir(), "", {}};
+    if (!target && name == "host") target = Target{"host", srpctl::mission::executable_dir(), "", {}};
     if (!target) {
       std::string names = "host";
       for (const Target& t : found)

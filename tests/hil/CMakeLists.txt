@@ -134,4 +134,16 @@ if(NOT CMAKE_CROSSCOMPILING)
     COMMAND "${CMAKE_COMMAND}" "-DHOSTSIM=${hostsim}" "-DMISSION=${paper}" -DMETHOD=observer-lqr-dob -DARITH=double
             -DTARGET=host "-DIMAGE=$<TARGET_FILE:hil_paper>" "-DWORK=${work}/bad-spec" "-DEXTRA=--link-faults|flip@3"
             -DEXPECT_STATUS=2 "-DEXPECT_OUTPUT=--link-faults: \"flip@3\": unknown fault \"flip\"" -P "${check}")
+  # The targets are the builds' (bin/hil-peer.json, docs/porting.md): an image is flown as the target its build
+  # names, and a name no build has is refused with the names found.
+  add_test(NAME hil.host.image_of_another_target_is_bad_input
+    COMMAND "${CMAKE_COMMAND}" "-DHOSTSIM=${hostsim}" "-DMISSION=${paper}" -DMETHOD=observer-lqr-dob -DARITH=double
+            -DTARGET=cortex-m4f "-DIMAGE=$<TARGET_FILE:hil_paper>" "-DWORK=${work}/other-target" -DEXPECT_STATUS=2
+            "-DEXPECT_OUTPUT=--target: the image [^ ]+ is a peer of target \"host\" \\(its hil-peer.json\\), not \"cortex-m4f\""
+            -P "${check}")
+  add_test(NAME hil.host.unknown_target_lists_the_builds
+    COMMAND "${CMAKE_COMMAND}" "-DHOSTSIM=${hostsim}" "-DMISSION=${paper}" -DMETHOD=observer-lqr-dob -DARITH=double
+            -DTARGET=pdp11 -DIMAGE= "-DWORK=${work}/unknown-target" -DEXPECT_STATUS=2
+            "-DEXPECT_OUTPUT=--target: unknown target \"pdp11\"; the builds beside this hostsim's have: host[,)a-z0-9 -]*"
+            -P "${check}")
 endif()

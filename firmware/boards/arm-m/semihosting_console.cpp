@@ -1,10 +1,9 @@
 // Test images on the Arm M-profile boards: the console is semihosting SYS_WRITE0 in NUL-terminated chunks, the
 // input a host file opened through semihosting (flight images: flight_runtime.cpp).
-#include "srpctl/platform/console.hpp"
-
 #include <cstdint>
 
 #include "semihosting.hpp"
+#include "srpctl/platform/console.hpp"
 
 namespace srpctl::platform {
 

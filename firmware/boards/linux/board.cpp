@@ -1,10 +1,10 @@
 // Linux (host, and AArch64/RISC-V/PowerPC under qemu-user): the operating system owns the clocks; the sample
 // timer is CLOCK_MONOTONIC, read at step_begin() and step_end(). Linux has no UART of ours: its counters stay 0.
+#include "srpctl/platform/board.hpp"
+
 #include <time.h>
 
 #include <cstdint>
-
-#include "srpctl/platform/board.hpp"
 
 namespace srpctl::platform {
 namespace {
@@ -22,9 +22,7 @@ std::int64_t now_ns() noexcept {
 
 Clock board_init() noexcept { return Clock{0u, ClockSource::kFixed}; }
 
-void sample_timer_start(std::uint32_t period_us) noexcept {
-  g_period_ns = static_cast<std::int64_t>(period_us) * 1000;
-}
+void sample_timer_start(std::uint32_t period_us) noexcept { g_period_ns = static_cast<std::int64_t>(period_us) * 1000; }
 
 void step_begin() noexcept { g_begin_ns = now_ns(); }
 

@@ -1,7 +1,8 @@
 // MPS2 (AN386 Cortex-M4F, AN500 Cortex-M7): the FPGA images run the core and the peripherals at a fixed
 // 25 MHz (QEMU's hw/arm/mps2.c: SYSCLK_FRQ); there is nothing to set up.
-#include "arm_m_board.hpp"
 #include "srpctl/platform/board.hpp"
+
+#include "arm_m_board.hpp"
 
 namespace srpctl::platform {
 namespace {

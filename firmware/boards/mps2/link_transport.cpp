@@ -1,6 +1,7 @@
 // MPS2 (AN386 Cortex-M4F, AN500 Cortex-M7): the link is the CMSDK APB UART0 at 0x40004000, polled.
 // Registers (Arm DDI0479C, and QEMU's hw/char/cmsdk-apb-uart.c): DATA +0x0, STATE +0x4 (bit 0 TX
-// buffer full, bit 1 RX buffer full, bit 3 RX overrun, write 1 to clear), CTRL +0x8 (bit 0 TX enable, bit 1 RX enable), BAUDDIV +0x10
+// buffer full, bit 1 RX buffer full, bit 3 RX overrun, write 1 to clear), CTRL +0x8 (bit 0 TX enable, bit 1 RX enable),
+// BAUDDIV +0x10
 // (>= 16, else QEMU refuses to set the line parameters). One byte of buffer each way: QEMU's serial
 // back end delivers the next byte only once DATA was read, so nothing is lost while the step runs.
 #include "srpctl/platform/link_transport.hpp"

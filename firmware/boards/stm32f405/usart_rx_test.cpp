@@ -2,11 +2,12 @@
 // FE, NF or ORE (its USART has no line to err), so the status words here are the ones RM0090 section 30.6.1
 // describes for each error, fed to the verdict the driver takes on every byte (link_transport.cpp). Exit 0
 // when every error is counted once in its own counter and only the good bytes are kept.
+#include "usart_rx.hpp"
+
 #include <cstdint>
 
 #include "srpctl/platform/board.hpp"
 #include "srpctl/platform/console.hpp"
-#include "usart_rx.hpp"
 
 namespace {
 
