@@ -32,10 +32,11 @@ void spin() {
 
 int main() {
   const sp::Clock clock = sp::board_init();
-  // On time: a period of 0.5 s (or the longest the timer holds), a step of a few instructions.
-  sp::sample_timer_start(500000u);
+  // On time: a period of 4000 s, clamped to the longest the timer holds (SysTick: 2^24 clocks, 0.1 s and more
+  // under QEMU), a step of a few instructions.
+  sp::sample_timer_start(4000000000u);
   sp::step_begin();
-  expect(!sp::step_end(), "a step of a few instructions overran a 0.5 s period");
+  expect(!sp::step_end(), "a step of a few instructions overran the longest period");
   expect(sp::board_counters().timer_overruns == 0, "no overrun counted for an on-time step");
   // Late: 100 us, a step of milliseconds.
   sp::sample_timer_start(100u);
