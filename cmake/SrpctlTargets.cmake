@@ -17,6 +17,11 @@ get_property(_srpctl_package GLOBAL PROPERTY SRPCTL_PACKAGE)
 #   SRPCTL_BOARD_HELLO_TIMEOUT_MS hostsim's wait per HELLO attempt (optional; default 10000: an emulator boots)
 #   SRPCTL_BOARD_EXPECT_CLOCK     what tests/target's board_check must report ("SOURCE HZ Hz")
 #   SRPCTL_BOARD_TESTS            the board's own test images (optional)
+#   SRPCTL_BOARD_LINK_OPTIONS     more link options of every program (optional; e.g. -nostdlib)
+#   SRPCTL_BOARD_SEMIHOSTING_TRAP a regex of the disassembled semihosting trap, which no flight image may hold
+#                                 (optional; the Arm boards' BKPT)
+# and may define srpctl_board_platform(platform test_objects flight_objects), called with the platform's targets
+# where they are created (source file properties, compile options of its own).
 # SRPCTL_TARGET is hostsim hil's --target name of this build (bin/hil-peer.json). The presets set both; without
 # them a bare-metal toolchain is the mps2 board and any other the linux one, the target named after
 # CMAKE_SYSTEM_PROCESSOR (host when native). BOARDS_DIR is firmware/boards, installed as share/srpctl/boards.
@@ -66,7 +71,8 @@ function(srpctl_qemu_system_peer_command out_var machine_regex)
 endfunction()
 
 foreach(_srpctl_var SOURCES TEST_RUNTIME FLIGHT_RUNTIME INCLUDE_DIRS LINKER_SCRIPT LINK_DIRS SUFFIX PEER_COMMAND
-                    HIL_STEPS HELLO_TIMEOUT_MS EXPECT_CLOCK TESTS)
+                    HIL_STEPS HELLO_TIMEOUT_MS EXPECT_CLOCK TESTS LINK_OPTIONS
+                    SEMIHOSTING_TRAP)
   unset(SRPCTL_BOARD_${_srpctl_var})
 endforeach()
 include("${SRPCTL_BOARDS_DIR}/${SRPCTL_BOARD}/board.cmake")
@@ -215,6 +221,17 @@ function(srpctl_add_platform_library dir)
       target_link_libraries(srpctl_platform_${kind} INTERFACE "$<TARGET_OBJECTS:srpctl_platform_${kind}_objects>")
     endif()
   endforeach()
+  if(COMMAND srpctl_board_platform)
+    set(objects)
+    foreach(kind IN ITEMS test flight)
+      if(TARGET srpctl_platform_${kind}_objects)
+        list(APPEND objects srpctl_platform_${kind}_objects)
+      else()
+        list(APPEND objects "")
+      endif()
+    endforeach()
+    srpctl_board_platform(srpctl_platform ${objects})
+  endif()
 endfunction()
 
 # A program that runs on the target, for SRPCTL_BOARD: a test image (default: digests, replay, PIL; on bare metal
@@ -241,7 +258,7 @@ function(srpctl_target_program target)
     foreach(link_dir IN LISTS SRPCTL_BOARD_LINK_DIRS)
       target_link_options(${target} PRIVATE "-L${link_dir}")
     endforeach()
-    target_link_options(${target} PRIVATE -nostartfiles "-T${SRPCTL_BOARD_LINKER_SCRIPT}")
+    target_link_options(${target} PRIVATE -nostartfiles "-T${SRPCTL_BOARD_LINKER_SCRIPT}" ${SRPCTL_BOARD_LINK_OPTIONS})
     set_target_properties(${target} PROPERTIES LINK_DEPENDS "${SRPCTL_BOARD_LINKER_SCRIPT}")
   endif()
   if(SRPCTL_PLATFORM_KIND STREQUAL "baremetal")

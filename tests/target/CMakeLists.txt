@@ -183,10 +183,11 @@ foreach(source IN LISTS SRPCTL_BOARD_TESTS)
             -P "${CMAKE_CURRENT_SOURCE_DIR}/expect_status.cmake")
 endforeach()
 
-# A flight image never executes a semihosting call (docs/porting.md): the HIL peer, disassembled, holds no BKPT
-# (the semihosting trap; on silicon without a debugger a HardFault). Its HIL tests run it without semihosting.
-if(SRPCTL_PLATFORM_KIND STREQUAL "baremetal")
+# A flight image never executes a semihosting call (docs/porting.md): the HIL peer, disassembled, holds no
+# semihosting trap (the board's SRPCTL_BOARD_SEMIHOSTING_TRAP; Arm: BKPT, on silicon without a debugger a
+# HardFault). Its HIL tests run it without semihosting.
+if(SRPCTL_BOARD_SEMIHOSTING_TRAP)
   add_test(NAME target.board.${SRPCTL_BOARD}.flight_image_has_no_semihosting
-    COMMAND "${CMAKE_COMMAND}" "-DOBJDUMP=${CMAKE_OBJDUMP}" "-DIMAGE=$<TARGET_FILE:hil_paper>"
+    COMMAND "${CMAKE_COMMAND}" "-DOBJDUMP=${CMAKE_OBJDUMP}" "-DTRAP=${SRPCTL_BOARD_SEMIHOSTING_TRAP}" "-DIMAGE=$<TARGET_FILE:hil_paper>"
             "-DTEST_IMAGE=$<TARGET_FILE:replay_paper>" -P "${CMAKE_CURRENT_SOURCE_DIR}/no_semihosting.cmake")
 endif()

@@ -10,3 +10,4 @@ set(SRPCTL_BOARD_TEST_RUNTIME "${_srpctl_arm_m}/vectors.cpp" "${_srpctl_arm_m}/t
 set(SRPCTL_BOARD_FLIGHT_RUNTIME "${_srpctl_arm_m}/vectors.cpp" "${_srpctl_arm_m}/flight_runtime.cpp")
 list(APPEND SRPCTL_BOARD_LINK_DIRS "${_srpctl_arm_m}")
 set(SRPCTL_BOARD_SUFFIX ".elf")
+set(SRPCTL_BOARD_SEMIHOSTING_TRAP "\tbkpt")  # BKPT 0xAB in objdump's disassembly
