@@ -159,6 +159,11 @@ bench: setup
 	  bench/firmware/count-instructions.sh build/cortex-m4f mps2-an386 build/host
 	echo "=== the step on every path, nominal and worst, paper and leo-cubesat loops: Cortex-M4F"
 	$(CAPTURE) stdout $(BENCH_CAPTURED)/step_paths_m4f.txt bench/firmware/count-step-paths.sh build/cortex-m4f mps2-an386
+	echo "=== the same on the STM32F405 (QEMU netduinoplus2): its preset's link and start-up"
+	cmake --preset stm32f405
+	cmake --build --preset stm32f405 --target srpctl_bench_firmware
+	$(CAPTURE) stdout $(BENCH_CAPTURED)/step_paths_stm32f405.txt \
+	  bench/firmware/count-step-paths.sh build/stm32f405 netduinoplus2
 	echo "=== the reference arc onboard: instructions per sample on Cortex-M4F (software double) and Cortex-M7"
 	$(CAPTURE) stdout $(BENCH_CAPTURED)/arc_count_instructions_m4f.txt \
 	  bench/firmware/count-arc-instructions.sh build/cortex-m4f mps2-an386
