@@ -12,7 +12,7 @@ SHELL := /bin/bash
 # for bit. make check builds file by file with GCC (preset host), so that both compilers and both ways
 # compile the host code.
 HOST_TEST_PRESET := host-sanitize
-CROSS_PRESETS := cortex-m4f cortex-m7 aarch64-linux riscv64-linux
+CROSS_PRESETS := cortex-m4f cortex-m7 stm32f405 aarch64-linux riscv64-linux
 CROSS_TOOLS = -DSRPCTL_GAINGEN=$(CURDIR)/build/$(HOST_TEST_PRESET)/bin/gaingen \
               -DSRPCTL_HOSTSIM=$(CURDIR)/build/$(HOST_TEST_PRESET)/bin/hostsim
 DEMO_OUT := out/demo
@@ -159,6 +159,11 @@ bench: setup
 	  bench/firmware/count-instructions.sh build/cortex-m4f mps2-an386 build/host
 	echo "=== the step on every path, nominal and worst, paper and leo-cubesat loops: Cortex-M4F"
 	$(CAPTURE) stdout $(BENCH_CAPTURED)/step_paths_m4f.txt bench/firmware/count-step-paths.sh build/cortex-m4f mps2-an386
+	echo "=== the same on the STM32F405 (QEMU netduinoplus2): its preset's link and start-up"
+	cmake --preset stm32f405
+	cmake --build --preset stm32f405 --target srpctl_bench_firmware
+	$(CAPTURE) stdout $(BENCH_CAPTURED)/step_paths_stm32f405.txt \
+	  bench/firmware/count-step-paths.sh build/stm32f405 netduinoplus2
 	echo "=== the reference arc onboard: instructions per sample on Cortex-M4F (software double) and Cortex-M7"
 	$(CAPTURE) stdout $(BENCH_CAPTURED)/arc_count_instructions_m4f.txt \
 	  bench/firmware/count-arc-instructions.sh build/cortex-m4f mps2-an386
@@ -166,7 +171,7 @@ bench: setup
 	$(CAPTURE) stdout $(BENCH_CAPTURED)/lambert_count_instructions_m4f.txt \
 	  bench/firmware/count-lambert-instructions.sh build/cortex-m4f mps2-an386
 	echo "=== HIL link: round trips per target (bench/hil)"
-	for preset in cortex-m7 aarch64-linux riscv64-linux; do cmake --preset $$preset && cmake --build --preset $$preset --target hil_paper; done
+	for preset in cortex-m7 stm32f405 aarch64-linux riscv64-linux; do cmake --preset $$preset && cmake --build --preset $$preset --target hil_paper; done
 	cmake --build --preset cortex-m7 --target arc_cost_double_0 arc_cost_double_100 arc_cost_float_0 arc_cost_float_100 \
 	  lambert_cost_0 lambert_cost_100
 	$(CAPTURE) stdout $(BENCH_CAPTURED)/arc_count_instructions_m7.txt \
