@@ -29,9 +29,10 @@ def fly(hostsim, mission, address, samples, extra, out):
                         "3000", "--out", out] + extra, capture_output=True, text=True)
     try:
         with open(os.path.join(out, "metrics.json")) as f:
-            return r.returncode, json.load(f)["link"]["timing"]
-    except (OSError, KeyError, ValueError):
+            m = json.load(f)
+    except (OSError, ValueError):
         return r.returncode, None
+    return r.returncode, None if "error" in m else m["link"]["timing"]  # error: halted, not flown to the end
 
 
 def main():

@@ -328,7 +328,9 @@ HilRun fly_hil(const Scenario& s, const mission::Mission& m, Method method, miss
     std::vector<std::uint8_t> reply;
     ln::Type type{};
     const Clock::time_point sent = Clock::now();
+    bool asked = false;  // false: released after its deadline (the host is behind), nothing sent
     for (int attempt = 0; attempt < o.attempts && Clock::now() < deadline; ++attempt) {
+      asked = true;
       if (attempt > 0) ++c.retries;
       const std::size_t wire = client.send(payload, n);
       if (timing.measurement_bytes == 0) timing.measurement_bytes = wire;
@@ -392,7 +394,7 @@ HilRun fly_hil(const Scenario& s, const mission::Mission& m, Method method, miss
     } else {
       ++c.lost_samples;
     }
-    if (++lost_in_row >= o.max_lost)
+    if (asked && ++lost_in_row >= o.max_lost)
       throw HilLinkError("the peer is silent: no COMMAND for " + std::to_string(lost_in_row) +
                          " samples in a row (up to k = " + std::to_string(k) + ", " + std::to_string(o.attempts) +
                          " attempts of " + std::to_string(o.timeout_ms) + " ms each" +
