@@ -32,7 +32,9 @@ def fly(hostsim, mission, address, samples, extra, out):
             m = json.load(f)
     except (OSError, ValueError):
         return r.returncode, None
-    return r.returncode, None if "error" in m else m["link"]["timing"]  # error: halted, not flown to the end
+    timing = m["link"]["timing"]
+    timing["halted_at"] = m.get("samples_flown") if "error" in m else None  # halted: not flown to the end
+    return r.returncode, timing
 
 
 def main():
@@ -87,10 +89,11 @@ def main():
                 finally:
                     if helper is not None:
                         helper.kill()
-                misses = timing["overruns"] if timing else None
-                row["tried"].append({"period_ms": period, "overruns": misses, "exit_status": rc,
+                halted = timing["halted_at"] if timing else None
+                row["tried"].append({"period_ms": period, "exit_status": rc, "halted_at_sample": halted,
+                                     "overruns": timing["overruns"] if timing else None,
                                      "grace_misses": timing["grace_misses"] if timing else None})
-                if misses == 0:
+                if timing and halted is None and timing["overruns"] == 0:
                     row["sustained"] = {"period_ms": period, "rate_hz": 1e3 / period,
                                         "response_p99_s": timing["response_s"]["p99"],
                                         "response_max_s": timing["response_s"]["max"]}

@@ -738,13 +738,15 @@ def section_hil_transports(c):
             rows.append((t["transport"], "no image" if t.get("image", 1) is None else "failed", "", "", "", "", ""))
             continue
         s = t["sustained"]
-        tried = ", ".join("%s ms: %s" % (num(x["period_ms"]), x["overruns"]) for x in t["tried"])
+        tried = ", ".join("%s ms: %s" % (num(x["period_ms"]), "first overrun at sample %d" % x["halted_at_sample"]
+                                         if x.get("halted_at_sample") is not None else "%s overruns" % x["overruns"])
+                          for x in t["tried"])
         rows.append((t["transport"], t["samples"], seconds(t["round_trip_median_s"]), seconds(t["round_trip_p99_s"]),
                      seconds(t["round_trip_max_s"]),
                      "%s Hz (%s ms)" % (num(s["rate_hz"]), num(s["period_ms"])) if s else "none on the ladder",
                      tried))
     out.append(table(["transport", "samples", "median round trip", "p99", "max", "highest rate, no overrun",
-                      "overruns per period tried"], rows))
+                      "periods tried"], rows))
     return out
 
 

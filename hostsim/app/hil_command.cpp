@@ -72,11 +72,11 @@ std::vector<Target> find_targets() {
 }  // namespace
 
 void add_link_options(CLI::App& cmd, HilLinkCli& link, const std::string& target_option) {
-  cmd.add_option(target_option, link.target,
-                 "peer: host" + std::string(target_option == "--target" ? " (default)" : "") +
-                     " or the target of a build (its bin/hil-peer.json: cortex-m4f, stm32f405, aarch64, ...)" +
-                     (target_option == "--hil" ? ", or a peer address exec:..., serial:DEVICE[,BAUD], tcp:HOST:PORT"
-                                               : ""));
+  cmd.add_option(
+      target_option, link.target,
+      "peer: host" + std::string(target_option == "--target" ? " (default)" : "") +
+          " or the target of a build (its bin/hil-peer.json: cortex-m4f, stm32f405, aarch64, ...)" +
+          (target_option == "--hil" ? ", or a peer address exec:..., serial:DEVICE[,BAUD], tcp:HOST:PORT" : ""));
   cmd.add_option("--image", link.image, "peer image (default: hil_<mission>[.elf] in the target's build's bin/)");
   cmd.add_option("--timeout-ms", link.timeout_ms, "wait per attempt for a reply [ms] (default 1000)")
       ->check(CLI::Range(1, 600000));

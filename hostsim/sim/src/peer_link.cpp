@@ -234,6 +234,9 @@ class SerialLink final : public FdLink {
       fail("cannot set " + std::to_string(a.baud) + " baud, raw 8N1: " + std::strerror(errno));
     (void)::tcflush(fd_, TCIOFLUSH);  // bytes of an earlier session are not this one's
   }
+  ~SerialLink() override {
+    if (fd_ >= 0) (void)::ioctl(fd_, TIOCNXCL);  // the next session (montecarlo's next run) may open it again
+  }
 
  private:
   [[noreturn]] void fail(const std::string& what) {
