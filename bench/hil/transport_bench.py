@@ -9,7 +9,7 @@ round trip's median, p99 and max from metrics.json link.timing; then `--realtime
 samples for P on a ladder from the first period above the lock-step p99 upwards, until one has no
 overrun (a miss after the first 10 samples, the start-up grace period): the highest rate sustained (1/P).
 A period is abandoned at its first overrun (--max-overruns 1: hostsim halts), so only the sustained one
-runs all N samples.
+runs all N samples. The real-time tries run under SCHED_FIFO (chrt -f 20) where the machine allows it.
 
   bench/hil/transport_bench.py [--root DIR] [--samples N] [--qemu-samples N] [--transports pipe,pty,...]
                                [--json FILE]
@@ -24,8 +24,15 @@ LADDER_MS = [0.2, 0.5, 1, 2, 5, 10, 20, 50]
 GRACE = 10  # start-up samples whose misses are not overruns (docs/hil.md)
 
 
-def fly(hostsim, mission, address, samples, extra, out):
-    r = subprocess.run([hostsim, "hil", mission, "--peer", address, "--steps", str(samples), "--hello-timeout-ms",
+def fifo_prefix():
+    """chrt -f 20 where the machine allows it (a real-time rig runs so, docs/hil.md): the real-time tries then
+    measure the link and the peer rather than the other processes of a shared machine. Else nothing."""
+    ok = subprocess.run(["chrt", "-f", "1", "true"], capture_output=True).returncode == 0
+    return ["chrt", "-f", "20"] if ok else []
+
+
+def fly(hostsim, mission, address, samples, extra, out, prefix=()):
+    r = subprocess.run(list(prefix) + [hostsim, "hil", mission, "--peer", address, "--steps", str(samples), "--hello-timeout-ms",
                         "3000", "--out", out] + extra, capture_output=True, text=True)
     try:
         with open(os.path.join(out, "metrics.json")) as f:
@@ -50,6 +57,7 @@ def main():
     peer = os.path.join(a.root, "build/host/bin/hil_paper")
     env = SimpleNamespace(qemu_image=os.path.join(a.root, "build/cortex-m4f/bin/hil_paper.elf"))
     rows = []
+    prefix = fifo_prefix()
     print("hostsim hil --peer, paper mission (206 B an exchange), double", flush=True)
     print(f"{'transport':<12} {'samples':>7} {'median':>10} {'p99':>10} {'max':>10}   highest rate, no overrun")
     for t in a.transports.split(","):
@@ -85,7 +93,7 @@ def main():
                 try:
                     rc, timing = fly(hostsim, mission, address, samples, ["--realtime", "--period-ms", str(period), "--grace-samples", str(GRACE),
                                       "--max-overruns", "1"],
-                                     os.path.join(work, f"rt-{period}"))
+                                     os.path.join(work, f"rt-{period}"), prefix)
                 finally:
                     if helper is not None:
                         helper.kill()
@@ -106,7 +114,8 @@ def main():
     if a.json:
         with open(a.json, "w") as f:
             json.dump({"mission": "missions/paper.toml", "samples": a.samples, "qemu_samples": a.qemu_samples,
-                       "grace_samples": GRACE, "ladder_ms": LADDER_MS, "transports": rows}, f, indent=2)
+                       "grace_samples": GRACE, "ladder_ms": LADDER_MS,
+                       "scheduling": " ".join(prefix) if prefix else "SCHED_OTHER", "transports": rows}, f, indent=2)
             f.write("\n")
 
 

@@ -730,8 +730,10 @@ def section_hil_transports(c):
             " `hostsim hil missions/paper.toml --peer ...` in lock-step over each transport (the round trip from "
             "`metrics.json` `link.timing`), then `--realtime --period-ms P --grace-samples %d` for P on the ladder %s ms "
             "from the first period above the lock-step p99: the highest rate is the shortest period with no overrun "
-            "(no deadline miss after the %d start-up samples) over the run (docs/hil.md)." %
-            (b["grace_samples"], ", ".join(num(p) for p in b["ladder_ms"]), b["grace_samples"]), ""]
+            "(no deadline miss after the %d start-up samples) over the run (docs/hil.md), a period abandoned at its "
+            "first overrun; the real-time runs scheduled %s." %
+            (b["grace_samples"], ", ".join(num(p) for p in b["ladder_ms"]), b["grace_samples"],
+             "`%s`" % b["scheduling"] if b.get("scheduling") else "as any process"), ""]
     rows = []
     for t in b["transports"]:
         if "round_trip_median_s" not in t:
