@@ -539,9 +539,10 @@ int montecarlo(const MonteCarloOptions& o) {
       const HilLinkCli defaults;
       if (!o.link.image.empty() || !o.link.faults.empty() || o.link.timeout_ms != defaults.timeout_ms ||
           o.link.hello_timeout_ms != defaults.hello_timeout_ms || o.link.attempts != defaults.attempts ||
-          o.link.max_lost != defaults.max_lost)
+          o.link.max_lost != defaults.max_lost || o.link.realtime)
         throw BadInput(
-            "--image, --link-faults, --timeout-ms, --hello-timeout-ms, --attempts and --max-lost need --hil TARGET");
+            "--image, --link-faults, --timeout-ms, --hello-timeout-ms, --attempts, --max-lost and --realtime need "
+            "--hil TARGET or --hil ADDRESS");
     }
     co.shard = shard;
     co.jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
