@@ -731,7 +731,8 @@ def section_hil_transports(c):
             "`metrics.json` `link.timing`), then `--realtime --period-ms P --grace-samples %d` for P on the ladder %s ms "
             "from the first period above the lock-step p99: the highest rate is the shortest period with no overrun "
             "(no deadline miss after the %d start-up samples) over the run (docs/hil.md), a period abandoned at its "
-            "first overrun; the real-time runs scheduled %s." %
+            "first overrun; `hostsim hil` (and an `exec:` peer, its child) scheduled %s, socat and QEMU as any "
+            "process." %
             (b["grace_samples"], ", ".join(num(p) for p in b["ladder_ms"]), b["grace_samples"],
              "`%s`" % b["scheduling"] if b.get("scheduling") else "as any process"), ""]
     rows = []
