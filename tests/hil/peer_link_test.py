@@ -17,8 +17,8 @@ TCP-LISTEN with the host peer or QEMU's `-chardev socket` server. CASEs:
 """
 import argparse, fcntl, json, os, re, signal, socket, subprocess, sys, tempfile, termios, time
 
-QEMU_M4F = ["qemu-system-arm", "-M", "mps2-an386", "-display", "none", "-monitor", "none",
-            "-semihosting-config", "enable=on,target=native"]
+# As build/cortex-m4f/bin/hil-peer.json starts the flight image, the UART on a pty or a socket instead of stdio.
+QEMU_M4F = ["qemu-system-arm", "-M", "mps2-an386", "-display", "none", "-monitor", "none"]
 
 
 def fail(what):
