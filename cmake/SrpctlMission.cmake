@@ -147,7 +147,7 @@ endfunction()
 
 # hostsim hil's --target for this build's toolchain, and the samples a HIL test flies by default: on the host
 # 10000 (2000 in unoptimised builds), under emulation fewer, where each step is a round trip through an
-# emulated processor (bench/hil): 200 on the MPS2 boards, 600 under qemu-user. SRPCTL_HIL_STEPS overrides it
+# emulated processor (bench/hil): 200 on the MPS2 boards and the LEON3, 600 under qemu-user. SRPCTL_HIL_STEPS overrides it
 # (empty: the whole horizon).
 function(srpctl_hil_target target_var steps_var)
   if(NOT CMAKE_CROSSCOMPILING)
@@ -156,6 +156,9 @@ function(srpctl_hil_target target_var steps_var)
     if(NOT CMAKE_BUILD_TYPE STREQUAL "Release")
       set(steps 2000)
     endif()
+  elseif(SRPCTL_BOARD STREQUAL "leon3")
+    set(target leon3)
+    set(steps 200)
   elseif(SRPCTL_PLATFORM_KIND STREQUAL "baremetal")
     if(CMAKE_SYSTEM_PROCESSOR MATCHES "m7" OR CMAKE_CXX_FLAGS MATCHES "cortex-m7")
       set(target cortex-m7)

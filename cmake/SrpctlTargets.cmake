@@ -129,7 +129,20 @@ function(srpctl_add_platform_library dir)
   srpctl_firmware_options(srpctl_platform)
   # Where srpctl_target_program finds the linker script of the same platform.
   set_target_properties(srpctl_platform PROPERTIES SRPCTL_PLATFORM_DIR "${dir}")
-  if(SRPCTL_PLATFORM_KIND STREQUAL "baremetal")
+  if(SRPCTL_BOARD STREQUAL "leon3")
+    # The LEON3 board (firmware/boards/leon3): APBUART console, input and link; start-up in assembly and C++.
+    set(board "${dir}/../boards/leon3")
+    target_sources(srpctl_platform PRIVATE "${board}/console.cpp" "${board}/link_transport.cpp")
+    # Compiled by the C compiler driver as preprocessed assembly (no ASM language needs enabling).
+    set_source_files_properties("${board}/start.S" PROPERTIES LANGUAGE C COMPILE_OPTIONS "-x;assembler-with-cpp")
+    add_library(srpctl_platform_startup OBJECT "${board}/start.S" "${board}/startup.cpp" "${board}/runtime.cpp")
+    target_include_directories(srpctl_platform_startup PRIVATE "${dir}/include")
+    target_compile_features(srpctl_platform_startup PRIVATE cxx_std_17)
+    srpctl_firmware_options(srpctl_platform_startup)
+    # memcpy and friends are byte loops there, which GCC would otherwise turn back into calls to themselves.
+    target_compile_options(srpctl_platform_startup PRIVATE -fno-tree-loop-distribute-patterns)
+    target_link_libraries(srpctl_platform PUBLIC "$<TARGET_OBJECTS:srpctl_platform_startup>")
+  elseif(SRPCTL_PLATFORM_KIND STREQUAL "baremetal")
     target_sources(srpctl_platform PRIVATE "${dir}/baremetal/console.cpp" "${dir}/baremetal/link_transport.cpp")
     # The start-up object defines the vector table, reset handler and abort(); it must be linked
     # whole, not picked from an archive on demand.
@@ -156,7 +169,14 @@ function(srpctl_target_program target)
   get_target_property(platform_dir srpctl_platform SRPCTL_PLATFORM_DIR)
   srpctl_firmware_options(${target})
   target_link_libraries(${target} PRIVATE srpctl::platform)
-  if(SRPCTL_PLATFORM_KIND STREQUAL "baremetal")
+  if(SRPCTL_BOARD STREQUAL "leon3")
+    # No C library and no libgcc: the board's startup.cpp and runtime.cpp have the few functions called.
+    set(script "${platform_dir}/../boards/leon3/leon3.ld")
+    target_link_options(${target} PRIVATE -nostdlib "-T${script}"
+      "LINKER:--gc-sections" "LINKER:-Map=$<TARGET_FILE:${target}>.map")
+    set_target_properties(${target} PROPERTIES SUFFIX ".elf" LINK_DEPENDS "${script}")
+    srpctl_forbid_heap(${target})
+  elseif(SRPCTL_PLATFORM_KIND STREQUAL "baremetal")
     target_link_options(${target} PRIVATE
       -nostartfiles "-T${platform_dir}/baremetal/mps2.ld"
       "LINKER:--gc-sections" "LINKER:-Map=$<TARGET_FILE:${target}>.map")

@@ -24,8 +24,10 @@ packages=(
   # cross compilers and their C/C++ libraries
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib
   g++-aarch64-linux-gnu g++-riscv64-linux-gnu
+  # SPARC V8 LEON3 (preset leon3): the sparc64 compiler's 32-bit multilib and its C/C++ headers
+  g++-sparc64-linux-gnu libc6-dev-sparc-sparc64-cross lib32gcc-12-dev-sparc64-cross lib32stdc++-12-dev-sparc64-cross
   # emulators
-  qemu-system-arm qemu-user
+  qemu-system-arm qemu-user qemu-system-sparc
   # figures, reference scripts, instruction counts
   python3 python3-numpy python3-scipy python3-matplotlib valgrind
   # the formatting check of make test (.clang-format)

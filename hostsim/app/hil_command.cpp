@@ -52,6 +52,14 @@ std::vector<std::string> mps2(const char* machine) {
           "-kernel"};
 }
 
+// qemu-system-sparc on leon3_generic: its one APBUART is the link, connected as on the MPS2 boards; the image
+// carries its own start-up (firmware/boards/leon3), no semihosting.
+std::vector<std::string> leon3() {
+  return {"qemu-system-sparc", "-M",      "leon3_generic", "-display",     "none",
+          "-monitor",          "none",    "-chardev",      "stdio,id=link,mux=off,signal=off",
+          "-serial",           "chardev:link", "-kernel"};
+}
+
 const std::vector<Target>& targets() {
   static const std::vector<Target> t = {
       {"host", "host", "", {}},
@@ -59,6 +67,7 @@ const std::vector<Target>& targets() {
       {"riscv64", "riscv64-linux", "", {"qemu-riscv64", "-L", "/usr/riscv64-linux-gnu"}},
       {"cortex-m4f", "cortex-m4f", ".elf", mps2("mps2-an386")},
       {"cortex-m7", "cortex-m7", ".elf", mps2("mps2-an500")},
+      {"leon3", "leon3", ".elf", leon3()},
   };
   return t;
 }
@@ -68,7 +77,7 @@ const std::vector<Target>& targets() {
 void add_link_options(CLI::App& cmd, HilLinkCli& link, const std::string& target_option) {
   cmd.add_option(target_option, link.target,
                  "peer: host" + std::string(target_option == "--target" ? " (default)" : "") +
-                     ", aarch64, riscv64, cortex-m4f or cortex-m7");
+                     ", aarch64, riscv64, cortex-m4f, cortex-m7 or leon3");
   cmd.add_option("--image", link.image, "peer image (default: build/<preset>/bin/hil_<mission>[.elf])");
   cmd.add_option("--timeout-ms", link.timeout_ms, "wait per attempt for a reply [ms] (default 1000)")
       ->check(CLI::Range(1, 600000));
@@ -89,7 +98,7 @@ hs::HilOptions hil_options(const HilLinkCli& link, const std::string& target_opt
     if (name == t.name) target = &t;
   if (target == nullptr)
     throw std::invalid_argument(target_option + ": unknown target \"" + link.target +
-                                "\"; expected host, aarch64, riscv64, cortex-m4f or cortex-m7");
+                                "\"; expected host, aarch64, riscv64, cortex-m4f, cortex-m7 or leon3");
   hs::HilOptions options;
   options.faults = hs::parse_link_faults(link.faults);
   options.timeout_ms = link.timeout_ms;

@@ -38,8 +38,9 @@ add_dependencies(srpctl_digest_programs lambert_digest)
 
 # Proof that -ffp-contract=off is what makes the digests agree: the same cases compiled with
 # contraction allowed must give a different digest on every target that has a fused multiply-add
-# (all four cross targets; plain x86-64 has none, so the host is not asked).
-if(CMAKE_CROSSCOMPILING)
+# (the Arm and RISC-V cross targets; plain x86-64 has none, so the host is not asked, and neither is the
+# LEON3: SPARC V8 has no fused multiply-add instruction, so -ffp-contract=fast changes no bit there).
+if(CMAKE_CROSSCOMPILING AND NOT SRPCTL_BOARD STREQUAL "leon3")
   add_executable(arithmetic_digest_fp_contract_fast arithmetic_digest.cpp)
   target_link_libraries(arithmetic_digest_fp_contract_fast PRIVATE srpctl_test_support)
   srpctl_target_program(arithmetic_digest_fp_contract_fast)
@@ -51,9 +52,15 @@ if(CMAKE_CROSSCOMPILING)
   set_tests_properties(target.fp_contract_changes_digest PROPERTIES DEPENDS target.arithmetic_digest)
 endif()
 
-# The bare-metal start-up ends every run with a status: abort() gives 134, a processor fault 135.
+# The bare-metal start-up ends every run with a status: abort() gives 134, a processor fault 135. SPARC traps
+# on a misaligned word access, which then ends the run as a fault too: the proof that the trap reaches
+# the start-up's handler, so that any misaligned load in the firmware would fail its tests there.
 if(SRPCTL_PLATFORM_KIND STREQUAL "baremetal")
-  foreach(ending IN ITEMS abort:134 fault:135)
+  set(endings abort:134 fault:135)
+  if(SRPCTL_BOARD STREQUAL "leon3")
+    list(APPEND endings misaligned:135)
+  endif()
+  foreach(ending IN LISTS endings)
     string(REPLACE ":" ";" ending "${ending}")
     list(GET ending 0 how)
     list(GET ending 1 status)
@@ -61,9 +68,13 @@ if(SRPCTL_PLATFORM_KIND STREQUAL "baremetal")
     add_executable(run_ends_by_${how} run_ends_with_failure.cpp)
     target_compile_definitions(run_ends_by_${how} PRIVATE SRPCTL_END_BY_${how_upper})
     srpctl_target_program(run_ends_by_${how})
+    set(matches "")
+    if(how STREQUAL "misaligned")
+      set(matches "-DOUTPUT_MATCHES=processor fault \\(trap type 0x07\\)")  # mem_address_not_aligned
+    endif()
     add_test(NAME target.${how}_ends_run_with_status_${status}
       COMMAND "${CMAKE_COMMAND}" "-DEMULATOR=${emulator}" "-DPROGRAM=$<TARGET_FILE:run_ends_by_${how}>"
-              "-DEXPECTED=${status}" -P "${CMAKE_CURRENT_SOURCE_DIR}/expect_status.cmake")
+              "-DEXPECTED=${status}" ${matches} -P "${CMAKE_CURRENT_SOURCE_DIR}/expect_status.cmake")
   endforeach()
 endif()
 

@@ -1,0 +1,52 @@
+/* Memory map of QEMU's leon3_generic (hw/sparc/leon3.c): RAM at 0x40000000 (the SDRAM of GRLIB's
+ * reference designs, as on the GR712RC and GR740 boards), loaded whole by QEMU's -kernel: .data needs no
+ * copy from a load address. 1 MiB is far more than any control step needs (the smallest RAM QEMU gives the
+ * machine is larger); overflow is a link error. The APB peripherals are at 0x80000000 (apbuart.hpp). */
+MEMORY
+{
+  RAM (rwx) : ORIGIN = 0x40000000, LENGTH = 1M
+}
+
+ENTRY(srpctl_leon3_reset)
+
+/* The start-up calls main through this alias (ISO C++ forbids calling main by name). */
+srpctl_program_main = main;
+
+SECTIONS
+{
+  .text :
+  {
+    KEEP(*(.text.traps))      /* the trap table, 4 KiB aligned for %tbr */
+    *(.text .text.*)
+  } > RAM
+
+  .rodata : { *(.rodata .rodata.*) . = ALIGN(8); } > RAM
+
+  .init_array :
+  {
+    __init_array_start = .;
+    KEEP(*(SORT(.init_array.*)))
+    KEEP(*(.init_array))
+    __init_array_end = .;
+  } > RAM
+
+  .data : { . = ALIGN(8); *(.data .data.*) . = ALIGN(8); } > RAM
+
+  .bss (NOLOAD) :
+  {
+    . = ALIGN(8);
+    __bss_start__ = .;
+    *(.bss .bss.* COMMON)
+    . = ALIGN(8);
+    __bss_end__ = .;
+  } > RAM
+
+  /* The fault handler's own stack (start.S), then the program's, growing down from the end of RAM. */
+  .fault_stack (NOLOAD) : { . = ALIGN(8); . += 4K; __fault_stack_top__ = .; } > RAM
+
+  __stack_top__ = ORIGIN(RAM) + LENGTH(RAM);
+  __stack_size__ = __stack_top__ - __fault_stack_top__;
+  ASSERT(__stack_size__ >= 64K, "leon3.ld: less than 64 KiB left for the stack")
+
+  /DISCARD/ : { *(.eh_frame*) *(.comment) }
+}

@@ -1,0 +1,109 @@
+// The run-time support GCC calls on 32-bit SPARC V8 that would otherwise come from libgcc: 64-bit shifts
+// by a variable count and the conversions between double and 64-bit integers. Debian's 32-bit SPARC
+// libgcc (the sparc64 compiler's -m32 multilib) is built for V8+ (UltraSPARC: fdtox, fxtod, `return`), which
+// a LEON3 cannot execute, so the images link no libgcc and the few routines they reference are here, in
+// 32-bit integer and V8 FPU operations only (a 64-bit shift by a variable count or a 64-bit conversion in
+// this file would call itself). A routine missing here is a link error ("undefined reference to __...").
+//
+// Semantics are libgcc's (GCC Internals, "The GCC low-level runtime library", section 4.1 "Routines for
+// integer arithmetic" and 4.2 "Routines for floating point emulation"): the shifts for counts 0..63; the
+// conversions to double rounded to nearest (the FSR's mode, set at reset), from double truncated toward
+// zero. The digests (tests/target/compare-digests.sh) hold these against the host's x86-64 instructions.
+#include <cstdint>
+#include <cstring>
+
+namespace {
+
+struct Words {
+  std::uint32_t hi, lo;
+};
+
+Words split(std::uint64_t v) { return {static_cast<std::uint32_t>(v >> 32), static_cast<std::uint32_t>(v)}; }
+std::uint64_t join(Words w) { return (std::uint64_t{w.hi} << 32) | w.lo; }
+
+// a << n and a >> n (logical) for n in 0..63, in 32-bit operations.
+Words shift_left(Words a, unsigned n) {
+  if (n == 0) return a;
+  if (n >= 32) return {a.lo << (n - 32), 0u};
+  return {(a.hi << n) | (a.lo >> (32 - n)), a.lo << n};
+}
+Words shift_right(Words a, unsigned n) {
+  if (n == 0) return a;
+  if (n >= 32) return {0u, a.hi >> (n - 32)};
+  return {a.hi >> n, (a.lo >> n) | (a.hi << (32 - n))};
+}
+
+// An unsigned 32-bit word as a double, exactly: V8's fitod converts signed words only.
+double from_u32(std::uint32_t w) {
+  const double low = static_cast<double>(static_cast<std::int32_t>(w & 0x7FFFFFFFu));
+  return (w & 0x80000000u) != 0 ? low + 2147483648.0 : low;  // exact: < 2^32
+}
+
+}  // namespace
+
+extern "C" {
+std::uint64_t __lshrdi3(std::uint64_t a, int n);
+std::uint64_t __ashldi3(std::uint64_t a, int n);
+std::int64_t __ashrdi3(std::int64_t a, int n);
+double __floatdidf(std::int64_t v);
+double __floatundidf(std::uint64_t v);
+std::int64_t __fixdfdi(double x);
+int strcmp(const char* a, const char* b) noexcept;
+}
+
+extern "C" std::uint64_t __lshrdi3(std::uint64_t a, int n) {
+  return join(shift_right(split(a), static_cast<unsigned>(n) & 63u));
+}
+
+extern "C" std::uint64_t __ashldi3(std::uint64_t a, int n) {
+  return join(shift_left(split(a), static_cast<unsigned>(n) & 63u));
+}
+
+extern "C" std::int64_t __ashrdi3(std::int64_t a, int n) {
+  const auto count = static_cast<unsigned>(n) & 63u;
+  Words w = shift_right(split(static_cast<std::uint64_t>(a)), count);
+  if (a < 0 && count != 0) {  // fill the vacated top bits with ones
+    const Words ones = shift_left({0xFFFFFFFFu, 0xFFFFFFFFu}, 64u - count);
+    w = {w.hi | ones.hi, w.lo | ones.lo};
+  }
+  return static_cast<std::int64_t>(join(w));
+}
+
+// hi * 2^32 + lo: both terms are exact doubles (|hi| < 2^32, lo < 2^32), so the one rounding is the sum's,
+// the correctly rounded value of v.
+extern "C" double __floatdidf(std::int64_t v) {
+  const Words w = split(static_cast<std::uint64_t>(v));
+  return static_cast<double>(static_cast<std::int32_t>(w.hi)) * 4294967296.0 + from_u32(w.lo);
+}
+
+extern "C" double __floatundidf(std::uint64_t v) {
+  const Words w = split(v);
+  return from_u32(w.hi) * 4294967296.0 + from_u32(w.lo);
+}
+
+// Truncation toward zero of |x| < 2^63 (C++ leaves other values undefined; here they saturate to the
+// nearest of INT64_MIN and INT64_MAX, NaN to 0, as the Arm targets' vcvt does).
+extern "C" std::int64_t __fixdfdi(double x) {
+  std::uint32_t bits[2];  // big-endian: bits[0] holds sign, exponent and the top of the fraction
+  std::memcpy(bits, &x, sizeof bits);
+  const bool negative = (bits[0] >> 31) != 0;
+  const int exponent = static_cast<int>((bits[0] >> 20) & 0x7FFu) - 1023;
+  if (exponent == 1024 && ((bits[0] & 0xFFFFFu) | bits[1]) != 0) return 0;  // NaN
+  if (exponent < 0) return 0;
+  if (exponent >= 63) return negative ? INT64_MIN : INT64_MAX;
+  const Words mantissa = {(bits[0] & 0xFFFFFu) | 0x100000u, bits[1]};  // 1.f * 2^52
+  const Words magnitude = exponent >= 52 ? shift_left(mantissa, static_cast<unsigned>(exponent - 52))
+                                         : shift_right(mantissa, static_cast<unsigned>(52 - exponent));
+  if (!negative) return static_cast<std::int64_t>(join(magnitude));
+  const Words inverted = {~magnitude.hi, ~magnitude.lo};  // two's complement: ~m + 1
+  const std::uint32_t lo = inverted.lo + 1u;
+  return static_cast<std::int64_t>(join({inverted.hi + (lo == 0u ? 1u : 0u), lo}));
+}
+
+extern "C" int strcmp(const char* a, const char* b) noexcept {
+  while (*a != '\0' && *a == *b) {
+    ++a;
+    ++b;
+  }
+  return static_cast<unsigned char>(*a) - static_cast<unsigned char>(*b);
+}
