@@ -48,6 +48,7 @@ std::int64_t __ashrdi3(std::int64_t a, int n);
 double __floatdidf(std::int64_t v);
 double __floatundidf(std::uint64_t v);
 std::int64_t __fixdfdi(double x);
+std::uint64_t __fixunsdfdi(double x);
 int strcmp(const char* a, const char* b) noexcept;
 }
 
@@ -81,23 +82,49 @@ extern "C" double __floatundidf(std::uint64_t v) {
   return from_u32(w.hi) * 4294967296.0 + from_u32(w.lo);
 }
 
+namespace {
+
+struct Parts {
+  bool negative, nan;
+  int exponent;     // unbiased
+  Words mantissa;   // 1.f * 2^52 (for finite, normal x)
+};
+
+Parts parts(double x) {
+  std::uint32_t bits[2];  // big-endian: bits[0] holds sign, exponent and the top of the fraction
+  std::memcpy(bits, &x, sizeof bits);
+  const int exponent = static_cast<int>((bits[0] >> 20) & 0x7FFu) - 1023;
+  return {(bits[0] >> 31) != 0, exponent == 1024 && ((bits[0] & 0xFFFFFu) | bits[1]) != 0, exponent,
+          {(bits[0] & 0xFFFFFu) | 0x100000u, bits[1]}};
+}
+
+// trunc(|x|) for 0 <= exponent < 64.
+Words truncated_magnitude(const Parts& p) {
+  return p.exponent >= 52 ? shift_left(p.mantissa, static_cast<unsigned>(p.exponent - 52))
+                          : shift_right(p.mantissa, static_cast<unsigned>(52 - p.exponent));
+}
+
+}  // namespace
+
 // Truncation toward zero of |x| < 2^63 (C++ leaves other values undefined; here they saturate to the
 // nearest of INT64_MIN and INT64_MAX, NaN to 0, as the Arm targets' vcvt does).
 extern "C" std::int64_t __fixdfdi(double x) {
-  std::uint32_t bits[2];  // big-endian: bits[0] holds sign, exponent and the top of the fraction
-  std::memcpy(bits, &x, sizeof bits);
-  const bool negative = (bits[0] >> 31) != 0;
-  const int exponent = static_cast<int>((bits[0] >> 20) & 0x7FFu) - 1023;
-  if (exponent == 1024 && ((bits[0] & 0xFFFFFu) | bits[1]) != 0) return 0;  // NaN
-  if (exponent < 0) return 0;
-  if (exponent >= 63) return negative ? INT64_MIN : INT64_MAX;
-  const Words mantissa = {(bits[0] & 0xFFFFFu) | 0x100000u, bits[1]};  // 1.f * 2^52
-  const Words magnitude = exponent >= 52 ? shift_left(mantissa, static_cast<unsigned>(exponent - 52))
-                                         : shift_right(mantissa, static_cast<unsigned>(52 - exponent));
-  if (!negative) return static_cast<std::int64_t>(join(magnitude));
+  const Parts p = parts(x);
+  if (p.nan || p.exponent < 0) return 0;
+  if (p.exponent >= 63) return p.negative ? INT64_MIN : INT64_MAX;
+  const Words magnitude = truncated_magnitude(p);
+  if (!p.negative) return static_cast<std::int64_t>(join(magnitude));
   const Words inverted = {~magnitude.hi, ~magnitude.lo};  // two's complement: ~m + 1
   const std::uint32_t lo = inverted.lo + 1u;
   return static_cast<std::int64_t>(join({inverted.hi + (lo == 0u ? 1u : 0u), lo}));
+}
+
+// Truncation toward zero of 0 <= x < 2^64 (outside: saturated to 0 and UINT64_MAX, NaN to 0, as vcvt).
+extern "C" std::uint64_t __fixunsdfdi(double x) {
+  const Parts p = parts(x);
+  if (p.nan || p.exponent < 0 || p.negative) return 0;
+  if (p.exponent >= 64) return UINT64_MAX;
+  return join(truncated_magnitude(p));
 }
 
 extern "C" int strcmp(const char* a, const char* b) noexcept {
