@@ -12,7 +12,7 @@ SHELL := /bin/bash
 # for bit. make check builds file by file with GCC (preset host), so that both compilers and both ways
 # compile the host code.
 HOST_TEST_PRESET := host-sanitize
-CROSS_PRESETS := cortex-m4f cortex-m7 aarch64-linux riscv64-linux
+CROSS_PRESETS := cortex-m4f cortex-m7 aarch64-linux riscv64-linux powerpc-linux
 CROSS_TOOLS = -DSRPCTL_GAINGEN=$(CURDIR)/build/$(HOST_TEST_PRESET)/bin/gaingen \
               -DSRPCTL_HOSTSIM=$(CURDIR)/build/$(HOST_TEST_PRESET)/bin/hostsim
 DEMO_OUT := out/demo

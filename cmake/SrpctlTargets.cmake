@@ -177,6 +177,13 @@ function(srpctl_heap_free_link_check target)
   target_link_libraries(${target} PRIVATE srpctl::firmware)
   target_link_options(${target} PRIVATE -nostdlib -nostartfiles -static "LINKER:-e,srpctl_link_check_entry" "LINKER:--gc-sections")
   target_link_libraries(${target} PRIVATE c m gcc)
+  if(CMAKE_SYSTEM_NAME STREQUAL "Linux" AND CMAKE_SYSTEM_PROCESSOR MATCHES "powerpc")
+    # glibc's PowerPC memset reads the data cache line size that the C start-up stores, _dl_cache_line_size,
+    # defined in dl-support.o, which brings the dynamic loader's support (assert, gettext, malloc): without
+    # the start-up, that one datum is defined here, so that only the firmware's own references are checked
+    # (the program is linked, never run).
+    target_link_options(${target} PRIVATE "LINKER:--defsym=_dl_cache_line_size=0")
+  endif()
   srpctl_forbid_heap(${target})
 endfunction()
 

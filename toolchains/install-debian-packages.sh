@@ -23,7 +23,7 @@ packages=(
   clang libclang-rt-14-dev
   # cross compilers and their C/C++ libraries
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib
-  g++-aarch64-linux-gnu g++-riscv64-linux-gnu
+  g++-aarch64-linux-gnu g++-riscv64-linux-gnu g++-powerpc-linux-gnu
   # emulators
   qemu-system-arm qemu-user
   # figures, reference scripts, instruction counts

@@ -113,10 +113,8 @@ void step_lane(Arithmetic a, Controller& controller, srpctl::mission_step::Guida
   platform::console_print(" ");
   print_hex(srpctl::fw::status_word(status), 8);
   for (const double c : u) {
-    std::uint64_t bits = 0;
-    std::memcpy(&bits, &c, sizeof bits);
     platform::console_print(" ");
-    print_hex(bits, 16);
+    print_hex(srpctl::fw::ieee_bits(c), 16);
     digest.add(c);
   }
   platform::console_print("\n");
@@ -195,7 +193,7 @@ int replay(int argc, char** argv) {
       if (i > 0 && *p++ != ' ') return fail(line_number, "measurements are separated by one space");
       if (!parse_hex64(p, bits))
         return fail(line_number, "a measurement is 16 lower-case hex digits (IEEE binary64 bits)");
-      std::memcpy(&y[i], &bits, sizeof bits);
+      y[i] = srpctl::fw::ieee_value<double>(bits);
     }
     if (*p != '\0') return fail(line_number, "more measurements than the mission's outputs");
     Lanes::for_each(controllers, [&](Arithmetic a, auto& controller) {

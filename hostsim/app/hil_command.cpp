@@ -57,6 +57,7 @@ const std::vector<Target>& targets() {
       {"host", "host", "", {}},
       {"aarch64", "aarch64-linux", "", {"qemu-aarch64", "-L", "/usr/aarch64-linux-gnu"}},
       {"riscv64", "riscv64-linux", "", {"qemu-riscv64", "-L", "/usr/riscv64-linux-gnu"}},
+      {"powerpc", "powerpc-linux", "", {"qemu-ppc", "-cpu", "750", "-L", "/usr/powerpc-linux-gnu"}},
       {"cortex-m4f", "cortex-m4f", ".elf", mps2("mps2-an386")},
       {"cortex-m7", "cortex-m7", ".elf", mps2("mps2-an500")},
   };
@@ -68,7 +69,7 @@ const std::vector<Target>& targets() {
 void add_link_options(CLI::App& cmd, HilLinkCli& link, const std::string& target_option) {
   cmd.add_option(target_option, link.target,
                  "peer: host" + std::string(target_option == "--target" ? " (default)" : "") +
-                     ", aarch64, riscv64, cortex-m4f or cortex-m7");
+                     ", aarch64, riscv64, powerpc, cortex-m4f or cortex-m7");
   cmd.add_option("--image", link.image, "peer image (default: build/<preset>/bin/hil_<mission>[.elf])");
   cmd.add_option("--timeout-ms", link.timeout_ms, "wait per attempt for a reply [ms] (default 1000)")
       ->check(CLI::Range(1, 600000));
@@ -89,7 +90,7 @@ hs::HilOptions hil_options(const HilLinkCli& link, const std::string& target_opt
     if (name == t.name) target = &t;
   if (target == nullptr)
     throw std::invalid_argument(target_option + ": unknown target \"" + link.target +
-                                "\"; expected host, aarch64, riscv64, cortex-m4f or cortex-m7");
+                                "\"; expected host, aarch64, riscv64, powerpc, cortex-m4f or cortex-m7");
   hs::HilOptions options;
   options.faults = hs::parse_link_faults(link.faults);
   options.timeout_ms = link.timeout_ms;

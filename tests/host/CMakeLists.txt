@@ -69,7 +69,7 @@ endfunction()
 # control step against an Eigen double-precision implementation of the same equations.
 srpctl_catch_test(firmware_tests PREFIX "firmware."
   SOURCES fixed_point_test.cpp linalg_test.cpp controller_test.cpp controller_fault_test.cpp controller_replay_test.cpp
-          controller_range_test.cpp controller_counter_wrap_test.cpp
+          controller_range_test.cpp controller_counter_wrap_test.cpp byte_order_test.cpp
   LIBRARIES srpctl_test_support)
 # The committed fault trace that every target replays (docs/trace-format.md).
 target_compile_definitions(firmware_tests PRIVATE

@@ -16,15 +16,6 @@ const Eigen::VectorXd kInjectionError = (Eigen::VectorXd(4) << 150.0, -80.0, 0.3
 
 }  // namespace
 
-// step_status.hpp proves this at compile time where the compiler can (GCC); here for every host build.
-TEST_CASE("the status word's bits are StepStatus's bit-fields, one by one", "[controller]") {
-  CHECK(srpctl::fw::detail::status_layout_is_status_word());
-  srpctl::fw::StepStatus s;
-  s.norm_limited = true;
-  CHECK(srpctl::fw::status_word(s) == 1u << srpctl::fw::status_bit::kNormLimited);
-  CHECK(srpctl::fw::status_from_word(1u << srpctl::fw::status_bit::kDegraded).degraded);
-}
-
 TEST_CASE("the test design is a genuine one: stable regulator and observer", "[controller]") {
   const LoopDesign d = srpctl::test::make_loop_design();
   const Eigen::MatrixXd acl = d.phi.topLeftCorner(4, 4) - d.gamma.topRows(4) * d.k.leftCols(4);

@@ -4,12 +4,12 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <limits>
 #include <stdexcept>
 
 #include "fly.hpp"
 #include "srpctl/firmware/digest.hpp"
+#include "srpctl/firmware/ieee_bits.hpp"
 #include "srpctl/hostsim/sample_span.hpp"
 
 namespace srpctl::hostsim {
@@ -72,12 +72,6 @@ void append_hex(std::string& out, std::uint64_t v, int digits) {
   out.append(buf, static_cast<std::size_t>(digits));
 }
 
-std::uint64_t bits_of(double v) {
-  std::uint64_t b = 0;
-  std::memcpy(&b, &v, sizeof b);
-  return b;
-}
-
 }  // namespace
 
 std::vector<SensorFault> parse_sensor_faults(const std::string& spec) {
@@ -125,7 +119,7 @@ GoldenTrace golden_trace(const MethodResult& r, const std::vector<std::string>& 
     g.trace += io.valid[k] ? "m 1" : "m 0";
     for (std::size_t i = 0; i < ny; ++i) {
       g.trace += ' ';
-      append_hex(g.trace, bits_of(io.y[k * ny + i]), 16);
+      append_hex(g.trace, fw::ieee_bits(io.y[k * ny + i]), 16);
     }
     g.trace += '\n';
     g.expected += "u " + std::to_string(k) + " " + lane + " ";
@@ -133,7 +127,7 @@ GoldenTrace golden_trace(const MethodResult& r, const std::vector<std::string>& 
     for (std::size_t j = 0; j < nu; ++j) {
       const double c = io.command[k * nu + j];
       g.expected += ' ';
-      append_hex(g.expected, bits_of(c), 16);
+      append_hex(g.expected, fw::ieee_bits(c), 16);
       digest.add(c);
     }
     g.expected += '\n';

@@ -1,11 +1,13 @@
 // The digest of a stream of output values: FNV-1a, 64-bit (Fowler, Noll, Vo), folded byte by byte
-// (little-endian order of each value's bits). Order-sensitive, so the digests of two streams are equal
+// (little-endian order of each value's bits: shifts of the value's IEEE pattern or integer, the same
+// bytes on every byte order). Order-sensitive, so the digests of two streams are equal
 // only if every value, in order, is equal. The one definition used by the target images (replay, test
 // runner) and by hostsim when it writes what a replay must print (docs/trace-format.md).
 #pragma once
 
 #include <cstdint>
-#include <cstring>
+
+#include "srpctl/firmware/ieee_bits.hpp"
 
 namespace srpctl::fw {
 
@@ -18,16 +20,8 @@ class Digest {
     }
     ++count_;
   }
-  void add(float v) {
-    std::uint32_t bits = 0;
-    std::memcpy(&bits, &v, sizeof bits);
-    add_u64(bits);
-  }
-  void add(double v) {
-    std::uint64_t bits = 0;
-    std::memcpy(&bits, &v, sizeof bits);
-    add_u64(bits);
-  }
+  void add(float v) { add_u64(ieee_bits(v)); }
+  void add(double v) { add_u64(ieee_bits(v)); }
   void add(std::int32_t v) { add_u64(static_cast<std::uint32_t>(v)); }
   void add(std::uint32_t v) { add_u64(v); }
 

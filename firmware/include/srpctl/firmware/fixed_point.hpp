@@ -278,7 +278,7 @@ struct RangeFlags {
     static_assert(kClass < 4, "RangeFlags: four classes");
     saturated[kClass] = 1;
   }
-  /// Nonzero when any class saturated: the four bytes as one word (one load).
+  /// Nonzero when any class saturated: the four bytes as one word (one load; on any byte order: only nonzero).
   __attribute__((always_inline)) std::uint32_t any() const {
     std::uint32_t word;
     __builtin_memcpy(&word, saturated, sizeof word);

@@ -62,10 +62,10 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <cstring>
 #include <limits>
 #include <type_traits>
 
+#include "srpctl/firmware/ieee_bits.hpp"
 #include "srpctl/firmware/linalg.hpp"
 #include "srpctl/firmware/norm_limit.hpp"
 
@@ -150,15 +150,12 @@ constexpr T inverse_factorial(int n) {
 // first scaled by 2^54), √x = sqrt_1_to_4(y)·2^k (norm_limit.hpp: within about 1 ulp). Other x: 0.
 template <typename T>
 T sqrt_positive(T x) {
-  using Bits = std::conditional_t<sizeof(T) == 8, std::uint64_t, std::uint32_t>;
+  using Bits = IeeeBits<T>;
   constexpr int kMantissa = std::numeric_limits<T>::digits - 1;
   constexpr int kBias = std::numeric_limits<T>::max_exponent - 1;
   constexpr Bits kExponentMask = (Bits{1} << (8 * sizeof(T) - 1 - kMantissa)) - 1;
   const auto power_of_2 = [](int e) {  // 2^e for a normal exponent e
-    const Bits b = static_cast<Bits>(static_cast<Bits>(e + kBias) << kMantissa);
-    T v{};
-    std::memcpy(&v, &b, sizeof v);
-    return v;
+    return ieee_value<T>(static_cast<Bits>(static_cast<Bits>(e + kBias) << kMantissa));
   };
   if (!(x > T{0}) || !is_finite_ieee(x)) return T{0};
   int half_shift = 0;  // √ of the 2^54 scaling
@@ -166,8 +163,7 @@ T sqrt_positive(T x) {
     x = x * power_of_2(54);
     half_shift = 27;
   }
-  Bits b{};
-  std::memcpy(&b, &x, sizeof b);
+  const Bits b = ieee_bits(x);
   const int m = static_cast<int>((b >> kMantissa) & kExponentMask) - kBias;
   const int k = (m >= 0 ? m : m - 1) / 2;  // ⌊m / 2⌋
   const T y = x * power_of_2(-2 * k);      // in [1, 4), exact

@@ -2,7 +2,8 @@
 // (Rejection), what the step did (StepStatus, one 32-bit word) and the counts since construction
 // (StepCounters). The status word's bit layout is defined once here (status_bit, pack_status): the
 // encoding of the replay traces (docs/trace-format.md) and the HIL link (docs/protocol.md), the word the
-// step forms, and, proved at compile time for the compiling target, StepStatus's bit-field layout.
+// step forms, and StepStatus of that word on every byte order (status_from_word: one move where the
+// compiler proves the bit-field layout to be the word's, field by field elsewhere).
 #pragma once
 
 #include <cstddef>
@@ -52,9 +53,12 @@ __attribute__((always_inline)) constexpr std::uint32_t pack_status(Rejection rej
          (range_exceeded ? 1u << status_bit::kRangeExceeded : 0u);
 }
 
-/// What one step did. One 32-bit word of bit-fields, so that the step returns it in a register (AAPCS,
-/// AAPCS64, RISC-V and x86-64 return a composite of at most 4 bytes in one), not through memory; the fields
-/// are in status_word's bit order.
+/// What one step did. One 32-bit word of bit-fields, so that the step returns it in a register, not
+/// through memory, where the ABI returns a composite of at most 4 bytes in one (AAPCS, AAPCS64, RISC-V,
+/// x86-64; 32-bit PowerPC Linux returns every composite through memory, GCC's -maix-struct-return); the
+/// fields are declared in
+/// status_word's bit order, which is their layout where bit-fields are allocated from the least
+/// significant bit (kStatusFromWordIsBitCast).
 struct StepStatus {
   Rejection rejection : 8;
   SaturationMask saturated : 8;  // command axes limited this step (NU <= 4: ObserverController asserts it)
@@ -89,27 +93,73 @@ constexpr std::uint32_t status_word(const StepStatus& s) {
                      s.tables_rejected, s.range_exceeded);
 }
 
+namespace detail {
+/// The status of a word in status_word's encoding, field by field from shifts and masks: correct whatever
+/// the bit-field layout (two instructions per field where a bit-field store is a read-modify-write).
+constexpr StepStatus status_fields_of_word(std::uint32_t w) {
+  StepStatus s;
+  s.rejection = static_cast<Rejection>((w >> status_bit::kRejection) & 0xFFu);
+  s.saturated = (w >> status_bit::kSaturated) & 0xFFu;
+  s.degraded = ((w >> status_bit::kDegraded) & 1u) != 0;
+  s.measurement_used = ((w >> status_bit::kMeasurementUsed) & 1u) != 0;
+  s.initialized = ((w >> status_bit::kInitialized) & 1u) != 0;
+  s.norm_limited = ((w >> status_bit::kNormLimited) & 1u) != 0;
+  s.tables_rejected = ((w >> status_bit::kTablesRejected) & 1u) != 0;
+  s.range_exceeded = ((w >> status_bit::kRangeExceeded) & 1u) != 0;
+  return s;
+}
+
+/// True when the compiler proves that StepStatus's bit-field layout is status_word's bit order: the
+/// word's bits reinterpreted as StepStatus (bit_cast) give back that word for every single bit 0-21 and
+/// for all of them at once. A constant evaluation, so it checks the ABI actually compiled for: true with
+/// GCC's little-endian ABIs (bit-fields allocated from the least significant bit: x86-64, AAPCS, AAPCS64,
+/// RISC-V), false with its big-endian ones (allocated from the most significant bit: PowerPC, SPARC), where
+/// rejection lands in bits 24-31. Clang (to 18 at least) cannot evaluate a bit_cast involving bit-fields in
+/// a constant expression: false there, unproved (tests/host/controller_test.cpp measures its layout).
+constexpr bool status_bit_cast_proved() {
+#if defined(__clang__)
+  return false;
+#else
+  for (unsigned b = 0; b <= status_bit::kRangeExceeded; ++b)
+    if (status_word(__builtin_bit_cast(StepStatus, 1u << b)) != 1u << b) return false;
+  constexpr std::uint32_t kAll = (2u << status_bit::kRangeExceeded) - 1u;  // bits 0-21
+  return status_word(__builtin_bit_cast(StepStatus, kAll)) == kAll;
+#endif
+}
+}  // namespace detail
+
+static_assert(sizeof(StepStatus) == 4, "StepStatus: one 32-bit word");
+/// Whether status_from_word is one register move (the bit_cast) on this target.
+inline constexpr bool kStatusFromWordIsBitCast = detail::status_bit_cast_proved();
+
 /// The status of a word in status_word's encoding (bits above 21 must be 0). One register move where
-/// the target's bit-field layout is status_word's bit order, as with GCC's little-endian ABIs, which the
-/// static_assert below proves for the compiling target (a constant evaluation, so it checks the ABI
-/// actually used): the step forms its status as one word with shifts and ors, where field by field
-/// assignment of bit-fields costs two instructions per field.
-constexpr StepStatus status_from_word(std::uint32_t w) { return __builtin_bit_cast(StepStatus, w); }
+/// the compiler proves the target's bit-field layout to be status_word's bit order
+/// (kStatusFromWordIsBitCast): the step forms its status as one word with shifts and ors, where field by
+/// field assignment of bit-fields costs two instructions per field. Elsewhere (big-endian ABIs, Clang)
+/// field by field: the same StepStatus on every byte order, by construction.
+constexpr StepStatus status_from_word(std::uint32_t w) {
+  if constexpr (kStatusFromWordIsBitCast) {
+    return __builtin_bit_cast(StepStatus, w);
+  } else {
+    return detail::status_fields_of_word(w);
+  }
+}
 
 namespace detail {
-constexpr bool status_layout_is_status_word() {
+/// status_word(status_from_word(w)) == w for every single bit 0-21 and for all of them at once.
+constexpr bool status_word_round_trips() {
   for (unsigned b = 0; b <= status_bit::kRangeExceeded; ++b)
     if (status_word(status_from_word(1u << b)) != 1u << b) return false;
   constexpr std::uint32_t kAll = (2u << status_bit::kRangeExceeded) - 1u;  // bits 0-21
   return status_word(status_from_word(kAll)) == kAll;
 }
 }  // namespace detail
-static_assert(sizeof(StepStatus) == 4, "StepStatus: one 32-bit word");
-#if !defined(__clang__)
-// Clang (to 18 at least) cannot evaluate a bit_cast involving bit-fields in a constant expression; a
-// Clang build runs the same check in tests/host/controller_test.cpp (make test's host build is Clang's).
-static_assert(detail::status_layout_is_status_word(),
-              "StepStatus: the bit-field layout differs from status_word's encoding on this target");
+static_assert(detail::status_word_round_trips(), "StepStatus: status_from_word is not status_word's inverse");
+#if defined(__GNUC__) && !defined(__clang__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+// GCC's little-endian ABIs allocate bit-fields from the least significant bit: the one-move status there
+// (the Cortex-M4F step's instruction count, bench/firmware/count-instructions.sh, depends on it).
+static_assert(kStatusFromWordIsBitCast,
+              "StepStatus: the bit-field layout differs from status_word's encoding on this little-endian target");
 #endif
 
 /// Counts since construction (reset() keeps them; it counts itself).

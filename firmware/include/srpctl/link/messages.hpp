@@ -6,8 +6,8 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <cstring>
 
+#include "srpctl/firmware/ieee_bits.hpp"
 #include "srpctl/link/frame.hpp"
 
 namespace srpctl::link {
@@ -133,8 +133,7 @@ class Writer {
     for (unsigned i = 0; i < 4; ++i) u8(static_cast<std::uint8_t>(v >> (8u * i)));
   }
   void f64(double v) {
-    std::uint64_t bits = 0;
-    std::memcpy(&bits, &v, sizeof bits);  // the IEEE binary64 pattern (both are 8 bytes)
+    const std::uint64_t bits = fw::ieee_bits(v);
     for (unsigned i = 0; i < 8; ++i) u8(static_cast<std::uint8_t>(bits >> (8u * i)));
   }
   std::size_t length() const { return ok_ ? length_ : 0; }
@@ -166,9 +165,7 @@ class Reader {
   double f64() {
     std::uint64_t bits = 0;
     for (unsigned i = 0; i < 8; ++i) bits |= static_cast<std::uint64_t>(u8()) << (8u * i);
-    double v = 0.0;
-    std::memcpy(&v, &bits, sizeof v);
-    return v;
+    return fw::ieee_value<double>(bits);
   }
   /// Everything read, nothing left over.
   bool done() const { return ok_ && at_ == n_; }
