@@ -12,7 +12,7 @@ SHELL := /bin/bash
 # for bit. make check builds file by file with GCC (preset host), so that both compilers and both ways
 # compile the host code.
 HOST_TEST_PRESET := host-sanitize
-CROSS_PRESETS := cortex-m4f cortex-m7 aarch64-linux riscv64-linux powerpc-linux leon3
+CROSS_PRESETS := cortex-m4f cortex-m7 stm32f405 aarch64-linux riscv64-linux powerpc-linux leon3
 CROSS_TOOLS = -DSRPCTL_GAINGEN=$(CURDIR)/build/$(HOST_TEST_PRESET)/bin/gaingen \
               -DSRPCTL_HOSTSIM=$(CURDIR)/build/$(HOST_TEST_PRESET)/bin/hostsim
 DEMO_OUT := out/demo
@@ -150,11 +150,15 @@ bench: setup
 	$(CAPTURE) json $(BENCH_CAPTURED)/module_bench.json /usr/bin/python3 bench/hostsim/module_bench.py \
 	  build/host/bin/hostsim build/host/bin/seam_bench build/host/lib/libsrpctl_paper_sil.so
 	$(CAPTURE) stdout $(BENCH_CAPTURED)/gaingen_compare_octave.txt bench/gaingen/compare-octave.sh build/host
+	cmake --build --preset host --target srpctl_bench_firmware
 	cmake --preset cortex-m4f
 	cmake --build --preset cortex-m4f
+	cmake --build --preset cortex-m4f --target srpctl_bench_firmware
 	echo "=== firmware step on Cortex-M4F (exact QEMU count) and the host (callgrind): paper mission, 4 + 2 states, 2 inputs, 2 outputs"
 	$(CAPTURE) stdout $(BENCH_CAPTURED)/firmware_count_instructions.txt \
 	  bench/firmware/count-instructions.sh build/cortex-m4f mps2-an386 build/host
+	echo "=== the step on every path, nominal and worst, paper and leo-cubesat loops: Cortex-M4F"
+	$(CAPTURE) stdout $(BENCH_CAPTURED)/step_paths_m4f.txt bench/firmware/count-step-paths.sh build/cortex-m4f mps2-an386
 	echo "=== the reference arc onboard: instructions per sample on Cortex-M4F (software double) and Cortex-M7"
 	$(CAPTURE) stdout $(BENCH_CAPTURED)/arc_count_instructions_m4f.txt \
 	  bench/firmware/count-arc-instructions.sh build/cortex-m4f mps2-an386
@@ -162,7 +166,7 @@ bench: setup
 	$(CAPTURE) stdout $(BENCH_CAPTURED)/lambert_count_instructions_m4f.txt \
 	  bench/firmware/count-lambert-instructions.sh build/cortex-m4f mps2-an386
 	echo "=== HIL link: round trips per target (bench/hil)"
-	for preset in cortex-m7 aarch64-linux riscv64-linux; do cmake --preset $$preset && cmake --build --preset $$preset --target hil_paper; done
+	for preset in cortex-m7 stm32f405 aarch64-linux riscv64-linux; do cmake --preset $$preset && cmake --build --preset $$preset --target hil_paper; done
 	cmake --build --preset cortex-m7 --target arc_cost_double_0 arc_cost_double_100 arc_cost_float_0 arc_cost_float_100 \
 	  lambert_cost_0 lambert_cost_100
 	$(CAPTURE) stdout $(BENCH_CAPTURED)/arc_count_instructions_m7.txt \

@@ -1,10 +1,12 @@
-/* Memory map of QEMU's leon3_generic (hw/sparc/leon3.c): RAM at 0x40000000 (the SDRAM of GRLIB's
- * reference designs, as on the GR712RC and GR740 boards), loaded whole by QEMU's -kernel: .data needs no
- * copy from a load address. 1 MiB is far more than any control step needs (the smallest RAM QEMU gives the
- * machine is larger); overflow is a link error. The APB peripherals are at 0x80000000 (apbuart.hpp). */
+/* Memory map of QEMU's leon3_generic (hw/sparc/leon3.c): RAM at 0x40000000 (the SDRAM of GRLIB's reference
+ * designs, as on the GR712RC's boards), loaded whole by QEMU's -kernel. .data runs where it is and keeps its
+ * initial values at a load address after .rodata, copied at start-up (startup.cpp), so that a restart begins
+ * from them. 1 MiB in all is far more than any control step needs (QEMU gives the machine more); overflow is a link
+ * error. The APB peripherals are at 0x80000000 (apbuart.hpp, board.cpp). */
 MEMORY
 {
-  RAM (rwx) : ORIGIN = 0x40000000, LENGTH = 1M
+  IMAGE (rx) : ORIGIN = 0x40000000, LENGTH = 512K  /* code, constants, .data's initial values */
+  RAM (rwx)  : ORIGIN = 0x40080000, LENGTH = 512K  /* .data, .bss, the stacks */
 }
 
 ENTRY(srpctl_leon3_reset)
@@ -18,9 +20,9 @@ SECTIONS
   {
     KEEP(*(.text.traps))      /* the trap table, 4 KiB aligned for %tbr */
     *(.text .text.*)
-  } > RAM
+  } > IMAGE
 
-  .rodata : { *(.rodata .rodata.*) . = ALIGN(8); } > RAM
+  .rodata : { *(.rodata .rodata.*) . = ALIGN(8); } > IMAGE
 
   .init_array :
   {
@@ -28,9 +30,17 @@ SECTIONS
     KEEP(*(SORT(.init_array.*)))
     KEEP(*(.init_array))
     __init_array_end = .;
-  } > RAM
+  } > IMAGE
 
-  .data : { . = ALIGN(8); *(.data .data.*) . = ALIGN(8); } > RAM
+  .data :
+  {
+    . = ALIGN(8);
+    __data_start__ = .;
+    *(.data .data.*)
+    . = ALIGN(8);
+    __data_end__ = .;
+  } > RAM AT > IMAGE
+  __data_load__ = LOADADDR(.data);
 
   .bss (NOLOAD) :
   {

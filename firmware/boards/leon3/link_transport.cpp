@@ -1,7 +1,6 @@
-// LEON3: the HIL link on the APBUART (apbuart.hpp), the console's port too: QEMU's leon3_generic has one
-// UART. hostsim hil connects it to the peer's stdin/stdout (hostsim/app/hil_command.cpp); the only console
-// text an HIL peer writes is a fault or abort message at its end, which the link decoder skips as garbage
-// between frames (docs/protocol.md).
+// LEON3: the HIL link on the APBUART (apbuart.hpp), which is also the test images' console: QEMU's leon3_generic
+// has one UART. A flight image (the HIL peer) writes nothing else to it (flight_runtime.cpp drops console text).
+// hostsim hil connects it to the peer's stdin/stdout (bin/hil-peer.json, board.cmake).
 #include "srpctl/platform/link_transport.hpp"
 
 #include <cstdint>
@@ -9,8 +8,6 @@
 #include "apbuart.hpp"
 
 namespace srpctl::platform {
-
-namespace leon3 = srpctl::board::leon3;
 
 void link_open() noexcept { leon3::uart_enable(); }
 

@@ -1,4 +1,5 @@
-// The run-time support GCC calls on 32-bit SPARC V8 that would otherwise come from libgcc: 64-bit shifts
+// The run-time support GCC calls on 32-bit SPARC V8 that would otherwise come from libgcc and libc: memcpy,
+// memmove, memset, memcmp, strlen and strcmp (byte loops: no access is misaligned), 64-bit shifts
 // by a variable count and the conversions between double and 64-bit integers. Debian's 32-bit SPARC
 // libgcc (the sparc64 compiler's -m32 multilib) is built for V8+ (UltraSPARC: fdtox, fxtod, `return`), which
 // a LEON3 cannot execute, so the images link no libgcc and the few routines they reference are here, in
@@ -9,6 +10,7 @@
 // integer arithmetic" and 4.2 "Routines for floating point emulation"): the shifts for counts 0..63; the
 // conversions to double rounded to nearest (the FSR's mode, set at reset), from double truncated toward
 // zero. The digests (tests/target/compare-digests.sh) hold these against the host's x86-64 instructions.
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 
@@ -42,6 +44,11 @@ double from_u32(std::uint32_t w) {
 }  // namespace
 
 extern "C" {
+void* memcpy(void* dst, const void* src, std::size_t n) noexcept;
+void* memmove(void* dst, const void* src, std::size_t n) noexcept;
+void* memset(void* dst, int c, std::size_t n) noexcept;
+int memcmp(const void* a, const void* b, std::size_t n) noexcept;
+std::size_t strlen(const char* s) noexcept;
 std::uint64_t __lshrdi3(std::uint64_t a, int n);
 std::uint64_t __ashldi3(std::uint64_t a, int n);
 std::int64_t __ashrdi3(std::int64_t a, int n);
@@ -133,4 +140,46 @@ extern "C" int strcmp(const char* a, const char* b) noexcept {
     ++b;
   }
   return static_cast<unsigned char>(*a) - static_cast<unsigned char>(*b);
+}
+
+// Byte loops, kept loops: without no-tree-loop-distribute-patterns GCC would turn them back into calls to
+// themselves.
+#define SRPCTL_BYTE_LOOP __attribute__((optimize("no-tree-loop-distribute-patterns")))
+
+extern "C" SRPCTL_BYTE_LOOP void* memcpy(void* dst, const void* src, std::size_t n) noexcept {
+  auto* d = static_cast<unsigned char*>(dst);
+  const auto* s = static_cast<const unsigned char*>(src);
+  for (std::size_t i = 0; i < n; ++i) d[i] = s[i];
+  return dst;
+}
+
+extern "C" SRPCTL_BYTE_LOOP void* memmove(void* dst, const void* src, std::size_t n) noexcept {
+  auto* d = static_cast<unsigned char*>(dst);
+  const auto* s = static_cast<const unsigned char*>(src);
+  if (reinterpret_cast<std::uintptr_t>(d) < reinterpret_cast<std::uintptr_t>(s)) {
+    for (std::size_t i = 0; i < n; ++i) d[i] = s[i];
+  } else {
+    for (std::size_t i = n; i > 0; --i) d[i - 1] = s[i - 1];
+  }
+  return dst;
+}
+
+extern "C" SRPCTL_BYTE_LOOP void* memset(void* dst, int c, std::size_t n) noexcept {
+  auto* d = static_cast<unsigned char*>(dst);
+  for (std::size_t i = 0; i < n; ++i) d[i] = static_cast<unsigned char>(c);
+  return dst;
+}
+
+extern "C" int memcmp(const void* a, const void* b, std::size_t n) noexcept {
+  const auto* x = static_cast<const unsigned char*>(a);
+  const auto* y = static_cast<const unsigned char*>(b);
+  for (std::size_t i = 0; i < n; ++i)
+    if (x[i] != y[i]) return x[i] < y[i] ? -1 : 1;
+  return 0;
+}
+
+extern "C" SRPCTL_BYTE_LOOP std::size_t strlen(const char* s) noexcept {
+  std::size_t n = 0;
+  while (s[n] != '\0') ++n;
+  return n;
 }

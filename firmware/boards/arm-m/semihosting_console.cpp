@@ -1,9 +1,9 @@
-// Bare-metal console: semihosting SYS_WRITE0 in NUL-terminated chunks.
-#include "srpctl/platform/console.hpp"
-
+// Test images on the Arm M-profile boards: the console is semihosting SYS_WRITE0 in NUL-terminated chunks, the
+// input a host file opened through semihosting (flight images: flight_runtime.cpp).
 #include <cstdint>
 
 #include "semihosting.hpp"
+#include "srpctl/platform/console.hpp"
 
 namespace srpctl::platform {
 
