@@ -16,4 +16,10 @@ set(CMAKE_CXX_FLAGS_INIT "${SRPCTL_CPU_FLAGS} -ffp-contract=off")
 set(CMAKE_C_FLAGS_INIT "${SRPCTL_CPU_FLAGS} -ffp-contract=off")
 # -nostdlib: no C library and no libgcc (above); the board links its own start-up (firmware/boards/leon3).
 set(CMAKE_EXE_LINKER_FLAGS_INIT "-m32 -no-pie -static -nostdlib")
-set(CMAKE_CROSSCOMPILING_EMULATOR "/usr/bin/python3;${CMAKE_CURRENT_LIST_DIR}/../firmware/boards/leon3/leon3_run.py")
+# The runner is in the board's folder: firmware/boards/leon3 beside toolchains/ in the source tree,
+# share/srpctl/boards/leon3 beside share/srpctl/toolchains/ in an installed srpctl.
+set(_srpctl_leon3_run "${CMAKE_CURRENT_LIST_DIR}/../firmware/boards/leon3/leon3_run.py")
+if(NOT EXISTS "${_srpctl_leon3_run}")
+  set(_srpctl_leon3_run "${CMAKE_CURRENT_LIST_DIR}/../boards/leon3/leon3_run.py")
+endif()
+set(CMAKE_CROSSCOMPILING_EMULATOR "/usr/bin/python3;${_srpctl_leon3_run}")

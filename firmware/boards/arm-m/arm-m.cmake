@@ -7,6 +7,7 @@ list(APPEND SRPCTL_BOARD_SOURCES "${_srpctl_arm_m}/sample_timer.cpp")
 list(APPEND SRPCTL_BOARD_INCLUDE_DIRS "${_srpctl_arm_m}")
 set(SRPCTL_BOARD_TEST_RUNTIME "${_srpctl_arm_m}/vectors.cpp" "${_srpctl_arm_m}/test_runtime.cpp"
                               "${_srpctl_arm_m}/semihosting_console.cpp")
-set(SRPCTL_BOARD_FLIGHT_RUNTIME "${_srpctl_arm_m}/vectors.cpp" "${_srpctl_arm_m}/flight_runtime.cpp")
+set(SRPCTL_BOARD_FLIGHT_RUNTIME "${_srpctl_arm_m}/vectors.cpp" "${_srpctl_arm_m}/flight_runtime.cpp"
+                                "${_srpctl_arm_m}/../flight_console.cpp")
 list(APPEND SRPCTL_BOARD_LINK_DIRS "${_srpctl_arm_m}")
 set(SRPCTL_BOARD_SUFFIX ".elf")

@@ -3,12 +3,10 @@
 //   main returns  -> it sleeps (WFI) for ever: the program has nothing left to do, the host ends the run;
 //   abort(), _exit() or any fault -> a system reset (AIRCR.SYSRESETREQ, Arm DDI0403E B3.2.6): the program
 //                    starts again from the reset vector, as a watchdog would restart it.
-// The text console drops its text (the UART is the link, and a flight image has no other channel).
-#include <cstddef>
+// The text console drops its text (../flight_console.cpp).
 #include <cstdint>
 
 #include "runtime.hpp"
-#include "srpctl/platform/console.hpp"
 
 namespace {
 
@@ -33,15 +31,3 @@ extern "C" [[noreturn]] void srpctl_fault_handler() noexcept { system_reset(); }
 extern "C" [[noreturn]] void abort() noexcept { system_reset(); }
 
 extern "C" [[noreturn]] void _exit(int) noexcept { system_reset(); }
-
-namespace srpctl::platform {
-
-void console_write(const char*, std::size_t) noexcept {}
-
-bool input_open(int, char**) noexcept { return false; }
-
-const char* input_argument() noexcept { return nullptr; }
-
-long input_read(char*, std::size_t) noexcept { return -1; }
-
-}  // namespace srpctl::platform

@@ -1,5 +1,5 @@
-// GRLIB APBUART, polled: the one serial port of QEMU's leon3_generic (0x80000100, hw/char/grlib_apbuart.c) and
-// UART0 of the GR712RC (0x80000100). Registers (GRLIB IP Core User's Manual, Cobham Gaisler, "APBUART"):
+// GRLIB APBUART, polled: the one serial port of QEMU's leon3_generic (0x80000100, hw/char/grlib_apbuart.c), at
+// the address of the GR712RC's UART0. Registers (GRLIB IP Core User's Manual, Cobham Gaisler, "APBUART"):
 // DATA +0x0, STATUS +0x4, CONTROL +0x8, SCALER +0xC.
 //   STATUS: DR bit 0 (a received byte), TS bit 1 (shift register empty), TE bit 2 (transmit FIFO empty),
 //           BR bit 3 (break), OV bit 4 (overrun), PE bit 5 (parity error), FE bit 6 (framing error),

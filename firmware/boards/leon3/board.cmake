@@ -11,7 +11,8 @@ list(APPEND SRPCTL_BOARD_INCLUDE_DIRS "${_srpctl_leon3}")
 set(SRPCTL_BOARD_TEST_RUNTIME "${_srpctl_leon3}/start.cpp" "${_srpctl_leon3}/startup.cpp"
                               "${_srpctl_leon3}/runtime.cpp" "${_srpctl_leon3}/test_runtime.cpp")
 set(SRPCTL_BOARD_FLIGHT_RUNTIME "${_srpctl_leon3}/start.cpp" "${_srpctl_leon3}/startup.cpp"
-                                "${_srpctl_leon3}/runtime.cpp" "${_srpctl_leon3}/flight_runtime.cpp")
+                                "${_srpctl_leon3}/runtime.cpp" "${_srpctl_leon3}/flight_runtime.cpp"
+                                "${_srpctl_leon3}/../flight_console.cpp")
 set(SRPCTL_BOARD_LINKER_SCRIPT "${_srpctl_leon3}/leon3.ld")
 set(SRPCTL_BOARD_SUFFIX ".elf")
 # The HIL peer: the image on QEMU directly, the APBUART on stdin/stdout (no runner: the link is the whole stream).

@@ -4,12 +4,10 @@
 //                    left to do, the host ends the run;
 //   abort(), _exit() or any fault -> the reset entry with traps disabled: the program starts again, .data from
 //                    its load image (startup.cpp), as a watchdog would restart it.
-// The console drops its text: the APBUART is the link, and a flight image has no other channel.
-#include <cstddef>
+// The console drops its text (../flight_console.cpp): the APBUART is the link.
 #include <cstdint>
 
 #include "runtime.hpp"
-#include "srpctl/platform/console.hpp"
 
 extern "C" [[noreturn]] void srpctl_run_ended(int) noexcept {
   for (;;) asm volatile("wr %%g0, %%asr19" ::: "memory");
@@ -23,15 +21,3 @@ extern "C" [[noreturn]] void abort() noexcept {
 }
 
 extern "C" [[noreturn]] void _exit(int) noexcept { abort(); }
-
-namespace srpctl::platform {
-
-void console_write(const char*, std::size_t) noexcept {}
-
-bool input_open(int, char**) noexcept { return false; }
-
-const char* input_argument() noexcept { return nullptr; }
-
-long input_read(char*, std::size_t) noexcept { return -1; }
-
-}  // namespace srpctl::platform

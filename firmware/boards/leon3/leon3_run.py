@@ -5,7 +5,7 @@ preset (toolchains/leon3.cmake), standing in for semihosting, which QEMU's LEON3
   leon3_run.py IMAGE.elf [-append "PATH [ARG]"]
 
 The APBUART is connected to this script (stdio character device, pipes). What the image writes goes to
-stdout, except two control bytes (firmware/boards/leon3/console.cpp, startup.cpp):
+stdout, except two control bytes (firmware/boards/leon3/test_runtime.cpp):
   ENQ (0x05)            the image asks for its input: the script sends "LENGTH\\n", "ARG\\n" and the bytes of
                         PATH (LENGTH -1 if PATH cannot be read; LENGTH 0 without -append);
   EOT (0x04) DIGITS \\n  the end of the run with that exit status; QEMU then shuts down (ta 0 with traps off).

@@ -93,15 +93,17 @@ namespace {
 
 struct Parts {
   bool negative, nan;
-  int exponent;     // unbiased
-  Words mantissa;   // 1.f * 2^52 (for finite, normal x)
+  int exponent;    // unbiased
+  Words mantissa;  // 1.f * 2^52 (for finite, normal x)
 };
 
 Parts parts(double x) {
   std::uint32_t bits[2];  // big-endian: bits[0] holds sign, exponent and the top of the fraction
   std::memcpy(bits, &x, sizeof bits);
   const int exponent = static_cast<int>((bits[0] >> 20) & 0x7FFu) - 1023;
-  return {(bits[0] >> 31) != 0, exponent == 1024 && ((bits[0] & 0xFFFFFu) | bits[1]) != 0, exponent,
+  return {(bits[0] >> 31) != 0,
+          exponent == 1024 && ((bits[0] & 0xFFFFFu) | bits[1]) != 0,
+          exponent,
           {(bits[0] & 0xFFFFFu) | 0x100000u, bits[1]}};
 }
 

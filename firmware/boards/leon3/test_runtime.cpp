@@ -46,7 +46,8 @@ constexpr std::uint8_t kInputRequest = 0x05;  // ENQ
       "andn %%g1, 0x20, %%g1\n\t"  // PSR.ET = 0
       "wr %%g1, %%psr\n\t"
       "nop\n\tnop\n\tnop\n\t"
-      "ta 0" ::: "g1", "memory");
+      "ta 0" ::
+          : "g1", "memory");
   for (;;) {
   }
 }
