@@ -14,8 +14,8 @@ set(CMAKE_TRY_COMPILE_TARGET_TYPE STATIC_LIBRARY)
 set(SRPCTL_CPU_FLAGS "-m32 -mcpu=leon3 -fno-pie -fno-math-errno")
 set(CMAKE_CXX_FLAGS_INIT "${SRPCTL_CPU_FLAGS} -ffp-contract=off")
 set(CMAKE_C_FLAGS_INIT "${SRPCTL_CPU_FLAGS} -ffp-contract=off")
-# -nostdlib: no C library and no libgcc (above); the board links its own start-up (firmware/boards/leon3).
-set(CMAKE_EXE_LINKER_FLAGS_INIT "-m32 -no-pie -static -nostdlib")
+# The board (firmware/boards/leon3/board.cmake) adds -nostdlib and its start-up.
+set(CMAKE_EXE_LINKER_FLAGS_INIT "-m32 -no-pie -static")
 # The runner is in the board's folder: firmware/boards/leon3 beside toolchains/ in the source tree,
 # share/srpctl/boards/leon3 beside share/srpctl/toolchains/ in an installed srpctl.
 set(_srpctl_leon3_run "${CMAKE_CURRENT_LIST_DIR}/../firmware/boards/leon3/leon3_run.py")

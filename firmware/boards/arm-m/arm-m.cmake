@@ -11,3 +11,4 @@ set(SRPCTL_BOARD_FLIGHT_RUNTIME "${_srpctl_arm_m}/vectors.cpp" "${_srpctl_arm_m}
                                 "${_srpctl_arm_m}/../flight_console.cpp")
 list(APPEND SRPCTL_BOARD_LINK_DIRS "${_srpctl_arm_m}")
 set(SRPCTL_BOARD_SUFFIX ".elf")
+set(SRPCTL_BOARD_SEMIHOSTING_TRAP "\tbkpt")  # BKPT 0xAB in objdump's disassembly

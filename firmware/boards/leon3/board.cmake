@@ -14,6 +14,10 @@ set(SRPCTL_BOARD_FLIGHT_RUNTIME "${_srpctl_leon3}/start.cpp" "${_srpctl_leon3}/s
                                 "${_srpctl_leon3}/runtime.cpp" "${_srpctl_leon3}/flight_runtime.cpp"
                                 "${_srpctl_leon3}/../flight_console.cpp")
 set(SRPCTL_BOARD_LINKER_SCRIPT "${_srpctl_leon3}/leon3.ld")
+set(SRPCTL_BOARD_LINK_OPTIONS -nostdlib)  # no C library, no libgcc: runtime.cpp
+# No semihosting here; the instruction only a test image may hold is the `ta` that ends the emulation
+# (test_runtime.cpp): a flight image never stops (target.board.leon3.flight_image_has_no_semihosting).
+set(SRPCTL_BOARD_SEMIHOSTING_TRAP "\tta[ \t]")
 set(SRPCTL_BOARD_SUFFIX ".elf")
 # The HIL peer: the image on QEMU directly, the APBUART on stdin/stdout (no runner: the link is the whole stream).
 set(SRPCTL_BOARD_PEER_COMMAND qemu-system-sparc -M leon3_generic -display none -monitor none
