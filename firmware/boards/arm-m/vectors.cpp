@@ -4,21 +4,11 @@
 // ends (flight_runtime.cpp).
 #include <cstdint>
 
+#include "../static_init.hpp"
 #include "runtime.hpp"
 
 extern "C" {
-// Linker-script symbols (sections.ld).
-extern std::uint32_t __data_load__[];
-extern std::uint32_t __data_start__[];
-extern std::uint32_t __data_end__[];
-extern std::uint32_t __bss_start__[];
-extern std::uint32_t __bss_end__[];
-extern std::uint32_t __stack_top__[];
-extern void (*__init_array_start[])();
-extern void (*__init_array_end[])();
-
-// The program's main, under the name sections.ld gives it: C++ forbids a program to call main itself.
-int srpctl_program_main();
+extern std::uint32_t __stack_top__[];  // sections.ld
 [[noreturn]] void srpctl_reset_handler() noexcept;
 }
 
@@ -62,8 +52,6 @@ void enable_fpu() noexcept {
 
 extern "C" [[noreturn]] void srpctl_reset_handler() noexcept {
   enable_fpu();
-  for (std::uint32_t *src = __data_load__, *dst = __data_start__; dst < __data_end__;) *dst++ = *src++;
-  for (std::uint32_t* dst = __bss_start__; dst < __bss_end__;) *dst++ = 0u;
-  for (Handler* ctor = __init_array_start; ctor < __init_array_end; ++ctor) (*ctor)();
+  srpctl::platform::static_init();
   srpctl_run_ended(srpctl_program_main());
 }

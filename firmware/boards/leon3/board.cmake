@@ -26,5 +26,5 @@ set(SRPCTL_BOARD_HIL_STEPS 200)  # each step a round trip through the emulated p
 # The UART is on from QEMU's boot code, but a HELLO that arrives before the image runs is still lost: retry soon.
 set(SRPCTL_BOARD_HELLO_TIMEOUT_MS 2000)
 set(SRPCTL_BOARD_EXPECT_CLOCK "fixed 40000000 Hz")
-# The board's own test image: the APBUART's receive-error accounting.
-set(SRPCTL_BOARD_TESTS "${_srpctl_leon3}/apbuart_rx_test.cpp")
+# The board's own test images: the APBUART's receive-error accounting, and call chains deeper than the windows.
+set(SRPCTL_BOARD_TESTS "${_srpctl_leon3}/apbuart_rx_test.cpp" "${_srpctl_leon3}/window_test.cpp")
