@@ -115,7 +115,7 @@ constexpr StepStatus status_fields_of_word(std::uint32_t w) {
 /// GCC's little-endian ABIs (bit-fields allocated from the least significant bit: x86-64, AAPCS, AAPCS64,
 /// RISC-V), false with its big-endian ones (allocated from the most significant bit: PowerPC, SPARC), where
 /// rejection lands in bits 24-31. Clang (to 18 at least) cannot evaluate a bit_cast involving bit-fields in
-/// a constant expression: false there, unproved (tests/host/controller_test.cpp measures its layout).
+/// a constant expression: false there, unproved (tests/host/byte_order_test.cpp measures its layout).
 constexpr bool status_bit_cast_proved() {
 #if defined(__clang__)
   return false;
