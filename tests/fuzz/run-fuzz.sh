@@ -43,9 +43,11 @@ case "$target" in
   replay)
     build=${SRPCTL_FUZZ_BUILD:-$root/build/host}
     mission_include=("$build/srpctl-missions/paper/program" "$build/srpctl-missions/paper/include" "$build/include")
-    sources=("$here/replay_fuzz.cpp" "$root/firmware/platform/console_format.cpp")
+    # The host's board (board_init, the sample timer), as the replay program's image links it.
+    sources=("$here/replay_fuzz.cpp" "$root/firmware/platform/console_format.cpp"
+             "$root/firmware/platform/board_common.cpp" "$root/firmware/boards/linux/board.cpp")
     deps=("$here/replay_fuzz.cpp" "$root/firmware/programs/replay.cpp" "$root/firmware/include"
-          "$root/firmware/platform" "${mission_include[@]}")
+          "$root/firmware/platform" "$root/firmware/boards/linux" "${mission_include[@]}")
     includes=(-I "$root/firmware/include" -I "$root/firmware/platform/include" -I "$root/firmware/programs")
     for include in "${mission_include[@]}"; do includes+=(-I "$include"); done
     options=(-max_len=4096)
