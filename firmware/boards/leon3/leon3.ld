@@ -7,7 +7,13 @@ MEMORY
 {
   IMAGE (rx) : ORIGIN = 0x40000000, LENGTH = 512K  /* code, constants, .data's initial values */
   RAM (rwx)  : ORIGIN = 0x40080000, LENGTH = 512K  /* .data, .bss, the stacks */
+  HOST_INPUT (r) : ORIGIN = 0x40100000, LENGTH = 16M  /* a test image's input, put there by the runner */
 }
+
+/* Where leon3_run.py has QEMU load a test image's input (-device loader; test_runtime.cpp reads it): the runner
+ * takes the address from this symbol of the image. */
+srpctl_leon3_input = ORIGIN(HOST_INPUT);
+srpctl_leon3_input_end = ORIGIN(HOST_INPUT) + LENGTH(HOST_INPUT);
 
 ENTRY(srpctl_leon3_reset)
 

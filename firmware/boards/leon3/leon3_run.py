@@ -4,20 +4,30 @@ preset (toolchains/leon3.cmake), standing in for semihosting, which QEMU's LEON3
 
   leon3_run.py IMAGE.elf [-append "PATH [ARG]"]
 
-The APBUART is connected to this script (stdio character device, pipes). What the image writes goes to
-stdout, except two control bytes (firmware/boards/leon3/test_runtime.cpp):
-  ENQ (0x05)            the image asks for its input: the script sends "LENGTH\\n", "ARG\\n" and the bytes of
-                        PATH (LENGTH -1 if PATH cannot be read; LENGTH 0 without -append);
-  EOT (0x04) DIGITS \\n  the end of the run with that exit status; QEMU then shuts down (ta 0 with traps off).
+The APBUART is connected to this script (stdio character device, pipes): what the image writes goes to
+stdout, except the status line, EOT (0x04), the digits and a newline (firmware/boards/leon3/test_runtime.cpp),
+the end of the run with that exit status; QEMU then shuts down (ta 0 with traps off). The input named by
+-append "PATH ARG" is loaded by QEMU into the image's RAM before it starts (-device loader at the image's
+symbol srpctl_leon3_input, leon3.ld) as "LENGTH\n", "ARG\n" and the bytes of PATH (LENGTH -1 if PATH cannot
+be read; "0\n\n" without -append).
 A run that ends without the status line (QEMU aborted in error mode, was killed, or the image hung until the
 caller's timeout) exits with status 1: a missing status is a failure, never a pass.
 """
 import os
 import subprocess
 import sys
-import threading
+import tempfile
 
-ENQ, EOT = 0x05, 0x04
+EOT = 0x04
+
+
+def input_address(image):
+    """The image's srpctl_leon3_input and the size of its region (leon3.ld), from its symbol table."""
+    nm = subprocess.run(["sparc64-linux-gnu-nm", image], capture_output=True, text=True, check=True).stdout
+    symbols = {name: int(value, 16) for value, _, name in (line.split() for line in nm.splitlines()
+                                                            if len(line.split()) == 3)}
+    start, end = symbols["srpctl_leon3_input"], symbols["srpctl_leon3_input_end"]
+    return start, end - start
 
 
 def input_bytes(append):
@@ -34,12 +44,29 @@ def input_bytes(append):
     return f"{len(data)}\n{argument}\n".encode() + data
 
 
-def feed(pipe, data):
-    try:
-        pipe.write(data)
-        pipe.flush()
-    except (BrokenPipeError, ValueError):  # the image ended before reading it all
-        pass
+def run_until_status(qemu):
+    """Copies what the image writes to stdout until its status line; the status, None if the run ended
+    without one."""
+    out = sys.stdout.buffer
+    digits = None  # the status line's digits once EOT was seen
+    while True:
+        chunk = qemu.stdout.read(4096)
+        if not chunk:
+            return None
+        text = bytearray()
+        for byte in chunk:
+            if digits is not None:
+                if byte == ord("\n"):
+                    out.write(bytes(text))
+                    out.flush()
+                    return int(digits) if digits.isdigit() else None
+                digits += chr(byte)
+            elif byte == EOT:
+                digits = ""
+            else:
+                text.append(byte)
+        out.write(bytes(text))
+        out.flush()
 
 
 def main():
@@ -55,34 +82,24 @@ def main():
         else:
             print(f"leon3_run: unknown argument {rest[0]!r}", file=sys.stderr)
             return 2
-    qemu = subprocess.Popen(
-        ["qemu-system-sparc", "-M", "leon3_generic", "-display", "none", "-monitor", "none", "-parallel", "none",
-         "-chardev", "stdio,id=uart,mux=off,signal=off", "-serial", "chardev:uart", "-kernel", image],
-        stdin=subprocess.PIPE, stdout=subprocess.PIPE, bufsize=0)
-    out = sys.stdout.buffer
-    status = None
-    digits = None  # the status line's digits once EOT was seen
-    fed = False
-    while status is None:
-        chunk = qemu.stdout.read(4096)
-        if not chunk:
-            break
-        text = bytearray()
-        for byte in chunk:
-            if digits is not None:
-                if byte == ord("\n"):
-                    status = int(digits) if digits.isdigit() else None
-                    break
-                digits += chr(byte)
-            elif byte == EOT:
-                digits = ""
-            elif byte == ENQ and not fed:
-                fed = True
-                threading.Thread(target=feed, args=(qemu.stdin, input_bytes(append)), daemon=True).start()
-            else:
-                text.append(byte)
-        out.write(bytes(text))
-        out.flush()
+    blob = input_bytes(append)
+    try:
+        address, capacity = input_address(image)
+    except (OSError, subprocess.CalledProcessError, KeyError) as e:
+        print(f"leon3_run: {image}: no input region (srpctl_leon3_input, leon3.ld): {e}", file=sys.stderr)
+        return 1
+    if len(blob) > capacity:
+        print(f"leon3_run: the input ({len(blob)} bytes) exceeds the image's region of {capacity}", file=sys.stderr)
+        return 1
+    with tempfile.NamedTemporaryFile(prefix="leon3-input-", suffix=".bin") as blob_file:
+        blob_file.write(blob)
+        blob_file.flush()
+        qemu = subprocess.Popen(
+            ["qemu-system-sparc", "-M", "leon3_generic", "-display", "none", "-monitor", "none", "-parallel", "none",
+             "-chardev", "stdio,id=uart,mux=off,signal=off", "-serial", "chardev:uart",
+             "-device", f"loader,file={blob_file.name},addr={address:#x},force-raw=on", "-kernel", image],
+            stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, bufsize=0)
+        status = run_until_status(qemu)
     try:
         qemu.wait(timeout=10)
     except subprocess.TimeoutExpired:

@@ -8,11 +8,13 @@
 // (CPU_FEATURE_TA0_SHUTDOWN, target/sparc/int32_helper.c) shuts the machine down on exactly that trap, with exit
 // status 0 (measured). Flight images link flight_runtime.cpp instead, which has no such instruction.
 //
-// The input (console.hpp) is sent by the runner on request, since there are no host files:
-//   image -> host: ENQ (0x05), once the receiver is on;
-//   host -> image: "LENGTH\n" (decimal; -1: the file cannot be read), "ARGUMENT\n" (the word after the path
-//                  in -append "PATH ARG", possibly empty), then LENGTH bytes of the file.
-// The end of the input is the end of LENGTH, not a character that a trace might hold.
+// The input (console.hpp): there are no host files, so the runner has QEMU load it into RAM before the image
+// starts (-device loader at srpctl_leon3_input, leon3.ld), as
+//   "LENGTH\n" (decimal; -1: the file cannot be read), "ARGUMENT\n" (the word after the path in -append
+//   "PATH ARG", possibly empty), then LENGTH bytes of the file;
+// no input at all (zero bytes there: QEMU's RAM starts zeroed) reads as no file. The end of the input is the end
+// of LENGTH, not a character that a trace might hold. (Through the APBUART, as before, a trace came in at about
+// 1 KB/s: 22 s for the 22.9 KB fault trace.)
 #include <cstddef>
 #include <cstdint>
 
@@ -20,14 +22,17 @@
 #include "runtime.hpp"
 #include "srpctl/platform/console.hpp"
 
+// The input region (leon3.ld).
+extern "C" const char srpctl_leon3_input[];
+extern "C" const char srpctl_leon3_input_end[];
+
 namespace {
 
 namespace leon3 = srpctl::platform::leon3;
 
 constexpr int kAbortStatus = 134;
 constexpr int kFaultStatus = 135;
-constexpr std::uint8_t kEndOfRun = 0x04;      // EOT: the status line's mark
-constexpr std::uint8_t kInputRequest = 0x05;  // ENQ
+constexpr std::uint8_t kEndOfRun = 0x04;  // EOT: the status line's mark
 
 [[noreturn]] void end_run(int status) noexcept {
   leon3::uart_enable();
@@ -54,11 +59,16 @@ constexpr std::uint8_t kInputRequest = 0x05;  // ENQ
 
 std::uint32_t g_remaining = 0;
 char g_argument[64];
+const volatile char* g_input = nullptr;  // the next byte of the input region (volatile: QEMU wrote it, not C++)
+const volatile char* g_input_end = nullptr;
 
-// One header line, up to '\n', into `line` (NUL-terminated, truncated to its capacity).
+// The next byte of the input region; NUL past its end.
+char next_input() noexcept { return g_input < g_input_end ? *g_input++ : '\0'; }
+
+// One header line, up to '\n' (or a NUL: no input), into `line` (NUL-terminated, truncated to its capacity).
 void read_line(char* line, std::size_t capacity) noexcept {
   std::size_t n = 0;
-  for (char c = static_cast<char>(leon3::uart_get()); c != '\n'; c = static_cast<char>(leon3::uart_get()))
+  for (char c = next_input(); c != '\n' && c != '\0'; c = next_input())
     if (n + 1 < capacity) line[n++] = c;
   line[n] = '\0';
 }
@@ -95,14 +105,15 @@ void console_write(const char* text, std::size_t length) noexcept {
 const char* input_argument() noexcept { return g_argument[0] != '\0' ? g_argument : nullptr; }
 
 bool input_open(int, char**) noexcept {
-  leon3::uart_enable();
-  leon3::uart_put(kInputRequest);
+  g_input = srpctl_leon3_input;
+  g_input_end = srpctl_leon3_input_end;
   char length[16];
   read_line(length, sizeof length);
   read_line(g_argument, sizeof g_argument);
   if (length[0] < '0' || length[0] > '9') return false;  // "-1" or garbage: no input
   std::uint32_t value = 0;
   for (const char* p = length; *p >= '0' && *p <= '9'; ++p) value = value * 10u + static_cast<std::uint32_t>(*p - '0');
+  if (value > static_cast<std::uint32_t>(g_input_end - g_input)) return false;  // longer than the region
   g_remaining = value;
   return true;
 }
@@ -110,7 +121,7 @@ bool input_open(int, char**) noexcept {
 long input_read(char* buffer, std::size_t capacity) noexcept {
   std::size_t n = 0;
   while (n < capacity && g_remaining > 0) {
-    buffer[n++] = static_cast<char>(leon3::uart_get());
+    buffer[n++] = next_input();
     --g_remaining;
   }
   return static_cast<long>(n);
