@@ -1,8 +1,8 @@
 # SPARC V8 LEON3 (GR712RC / GR740 class), bare metal: Debian's sparc64 GCC emitting 32-bit V8 code with
 # the LEON3's FPU (-m32 -mcpu=leon3, hard float); no libc and no libgcc (the board's runtime.cpp:
 # Debian's 32-bit libgcc is V8+ code, which a LEON3 cannot run).
-# Runs on QEMU's leon3_generic through firmware/boards/leon3/leon3_run.py, which carries the console, the
-# input file and the exit status over the APBUART (QEMU's LEON3 has no semihosting).
+# Runs on QEMU's leon3_generic through firmware/boards/leon3/leon3_run.py, which carries the console and the
+# exit status over the APBUART and loads the input file into RAM (QEMU's LEON3 has no semihosting).
 set(CMAKE_SYSTEM_NAME Generic)
 set(CMAKE_SYSTEM_PROCESSOR sparc)
 set(CMAKE_C_COMPILER sparc64-linux-gnu-gcc)
