@@ -23,9 +23,11 @@ packages=(
   clang libclang-rt-14-dev
   # cross compilers and their C/C++ libraries
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib
-  g++-aarch64-linux-gnu g++-riscv64-linux-gnu
+  g++-aarch64-linux-gnu g++-riscv64-linux-gnu g++-powerpc-linux-gnu
+  # SPARC V8 LEON3 (preset leon3): the sparc64 compiler's 32-bit multilib and its C/C++ headers
+  g++-sparc64-linux-gnu libc6-dev-sparc-sparc64-cross lib32gcc-12-dev-sparc64-cross lib32stdc++-12-dev-sparc64-cross
   # emulators
-  qemu-system-arm qemu-user
+  qemu-system-arm qemu-user qemu-system-sparc
   # hostsim hil --peer serial:/tcp: without hardware: pseudo-terminal pairs and TCP servers (tests/hil, bench/hil)
   socat
   # figures, reference scripts, instruction counts
