@@ -28,6 +28,8 @@ packages=(
   g++-sparc64-linux-gnu libc6-dev-sparc-sparc64-cross lib32gcc-12-dev-sparc64-cross lib32stdc++-12-dev-sparc64-cross
   # emulators
   qemu-system-arm qemu-user qemu-system-sparc
+  # hostsim hil --peer serial:/tcp: without hardware: pseudo-terminal pairs and TCP servers (tests/hil, bench/hil)
+  socat
   # figures, reference scripts, instruction counts
   python3 python3-numpy python3-scipy python3-matplotlib valgrind
   # the formatting check of make test (.clang-format)
