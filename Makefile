@@ -12,7 +12,10 @@ SHELL := /bin/bash
 # for bit. make check builds file by file with GCC (preset host), so that both compilers and both ways
 # compile the host code.
 HOST_TEST_PRESET := host-sanitize
-CROSS_PRESETS := cortex-m4f cortex-m7 stm32f405 aarch64-linux riscv64-linux powerpc-linux leon3
+# The cross presets make test builds and tests. Not cortex-m4f: its processor's code is the stm32f405 preset's (the
+# same compiler, flags and firmware, on a real part's board) and its board, mps2, is the cortex-m7 preset's; it stays
+# the preset of make demo, make bench's counts and the installed example.
+CROSS_PRESETS := stm32f405 cortex-m7 aarch64-linux riscv64-linux powerpc-linux leon3
 CROSS_TOOLS = -DSRPCTL_GAINGEN=$(CURDIR)/build/$(HOST_TEST_PRESET)/bin/gaingen \
               -DSRPCTL_HOSTSIM=$(CURDIR)/build/$(HOST_TEST_PRESET)/bin/hostsim
 DEMO_OUT := out/demo

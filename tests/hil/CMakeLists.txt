@@ -185,9 +185,10 @@ if(NOT CMAKE_CROSSCOMPILING AND SRPCTL_SOCAT)
   add_test(NAME hil.host.link.realtime_overruns_halt
     COMMAND /usr/bin/python3 "${link_test}" overruns --hostsim "${hostsim}" --mission "${paper}"
             --peer-image "$<TARGET_FILE:hil_paper>" --steps 40 --work "${work}/link-overruns")
-elseif(target STREQUAL "cortex-m4f" AND SRPCTL_SOCAT)
+elseif(SRPCTL_PLATFORM_KIND STREQUAL "baremetal" AND SRPCTL_SOCAT)
+  # Every emulated board (its QEMU machine from bin/hil-peer.json): the UART on QEMU's pty and socket chardevs.
   foreach(via IN ITEMS pty socket)
-    add_test(NAME hil.cortex-m4f.link.qemu_${via}
+    add_test(NAME hil.${target}.link.qemu_${via}
       COMMAND /usr/bin/python3 "${link_test}" qemu-${via} --hostsim "${hostsim}" --mission "${paper}"
               --qemu-image "$<TARGET_FILE:hil_paper>" --steps 100 --faults "corrupt@10,rx.drop@20"
               --work "${work}/link-qemu-${via}")

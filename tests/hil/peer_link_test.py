@@ -9,7 +9,7 @@ side (`socat PTY,link=... EXEC:peer`), or QEMU's `-serial pty` with the bare-met
 TCP-LISTEN with the host peer or QEMU's `-chardev socket` server. CASEs:
 
   fly-pty, fly-tcp          lock-step, identical to SIL (cmp with hostsim run's CSV), with --faults
-  qemu-pty, qemu-socket     the Cortex-M4F image on mps2-an386, identical to SIL
+  qemu-pty, qemu-socket     a bare-metal board's image on its QEMU machine, identical to SIL
   realtime                  --realtime at the mission's rate: no deadline misses, latency statistics sane
   overruns                  --realtime with a deadline the peer cannot meet: grace period, halt after 5
   no-device, busy, refused, peer-killed, unplugged
@@ -17,8 +17,13 @@ TCP-LISTEN with the host peer or QEMU's `-chardev socket` server. CASEs:
 """
 import argparse, fcntl, json, os, re, signal, socket, subprocess, sys, tempfile, termios, time
 
-# As build/cortex-m4f/bin/hil-peer.json starts the flight image, the UART on a pty or a socket instead of stdio.
-QEMU_M4F = ["qemu-system-arm", "-M", "mps2-an386", "-display", "none", "-monitor", "none"]
+
+def qemu_machine(image):
+    """The emulator command of the image's build (its bin/hil-peer.json: the board's machine) up to its link's
+    character device, which these cases put on a pty or a socket instead of stdio."""
+    with open(os.path.join(os.path.dirname(image), "hil-peer.json")) as f:
+        command = json.load(f)["command"]
+    return command[:command.index("-chardev")]
 
 
 def fail(what):
@@ -81,14 +86,15 @@ def socat_tcp(a, work, peer_argv):
 
 
 def qemu_pty(a, work):
-    helper = Background(QEMU_M4F + ["-serial", "pty", "-kernel", a.qemu_image], os.path.join(work, "qemu.err"))
+    helper = Background(qemu_machine(a.qemu_image) + ["-serial", "pty", "-kernel", a.qemu_image],
+                        os.path.join(work, "qemu.err"))
     dev = wait_for(lambda: re.search(r"char device redirected to (/dev/pts/\d+)", helper.stderr()), 20, "QEMU's pty")
     return helper, "serial:" + dev.group(1)
 
 
 def qemu_socket(a, work):
     port = free_port()
-    helper = Background(QEMU_M4F + ["-chardev", f"socket,id=link,host=127.0.0.1,port={port},server=on,wait=off,nodelay=on",
+    helper = Background(qemu_machine(a.qemu_image) + ["-chardev", f"socket,id=link,host=127.0.0.1,port={port},server=on,wait=off,nodelay=on",
                                     "-serial", "chardev:link", "-kernel", a.qemu_image], os.path.join(work, "qemu.err"))
 
     # QEMU listens before it boots; hostsim's connect is not retried, so wait until the port answers (a probe
