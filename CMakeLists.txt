@@ -70,8 +70,8 @@ if(NOT CMAKE_CROSSCOMPILING AND SRPCTL_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 
-# The step's footprint and instruction count on the bare-metal targets (make bench).
-if(SRPCTL_PLATFORM_KIND STREQUAL "baremetal")
+# The step's footprint and instruction count on the emulated targets (make bench; the host's from bench/).
+if(CMAKE_CROSSCOMPILING)
   add_subdirectory(bench/firmware)
 endif()
 

@@ -159,14 +159,17 @@ bench: setup
 	cmake --build --preset cortex-m4f --target srpctl_bench_firmware
 	echo "=== firmware step on Cortex-M4F (exact QEMU count) and the host (callgrind): paper mission, 4 + 2 states, 2 inputs, 2 outputs"
 	$(CAPTURE) stdout $(BENCH_CAPTURED)/firmware_count_instructions.txt \
-	  bench/firmware/count-instructions.sh build/cortex-m4f mps2-an386 build/host
+	  bench/firmware/count-instructions.sh build/cortex-m4f build/host
 	echo "=== the step on every path, nominal and worst, paper and leo-cubesat loops: Cortex-M4F"
-	$(CAPTURE) stdout $(BENCH_CAPTURED)/step_paths_m4f.txt bench/firmware/count-step-paths.sh build/cortex-m4f mps2-an386
+	$(CAPTURE) stdout $(BENCH_CAPTURED)/step_paths_m4f.txt bench/firmware/count-step-paths.sh build/cortex-m4f
 	echo "=== the same on the STM32F405 (QEMU netduinoplus2): its preset's link and start-up"
 	cmake --preset stm32f405
 	cmake --build --preset stm32f405 --target srpctl_bench_firmware
-	$(CAPTURE) stdout $(BENCH_CAPTURED)/step_paths_stm32f405.txt \
-	  bench/firmware/count-step-paths.sh build/stm32f405 netduinoplus2
+	$(CAPTURE) stdout $(BENCH_CAPTURED)/step_paths_stm32f405.txt bench/firmware/count-step-paths.sh build/stm32f405
+	echo "=== the same on big-endian PowerPC 750 (qemu-ppc) and SPARC V8 LEON3 (QEMU leon3_generic)"
+	for preset in powerpc-linux leon3; do cmake --preset $$preset && cmake --build --preset $$preset --target srpctl_bench_firmware; done
+	$(CAPTURE) stdout $(BENCH_CAPTURED)/step_paths_powerpc.txt bench/firmware/count-step-paths.sh build/powerpc-linux
+	$(CAPTURE) stdout $(BENCH_CAPTURED)/step_paths_leon3.txt bench/firmware/count-step-paths.sh build/leon3
 	echo "=== the reference arc onboard: instructions per sample on Cortex-M4F (software double) and Cortex-M7"
 	$(CAPTURE) stdout $(BENCH_CAPTURED)/arc_count_instructions_m4f.txt \
 	  bench/firmware/count-arc-instructions.sh build/cortex-m4f mps2-an386

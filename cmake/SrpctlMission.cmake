@@ -162,16 +162,21 @@ endfunction()
 # Hardware in the loop (docs/hostsim.md "hostsim hil"): per arithmetic, hostsim flies the mission's own design
 # with the mission's HIL peer of this build's target behind the link, at most SRPCTL_HIL_STEPS samples
 # (srpctl_hil_target), and must agree with software in the loop ("identical over N steps") and write the same
-# CSV as hostsim run (hil_check.cmake). An arithmetic the mission does not emit is reported skipped.
+# CSV as hostsim run (hil_check.cmake), and its metrics.json must hold the board's report (BOARD_REPORT: the clock
+# the board's own check expects, SRPCTL_BOARD_EXPECT_CLOCK "SOURCE HZ Hz", and its counters). An arithmetic the
+# mission does not emit is reported skipped.
 function(srpctl_add_hil_tests name mission)
   srpctl_native_tool(hostsim hostsim hostsim_dep)
   srpctl_hil_target(target steps)
+  string(REGEX REPLACE "^([a-z]+) ([0-9]+) Hz$" "\"core_hz\": \\2,[^\"]*\"clock_source\": \"\\1\""
+         board_clock "${SRPCTL_BOARD_EXPECT_CLOCK}")
+  set(board_report "${board_clock}&&\"board\": {[^}]*\"timer_overruns\": [0-9]+,[^}]*\"uart_noise\": [0-9]+")
   foreach(arith IN ITEMS double float q31)
     add_test(NAME hil.${target}.${name}.${arith}
       COMMAND "${CMAKE_COMMAND}" "-DHOSTSIM=${hostsim}" "-DMISSION=${mission}" -DMETHOD=own -DARITH=${arith}
               -DTARGET=${target} "-DIMAGE=$<TARGET_FILE:hil_${name}>" "-DWORK=${CMAKE_BINARY_DIR}/hil/${name}-${arith}"
               "-DMAX_STEPS=${steps}" -DCOMPARE_RUN=ON "-DEXPECT_OUTPUT=identical over [0-9]+ steps"
-              -P "${SRPCTL_MISSION_MODULE_DIR}/hil_check.cmake")
+              "-DMETRICS_REGEX=${board_report}" -P "${SRPCTL_MISSION_MODULE_DIR}/hil_check.cmake")
     set_tests_properties(hil.${target}.${name}.${arith} PROPERTIES
                          SKIP_REGULAR_EXPRESSION "the mission emits no q31 tables|the peer image has no such tables")
   endforeach()

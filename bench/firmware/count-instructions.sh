@@ -6,11 +6,10 @@
 # columns (instructions, step code, tables, RAM) are step_footprint.py's. Images: the preset's -O3, and "_os" the
 # same step at -Os. With a host build dir, also host instructions per step from valgrind --tool=callgrind (same
 # difference). The step's other paths, and leo-cubesat's loop: count-step-paths.sh.
-#   bench/firmware/count-instructions.sh BUILD_DIR MACHINE [HOST_BUILD_DIR]
+#   bench/firmware/count-instructions.sh BUILD_DIR [HOST_BUILD_DIR]     (the images run under BUILD_DIR's emulator)
 set -euo pipefail
 build=$1
-machine=$2
-host_build=${3:-}
+host_build=${2:-}
 dir="$build/bench/firmware"
 log=$(mktemp -d)
 trap 'rm -rf "$log"' EXIT
@@ -18,7 +17,7 @@ source "$(dirname "$0")/count-qemu-instructions.sh"
 printf '%-8s %10s %9s %10s %10s %8s %10s %8s  %s\n' \
   arithmetic "instr/step" "in step" "step code" "(check)" tables controller stack libraries
 for arithmetic in float q31 double float_os q31_os; do
-  trace_step_pair "$machine" "$dir/step_cost_${arithmetic}" "$log"
+  trace_step_pair "$build" "$dir/step_cost_${arithmetic}" "$log"
   /usr/bin/python3 "$(dirname "$0")/step_footprint.py" "$log" "$arithmetic" \
     "$dir/CMakeFiles/step_cost_${arithmetic}_100.dir/step_paths.cpp.su" paper
 done

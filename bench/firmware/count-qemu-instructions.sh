@@ -21,19 +21,27 @@ count_instructions() {
   fi
 }
 
-# The two runs of a step image pair STEM_0.elf / STEM_100.elf (0 and 100 steps) that step_footprint.py reads:
-# their traces (to disk: it attributes every block to a function) and their symbol tables, into LOG_DIR.
-#   trace_step_pair MACHINE STEM LOG_DIR     fails if either image does not exit 0
+# The two runs of a step image pair STEM_0 / STEM_100 (0 and 100 steps) of BUILD_DIR that step_footprint.py
+# reads: their traces (to disk: it attributes every block to a function) and their symbol tables, into LOG_DIR.
+# The images run under the build's own test emulator (BUILD_DIR/bench/firmware/target.sh, written by its CMake):
+# qemu-system-* or qemu-user with the trace options after the program's name; the LEON3's runner (leon3_run.py)
+# passes them on to QEMU from SRPCTL_QEMU_OPTIONS.
+#   trace_step_pair BUILD_DIR STEM LOG_DIR     fails if either image does not exit 0
 trace_step_pair() {
-  local steps status
+  local emulator nm suffix steps status
+  source "$1/bench/firmware/target.sh"
   for steps in 0 100; do
     status=0
-    qemu-system-arm -M "$1" -nographic -monitor none -serial none -semihosting-config enable=on,target=native \
-      -singlestep -d exec,nochain -D "$3/trace_$steps" -kernel "$2_$steps.elf" > /dev/null 2>&1 || status=$?
+    local trace=(-singlestep -d exec,nochain -D "$3/trace_$steps")
+    if [[ ${emulator[0]} == qemu-* ]]; then
+      "${emulator[0]}" "${trace[@]}" "${emulator[@]:1}" "$2_$steps$suffix" > /dev/null 2>&1 || status=$?
+    else
+      SRPCTL_QEMU_OPTIONS="${trace[*]}" "${emulator[@]}" "$2_$steps$suffix" > /dev/null 2>&1 || status=$?
+    fi
     if ((status != 0)); then
-      echo "trace_step_pair: $2_$steps.elf exited $status on $1" >&2
+      echo "trace_step_pair: $2_$steps$suffix exited $status under ${emulator[*]}" >&2
       return 1
     fi
-    arm-none-eabi-nm -C -S "$2_$steps.elf" > "$3/nm_$steps"
+    "$nm" -C -S "$2_$steps$suffix" > "$3/nm_$steps"
   done
 }

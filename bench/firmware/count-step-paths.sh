@@ -5,10 +5,11 @@
 # count-instructions.sh counts the nominal step (trace_step_pair, step_footprint.py). One row per mission,
 # arithmetic and path, then per mission and arithmetic the worst path ("worst": the most instructions in step) with
 # its footprint: step code and tables (flash), controller and stack (RAM).
-#   bench/firmware/count-step-paths.sh BUILD_DIR MACHINE     (mps2-an386 Cortex-M4F, netduinoplus2 STM32F405)
+# Every image runs under the build's own test emulator (trace_step_pair): QEMU's machine of a bare-metal board,
+# qemu-user of a Linux one.
+#   bench/firmware/count-step-paths.sh BUILD_DIR     (build/cortex-m4f, build/stm32f405, build/powerpc-linux, build/leon3)
 set -euo pipefail
 build=$1
-machine=$2
 dir="$build/bench/firmware"
 log=$(mktemp -d)
 trap 'rm -rf "$log"' EXIT
@@ -24,7 +25,7 @@ for mission in paper leo_cubesat; do
     for path in $paths; do
       stem="step_path_${mission}_${arithmetic}_${path}"
       if [[ $mission == paper && $path == nominal ]]; then stem="step_cost_${arithmetic}"; fi
-      trace_step_pair "$machine" "$dir/$stem" "$log"
+      trace_step_pair "$build" "$dir/$stem" "$log"
       row=$(/usr/bin/python3 "$(dirname "$0")/step_footprint.py" "$log" "$path" \
         "$dir/CMakeFiles/${stem}_100.dir/step_paths.cpp.su" "$mission")
       printf '%-12s %-8s %s\n' "$mission" "$arithmetic" "$row"

@@ -637,7 +637,7 @@ def section_firmware(c):
     text = c.text(file)
     if text is None:
         return out + [missing(c, file)]
-    out += [provenance(c, "bench/firmware/count-instructions.sh build/cortex-m4f mps2-an386 build/host", file) +
+    out += [provenance(c, "bench/firmware/count-instructions.sh build/cortex-m4f build/host", file) +
             " The paper tables (4 + 2 states, 2 inputs, 2 outputs), arm-none-eabi-g++, the `cortex-m4f` preset's "
             "-O3 and the same step at -Os; instructions counted exactly from a QEMU single-step trace; \"in step\" "
             "is everything executed outside the benchmark loop (method: docs/firmware.md, \"Footprint and speed\"). "
@@ -865,8 +865,10 @@ def section_lambert_onboard(c):
     return out
 
 
-STEP_PATH_COUNTS = (("Cortex-M4F (mps2-an386)", "step_paths_m4f.txt", "build/cortex-m4f mps2-an386"),
-                    ("STM32F405 (netduinoplus2)", "step_paths_stm32f405.txt", "build/stm32f405 netduinoplus2"))
+STEP_PATH_COUNTS = (("Cortex-M4F (mps2-an386)", "step_paths_m4f.txt", "build/cortex-m4f"),
+                    ("STM32F405 (netduinoplus2)", "step_paths_stm32f405.txt", "build/stm32f405"),
+                    ("PowerPC 750 (qemu-ppc, Linux)", "step_paths_powerpc.txt", "build/powerpc-linux"),
+                    ("LEON3 (leon3_generic)", "step_paths_leon3.txt", "build/leon3"))
 STEP_PATHS = ("nominal", "rejected", "gate", "limits")
 STEP_PATH_MISSIONS = {"paper": "paper (4 + 2 states, 2 in, 2 out)", "leo_cubesat": "leo-cubesat (6 + 3, 3 in, 3 out)"}
 
@@ -912,7 +914,9 @@ def section_step_paths(c):
         "counts, bench/firmware/step_paths.cpp) on each path: `nominal` a measurement corrected, no limit hit; "
         "`rejected` the measurement flagged invalid; `gate` rejected by the innovation gate after the innovation is "
         "formed; `limits` corrected with every command axis saturated and the norm limited (q31: with the sums' range "
-        "counted). Every counted step is checked to take its path. The paper's tables have neither a gate nor limits "
+        "counted). Each image runs under its build's own test emulator with QEMU's single-step trace: the board's QEMU "
+        "machine, qemu-ppc for the PowerPC 750 (Linux: its loader and libc start-up run in both images of a pair and "
+        "cancel). Every counted step is checked to take its path. The paper's tables have neither a gate nor limits "
         "(—: no such path). Flash = step code + tables, RAM = controller + step stack, of the worst path's image "
         "(docs/firmware.md, \"Footprint and speed\").")
     if counts:

@@ -5,7 +5,7 @@
 // (kTablesSha256), which hostsim matches. The link is platform::link_* (the board's: stdin/stdout on Linux, a UART on
 // the bare-metal boards); nothing else is written to it. A flight image (srpctl_target_program FLIGHT): it brings up
 // the board's clocks (board_init), runs the sample timer at the mission's sample period and counts a step that
-// outlasts it (board.hpp; link version 1 has no field for the board's counters, docs/protocol.md). Runs until the
+// outlasts it (board.hpp), and reports the clock and the board's counters on BOARD_STATUS. Runs until the
 // input ends (Linux; exit status 0) or forever (bare metal: the host ends the emulator).
 //
 // Per message (docs/protocol.md, "The peer"):
@@ -17,6 +17,8 @@
 //                step k, COMMAND;
 //   RESET        controller reset() (and the guidance's, a retargeted arc forgotten), expect k = 0, RESET_ACK (cached
 //                like a COMMAND);
+//   BOARD_STATUS BOARD_REPORT: the clock board_init() brought up and the board's counters (cached like a COMMAND
+//                within a session; before HELLO too, uncached);
 //   anything else counted and ignored. Bad frames are counted by the decoder and skipped.
 #include <cstddef>
 #include <cstdint>
@@ -79,7 +81,7 @@ std::uint32_t step_lane(Controller& controller, srpctl::mission_step::Guidance& 
 class Peer {
  public:
   void run() {
-    (void)platform::board_init();  // the clock it fell back to, if any, shows in the sample timer's period only
+    clock_ = platform::board_init();  // reported on BOARD_STATUS
     platform::link_open();
     static_assert(gains::kSampleTime_s > 0.0 && gains::kSampleTime_s < 4294.0, "the sample timer's period in us");
     platform::sample_timer_start(static_cast<std::uint32_t>(gains::kSampleTime_s * 1e6));
@@ -123,6 +125,9 @@ class Peer {
         break;
       case link::Type::kReset:
         reset(h.seq, n);
+        break;
+      case link::Type::kBoardStatus:
+        board_status(h.seq, n);
         break;
       default:
         ++counters_.unexpected;
@@ -241,6 +246,26 @@ class Peer {
     send(payload, link::encode_empty(link::Type::kResetAck, seq, payload, sizeof payload), true);
   }
 
+  void board_status(std::uint32_t seq, std::size_t n) {
+    if (!link::decode_empty(n)) {
+      ++counters_.malformed;
+      return;
+    }
+    if (session_) {
+      if (!fresh(seq)) return;
+      sequence_.accept(seq);
+    }
+    link::BoardReport r;
+    r.core_hz = clock_.core_hz;
+    r.clock_source = static_cast<std::uint8_t>(clock_.source);
+    const platform::BoardCounters b = platform::board_counters();
+    const std::uint32_t counters[link::kBoardCounterCount] = {b.timer_overruns, b.uart_overruns, b.uart_framing,
+                                                              b.uart_noise};
+    for (std::size_t i = 0; i < link::kBoardCounterCount; ++i) r.counters[i] = counters[i];
+    std::uint8_t payload[link::kMaxPayload];
+    send(payload, link::encode_board_report(seq, r, payload, sizeof payload), session_);
+  }
+
   // The session's arithmetic is one the peer serves (hello() refuses the others).
   std::uint32_t step(std::uint32_t k, const Vec<double, NY>& y, bool valid, link::Command& c) {
     std::uint32_t status = 0;
@@ -271,6 +296,7 @@ class Peer {
     platform::link_write(frame, length);
   }
 
+  platform::Clock clock_{};
   link::FrameDecoder decoder_;
   link::PeerCounters counters_{};  // .frame is filled from the decoder's when a COMMAND is sent
   Lanes::Controllers controllers_ = Lanes::make();

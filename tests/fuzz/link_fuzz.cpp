@@ -49,11 +49,17 @@ void message(const std::uint8_t* p, std::size_t n) {
     }
     case ln::Type::kReset:
     case ln::Type::kResetAck:
+    case ln::Type::kBoardStatus:
       if (ln::decode_empty(n)) reencodes(p, n, ln::encode_empty(h.type, h.seq, out, sizeof out), out);
       break;
     case ln::Type::kError: {
       ln::Error m;
       if (ln::decode_error(p, n, m)) reencodes(p, n, ln::encode_error(h.seq, m, out, sizeof out), out);
+      break;
+    }
+    case ln::Type::kBoardReport: {
+      ln::BoardReport m;
+      if (ln::decode_board_report(p, n, m)) reencodes(p, n, ln::encode_board_report(h.seq, m, out, sizeof out), out);
       break;
     }
   }

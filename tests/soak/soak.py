@@ -278,8 +278,8 @@ def main():
     hil_fw = {"measurements_used": fw["measurements_used"], "rejected": rejected,
               "saturated_steps": fw["saturated_steps"]}
     check("counters", sil_fw == hil_fw, f"SIL firmware counters {sil_fw}, HIL {hil_fw}")
-    check("counters", host["sent"] == 1 + samples + host["retries"],
-          f"sent {host['sent']} != 1 HELLO + {samples} samples + {host['retries']} retries")
+    check("counters", host["sent"] == 2 + samples + host["retries"],
+          f"sent {host['sent']} != 1 HELLO + {samples} samples + 1 BOARD_STATUS + {host['retries']} retries")
     check("counters", host["timeouts"] <= host["retries"] <= host["timeouts"] + host["malformed"],
           f"retries {host['retries']} outside timeouts {host['timeouts']} + malformed {host['malformed']}")
     queued = host["frames"] - host["received"] - host["malformed"]  # decoded, still queued when the flight ended

@@ -4,6 +4,9 @@ preset (toolchains/leon3.cmake), standing in for semihosting, which QEMU's LEON3
 
   leon3_run.py IMAGE.elf [-append "PATH [ARG]"]
 
+SRPCTL_QEMU_OPTIONS, when set, are further QEMU options (words), put before the machine's: bench/firmware's
+instruction counts pass QEMU's trace options so (count-qemu-instructions.sh).
+
 The APBUART is connected to this script (stdio character device, pipes): what the image writes goes to
 stdout, except the status line, EOT (0x04), the digits and a newline (firmware/boards/leon3/test_runtime.cpp),
 the end of the run with that exit status; QEMU then shuts down (ta 0 with traps off). The input named by
@@ -95,7 +98,8 @@ def main():
         blob_file.write(blob)
         blob_file.flush()
         qemu = subprocess.Popen(
-            ["qemu-system-sparc", "-M", "leon3_generic", "-display", "none", "-monitor", "none", "-parallel", "none",
+            ["qemu-system-sparc"] + os.environ.get("SRPCTL_QEMU_OPTIONS", "").split() +
+            ["-M", "leon3_generic", "-display", "none", "-monitor", "none", "-parallel", "none",
              "-chardev", "stdio,id=uart,mux=off,signal=off", "-serial", "chardev:uart",
              "-device", f"loader,file={blob_file.name},addr={address:#x},force-raw=on", "-kernel", image],
             stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, bufsize=0)

@@ -176,6 +176,34 @@ class LinkClient {
 
 std::uint32_t next_seq(std::uint32_t& seq) { return seq++; }
 
+// BOARD_STATUS after the flight (docs/protocol.md): the peer's clock and what its board counted, with the samples'
+// attempts and timeout. A peer that does not answer (one older than the message) leaves them unreported
+// (metrics.json "board": null); the flight stands. Not asked when the session's sequence numbers are used up.
+void board_status(LinkClient& client, const HilOptions& o, std::uint32_t& seq, long k, HilLinkReport& report) {
+  if (seq == 0) return;  // wrapped: a session of 2^32 - 2 samples
+  const std::uint32_t s = next_seq(seq);
+  std::uint8_t payload[ln::kMaxPayload];
+  const std::size_t n = ln::encode_empty(ln::Type::kBoardStatus, s, payload, sizeof payload);
+  client.set_sample(k);
+  std::vector<std::uint8_t> reply;
+  ln::Type type{};
+  for (int attempt = 0; attempt < o.attempts; ++attempt) {
+    if (attempt > 0) ++report.host.retries;
+    client.send(payload, n);
+    if (!client.await(s, ln::Type::kBoardReport, reply, type, Clock::now() + std::chrono::milliseconds(o.timeout_ms))) {
+      ++report.host.timeouts;
+      continue;
+    }
+    ln::BoardReport board;
+    if (type != ln::Type::kBoardReport || !ln::decode_board_report(reply.data(), reply.size(), board)) {
+      ++report.host.malformed;
+      continue;
+    }
+    report.board = board;
+    return;
+  }
+}
+
 ln::HelloAck handshake(LinkClient& client, const HilOptions& o, ln::Arith arith, std::uint32_t& seq,
                        HostLinkCounters& c) {
   const std::uint32_t s = next_seq(seq);
@@ -419,6 +447,10 @@ HilRun fly_hil(const Scenario& s, const mission::Mission& m, Method method, miss
     e.partial = std::make_shared<const HilRun>(run);  // the rows of the samples flown before (fly appends after a step)
     throw;
   }
+  try {
+    board_status(client, o, seq, k, report);
+  } catch (const HilLinkError&) {  // the peer went away after its last command: the flight is whole, its board unread
+  }
   report.injected = client.injector().injected();
   report.silenced = client.injector().silenced();
   return run;
@@ -543,6 +575,16 @@ std::string link_json(const HilLinkReport& r) {
   host["bytes_sent"] = c.bytes_sent;
   host["bytes_received"] = c.bytes_received;
   j["host"] = host;
+  if (r.board) {
+    nlohmann::ordered_json board;
+    board["core_hz"] = r.board->core_hz;
+    static const char* kClock[] = {"fixed", "internal", "pll"};  // platform::ClockSource (decode_board_report checks)
+    board["clock_source"] = kClock[r.board->clock_source];
+    for (std::size_t i = 0; i < ln::kBoardCounterCount; ++i) board[ln::kBoardCounterNames[i]] = r.board->counters[i];
+    j["board"] = board;
+  } else {
+    j["board"] = nullptr;
+  }
   nlohmann::ordered_json peer;
   for (std::size_t i = 0; i < ln::kPeerCounterCount; ++i) peer[ln::kPeerCounterNames[i]] = r.peer[i];
   j["peer"] = peer;

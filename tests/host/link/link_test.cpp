@@ -395,3 +395,36 @@ TEST_CASE("read_header refuses short payloads and unknown types") {
   CHECK(h.type == ln::Type::kReset);
   CHECK(h.seq == 1u);
 }
+
+TEST_CASE("BOARD_REPORT has the byte layout of docs/protocol.md and refuses an unknown clock source") {
+  ln::BoardReport r;
+  r.core_hz = 16000000u;  // 0x00F42400
+  r.clock_source = 1;     // internal
+  r.counters[0] = 2u;
+  r.counters[3] = 0xFFFFFFFFu;
+  std::vector<std::uint8_t> p(ln::kMaxPayload, 0);
+  p.resize(ln::encode_board_report(0x01020304u, r, p.data(), p.size()));
+  const std::vector<std::uint8_t> expected = {1,    9,    0x04, 0x03, 0x02, 0x01,  // header: version, type 9, seq
+                                              0x00, 0x24, 0xF4, 0x00,              // core_hz little-endian
+                                              1,                                   // clock source
+                                              2,    0,    0,    0,    0,    0,    0,    0,
+                                              0,    0,    0,    0,    0xFF, 0xFF, 0xFF, 0xFF};
+  CHECK(p == expected);
+  ln::Header h;
+  REQUIRE(ln::read_header(p.data(), p.size(), h));
+  CHECK(h.type == ln::Type::kBoardReport);
+  ln::BoardReport back;
+  REQUIRE(ln::decode_board_report(p.data(), p.size(), back));
+  CHECK(back.core_hz == r.core_hz);
+  CHECK(back.clock_source == 1);
+  CHECK(back.counters[0] == 2u);
+  CHECK(back.counters[3] == 0xFFFFFFFFu);
+  p[10] = 3;  // no such clock source
+  CHECK_FALSE(ln::decode_board_report(p.data(), p.size(), back));
+  p.pop_back();  // one byte short
+  CHECK_FALSE(ln::decode_board_report(p.data(), p.size(), back));
+  const std::uint8_t board_status[] = {1, 8, 7, 0, 0, 0};
+  REQUIRE(ln::read_header(board_status, 6, h));
+  CHECK(h.type == ln::Type::kBoardStatus);
+  CHECK(ln::decode_empty(6));
+}

@@ -22,6 +22,8 @@ enum class Type : std::uint8_t {
   kReset = 5,        // host -> peer: forget the estimate, expect k = 0
   kResetAck = 6,     // peer -> host
   kError = 7,        // peer -> host: a request that cannot be served
+  kBoardStatus = 8,  // host -> peer: what the board counted (added in version 1: an older peer drops it)
+  kBoardReport = 9,  // peer -> host: its clock and the board's counters
 };
 
 /// Arithmetic lanes (HELLO's request, HELLO_ACK's bit mask 1 << value).
@@ -89,6 +91,19 @@ struct Command {
   std::uint32_t step_counters[kStepCounterCount] = {};
   std::uint32_t peer_counters[kPeerCounterCount] = {};
 };
+
+/// The board under the peer (srpctl/platform/board.hpp): its core clock, where the clock comes from, and what the
+/// board counted and survived since it started, in kBoardCounterNames' order.
+inline constexpr std::size_t kBoardCounterCount = 4;
+struct BoardReport {
+  std::uint32_t core_hz = 0;      // [Hz], 0: unknown (Linux)
+  std::uint8_t clock_source = 0;  // platform::ClockSource: 0 fixed, 1 internal oscillator, 2 crystal + PLL
+  std::uint32_t counters[kBoardCounterCount] = {};
+};
+
+/// Names of the board counters in wire order (metrics.json), platform::BoardCounters' fields.
+inline constexpr const char* kBoardCounterNames[kBoardCounterCount] = {"timer_overruns", "uart_overruns",
+                                                                       "uart_framing", "uart_noise"};
 
 struct Error {
   ErrorCode code = ErrorCode::kBadVersion;
@@ -192,7 +207,7 @@ inline bool read_header(const std::uint8_t* p, std::size_t n, Header& h) {
   h.version = r.u8();
   const std::uint8_t t = r.u8();
   h.seq = r.u32();
-  if (t < static_cast<std::uint8_t>(Type::kHello) || t > static_cast<std::uint8_t>(Type::kError)) return false;
+  if (t < static_cast<std::uint8_t>(Type::kHello) || t > static_cast<std::uint8_t>(Type::kBoardReport)) return false;
   h.type = static_cast<Type>(t);
   return true;
 }
@@ -319,6 +334,24 @@ inline bool decode_error(const std::uint8_t* p, std::size_t n, Error& m) {
   if (!r.done() || c < 1 || c > 4) return false;
   m.code = static_cast<ErrorCode>(c);
   return true;
+}
+
+/// BOARD_STATUS has no body (encode_empty); BOARD_REPORT: core_hz, clock_source, the board counters.
+inline std::size_t encode_board_report(std::uint32_t seq, const BoardReport& m, std::uint8_t* out, std::size_t cap) {
+  Writer w(out, cap);
+  put_header(w, Type::kBoardReport, seq);
+  w.u32(m.core_hz);
+  w.u8(m.clock_source);
+  for (const std::uint32_t c : m.counters) w.u32(c);
+  return w.length();
+}
+inline bool decode_board_report(const std::uint8_t* p, std::size_t n, BoardReport& m) {
+  if (n < kHeaderBytes) return false;
+  Reader r(p + kHeaderBytes, n - kHeaderBytes);
+  m.core_hz = r.u32();
+  m.clock_source = r.u8();
+  for (std::uint32_t& c : m.counters) c = r.u32();
+  return r.done() && m.clock_source <= 2;
 }
 
 /// The peer counters in their wire order (docs/protocol.md).

@@ -19,6 +19,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -118,6 +119,7 @@ struct HilLinkReport {
   std::string peer_tables_sha256;  // HELLO_ACK: the SHA-256 of the tables the peer flies (hex)
   std::string address;             // the peer's address (exec: the program)
   HilTiming timing;
+  std::optional<link::BoardReport> board;  // BOARD_REPORT after the flight: the peer's clock, its board's counters
 };
 
 struct HilRun {
