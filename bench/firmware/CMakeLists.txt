@@ -39,6 +39,12 @@ function(srpctl_step_image_pair name mission arithmetic path)
                                                 "SRPCTL_GAINS_HEADER=\"srpctl/gains/${mission}.hpp\"" SRPCTL_PATH=${path})
     # The step's stack frame, for the RAM figure (step_footprint.py reads the .su file).
     target_compile_options(${image} PRIVATE -fstack-usage ${ARGN})
+    if(CMAKE_CROSSCOMPILING AND NOT SRPCTL_PLATFORM_KIND STREQUAL "baremetal")
+      # At the addresses of its symbols (Debian's compilers make PIE by default, which qemu-user loads elsewhere):
+      # step_footprint.py attributes each executed block to a function by its address.
+      target_compile_options(${image} PRIVATE -fno-pie)
+      target_link_options(${image} PRIVATE -no-pie)
+    endif()
     add_dependencies(srpctl_bench_firmware ${image})
   endforeach()
 endfunction()

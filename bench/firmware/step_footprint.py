@@ -33,32 +33,32 @@ def hits(path):
     return c
 
 def tally(nm, trace):
+    """The image's functions, and the instructions executed in each (by symbol; None: outside every symbol)."""
     funcs = symbols(nm)
-    total = outside_main = 0
     executed = collections.Counter()
     for pc, n in hits(trace).items():
-        total += n
-        f = next((f for f in funcs if f[0] <= pc < f[0] + f[1]), None)
-        if f is None or f[2] != "main":
-            outside_main += n
-        if f is not None:
-            executed[f] += n
-    return funcs, total, outside_main, executed
+        executed[next((f for f in funcs if f[0] <= pc < f[0] + f[1]), None)] += n
+    return funcs, executed
 
-_, total0, outside0, executed0 = tally(log + "/nm_0", log + "/trace_0")
-funcs, total100, outside100, executed100 = tally(log + "/nm_100", log + "/trace_100")
-per_step = (total100 - total0) // 100
-in_step = (outside100 - outside0) // 100
-# The step's functions: those the 100-step run executed at least 100 instructions more of than the
-# 0-step run (one or more per step; start-up and exit run in both, their memcpy of .data differs by a
-# few words between the images), and every firmware function but check_tables.
+_, executed0 = tally(log + "/nm_0", log + "/trace_0")
+funcs, executed100 = tally(log + "/nm_100", log + "/trace_100")
+# The difference of the two runs, function by function: what the 100 steps ran at least once per step (100 or more
+# instructions more). A smaller difference is the start-up's and the exit's, not the step's, and is left out: the
+# memcpy of .data differs by a few words between the images, and the LEON3's exit polls its UART a number of times
+# that varies from run to run (by some hundred instructions), where the step itself is the same every run.
+by_name0 = collections.Counter({(f[2] if f else None): n for f, n in executed0.items()})
+by_name100 = collections.Counter({(f[2] if f else None): n for f, n in executed100.items()})
+step_difference = {name: by_name100[name] - by_name0[name] for name in by_name100
+                   if by_name100[name] - by_name0[name] >= 100}
+per_step = sum(step_difference.values()) // 100
+in_step = sum(n for name, n in step_difference.items() if name != "main") // 100
+# The step's functions: those of step_difference but main, and every firmware function but check_tables.
 # The one-time check of construction: check_tables, its Headroom helper, and the constructor when
 # check_tables is inlined into it.
 def construction_check(name):
     return "check_tables" in name or "::Headroom::" in name or "::ObserverController(" in name
 
-executed0_by_name = {f[2]: n for f, n in executed0.items()}
-step_funcs = {f for f, n in executed100.items() if n >= executed0_by_name.get(f[2], 0) + 100 and f[2] != "main"}
+step_funcs = {f for f in executed100 if f is not None and f[2] in step_difference and f[2] != "main"}
 step_funcs |= {f for f in funcs if "srpctl::fw::" in f[2] and not construction_check(f[2])}
 code = sum(size for _, size in {(f[0], f[1]) for f in step_funcs})  # aliases (C1/C2) once
 libraries = sorted({f[2] for f in step_funcs if "srpctl::fw::" not in f[2] and "step_once" not in f[2]})

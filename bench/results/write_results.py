@@ -916,7 +916,8 @@ def section_step_paths(c):
         "formed; `limits` corrected with every command axis saturated and the norm limited (q31: with the sums' range "
         "counted). Each image runs under its build's own test emulator with QEMU's single-step trace: the board's QEMU "
         "machine, qemu-ppc for the PowerPC 750 (Linux: its loader and libc start-up run in both images of a pair and "
-        "cancel). Every counted step is checked to take its path. The paper's tables have neither a gate nor limits "
+        "cancel); what ran fewer than 100 more instructions in the 100-step image (start-up, exit) is not the step's "
+        "(bench/firmware/step_footprint.py). Every counted step is checked to take its path. The paper's tables have neither a gate nor limits "
         "(—: no such path). Flash = step code + tables, RAM = controller + step stack, of the worst path's image "
         "(docs/firmware.md, \"Footprint and speed\").")
     if counts:
