@@ -288,7 +288,10 @@ def main():
             out, err = p.communicate(timeout=30)
             print(f"{out}{err}(exit {p.returncode})")
             r = subprocess.CompletedProcess(p.args, p.returncode, out, err)
-            message = (r"link: the peer \(tcp:127\.0\.0\.1:\d+\) closed the connection" if a.case == "peer-killed"
+            # Killed, the peer's end closes (EOF) or, with a MEASUREMENT still unread in its socket, resets (RST):
+            # both are the peer gone.
+            message = (r"link: the peer \(tcp:127\.0\.0\.1:\d+\) (closed the connection|lost the connection "
+                       r"\(Connection reset by peer\))" if a.case == "peer-killed"
                        else r"link: the peer \(serial:.*\) hung up \(.*\): the other end closed the line or the "
                        r"adapter was unplugged")
             expect_failure(a, work, r, time.monotonic() - t0, message, 5, sil)
