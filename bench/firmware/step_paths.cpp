@@ -53,8 +53,7 @@ auto g_controller = fw::make_controller(in_flash(mission::SRPCTL_TABLE));
 using Controller = decltype(g_controller);
 alignas(Controller) unsigned char g_copies[kMostSteps][sizeof(Controller)];
 
-template <typename Status>
-bool took_path(const Status& s, fw::SaturationMask all_axes) {
+bool took_path(const fw::StepStatus& s, fw::SaturationMask all_axes) {
   switch (kPath) {
     case SRPCTL_PATH_nominal:
       return s.rejection == fw::Rejection::kNone && s.measurement_used && s.saturated == 0 && !s.norm_limited;
