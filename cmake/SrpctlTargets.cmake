@@ -8,13 +8,15 @@ get_property(_srpctl_package GLOBAL PROPERTY SRPCTL_PACKAGE)
 # sources and its board.cmake, which sets
 #   SRPCTL_PLATFORM_KIND          baremetal (test images use semihosting: console, files, -append, exit status)
 #                                 or posix (a Linux process: argv, stdout, exit status)
-#   SRPCTL_BOARD_SOURCES          compiled into srpctl::platform: link transport, clocks, sample timer (board.hpp)
+#   SRPCTL_BOARD_SOURCES          compiled into srpctl::platform: link transport, clocks, tick clock (board.hpp)
 #   SRPCTL_BOARD_TEST_RUNTIME     linked whole into test images (start-up, console, how a run ends)
 #   SRPCTL_BOARD_FLIGHT_RUNTIME   linked whole into flight images (the HIL peer: never a semihosting call)
 #   SRPCTL_BOARD_INCLUDE_DIRS, SRPCTL_BOARD_LINKER_SCRIPT, SRPCTL_BOARD_LINK_DIRS (its INCLUDEs), SRPCTL_BOARD_SUFFIX
 #   SRPCTL_BOARD_PEER_COMMAND     the argv before the image that runs a HIL peer with its link on stdin/stdout
 #   SRPCTL_BOARD_HIL_STEPS        the samples a HIL test flies by default
 #   SRPCTL_BOARD_HELLO_TIMEOUT_MS hostsim's wait per HELLO attempt (optional; default 10000: an emulator boots)
+#   SRPCTL_BOARD_EMULATOR_CLOCK_SCALE how much faster than the board believes its emulator runs the tick clock
+#                                 (optional; default 1; tests/hil's board-clock tests expect the releases so far apart)
 #   SRPCTL_BOARD_EXPECT_CLOCK     what tests/target's board_check must report ("SOURCE HZ Hz")
 #   SRPCTL_BOARD_TESTS            the board's own test images (optional)
 #   SRPCTL_BOARD_LINK_OPTIONS     more link options of every program (optional; e.g. -nostdlib)
@@ -71,7 +73,7 @@ function(srpctl_qemu_system_peer_command out_var machine_regex)
 endfunction()
 
 foreach(_srpctl_var SOURCES TEST_RUNTIME FLIGHT_RUNTIME INCLUDE_DIRS LINKER_SCRIPT LINK_DIRS SUFFIX PEER_COMMAND
-                    HIL_STEPS HELLO_TIMEOUT_MS EXPECT_CLOCK TESTS LINK_OPTIONS
+                    HIL_STEPS HELLO_TIMEOUT_MS EMULATOR_CLOCK_SCALE EXPECT_CLOCK TESTS LINK_OPTIONS
                     SEMIHOSTING_TRAP)
   unset(SRPCTL_BOARD_${_srpctl_var})
 endforeach()
@@ -87,9 +89,13 @@ string(REGEX REPLACE ", $" "" _srpctl_peer_json "${_srpctl_peer_json}")
 if(NOT SRPCTL_BOARD_HELLO_TIMEOUT_MS)
   set(SRPCTL_BOARD_HELLO_TIMEOUT_MS 10000)
 endif()
+if(NOT SRPCTL_BOARD_EMULATOR_CLOCK_SCALE)
+  set(SRPCTL_BOARD_EMULATOR_CLOCK_SCALE 1)
+endif()
 file(CONFIGURE OUTPUT "${CMAKE_BINARY_DIR}/bin/hil-peer.json" CONTENT
 "{\"target\": \"${SRPCTL_TARGET}\", \"board\": \"${SRPCTL_BOARD}\", \"suffix\": \"${SRPCTL_BOARD_SUFFIX}\", \"steps\": ${SRPCTL_BOARD_HIL_STEPS},
- \"hello_timeout_ms\": ${SRPCTL_BOARD_HELLO_TIMEOUT_MS}, \"command\": [${_srpctl_peer_json}]}
+ \"hello_timeout_ms\": ${SRPCTL_BOARD_HELLO_TIMEOUT_MS}, \"emulator_clock_scale\": ${SRPCTL_BOARD_EMULATOR_CLOCK_SCALE},
+ \"command\": [${_srpctl_peer_json}]}
 " @ONLY)
 
 # Warnings every srpctl target is held to.

@@ -4,19 +4,26 @@
 // header as srpctl::mission. HELLO_ACK reports the mission's name and the SHA-256 of its tables
 // (kTablesSha256), which hostsim matches. The link is platform::link_* (the board's: stdin/stdout on Linux, a UART on
 // the bare-metal boards); nothing else is written to it. A flight image (srpctl_target_program FLIGHT): it brings up
-// the board's clocks (board_init), runs the sample timer at the mission's sample period and counts a step that
-// outlasts it (board.hpp), and reports the clock and the board's counters on BOARD_STATUS. Runs until the
-// input ends (Linux; exit status 0) or forever (bare metal: the host ends the emulator).
+// the board's clocks (board_init), measures every step against its deadline on the board's tick clock and counts a
+// step that ends after it (board.hpp), and reports the clock and the board's counters on BOARD_STATUS. Runs until
+// the input ends (Linux; exit status 0) or forever (bare metal: the host ends the emulator).
+//
+// Two kinds of session (docs/protocol.md, "Board-clocked sessions"): lock-step, a step per MEASUREMENT, its
+// deadline the mission's sample time after it; board-clocked (HELLO with a period), the board's clock releasing
+// step k at t0 + k period, t0 the first MEASUREMENT's arrival, each step with the MEASUREMENT of its sample if it
+// came by then and without one (propagation) if not, answered with a TIMED_COMMAND that carries the step's execution
+// time, its start's lateness and the session's overruns and missed measurements.
 //
 // Per message (docs/protocol.md, "The peer"):
 //   HELLO        a new session (fresh controller, expect k = 0) unless it repeats the session's HELLO;
 //                HELLO_ACK, or ERROR when the version or the arithmetic is not served;
 //   MEASUREMENT  seq == last: the cached reply again, no step (a duplicate or the host's retry);
-//                seq < last: dropped (stale, reordered); new: the steps k_expected .. k-1 that never
+//                seq < last: dropped (stale, reordered); new, lock-step: the steps k_expected .. k-1 that never
 //                arrived run without a measurement (valid = false: propagation, as designed), then
-//                step k, COMMAND;
-//   RESET        controller reset() (and the guidance's, a retargeted arc forgotten), expect k = 0, RESET_ACK (cached
-//                like a COMMAND);
+//                step k, COMMAND; board-clocked: a new one kept for its release (dropped as stale when its release
+//                has passed; the first one starts the clock), a repeat dropped (duplicates);
+//   RESET        controller reset() (and the guidance's, a retargeted arc forgotten), expect k = 0, the board's
+//                clock stopped until the next MEASUREMENT, RESET_ACK (cached like a COMMAND);
 //   BOARD_STATUS BOARD_REPORT: the clock board_init() brought up and the board's counters (cached like a COMMAND
 //                within a session; before HELLO too, uncached);
 //   anything else counted and ignored. Bad frames are counted by the decoder and skipped.
@@ -83,19 +90,21 @@ class Peer {
   void run() {
     clock_ = platform::board_init();  // reported on BOARD_STATUS
     platform::link_open();
-    static_assert(gains::kSampleTime_s > 0.0 && gains::kSampleTime_s < 4294.0, "the sample timer's period in us");
-    platform::sample_timer_start(static_cast<std::uint32_t>(gains::kSampleTime_s * 1e6));
+    platform::sample_timer_start(kSamplePeriodUs);
     std::uint8_t input[64];
     for (;;) {
-      const long n = platform::link_read(input, sizeof input);
-      if (n <= 0) return;
+      const long n = platform::link_read(input, sizeof input, armed_ ? release_ : platform::kNoDeadline);
+      if (n < 0) return;
       for (long i = 0; i < n; ++i) {
         if (decoder_.push(input[i]) == link::FrameDecoder::Event::kFrame) handle(decoder_.payload(), decoder_.size());
       }
+      if (armed_ && platform::clock_ticks() >= release_) release();
     }
   }
 
  private:
+  static_assert(gains::kSampleTime_s > 0.0 && gains::kSampleTime_s < 4294.0, "the sample timer's period in us");
+  static constexpr auto kSamplePeriodUs = static_cast<std::uint32_t>(gains::kSampleTime_s * 1e6);
   using Lanes = gains::Lanes;
   static constexpr std::uint8_t kArithMask = Lanes::kMask;
   static_assert(static_cast<unsigned>(link::Arith::kDouble) == static_cast<unsigned>(srpctl::fw::Arithmetic::kDouble) &&
@@ -146,13 +155,18 @@ class Peer {
       send_error(seq, link::ErrorCode::kArithmetic, kArithMask);
       return;
     }
-    const bool repeat = session_ && seq == hello_seq_ && m.arith == arith_;
+    const bool repeat = session_ && seq == hello_seq_ && m.arith == arith_ && m.period_us == period_us_;
     if (!repeat) {  // a new session
       session_ = true;
       hello_seq_ = seq;
       arith_ = m.arith;
+      period_us_ = m.period_us;
+      period_ticks_ = static_cast<std::uint64_t>(m.period_us) * platform::clock_ticks_per_us();
+      platform::sample_timer_start(m.period_us != 0 ? m.period_us : kSamplePeriodUs);
+      overruns_ = 0;
+      missed_ = 0;
       sequence_.clear();
-      expected_k_ = 0;
+      stop_clock();
       restart();
     }
     link::HelloAck ack;
@@ -201,6 +215,10 @@ class Peer {
       send_error(seq, link::ErrorCode::kDimensions, static_cast<std::uint32_t>(NY));
       return;
     }
+    if (period_us_ != 0) {
+      keep_for_release(seq, m);
+      return;
+    }
     if (!fresh(seq)) return;
     if (m.k < expected_k_) {  // a new sequence number for a sample already stepped: not ours to redo
       ++counters_.unexpected;
@@ -216,7 +234,7 @@ class Peer {
     for (std::size_t i = 0; i < NY; ++i) y[i] = m.y[i];
     platform::step_begin();
     c.status = step(m.k, y, m.valid, c);
-    (void)platform::step_end();  // counted in board_counters()
+    (void)platform::step_end();  // an overrun is counted in board_counters()
     c.k = m.k;
     c.nu = static_cast<std::uint8_t>(NU);
     c.n = static_cast<std::uint8_t>(NX + ND);
@@ -240,10 +258,80 @@ class Peer {
     if (!fresh(seq)) return;
     (void)Lanes::with(arithmetic(arith_), controllers_, [](auto& controller) { controller.reset(); });
     guidance_.clear();
-    expected_k_ = 0;
+    stop_clock();
     sequence_.accept(seq);
     std::uint8_t payload[link::kMaxPayload];
     send(payload, link::encode_empty(link::Type::kResetAck, seq, payload, sizeof payload), true);
+  }
+
+  // Board-clocked: a MEASUREMENT waits for the release of its sample. The first one after HELLO or RESET starts the
+  // clock, placed so that its own sample is released now (the samples before it, lost on the way, are then due
+  // too and step without a measurement). A repeat is dropped (the reply comes at the release, not on request).
+  void keep_for_release(std::uint32_t seq, const link::Measurement& m) {
+    switch (sequence_.check(seq)) {
+      case link::SequenceFilter::Verdict::kRepeat:
+        ++counters_.duplicates;
+        return;
+      case link::SequenceFilter::Verdict::kStale:
+        ++counters_.stale;
+        return;
+      case link::SequenceFilter::Verdict::kNew:
+        break;
+    }
+    sequence_.accept(seq);
+    if (armed_ && m.k < release_k_) {  // its release has passed: that step ran without it
+      ++counters_.stale;
+      return;
+    }
+    if (!armed_) {
+      const std::uint64_t now = platform::clock_ticks(), before = static_cast<std::uint64_t>(m.k) * period_ticks_;
+      release_ = now > before ? now - before : 0u;
+      release_k_ = 0;
+      armed_ = true;
+    }
+    pending_ = m;
+    have_pending_ = true;
+  }
+
+  // Board-clocked: the step of release release_k_, at or after release_ (board ticks), and its TIMED_COMMAND.
+  void release() {
+    const std::uint32_t k = release_k_;
+    const bool measured = have_pending_ && pending_.k == k;
+    if (have_pending_ && pending_.k <= k) have_pending_ = false;  // used, or older than this release
+    Vec<double, NY> y{};
+    if (measured)
+      for (std::size_t i = 0; i < NY; ++i) y[i] = pending_.y[i];
+    else
+      ++missed_;
+    link::Command c;
+    platform::step_begin(release_);
+    c.status = step(k, y, measured && pending_.valid, c);
+    const platform::StepTiming t = platform::step_end();
+    if (t.overrun) ++overruns_;
+    c.k = k;
+    c.nu = static_cast<std::uint8_t>(NU);
+    c.n = static_cast<std::uint8_t>(NX + ND);
+    expected_k_ = k + 1;
+    counters_.frame = decoder_.counters();
+    link::pack_peer_counters(counters_, c.peer_counters);
+    link::ReleaseTiming timing;
+    timing.measured = measured;
+    timing.step_ns = platform::ticks_to_ns(t.end - t.begin);
+    timing.lateness_ns = platform::ticks_to_ns(t.begin - release_);
+    timing.overruns = overruns_;
+    timing.missed = missed_;
+    std::uint8_t payload[link::kMaxPayload];
+    // The number the host gives sample k's MEASUREMENT (docs/protocol.md): the reply is sample k's, arrived or not.
+    // Not cached: a repeated MEASUREMENT gets no reply in this session, and RESET's or BOARD_STATUS's must stay.
+    send(payload, link::encode_timed_command(hello_seq_ + 1u + k, c, timing, payload, sizeof payload), false);
+    release_ += period_ticks_;
+    ++release_k_;
+  }
+
+  void stop_clock() {
+    armed_ = false;
+    have_pending_ = false;
+    expected_k_ = 0;
   }
 
   void board_status(std::uint32_t seq, std::size_t n) {
@@ -306,6 +394,15 @@ class Peer {
   link::Arith arith_ = link::Arith::kDouble;
   link::SequenceFilter sequence_;  // MEASUREMENT and RESET of the session
   std::uint32_t expected_k_ = 0;
+  // Board-clocked sessions (period_us_ > 0): the clock runs once armed, the next release at release_ [ticks].
+  std::uint32_t period_us_ = 0;
+  std::uint64_t period_ticks_ = 0;
+  bool armed_ = false;
+  std::uint64_t release_ = 0;
+  std::uint32_t release_k_ = 0;
+  link::Measurement pending_{};  // the last MEASUREMENT kept for its release
+  bool have_pending_ = false;
+  std::uint32_t overruns_ = 0, missed_ = 0;
   std::uint8_t cached_[link::kMaxFrame] = {};
   std::size_t cached_length_ = 0;
 };

@@ -95,16 +95,21 @@ void add_link_options(CLI::App& cmd, HilLinkCli& link, const std::string& target
   cmd.add_flag("--realtime", link.realtime,
                "release each sample on the monotonic clock at the mission's sample time; a command later than "
                "the deadline is a miss (hold the last command)");
-  cmd.add_option("--period-ms", link.period_ms, "with --realtime: release period [ms] (default: the sample time)")
+  cmd.add_flag("--board-clock", link.board_clock,
+               "the board's own timer releases each sample at the period (HELLO carries it); the host answers each "
+               "command with the next measurement, and a measurement later than its release is stepped without");
+  cmd.add_option("--period-ms", link.period_ms,
+                 "with --realtime or --board-clock: release period [ms] (default: the sample time)")
       ->check(CLI::Range(0.001, 3600000.0));
   cmd.add_option("--deadline-ms", link.deadline_ms,
                  "with --realtime: the command's deadline after the release [ms] (default: the period)")
       ->check(CLI::Range(0.001, 3600000.0));
   cmd.add_option("--grace-samples", link.grace_samples,
-                 "with --realtime: misses in the first N samples are not overruns (start-up; default 0)")
+                 "with --realtime or --board-clock: misses or overruns in the first N samples are not overruns "
+                 "(start-up; default 0)")
       ->check(CLI::Range(0L, 1000000000L));
   cmd.add_option("--max-overruns", link.max_overruns,
-                 "with --realtime: halt (exit 1) after N overruns (default 0: never)")
+                 "with --realtime or --board-clock: halt (exit 1) after N overruns (default 0: never)")
       ->check(CLI::Range(0L, 1000000000L));
 }
 
@@ -126,10 +131,18 @@ hs::HilOptions common_options(const HilLinkCli& link) {
   options.attempts = link.attempts;
   options.max_lost = link.max_lost;
   const HilLinkCli defaults;
-  if (!link.realtime && (link.period_ms != defaults.period_ms || link.deadline_ms != defaults.deadline_ms ||
-                         link.grace_samples != defaults.grace_samples || link.max_overruns != defaults.max_overruns))
-    throw std::invalid_argument("--period-ms, --deadline-ms, --grace-samples and --max-overruns need --realtime");
+  if (link.realtime && link.board_clock)
+    throw std::invalid_argument("--realtime and --board-clock: expected one clock, the host's or the board's");
+  if (!link.realtime && !link.board_clock &&
+      (link.period_ms != defaults.period_ms || link.grace_samples != defaults.grace_samples ||
+       link.max_overruns != defaults.max_overruns))
+    throw std::invalid_argument("--period-ms, --grace-samples and --max-overruns need --realtime or --board-clock");
+  if (!link.realtime && link.deadline_ms != defaults.deadline_ms)
+    throw std::invalid_argument(
+        "--deadline-ms needs --realtime (with --board-clock the deadline is the board's "
+        "next release)");
   options.realtime.enabled = link.realtime;
+  options.realtime.board_clock = link.board_clock;
   options.realtime.period_s = link.period_ms * 1e-3;
   options.realtime.deadline_s = link.deadline_ms * 1e-3;
   options.realtime.grace_samples = link.grace_samples;
@@ -266,10 +279,23 @@ int hil_command(const HilCliOptions& o) {
       throw;
     }
     const hs::MethodResult sil = hs::fly_method(scenario, prepared, *arith);
-    const std::string difference = hs::first_difference(scenario, hil.result.trace, sil.trace);
+    // Board clock: a sample the board stepped without its measurement (it came after the release) is a dropout
+    // SIL does not have; the loops are then not the same and are not compared (docs/hil.md).
+    const hs::HilTiming& board = hil.link.timing;
+    const bool comparable = !board.board_clock || (board.first_missed < 0 && hil.link.host.lost_samples == 0);
+    const std::string difference =
+        comparable ? hs::first_difference(scenario, hil.result.trace, sil.trace) : std::string();
     nlohmann::ordered_json metrics = nlohmann::ordered_json::parse(hs::metrics_json(scenario, {hil.result}, {}));
     metrics["link"] = nlohmann::ordered_json::parse(hs::link_json(hil.link));
-    metrics["sil"] = difference.empty() ? nlohmann::ordered_json("identical") : nlohmann::ordered_json(difference);
+    const std::string not_compared =
+        comparable
+            ? std::string()
+            : "not compared: with the board's clock, " + std::to_string(board.board_missed) +
+                  " measurements came after their release (the first at sample " + std::to_string(board.first_missed) +
+                  ") and " + std::to_string(hil.link.host.lost_samples) + " commands were lost";
+    metrics["sil"] = !comparable          ? nlohmann::ordered_json(not_compared)
+                     : difference.empty() ? nlohmann::ordered_json("identical")
+                                          : nlohmann::ordered_json(difference);
     ms::OutputFiles files;
     files.emplace_back(std::string(hs::to_string(method)) + ".csv", hs::trace_csv(scenario, hil.result));
     files.emplace_back("metrics.json", metrics.dump(2) + "\n");
@@ -288,11 +314,20 @@ int hil_command(const HilCliOptions& o) {
                 << timing["round_trip_s"]["p99"].get<double>() * 1e6 << " us, max "
                 << timing["round_trip_s"]["max"].get<double>() * 1e6 << " us; " << timing["exchange_bytes"]
                 << " bytes an exchange\n";
+    if (options.realtime.board_clock && timing["step_s"].contains("median"))
+      std::cout << "board clock: period " << timing["period_s"].get<double>() * 1e3 << " ms; step median "
+                << timing["step_s"]["median"].get<double>() * 1e6 << " us, max "
+                << timing["step_s"]["max"].get<double>() * 1e6 << " us; " << timing["board_overruns"] << " overruns, "
+                << timing["board_missed"] << " measurements after their release\n";
     if (options.realtime.enabled)
       std::cout << "realtime: period " << timing["period_s"].get<double>() * 1e3 << " ms, deadline "
                 << timing["deadline_s"].get<double>() * 1e3 << " ms: " << timing["deadline_misses"]
                 << " deadline misses (" << timing["grace_misses"] << " in the grace period), " << timing["overruns"]
                 << " overruns, " << c.late << " late replies\n";
+    if (!comparable) {
+      std::cout << not_compared << "\n";
+      return ms::exit_code(ExitStatus::ok);
+    }
     if (difference.empty()) {
       std::cout << "identical over " << hil.result.trace.rows << " steps\n";
       return ms::exit_code(ExitStatus::ok);

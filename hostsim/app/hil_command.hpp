@@ -13,7 +13,8 @@ class App;
 }
 
 /// The peer and the link: --target, --image (or --peer ADDRESS), --timeout-ms, --hello-timeout-ms, --attempts,
-/// --max-lost, --link-faults, --realtime and its --period-ms, --deadline-ms, --grace-samples, --max-overruns
+/// --max-lost, --link-faults, --realtime or --board-clock and their --period-ms, --deadline-ms (real time only),
+/// --grace-samples, --max-overruns
 /// (hostsim hil, and hostsim montecarlo --hil TARGET|ADDRESS).
 struct HilLinkCli {
   std::string target;  // empty: not given (hostsim hil: host; hostsim montecarlo: no link, SIL)
@@ -25,6 +26,7 @@ struct HilLinkCli {
   std::string faults;
   std::string peer;  // --peer exec:...|serial:...|tcp:... (empty: --target/--image, the exec: shorthand)
   bool realtime = false;
+  bool board_clock = false;
   double period_ms = 0.0;    // 0: the mission's sample time
   double deadline_ms = 0.0;  // 0: the period
   long grace_samples = 0;

@@ -530,7 +530,7 @@ int montecarlo(const MonteCarloOptions& o) {
       co.campaign.methods = {own};
       ::signal(SIGPIPE, SIG_IGN);  // a peer that exits turns writes into EPIPE, reported as such
       co.campaign.firmware = "hil " + o.link.target + (o.link.faults.empty() ? "" : " link-faults " + o.link.faults) +
-                             (o.link.realtime ? " realtime" : "");
+                             (o.link.realtime ? " realtime" : "") + (o.link.board_clock ? " board-clock" : "");
       // The peer, its tables and the arithmetic checked once before the campaign: one sample of the nominal run
       // (Unsupported for another mission file's image or a missing arithmetic: bad input).
       hs::limit_samples(nominal, 1);
@@ -539,10 +539,10 @@ int montecarlo(const MonteCarloOptions& o) {
       const HilLinkCli defaults;
       if (!o.link.image.empty() || !o.link.faults.empty() || o.link.timeout_ms != defaults.timeout_ms ||
           o.link.hello_timeout_ms != defaults.hello_timeout_ms || o.link.attempts != defaults.attempts ||
-          o.link.max_lost != defaults.max_lost || o.link.realtime)
+          o.link.max_lost != defaults.max_lost || o.link.realtime || o.link.board_clock)
         throw BadInput(
-            "--image, --link-faults, --timeout-ms, --hello-timeout-ms, --attempts, --max-lost and --realtime need "
-            "--hil TARGET or --hil ADDRESS");
+            "--image, --link-faults, --timeout-ms, --hello-timeout-ms, --attempts, --max-lost, --realtime and "
+            "--board-clock need --hil TARGET or --hil ADDRESS");
     }
     co.shard = shard;
     co.jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));

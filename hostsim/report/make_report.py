@@ -538,14 +538,18 @@ def main(argv):
 
 
 def hil_timing(report, link):
-    """hostsim hil's link timing (metrics.json link.timing, docs/hil.md): the round trip's (and in real time the
-    response's) histogram against the deadline, and a table of the percentiles and the counters."""
+    """hostsim hil's link timing (metrics.json link.timing, docs/hil.md): the round trip's (in real time also the
+    response's, with the board's clock the board's step time and the commands' interval) histogram against the
+    deadline or the period, and a table of the percentiles and the counters."""
     timing = (link or {}).get("timing")
     if not timing or not timing.get("round_trip_s", {}).get("count"):
         return ""
     fig, ax = plt.subplots(figsize=(7, 3.5))
+    mode = timing.get("mode")
     names = [("round_trip_s", "round trip")] + ([("response_s", "response (release to command)")]
-                                                 if timing.get("mode") == "realtime" else [])
+                                                 if mode == "realtime" else [])
+    if mode == "board-clock":
+        names += [("step_s", "the board's step (its clock)"), ("interval_s", "between commands")]
     for key, label in names:
         # Only the non-empty bins are stored; bin e spans 10^(e/10) to 10^((e+1)/10) s: the empty ones as zeros.
         held = {round(10 * math.log10(b[0])): b[2] for b in timing[key]["histogram"]}
@@ -554,6 +558,8 @@ def hil_timing(report, link):
                   [10 ** (e / 10) for e in range(first, last + 2)], label=label)
     if timing.get("deadline_s"):
         ax.axvline(timing["deadline_s"], color="k", ls="--", label="deadline")
+    elif mode == "board-clock":
+        ax.axvline(timing["period_s"], color="k", ls="--", label="the board's period")
     ax.set_xscale("log")
     ax.set_yscale("symlog", linthresh=1)
     ax.set_xlabel("time [s]")
@@ -561,16 +567,22 @@ def hil_timing(report, link):
     ax.set_title("HIL link latency (%s)" % timing.get("mode", "?"))
     ax.legend(fontsize=7)
     report.save(fig, "hil_latency", "Per-sample latency over the HIL link (metrics.json link.timing, 10 bins a "
-                "decade): the round trip, and in real time the response from the sample's release to its command.")
+                "decade): the round trip, in real time the response from the sample's release to its command, with "
+                "the board's clock the step time the board measured and the interval between its commands.")
     rows = ""
-    for key, label in names + ([("release_lateness_s", "release lateness")] if timing.get("mode") == "realtime"
-                               else []):
+    lateness = {"realtime": [("release_lateness_s", "release lateness")],
+                "board-clock": [("board_lateness_s", "the board's release lateness")]}.get(mode, [])
+    for key, label in names + lateness:
         d = timing[key]
         rows += "<tr><td>%s</td><td>%d</td>%s</tr>" % (label, d["count"], "".join(
             "<td>%s µs</td>" % fmt(d[k] * 1e6) for k in ("median", "p99", "max")))
     counters = "%s B an exchange (lowest baud for the sample time: %s)" % (timing["exchange_bytes"],
                                                                            timing["lowest_baud"])
-    if timing.get("mode") == "realtime":
+    if mode == "board-clock":
+        counters += ("; the board's clock, period %s ms: %d overruns (%d after the grace period), %d measurements "
+                     "after their release" % (fmt(timing["period_s"] * 1e3), timing["board_overruns"],
+                                              timing["overruns"], timing["board_missed"]))
+    if mode == "realtime":
         counters += ("; period %s ms, deadline %s ms: %d deadline misses (%d in the grace period), %d overruns"
                      % (fmt(timing["period_s"] * 1e3), fmt(timing["deadline_s"] * 1e3), timing["deadline_misses"],
                         timing["grace_misses"], timing["overruns"]))

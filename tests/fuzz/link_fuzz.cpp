@@ -57,6 +57,13 @@ void message(const std::uint8_t* p, std::size_t n) {
       if (ln::decode_error(p, n, m)) reencodes(p, n, ln::encode_error(h.seq, m, out, sizeof out), out);
       break;
     }
+    case ln::Type::kTimedCommand: {
+      ln::Command m;
+      ln::ReleaseTiming t;
+      if (ln::decode_timed_command(p, n, m, t))
+        reencodes(p, n, ln::encode_timed_command(h.seq, m, t, out, sizeof out), out);
+      break;
+    }
     case ln::Type::kBoardReport: {
       ln::BoardReport m;
       if (ln::decode_board_report(p, n, m)) reencodes(p, n, ln::encode_board_report(h.seq, m, out, sizeof out), out);

@@ -194,6 +194,46 @@ elseif(SRPCTL_PLATFORM_KIND STREQUAL "baremetal" AND SRPCTL_SOCAT)
               --work "${work}/link-qemu-${via}")
   endforeach()
 endif()
+# The board's clock (--board-clock, docs/hil.md): the board's timer releases the samples and the host answers each
+# command with the next measurement. On every target the paper mission at its own rate (20 samples of 0.1 s),
+# identical to SIL with the releases a period apart; then a period no step meets (1 us): late measurements and
+# overruns counted and reported, and the halt after 5. On the host also the other shipped missions and a mission
+# srpctl does not ship (tests/target's lag-axis), at a 20 ms period: their sample times are 1 s and 0.05 s.
+set(board_clock_missions "paper=${paper}=0")
+if(NOT CMAKE_CROSSCOMPILING)
+  list(APPEND board_clock_missions "leo_cubesat=${PROJECT_SOURCE_DIR}/missions/leo-cubesat.toml=20"
+       "leo_orbit_raise=${PROJECT_SOURCE_DIR}/missions/leo-orbit-raise.toml=20"
+       "explicit_example=${PROJECT_SOURCE_DIR}/missions/explicit-example.toml=20"
+       "lag_axis=${PROJECT_SOURCE_DIR}/tests/target/missions/lag-axis.toml=20")
+endif()
+foreach(entry IN LISTS board_clock_missions)
+  string(REPLACE "=" ";" entry "${entry}")
+  list(GET entry 0 name)
+  list(GET entry 1 file)
+  list(GET entry 2 period_ms)
+  add_test(NAME hil.${target}.link.board_clock.${name}
+    COMMAND /usr/bin/python3 "${link_test}" board-clock --hostsim "${hostsim}" --mission "${file}"
+            --peer-image "$<TARGET_FILE:hil_${name}>" --steps 20 --period-ms ${period_ms}
+            --work "${work}/board-clock-${name}")
+endforeach()
+if(NOT CMAKE_CROSSCOMPILING)
+  add_test(NAME hil.host.link.board_clock_faults
+    COMMAND /usr/bin/python3 "${link_test}" board-faults --hostsim "${hostsim}" --mission "${paper}"
+            --peer-image "$<TARGET_FILE:hil_paper>" --steps 20 --work "${work}/board-faults")
+  # One clock at a time; the deadline of a board-clocked flight is the board's.
+  add_test(NAME hil.host.realtime_and_board_clock_is_bad_input
+    COMMAND "${CMAKE_COMMAND}" "-DHOSTSIM=${hostsim}" "-DMISSION=${paper}" -DMETHOD=observer-lqr-dob -DARITH=double
+            -DTARGET=host "-DIMAGE=$<TARGET_FILE:hil_paper>" "-DWORK=${work}/two-clocks" "-DEXTRA=--realtime|--board-clock"
+            -DEXPECT_STATUS=2 "-DEXPECT_OUTPUT=--realtime and --board-clock: expected one clock" -P "${check}")
+  add_test(NAME hil.host.board_clock_deadline_is_bad_input
+    COMMAND "${CMAKE_COMMAND}" "-DHOSTSIM=${hostsim}" "-DMISSION=${paper}" -DMETHOD=observer-lqr-dob -DARITH=double
+            -DTARGET=host "-DIMAGE=$<TARGET_FILE:hil_paper>" "-DWORK=${work}/board-deadline"
+            "-DEXTRA=--board-clock|--deadline-ms|5" -DEXPECT_STATUS=2
+            "-DEXPECT_OUTPUT=--deadline-ms needs --realtime \\(with --board-clock the deadline is the board's" -P "${check}")
+endif()
+add_test(NAME hil.${target}.link.board_clock_overruns
+  COMMAND /usr/bin/python3 "${link_test}" board-overruns --hostsim "${hostsim}" --mission "${paper}"
+          --peer-image "$<TARGET_FILE:hil_paper>" --steps 30 --work "${work}/board-overruns")
 get_property(link_tests DIRECTORY PROPERTY TESTS)
 list(FILTER link_tests INCLUDE REGEX "\\.link\\.")
 if(link_tests)

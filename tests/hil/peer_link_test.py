@@ -12,17 +12,28 @@ TCP-LISTEN with the host peer or QEMU's `-chardev socket` server. CASEs:
   qemu-pty, qemu-socket     a bare-metal board's image on its QEMU machine, identical to SIL
   realtime                  --realtime at the mission's rate: no deadline misses, latency statistics sane
   overruns                  --realtime with a deadline the peer cannot meet: grace period, halt after 5
+  board-clock               --board-clock, the peer image on its build's emulator (bin/hil-peer.json): the board's
+                            timer releases the samples at the period, identical to SIL, the board's figures sane
+  board-overruns            --board-clock at a 1 us period: every measurement late, the steps overrun, counted
+                            and reported; then the halt after 5 overruns
+  board-faults              --board-clock through a dropped MEASUREMENT and a dropped TIMED_COMMAND: the board steps
+                            without the one, the host holds the last command for the other, the flight goes on
   no-device, busy, refused, peer-killed, unplugged
                             exit 1 within a bounded time, a clear message, the outputs complete files
 """
 import argparse, fcntl, json, os, re, signal, socket, subprocess, sys, tempfile, termios, time
 
 
-def qemu_machine(image):
-    """The emulator command of the image's build (its bin/hil-peer.json: the board's machine) up to its link's
-    character device, which these cases put on a pty or a socket instead of stdio."""
+def peer_build(image):
+    """The image's build's bin/hil-peer.json."""
     with open(os.path.join(os.path.dirname(image), "hil-peer.json")) as f:
-        command = json.load(f)["command"]
+        return json.load(f)
+
+
+def qemu_machine(image):
+    """The emulator command of the image's build (the board's machine) up to its link's character device, which
+    these cases put on a pty or a socket instead of stdio."""
+    command = peer_build(image)["command"]
     return command[:command.index("-chardev")]
 
 
@@ -182,6 +193,88 @@ def expect_failure(a, work, r, took, message, bound_s, sil=None):
     print(f"ok   exit 1 in {took:.2f} s: {message}")
 
 
+def board_clock(a, work):
+    build = peer_build(a.peer_image)
+    address = "exec:" + " ".join(build["command"] + [a.peer_image])
+    hello = ["--hello-timeout-ms", str(build["hello_timeout_ms"])]
+    # The emulator's clock against the board's belief (hil-peer.json): QEMU's netduinoplus2 counts SysTick at
+    # 168 MHz while the board on its fall-back believes 16 MHz (docs/porting.md); 1 on silicon and elsewhere.
+    scale = build.get("emulator_clock_scale", 1.0)
+    name, sil = sil_csv(a, work)
+    if a.case == "board-clock":
+        extra = ["--board-clock"] + (["--period-ms", str(a.period_ms)] if a.period_ms else [])
+        r, _ = fly(a, work, address, extra + hello)
+        m = json.load(open(os.path.join(work, "hil", "metrics.json")))
+        t = m["link"]["timing"]
+        n = t["step_s"]["count"]
+        period = t["period_s"]
+        if t["mode"] != "board-clock" or (a.period_ms and abs(period - a.period_ms * 1e-3) > 1e-12):
+            fail(f"board clock: mode or period: {t}")
+        # A shared, loaded machine can stall the host for longer than a period (make test runs in parallel): the
+        # measurement is then after its release, the board steps without it and the run is not compared (exit 0,
+        # said so); without one it is identical to SIL. Either way the board's figures hold every sample.
+        missed = t["board_missed"]
+        same = open(os.path.join(work, "hil", name)).read() == sil
+        if r.returncode != 0 or (missed == 0) != (same and re.search(r"identical over \d+ steps", r.stdout) is not None):
+            fail(f"board clock: {missed} measurements missed, exit {r.returncode}, CSV identical to SIL: {same}")
+        if missed and "not compared: with the board's clock" not in m["sil"]:
+            fail(f"board clock: {missed} missed measurements and SIL compared: {m['sil']}")
+        for key in ("step_s", "board_lateness_s", "round_trip_s"):
+            check_distribution(t[key], n, key)
+        check_distribution(t["interval_s"], n - 1, "interval_s")
+        if t["board_overruns"] != 0 or t["step_s"]["max"] >= period or m["link"]["board"]["timer_overruns"] != 0:
+            fail(f"board clock: a step overran its period of {period} s: {t}")
+        # The board keeps its time: the host receives a command a period apart (of the board's time, which the
+        # emulator may run at another rate), within 20 % at the median.
+        expected = period / scale
+        if abs(t["interval_s"]["median"] - expected) > 0.2 * expected:
+            fail(f"board clock: commands {t['interval_s']['median']} s apart at the median, the board's period "
+                 f"{period} s is {expected} s here")
+        print(f"ok   board clock: {n} releases {t['interval_s']['median'] * 1e3:.2f} ms apart at the median "
+              f"(period {period * 1e3:g} ms, {expected * 1e3:.2f} ms of this emulator's time), step max "
+              f"{t['step_s']['max'] * 1e6:.0f} us, " + ("identical to SIL" if not missed else
+                                                        f"{missed} measurements late (a host stall)"))
+        return
+    if a.case == "board-faults":
+        r, _ = fly(a, work, address, ["--board-clock", "--period-ms", str(a.period_ms or 20), "--timeout-ms", "50",
+                                      "--link-faults", "drop@5,rx.drop@10"] + hello)
+        m = json.load(open(os.path.join(work, "hil", "metrics.json")))
+        t, host = m["link"]["timing"], m["link"]["host"]
+        rows = open(os.path.join(work, "hil", name)).read().splitlines()
+        if r.returncode != 0 or "not compared: with the board's clock" not in m["sil"] or len(rows) != a.steps + 1:
+            fail(f"board faults: expected exit 0, all {a.steps} samples and SIL not compared: exit {r.returncode}")
+        if host["lost_samples"] != 1 or t["first_missed"] != 5 or t["board_missed"] < 1:
+            fail(f"board faults: expected the command of sample 10 lost and sample 5 stepped without its "
+                 f"measurement first: {host}, {t}")
+        print(f"ok   a dropped measurement (sample 5) and a dropped command (sample 10): {t['board_missed']} "
+              f"steps without a measurement, 1 command held, {a.steps} samples flown")
+        return
+    # A period of 1 us, shorter than any exchange: after the first sample every measurement comes after its
+    # release and every step ends after the next release.
+    r, _ = fly(a, work, address, ["--board-clock", "--period-ms", "0.001"] + hello)
+    m = json.load(open(os.path.join(work, "hil", "metrics.json")))
+    t = m["link"]["timing"]
+    n = t["step_s"]["count"]
+    if r.returncode != 0 or "not compared: with the board's clock" not in m["sil"]:
+        fail(f"board overruns: expected exit 0 and SIL not compared: exit {r.returncode}, {m['sil']}")
+    if not (1 <= t["board_missed"] <= n and t["first_missed"] is not None and 1 <= t["board_overruns"] <= n):
+        fail(f"board overruns: expected late measurements and overruns among the {n} samples: {t}")
+    if m["link"]["board"]["timer_overruns"] < t["board_overruns"]:
+        fail(f"board overruns: the board counted fewer timer overruns than its session: {m['link']['board']}")
+    print(f"ok   1 us period: {t['board_missed']} of {n} measurements late, {t['board_overruns']} overruns, "
+          f"counted and reported, not compared with SIL")
+    r, took = fly(a, work, address, ["--board-clock", "--period-ms", "0.001", "--grace-samples", "2",
+                                     "--max-overruns", "5"] + hello)
+    expect_failure(a, work, r, took, r"link: halted after 5 board overruns \(--max-overruns 5\): the board's step of "
+                   r"sample \d+ ended after the next release", 30)
+    m = json.load(open(os.path.join(work, "hil", "metrics.json")))
+    t = m["link"]["timing"]
+    if t["overruns"] != 5 or t["grace_overruns"] > 2 or m["samples_flown"] < 5:
+        fail(f"expected 5 overruns after at most 2 in the grace period: {t}")
+    print(f"ok   halted after 5 overruns ({t['grace_overruns']} in the grace period), {m['samples_flown']} samples "
+          "written")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("case")
@@ -193,6 +286,7 @@ def main():
     ap.add_argument("--arith", default="double")
     ap.add_argument("--steps", type=int, default=0)
     ap.add_argument("--faults", default="")
+    ap.add_argument("--period-ms", type=float, default=0.0)
     a = ap.parse_args()
     os.makedirs(a.work, exist_ok=True)
     work = tempfile.mkdtemp(dir=a.work)
@@ -250,6 +344,8 @@ def main():
             if len(lines) != len(sil[1].splitlines()[:len(lines)]) or lines[0] != sil[1].splitlines()[0]:
                 fail("the CSV of the samples flown is no complete CSV")
             print("ok   8 misses: 3 in the grace period, then 5 overruns and the halt; 7 samples written")
+        elif a.case in ("board-clock", "board-overruns", "board-faults"):
+            board_clock(a, work)
         elif a.case == "no-device":
             r, took = fly(a, work, "serial:" + os.path.join(work, "ttyUSB9"))
             expect_failure(a, work, r, took, r"link: serial:.*ttyUSB9: no such device", 5)

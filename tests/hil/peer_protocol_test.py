@@ -3,11 +3,13 @@
 with frames built here (zlib's CRC-32, COBS from Cheshire & Baker), independently of srpctl::link:
 ERROR before HELLO, ERROR for another version and for a wrong NY, HELLO_ACK (the tables' sha256, dimensions), a
 repeated MEASUREMENT answered with the same bytes without a second step, a stale one dropped, a gap in k
-stepped without measurements, RESET, a repeated HELLO that does not reset.
+stepped without measurements, RESET, a repeated HELLO that does not reset; a board-clocked session (HELLO with a
+period): no release before the first MEASUREMENT, then one a period apart whether the measurement came or not, a
+late one dropped, a repeat dropped, RESET stopping the clock.
 
   peer_protocol_test.py PEER SHA256
 """
-import hashlib, os, struct, sys
+import hashlib, os, struct, sys, time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "reference", "link"))
 import link_frames  # noqa: E402  (the framing, independent of srpctl::link)
@@ -30,6 +32,19 @@ def command(p):
     k, status, nu, n = struct.unpack("<IIBB", p[6:16])
     counters = struct.unpack("<21I", p[16 + 8 * (nu + n):])
     return k, status, counters[:11], counters[11:]
+
+
+def timed_command(p):
+    """TIMED_COMMAND (type 10): k, seq, the status word, and the timing: measured, step_ns, lateness_ns, overruns,
+    missed; the link counters."""
+    assert p[1] == 10, f"expected TIMED_COMMAND, got type {p[1]}"
+    seq, k, status, nu, n = struct.unpack("<IIIBB", p[2:16])
+    at = 16 + 8 * (nu + n)
+    counters = struct.unpack("<21I", p[at:at + 84])
+    measured, step_ns, lateness_ns, overruns, missed = struct.unpack("<BIIII", p[at + 84:])
+    assert len(p) == at + 84 + 17
+    return dict(seq=seq, k=k, status=status, measured=measured, step_ns=step_ns, lateness_ns=lateness_ns,
+                overruns=overruns, missed=missed, link=counters[11:], steps=counters[0])
 
 
 def main():
@@ -99,6 +114,38 @@ def main():
     p.send(3, 11, measurement(0, True, at_k0))
     k, status, fw, link = command(p.receive())
     check(k == 0 and fw[0] == 1, "a new HELLO (q31): a fresh controller, k = 0")
+    # A board-clocked session at 200 ms: HELLO's body is the arithmetic and the period in us.
+    p.send(1, 100, struct.pack("<BI", 0, 200000))
+    r = p.receive()
+    check(r is not None and r[1] == 2, "HELLO with a period: HELLO_ACK")
+    check(p.receive(timeout=0.5) is None, "board clock: nothing released before the first MEASUREMENT")
+    t0 = time.monotonic()
+    p.send(3, 101, measurement(0, True, at_k0))
+    c0 = timed_command(p.receive())
+    check(c0["k"] == 0 and c0["seq"] == 101 and c0["measured"] == 1 and (c0["status"] >> 17) & 1 == 1
+          and c0["steps"] == 1 and c0["missed"] == 0 and c0["overruns"] == 0 and c0["lateness_ns"] < 100000000,
+          "the first MEASUREMENT starts the clock: k = 0 released at once, stepped with it")
+    c1 = timed_command(p.receive(timeout=2.0))
+    t1 = time.monotonic() - t0
+    check(c1["k"] == 1 and c1["seq"] == 102 and c1["measured"] == 0 and c1["missed"] == 1 and
+          (c1["status"] >> 17) & 1 == 0 and c1["steps"] == 2 and 0.15 < t1 < 0.6,
+          f"no MEASUREMENT for k = 1: released a period later anyway ({t1:.3f} s), stepped without one, missed 1")
+    p.send(3, 103, measurement(2, True, [99.0, -49.0]))
+    c2 = timed_command(p.receive(timeout=2.0))
+    t2 = time.monotonic() - t0
+    check(c2["k"] == 2 and c2["seq"] == 103 and c2["measured"] == 1 and c2["missed"] == 1 and 0.35 < t2 < 0.8,
+          f"MEASUREMENT k = 2 before its release: stepped with it at its release ({t2:.3f} s), not at once")
+    p.send(3, 104, measurement(2, True, [99.0, -49.0]))  # a new number for a sample already released
+    p.send(3, 104, measurement(3, True, [98.0, -48.0]))  # a repeat of a number: dropped, whatever it holds
+    c3 = timed_command(p.receive(timeout=2.0))
+    check(c3["k"] == 3 and c3["measured"] == 0 and c3["missed"] == 2 and c3["link"][7] >= 1 and c3["link"][6] >= 1,
+          "after its release a MEASUREMENT is stale, a repeated number a duplicate: k = 3 stepped without one")
+    p.send(5, 200)
+    r = p.receive(timeout=2.0)
+    while r is not None and r[1] == 10:  # a release that crossed the RESET on the way
+        r = p.receive(timeout=2.0)
+    check(r is not None and r[1] == 6, "RESET in a board-clocked session: RESET_ACK")
+    check(p.receive(timeout=0.6) is None, "after RESET the board's clock stands: no more releases")
     p.p.stdin.close()
     check(p.p.wait(timeout=5) == 0, "end of input: the peer exits with status 0")
     return 1 if failures else 0

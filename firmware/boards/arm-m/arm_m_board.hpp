@@ -1,11 +1,14 @@
-// What the shared Arm M-profile code (sample_timer.cpp) needs from the board it runs on.
+// What the shared Arm M-profile code (systick_clock.cpp, vectors.cpp) needs from the board it runs on, and gives it.
 #pragma once
 
 #include <cstdint>
 
 namespace srpctl::platform::arm_m {
 
-/// The core clock board_init() set up [Hz] (the SysTick counts it).
+/// The core clock board_init() set up [Hz] (the SysTick counts it). The board's.
 std::uint32_t core_hz() noexcept;
+
+/// Starts the SysTick tick clock (systick_clock.cpp); the reset handler calls it before main.
+void clock_start() noexcept;
 
 }  // namespace srpctl::platform::arm_m

@@ -5,11 +5,13 @@
 #include <cstdint>
 
 #include "../static_init.hpp"
+#include "arm_m_board.hpp"
 #include "runtime.hpp"
 
 extern "C" {
 extern std::uint32_t __stack_top__[];  // sections.ld
 [[noreturn]] void srpctl_reset_handler() noexcept;
+void srpctl_systick_handler() noexcept;  // systick_clock.cpp: the tick clock's wraps
 }
 
 namespace {
@@ -17,8 +19,8 @@ namespace {
 using Handler = void (*)();
 
 // Exception numbers 0..15 of ARMv7-M: initial SP, reset, NMI, HardFault, MemManage, BusFault,
-// UsageFault, 4 reserved, SVCall, DebugMonitor, reserved, PendSV, SysTick. No interrupts are used: the
-// boards poll their UART and the SysTick's COUNTFLAG, so an exception here is a fault.
+// UsageFault, 4 reserved, SVCall, DebugMonitor, reserved, PendSV, SysTick. The one interrupt is SysTick's, the tick
+// clock's wraps (systick_clock.cpp); the boards poll their UART, and any other exception here is a fault.
 __attribute__((section(".vectors"), used)) const Handler kVectorTable[16] = {
     reinterpret_cast<Handler>(__stack_top__),
     reinterpret_cast<Handler>(srpctl_reset_handler),
@@ -34,8 +36,8 @@ __attribute__((section(".vectors"), used)) const Handler kVectorTable[16] = {
     reinterpret_cast<Handler>(srpctl_fault_handler),  // SVCall
     reinterpret_cast<Handler>(srpctl_fault_handler),  // DebugMonitor
     nullptr,
-    reinterpret_cast<Handler>(srpctl_fault_handler),  // PendSV
-    reinterpret_cast<Handler>(srpctl_fault_handler),  // SysTick (its interrupt is never enabled)
+    reinterpret_cast<Handler>(srpctl_fault_handler),    // PendSV
+    reinterpret_cast<Handler>(srpctl_systick_handler),  // SysTick
 };
 
 void enable_fpu() noexcept {
@@ -52,6 +54,7 @@ void enable_fpu() noexcept {
 
 extern "C" [[noreturn]] void srpctl_reset_handler() noexcept {
   enable_fpu();
+  srpctl::platform::arm_m::clock_start();
   srpctl::platform::static_init();
   srpctl_run_ended(srpctl_program_main());
 }

@@ -1,6 +1,6 @@
 # Board leon3: a SPARC V8 LEON3 (GR712RC / GR740 class) as QEMU 7.2's leon3_generic models it (preset leon3,
 # toolchains/leon3.cmake). Its start-up is its own (start.cpp: trap table, register-window handlers; startup.cpp),
-# the console, the input and the link share the one APBUART (apbuart.hpp), the sample timer is GPTIMER timer 1
+# the console, the input and the link share the one APBUART (apbuart.hpp), the tick clock is GPTIMER timer 1
 # (board.cpp). No semihosting: test images send their status over the console to leon3_run.py, the toolchain's
 # emulator, which also feeds them their input file (test_runtime.cpp). Images link no libc and no libgcc
 # (runtime.cpp: Debian's 32-bit SPARC libgcc is V8+ code, which a LEON3 cannot execute).

@@ -6,13 +6,15 @@
 #include <cstdint>
 
 #include "apbuart.hpp"
+#include "srpctl/platform/board.hpp"
 
 namespace srpctl::platform {
 
 void link_open() noexcept { leon3::uart_enable(); }
 
-long link_read(std::uint8_t* buffer, std::size_t capacity) noexcept {
-  if (capacity == 0) return 0;
+long link_read(std::uint8_t* buffer, std::size_t capacity, std::uint64_t until) noexcept {
+  while ((leon3::uart_status() & leon3::kDataReady) == 0)
+    if (until != kNoDeadline && clock_ticks() >= until) return 0;
   std::size_t n = 0;
   buffer[n++] = leon3::uart_get();
   while (n < capacity && (leon3::uart_status() & leon3::kDataReady) != 0)

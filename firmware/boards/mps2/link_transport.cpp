@@ -30,9 +30,9 @@ void link_open() noexcept {
   reg(0x8) = kTxEnable | kRxEnable;
 }
 
-long link_read(std::uint8_t* buffer, std::size_t capacity) noexcept {
-  if (capacity == 0) return 0;
+long link_read(std::uint8_t* buffer, std::size_t capacity, std::uint64_t until) noexcept {
   while ((reg(0x4) & kRxFull) == 0) {
+    if (until != kNoDeadline && clock_ticks() >= until) return 0;
     // Poll the register every ~200 cycles, not back to back: under QEMU each register read is an I/O
     // exit that competes with the thread delivering the bytes (p99 round trip 32 ms against 156-260 ms
     // when spinning, median unchanged at 8 ms; bench/hil).

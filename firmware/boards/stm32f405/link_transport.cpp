@@ -6,6 +6,7 @@
 
 #include <cstdint>
 
+#include "srpctl/platform/board.hpp"
 #include "stm32f405.hpp"
 #include "usart_rx.hpp"
 
@@ -32,8 +33,7 @@ void link_open() noexcept {
   reg(kCr1) = kUe | kTe | kRe;
 }
 
-long link_read(std::uint8_t* buffer, std::size_t capacity) noexcept {
-  if (capacity == 0) return 0;
+long link_read(std::uint8_t* buffer, std::size_t capacity, std::uint64_t until) noexcept {
   std::size_t n = 0;
   BoardCounters& counters = detail::counters();
   while (n == 0) {
@@ -41,6 +41,7 @@ long link_read(std::uint8_t* buffer, std::size_t capacity) noexcept {
     // Poll every ~200 cycles, not back to back: under QEMU each register read is an I/O exit that competes with
     // the thread delivering the bytes (as on the MPS2 boards, bench/hil).
     while ((sr & (stm32f405::kSrRxne | stm32f405::kSrOre)) == 0) {
+      if (until != kNoDeadline && clock_ticks() >= until) return 0;
       for (int i = 0; i < 200; ++i) __asm volatile("nop");
       sr = reg(kSr);
     }

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <set>
@@ -81,6 +82,18 @@ class LinkClient {
     return length;
   }
 
+  /// From now on TIMED_COMMANDs are of releases after the flight (board clock): counted after_flight, dropped.
+  void flight_over() {
+    flight_over_ = true;
+    counters_.after_flight += static_cast<std::uint32_t>(early_.size());
+    early_.clear();
+  }
+  /// Board clock: a TIMED_COMMAND of a later sample than the one awaited is kept for it, not dropped: the board
+  /// releases on its own time and is ahead of a host that waited for a lost command.
+  void keep_early_replies() { keep_early_ = true; }
+  /// Whether await's last reply was one kept early (its arrival is not the time await returned it).
+  bool last_was_early() const { return last_early_; }
+
   /// A real-time sample's request that missed its deadline: a reply to it is late, not stale.
   void missed(std::uint32_t seq) { missed_.insert(seq); }
   /// Whether a late reply came since the last call (the peer is slow, not silent).
@@ -90,6 +103,15 @@ class LinkClient {
   /// An ERROR reply to `seq` is returned too (type kError).
   bool await(std::uint32_t seq, ln::Type want, std::vector<std::uint8_t>& reply, ln::Type& type,
              Clock::time_point deadline) {
+    if (const auto kept = early_.find(seq); kept != early_.end()) {
+      reply = std::move(kept->second);
+      early_.erase(early_.begin(), std::next(kept));  // and those of samples before it, given up
+      answered_.accept(seq);
+      type = ln::Type::kTimedCommand;
+      last_early_ = true;
+      return true;
+    }
+    last_early_ = false;
     for (;;) {
       while (!ready_.empty()) {
         std::vector<std::uint8_t> p = std::move(ready_.front());
@@ -100,6 +122,10 @@ class LinkClient {
           continue;
         }
         ++counters_.received;
+        if (flight_over_ && h.type == ln::Type::kTimedCommand) {
+          ++counters_.after_flight;
+          continue;
+        }
         const ln::SequenceFilter::Verdict v = answered_.check(h.seq);
         if (v == ln::SequenceFilter::Verdict::kRepeat) {
           ++counters_.duplicates;
@@ -112,6 +138,10 @@ class LinkClient {
           } else {
             ++counters_.stale;
           }
+          continue;
+        }
+        if (keep_early_ && h.seq > seq && h.type == ln::Type::kTimedCommand) {
+          early_[h.seq] = std::move(p);
           continue;
         }
         if (h.seq != seq || (h.type != want && h.type != ln::Type::kError)) {
@@ -172,6 +202,9 @@ class LinkClient {
   ln::SequenceFilter answered_;  // the replies accepted
   std::set<std::uint32_t> missed_;
   bool late_seen_ = false;
+  bool flight_over_ = false;
+  bool keep_early_ = false, last_early_ = false;
+  std::map<std::uint32_t, std::vector<std::uint8_t>> early_;  // board clock: replies of later samples, by number
 };
 
 std::uint32_t next_seq(std::uint32_t& seq) { return seq++; }
@@ -204,11 +237,32 @@ void board_status(LinkClient& client, const HilOptions& o, std::uint32_t& seq, l
   }
 }
 
-ln::HelloAck handshake(LinkClient& client, const HilOptions& o, ln::Arith arith, std::uint32_t& seq,
-                       HostLinkCounters& c) {
+// After a board-clocked flight: RESET stops the board's clock (docs/protocol.md), so that it stops releasing steps
+// without measurements; the TIMED_COMMANDs it sent meanwhile are dropped (after_flight). A peer that does not answer
+// leaves the flight as it stands.
+void stop_board_clock(LinkClient& client, const HilOptions& o, std::uint32_t& seq, long k, HostLinkCounters& c) {
+  client.flight_over();
+  if (seq == 0) return;  // wrapped
   const std::uint32_t s = next_seq(seq);
   std::uint8_t payload[ln::kMaxPayload];
-  const std::size_t n = ln::encode_hello(s, ln::Hello{arith}, payload, sizeof payload);
+  const std::size_t n = ln::encode_empty(ln::Type::kReset, s, payload, sizeof payload);
+  client.set_sample(k);
+  std::vector<std::uint8_t> reply;
+  ln::Type type{};
+  for (int attempt = 0; attempt < o.attempts; ++attempt) {
+    if (attempt > 0) ++c.retries;
+    client.send(payload, n);
+    if (client.await(s, ln::Type::kResetAck, reply, type, Clock::now() + std::chrono::milliseconds(o.timeout_ms)))
+      return;
+    ++c.timeouts;
+  }
+}
+
+ln::HelloAck handshake(LinkClient& client, const HilOptions& o, ln::Arith arith, std::uint32_t period_us,
+                       std::uint32_t& seq, HostLinkCounters& c) {
+  const std::uint32_t s = next_seq(seq);
+  std::uint8_t payload[ln::kMaxPayload];
+  const std::size_t n = ln::encode_hello(s, ln::Hello{arith, period_us}, payload, sizeof payload);
   client.set_sample(-1);
   std::vector<std::uint8_t> reply;
   ln::Type type{};
@@ -239,8 +293,10 @@ ln::HelloAck handshake(LinkClient& client, const HilOptions& o, ln::Arith arith,
     }
     return ack;
   }
-  throw HilLinkError("the peer is silent: no HELLO_ACK to " + std::to_string(o.attempts) + " HELLOs of " +
-                     std::to_string(o.hello_timeout_ms) + " ms each");
+  throw HilLinkError(
+      "the peer is silent: no HELLO_ACK to " + std::to_string(o.attempts) + " HELLOs of " +
+      std::to_string(o.hello_timeout_ms) + " ms each" +
+      (period_us != 0 ? " (with --board-clock: a peer older than board-clocked sessions drops them)" : ""));
 }
 
 }  // namespace
@@ -277,7 +333,14 @@ HilRun fly_hil(const Scenario& s, const mission::Mission& m, Method method, miss
     std::random_device entropy;
     seq = static_cast<std::uint32_t>(1 + (static_cast<std::uint64_t>(entropy()) % room));
   }
-  const ln::HelloAck ack = handshake(client, o, arith, seq, c);
+  const RealtimeOptions& rt = o.realtime;
+  // The board's period in whole microseconds (HELLO's field), at least 1.
+  const double board_period_s = rt.period_s > 0 ? rt.period_s : s.sample_time_s;
+  if (rt.board_clock && !(board_period_s * 1e6 >= 0.5 && board_period_s * 1e6 < 4294967295.5))
+    throw Unsupported("--board-clock: a period of " + std::to_string(board_period_s) +
+                      " s is not 1 us to 4294 s (HELLO carries it in microseconds, docs/protocol.md)");
+  const auto period_us = rt.board_clock ? static_cast<std::uint32_t>(std::llround(board_period_s * 1e6)) : 0u;
+  const ln::HelloAck ack = handshake(client, o, arith, period_us, seq, c);
   report.peer_mission.assign(ack.name, ack.name_length);
   report.peer_tables_sha256 = hex(ack.tables_sha256, 32);
   const std::size_t nx = ack.nx, nd = ack.nd, nu = ack.nu, ny = ack.ny, nz = nx + nd;
@@ -314,11 +377,13 @@ HilRun fly_hil(const Scenario& s, const mission::Mission& m, Method method, miss
   long lost_in_row = 0;
   // Real time: sample k released at t0 + k period (absolute: no drift), its command accepted until
   // release + deadline; lock-step: each attempt waits timeout_ms, as long as it takes.
-  const RealtimeOptions& rt = o.realtime;
   HilTiming& timing = report.timing;
   timing.realtime = rt.enabled;
+  timing.board_clock = rt.board_clock;
   timing.sample_time_s = s.sample_time_s;
-  timing.period_s = rt.enabled ? (rt.period_s > 0 ? rt.period_s : s.sample_time_s) : 0.0;
+  timing.period_s = rt.enabled       ? (rt.period_s > 0 ? rt.period_s : s.sample_time_s)
+                    : rt.board_clock ? period_us / 1e6
+                                     : 0.0;
   timing.deadline_s = rt.enabled ? (rt.deadline_s > 0 ? rt.deadline_s : timing.period_s) : 0.0;
   timing.grace_samples = rt.grace_samples;
   timing.max_overruns = rt.max_overruns;
@@ -334,6 +399,96 @@ HilRun fly_hil(const Scenario& s, const mission::Mission& m, Method method, miss
     while (::clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
     }
   };
+  const auto note_command_bytes = [&](const std::vector<std::uint8_t>& reply) {
+    if (timing.command_bytes != 0) return;
+    std::uint8_t frame[ln::kMaxFrame];
+    timing.command_bytes = ln::encode_frame(reply.data(), reply.size(), frame, sizeof frame);
+  };
+  // Sample k's command taken: the step's output, the counters it reports, the next sample.
+  const auto take = [&](const ln::Command& cmd) -> detail::StepOutput {
+    detail::StepOutput out;
+    out.command.resize(static_cast<Eigen::Index>(nu));
+    for (std::size_t j = 0; j < nu; ++j) out.command(static_cast<Eigen::Index>(j)) = cmd.u[j];
+    out.estimate.resize(static_cast<Eigen::Index>(nz));
+    for (std::size_t i = 0; i < nz; ++i) out.estimate(static_cast<Eigen::Index>(i)) = cmd.z[i] * unit[i];
+    const fw::StepStatus st = fw::status_from_word(cmd.status);
+    out.used = st.measurement_used;
+    out.rejection = static_cast<std::uint8_t>(st.rejection);
+    out.degraded = st.degraded;
+    out.saturated = static_cast<std::uint32_t>(st.saturated);
+    out.status_word = cmd.status;
+    for (std::size_t i = 0; i < ln::kStepCounterCount; ++i) report.firmware[i] = cmd.step_counters[i];
+    for (std::size_t i = 0; i < ln::kPeerCounterCount; ++i) report.peer[i] = cmd.peer_counters[i];
+    last = out;
+    lost_in_row = 0;
+    ++k;
+    return out;
+  };
+  // No command for sample k: the policy holds the last one; nothing was measured.
+  const auto hold = [&]() -> detail::StepOutput {
+    ++k;
+    detail::StepOutput held = last;
+    held.used = false;
+    held.rejection = 0;
+    held.saturated = 0;
+    return held;
+  };
+  Clock::time_point last_command{};  // board clock: when the last TIMED_COMMAND was decoded
+  if (rt.board_clock) client.keep_early_replies();
+  // Board clock: MEASUREMENT k sent once, at once (the board releases it), its TIMED_COMMAND awaited for the period
+  // and the timeout; none is a lost sample (hold the last command). No retry: the board answers at its release
+  // whether the measurement came or not, and a repeat would come too late for it.
+  const auto board_step = [&](const ln::Measurement& meas, std::uint32_t sq, const std::uint8_t* payload,
+                              std::size_t n) -> detail::StepOutput {
+    const Clock::time_point sent = Clock::now();
+    const std::size_t wire = client.send(payload, n);
+    if (timing.measurement_bytes == 0) timing.measurement_bytes = wire;
+    std::vector<std::uint8_t> reply;
+    ln::Type type{};
+    const auto wait = period + std::chrono::milliseconds(o.timeout_ms);
+    for (Clock::time_point until = sent + wait; client.await(sq, ln::Type::kTimedCommand, reply, type, until);) {
+      if (type == ln::Type::kError)
+        throw HilLinkError("the peer answered sample " + std::to_string(k) + " with an error");
+      ln::Command cmd;
+      ln::ReleaseTiming bt;
+      if (!ln::decode_timed_command(reply.data(), reply.size(), cmd, bt) || cmd.k != meas.k || cmd.nu != nu ||
+          cmd.n != nz) {
+        ++c.malformed;
+        continue;
+      }
+      const Clock::time_point answered = Clock::now();
+      note_command_bytes(reply);
+      timing.round_trip_s.push_back(seconds(answered - sent));
+      // The interval between two commands received as they came (one kept early came before it was awaited).
+      const bool early = client.last_was_early();
+      if (k > 0 && !early && last_command != Clock::time_point{})
+        timing.interval_s.push_back(seconds(answered - last_command));
+      last_command = early ? Clock::time_point{} : answered;
+      timing.step_s.push_back(bt.step_ns * 1e-9);
+      timing.board_lateness_s.push_back(bt.lateness_ns * 1e-9);
+      if (!bt.measured && timing.first_missed < 0) timing.first_missed = k;
+      timing.board_missed = bt.missed;
+      const std::uint32_t new_overruns = bt.overruns - timing.board_overruns;
+      timing.board_overruns = bt.overruns;
+      if (new_overruns != 0 && k >= rt.grace_samples) {
+        timing.overruns += new_overruns;
+        if (rt.max_overruns > 0 && timing.overruns >= rt.max_overruns)
+          throw HilLinkError("halted after " + std::to_string(timing.overruns) + " board overruns (--max-overruns " +
+                             std::to_string(rt.max_overruns) + "): the board's step of sample " + std::to_string(k) +
+                             " ended after the next release (docs/hil.md, \"When a deadline is missed\")");
+      } else if (new_overruns != 0) {
+        timing.grace_misses += new_overruns;
+      }
+      return take(cmd);
+    }
+    ++c.timeouts;
+    ++c.lost_samples;
+    if (++lost_in_row >= o.max_lost)
+      throw HilLinkError("the peer is silent: no TIMED_COMMAND for " + std::to_string(lost_in_row) +
+                         " samples in a row (up to k = " + std::to_string(k) + ", " + std::to_string(o.timeout_ms) +
+                         " ms after each period of the board's clock)");
+    return hold();
+  };
   const auto step = [&](const detail::MeasurementVector& y, const detail::MeasurementVector&,
                         bool valid) -> detail::StepOutput {
     ln::Measurement meas;
@@ -345,6 +500,7 @@ HilRun fly_hil(const Scenario& s, const mission::Mission& m, Method method, miss
     std::uint8_t payload[ln::kMaxPayload];
     const std::size_t n = ln::encode_measurement(sq, meas, payload, sizeof payload);
     client.set_sample(k);
+    if (rt.board_clock) return board_step(meas, sq, payload, n);
     Clock::time_point release = Clock::now(), deadline = Clock::time_point::max();
     if (rt.enabled) {
       if (k == 0) t0 = Clock::now();
@@ -380,29 +536,10 @@ HilRun fly_hil(const Scenario& s, const mission::Mission& m, Method method, miss
         continue;
       }
       if (answered > deadline) break;  // decoded after the deadline: a miss like no reply at all
-      if (timing.command_bytes == 0) {
-        std::uint8_t frame[ln::kMaxFrame];
-        timing.command_bytes = ln::encode_frame(reply.data(), reply.size(), frame, sizeof frame);
-      }
+      note_command_bytes(reply);
       timing.round_trip_s.push_back(seconds(answered - sent));
       if (rt.enabled) timing.response_s.push_back(seconds(answered - release));
-      detail::StepOutput out;
-      out.command.resize(static_cast<Eigen::Index>(nu));
-      for (std::size_t j = 0; j < nu; ++j) out.command(static_cast<Eigen::Index>(j)) = cmd.u[j];
-      out.estimate.resize(static_cast<Eigen::Index>(nz));
-      for (std::size_t i = 0; i < nz; ++i) out.estimate(static_cast<Eigen::Index>(i)) = cmd.z[i] * unit[i];
-      const fw::StepStatus st = fw::status_from_word(cmd.status);
-      out.used = st.measurement_used;
-      out.rejection = static_cast<std::uint8_t>(st.rejection);
-      out.degraded = st.degraded;
-      out.saturated = static_cast<std::uint32_t>(st.saturated);
-      out.status_word = cmd.status;
-      for (std::size_t i = 0; i < ln::kStepCounterCount; ++i) report.firmware[i] = cmd.step_counters[i];
-      for (std::size_t i = 0; i < ln::kPeerCounterCount; ++i) report.peer[i] = cmd.peer_counters[i];
-      last = out;
-      lost_in_row = 0;
-      ++k;
-      return out;
+      return take(cmd);
     }
     if (rt.enabled) {
       // Policy as for a lost sample (hold the last command), counted as a deadline miss; a reply that comes
@@ -427,12 +564,7 @@ HilRun fly_hil(const Scenario& s, const mission::Mission& m, Method method, miss
                          " samples in a row (up to k = " + std::to_string(k) + ", " + std::to_string(o.attempts) +
                          " attempts of " + std::to_string(o.timeout_ms) + " ms each" +
                          (rt.enabled ? ", or until the deadline" : "") + ")");
-    ++k;
-    detail::StepOutput held = last;  // policy: the thrusters hold the last command; nothing was measured
-    held.used = false;
-    held.rejection = 0;
-    held.saturated = 0;
-    return held;
+    return hold();
   };
   run.result.method = method;
   run.result.arithmetic = a;
@@ -448,6 +580,7 @@ HilRun fly_hil(const Scenario& s, const mission::Mission& m, Method method, miss
     throw;
   }
   try {
+    if (rt.board_clock) stop_board_clock(client, o, seq, k, c);
     board_status(client, o, seq, k, report);
   } catch (const HilLinkError&) {  // the peer went away after its last command: the flight is whole, its board unread
   }
@@ -572,6 +705,7 @@ std::string link_json(const HilLinkReport& r) {
   host["retries"] = c.retries;
   host["lost_samples"] = c.lost_samples;
   host["late"] = c.late;
+  host["after_flight"] = c.after_flight;
   host["bytes_sent"] = c.bytes_sent;
   host["bytes_received"] = c.bytes_received;
   j["host"] = host;
@@ -609,7 +743,7 @@ std::string link_json(const HilLinkReport& r) {
   j["address"] = r.address;
   const HilTiming& t = r.timing;
   nlohmann::ordered_json timing;
-  timing["mode"] = t.realtime ? "realtime" : "lock-step";
+  timing["mode"] = t.realtime ? "realtime" : t.board_clock ? "board-clock" : "lock-step";
   timing["sample_time_s"] = t.sample_time_s;
   // One exchange on the wire (framed MEASUREMENT + COMMAND) and the line it needs: 8N1, 10 bits a byte.
   const std::size_t exchange = t.measurement_bytes + t.command_bytes;
@@ -626,6 +760,19 @@ std::string link_json(const HilLinkReport& r) {
     timing["deadline_misses"] = t.deadline_misses;
     timing["grace_misses"] = t.grace_misses;
     timing["overruns"] = t.overruns;
+  }
+  if (t.board_clock) {
+    timing["period_s"] = t.period_s;
+    timing["grace_samples"] = t.grace_samples;
+    timing["max_overruns"] = t.max_overruns;
+    timing["board_overruns"] = t.board_overruns;  // the board's count, the grace period's included
+    timing["overruns"] = t.overruns;              // after the grace period
+    timing["grace_overruns"] = t.grace_misses;
+    timing["board_missed"] = t.board_missed;
+    timing["first_missed"] = t.first_missed >= 0 ? nlohmann::ordered_json(t.first_missed) : nlohmann::ordered_json();
+    timing["step_s"] = distribution(t.step_s);
+    timing["board_lateness_s"] = distribution(t.board_lateness_s);
+    timing["interval_s"] = distribution(t.interval_s);
   }
   timing["round_trip_s"] = distribution(t.round_trip_s);
   if (t.realtime) {

@@ -428,3 +428,68 @@ TEST_CASE("BOARD_REPORT has the byte layout of docs/protocol.md and refuses an u
   CHECK(h.type == ln::Type::kBoardStatus);
   CHECK(ln::decode_empty(6));
 }
+
+TEST_CASE("HELLO: one byte is lock-step, five a board-clocked session with its period; nothing else decodes") {
+  std::vector<std::uint8_t> p(ln::kMaxPayload, 0);
+  p.resize(ln::encode_hello(7, ln::Hello{ln::Arith::kQ31, 0}, p.data(), p.size()));
+  CHECK(p == std::vector<std::uint8_t>{1, 1, 7, 0, 0, 0, 2});  // the original HELLO, byte for byte
+  ln::Hello h;
+  REQUIRE(ln::decode_hello(p.data(), p.size(), h));
+  CHECK(h.period_us == 0u);
+  p.assign(ln::kMaxPayload, 0);
+  p.resize(ln::encode_hello(7, ln::Hello{ln::Arith::kFloat, 100000u}, p.data(), p.size()));  // 0x000186A0
+  CHECK(p == std::vector<std::uint8_t>{1, 1, 7, 0, 0, 0, 1, 0xA0, 0x86, 0x01, 0x00});
+  REQUIRE(ln::decode_hello(p.data(), p.size(), h));
+  CHECK(h.arith == ln::Arith::kFloat);
+  CHECK(h.period_us == 100000u);
+  const std::vector<std::uint8_t> zero_period = {1, 1, 7, 0, 0, 0, 1, 0, 0, 0, 0};
+  CHECK_FALSE(ln::decode_hello(zero_period.data(), zero_period.size(), h));  // a period of 0 is no period
+  for (const std::size_t body : {std::size_t{0}, std::size_t{2}, std::size_t{4}, std::size_t{6}}) {
+    const std::vector<std::uint8_t> other(6 + body, 1);
+    CHECK_FALSE(ln::decode_hello(other.data(), other.size(), h));
+  }
+}
+
+TEST_CASE("TIMED_COMMAND is COMMAND's body and the release's timing, in the layout of docs/protocol.md") {
+  ln::Command c;
+  c.k = 3;
+  c.status = 1u << 17;
+  c.nu = 1;
+  c.n = 1;
+  c.u[0] = 1.0;   // 0x3FF0000000000000
+  c.z[0] = -2.0;  // 0xC000000000000000
+  ln::ReleaseTiming t;
+  t.measured = true;
+  t.step_ns = 0x01020304u;
+  t.lateness_ns = 5u;
+  t.overruns = 6u;
+  t.missed = 0xFFFFFFFFu;
+  std::vector<std::uint8_t> p(ln::kMaxPayload, 0);
+  p.resize(ln::encode_timed_command(0x11u, c, t, p.data(), p.size()));
+  std::vector<std::uint8_t> expected = {1, 10, 0x11, 0, 0, 0,              // header: version, type 10, seq
+                                        3, 0,  0,    0,                    // k
+                                        0, 0,  2,    0,                    // status: bit 17
+                                        1, 1,                              // NU, N
+                                        0, 0,  0,    0, 0, 0, 0xF0, 0x3F,  // u
+                                        0, 0,  0,    0, 0, 0, 0,    0xC0};
+  expected.insert(expected.end(), 4 * (ln::kStepCounterCount + ln::kPeerCounterCount), 0);  // the counters
+  const std::vector<std::uint8_t> timing = {1, 4, 3, 2, 1, 5, 0, 0, 0, 6, 0, 0, 0, 0xFF, 0xFF, 0xFF, 0xFF};
+  expected.insert(expected.end(), timing.begin(), timing.end());
+  CHECK(p == expected);
+  ln::Command d;
+  ln::ReleaseTiming u;
+  REQUIRE(ln::decode_timed_command(p.data(), p.size(), d, u));
+  CHECK(d.k == 3u);
+  CHECK(d.z[0] == -2.0);
+  CHECK(u.measured);
+  CHECK(u.step_ns == 0x01020304u);
+  CHECK(u.lateness_ns == 5u);
+  CHECK(u.overruns == 6u);
+  CHECK(u.missed == 0xFFFFFFFFu);
+  CHECK_FALSE(ln::decode_command(p.data(), p.size(), d));  // not a COMMAND: 17 bytes too long
+  p[p.size() - 17] = 2;                                    // measured is 0 or 1
+  CHECK_FALSE(ln::decode_timed_command(p.data(), p.size(), d, u));
+  p[p.size() - 17] = 0;
+  p.pop_back();
+  CHECK_FALSE(ln::decode_timed_command(p.data(), p.size(), d, u));
+}

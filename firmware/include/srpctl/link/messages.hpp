@@ -15,15 +15,16 @@ namespace srpctl::link {
 inline constexpr std::uint8_t kVersion = 1;
 
 enum class Type : std::uint8_t {
-  kHello = 1,        // host -> peer: arithmetic requested
-  kHelloAck = 2,     // peer -> host: mission, sha256, dimensions, arithmetics
-  kMeasurement = 3,  // host -> peer: one sample
-  kCommand = 4,      // peer -> host: the step's command, status, estimate, counters
-  kReset = 5,        // host -> peer: forget the estimate, expect k = 0
-  kResetAck = 6,     // peer -> host
-  kError = 7,        // peer -> host: a request that cannot be served
-  kBoardStatus = 8,  // host -> peer: what the board counted (added in version 1: an older peer drops it)
-  kBoardReport = 9,  // peer -> host: its clock and the board's counters
+  kHello = 1,          // host -> peer: arithmetic requested
+  kHelloAck = 2,       // peer -> host: mission, sha256, dimensions, arithmetics
+  kMeasurement = 3,    // host -> peer: one sample
+  kCommand = 4,        // peer -> host: the step's command, status, estimate, counters
+  kReset = 5,          // host -> peer: forget the estimate, expect k = 0
+  kResetAck = 6,       // peer -> host
+  kError = 7,          // peer -> host: a request that cannot be served
+  kBoardStatus = 8,    // host -> peer: what the board counted (added in version 1: an older peer drops it)
+  kBoardReport = 9,    // peer -> host: its clock and the board's counters
+  kTimedCommand = 10,  // peer -> host, a board-clocked session: COMMAND and what the board's clock measured
 };
 
 /// Arithmetic lanes (HELLO's request, HELLO_ACK's bit mask 1 << value).
@@ -51,6 +52,9 @@ struct Header {
 
 struct Hello {
   Arith arith = Arith::kDouble;
+  // 0: lock-step, a step per MEASUREMENT (a 1-byte body, the original HELLO); > 0: a board-clocked session, the
+  // board's timer releasing a step every period_us [us] (a 5-byte body; added in version 1: an older peer drops it)
+  std::uint32_t period_us = 0;
 };
 
 struct HelloAck {
@@ -90,6 +94,15 @@ struct Command {
   double z[kMaxStates] = {};  // estimate in stored units (SI for double/float; the signal format for q31)
   std::uint32_t step_counters[kStepCounterCount] = {};
   std::uint32_t peer_counters[kPeerCounterCount] = {};
+};
+
+/// What the board's clock measured for one release of a board-clocked session (TIMED_COMMAND).
+struct ReleaseTiming {
+  bool measured = false;          // the sample's MEASUREMENT had arrived by its release: the step used it
+  std::uint32_t step_ns = 0;      // the step's execution time, begin to end [ns] (saturated at 2^32 - 1)
+  std::uint32_t lateness_ns = 0;  // how long after its release the step began [ns] (saturated)
+  std::uint32_t overruns = 0;     // the session's steps so far that ended after the next release (this one included)
+  std::uint32_t missed = 0;       // the session's releases so far without their MEASUREMENT (this one included)
 };
 
 /// The board under the peer (srpctl/platform/board.hpp): its core clock, where the clock comes from, and what the
@@ -207,7 +220,7 @@ inline bool read_header(const std::uint8_t* p, std::size_t n, Header& h) {
   h.version = r.u8();
   const std::uint8_t t = r.u8();
   h.seq = r.u32();
-  if (t < static_cast<std::uint8_t>(Type::kHello) || t > static_cast<std::uint8_t>(Type::kBoardReport)) return false;
+  if (t < static_cast<std::uint8_t>(Type::kHello) || t > static_cast<std::uint8_t>(Type::kTimedCommand)) return false;
   h.type = static_cast<Type>(t);
   return true;
 }
@@ -220,13 +233,17 @@ inline std::size_t encode_hello(std::uint32_t seq, const Hello& m, std::uint8_t*
   Writer w(out, cap);
   put_header(w, Type::kHello, seq);
   w.u8(static_cast<std::uint8_t>(m.arith));
+  if (m.period_us != 0) w.u32(m.period_us);
   return w.length();
 }
+/// A 1-byte body (lock-step) or a 5-byte one with a period > 0 (board-clocked).
 inline bool decode_hello(const std::uint8_t* p, std::size_t n, Hello& m) {
   if (n < kHeaderBytes) return false;
   Reader r(p + kHeaderBytes, n - kHeaderBytes);
   const std::uint8_t a = r.u8();
-  if (!r.done() || a > static_cast<std::uint8_t>(Arith::kQ31)) return false;
+  m.period_us = n - kHeaderBytes == 5 ? r.u32() : 0u;
+  if (!r.done() || a > static_cast<std::uint8_t>(Arith::kQ31) || (n - kHeaderBytes == 5 && m.period_us == 0))
+    return false;
   m.arith = static_cast<Arith>(a);
   return true;
 }
@@ -282,10 +299,8 @@ inline bool decode_measurement(const std::uint8_t* p, std::size_t n, Measurement
   return r.done();
 }
 
-inline std::size_t encode_command(std::uint32_t seq, const Command& m, std::uint8_t* out, std::size_t cap) {
-  if (m.nu > kMaxInputs || m.n > kMaxStates) return 0;
-  Writer w(out, cap);
-  put_header(w, Type::kCommand, seq);
+namespace detail {
+inline void put_command_body(Writer& w, const Command& m) {
   w.u32(m.k);
   w.u32(m.status);
   w.u8(m.nu);
@@ -294,11 +309,8 @@ inline std::size_t encode_command(std::uint32_t seq, const Command& m, std::uint
   for (std::size_t i = 0; i < m.n; ++i) w.f64(m.z[i]);
   for (const std::uint32_t c : m.step_counters) w.u32(c);
   for (const std::uint32_t c : m.peer_counters) w.u32(c);
-  return w.length();
 }
-inline bool decode_command(const std::uint8_t* p, std::size_t n, Command& m) {
-  if (n < kHeaderBytes) return false;
-  Reader r(p + kHeaderBytes, n - kHeaderBytes);
+inline bool read_command_body(Reader& r, Command& m) {
   m.k = r.u32();
   m.status = r.u32();
   m.nu = r.u8();
@@ -308,7 +320,49 @@ inline bool decode_command(const std::uint8_t* p, std::size_t n, Command& m) {
   for (std::size_t i = 0; i < m.n; ++i) m.z[i] = r.f64();
   for (std::uint32_t& c : m.step_counters) c = r.u32();
   for (std::uint32_t& c : m.peer_counters) c = r.u32();
-  return r.done();
+  return r.ok();
+}
+}  // namespace detail
+
+inline std::size_t encode_command(std::uint32_t seq, const Command& m, std::uint8_t* out, std::size_t cap) {
+  if (m.nu > kMaxInputs || m.n > kMaxStates) return 0;
+  Writer w(out, cap);
+  put_header(w, Type::kCommand, seq);
+  detail::put_command_body(w, m);
+  return w.length();
+}
+inline bool decode_command(const std::uint8_t* p, std::size_t n, Command& m) {
+  if (n < kHeaderBytes) return false;
+  Reader r(p + kHeaderBytes, n - kHeaderBytes);
+  return detail::read_command_body(r, m) && r.done();
+}
+
+/// TIMED_COMMAND: COMMAND's body, then the release's timing: measured u8 (0 or 1), step_ns, lateness_ns,
+/// overruns, missed (u32 each).
+inline std::size_t encode_timed_command(std::uint32_t seq, const Command& m, const ReleaseTiming& t, std::uint8_t* out,
+                                        std::size_t cap) {
+  if (m.nu > kMaxInputs || m.n > kMaxStates) return 0;
+  Writer w(out, cap);
+  put_header(w, Type::kTimedCommand, seq);
+  detail::put_command_body(w, m);
+  w.u8(t.measured ? 1 : 0);
+  w.u32(t.step_ns);
+  w.u32(t.lateness_ns);
+  w.u32(t.overruns);
+  w.u32(t.missed);
+  return w.length();
+}
+inline bool decode_timed_command(const std::uint8_t* p, std::size_t n, Command& m, ReleaseTiming& t) {
+  if (n < kHeaderBytes) return false;
+  Reader r(p + kHeaderBytes, n - kHeaderBytes);
+  if (!detail::read_command_body(r, m)) return false;
+  const std::uint8_t measured = r.u8();
+  t.step_ns = r.u32();
+  t.lateness_ns = r.u32();
+  t.overruns = r.u32();
+  t.missed = r.u32();
+  t.measured = measured == 1;
+  return r.done() && measured <= 1;
 }
 
 /// RESET and RESET_ACK have no body.

@@ -1,5 +1,6 @@
-// The board under a flight program (docs/porting.md): its clocks, a sample timer and the counters of what the
-// board survived. Each board (firmware/boards/<board>/) implements these; the replay and HIL peer programs call
+// The board under a flight program (docs/porting.md): its clocks, a monotonic tick clock, the sample timer over it and
+// the counters of what the board survived. Each board (firmware/boards/<board>/) implements board_init(),
+// clock_ticks() and clock_ticks_per_us(); the rest is board_common.cpp's. The replay and HIL peer programs call
 // board_init() first, then step_begin()/step_end() around every control step. Dependency-free; no heap.
 #pragma once
 
@@ -24,25 +25,44 @@ struct Clock {
 
 /// What the board counted and survived since board_init(). Each counter is uint32, modulo 2^32.
 struct BoardCounters {
-  std::uint32_t timer_overruns = 0;  // steps during which the sample period elapsed (step_end after the deadline)
+  std::uint32_t timer_overruns = 0;  // steps that ended at or after their deadline, the next release (step_end)
   std::uint32_t uart_overruns = 0;   // received bytes lost because the previous one was not read in time (ORE)
   std::uint32_t uart_framing = 0;    // received bytes without a valid stop bit (FE), dropped
   std::uint32_t uart_noise = 0;      // received bytes sampled with noise (NE), dropped
 };
 
 /// Brings up the clocks (bounded waits: a clock that does not start leaves the board on its fallback, never
-/// hangs) and returns the one in use. Called once, before link_open() and the sample timer.
+/// hangs), starts the tick clock and returns the clock in use. Called once, before link_open() and the sample timer.
 Clock board_init() noexcept;
 
-/// Starts the sample timer with period `period_us` [us] (> 0; longer periods than the timer holds are clamped
-/// to its longest and still counted correctly as overruns of that period).
+/// The board's monotonic clock: ticks from an arbitrary origin, clock_ticks_per_us() a microsecond, 64 bits that do
+/// not wrap (2^64 ticks are 3480 years at 168 MHz). Running from board_init(). Each board states how often it must
+/// be read at least (a hardware counter narrower than 64 bits extended by wraps it polls), and QEMU's model of it.
+std::uint64_t clock_ticks() noexcept;
+
+/// The clock's rate [ticks per microsecond], >= 1: the board's timers count a whole number of MHz.
+std::uint32_t clock_ticks_per_us() noexcept;
+
+/// `ticks` of the board's clock in nanoseconds, saturated at 2^32 - 1 (4.29 s). 32-bit arithmetic only (no
+/// 64-bit division: the LEON3 has no libgcc).
+std::uint32_t ticks_to_ns(std::uint64_t ticks) noexcept;
+
+/// Sets the sample period, `period_us` [us] > 0, that step_end() measures a step against.
 void sample_timer_start(std::uint32_t period_us) noexcept;
 
-/// Marks the start of a control step: the sample period is counted from here.
+/// Marks the start of a control step released at `release` (board ticks): its deadline is the next release,
+/// release + the sample period. step_begin() without a release: the step is released now (lock-step).
+void step_begin(std::uint64_t release) noexcept;
 void step_begin() noexcept;
 
-/// Marks its end: when the sample period elapsed since step_begin(), counts a timer overrun. True when it did.
-bool step_end() noexcept;
+/// What step_end() measured.
+struct StepTiming {
+  std::uint64_t begin = 0, end = 0;  // board ticks
+  bool overrun = false;              // the step ended at or after its deadline (counted in timer_overruns)
+};
+
+/// Marks the end of the step begun last: an overrun when the deadline passed, counted.
+StepTiming step_end() noexcept;
 
 /// The counters so far.
 BoardCounters board_counters() noexcept;

@@ -11,9 +11,13 @@ namespace srpctl::platform {
 /// Prepares the channel (bare metal: baud divider, transmitter and receiver enabled).
 void link_open() noexcept;
 
-/// Waits for at least one byte and returns up to `capacity` of those available: the number read,
-/// 0 at the end of the input (Linux: the host closed the pipe), -1 on error.
-long link_read(std::uint8_t* buffer, std::size_t capacity) noexcept;
+/// No deadline for link_read: wait as long as it takes.
+inline constexpr std::uint64_t kNoDeadline = ~std::uint64_t{0};
+
+/// Waits for at least one byte until the board's clock reaches `until` (board.hpp clock_ticks) and returns up to
+/// `capacity` of those available: the number read, 0 when the deadline came first, -1 at the end of the input
+/// (Linux: the host closed the pipe) or on error. capacity >= 1.
+long link_read(std::uint8_t* buffer, std::size_t capacity, std::uint64_t until = kNoDeadline) noexcept;
 
 /// Writes all `length` bytes; false when the channel is gone.
 bool link_write(const std::uint8_t* data, std::size_t length) noexcept;

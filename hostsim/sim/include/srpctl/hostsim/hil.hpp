@@ -60,10 +60,16 @@ PeerAddress parse_peer_address(const std::string& text);
 /// its command accepted until release + deadline; a miss holds the last command. Misses in the first
 /// grace_samples samples are counted apart (start-up), the others are overruns; max_overruns > 0 halts
 /// the run (HilLinkError) at that many.
+/// The board's clock (`--board-clock`, board_clock): HELLO carries the period, the peer's own timer releases sample
+/// k at t0 + k period (t0: MEASUREMENT 0's arrival) and answers each with a TIMED_COMMAND; the host sends
+/// MEASUREMENT k + 1 as soon as it has propagated the truth with command k. A measurement later than its release is
+/// the board's miss (it steps without one); the board's overruns (steps that ended after the next release) halt the
+/// run at max_overruns, those of the first grace_samples samples not counted. deadline_s is the host's only.
 struct RealtimeOptions {
   bool enabled = false;
-  double period_s = 0.0;    // 0: the mission's sample time
-  double deadline_s = 0.0;  // 0: the period
+  bool board_clock = false;  // the board's timer releases the samples, not the host (enabled is false)
+  double period_s = 0.0;     // 0: the mission's sample time
+  double deadline_s = 0.0;   // 0: the period
   long grace_samples = 0;
   long max_overruns = 0;  // 0: never halt
 };
@@ -91,6 +97,7 @@ struct HostLinkCounters {
   std::uint32_t retries = 0;             // measurements sent again
   std::uint32_t lost_samples = 0;        // samples without a command (policy: hold the last one)
   std::uint32_t late = 0;                // real time: replies that came after their sample's deadline: dropped
+  std::uint32_t after_flight = 0;        // board clock: TIMED_COMMANDs of releases after the last sample: dropped
   std::uint64_t bytes_sent = 0, bytes_received = 0;
 };
 
@@ -99,6 +106,7 @@ struct HostLinkCounters {
 /// execution time of Simulink Real-Time, what the deadline bounds) and the release's lateness.
 struct HilTiming {
   bool realtime = false;
+  bool board_clock = false;  // the board's clock released the samples: the board's figures below
   double period_s = 0.0, deadline_s = 0.0;
   long grace_samples = 0, max_overruns = 0;
   std::vector<double> round_trip_s, response_s, lateness_s;
@@ -107,6 +115,11 @@ struct HilTiming {
   std::uint32_t overruns = 0;                            // the others
   std::size_t measurement_bytes = 0, command_bytes = 0;  // one exchange on the wire, framed
   double sample_time_s = 0.0;
+  // Board clock, per answered sample: the step's execution time and its start's lateness after its release, as the
+  // board measured them, and the interval between consecutive TIMED_COMMANDs as the host received them.
+  std::vector<double> step_s, board_lateness_s, interval_s;
+  std::uint32_t board_overruns = 0, board_missed = 0;  // the board's counts at its last TIMED_COMMAND
+  long first_missed = -1;                              // the first sample the board stepped without its measurement
 };
 
 struct HilLinkReport {
