@@ -8,7 +8,7 @@ namespace srpctl::platform::arm_m {
 /// The core clock board_init() set up [Hz] (the SysTick counts it). The board's.
 std::uint32_t core_hz() noexcept;
 
-/// Starts the SysTick tick clock (systick_clock.cpp); the reset handler calls it before main.
+/// Starts the SysTick tick clock (systick_clock.cpp); each Arm board's board_init() calls it first.
 void clock_start() noexcept;
 
 }  // namespace srpctl::platform::arm_m

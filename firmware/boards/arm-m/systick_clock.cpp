@@ -2,9 +2,9 @@
 // counting the processor clock (CLKSOURCE = 1) down from SYST_RVR = 2^24 - 1, its wraps counted by its exception
 // (TICKINT = 1, exception 15, vectors.cpp) into 32 bits: 2^56 ticks, 13.6 years at 168 MHz. An interrupt, not a
 // polled COUNTFLAG, because a 24-bit counter wraps every 0.1 s at 168 MHz, less than one frame's write at 9600 baud
-// takes: nothing the firmware does can make it miss a wrap. Started at reset (vectors.cpp), before board_init()
-// sets the clock, so its rate is the core clock board_init() reported (arm_m_board.hpp); the ticks counted before
-// a clock switch are of the old rate (the origin is arbitrary).
+// takes: nothing the firmware does can make it miss a wrap. Started first thing by board_init(), before it switches
+// the clock, so its rate is the core clock board_init() reported (arm_m_board.hpp); the ticks counted before the
+// switch are of the old rate (the origin is arbitrary). A program that never calls board_init() has no interrupt.
 //
 // A read (clock_ticks) must combine the wraps and SYST_CVR of one instant. With PRIMASK set the exception cannot
 // run between the reads; a wrap meanwhile is pending (ICSR.PENDSTSET), and then CVR is read again, after it.

@@ -5,7 +5,6 @@
 #include <cstdint>
 
 #include "../static_init.hpp"
-#include "arm_m_board.hpp"
 #include "runtime.hpp"
 
 extern "C" {
@@ -20,7 +19,8 @@ using Handler = void (*)();
 
 // Exception numbers 0..15 of ARMv7-M: initial SP, reset, NMI, HardFault, MemManage, BusFault,
 // UsageFault, 4 reserved, SVCall, DebugMonitor, reserved, PendSV, SysTick. The one interrupt is SysTick's, the tick
-// clock's wraps (systick_clock.cpp); the boards poll their UART, and any other exception here is a fault.
+// clock's wraps (systick_clock.cpp, enabled by board_init(): a program that never calls it, as bench/firmware's
+// counted images, runs with no interrupt); the boards poll their UART, and any other exception here is a fault.
 __attribute__((section(".vectors"), used)) const Handler kVectorTable[16] = {
     reinterpret_cast<Handler>(__stack_top__),
     reinterpret_cast<Handler>(srpctl_reset_handler),
@@ -54,7 +54,6 @@ void enable_fpu() noexcept {
 
 extern "C" [[noreturn]] void srpctl_reset_handler() noexcept {
   enable_fpu();
-  srpctl::platform::arm_m::clock_start();
   srpctl::platform::static_init();
   srpctl_run_ended(srpctl_program_main());
 }

@@ -9,7 +9,10 @@ namespace {
 constexpr std::uint32_t kSysclkHz = 25000000u;
 }  // namespace
 
-Clock board_init() noexcept { return Clock{kSysclkHz, ClockSource::kFixed}; }
+Clock board_init() noexcept {
+  arm_m::clock_start();
+  return Clock{kSysclkHz, ClockSource::kFixed};
+}
 
 std::uint32_t arm_m::core_hz() noexcept { return kSysclkHz; }
 

@@ -68,6 +68,7 @@ Clock fall_back() noexcept {
 }  // namespace
 
 Clock board_init() noexcept {
+  arm_m::clock_start();  // on the HSI until the switch: its ticks before it are of 16 MHz
   reg(kRccCr) = reg(kRccCr) | kHseOn;
   if (!wait_for(kRccCr, kHseRdy, kHseRdy)) return fall_back();
   reg(kRccApb1enr) = reg(kRccApb1enr) | kPwrEn;
