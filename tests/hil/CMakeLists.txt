@@ -195,25 +195,27 @@ elseif(SRPCTL_PLATFORM_KIND STREQUAL "baremetal" AND SRPCTL_SOCAT)
   endforeach()
 endif()
 # The board's clock (--board-clock, docs/hil.md): the board's timer releases the samples and the host answers each
-# command with the next measurement. On every target the paper mission at its own rate (20 samples of 0.1 s),
-# identical to SIL with the releases a period apart; then a period no step meets (1 us): late measurements and
-# overruns counted and reported, and the halt after 5. On the host also the other shipped missions and a mission
-# srpctl does not ship (tests/target's lag-axis), at a 20 ms period: their sample times are 1 s and 0.05 s.
-set(board_clock_missions "paper=${paper}=0")
+# command with the next measurement. On every target the paper mission and a mission srpctl does not ship
+# (tests/target's lag-axis: 3 states, 1 input, 1 output) at their own rate (20 samples of 0.1 s), identical to SIL
+# with the releases a period apart; then a period no step meets (1 us): late measurements and overruns counted and
+# reported, and the halt after 5. On the host also the other shipped missions at a 20 ms period (their sample
+# times are 1 s and 0.05 s) and lag-axis at 20 ms.
+set(lag_axis "${PROJECT_SOURCE_DIR}/tests/target/missions/lag-axis.toml")
+set(board_clock_missions "paper=${paper}=0" "lag_axis=${lag_axis}=0")
 if(NOT CMAKE_CROSSCOMPILING)
   list(APPEND board_clock_missions "leo_cubesat=${PROJECT_SOURCE_DIR}/missions/leo-cubesat.toml=20"
        "leo_orbit_raise=${PROJECT_SOURCE_DIR}/missions/leo-orbit-raise.toml=20"
-       "explicit_example=${PROJECT_SOURCE_DIR}/missions/explicit-example.toml=20"
-       "lag_axis=${PROJECT_SOURCE_DIR}/tests/target/missions/lag-axis.toml=20")
+       "explicit_example=${PROJECT_SOURCE_DIR}/missions/explicit-example.toml=20" "lag_axis_20ms=${lag_axis}=20")
 endif()
 foreach(entry IN LISTS board_clock_missions)
   string(REPLACE "=" ";" entry "${entry}")
   list(GET entry 0 name)
   list(GET entry 1 file)
   list(GET entry 2 period_ms)
+  string(REGEX REPLACE "_20ms$" "" image "${name}")
   add_test(NAME hil.${target}.link.board_clock.${name}
     COMMAND /usr/bin/python3 "${link_test}" board-clock --hostsim "${hostsim}" --mission "${file}"
-            --peer-image "$<TARGET_FILE:hil_${name}>" --steps 20 --period-ms ${period_ms}
+            --peer-image "$<TARGET_FILE:hil_${image}>" --steps 20 --period-ms ${period_ms}
             --work "${work}/board-clock-${name}")
 endforeach()
 if(NOT CMAKE_CROSSCOMPILING)
