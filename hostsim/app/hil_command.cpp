@@ -278,21 +278,23 @@ int hil_command(const HilCliOptions& o) {
       }
       throw;
     }
-    const hs::MethodResult sil = hs::fly_method(scenario, prepared, *arith);
-    // Board clock: a sample the board stepped without its measurement (it came after the release) is a dropout
-    // SIL does not have; the loops are then not the same and are not compared (docs/hil.md).
+    // Board clock: the samples the board stepped without their measurement (it came after the release) are given
+    // to SIL's firmware the same way (Scenario::withheld), so that the loops are the same and compared bit for bit.
+    // A command lost on the way back is held by the thrusters, which SIL does not do: that flight is not compared
+    // (docs/hil.md).
     const hs::HilTiming& board = hil.link.timing;
-    const bool comparable = !board.board_clock || (board.first_missed < 0 && hil.link.host.lost_samples == 0);
+    hs::Scenario sil_scenario = scenario;
+    if (board.board_clock) sil_scenario.withheld = board.board_withheld;
+    const hs::MethodResult sil = hs::fly_method(sil_scenario, prepared, *arith);
+    const bool comparable = !board.board_clock || hil.link.host.lost_samples == 0;
     const std::string difference =
         comparable ? hs::first_difference(scenario, hil.result.trace, sil.trace) : std::string();
     nlohmann::ordered_json metrics = nlohmann::ordered_json::parse(hs::metrics_json(scenario, {hil.result}, {}));
     metrics["link"] = nlohmann::ordered_json::parse(hs::link_json(hil.link));
     const std::string not_compared =
-        comparable
-            ? std::string()
-            : "not compared: with the board's clock, " + std::to_string(board.board_missed) +
-                  " measurements came after their release (the first at sample " + std::to_string(board.first_missed) +
-                  ") and " + std::to_string(hil.link.host.lost_samples) + " commands were lost";
+        comparable ? std::string()
+                   : "not compared: with the board's clock, the thrusters held the last command for " +
+                         std::to_string(hil.link.host.lost_samples) + " lost commands, which SIL does not do";
     metrics["sil"] = !comparable          ? nlohmann::ordered_json(not_compared)
                      : difference.empty() ? nlohmann::ordered_json("identical")
                                           : nlohmann::ordered_json(difference);
@@ -330,6 +332,10 @@ int hil_command(const HilCliOptions& o) {
     }
     if (difference.empty()) {
       std::cout << "identical over " << hil.result.trace.rows << " steps\n";
+      if (board.first_missed >= 0)
+        std::cout << "with the board's clock " << board.board_missed
+                  << " measurements came after their release (the first at sample " << board.first_missed
+                  << "): withheld from SIL's firmware as from the board's\n";
       return ms::exit_code(ExitStatus::ok);
     }
     std::cout << "differ: " << difference << "\n";

@@ -15,7 +15,7 @@ TCP-LISTEN with the host peer or QEMU's `-chardev socket` server. CASEs:
   board-clock               --board-clock, the peer image on its build's emulator (bin/hil-peer.json): the board's
                             timer releases the samples at the period, identical to SIL, the board's figures sane
   board-overruns            --board-clock at a 1 us period: every measurement late, the steps overrun, counted
-                            and reported; then the halt after 5 overruns
+                            and reported, identical to SIL with the late ones withheld; the halt after 5
   board-faults              --board-clock through a dropped MEASUREMENT and a dropped TIMED_COMMAND: the board steps
                             without the one, the host holds the last command for the other, the flight goes on
   no-device, busy, refused, peer-killed, unplugged
@@ -211,14 +211,14 @@ def board_clock(a, work):
         if t["mode"] != "board-clock" or (a.period_ms and abs(period - a.period_ms * 1e-3) > 1e-12):
             fail(f"board clock: mode or period: {t}")
         # A shared, loaded machine can stall the host for longer than a period (make test runs in parallel): the
-        # measurement is then after its release, the board steps without it and the run is not compared (exit 0,
-        # said so); without one it is identical to SIL. Either way the board's figures hold every sample.
+        # measurement is then after its release and the board steps without it; SIL's firmware is then given none
+        # either, and the run is identical all the same.
         missed = t["board_missed"]
         same = open(os.path.join(work, "hil", name)).read() == sil
-        if r.returncode != 0 or (missed == 0) != (same and re.search(r"identical over \d+ steps", r.stdout) is not None):
-            fail(f"board clock: {missed} measurements missed, exit {r.returncode}, CSV identical to SIL: {same}")
-        if missed and "not compared: with the board's clock" not in m["sil"]:
-            fail(f"board clock: {missed} missed measurements and SIL compared: {m['sil']}")
+        if r.returncode != 0 or not re.search(r"identical over \d+ steps", r.stdout) or m["sil"] != "identical":
+            fail(f"board clock: not identical to SIL (exit {r.returncode}, {missed} measurements missed): {m['sil']}")
+        if missed == 0 and not same:
+            fail("board clock: every measurement in time, and the CSV differs from hostsim run's")
         for key in ("step_s", "board_lateness_s", "round_trip_s"):
             check_distribution(t[key], n, key)
         check_distribution(t["interval_s"], n - 1, "interval_s")
@@ -232,8 +232,8 @@ def board_clock(a, work):
                  f"{period} s is {expected} s here")
         print(f"ok   board clock: {n} releases {t['interval_s']['median'] * 1e3:.2f} ms apart at the median "
               f"(period {period * 1e3:g} ms, {expected * 1e3:.2f} ms of this emulator's time), step max "
-              f"{t['step_s']['max'] * 1e6:.0f} us, " + ("identical to SIL" if not missed else
-                                                        f"{missed} measurements late (a host stall)"))
+              f"{t['step_s']['max'] * 1e6:.0f} us, identical to SIL" +
+              (f", {missed} measurements late (a host stall) withheld in SIL too" if missed else ""))
         return
     if a.case == "board-faults":
         r, _ = fly(a, work, address, ["--board-clock", "--period-ms", str(a.period_ms or 20), "--timeout-ms", "50",
@@ -241,28 +241,33 @@ def board_clock(a, work):
         m = json.load(open(os.path.join(work, "hil", "metrics.json")))
         t, host = m["link"]["timing"], m["link"]["host"]
         rows = open(os.path.join(work, "hil", name)).read().splitlines()
-        if r.returncode != 0 or "not compared: with the board's clock" not in m["sil"] or len(rows) != a.steps + 1:
-            fail(f"board faults: expected exit 0, all {a.steps} samples and SIL not compared: exit {r.returncode}")
+        held = "not compared: with the board's clock, the thrusters held the last command for 1 lost commands"
+        if r.returncode != 0 or held not in m["sil"] or len(rows) != a.steps + 1:
+            fail(f"board faults: expected exit 0, all {a.steps} samples, SIL not compared: exit {r.returncode}, "
+                 f"{m['sil']}")
         if host["lost_samples"] != 1 or t["first_missed"] != 5 or t["board_missed"] < 1:
             fail(f"board faults: expected the command of sample 10 lost and sample 5 stepped without its "
                  f"measurement first: {host}, {t}")
         print(f"ok   a dropped measurement (sample 5) and a dropped command (sample 10): {t['board_missed']} "
               f"steps without a measurement, 1 command held, {a.steps} samples flown")
         return
-    # A period of 1 us, shorter than any exchange: after the first sample every measurement comes after its
-    # release and every step ends after the next release.
-    r, _ = fly(a, work, address, ["--board-clock", "--period-ms", "0.001"] + hello)
+    # A period of 1 us, shorter than any exchange: every step ends after the next release, and the measurements
+    # come after their release too, unless the host answers faster than the peer gets back to its link (an emulated
+    # peer may be that slow); the two dropped ones (samples 3 and 7) are missed for certain. The board propagates
+    # without them, and so does SIL's firmware, given none at the same samples: identical all the same.
+    r, _ = fly(a, work, address, ["--board-clock", "--period-ms", "0.001", "--link-faults", "drop@3,drop@7"] + hello)
     m = json.load(open(os.path.join(work, "hil", "metrics.json")))
     t = m["link"]["timing"]
     n = t["step_s"]["count"]
-    if r.returncode != 0 or "not compared: with the board's clock" not in m["sil"]:
-        fail(f"board overruns: expected exit 0 and SIL not compared: exit {r.returncode}, {m['sil']}")
-    if not (1 <= t["board_missed"] <= n and t["first_missed"] is not None and 1 <= t["board_overruns"] <= n):
+    if r.returncode != 0 or m["sil"] != "identical" or "withheld from SIL's firmware as from the board's" not in r.stdout:
+        fail(f"board overruns: expected exit 0, identical to SIL with the late measurements withheld: "
+             f"exit {r.returncode}, {m['sil']}")
+    if not (2 <= t["board_missed"] <= n and 1 <= t["first_missed"] <= 3 and 1 <= t["board_overruns"] <= n):
         fail(f"board overruns: expected late measurements and overruns among the {n} samples: {t}")
     if m["link"]["board"]["timer_overruns"] < t["board_overruns"]:
         fail(f"board overruns: the board counted fewer timer overruns than its session: {m['link']['board']}")
     print(f"ok   1 us period: {t['board_missed']} of {n} measurements late, {t['board_overruns']} overruns, "
-          f"counted and reported, not compared with SIL")
+          f"counted and reported; identical to SIL with those measurements withheld")
     r, took = fly(a, work, address, ["--board-clock", "--period-ms", "0.001", "--grace-samples", "2",
                                      "--max-overruns", "5"] + hello)
     expect_failure(a, work, r, took, r"link: halted after 5 board overruns \(--max-overruns 5\): the board's step of "

@@ -126,8 +126,10 @@ void fly(const Scenario& s, bool full_state, Eigen::Index nz, Eigen::Index nd, S
     if (!s.sensor_faults.empty()) apply_sensor_faults(s, k, y, valid);
     // Physical plants: the firmware is given the raw measurement and subtracts its own reference (guidance.hpp).
     const MeasurementVector delivered = s.physical ? raw_measurement(s, rho, frame, y, full_state) : y;
-    const StepOutput so = step(delivered, y, valid);
-    if (s.record_firmware_io) record_firmware_io(tr, delivered, valid, so);
+    const bool given =
+        valid && !(static_cast<std::size_t>(k) < s.withheld.size() && s.withheld[static_cast<std::size_t>(k)]);
+    const StepOutput so = step(delivered, y, given);
+    if (s.record_firmware_io) record_firmware_io(tr, delivered, given, so);
     // Thrusters: delay, then per-axis and norm saturation, then the thrust map.
     Eigen::Vector3d u = Eigen::Vector3d::Zero();
     u.head(s.nu) = so.command;

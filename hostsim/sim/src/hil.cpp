@@ -467,6 +467,8 @@ HilRun fly_hil(const Scenario& s, const mission::Mission& m, Method method, miss
       timing.step_s.push_back(bt.step_ns * 1e-9);
       timing.board_lateness_s.push_back(bt.lateness_ns * 1e-9);
       if (!bt.measured && timing.first_missed < 0) timing.first_missed = k;
+      timing.board_withheld.resize(static_cast<std::size_t>(k) + 1);
+      timing.board_withheld[static_cast<std::size_t>(k)] = !bt.measured;
       timing.board_missed = bt.missed;
       const std::uint32_t new_overruns = bt.overruns - timing.board_overruns;
       timing.board_overruns = bt.overruns;

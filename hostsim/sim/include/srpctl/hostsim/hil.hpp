@@ -120,6 +120,7 @@ struct HilTiming {
   std::vector<double> step_s, board_lateness_s, interval_s;
   std::uint32_t board_overruns = 0, board_missed = 0;  // the board's counts at its last TIMED_COMMAND
   long first_missed = -1;                              // the first sample the board stepped without its measurement
+  std::vector<bool> board_withheld;  // [k]: the board stepped sample k without its measurement (Scenario::withheld)
 };
 
 struct HilLinkReport {

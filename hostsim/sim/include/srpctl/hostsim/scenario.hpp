@@ -141,6 +141,10 @@ struct Scenario {
   long trace_every = 1;
   std::vector<SensorFault> sensor_faults;  // applied in order at each step (empty: none)
   bool record_firmware_io = false;         // Trace::io (golden traces)
+  // withheld[k]: sample k's measurement is not given to the firmware (it steps with valid = false), though the sensor
+  // delivered it and the trace records it as delivered: what a board-clocked HIL flight's board did with the
+  // measurements that came after their release, replayed in SIL (hil.hpp). Empty or shorter: none withheld.
+  std::vector<bool> withheld;
 };
 
 using mission::astro_force;
