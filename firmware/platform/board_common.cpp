@@ -53,11 +53,7 @@ void step_begin(std::uint64_t release) noexcept {
   g_deadline = release + g_period_ticks;
 }
 
-void step_begin() noexcept {
-  const std::uint64_t now = clock_ticks();
-  g_begin = now;
-  g_deadline = now + g_period_ticks;
-}
+void step_begin() noexcept { step_begin(clock_ticks()); }
 
 StepTiming step_end() noexcept {
   StepTiming t;

@@ -209,32 +209,44 @@ class LinkClient {
 
 std::uint32_t next_seq(std::uint32_t& seq) { return seq++; }
 
-// BOARD_STATUS after the flight (docs/protocol.md): the peer's clock and what its board counted, with the samples'
-// attempts and timeout. A peer that does not answer (one older than the message) leaves them unreported
-// (metrics.json "board": null); the flight stands. Not asked when the session's sequence numbers are used up.
-void board_status(LinkClient& client, const HilOptions& o, std::uint32_t& seq, long k, HilLinkReport& report) {
-  if (seq == 0) return;  // wrapped: a session of 2^32 - 2 samples
+// One request without a body after the last sample (RESET, BOARD_STATUS), sent up to `attempts` times and each time
+// awaited for `timeout_ms`; `take(reply, type)` judges a reply (false: malformed, ask again). False when none was
+// taken, and when the session's sequence numbers are used up (a session of 2^32 - 2 samples): not asked.
+template <typename Take>
+bool request_after_flight(LinkClient& client, const HilOptions& o, std::uint32_t& seq, long k, ln::Type request,
+                          ln::Type want, HostLinkCounters& c, const Take& take) {
+  if (seq == 0) return false;  // wrapped
   const std::uint32_t s = next_seq(seq);
   std::uint8_t payload[ln::kMaxPayload];
-  const std::size_t n = ln::encode_empty(ln::Type::kBoardStatus, s, payload, sizeof payload);
+  const std::size_t n = ln::encode_empty(request, s, payload, sizeof payload);
   client.set_sample(k);
   std::vector<std::uint8_t> reply;
   ln::Type type{};
   for (int attempt = 0; attempt < o.attempts; ++attempt) {
-    if (attempt > 0) ++report.host.retries;
+    if (attempt > 0) ++c.retries;
     client.send(payload, n);
-    if (!client.await(s, ln::Type::kBoardReport, reply, type, Clock::now() + std::chrono::milliseconds(o.timeout_ms))) {
-      ++report.host.timeouts;
+    if (!client.await(s, want, reply, type, Clock::now() + std::chrono::milliseconds(o.timeout_ms))) {
+      ++c.timeouts;
       continue;
     }
-    ln::BoardReport board;
-    if (type != ln::Type::kBoardReport || !ln::decode_board_report(reply.data(), reply.size(), board)) {
-      ++report.host.malformed;
-      continue;
-    }
-    report.board = board;
-    return;
+    if (take(reply, type)) return true;
+    ++c.malformed;
   }
+  return false;
+}
+
+// BOARD_STATUS after the flight (docs/protocol.md): the peer's clock and what its board counted, with the samples'
+// attempts and timeout. A peer that does not answer (one older than the message) leaves them unreported
+// (metrics.json "board": null); the flight stands.
+void board_status(LinkClient& client, const HilOptions& o, std::uint32_t& seq, long k, HilLinkReport& report) {
+  (void)request_after_flight(
+      client, o, seq, k, ln::Type::kBoardStatus, ln::Type::kBoardReport, report.host,
+      [&](const std::vector<std::uint8_t>& reply, ln::Type type) {
+        ln::BoardReport board;
+        if (type != ln::Type::kBoardReport || !ln::decode_board_report(reply.data(), reply.size(), board)) return false;
+        report.board = board;
+        return true;
+      });
 }
 
 // After a board-clocked flight: RESET stops the board's clock (docs/protocol.md), so that it stops releasing steps
@@ -242,20 +254,8 @@ void board_status(LinkClient& client, const HilOptions& o, std::uint32_t& seq, l
 // leaves the flight as it stands.
 void stop_board_clock(LinkClient& client, const HilOptions& o, std::uint32_t& seq, long k, HostLinkCounters& c) {
   client.flight_over();
-  if (seq == 0) return;  // wrapped
-  const std::uint32_t s = next_seq(seq);
-  std::uint8_t payload[ln::kMaxPayload];
-  const std::size_t n = ln::encode_empty(ln::Type::kReset, s, payload, sizeof payload);
-  client.set_sample(k);
-  std::vector<std::uint8_t> reply;
-  ln::Type type{};
-  for (int attempt = 0; attempt < o.attempts; ++attempt) {
-    if (attempt > 0) ++c.retries;
-    client.send(payload, n);
-    if (client.await(s, ln::Type::kResetAck, reply, type, Clock::now() + std::chrono::milliseconds(o.timeout_ms)))
-      return;
-    ++c.timeouts;
-  }
+  (void)request_after_flight(client, o, seq, k, ln::Type::kReset, ln::Type::kResetAck, c,
+                             [](const std::vector<std::uint8_t>&, ln::Type) { return true; });
 }
 
 ln::HelloAck handshake(LinkClient& client, const HilOptions& o, ln::Arith arith, std::uint32_t period_us,
